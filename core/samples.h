@@ -1,0 +1,37 @@
+#pragma once
+// Sample and pose types shared by every stage of the pipeline.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace flexnav {
+
+/// One 9-axis sample of one sensor of the chain.
+struct ImuSample {
+  double t_s = 0.0;
+  int sensor = 0;                     // sensor id from the instrument config
+  Eigen::Vector3d accel_mps2{0, 0, 0};  // specific force, sensor frame
+  Eigen::Vector3d gyro_radps{0, 0, 0};  // angular rate, sensor frame
+  Eigen::Vector3d mag_uT{0, 0, 0};      // magnetic field, sensor frame
+};
+
+/// A rigid pose: position in mm and an orientation that rotates local vectors
+/// into the parent frame (quaternion w, x, y, z).
+struct Pose {
+  Eigen::Vector3d position_mm{0, 0, 0};
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+
+  Eigen::Vector3d transformPoint(const Eigen::Vector3d& local_mm) const {
+    return position_mm + orientation * local_mm;
+  }
+  Pose compose(const Pose& child) const {
+    return {transformPoint(child.position_mm), (orientation * child.orientation).normalized()};
+  }
+};
+
+/// One point of a sampled centreline.
+struct CentrelinePoint {
+  double arc_mm = 0.0;
+  Eigen::Vector3d position_mm{0, 0, 0};
+};
+
+}  // namespace flexnav

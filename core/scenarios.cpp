@@ -1,0 +1,37 @@
+#include "core/scenarios.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace flexnav {
+
+namespace {
+constexpr double kPathEndMargin_mm = 20.0;     // stop short of the path's blind end
+constexpr double kShaftOutside_mm = 150.0;     // keep some shaft outside for the operator's hand
+}  // namespace
+
+InsertionScenario makeInsertionScenario(const Polyline& midline, const InstrumentConfig& instrument,
+                                        double duration_s, double min_bend_radius_mm) {
+  InsertionScenario scenario;
+  scenario.path = fitFollowablePath(midline, min_bend_radius_mm);
+  CurvatureCurve curve = curvatureCurveThrough(scenario.path.points, scenario.path.spacing_mm,
+                                               Eigen::Vector3d::UnitZ());
+  scenario.final_tip_depth_mm = std::min(curve.length_mm() - kPathEndMargin_mm,
+                                         instrument.length_mm - kShaftOutside_mm);
+  if (scenario.final_tip_depth_mm <= 0.0) throw std::invalid_argument("path is too short to insert along");
+  scenario.motion = std::make_unique<FollowTheLeaderMotion>(
+      std::move(curve), instrument.length_mm,
+      FollowTheLeaderMotion::insertionCycles(scenario.final_tip_depth_mm, duration_s));
+  return scenario;
+}
+
+std::unique_ptr<CradleBendingMotion> makeCradleScenario(const InstrumentConfig& instrument,
+                                                        double duration_s,
+                                                        double min_bend_radius_mm,
+                                                        std::uint64_t seed) {
+  if (duration_s < 5.0) throw std::invalid_argument("cradle bending needs at least 5 s");
+  return std::make_unique<CradleBendingMotion>(instrument.base, instrument.length_mm, duration_s,
+                                               1.0 / min_bend_radius_mm, seed);
+}
+
+}  // namespace flexnav

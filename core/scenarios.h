@@ -1,0 +1,30 @@
+#pragma once
+// The simulator's standard scenarios, built from an instrument and (for insertion) a planned path.
+#include <cstdint>
+#include <memory>
+
+#include "core/cradle_bending.h"
+#include "core/follow_the_leader.h"
+#include "core/instrument.h"
+#include "core/path_smoothing.h"
+
+namespace flexnav {
+
+struct InsertionScenario {
+  FollowablePath path;  // the midline as the instrument can follow it
+  std::unique_ptr<FollowTheLeaderMotion> motion;
+  double final_tip_depth_mm = 0.0;
+};
+
+/// Follow-the-leader insertion along `midline` (smoothed to `min_bend_radius_mm`), the tip
+/// starting at the path's first point and reaching as deep as path and instrument allow.
+InsertionScenario makeInsertionScenario(const Polyline& midline, const InstrumentConfig& instrument,
+                                        double duration_s, double min_bend_radius_mm);
+
+/// The straight instrument in its cradle at `instrument.base`, bending with still periods.
+std::unique_ptr<CradleBendingMotion> makeCradleScenario(const InstrumentConfig& instrument,
+                                                        double duration_s,
+                                                        double min_bend_radius_mm,
+                                                        std::uint64_t seed);
+
+}  // namespace flexnav

@@ -1,0 +1,34 @@
+#pragma once
+// Numeric CSV tables as DESIGN.md specifies them: optional leading '#' comment lines, one header
+// line, columns found by header name, extra columns ignored.
+#include <string>
+#include <vector>
+
+namespace flexnav {
+
+class CsvTable {
+ public:
+  /// Reads a whole file; throws std::runtime_error naming the file and line on malformed input
+  /// (no header, a row with too few fields, a field that is not a number).
+  static CsvTable read(const std::string& path);
+  static CsvTable parse(const std::string& text, const std::string& source_name);
+
+  size_t rows() const { return rows_.size(); }
+  /// Index of a column by name; throws naming the missing columns if absent.
+  size_t column(const std::string& name) const;
+  bool hasColumn(const std::string& name) const;
+  /// Indices of several columns; the error lists every missing one.
+  std::vector<size_t> columns(const std::vector<std::string>& names) const;
+  double value(size_t row, size_t column) const { return rows_[row][column]; }
+  const std::vector<std::string>& header() const { return header_; }
+
+ private:
+  std::string source_;
+  std::vector<std::string> header_;
+  std::vector<std::vector<double>> rows_;
+};
+
+/// Splits "a,b,c" into names (used for --columns).
+std::vector<std::string> splitCommaList(const std::string& list);
+
+}  // namespace flexnav

@@ -1,0 +1,48 @@
+/**
+ * @class   vtkFlexNavCenterlineTube
+ * @brief   Turns an instrument centreline (a polyline, proximal to distal) into a tube that
+ *          carries the arc length from the proximal end at every point.
+ *
+ * The output's point array "ArcLength" (mm) lets a colour map show distance along the
+ * instrument. The arc length comes from FlexNav's core geometry; the tube from vtkTubeFilter.
+ */
+#ifndef vtkFlexNavCenterlineTube_h
+#define vtkFlexNavCenterlineTube_h
+
+#include "FlexNavVTKModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class FLEXNAVVTK_EXPORT vtkFlexNavCenterlineTube : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkFlexNavCenterlineTube* New();
+  vtkTypeMacro(vtkFlexNavCenterlineTube, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Tube radius in mm (default 6.5: a 13 mm colonoscope).
+  vtkSetClampMacro(Radius, double, 1e-3, 1e3);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  ///@{
+  /// Number of sides of the tube (default 16).
+  vtkSetClampMacro(NumberOfSides, int, 3, 256);
+  vtkGetMacro(NumberOfSides, int);
+  ///@}
+
+protected:
+  vtkFlexNavCenterlineTube();
+  ~vtkFlexNavCenterlineTube() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Radius;
+  int NumberOfSides;
+
+private:
+  vtkFlexNavCenterlineTube(const vtkFlexNavCenterlineTube&) = delete;
+  void operator=(const vtkFlexNavCenterlineTube&) = delete;
+};
+
+#endif

@@ -1,0 +1,5 @@
+paraview_add_plugin(FlexNav
+  VERSION "${PROJECT_VERSION}"
+  MODULES FlexNav::VTK
+  SERVER_MANAGER_XML FlexNav.xml
+  XML_DOCUMENTATION OFF)

@@ -1,0 +1,22 @@
+set(flexnav_sources
+  main.cpp
+  cmd_mesh_info.cpp
+  cmd_simulate.cpp
+  resource_paths.cpp
+  simulation_setup.cpp)
+if (FLEXNAV_WITH_VTK)
+  find_package(X11 REQUIRED)
+  list(APPEND flexnav_sources cmd_demo.cpp display_check.cpp scene_renderer.cpp)
+endif ()
+
+add_executable(flexnav ${flexnav_sources})
+target_compile_definitions(flexnav PRIVATE "FLEXNAV_RESOURCE_DIR=\"${FLEXNAV_RESOURCE_DIR}\"")
+target_link_libraries(flexnav PRIVATE flexnav_io flexnav_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+if (FLEXNAV_WITH_VTK)
+  target_compile_definitions(flexnav PRIVATE FLEXNAV_WITH_VTK)
+  target_link_libraries(flexnav PRIVATE FlexNav::VTK X11::X11
+    VTK::FiltersSources VTK::IOImage VTK::RenderingAnnotation VTK::RenderingCore
+    VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+  vtk_module_autoinit(TARGETS flexnav MODULES
+    VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+endif ()

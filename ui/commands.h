@@ -1,0 +1,11 @@
+#pragma once
+// Each subcommand of the flexnav program registers itself on the CLI11 app.
+#include <CLI/CLI.hpp>
+
+namespace flexnav {
+
+void addSimulateCommand(CLI::App& app);
+void addMeshInfoCommand(CLI::App& app);
+void addDemoCommand(CLI::App& app);  // only where FlexNav is built with VTK
+
+}  // namespace flexnav

@@ -1,0 +1,27 @@
+// flexnav: the FlexNav command line. Every subcommand exits 0 on success and 1 with one line on
+// stderr on bad input.
+#include <iostream>
+
+#include "ui/commands.h"
+#include "ui/display_check.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"FlexNav: navigation of a flexible endoscope from a chain of MEMS IMUs"};
+  flexnav::rememberArguments(argc, argv);
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "flexnav 0.1.0");
+  flexnav::addSimulateCommand(app);
+  flexnav::addMeshInfoCommand(app);
+#ifdef FLEXNAV_WITH_VTK
+  flexnav::addDemoCommand(app);
+#endif
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "flexnav: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,190 @@
+#include "ui/scene_renderer.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkGlyph3D.h>
+#include <vtkImageData.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyLine.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "io/atomic_file.h"
+#include "vtkFlexNavCenterlineTube.h"
+#include "vtkFlexNavMeshReader.h"
+
+namespace flexnav {
+
+namespace {
+
+constexpr double kBackground[3] = {0.09, 0.10, 0.13};
+
+vtkNew<vtkPolyData> polylineOf(const std::vector<Eigen::Vector3d>& points) {
+  vtkNew<vtkPoints> vtk_points;
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(static_cast<vtkIdType>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i) {
+    vtk_points->InsertNextPoint(points[i].data());
+    lines->InsertCellPoint(static_cast<vtkIdType>(i));
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(vtk_points);
+  poly->SetLines(lines);
+  return poly;
+}
+
+vtkNew<vtkPolyData> pointsOf(const std::vector<Eigen::Vector3d>& points) {
+  vtkNew<vtkPoints> vtk_points;
+  for (const auto& p : points) vtk_points->InsertNextPoint(p.data());
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(vtk_points);
+  return poly;
+}
+
+// Look across the organ's thinnest extent: for a colon that is the coronal view.
+void aimCamera(vtkRenderer* renderer, const double bounds[6]) {
+  int thinnest = 0;
+  for (int axis = 1; axis < 3; ++axis)
+    if (bounds[2 * axis + 1] - bounds[2 * axis] < bounds[2 * thinnest + 1] - bounds[2 * thinnest]) thinnest = axis;
+  double centre[3], position[3], up[3] = {0, 0, 0};
+  for (int i = 0; i < 3; ++i) centre[i] = position[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
+  position[thinnest] -= 1000.0;
+  up[thinnest == 2 ? 1 : 2] = 1.0;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(position);
+  camera->SetViewUp(up);
+  renderer->ResetCamera(bounds);
+  camera->Zoom(1.25);
+}
+
+}  // namespace
+
+struct SceneRenderer::Pipeline {
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkFlexNavCenterlineTube> tube;
+  vtkNew<vtkPolyDataMapper> tube_mapper;
+  vtkNew<vtkGlyph3D> beads;
+  vtkNew<vtkTextActor> caption;
+};
+
+SceneRenderer::SceneRenderer(const std::string& organ_mesh, int width, int height,
+                             double tube_radius_mm)
+    : pipeline_(std::make_unique<Pipeline>()) {
+  Pipeline& p = *pipeline_;
+  vtkNew<vtkFlexNavMeshReader> organ;
+  organ->SetFileName(organ_mesh.c_str());
+  organ->Update();
+  if (organ->GetOutput()->GetNumberOfPolys() == 0)
+    throw std::runtime_error(organ_mesh + ": no triangles to render");
+  vtkNew<vtkPolyDataMapper> organ_mapper;
+  organ_mapper->SetInputConnection(organ->GetOutputPort());
+  vtkNew<vtkActor> organ_actor;
+  organ_actor->SetMapper(organ_mapper);
+  organ_actor->GetProperty()->SetColor(0.93, 0.62, 0.55);
+  organ_actor->GetProperty()->SetOpacity(0.22);
+
+  p.tube->SetRadius(tube_radius_mm);
+  p.tube_mapper->SetInputConnection(p.tube->GetOutputPort());
+  vtkNew<vtkLookupTable> lut;
+  lut->SetHueRange(0.66, 0.0);
+  lut->Build();
+  p.tube_mapper->SetLookupTable(lut);
+  p.tube_mapper->SetScalarModeToUsePointFieldData();
+  p.tube_mapper->SelectColorArray("ArcLength");
+  vtkNew<vtkActor> tube_actor;
+  tube_actor->SetMapper(p.tube_mapper);
+
+  vtkNew<vtkSphereSource> bead;
+  bead->SetRadius(tube_radius_mm * 1.35);
+  bead->SetThetaResolution(16);
+  bead->SetPhiResolution(12);
+  p.beads->SetSourceConnection(bead->GetOutputPort());
+  p.beads->SetScaleModeToDataScalingOff();
+  vtkNew<vtkPolyDataMapper> bead_mapper;
+  bead_mapper->SetInputConnection(p.beads->GetOutputPort());
+  bead_mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> bead_actor;
+  bead_actor->SetMapper(bead_mapper);
+  bead_actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
+
+  vtkNew<vtkScalarBarActor> bar;
+  bar->SetLookupTable(lut);
+  bar->SetTitle("arc (mm)");
+  bar->SetNumberOfLabels(5);
+  bar->SetWidth(0.08);
+  bar->SetHeight(0.4);
+
+  p.caption->GetTextProperty()->SetFontSize(22);
+  p.caption->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
+  p.caption->SetDisplayPosition(16, 16);
+
+  p.renderer->AddActor(organ_actor);
+  p.renderer->AddActor(tube_actor);
+  p.renderer->AddActor(bead_actor);
+  p.renderer->AddViewProp(bar);
+  p.renderer->AddViewProp(p.caption);
+  p.renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
+  p.renderer->SetUseDepthPeeling(1);
+  p.renderer->SetMaximumNumberOfPeels(8);
+  aimCamera(p.renderer, organ->GetOutput()->GetBounds());
+  p.window->SetOffScreenRendering(1);
+  p.window->SetAlphaBitPlanes(1);
+  p.window->SetMultiSamples(0);
+  p.window->SetSize(width, height);
+  p.window->AddRenderer(p.renderer);
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+long SceneRenderer::render(const SceneFrame& frame, const std::string& png_path) {
+  Pipeline& p = *pipeline_;
+  if (frame.centreline_mm.size() < 2) throw std::invalid_argument("a centreline needs >= 2 points");
+  p.tube->SetInputData(polylineOf(frame.centreline_mm));
+  p.tube->Update();
+  p.tube_mapper->SetScalarRange(p.tube->GetOutput()->GetPointData()->GetArray("ArcLength")->GetRange());
+  p.beads->SetInputData(pointsOf(frame.sensors_mm));
+  p.caption->SetInput(frame.caption.c_str());
+  p.window->Render();
+
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(p.window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* image = grab->GetOutput();
+  long lit = 0;
+  auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  const int components = pixels->GetNumberOfComponents();
+  for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i) {
+    const double r = pixels->GetComponent(i, 0) / 255.0;
+    if (std::abs(r - kBackground[0]) > 0.02 || (components > 1 && std::abs(pixels->GetComponent(i, 1) / 255.0 - kBackground[1]) > 0.02)) ++lit;
+  }
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->WriteToMemoryOn();
+  writer->Write();
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  writeFileAtomically(png_path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                            static_cast<size_t>(bytes->GetNumberOfTuples())));
+  return lit;
+}
+
+}  // namespace flexnav

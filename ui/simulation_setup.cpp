@@ -1,0 +1,70 @@
+#include "ui/simulation_setup.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "core/scenarios.h"
+#include "io/instrument_json.h"
+#include "io/path_json.h"
+#include "ui/resource_paths.h"
+
+namespace flexnav {
+
+void addSimulationOptions(CLI::App& c, SimulationOptions& o) {
+  c.add_option("--scenario", o.scenario, "insertion: follow-the-leader along the path; "
+               "cradle: a straight instrument bending in its cradle")
+      ->check(CLI::IsMember({"insertion", "cradle"}))->capture_default_str();
+  c.add_option("--instrument", o.instrument_path, "instrument config JSON (default: the demo colonoscope)")
+      ->check(CLI::ExistingFile);
+  c.add_option("--path", o.path_path, "planned path JSON {\"points\": [[x,y,z],...]} in mm "
+               "(default: the demo colon midline)")->check(CLI::ExistingFile);
+  c.add_option("--seconds", o.seconds, "duration (s)")->check(CLI::Range(10.0, 3600.0))->capture_default_str();
+  c.add_option("--rate", o.settings.rate_hz, "sample rate (Hz)")->check(CLI::Range(1.0, 4000.0))->capture_default_str();
+  c.add_option("--seed", o.settings.seed, "random seed (same seed, same data)")->capture_default_str();
+  c.add_option("--noise", o.noise, "sensor errors: datasheet (ICM-20948 class) or none")
+      ->check(CLI::IsMember({"datasheet", "none"}))->capture_default_str();
+  c.add_option("--min-bend-radius-mm", o.min_bend_radius_mm, "sharpest bend the instrument takes")
+      ->check(CLI::Range(5.0, 1000.0))->capture_default_str();
+  c.add_option("--field-uT", o.settings.earth.field_uT, "Earth field magnitude (uT)")
+      ->check(CLI::Range(1.0, 200.0))->capture_default_str();
+  c.add_option("--dip-deg", o.settings.earth.dip_deg, "Earth field dip angle (deg, + = down)")
+      ->check(CLI::Range(-90.0, 90.0))->capture_default_str();
+  c.add_option("--truth-every-ms", o.truth_every_ms, "truth centreline sampling interval (ms)")
+      ->check(CLI::Range(1.0, 1e6))->capture_default_str();
+}
+
+PreparedSimulation prepareSimulation(const SimulationOptions& o) {
+  PreparedSimulation sim;
+  sim.instrument = readInstrumentJson(
+      o.instrument_path.empty() ? resourcePath("instruments/demo_colonoscope.json") : o.instrument_path);
+  sim.settings = o.settings;
+  sim.settings.mems = o.noise == "none" ? MemsSpec::ideal() : MemsSpec::icm20948();
+  sim.settings.centreline_every_s = o.truth_every_ms / 1000.0;
+  std::ostringstream text;
+  text.precision(4);
+  if (o.scenario == "insertion") {
+    const std::string path = o.path_path.empty()
+        ? resourcePath("anatomy/EdinGCA_3D_00090/large_intestine_path.json") : o.path_path;
+    InsertionScenario scenario =
+        makeInsertionScenario(readPathJson(path), sim.instrument, o.seconds, o.min_bend_radius_mm);
+    text << "insertion along " << path << ", fitted to a " << scenario.path.min_bend_radius_mm
+         << " mm minimum bend radius (midline deviation rms " << scenario.path.rms_deviation_mm
+         << " mm, max " << scenario.path.max_deviation_mm << " mm); tip to "
+         << scenario.final_tip_depth_mm << " mm deep";
+    sim.motion = std::move(scenario.motion);
+  } else {
+    sim.motion = makeCradleScenario(sim.instrument, o.seconds, o.min_bend_radius_mm, o.settings.seed);
+    text << "cradle bending, base at the instrument's base pose";
+  }
+  sim.description = text.str();
+  return sim;
+}
+
+SimulationResult runWithProgress(const PreparedSimulation& sim) {
+  return simulateChain(*sim.motion, sim.instrument, sim.settings, [](double fraction) {
+    std::fprintf(stderr, "\rsimulating %3.0f%%", 100.0 * fraction);
+    if (fraction >= 1.0) std::fprintf(stderr, "\n");
+  });
+}
+
+}  // namespace flexnav
