@@ -11,4 +11,4 @@ add_library(flexnav_core STATIC
   polyline.cpp
   scenarios.cpp)
 target_include_directories(flexnav_core PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(flexnav_core PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres)
+target_link_libraries(flexnav_core PUBLIC Eigen3::Eigen)

@@ -4,11 +4,15 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <ceres/ceres.h>
+#include <Eigen/Geometry>
 
 namespace flexnav {
 
 namespace {
+
+// Pure pursuit aims at the midline this far ahead (in bend radii): shorter oscillates after
+// a saturated turn, longer cuts corners (measured on the demo colon: 2/3 gives the least rms).
+constexpr double kLookAheadOfRadius = 2.0 / 3.0;
 
 Polyline gaussianSmooth(const Polyline& points, double sigma_samples) {
   const int n = static_cast<int>(points.size());
@@ -31,6 +35,24 @@ Polyline gaussianSmooth(const Polyline& points, double sigma_samples) {
       weight += kernel[k + half];
     }
     out[i] = sum / weight;
+  }
+  return out;
+}
+
+// A weighted mean of rates within a bound stays within it: smoothing keeps the bend radius.
+std::vector<Eigen::Vector2d> gaussianSmoothKnots(const std::vector<Eigen::Vector2d>& knots,
+                                                 double sigma_knots) {
+  const int n = static_cast<int>(knots.size());
+  const int half = static_cast<int>(std::ceil(3.0 * sigma_knots));
+  std::vector<Eigen::Vector2d> out(n, Eigen::Vector2d::Zero());
+  for (int i = 0; i < n; ++i) {
+    double weight = 0.0;
+    for (int k = std::max(0, i - half); k <= std::min(n - 1, i + half); ++k) {
+      const double w = std::exp(-0.5 * (k - i) * (k - i) / (sigma_knots * sigma_knots));
+      out[i] += w * knots[k];
+      weight += w;
+    }
+    out[i] /= weight;
   }
   return out;
 }
@@ -62,79 +84,6 @@ double minBendRadius(const Polyline& uniform_points, double spacing_mm, double w
 
 namespace {
 
-// Residuals of the path fit; each is a plain function of a few neighbouring points.
-// Distance to the midline across it (not along it): the fitted path may be longer or shorter
-// than the midline where it widens a hairpin, and a pull along the path would buckle it.
-struct StayNearMidline {
-  Eigen::Vector3d target;
-  Eigen::Matrix3d across;  // projector onto the plane normal to the midline's tangent
-  double weight;
-  template <typename T> bool operator()(const T* p, T* r) const {
-    const T d[3] = {p[0] - T(target[0]), p[1] - T(target[1]), p[2] - T(target[2])};
-    for (int i = 0; i < 3; ++i)
-      r[i] = T(weight) * (T(across(i, 0)) * d[0] + T(across(i, 1)) * d[1] + T(across(i, 2)) * d[2]);
-    return true;
-  }
-};
-
-struct MidlineMatch {
-  Eigen::Vector3d point;
-  Eigen::Matrix3d across;
-};
-
-// Nearest midline points, walking forward along the midline so that a point never matches the
-// other leg of a hairpin.
-std::vector<MidlineMatch> matchToMidline(const Polyline& points, const Polyline& midline,
-                                         size_t max_step) {
-  std::vector<MidlineMatch> matches;
-  size_t segment = 0;
-  for (const Eigen::Vector3d& p : points) {
-    double best = INFINITY;
-    size_t best_segment = segment;
-    Eigen::Vector3d best_point = midline[segment];
-    const size_t first = segment > 4 ? segment - 4 : 0;
-    const size_t last = std::min(midline.size() - 1, segment + max_step);
-    for (size_t j = first; j < last; ++j) {
-      const Eigen::Vector3d d = midline[j + 1] - midline[j];
-      const double f = std::clamp((p - midline[j]).dot(d) / std::max(d.squaredNorm(), 1e-12), 0.0, 1.0);
-      const Eigen::Vector3d q = midline[j] + f * d;
-      if ((q - p).norm() < best) {
-        best = (q - p).norm();
-        best_segment = j;
-        best_point = q;
-      }
-    }
-    segment = best_segment;
-    const Eigen::Vector3d t = (midline[segment + 1] - midline[segment]).normalized();
-    matches.push_back({best_point, Eigen::Matrix3d::Identity() - t * t.transpose()});
-  }
-  return matches;
-}
-
-struct KeepSpacing {
-  double spacing, weight;
-  template <typename T> bool operator()(const T* a, const T* b, T* r) const {
-    const T d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    r[0] = T(weight) * (ceres::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - T(spacing));
-    return true;
-  }
-};
-
-// Hinge on the cosine of the turning angle (smooth where the angle is zero, unlike the angle).
-struct LimitBend {
-  double min_cosine, weight;
-  template <typename T> bool operator()(const T* a, const T* b, const T* c, T* r) const {
-    const T u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const T v[3] = {c[0] - b[0], c[1] - b[1], c[2] - b[2]};
-    const T dot = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-    const T norms = ceres::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) *
-                                (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
-    const T cosine = dot / norms;
-    r[0] = cosine < T(min_cosine) ? T(weight) * (T(min_cosine) - cosine) : T(0.0);
-    return true;
-  }
-};
-
 double distanceToPolyline(const Eigen::Vector3d& p, const Polyline& line) {
   double best = INFINITY;
   for (size_t i = 0; i + 1 < line.size(); ++i) {
@@ -145,67 +94,47 @@ double distanceToPolyline(const Eigen::Vector3d& p, const Polyline& line) {
   return best;
 }
 
-double minTurnRadius(const Polyline& p, double spacing_mm) { return minBendRadius(p, spacing_mm, spacing_mm); }
-
-void solveWithBendWeight(Polyline& points, const Polyline& midline, double spacing_mm,
-                         double min_cosine, double bend_weight) {
-  // The midline is sampled every 1 mm: a point may be up to ~2 spacings beyond the last match.
-  const std::vector<MidlineMatch> matches =
-      matchToMidline(points, midline, static_cast<size_t>(std::ceil(2.0 * spacing_mm)) + 4);
-  constexpr double kMidlineWeight = 0.1;   // 1/mm: a soft pull, the colon wall gives way
-  constexpr double kEntryWeight = 10.0;    // the entry point (anus) stays put
-  constexpr double kSpacingWeight = 10.0;  // 1/mm: the shaft does not stretch
-  ceres::Problem problem;
-  for (size_t i = 0; i < points.size(); ++i)
-    problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<StayNearMidline, 3, 3>(
-            new StayNearMidline{matches[i].point, i == 0 ? Eigen::Matrix3d::Identity() : matches[i].across,
-                                i == 0 ? kEntryWeight : kMidlineWeight}),
-        nullptr, points[i].data());
-  for (size_t i = 0; i + 1 < points.size(); ++i)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<KeepSpacing, 1, 3, 3>(
-                                 new KeepSpacing{spacing_mm, kSpacingWeight}),
-                             nullptr, points[i].data(), points[i + 1].data());
-  for (size_t i = 1; i + 1 < points.size(); ++i)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<LimitBend, 1, 3, 3, 3>(
-                                 new LimitBend{min_cosine, bend_weight}),
-                             nullptr, points[i - 1].data(), points[i].data(), points[i + 1].data());
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  options.max_num_iterations = 200;
-  options.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
+// The midline point nearest to p, searched forward from the last one only, so that a tip
+// swinging wide never jumps to the other leg of a hairpin.
+size_t advanceNearest(const Polyline& m, const Eigen::Vector3d& p, size_t from, size_t window) {
+  size_t best = from;
+  for (size_t j = from; j < std::min(m.size(), from + window); ++j)
+    if ((m[j] - p).squaredNorm() < (m[best] - p).squaredNorm()) best = j;
+  return best;
 }
 
 }  // namespace
 
 FollowablePath fitFollowablePath(const Polyline& midline, double min_bend_radius_mm,
                                  double spacing_mm) {
+  // Midline every 1 mm, lightly smoothed (CT voxel steps are not anatomy).
+  const Polyline m = resampleUniform(gaussianSmooth(resampleUniform(midline, 1.0), 3.0), 1.0);
+  if (cumulativeArcLength(m).back() < 10.0 * spacing_mm)
+    throw std::invalid_argument("path is too short to follow (under 10 steps)");
+  const size_t look_ahead = static_cast<size_t>(std::lround(kLookAheadOfRadius * min_bend_radius_mm));
+  const double max_turn = spacing_mm / min_bend_radius_mm;  // per step: curvature <= 1/R exactly
   FollowablePath result;
   result.spacing_mm = spacing_mm;
-  const Polyline smoothed = gaussianSmooth(resampleUniform(midline, 1.0), 3.0);
-  if (cumulativeArcLength(smoothed).back() < 10 * spacing_mm)
-    throw std::invalid_argument("path is too short to fit (under 10 spacings)");
-  // Coarse to fine: widening a hairpin moves many points together, which a coarse chain of
-  // points does in few iterations; each finer level starts from the coarser answer.
-  Polyline points;
-  for (double level_mm = std::max(32.0, spacing_mm); level_mm >= spacing_mm - 1e-9; level_mm *= 0.5) {
-    const Polyline target = resampleUniform(smoothed, level_mm);
-    // Round the coarse corners before refining, or each becomes one sharp fine vertex.
-    points = points.empty() ? target : gaussianSmooth(resampleUniform(points, level_mm), 2.0);
-    const double min_cosine = std::cos(level_mm / min_bend_radius_mm);
-    for (double weight = 1e2; weight <= 1e6; weight *= 10.0) {
-      solveWithBendWeight(points, smoothed, level_mm, min_cosine, weight);
-      if (minTurnRadius(points, level_mm) >= 0.99 * min_bend_radius_mm) break;
-    }
+  Eigen::Vector3d tip = m.front();
+  Eigen::Vector3d tangent = (m[std::min(look_ahead, m.size() - 1)] - tip).normalized();
+  result.points.push_back(tip);
+  size_t nearest = 0;
+  for (size_t step = 0; step < 4 * m.size() / spacing_mm; ++step) {
+    nearest = advanceNearest(m, tip, nearest, 2 * look_ahead + 4);
+    const size_t aim = std::min(m.size() - 1, nearest + look_ahead);
+    const Eigen::Vector3d to_aim = m[aim] - tip;
+    if (aim == m.size() - 1 && to_aim.dot(tangent) <= 0.0) break;  // passed the end
+    const Eigen::Vector3d axis = tangent.cross(to_aim.normalized());
+    const double angle = std::atan2(axis.norm(), tangent.dot(to_aim.normalized()));
+    if (axis.norm() > 1e-12)
+      tangent = (Eigen::AngleAxisd(std::min(angle, max_turn), axis.normalized()) * tangent).normalized();
+    tip += spacing_mm * tangent;
+    result.points.push_back(tip);
   }
-  const Polyline target = resampleUniform(smoothed, spacing_mm);
-  result.points = points;  // already evenly spaced to within the spacing weight
-  result.min_bend_radius_mm = minTurnRadius(result.points, spacing_mm);
+  result.min_bend_radius_mm = minBendRadius(result.points, spacing_mm, spacing_mm);
   double sum_squares = 0.0;
   for (const auto& p : result.points) {
-    const double d = distanceToPolyline(p, target);
+    const double d = distanceToPolyline(p, m);
     result.max_deviation_mm = std::max(result.max_deviation_mm, d);
     sum_squares += d * d;
   }
@@ -214,7 +143,7 @@ FollowablePath fitFollowablePath(const Polyline& midline, double min_bend_radius
 }
 
 CurvatureCurve curvatureCurveThrough(const Polyline& p, double spacing_mm,
-                                     const Eigen::Vector3d& up) {
+                                     const Eigen::Vector3d& up, double smoothing_mm) {
   if (p.size() < 3) throw std::invalid_argument("path needs at least 3 points");
   Eigen::Vector3d tangent = unitTangent(p, 0);
   Eigen::Vector3d n2 = up - up.dot(tangent) * tangent;
@@ -238,6 +167,7 @@ CurvatureCurve curvatureCurveThrough(const Polyline& p, double spacing_mm,
     }
     tangent = next;
   }
+  if (smoothing_mm > 0.0) knots = gaussianSmoothKnots(knots, smoothing_mm / spacing_mm);
   Pose start{p.front(), Eigen::Quaterniond(frame)};
   return CurvatureCurve(start, spacing_mm, std::move(knots));
 }

@@ -1,2 +1,39 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# core: no VTK, no I/O.
+add_executable(flexnav_core_tests
+  core/test_curvature_curve.cpp
+  core/test_instrument.cpp
+  core/test_mems_error_model.cpp
+  core/test_motion_profile.cpp
+  core/test_path_fit.cpp
+  core/test_simulator.cpp)
+target_link_libraries(flexnav_core_tests PRIVATE flexnav_core GTest::gtest_main)
+gtest_discover_tests(flexnav_core_tests DISCOVERY_TIMEOUT 60)
+
+# io, and core on the project's real resources.
+add_executable(flexnav_io_tests
+  io/test_atomic_file.cpp
+  io/test_csv_table.cpp
+  io/test_demo_scenario.cpp
+  io/test_instrument_json.cpp
+  io/test_path_and_mesh.cpp
+  io/test_simulation_files.cpp)
+target_link_libraries(flexnav_io_tests PRIVATE flexnav_io flexnav_core GTest::gtest_main)
+target_compile_definitions(flexnav_io_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+gtest_discover_tests(flexnav_io_tests DISCOVERY_TIMEOUT 60)
+
+# The command line, as a user runs it (bad inputs included).
+add_test(NAME cli_simulate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_simulate_test.sh"
+         "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
+
+if (FLEXNAV_WITH_VTK)
+  # Rendering and the plugin need an X server: xvfb-run gives each its own.
+  add_test(NAME cli_demo_renders COMMAND xvfb-run -a -s "-screen 0 1920x1080x24" bash
+           "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_demo_test.sh" "$<TARGET_FILE:flexnav>")
+  add_test(NAME plugin_loads_in_pvpython COMMAND xvfb-run -a -s "-screen 0 1920x1080x24"
+           pvpython --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/plugin/test_plugin.py"
+           "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}/resources")
+  set_tests_properties(cli_demo_renders plugin_loads_in_pvpython PROPERTIES TIMEOUT 300)
+endif ()

@@ -1,0 +1,56 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/path_smoothing.h"
+#include "core/units.h"
+
+using namespace flexnav;
+
+namespace {
+// Two parallel legs 20 mm apart joined by a 10 mm-radius U-turn: a flexure no scope can take.
+Polyline hairpin() {
+  Polyline p;
+  for (double x = 0.0; x <= 300.0; x += 1.0) p.emplace_back(x, 0.0, 0.0);
+  for (double a = 0.0; a <= kPi; a += 0.02) p.emplace_back(300.0 + 10.0 * std::sin(a), 10.0 - 10.0 * std::cos(a), 0.0);
+  for (double x = 300.0; x >= 0.0; x -= 1.0) p.emplace_back(x, 20.0, 0.0);
+  return p;
+}
+
+double distanceToPolyline(const Eigen::Vector3d& q, const Polyline& line) {
+  double best = INFINITY;
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    const Eigen::Vector3d d = line[i + 1] - line[i];
+    const double f = std::clamp((q - line[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (line[i] + f * d - q).norm());
+  }
+  return best;
+}
+}  // namespace
+
+TEST(PathFit, WidensAHairpinToTheMinimumBendRadius) {
+  const Polyline midline = hairpin();
+  EXPECT_LT(minBendRadius(resampleUniform(midline, 1.0), 1.0, 10.0), 15.0);
+  const FollowablePath path = fitFollowablePath(midline, 30.0);
+  EXPECT_GE(path.min_bend_radius_mm, 0.999 * 30.0);
+  EXPECT_GE(minBendRadius(path.points, path.spacing_mm, 10.0), 0.999 * 30.0);
+  // It swings wide of the hairpin (a 60 mm U-turn for a 20 mm one, with overshoot on the way
+  // out), and follows the straight legs closely elsewhere.
+  EXPECT_GT(path.max_deviation_mm, 20.0);
+  EXPECT_LT(path.max_deviation_mm, 45.0);
+  for (const auto& p : path.points)
+    if (p.x() < 200.0 && p.y() < 10.0) EXPECT_LT(distanceToPolyline(p, midline), 0.5) << p.transpose();
+  // Back on the return leg within about 150 mm of the turn.
+  const Eigen::Vector3d end = path.points.back();
+  EXPECT_LT(end.x(), 20.0);
+  EXPECT_NEAR(end.y(), 20.0, 2.0);
+  // The entry point stays where it was, and the shaft keeps its spacing.
+  EXPECT_LT((path.points.front() - midline.front()).norm(), 0.5);
+  for (size_t i = 0; i + 1 < path.points.size(); ++i)
+    ASSERT_NEAR((path.points[i + 1] - path.points[i]).norm(), path.spacing_mm, 1e-9);
+}
+
+TEST(PathFit, RefusesAPathTooShort) {
+  EXPECT_THROW(fitFollowablePath({{0, 0, 0}, {5, 0, 0}}, 30.0), std::invalid_argument);
+  EXPECT_THROW(resampleUniform({{0, 0, 0}}, 1.0), std::invalid_argument);
+}
