@@ -30,8 +30,8 @@ CurvatureCurve::CurvatureCurve(const Pose& start, double knot_spacing_mm,
   knot_frames_.reserve(curvature_.size());
   knot_frames_.push_back(start);
   for (size_t k = 1; k < curvature_.size(); ++k)
-    knot_frames_.push_back(advance(knot_frames_.back(), (k - 1) * knot_spacing_mm_,
-                                   knot_spacing_mm_));
+    knot_frames_.push_back(step(knot_frames_.back(), curvature_[k - 1], curvature_[k],
+                                knot_spacing_mm_, knot_spacing_mm_));
 }
 
 Eigen::Vector3d CurvatureCurve::rateAt(double arc_mm) const {
@@ -45,15 +45,20 @@ Eigen::Vector3d CurvatureCurve::rateAt(double arc_mm) const {
 
 double CurvatureCurve::curvatureAt(double arc_mm) const { return rateAt(arc_mm).norm(); }
 
-Pose CurvatureCurve::advance(const Pose& from, double from_arc_mm, double length_mm) const {
+Pose CurvatureCurve::step(const Pose& from, const Eigen::Vector2d& w0, const Eigen::Vector2d& w1,
+                          double spacing_mm, double length_mm) {
+  auto rate = [&](double s) {
+    const Eigen::Vector2d w = w0 + (s / spacing_mm) * (w1 - w0);
+    return Eigen::Vector3d(0.0, w.x(), w.y());
+  };
   Pose p = from;
   const double h = length_mm / kSubsteps;
   for (int i = 0; i < kSubsteps; ++i) {
-    const double s = from_arc_mm + i * h;
+    const double s = i * h;
     // Midpoint rule for the rotation; position integrates the tangent at mid-step.
-    const Eigen::Quaterniond half = p.orientation * expRotation(0.5 * h * rateAt(s + 0.25 * h));
+    const Eigen::Quaterniond half = p.orientation * expRotation(0.5 * h * rate(s + 0.25 * h));
     p.position_mm += h * (half * Eigen::Vector3d::UnitX());
-    p.orientation = (p.orientation * expRotation(h * rateAt(s + 0.5 * h))).normalized();
+    p.orientation = (p.orientation * expRotation(h * rate(s + 0.5 * h))).normalized();
   }
   return p;
 }
@@ -69,8 +74,8 @@ Pose CurvatureCurve::frameAt(double arc_mm) const {
             p.orientation};
   }
   const size_t k = std::min(static_cast<size_t>(arc_mm / knot_spacing_mm_), knot_frames_.size() - 2);
-  const double knot_arc = k * knot_spacing_mm_;
-  return advance(knot_frames_[k], knot_arc, arc_mm - knot_arc);
+  return step(knot_frames_[k], curvature_[k], curvature_[k + 1], knot_spacing_mm_,
+              arc_mm - k * knot_spacing_mm_);
 }
 
 }  // namespace flexnav

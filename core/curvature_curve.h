@@ -22,10 +22,16 @@ class CurvatureCurve {
   double length_mm() const { return knot_spacing_mm_ * (curvature_.size() - 1); }
   /// Curvature magnitude (1/mm) at an arc.
   double curvatureAt(double arc_mm) const;
+  /// Knot frames, one per knot (the curve passes through their positions).
+  const std::vector<Pose>& knotFrames() const { return knot_frames_; }
+
+  /// The frame `length_mm` on from `from` with the rate going linearly from w0 to w1 over one
+  /// knot spacing `spacing_mm`: the step the curve itself takes, for builders that steer.
+  static Pose step(const Pose& from, const Eigen::Vector2d& w0, const Eigen::Vector2d& w1,
+                   double spacing_mm, double length_mm);
 
  private:
   Eigen::Vector3d rateAt(double arc_mm) const;  // (0, w1, w2), zero outside the curve
-  Pose advance(const Pose& from, double from_arc_mm, double length_mm) const;
 
   double knot_spacing_mm_;
   std::vector<Eigen::Vector2d> curvature_;

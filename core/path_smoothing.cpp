@@ -13,6 +13,8 @@ namespace {
 // Pure pursuit aims at the midline this far ahead (in bend radii): shorter oscillates after
 // a saturated turn, longer cuts corners (measured on the demo colon: 2/3 gives the least rms).
 constexpr double kLookAheadOfRadius = 2.0 / 3.0;
+// Curvature may go from zero to its limit over this much arc: a shaft bends gradually.
+constexpr double kCurvatureRamp_mm = 10.0;
 
 Polyline gaussianSmooth(const Polyline& points, double sigma_samples) {
   const int n = static_cast<int>(points.size());
@@ -35,24 +37,6 @@ Polyline gaussianSmooth(const Polyline& points, double sigma_samples) {
       weight += kernel[k + half];
     }
     out[i] = sum / weight;
-  }
-  return out;
-}
-
-// A weighted mean of rates within a bound stays within it: smoothing keeps the bend radius.
-std::vector<Eigen::Vector2d> gaussianSmoothKnots(const std::vector<Eigen::Vector2d>& knots,
-                                                 double sigma_knots) {
-  const int n = static_cast<int>(knots.size());
-  const int half = static_cast<int>(std::ceil(3.0 * sigma_knots));
-  std::vector<Eigen::Vector2d> out(n, Eigen::Vector2d::Zero());
-  for (int i = 0; i < n; ++i) {
-    double weight = 0.0;
-    for (int k = std::max(0, i - half); k <= std::min(n - 1, i + half); ++k) {
-      const double w = std::exp(-0.5 * (k - i) * (k - i) / (sigma_knots * sigma_knots));
-      out[i] += w * knots[k];
-      weight += w;
-    }
-    out[i] /= weight;
   }
   return out;
 }
@@ -103,73 +87,74 @@ size_t advanceNearest(const Polyline& m, const Eigen::Vector3d& p, size_t from, 
   return best;
 }
 
-}  // namespace
-
-FollowablePath fitFollowablePath(const Polyline& midline, double min_bend_radius_mm,
-                                 double spacing_mm) {
-  // Midline every 1 mm, lightly smoothed (CT voxel steps are not anatomy).
-  const Polyline m = resampleUniform(gaussianSmooth(resampleUniform(midline, 1.0), 3.0), 1.0);
-  if (cumulativeArcLength(m).back() < 10.0 * spacing_mm)
-    throw std::invalid_argument("path is too short to follow (under 10 steps)");
-  const size_t look_ahead = static_cast<size_t>(std::lround(kLookAheadOfRadius * min_bend_radius_mm));
-  const double max_turn = spacing_mm / min_bend_radius_mm;  // per step: curvature <= 1/R exactly
-  FollowablePath result;
-  result.spacing_mm = spacing_mm;
-  Eigen::Vector3d tip = m.front();
-  Eigen::Vector3d tangent = (m[std::min(look_ahead, m.size() - 1)] - tip).normalized();
-  result.points.push_back(tip);
-  size_t nearest = 0;
-  for (size_t step = 0; step < 4 * m.size() / spacing_mm; ++step) {
-    nearest = advanceNearest(m, tip, nearest, 2 * look_ahead + 4);
-    const size_t aim = std::min(m.size() - 1, nearest + look_ahead);
-    const Eigen::Vector3d to_aim = m[aim] - tip;
-    if (aim == m.size() - 1 && to_aim.dot(tangent) <= 0.0) break;  // passed the end
-    const Eigen::Vector3d axis = tangent.cross(to_aim.normalized());
-    const double angle = std::atan2(axis.norm(), tangent.dot(to_aim.normalized()));
-    if (axis.norm() > 1e-12)
-      tangent = (Eigen::AngleAxisd(std::min(angle, max_turn), axis.normalized()) * tangent).normalized();
-    tip += spacing_mm * tangent;
-    result.points.push_back(tip);
-  }
-  result.min_bend_radius_mm = minBendRadius(result.points, spacing_mm, spacing_mm);
-  double sum_squares = 0.0;
-  for (const auto& p : result.points) {
-    const double d = distanceToPolyline(p, m);
-    result.max_deviation_mm = std::max(result.max_deviation_mm, d);
-    sum_squares += d * d;
-  }
-  result.rms_deviation_mm = std::sqrt(sum_squares / result.points.size());
-  return result;
-}
-
-CurvatureCurve curvatureCurveThrough(const Polyline& p, double spacing_mm,
-                                     const Eigen::Vector3d& up, double smoothing_mm) {
-  if (p.size() < 3) throw std::invalid_argument("path needs at least 3 points");
-  Eigen::Vector3d tangent = unitTangent(p, 0);
+Eigen::Quaterniond startFrame(const Eigen::Vector3d& tangent, const Eigen::Vector3d& up) {
   Eigen::Vector3d n2 = up - up.dot(tangent) * tangent;
   if (n2.norm() < 1e-6) n2 = tangent.unitOrthogonal();
   n2.normalize();
   Eigen::Matrix3d frame;
   frame << tangent, n2.cross(tangent), n2;
-  Eigen::Quaterniond orientation(frame);
+  return Eigen::Quaterniond(frame);
+}
 
-  // Knot k sits at vertex k; the piecewise-linear rate around it integrates to the turn there.
-  std::vector<Eigen::Vector2d> knots(p.size(), Eigen::Vector2d::Zero());
-  for (size_t k = 1; k + 1 < p.size(); ++k) {
-    const Eigen::Vector3d next = unitTangent(p, k);
-    const Eigen::Vector3d axis = tangent.cross(next);
-    const double angle = turningAngle(tangent, next);
-    if (axis.norm() > 1e-12) {
-      const Eigen::Vector3d rate_world = angle / spacing_mm * axis.normalized();
-      const Eigen::Vector3d rate_local = orientation.conjugate() * rate_world;
-      knots[k] = {rate_local.y(), rate_local.z()};
-      orientation = Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized())) * orientation;
-    }
-    tangent = next;
+// Pure-pursuit curvature toward `aim` (Coulter 1992: kappa = 2 lateral / distance^2), as the
+// Bishop rate (w1, w2) of a frame whose x axis is the tangent: dT/ds = w2 n1 - w1 n2.
+Eigen::Vector2d pursuitRate(const Pose& frame, const Eigen::Vector3d& aim) {
+  const Eigen::Vector3d local = frame.orientation.conjugate() * (aim - frame.position_mm);
+  const double distance_sq = std::max(local.squaredNorm(), 1e-9);
+  return {-2.0 * local.z() / distance_sq, 2.0 * local.y() / distance_sq};
+}
+
+Eigen::Vector2d clampNorm(const Eigen::Vector2d& v, double limit) {
+  return v.norm() > limit ? Eigen::Vector2d(v * (limit / v.norm())) : v;
+}
+
+}  // namespace
+
+Polyline FollowablePath::knotPositions() const {
+  Polyline points;
+  for (const Pose& p : curve.knotFrames()) points.push_back(p.position_mm);
+  return points;
+}
+
+FollowablePath fitFollowablePath(const Polyline& midline, double min_bend_radius_mm,
+                                 const Eigen::Vector3d& up, double spacing_mm) {
+  // Midline every 1 mm, lightly smoothed (CT voxel steps are not anatomy).
+  const Polyline m = resampleUniform(gaussianSmooth(resampleUniform(midline, 1.0), 3.0), 1.0);
+  if (cumulativeArcLength(m).back() < 10.0 * spacing_mm)
+    throw std::invalid_argument("path is too short to follow (under 10 steps)");
+  const size_t look_ahead = static_cast<size_t>(std::lround(kLookAheadOfRadius * min_bend_radius_mm));
+  const double max_rate = 1.0 / min_bend_radius_mm;
+  const double max_rate_change = max_rate * spacing_mm / kCurvatureRamp_mm;
+
+  const Eigen::Vector3d first_tangent = (m[std::min(look_ahead, m.size() - 1)] - m.front()).normalized();
+  const Pose start{m.front(), startFrame(first_tangent, up)};
+  std::vector<Eigen::Vector2d> knots = {Eigen::Vector2d::Zero()};
+  Pose frame = start;
+  size_t nearest = 0;
+  for (size_t k = 0; k < 4 * m.size() / spacing_mm; ++k) {
+    nearest = advanceNearest(m, frame.position_mm, nearest, 2 * look_ahead + 4);
+    const size_t aim = std::min(m.size() - 1, nearest + look_ahead);
+    const Eigen::Vector3d to_aim = m[aim] - frame.position_mm;
+    if (aim == m.size() - 1 && to_aim.dot(frame.orientation * Eigen::Vector3d::UnitX()) <= 0.0) break;
+    const Eigen::Vector2d wanted = clampNorm(pursuitRate(frame, m[aim]), max_rate);
+    const Eigen::Vector2d next = knots.back() + clampNorm(wanted - knots.back(), max_rate_change);
+    frame = CurvatureCurve::step(frame, knots.back(), next, spacing_mm, spacing_mm);
+    knots.push_back(next);
   }
-  if (smoothing_mm > 0.0) knots = gaussianSmoothKnots(knots, smoothing_mm / spacing_mm);
-  Pose start{p.front(), Eigen::Quaterniond(frame)};
-  return CurvatureCurve(start, spacing_mm, std::move(knots));
+  if (knots.size() < 2) throw std::invalid_argument("path could not be followed");
+  double max_curvature = 0.0;
+  for (const auto& w : knots) max_curvature = std::max(max_curvature, w.norm());
+  FollowablePath result{CurvatureCurve(start, spacing_mm, std::move(knots))};
+  result.min_bend_radius_mm = max_curvature > 0.0 ? 1.0 / max_curvature : INFINITY;
+  double sum_squares = 0.0;
+  const Polyline points = result.knotPositions();
+  for (const auto& p : points) {
+    const double d = distanceToPolyline(p, m);
+    result.max_deviation_mm = std::max(result.max_deviation_mm, d);
+    sum_squares += d * d;
+  }
+  result.rms_deviation_mm = std::sqrt(sum_squares / points.size());
+  return result;
 }
 
 }  // namespace flexnav

@@ -8,15 +8,12 @@ namespace flexnav {
 namespace {
 constexpr double kPathEndMargin_mm = 20.0;     // stop short of the path's blind end
 constexpr double kShaftOutside_mm = 150.0;     // keep some shaft outside for the operator's hand
-constexpr double kCurvatureSmoothing_mm = 5.0; // a shaft's curvature changes over millimetres
 }  // namespace
 
 InsertionScenario makeInsertionScenario(const Polyline& midline, const InstrumentConfig& instrument,
                                         double duration_s, double min_bend_radius_mm) {
-  InsertionScenario scenario;
-  scenario.path = fitFollowablePath(midline, min_bend_radius_mm);
-  CurvatureCurve curve = curvatureCurveThrough(scenario.path.points, scenario.path.spacing_mm,
-                                               Eigen::Vector3d::UnitZ(), kCurvatureSmoothing_mm);
+  InsertionScenario scenario{fitFollowablePath(midline, min_bend_radius_mm), nullptr, 0.0};
+  CurvatureCurve curve = scenario.path.curve;
   scenario.final_tip_depth_mm = std::min(curve.length_mm() - kPathEndMargin_mm,
                                          instrument.length_mm - kShaftOutside_mm);
   if (scenario.final_tip_depth_mm <= 0.0) throw std::invalid_argument("path is too short to insert along");

@@ -11,7 +11,7 @@
 namespace flexnav {
 
 struct InsertionScenario {
-  FollowablePath path;  // the midline as the instrument can follow it
+  FollowablePath path;  // the midline as the instrument can follow it (copied into the motion)
   std::unique_ptr<FollowTheLeaderMotion> motion;
   double final_tip_depth_mm = 0.0;
 };

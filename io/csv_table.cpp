@@ -60,6 +60,7 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source_name
     if (content.empty() || content[0] == '#') continue;
     if (table.header_.empty()) {
       table.header_ = splitFields(content);
+      table.first_bad_field_.assign(table.header_.size(), "");
       continue;
     }
     const std::vector<std::string> fields = splitFields(content);
@@ -71,9 +72,9 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source_name
     for (size_t c = 0; c < row.size(); ++c) {
       bool ok = false;
       row[c] = parseNumber(fields[c], &ok);
-      if (!ok)
-        throw std::runtime_error(source_name + ":" + std::to_string(line_number) + ": column '" +
-                                 table.header_[c] + "' is not a number: '" + fields[c] + "'");
+      if (!ok && table.first_bad_field_[c].empty())
+        table.first_bad_field_[c] = source_name + ":" + std::to_string(line_number) + ": column '" +
+                                    table.header_[c] + "' is not a number: '" + fields[c] + "'";
     }
     table.rows_.push_back(std::move(row));
   }
@@ -97,6 +98,8 @@ std::vector<size_t> CsvTable::columns(const std::vector<std::string>& names) con
   }
   if (!missing.empty())
     throw std::runtime_error(source_ + ": missing column(s) " + missing);
+  for (size_t index : indices)
+    if (!first_bad_field_[index].empty()) throw std::runtime_error(first_bad_field_[index]);
   return indices;
 }
 

@@ -9,12 +9,14 @@ namespace flexnav {
 class CsvTable {
  public:
   /// Reads a whole file; throws std::runtime_error naming the file and line on malformed input
-  /// (no header, a row with too few fields, a field that is not a number).
+  /// (no header, a row with too few fields). A field that is not a number is reported when its
+  /// column is asked for, so text in extra columns does no harm. "nan" reads as NaN.
   static CsvTable read(const std::string& path);
   static CsvTable parse(const std::string& text, const std::string& source_name);
 
   size_t rows() const { return rows_.size(); }
-  /// Index of a column by name; throws naming the missing columns if absent.
+  /// Index of a column by name; throws naming the missing columns if absent, or the first field
+  /// of the column that is not a number.
   size_t column(const std::string& name) const;
   bool hasColumn(const std::string& name) const;
   /// Indices of several columns; the error lists every missing one.
@@ -26,6 +28,7 @@ class CsvTable {
   std::string source_;
   std::vector<std::string> header_;
   std::vector<std::vector<double>> rows_;
+  std::vector<std::string> first_bad_field_;  // per column: "" or "FILE:LINE: ..." message
 };
 
 /// Splits "a,b,c" into names (used for --columns).

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -23,9 +24,13 @@ Eigen::Vector3f TriangleMesh::boundsMax() const {
 
 TriangleMesh readTriangleMesh(const std::string& path) {
   Assimp::Importer importer;
-  // STL stores each triangle's corners separately: join them so the surface is connected.
+  // STL stores each triangle's corners separately, with face normals: drop the normals so that
+  // identical corners can be joined into one connected surface.
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                                          aiComponent_COLORS | aiComponent_TEXCOORDS);
   const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+      path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                aiProcess_SortByPType);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
     throw std::runtime_error(path + ": cannot read mesh (" + importer.GetErrorString() + ")");
   TriangleMesh mesh;

@@ -20,7 +20,7 @@ add_executable(flexnav_io_tests
   io/test_instrument_json.cpp
   io/test_path_and_mesh.cpp
   io/test_simulation_files.cpp)
-target_link_libraries(flexnav_io_tests PRIVATE flexnav_io flexnav_core GTest::gtest_main)
+target_link_libraries(flexnav_io_tests PRIVATE flexnav_io flexnav_core nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(flexnav_io_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(flexnav_io_tests DISCOVERY_TIMEOUT 60)
 

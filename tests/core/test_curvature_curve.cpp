@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "core/curvature_curve.h"
-#include "core/path_smoothing.h"
 #include "core/units.h"
 
 using namespace flexnav;
@@ -41,17 +40,12 @@ TEST(CurvatureCurve, ContinuousAcrossKnotsAndStraightOutside) {
   EXPECT_NEAR((beyond.position_mm - end.position_mm - 10.0 * (end.orientation * Eigen::Vector3d::UnitX())).norm(), 0.0, 1e-9);
 }
 
-TEST(CurvatureCurve, ThroughPolylineReproducesIt) {
-  // A helix (radius 40, pitch 60 per turn) sampled every 2 mm.
-  Polyline helix;
-  const double radius = 40.0, pitch = 60.0;
-  const double step = 2.0 / std::hypot(2 * kPi * radius, pitch) * 2 * kPi;
-  for (double a = 0.0; a < 4 * kPi; a += step)
-    helix.emplace_back(radius * std::cos(a), radius * std::sin(a), pitch * a / (2 * kPi));
-  const Polyline uniform = resampleUniform(helix, 2.0);
-  const CurvatureCurve c = curvatureCurveThrough(uniform, 2.0, Eigen::Vector3d::UnitZ());
-  double worst = 0.0;
-  for (size_t i = 0; i < uniform.size(); ++i)
-    worst = std::max(worst, (c.frameAt(2.0 * i).position_mm - uniform[i]).norm());
-  EXPECT_LT(worst, 0.5);  // mm, over 540 mm of helix
+TEST(CurvatureCurve, StepMatchesTheCurve) {
+  const std::vector<Eigen::Vector2d> knots = {{0.0, 0.0}, {0.01, -0.02}, {0.03, 0.0}};
+  const CurvatureCurve c(Pose{}, 5.0, knots);
+  const Pose a = CurvatureCurve::step(Pose{}, knots[0], knots[1], 5.0, 5.0);
+  const Pose b = CurvatureCurve::step(a, knots[1], knots[2], 5.0, 3.0);
+  EXPECT_LT((c.frameAt(8.0).position_mm - b.position_mm).norm(), 1e-12);
+  EXPECT_LT(c.frameAt(8.0).orientation.angularDistance(b.orientation), 1e-12);
+  EXPECT_EQ(c.knotFrames().size(), 3u);
 }

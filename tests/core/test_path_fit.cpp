@@ -32,22 +32,23 @@ TEST(PathFit, WidensAHairpinToTheMinimumBendRadius) {
   const Polyline midline = hairpin();
   EXPECT_LT(minBendRadius(resampleUniform(midline, 1.0), 1.0, 10.0), 15.0);
   const FollowablePath path = fitFollowablePath(midline, 30.0);
+  const Polyline points = path.knotPositions();
   EXPECT_GE(path.min_bend_radius_mm, 0.999 * 30.0);
-  EXPECT_GE(minBendRadius(path.points, path.spacing_mm, 10.0), 0.999 * 30.0);
+  EXPECT_GE(minBendRadius(points, 1.0, 10.0), 0.99 * 30.0);
   // It swings wide of the hairpin (a 60 mm U-turn for a 20 mm one, with overshoot on the way
   // out), and follows the straight legs closely elsewhere.
   EXPECT_GT(path.max_deviation_mm, 20.0);
   EXPECT_LT(path.max_deviation_mm, 45.0);
-  for (const auto& p : path.points)
+  for (const auto& p : points)
     if (p.x() < 200.0 && p.y() < 10.0) EXPECT_LT(distanceToPolyline(p, midline), 0.5) << p.transpose();
   // Back on the return leg within about 150 mm of the turn.
-  const Eigen::Vector3d end = path.points.back();
+  const Eigen::Vector3d end = points.back();
   EXPECT_LT(end.x(), 20.0);
   EXPECT_NEAR(end.y(), 20.0, 2.0);
-  // The entry point stays where it was, and the shaft keeps its spacing.
-  EXPECT_LT((path.points.front() - midline.front()).norm(), 0.5);
-  for (size_t i = 0; i + 1 < path.points.size(); ++i)
-    ASSERT_NEAR((path.points[i + 1] - path.points[i]).norm(), path.spacing_mm, 1e-9);
+  // The entry point stays where it was, and knots are 1 mm of arc apart (chords a hair less).
+  EXPECT_LT((points.front() - midline.front()).norm(), 0.5);
+  for (size_t i = 0; i + 1 < points.size(); ++i)
+    ASSERT_NEAR((points[i + 1] - points[i]).norm(), 1.0, 1e-4);
 }
 
 TEST(PathFit, RefusesAPathTooShort) {

@@ -114,7 +114,7 @@ TEST(Simulator, MagnetometerSeesTheEarthFieldWithItsDip) {
 TEST(Simulator, FollowTheLeaderKeepsEverySensorOnThePath) {
   Insertion ins;
   const SimulationResult r = simulateChain(*ins.scenario.motion, ins.instrument, ideal(20.0));
-  const Polyline& path = ins.scenario.path.points;
+  const Polyline path = ins.scenario.path.knotPositions();
   const Eigen::Vector3d entry = path.front();
   const Eigen::Vector3d entry_tangent = (path[1] - path[0]).normalized();
   double worst = 0.0;
@@ -135,7 +135,7 @@ TEST(Simulator, FollowTheLeaderKeepsEverySensorOnThePath) {
     worst = std::max(worst, d);
   }
   EXPECT_GT(inside, 100);
-  EXPECT_LT(worst, 0.5);  // mm: the curve through the 8 mm path polyline cuts its corners by less
+  EXPECT_LT(worst, 0.01);  // mm: the chords between 1 mm knots cut the curve's corners by less
 }
 
 TEST(Simulator, ArcLengthBetweenSensorsStaysFixed) {

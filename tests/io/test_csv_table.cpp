@@ -1,1 +1,42 @@
 #include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/csv_table.h"
+
+using namespace flexnav;
+
+namespace {
+template <typename F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(CsvTable, CommentsThenHeaderColumnsByNameExtraColumnsIgnored) {
+  const CsvTable t = CsvTable::parse("# a comment\n# another\nt, ax ,ay,label\n0,1.5,2,left\n1,-3e-2,nan,right\n", "f.csv");
+  ASSERT_EQ(t.rows(), 2u);
+  const auto c = t.columns({"ay", "ax"});
+  EXPECT_DOUBLE_EQ(t.value(0, c[1]), 1.5);
+  EXPECT_DOUBLE_EQ(t.value(1, c[1]), -0.03);
+  EXPECT_TRUE(std::isnan(t.value(1, c[0])));
+  EXPECT_NE(errorOf([&] { t.column("label"); }).find("f.csv:4: column 'label' is not a number: 'left'"),
+            std::string::npos);
+}
+
+TEST(CsvTable, BadInputsGiveOneClearError) {
+  EXPECT_NE(errorOf([] { CsvTable::parse("", "e.csv"); }).find("e.csv: empty file"), std::string::npos);
+  EXPECT_NE(errorOf([] { CsvTable::parse("# only comments\n", "e.csv"); }).find("empty file"), std::string::npos);
+  const CsvTable t = CsvTable::parse("ax,ay\n1,2\n", "m.csv");
+  EXPECT_NE(errorOf([&] { t.columns({"ax", "az", "gx"}); }).find("m.csv: missing column(s) az,gx"), std::string::npos);
+  EXPECT_NE(errorOf([] { CsvTable::parse("a,b,c\n1,2\n", "s.csv"); }).find("s.csv:2: expected 3 fields, found 2"),
+            std::string::npos);
+  EXPECT_NE(errorOf([] { CsvTable::parse("a,b\n1,\n", "x.csv").column("b"); }).find("x.csv:2: column 'b'"),
+            std::string::npos);
+  EXPECT_NE(errorOf([] { CsvTable::read("/nonexistent/file.csv"); }).find("cannot open"), std::string::npos);
+}
