@@ -1,6 +1,7 @@
 #include "io/atomic_file.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -29,6 +30,18 @@ void AtomicFile::commit() {
     throw std::runtime_error("failed writing " + path_);
   }
   committed_ = true;
+}
+
+void prepareOutputFolder(const std::string& folder) {
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error) throw std::runtime_error("cannot write to output folder " + folder + ": " + error.message());
+  const std::string probe = (std::filesystem::path(folder) / (".flexnav-write-test." + std::to_string(::getpid()))).string();
+  std::ofstream test(probe);
+  const bool writable = static_cast<bool>(test);
+  test.close();
+  std::remove(probe.c_str());
+  if (!writable) throw std::runtime_error("cannot write to output folder " + folder);
 }
 
 void writeFileAtomically(const std::string& path, const std::string& content) {

@@ -24,6 +24,10 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+/// Creates `folder` (and parents) and checks that files can be written there, so a long job
+/// fails before it starts rather than at its end. Throws std::runtime_error.
+void prepareOutputFolder(const std::string& folder);
+
 /// Convenience: write `content` to `path` atomically.
 void writeFileAtomically(const std::string& path, const std::string& content);
 

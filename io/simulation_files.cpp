@@ -108,7 +108,7 @@ void writeSensorTruth(const std::string& path, const SimulationResult& r,
 SimulationFiles writeSimulation(const std::string& folder, const SimulationResult& result,
                                 const InstrumentConfig& instrument,
                                 const SimulationSettings& settings) {
-  std::filesystem::create_directories(folder);
+  prepareOutputFolder(folder);
   const auto at = [&folder](const char* name) { return (std::filesystem::path(folder) / name).string(); };
   SimulationFiles files;
   files.paths = {at("imu.csv"), at("truth_poses.csv"), at("truth_centreline.csv"), at("base.csv"),

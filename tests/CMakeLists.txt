@@ -29,9 +29,10 @@ add_test(NAME cli_simulate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_simu
          "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
 
 if (FLEXNAV_WITH_VTK)
-  # Rendering and the plugin need an X server: xvfb-run gives each its own.
-  add_test(NAME cli_demo_renders COMMAND xvfb-run -a -s "-screen 0 1920x1080x24" bash
-           "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_demo_test.sh" "$<TARGET_FILE:flexnav>")
+  # Rendering and the plugin need an X server: the demo starts its own xvfb-run when there is
+  # no display (the test checks that), the plugin test runs under one.
+  add_test(NAME cli_demo_renders COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_demo_test.sh"
+           "$<TARGET_FILE:flexnav>")
   add_test(NAME plugin_loads_in_pvpython COMMAND xvfb-run -a -s "-screen 0 1920x1080x24"
            pvpython --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/plugin/test_plugin.py"
            "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}/resources")

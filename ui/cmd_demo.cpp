@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 
+#include "io/atomic_file.h"
 #include "io/simulation_files.h"
 #include "ui/commands.h"
 #include "ui/display_check.h"
@@ -51,7 +52,8 @@ std::vector<size_t> evenlySpread(size_t available, int count) {
 void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   ensureDisplay();
   const PreparedSimulation sim = prepareSimulation(sim_options);
-  std::cerr << sim.description << "\n";
+  prepareOutputFolder(demo.out);
+  std::cout << sim.description << "\n";
   const SimulationResult result = runWithProgress(sim);
   const std::filesystem::path out = demo.out;
   writeSimulation((out / "sim").string(), result, sim.instrument, sim.settings);

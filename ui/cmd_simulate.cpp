@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "io/atomic_file.h"
 #include "io/simulation_files.h"
 #include "ui/commands.h"
 #include "ui/simulation_setup.h"
@@ -19,7 +20,8 @@ void addSimulateCommand(CLI::App& app) {
   c->add_option("--out", *out, "output folder")->capture_default_str();
   c->callback([options, out] {
     const PreparedSimulation sim = prepareSimulation(*options);
-    std::cerr << sim.description << "\n";
+    prepareOutputFolder(*out);
+    std::cout << sim.description << "\n";
     const SimulationResult result = runWithProgress(sim);
     const SimulationFiles files = writeSimulation(*out, result, sim.instrument, sim.settings);
     std::cout << result.sample_times << " samples x " << sim.instrument.sensors.size()

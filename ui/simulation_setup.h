@@ -34,7 +34,7 @@ struct PreparedSimulation {
 
 PreparedSimulation prepareSimulation(const SimulationOptions& options);
 
-/// Runs it with a progress line on stderr.
+/// Runs it, with a progress line on stderr when that is a terminal.
 SimulationResult runWithProgress(const PreparedSimulation& simulation);
 
 }  // namespace flexnav

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# flexnav demo as the README runs it: with no DISPLAY it must re-run itself under xvfb-run,
+# simulate, and write non-trivial pictures of the requested size.
+set -uo pipefail
+flexnav="$1"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+check() {
+  local name="$1"; shift
+  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
+}
+png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{print $1*16777216+$2*65536+$3*256+$4 "x" $5*16777216+$6*65536+$7*256+$8}'; }
+
+env -u DISPLAY "$flexnav" demo --seconds 20 --frames 2 --width 640 --height 480 --out "$work/demo" > "$work/log.txt" 2>&1
+rc=$?
+cat "$work/log.txt"
+check "demo exits 0" test $rc -eq 0
+check "demo prints where the pictures are" grep -q "picture: $work/demo/frame_001.png" "$work/log.txt"
+for f in frame_000 frame_001; do
+  check "$f.png is a PNG" test "$(head -c 8 "$work/demo/$f.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a"
+  check "$f.png is 640x480" test "$(png_size "$work/demo/$f.png")" = "640x480"
+  check "$f.png is not trivial (> 30 kB)" test "$(stat -c %s "$work/demo/$f.png")" -gt 30000
+done
+check "the instrument moved between frames" test "$(md5sum < "$work/demo/frame_000.png")" != "$(md5sum < "$work/demo/frame_001.png")"
+check "the simulation is there too" test -s "$work/demo/sim/imu.csv"
+[ $failures -eq 0 ] && echo "all demo checks passed" || echo "$failures demo check(s) failed"
+exit $((failures > 0))

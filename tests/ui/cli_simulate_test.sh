@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# flexnav simulate and mesh-info as a user runs them: outputs, counts, and bad inputs (each must
+# fail with one line on stderr and leave no output file behind).
+set -uo pipefail
+flexnav="$1"
+source_dir="$2"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+check() {  # check NAME CONDITION...
+  local name="$1"; shift
+  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
+}
+expect_error() {  # expect_error NAME EXPECTED_TEXT ARGS...
+  local name="$1" text="$2"; shift 2
+  "$flexnav" "$@" > "$work/out.txt" 2> "$work/err.txt"
+  local rc=$?
+  local lines
+  lines=$(wc -l < "$work/err.txt")
+  if [ $rc -ne 0 ] && [ "$lines" -eq 1 ] && grep -q -- "$text" "$work/err.txt"; then
+    echo "ok   $name: $(cat "$work/err.txt")"
+  else
+    echo "FAIL $name (rc=$rc, $lines stderr lines):"; cat "$work/err.txt"; failures=$((failures + 1))
+  fi
+}
+
+check "--help" "$flexnav" --help > /dev/null
+check "simulate --help" "$flexnav" simulate --help > /dev/null
+check "mesh-info --help" "$flexnav" mesh-info --help > /dev/null
+
+# A short cradle run and a short insertion run: every file, the right number of rows.
+"$flexnav" simulate --scenario cradle --seconds 10 --rate 50 --out "$work/cradle" > "$work/log.txt" 2>&1
+check "cradle run exits 0" test $? -eq 0
+check "imu.csv has 501 x 32 rows + header" test "$(wc -l < "$work/cradle/imu.csv")" -eq $((501 * 32 + 1))
+check "imu.csv header" test "$(head -1 "$work/cradle/imu.csv")" = "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz"
+check "truth centreline every 1 mm, 21 times" test "$(wc -l < "$work/cradle/truth_centreline.csv")" -eq $((21 * 1601 + 1))
+check "base.csv has 501 rows + header" test "$(wc -l < "$work/cradle/base.csv")" -eq 502
+"$flexnav" simulate --seconds 12 --rate 20 --seed 3 --out "$work/ins" > /dev/null 2>&1
+check "insertion run exits 0" test $? -eq 0
+"$flexnav" simulate --seconds 12 --rate 20 --seed 3 --out "$work/ins2" > /dev/null 2>&1
+check "same seed, same data" cmp -s "$work/ins/imu.csv" "$work/ins2/imu.csv"
+check "no temporary files left" test -z "$(find "$work/ins" -name '*.tmp.*')"
+check "mesh-info counts the colon's triangles" grep -q '"triangles": 20000' <("$flexnav" mesh-info "$source_dir/resources/anatomy/EdinGCA_3D_00090/large_intestine_20k.stl")
+
+# Bad inputs.
+printf '{"name":"x","length_mm":100,"diameter_mm":5,"sensors":[{"id":0,"arc_mm":60},{"id":1,"arc_mm":30}]}' > "$work/unsorted.json"
+printf '{"name":"x","length_mm":100,"diameter_mm":5,"sensors":[]}' > "$work/empty.json"
+printf '{"points": [[0,0,0],[1,0,0]]}' > "$work/short_path.json"
+printf 'not a mesh' > "$work/bad.stl"
+expect_error "unsorted sensor arcs" "strictly increasing" simulate --instrument "$work/unsorted.json" --out "$work/bad1"
+expect_error "no sensors" "no sensors" simulate --instrument "$work/empty.json" --out "$work/bad2"
+expect_error "missing instrument file" "instrument" simulate --instrument "$work/none.json" --out "$work/bad3"
+expect_error "path too short" "too short" simulate --path "$work/short_path.json" --out "$work/bad4"
+expect_error "unknown scenario" "scenario" simulate --scenario flying --out "$work/bad5"
+expect_error "duration out of range" "seconds" simulate --seconds 1 --out "$work/bad6"
+expect_error "unwritable output folder" "cannot write" simulate --seconds 10 --rate 10 --out /proc/flexnav
+expect_error "not a mesh" "cannot read mesh" mesh-info "$work/bad.stl"
+check "bad runs wrote nothing" test ! -e "$work/bad1" -a ! -e "$work/bad2" -a ! -e "$work/bad4"
+
+[ $failures -eq 0 ] && echo "all CLI checks passed" || echo "$failures CLI check(s) failed"
+exit $((failures > 0))
