@@ -3,16 +3,18 @@
 #include <iostream>
 
 #include "ui/commands.h"
+#ifdef FLEXNAV_WITH_VTK
 #include "ui/display_check.h"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"FlexNav: navigation of a flexible endoscope from a chain of MEMS IMUs"};
-  flexnav::rememberArguments(argc, argv);
   app.require_subcommand(1);
   app.set_version_flag("--version", "flexnav 0.1.0");
   flexnav::addSimulateCommand(app);
   flexnav::addMeshInfoCommand(app);
 #ifdef FLEXNAV_WITH_VTK
+  flexnav::rememberArguments(argc, argv);  // the demo may re-run itself under xvfb-run
   flexnav::addDemoCommand(app);
 #endif
   try {

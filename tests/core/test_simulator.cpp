@@ -177,3 +177,17 @@ TEST(Simulator, CountsAndReproducibility) {
   EXPECT_NE(a.imu[500].gyro_radps, c.imu[500].gyro_radps);
   EXPECT_EQ(a.saturated_samples, 0);
 }
+
+TEST(Simulator, MountingRotationRotatesEveryReading) {
+  Insertion straight, mounted;
+  const Eigen::Quaterniond mount(Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.2, -0.5, 1.0).normalized()));
+  for (auto& s : mounted.instrument.sensors) s.sensor_to_segment = mount;
+  const SimulationResult a = simulateChain(*straight.scenario.motion, straight.instrument, ideal(50.0));
+  const SimulationResult b = simulateChain(*mounted.scenario.motion, mounted.instrument, ideal(50.0));
+  for (size_t k = 0; k < a.imu.size(); k += 37) {
+    EXPECT_LT((mount.conjugate() * a.imu[k].gyro_radps - b.imu[k].gyro_radps).norm(), 1e-9);
+    EXPECT_LT((mount.conjugate() * a.imu[k].accel_mps2 - b.imu[k].accel_mps2).norm(), 1e-6);
+    EXPECT_LT((mount.conjugate() * a.imu[k].mag_uT - b.imu[k].mag_uT).norm(), 1e-9);
+    EXPECT_LT((a.poses[k].sensor_to_world.orientation * mount).angularDistance(b.poses[k].sensor_to_world.orientation), 1e-9);
+  }
+}
