@@ -25,7 +25,8 @@ if (FLEXNAV_WITH_VTK)
   # The rendering modules, from ParaView's own VTK (never the system's): this also finds their
   # third-party targets (X11, GLEW, Freetype).
   find_package(VTK REQUIRED PATHS "${ParaView_DIR}/vtk" NO_DEFAULT_PATH COMPONENTS
-    CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore FiltersSources
+    CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonTransforms FiltersCore
+    FiltersGeneral FiltersSources
     IOImage InteractionStyle RenderingAnnotation RenderingCore RenderingFreeType RenderingOpenGL2)
 endif ()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,7 +1,11 @@
 add_library(flexnav_core STATIC
+  calibration_tumble.cpp
+  chain_calibration.cpp
   chain_simulator.cpp
   cradle_bending.cpp
   curvature_curve.cpp
+  ellipsoid_model.cpp
+  gyro_bias.cpp
   follow_the_leader.cpp
   imu_kinematics.cpp
   instrument.cpp
@@ -9,6 +13,8 @@ add_library(flexnav_core STATIC
   motion_profile.cpp
   path_smoothing.cpp
   polyline.cpp
-  scenarios.cpp)
+  scenarios.cpp
+  still_detector.cpp
+  triad_calibration.cpp)
 target_include_directories(flexnav_core PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(flexnav_core PUBLIC Eigen3::Eigen)
+target_link_libraries(flexnav_core PUBLIC Eigen3::Eigen Ceres::ceres)

@@ -18,8 +18,9 @@ MemsSpec MemsSpec::icm20948() {
   spec.gyro = {0.015 * kDegToRad, 5.0 * kDegToRad, 2e-5 /* assumed */, 0.015, 0.02,
                500.0 * kDegToRad, kDegToRad / 65.5};
   // Magnetometer (AK09916 inside), table 3: +-4900 uT at 0.15 uT/LSB. Noise, board-level hard
-  // iron (+-40 uT) and soft iron (+-3 % scale, +-2 % cross-axis) are assumed.
-  spec.mag = {0.1, 40.0, 0.0, 0.03, 0.02, 4900.0, 0.15};
+  // iron (+-40 uT) and soft iron (+-3 % scale, +-2 % cross-axis) are assumed; 0.03 uT/sqrt(Hz)
+  // is 0.3 uT rms at 100 Hz, twice the 0.15 uT resolution.
+  spec.mag = {0.03, 40.0, 0.0, 0.03, 0.02, 4900.0, 0.15};
   return spec;
 }
 

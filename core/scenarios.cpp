@@ -32,4 +32,10 @@ std::unique_ptr<CradleBendingMotion> makeCradleScenario(const InstrumentConfig& 
                                                1.0 / min_bend_radius_mm, seed);
 }
 
+std::unique_ptr<CalibrationTumbleMotion> makeCalibrationScenario(const InstrumentConfig& instrument,
+                                                                 double duration_s, std::uint64_t seed) {
+  const Eigen::Vector3d centre = instrument.base.transformPoint({0.5 * instrument.length_mm, 0, 0});
+  return std::make_unique<CalibrationTumbleMotion>(centre, instrument.length_mm, duration_s, seed);
+}
+
 }  // namespace flexnav

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "core/calibration_tumble.h"
 #include "core/cradle_bending.h"
 #include "core/follow_the_leader.h"
 #include "core/instrument.h"
@@ -26,5 +27,10 @@ std::unique_ptr<CradleBendingMotion> makeCradleScenario(const InstrumentConfig& 
                                                         double duration_s,
                                                         double min_bend_radius_mm,
                                                         std::uint64_t seed);
+
+/// The chain turned through many orientations about its middle (at the base's position plus half
+/// the length along the base's x axis), for calibrating every sensor at once.
+std::unique_ptr<CalibrationTumbleMotion> makeCalibrationScenario(const InstrumentConfig& instrument,
+                                                                 double duration_s, std::uint64_t seed);
 
 }  // namespace flexnav

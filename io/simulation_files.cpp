@@ -1,31 +1,20 @@
 #include "io/simulation_files.h"
 
-#include <cstdarg>
-#include <cstdio>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
 #include "io/instrument_json.h"
+#include "io/text_format.h"
 
 namespace flexnav {
 
 namespace {
 
-std::string formatRow(const char* format, ...) __attribute__((format(printf, 1, 2)));
-std::string formatRow(const char* format, ...) {
-  char buffer[512];
-  va_list args;
-  va_start(args, format);
-  const int n = std::vsnprintf(buffer, sizeof buffer, format, args);
-  va_end(args);
-  return std::string(buffer, n > 0 ? std::min<size_t>(n, sizeof buffer - 1) : 0);
-}
-
 void writePoseColumns(std::ostream& out, const Pose& p) {
   const Eigen::Quaterniond& q = p.orientation;
-  out << formatRow("%.4f,%.4f,%.4f,%.9f,%.9f,%.9f,%.9f", p.position_mm.x(), p.position_mm.y(),
+  out << formatted("%.4f,%.4f,%.4f,%.9f,%.9f,%.9f,%.9f", p.position_mm.x(), p.position_mm.y(),
                    p.position_mm.z(), q.w(), q.x(), q.y(), q.z());
 }
 
@@ -34,7 +23,7 @@ void writeImu(const std::string& path, const SimulationResult& r) {
   auto& out = file.stream();
   out << "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz\n";
   for (const ImuSample& s : r.imu)
-    out << formatRow("%.6f,%d,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g\n", s.t_s, s.sensor,
+    out << formatted("%.6f,%d,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g\n", s.t_s, s.sensor,
                      s.accel_mps2.x(), s.accel_mps2.y(), s.accel_mps2.z(), s.gyro_radps.x(),
                      s.gyro_radps.y(), s.gyro_radps.z(), s.mag_uT.x(), s.mag_uT.y(), s.mag_uT.z());
   file.commit();
@@ -45,7 +34,7 @@ void writePoses(const std::string& path, const SimulationResult& r) {
   auto& out = file.stream();
   out << "t,sensor,x_mm,y_mm,z_mm,qw,qx,qy,qz\n";
   for (const TruthPose& p : r.poses) {
-    out << formatRow("%.6f,%d,", p.t_s, p.sensor);
+    out << formatted("%.6f,%d,", p.t_s, p.sensor);
     writePoseColumns(out, p.sensor_to_world);
     out << '\n';
   }
@@ -58,7 +47,7 @@ void writeCentrelines(const std::string& path, const SimulationResult& r) {
   out << "t,arc_mm,x_mm,y_mm,z_mm\n";
   for (const TruthCentreline& c : r.centrelines)
     for (const CentrelinePoint& p : c.points)
-      out << formatRow("%.6f,%.3f,%.4f,%.4f,%.4f\n", c.t_s, p.arc_mm, p.position_mm.x(),
+      out << formatted("%.6f,%.3f,%.4f,%.4f,%.4f\n", c.t_s, p.arc_mm, p.position_mm.x(),
                        p.position_mm.y(), p.position_mm.z());
   file.commit();
 }
@@ -68,7 +57,7 @@ void writeBase(const std::string& path, const SimulationResult& r) {
   auto& out = file.stream();
   out << "t,x,y,z,qw,qx,qy,qz\n";
   for (const auto& [t, pose] : r.base_poses) {
-    out << formatRow("%.6f,", t);
+    out << formatted("%.6f,", t);
     writePoseColumns(out, pose);
     out << '\n';
   }

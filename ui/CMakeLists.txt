@@ -1,12 +1,15 @@
 set(flexnav_sources
   main.cpp
+  calibration_report.cpp
+  cmd_calibrate.cpp
   cmd_mesh_info.cpp
   cmd_simulate.cpp
   resource_paths.cpp
   simulation_setup.cpp)
 if (FLEXNAV_WITH_VTK)
   find_package(X11 REQUIRED)
-  list(APPEND flexnav_sources cmd_demo.cpp display_check.cpp scene_renderer.cpp)
+  list(APPEND flexnav_sources calibration_plot.cpp cmd_demo.cpp display_check.cpp scene_renderer.cpp
+    window_capture.cpp)
 endif ()
 
 add_executable(flexnav ${flexnav_sources})
@@ -15,7 +18,7 @@ target_link_libraries(flexnav PRIVATE flexnav_io flexnav_core CLI11::CLI11 nlohm
 if (FLEXNAV_WITH_VTK)
   target_compile_definitions(flexnav PRIVATE FLEXNAV_WITH_VTK)
   target_link_libraries(flexnav PRIVATE FlexNav::VTK X11::X11
-    VTK::FiltersSources VTK::IOImage VTK::RenderingAnnotation VTK::RenderingCore
+    VTK::FiltersGeneral VTK::FiltersSources VTK::IOImage VTK::RenderingAnnotation VTK::RenderingCore
     VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
   vtk_module_autoinit(TARGETS flexnav MODULES
     VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)

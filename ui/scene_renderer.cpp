@@ -7,10 +7,8 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkGlyph3D.h>
-#include <vtkImageData.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -23,10 +21,8 @@
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 
-#include "io/atomic_file.h"
+#include "ui/window_capture.h"
 #include "vtkFlexNavCenterlineTube.h"
 #include "vtkFlexNavMeshReader.h"
 
@@ -165,26 +161,7 @@ long SceneRenderer::render(const SceneFrame& frame, const std::string& png_path)
   p.caption->SetInput(frame.caption.c_str());
   p.window->Render();
 
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(p.window);
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkImageData* image = grab->GetOutput();
-  long lit = 0;
-  auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
-  const int components = pixels->GetNumberOfComponents();
-  for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i) {
-    const double r = pixels->GetComponent(i, 0) / 255.0;
-    if (std::abs(r - kBackground[0]) > 0.02 || (components > 1 && std::abs(pixels->GetComponent(i, 1) / 255.0 - kBackground[1]) > 0.02)) ++lit;
-  }
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->WriteToMemoryOn();
-  writer->Write();
-  vtkUnsignedCharArray* bytes = writer->GetResult();
-  writeFileAtomically(png_path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-                                            static_cast<size_t>(bytes->GetNumberOfTuples())));
-  return lit;
+  return writeWindowPng(p.window, kBackground, png_path.c_str());
 }
 
 }  // namespace flexnav

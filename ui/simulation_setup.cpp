@@ -13,8 +13,9 @@ namespace flexnav {
 
 void addSimulationOptions(CLI::App& c, SimulationOptions& o) {
   c.add_option("--scenario", o.scenario, "insertion: follow-the-leader along the path; "
-               "cradle: a straight instrument bending in its cradle")
-      ->check(CLI::IsMember({"insertion", "cradle"}))->capture_default_str();
+               "cradle: a straight instrument bending in its cradle; calibration: the straight chain turned "
+               "through orientations spread over the sphere, holding still in each")
+      ->check(CLI::IsMember({"insertion", "cradle", "calibration"}))->capture_default_str();
   c.add_option("--instrument", o.instrument_path, "instrument config JSON (default: the demo colonoscope)")
       ->check(CLI::ExistingFile);
   c.add_option("--path", o.path_path, "planned path JSON {\"points\": [[x,y,z],...]} in mm "
@@ -53,9 +54,13 @@ PreparedSimulation prepareSimulation(const SimulationOptions& o) {
          << " mm, max " << scenario.path.max_deviation_mm << " mm); tip to "
          << scenario.final_tip_depth_mm << " mm deep";
     sim.motion = std::move(scenario.motion);
-  } else {
+  } else if (o.scenario == "cradle") {
     sim.motion = makeCradleScenario(sim.instrument, o.seconds, o.min_bend_radius_mm, o.settings.seed);
     text << "cradle bending, base at the instrument's base pose";
+  } else {
+    auto tumble = makeCalibrationScenario(sim.instrument, o.seconds, o.settings.seed);
+    text << "calibration: " << tumble->orientations() << " orientations with 2 s still holds";
+    sim.motion = std::move(tumble);
   }
   sim.description = text.str();
   return sim;

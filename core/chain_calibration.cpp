@@ -1,0 +1,56 @@
+#include "core/chain_calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <stdexcept>
+
+#include "core/still_detector.h"
+#include "core/units.h"
+
+namespace flexnav {
+
+std::pair<double, double> dipAngle_deg(const std::vector<Eigen::Vector3d>& accel,
+                                       const std::vector<Eigen::Vector3d>& mag) {
+  double sum = 0.0, sum_sq = 0.0;
+  for (size_t i = 0; i < accel.size(); ++i) {
+    const double dip = std::asin(std::clamp(-accel[i].normalized().dot(mag[i].normalized()), -1.0, 1.0)) * kRadToDeg;
+    sum += dip;
+    sum_sq += dip * dip;
+  }
+  const double n = std::max<size_t>(accel.size(), 1);
+  const double mean = sum / n;
+  return {mean, std::sqrt(std::max(0.0, sum_sq / n - mean * mean))};
+}
+
+SensorCalibrationReport calibrateSensor(const std::vector<ImuSample>& samples, double gravity_mps2,
+                                        int still_window) {
+  SensorCalibrationReport r;
+  r.sensor = samples.empty() ? 0 : samples.front().sensor;
+  std::vector<Eigen::Vector3d> accel, gyro, mag;
+  for (const auto& s : samples) {
+    accel.push_back(s.accel_mps2);
+    gyro.push_back(s.gyro_radps);
+    mag.push_back(s.mag_uT);
+  }
+  const std::string where = "sensor " + std::to_string(r.sensor) + ": ";
+  try {
+    r.accel = calibrateTriad(accel, {EllipsoidModel::kFull, SensorKind::kAccelerometer, gravity_mps2, 0.0, true, still_window});
+    r.gyro = estimateGyroBias(gyro, still_window);
+    r.mag = calibrateTriad(mag, {EllipsoidModel::kFull, SensorKind::kMagnetometer, 0.0, 0.0, false, still_window});
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(where + e.what());
+  }
+  r.field_uT = r.mag.calibration.reference_norm;
+  const std::vector<bool> still = detectStill(accel, {still_window, 4.0});
+  std::vector<Eigen::Vector3d> still_accel, still_mag;
+  for (size_t i = 0; i < samples.size(); ++i)
+    if (still[i]) {
+      still_accel.push_back(r.accel.calibration.apply(accel[i]));
+      still_mag.push_back(r.mag.calibration.apply(mag[i]));
+    }
+  std::tie(r.dip_deg, r.dip_std_deg) = dipAngle_deg(still_accel, still_mag);
+  return r;
+}
+
+}  // namespace flexnav

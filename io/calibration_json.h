@@ -1,0 +1,33 @@
+#pragma once
+// Calibration files: one sensor triad (`flexnav calibrate`), a gyroscope bias
+// (`calibrate --gyro`), or a whole chain (`calibrate --chain`), which the rest of the pipeline
+// loads. Field names follow DESIGN.md's command-line contract.
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/gyro_bias.h"
+#include "core/triad_calibration.h"
+
+namespace flexnav {
+
+nlohmann::json triadCalibrationJson(const TriadCalibrationReport& report);
+nlohmann::json gyroBiasJson(const GyroBiasEstimate& estimate);
+/// The triad part of a calibration file (model, offset, matrix, reference_norm); throws
+/// std::runtime_error "FILE: reason" on a malformed file.
+EllipsoidCalibration readTriadCalibration(const std::string& path);
+
+struct SensorCalibration {
+  EllipsoidCalibration accel;  // raw m/s^2 -> m/s^2
+  EllipsoidCalibration mag;    // raw uT -> uT
+  Eigen::Vector3d gyro_bias_radps = Eigen::Vector3d::Zero();
+};
+
+/// A chain calibration file: {"sensors": [{"id", "accel", "gyro", "mag"}, ...]}.
+std::map<int, SensorCalibration> readChainCalibration(const std::string& path);
+
+/// The current time as ISO 8601 UTC, for the "date" field.
+std::string utcNow();
+
+}  // namespace flexnav

@@ -1,0 +1,162 @@
+// flexnav calibrate: sensor calibration (paper section 2, eq. 1), one triad, a gyroscope
+// bias, or a whole chain from one recording.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "core/chain_calibration.h"
+#include "core/units.h"
+#include "io/atomic_file.h"
+#include "io/calibration_json.h"
+#include "io/imu_csv.h"
+#include "ui/calibration_report.h"
+#include "ui/commands.h"
+#ifdef FLEXNAV_WITH_VTK
+#include "ui/calibration_plot.h"
+#include "ui/display_check.h"
+#endif
+
+namespace flexnav {
+
+namespace {
+
+struct CalibrateOptions {
+  std::string input, out, columns, model = "full", sensor = "auto", plot;
+  std::string accel_calibration, accel_columns = "ax,ay,az";
+  double reference_norm = 0.0, full_scale = 0.0, gravity = kStandardGravity_mps2;
+  bool gyro = false, chain = false, all_samples = false, still_only = false;
+  int still_window = 25;
+};
+
+SensorKind kindFor(const CalibrateOptions& o, const std::vector<std::string>& columns) {
+  if (o.sensor == "accel") return SensorKind::kAccelerometer;
+  if (o.sensor == "mag") return SensorKind::kMagnetometer;
+  if (o.sensor == "generic") return SensorKind::kGeneric;
+  const char first = columns.front().empty() ? ' ' : columns.front().front();
+  return first == 'a' ? SensorKind::kAccelerometer : first == 'm' ? SensorKind::kMagnetometer : SensorKind::kGeneric;
+}
+
+// Accelerometer data in g or m/s^2 is recognised by its mean norm; anything else is normalised.
+double defaultReferenceNorm(SensorKind kind, const std::vector<Eigen::Vector3d>& raw) {
+  if (kind != SensorKind::kAccelerometer) return 0.0;
+  double mean = 0.0;
+  for (const auto& v : raw) mean += std::isfinite(v.norm()) ? v.norm() / raw.size() : 0.0;
+  if (std::abs(mean - 1.0) < 0.2) return 1.0;
+  if (std::abs(mean / kStandardGravity_mps2 - 1.0) < 0.2) return kStandardGravity_mps2;
+  return 0.0;
+}
+
+void runTriad(const CalibrateOptions& o) {
+  const std::vector<std::string> columns = splitCommaList(o.columns.empty() ? "ax,ay,az" : o.columns);
+  const std::vector<Eigen::Vector3d> raw = readTriads(CsvTable::read(o.input), columns);
+  TriadCalibrationSettings settings;
+  settings.model = ellipsoidModelFromString(o.model);
+  settings.kind = kindFor(o, columns);
+  settings.reference_norm = o.reference_norm > 0.0 ? o.reference_norm : defaultReferenceNorm(settings.kind, raw);
+  settings.full_scale = o.full_scale;
+  settings.static_only = o.still_only || (settings.kind == SensorKind::kAccelerometer && !o.all_samples);
+  settings.still_window = o.still_window;
+  const TriadCalibrationReport report = calibrateTriad(raw, settings);
+  nlohmann::json j = triadCalibrationJson(report);
+  j["input"] = o.input;
+  j["columns"] = columns;
+  if (settings.kind == SensorKind::kMagnetometer) j["field_magnitude"] = report.calibration.reference_norm;
+  if (!o.accel_calibration.empty()) {
+    const EllipsoidCalibration accel_cal = readTriadCalibration(o.accel_calibration);
+    std::vector<Eigen::Vector3d> a = readTriads(CsvTable::read(o.input), splitCommaList(o.accel_columns)), m;
+    for (size_t i = 0; i < a.size(); ++i) {
+      a[i] = accel_cal.apply(a[i]);
+      m.push_back(report.calibration.apply(raw[i]));
+    }
+    const auto [dip, dip_std] = dipAngle_deg(a, m);
+    j["dip_deg"] = dip;
+    j["dip_std_deg"] = dip_std;
+  }
+#ifdef FLEXNAV_WITH_VTK
+  if (!o.plot.empty()) {
+    ensureDisplay();
+    prepareOutputFolder(std::filesystem::path(o.plot).parent_path().empty() ? "." : std::filesystem::path(o.plot).parent_path().string());
+  }
+#endif
+  writeFileAtomically(o.out, j.dump(2) + "\n");
+  printTriadSummary(std::cout, report);
+#ifdef FLEXNAV_WITH_VTK
+  if (!o.plot.empty()) {
+    renderCalibrationPlot(raw, report.calibration, o.input, o.plot);
+    std::cout << "plot: " << o.plot << "\n";
+  }
+#endif
+  std::cout << "wrote " << o.out << "\n";
+}
+
+void runGyro(const CalibrateOptions& o) {
+  const std::vector<std::string> columns = splitCommaList(o.columns.empty() ? "gx,gy,gz" : o.columns);
+  const GyroBiasEstimate bias = estimateGyroBias(readTriads(CsvTable::read(o.input), columns), o.still_window);
+  nlohmann::json j = gyroBiasJson(bias);
+  j["input"] = o.input;
+  writeFileAtomically(o.out, j.dump(2) + "\n");
+  printGyroSummary(std::cout, bias);
+  std::cout << "wrote " << o.out << "\n";
+}
+
+void runChain(const CalibrateOptions& o) {
+  const auto chain = readImuChain(CsvTable::read(o.input));
+  if (chain.empty()) throw std::invalid_argument(o.input + ": no samples");
+  nlohmann::json sensors = nlohmann::json::array();
+  std::vector<SensorCalibrationReport> reports;
+  for (const auto& [id, samples] : chain) {
+    reports.push_back(calibrateSensor(samples, o.gravity, o.still_window));
+    const SensorCalibrationReport& r = reports.back();
+    nlohmann::json mag = triadCalibrationJson(r.mag);
+    mag["field_magnitude"] = r.field_uT;
+    mag["dip_deg"] = r.dip_deg;
+    mag["dip_std_deg"] = r.dip_std_deg;
+    sensors.push_back({{"id", id}, {"accel", triadCalibrationJson(r.accel)}, {"gyro", gyroBiasJson(r.gyro)}, {"mag", mag}});
+  }
+  const nlohmann::json j = {{"input", o.input}, {"date", utcNow()}, {"gravity_mps2", o.gravity}, {"sensors", sensors}};
+  writeFileAtomically(o.out, j.dump(2) + "\n");
+  printChainSummary(std::cout, reports);
+  std::cout << "wrote " << o.out << "\n";
+}
+
+}  // namespace
+
+void addCalibrateCommand(CLI::App& app) {
+  auto o = std::make_shared<CalibrateOptions>();
+  CLI::App* c = app.add_subcommand(
+      "calibrate",
+      "Calibrate sensors (paper eq. 1, Levenberg-Marquardt): one 3-axis sensor, calibrated =\n"
+      "matrix * (raw - offset); --gyro: gyroscope bias from still periods; --chain: every sensor\n"
+      "of an IMU chain recording (accelerometer, gyroscope, magnetometer)");
+  c->add_option("--input", o->input, "CSV with a header line ('#' comments allowed)")->required()->check(CLI::ExistingFile);
+  c->add_option("--out", o->out, "calibration JSON to write")->required();
+  c->add_option("--columns", o->columns, "three column names (default ax,ay,az; gx,gy,gz with --gyro)");
+  c->add_option("--model", o->model, "paper: per-axis offset and gain; full: offset and symmetric 3x3 matrix")
+      ->check(CLI::IsMember({"paper", "full"}))->capture_default_str();
+  c->add_option("--sensor", o->sensor, "accel, mag or generic (auto: from the first column's letter)")
+      ->check(CLI::IsMember({"auto", "accel", "mag", "generic"}))->capture_default_str();
+  c->add_option("--reference-norm", o->reference_norm, "known magnitude: local g, 1 for data in g, the field in uT "
+                "(default: g for accelerometer data in g or m/s^2, else normalised)")->check(CLI::PositiveNumber);
+  c->add_option("--full-scale", o->full_scale, "sensor range in the data's units: samples at it are dropped "
+                "(default: detect clipping)")->check(CLI::PositiveNumber);
+  c->add_flag("--all-samples", o->all_samples, "accelerometer: fit every sample, not only the still ones");
+  c->add_flag("--still-only", o->still_only, "fit only the still samples (default for accelerometers)");
+  c->add_option("--still-window", o->still_window, "samples per window of the still detector")
+      ->check(CLI::Range(3, 100000))->capture_default_str();
+  c->add_option("--plot", o->plot, "PNG: the samples on the fitted ellipsoid beside the reference sphere (paper Fig. 2)");
+  c->add_option("--accel-calibration", o->accel_calibration, "magnetometer: an accelerometer calibration of the same "
+                "sensor, to report the field's dip angle")->check(CLI::ExistingFile);
+  c->add_option("--accel-columns", o->accel_columns, "accelerometer columns for the dip angle")->capture_default_str();
+  c->add_flag("--gyro", o->gyro, "gyroscope bias from still periods (rad/s)");
+  c->add_flag("--chain", o->chain, "every sensor of an IMU chain CSV (t,sensor,ax,...,mz)");
+  c->add_option("--gravity", o->gravity, "local gravity for --chain (m/s^2)")->check(CLI::PositiveNumber)->capture_default_str();
+  c->callback([o] {
+    if (o->gyro && o->chain) throw std::invalid_argument("--gyro and --chain cannot be combined");
+    if (o->gyro) runGyro(*o);
+    else if (o->chain) runChain(*o);
+    else runTriad(*o);
+  });
+}
+
+}  // namespace flexnav

@@ -1,0 +1,42 @@
+#include "ui/window_capture.h"
+
+#include <cmath>
+#include <string>
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkRenderWindow.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "io/atomic_file.h"
+
+namespace flexnav {
+
+long writeWindowPng(vtkRenderWindow* window, const double background[3], const char* png_path) {
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* image = grab->GetOutput();
+  auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  long lit = 0;
+  for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
+    for (int c = 0; c < 3 && c < pixels->GetNumberOfComponents(); ++c)
+      if (std::abs(pixels->GetComponent(i, c) / 255.0 - background[c]) > 0.02) {
+        ++lit;
+        break;
+      }
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->WriteToMemoryOn();
+  writer->Write();
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  writeFileAtomically(png_path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                            static_cast<size_t>(bytes->GetNumberOfTuples())));
+  return lit;
+}
+
+}  // namespace flexnav
