@@ -8,7 +8,8 @@
 
 namespace flexnav {
 
-GyroBiasEstimate estimateGyroBias(const std::vector<Eigen::Vector3d>& gyro, int still_window) {
+GyroBiasEstimate estimateGyroBias(const std::vector<Eigen::Vector3d>& gyro, int still_window,
+                                  double max_bias_radps) {
   for (size_t i = 0; i < gyro.size(); ++i)
     if (!gyro[i].allFinite())
       throw std::invalid_argument("sample " + std::to_string(i + 1) + " is not a number (NaN or infinite)");
@@ -16,7 +17,7 @@ GyroBiasEstimate estimateGyroBias(const std::vector<Eigen::Vector3d>& gyro, int 
   GyroBiasEstimate estimate;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum_sq = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < gyro.size(); ++i)
-    if (still[i]) {
+    if (still[i] && gyro[i].norm() <= max_bias_radps) {
       sum += gyro[i];
       sum_sq += gyro[i].cwiseProduct(gyro[i]);
       ++estimate.still_samples;

@@ -14,8 +14,11 @@ struct GyroBiasEstimate {
   int still_samples = 0;
 };
 
+/// Still means a quiet window (still_detector.h) whose rate is also within `max_bias_radps`
+/// (default 0.2 rad/s, twice the ICM-20948's +-5 dps tolerance): a steady turn is quiet too.
 /// Throws std::invalid_argument when there is no still period long enough (>= 2 windows) or
 /// a sample is not finite.
-GyroBiasEstimate estimateGyroBias(const std::vector<Eigen::Vector3d>& gyro_radps, int still_window = 25);
+GyroBiasEstimate estimateGyroBias(const std::vector<Eigen::Vector3d>& gyro_radps, int still_window = 25,
+                                  double max_bias_radps = 0.2);
 
 }  // namespace flexnav

@@ -16,6 +16,7 @@ namespace {
 
 constexpr const char* kRotateAdvice = "rotate the sensor through more orientations";
 constexpr int kMinimumSamples = 30;
+constexpr double kMaxSeedSpread = 0.2;  // relative norm spread of the algebraic fit
 
 std::string percent(double fraction) {
   std::ostringstream s;
@@ -155,13 +156,19 @@ TriadCalibrationReport calibrateTriad(const std::vector<Eigen::Vector3d>& raw,
                                 std::to_string(kMinimumSamples) + "): " + kRotateAdvice);
   report.samples_used = static_cast<int>(used.size());
 
-  // Seed: the algebraic fit, at the reference norm or normalised to the fit's mean radius.
+  // Seed: the algebraic fit, at the reference norm or normalised to the fit's mean radius
+  // (the fit's matrix is proportional to the norm it is scaled to).
   EllipsoidCalibration cal = fitEllipsoidAlgebraic(used, settings.model, 1.0);
   const double raw_radius = std::cbrt(1.0 / cal.matrix.determinant());
-  const double reference = settings.reference_norm > 0.0 ? settings.reference_norm : raw_radius;
-  cal = fitEllipsoidAlgebraic(used, settings.model, reference);
-  refuseWeakCoverage(applyAll(cal, used));
+  cal.reference_norm = settings.reference_norm > 0.0 ? settings.reference_norm : raw_radius;
+  cal.matrix *= cal.reference_norm;
   report.algebraic_rms_norm_error_rel = relativeNormSpread(applyAll(cal, used));
+  // Samples around one orientation fill a small volume, and a quadric through that noise is
+  // no surface: their norms scatter by tens of percent.
+  if (report.algebraic_rms_norm_error_rel > kMaxSeedSpread)
+    throw std::invalid_argument("samples do not lie on an ellipsoid surface (one orientation, or too much motion): " +
+                                std::string(kRotateAdvice));
+  refuseWeakCoverage(applyAll(cal, used));
 
   const double huber = std::max(1e-3, 3.0 * report.algebraic_rms_norm_error_rel);
   refine(cal, used, huber, report);

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # core: no VTK, no I/O.
 add_executable(flexnav_core_tests
+  core/test_calibration.cpp
   core/test_curvature_curve.cpp
   core/test_instrument.cpp
   core/test_mems_error_model.cpp
@@ -10,11 +11,13 @@ add_executable(flexnav_core_tests
   core/test_path_fit.cpp
   core/test_simulator.cpp)
 target_link_libraries(flexnav_core_tests PRIVATE flexnav_core GTest::gtest_main)
+target_include_directories(flexnav_core_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(flexnav_core_tests DISCOVERY_TIMEOUT 60)
 
 # io, and core on the project's real resources.
 add_executable(flexnav_io_tests
   io/test_atomic_file.cpp
+  io/test_calibration_data.cpp
   io/test_csv_table.cpp
   io/test_demo_scenario.cpp
   io/test_instrument_json.cpp
@@ -36,5 +39,12 @@ if (FLEXNAV_WITH_VTK)
   add_test(NAME plugin_loads_in_pvpython COMMAND xvfb-run -a -s "-screen 0 1920x1080x24"
            pvpython --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/plugin/test_plugin.py"
            "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}/resources")
-  set_tests_properties(cli_demo_renders plugin_loads_in_pvpython PROPERTIES TIMEOUT 300)
+  add_test(NAME cli_calibrate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_calibrate_test.sh"
+           "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(cli_demo_renders plugin_loads_in_pvpython cli_calibrate PROPERTIES TIMEOUT 300)
 endif ()
+
+# Benchmarks (not run by ctest): build/bin/flexnav_bench.
+find_package(benchmark REQUIRED)
+add_executable(flexnav_bench bench/bench_calibration.cpp)
+target_link_libraries(flexnav_bench PRIVATE flexnav_core benchmark::benchmark)

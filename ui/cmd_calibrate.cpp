@@ -73,7 +73,9 @@ void runTriad(const CalibrateOptions& o) {
     j["dip_deg"] = dip;
     j["dip_std_deg"] = dip_std;
   }
-#ifdef FLEXNAV_WITH_VTK
+#ifndef FLEXNAV_WITH_VTK
+  if (!o.plot.empty()) throw std::invalid_argument("--plot needs FlexNav built with VTK (FLEXNAV_WITH_VTK=ON)");
+#else
   if (!o.plot.empty()) {
     ensureDisplay();
     prepareOutputFolder(std::filesystem::path(o.plot).parent_path().empty() ? "." : std::filesystem::path(o.plot).parent_path().string());

@@ -39,8 +39,11 @@ TEST(PathFit, WidensAHairpinToTheMinimumBendRadius) {
   // out), and follows the straight legs closely elsewhere.
   EXPECT_GT(path.max_deviation_mm, 20.0);
   EXPECT_LT(path.max_deviation_mm, 45.0);
-  for (const auto& p : points)
-    if (p.x() < 200.0 && p.y() < 10.0) EXPECT_LT(distanceToPolyline(p, midline), 0.5) << p.transpose();
+  for (const auto& p : points) {
+    if (p.x() < 200.0 && p.y() < 10.0) {
+      EXPECT_LT(distanceToPolyline(p, midline), 0.5) << p.transpose();
+    }
+  }
   // Back on the return leg within about 150 mm of the turn.
   const Eigen::Vector3d end = points.back();
   EXPECT_LT(end.x(), 20.0);
