@@ -68,16 +68,6 @@ double minBendRadius(const Polyline& uniform_points, double spacing_mm, double w
 
 namespace {
 
-double distanceToPolyline(const Eigen::Vector3d& p, const Polyline& line) {
-  double best = INFINITY;
-  for (size_t i = 0; i + 1 < line.size(); ++i) {
-    const Eigen::Vector3d d = line[i + 1] - line[i];
-    const double f = std::clamp((p - line[i]).dot(d) / std::max(d.squaredNorm(), 1e-12), 0.0, 1.0);
-    best = std::min(best, (line[i] + f * d - p).norm());
-  }
-  return best;
-}
-
 // The midline point nearest to p, searched forward from the last one only, so that a tip
 // swinging wide never jumps to the other leg of a hairpin.
 size_t advanceNearest(const Polyline& m, const Eigen::Vector3d& p, size_t from, size_t window) {

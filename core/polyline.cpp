@@ -1,5 +1,6 @@
 #include "core/polyline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,6 +10,17 @@ std::vector<double> cumulativeArcLength(const Polyline& points) {
   std::vector<double> arc(points.size(), 0.0);
   for (size_t i = 1; i < points.size(); ++i) arc[i] = arc[i - 1] + (points[i] - points[i - 1]).norm();
   return arc;
+}
+
+double distanceToPolyline(const Eigen::Vector3d& point, const Polyline& line) {
+  if (line.size() == 1) return (point - line.front()).norm();
+  double best = INFINITY;
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    const Eigen::Vector3d d = line[i + 1] - line[i];
+    const double f = std::clamp((point - line[i]).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+    best = std::min(best, (line[i] + f * d - point).norm());
+  }
+  return best;
 }
 
 Polyline resampleUniform(const Polyline& points, double spacing) {

@@ -2,6 +2,7 @@ add_library(flexnav_io STATIC
   atomic_file.cpp
   calibration_json.cpp
   csv_table.cpp
+  eigen_json.cpp
   imu_csv.cpp
   instrument_json.cpp
   path_json.cpp

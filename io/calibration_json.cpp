@@ -6,32 +6,21 @@
 
 #include <Eigen/Dense>
 
+#include "io/eigen_json.h"
+
 namespace flexnav {
 
 namespace {
 
 using nlohmann::json;
 
-json vectorJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
-json matrixJson(const Eigen::Matrix3d& m) {
-  json rows = json::array();
-  for (int r = 0; r < 3; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2)});
-  return rows;
-}
-
-Eigen::Vector3d vectorFrom(const json& j, const char* what) {
-  if (!j.is_array() || j.size() != 3) throw std::invalid_argument(std::string("'") + what + "' must hold 3 numbers");
-  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
-}
-
 EllipsoidCalibration triadFrom(const json& j) {
   EllipsoidCalibration c;
   c.model = ellipsoidModelFromString(j.at("model").get<std::string>());
-  c.offset = vectorFrom(j.at("offset"), "offset");
+  c.offset = vectorFromJson(j.at("offset"), "offset");
   const json& m = j.at("matrix");
   if (!m.is_array() || m.size() != 3) throw std::invalid_argument("'matrix' must be 3 rows of 3");
-  for (int r = 0; r < 3; ++r) c.matrix.row(r) = vectorFrom(m[r], "matrix").transpose();
+  for (int r = 0; r < 3; ++r) c.matrix.row(r) = vectorFromJson(m[r], "matrix").transpose();
   c.reference_norm = j.at("reference_norm").get<double>();
   if (!c.offset.allFinite() || !c.matrix.allFinite() || std::abs(c.matrix.determinant()) < 1e-300)
     throw std::invalid_argument("offset or matrix is not usable (non-finite or singular)");
@@ -100,7 +89,7 @@ std::map<int, SensorCalibration> readChainCalibration(const std::string& path) {
       SensorCalibration c;
       c.accel = triadFrom(s.at("accel"));
       c.mag = triadFrom(s.at("mag"));
-      c.gyro_bias_radps = vectorFrom(s.at("gyro").at("bias"), "bias");
+      c.gyro_bias_radps = vectorFromJson(s.at("gyro").at("bias"), "bias");
       chain[s.at("id").get<int>()] = c;
     }
     if (chain.empty()) throw std::invalid_argument("no sensors");

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/eigen_json.h"
+
 namespace flexnav {
 
 namespace {
@@ -16,11 +18,6 @@ Eigen::Quaterniond quaternionFrom(const json& wxyz, const std::string& what) {
   if (!wxyz.is_array() || wxyz.size() != 4) throw std::invalid_argument(what + " must be [w, x, y, z]");
   return Eigen::Quaterniond(wxyz[0].get<double>(), wxyz[1].get<double>(), wxyz[2].get<double>(),
                             wxyz[3].get<double>());
-}
-
-Eigen::Vector3d vectorFrom(const json& xyz, const std::string& what) {
-  if (!xyz.is_array() || xyz.size() != 3) throw std::invalid_argument(what + " must be [x, y, z]");
-  return {xyz[0].get<double>(), xyz[1].get<double>(), xyz[2].get<double>()};
 }
 
 json quaternionJson(const Eigen::Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
@@ -46,7 +43,7 @@ InstrumentConfig fromJson(const json& j) {
   }
   if (j.contains("base")) {
     const json& base = j.at("base");
-    if (base.contains("position_mm")) config.base.position_mm = vectorFrom(base.at("position_mm"), "base position_mm");
+    if (base.contains("position_mm")) config.base.position_mm = vectorFromJson(base.at("position_mm"), "base position_mm");
     if (base.contains("orientation_wxyz"))
       config.base.orientation = quaternionFrom(base.at("orientation_wxyz"), "base orientation_wxyz");
   }

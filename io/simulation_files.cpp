@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
+#include "io/eigen_json.h"
 #include "io/instrument_json.h"
 #include "io/text_format.h"
 
@@ -63,14 +64,6 @@ void writeBase(const std::string& path, const SimulationResult& r) {
   }
   file.commit();
 }
-
-nlohmann::json matrixJson(const Eigen::Matrix3d& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < 3; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2)});
-  return rows;
-}
-
-nlohmann::json vectorJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 void writeSensorTruth(const std::string& path, const SimulationResult& r,
                       const SimulationSettings& settings) {

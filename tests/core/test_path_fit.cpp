@@ -17,15 +17,6 @@ Polyline hairpin() {
   return p;
 }
 
-double distanceToPolyline(const Eigen::Vector3d& q, const Polyline& line) {
-  double best = INFINITY;
-  for (size_t i = 0; i + 1 < line.size(); ++i) {
-    const Eigen::Vector3d d = line[i + 1] - line[i];
-    const double f = std::clamp((q - line[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (line[i] + f * d - q).norm());
-  }
-  return best;
-}
 }  // namespace
 
 TEST(PathFit, WidensAHairpinToTheMinimumBendRadius) {

@@ -126,11 +126,7 @@ TEST(Simulator, FollowTheLeaderKeepsEverySensorOnThePath) {
       d = ((p - entry) - (p - entry).dot(entry_tangent) * entry_tangent).norm();  // outside, on the line
     } else {
       ++inside;
-      for (size_t i = 0; i + 1 < path.size(); ++i) {
-        const Eigen::Vector3d seg = path[i + 1] - path[i];
-        const double f = std::clamp((p - path[i]).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
-        d = std::min(d, (path[i] + f * seg - p).norm());
-      }
+      d = distanceToPolyline(p, path);
     }
     worst = std::max(worst, d);
   }

@@ -6,23 +6,8 @@ flexnav="$1"
 source_dir="$2"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
+source "$(dirname "$0")/check_lib.sh"
 py=/usr/bin/python3
-check() {
-  local name="$1"; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
-expect_error() {  # expect_error NAME EXPECTED_TEXT ARGS...
-  local name="$1" text="$2"; shift 2
-  "$flexnav" "$@" > "$work/out.txt" 2> "$work/err.txt"
-  local rc=$? lines
-  lines=$(wc -l < "$work/err.txt")
-  if [ $rc -ne 0 ] && [ "$lines" -eq 1 ] && grep -q -- "$text" "$work/err.txt" && [ ! -e "$work/never.json" ]; then
-    echo "ok   $name: $(cat "$work/err.txt")"
-  else
-    echo "FAIL $name (rc=$rc, $lines stderr lines):"; cat "$work/err.txt"; failures=$((failures + 1))
-  fi
-}
 json_ok() {  # json_ok FILE PYTHON_EXPRESSION_ON_j
   $py -c "import json,sys; j=json.load(open('$1')); sys.exit(0 if ($2) else 1)"
 }
@@ -77,6 +62,6 @@ expect_error "unknown model" "model" calibrate --input "$ck" --model magic --out
 expect_error "missing input" "input" calibrate --input "$work/none.csv" --out "$work/never.json"
 expect_error "gyro and chain together" "cannot be combined" calibrate --gyro --chain --input "$ck" --out "$work/never.json"
 expect_error "gyro never still" "no still period" calibrate --gyro --input "$work/one_plane.csv" --columns ax,ay,az --out "$work/never.json"
+check "bad inputs wrote nothing" test ! -e "$work/never.json"
 
-[ $failures -eq 0 ] && echo "all calibrate checks passed" || echo "$failures calibrate check(s) failed"
-exit $((failures > 0))
+finish calibrate

@@ -5,11 +5,7 @@ set -uo pipefail
 flexnav="$1"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-check() {
-  local name="$1"; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
+source "$(dirname "$0")/check_lib.sh"
 png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{print $1*16777216+$2*65536+$3*256+$4 "x" $5*16777216+$6*65536+$7*256+$8}'; }
 
 env -u DISPLAY "$flexnav" demo --seconds 20 --frames 2 --width 640 --height 480 --out "$work/demo" > "$work/log.txt" 2>&1
@@ -24,5 +20,4 @@ for f in frame_000 frame_001; do
 done
 check "the instrument moved between frames" test "$(md5sum < "$work/demo/frame_000.png")" != "$(md5sum < "$work/demo/frame_001.png")"
 check "the simulation is there too" test -s "$work/demo/sim/imu.csv"
-[ $failures -eq 0 ] && echo "all demo checks passed" || echo "$failures demo check(s) failed"
-exit $((failures > 0))
+finish demo

@@ -6,23 +6,7 @@ flexnav="$1"
 source_dir="$2"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
-expect_error() {  # expect_error NAME EXPECTED_TEXT ARGS...
-  local name="$1" text="$2"; shift 2
-  "$flexnav" "$@" > "$work/out.txt" 2> "$work/err.txt"
-  local rc=$?
-  local lines
-  lines=$(wc -l < "$work/err.txt")
-  if [ $rc -ne 0 ] && [ "$lines" -eq 1 ] && grep -q -- "$text" "$work/err.txt"; then
-    echo "ok   $name: $(cat "$work/err.txt")"
-  else
-    echo "FAIL $name (rc=$rc, $lines stderr lines):"; cat "$work/err.txt"; failures=$((failures + 1))
-  fi
-}
+source "$(dirname "$0")/check_lib.sh"
 
 check "--help" "$flexnav" --help > /dev/null
 check "simulate --help" "$flexnav" simulate --help > /dev/null
@@ -57,5 +41,4 @@ expect_error "unwritable output folder" "cannot write" simulate --seconds 10 --r
 expect_error "not a mesh" "cannot read mesh" mesh-info "$work/bad.stl"
 check "bad runs wrote nothing" test ! -e "$work/bad1" -a ! -e "$work/bad2" -a ! -e "$work/bad4"
 
-[ $failures -eq 0 ] && echo "all CLI checks passed" || echo "$failures CLI check(s) failed"
-exit $((failures > 0))
+finish CLI
