@@ -7,12 +7,14 @@ add_library(flexnav_core STATIC
   ellipsoid_model.cpp
   gyro_bias.cpp
   follow_the_leader.cpp
+  frame_graph.cpp
   imu_kinematics.cpp
   instrument.cpp
   mems_error_model.cpp
   motion_profile.cpp
   path_smoothing.cpp
   polyline.cpp
+  registration.cpp
   scenarios.cpp
   still_detector.cpp
   triad_calibration.cpp)

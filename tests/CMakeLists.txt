@@ -9,6 +9,7 @@ add_executable(flexnav_core_tests
   core/test_mems_error_model.cpp
   core/test_motion_profile.cpp
   core/test_path_fit.cpp
+  core/test_registration.cpp
   core/test_simulator.cpp)
 target_link_libraries(flexnav_core_tests PRIVATE flexnav_core GTest::gtest_main)
 target_include_directories(flexnav_core_tests PRIVATE "${PROJECT_SOURCE_DIR}")
