@@ -3,6 +3,7 @@ add_library(flexnav_io STATIC
   calibration_json.cpp
   csv_table.cpp
   eigen_json.cpp
+  fiducials.cpp
   imu_csv.cpp
   instrument_json.cpp
   path_json.cpp

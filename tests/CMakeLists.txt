@@ -21,6 +21,7 @@ add_executable(flexnav_io_tests
   io/test_calibration_data.cpp
   io/test_csv_table.cpp
   io/test_demo_scenario.cpp
+  io/test_fiducials.cpp
   io/test_instrument_json.cpp
   io/test_path_and_mesh.cpp
   io/test_simulation_files.cpp)
@@ -32,6 +33,8 @@ gtest_discover_tests(flexnav_io_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_simulate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_simulate_test.sh"
          "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
 
+add_test(NAME cli_register COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_register_test.sh" "$<TARGET_FILE:flexnav>")
+
 if (FLEXNAV_WITH_VTK)
   # Rendering and the plugin need an X server: the demo starts its own xvfb-run when there is
   # no display (the test checks that), the plugin test runs under one.
@@ -40,6 +43,9 @@ if (FLEXNAV_WITH_VTK)
   add_test(NAME plugin_loads_in_pvpython COMMAND xvfb-run -a -s "-screen 0 1920x1080x24"
            pvpython --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/plugin/test_plugin.py"
            "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}/resources")
+  add_executable(flexnav_vtk_tests plugin/test_vtk_landmark.cpp)
+  target_link_libraries(flexnav_vtk_tests PRIVATE flexnav_core VTK::CommonTransforms VTK::CommonCore GTest::gtest_main)
+  gtest_discover_tests(flexnav_vtk_tests DISCOVERY_TIMEOUT 60)
   add_test(NAME cli_calibrate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_calibrate_test.sh"
            "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
   set_tests_properties(cli_demo_renders plugin_loads_in_pvpython cli_calibrate PROPERTIES TIMEOUT 300)

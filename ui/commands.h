@@ -6,6 +6,7 @@ namespace flexnav {
 
 void addSimulateCommand(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);
+void addRegisterCommand(CLI::App& app);
 void addMeshInfoCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);  // only where FlexNav is built with VTK
 

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "flexnav 0.1.0");
   flexnav::addSimulateCommand(app);
   flexnav::addCalibrateCommand(app);
+  flexnav::addRegisterCommand(app);
   flexnav::addMeshInfoCommand(app);
 #ifdef FLEXNAV_WITH_VTK
   flexnav::rememberArguments(argc, argv);  // the demo may re-run itself under xvfb-run
