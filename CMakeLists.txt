@@ -34,6 +34,7 @@ find_package(Ceres REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 
 set(FLEXNAV_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
 

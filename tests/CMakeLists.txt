@@ -21,11 +21,12 @@ add_executable(flexnav_io_tests
   io/test_calibration_data.cpp
   io/test_csv_table.cpp
   io/test_demo_scenario.cpp
+  io/test_digitizer.cpp
   io/test_fiducials.cpp
   io/test_instrument_json.cpp
   io/test_path_and_mesh.cpp
   io/test_simulation_files.cpp)
-target_link_libraries(flexnav_io_tests PRIVATE flexnav_io flexnav_core nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(flexnav_io_tests PRIVATE flexnav_io flexnav_core nlohmann_json::nlohmann_json GTest::gtest_main util pthread)
 target_compile_definitions(flexnav_io_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(flexnav_io_tests DISCOVERY_TIMEOUT 60)
 
@@ -34,6 +35,8 @@ add_test(NAME cli_simulate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_simu
          "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
 
 add_test(NAME cli_register COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_register_test.sh" "$<TARGET_FILE:flexnav>")
+add_test(NAME cli_stereo COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_stereo_test.sh" "$<TARGET_FILE:flexnav>")
+set_tests_properties(cli_stereo PROPERTIES TIMEOUT 300)
 
 if (FLEXNAV_WITH_VTK)
   # Rendering and the plugin need an X server: the demo starts its own xvfb-run when there is
@@ -55,3 +58,7 @@ endif ()
 find_package(benchmark REQUIRED)
 add_executable(flexnav_bench bench/bench_calibration.cpp)
 target_link_libraries(flexnav_bench PRIVATE flexnav_core benchmark::benchmark)
+
+add_executable(flexnav_vision_tests io/test_stereo.cpp)
+target_link_libraries(flexnav_vision_tests PRIVATE flexnav_vision GTest::gtest_main)
+gtest_discover_tests(flexnav_vision_tests DISCOVERY_TIMEOUT 60)

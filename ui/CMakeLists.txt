@@ -2,8 +2,10 @@ set(flexnav_sources
   main.cpp
   calibration_report.cpp
   cmd_calibrate.cpp
+  cmd_digitize.cpp
   cmd_mesh_info.cpp
   cmd_register.cpp
+  cmd_stereo.cpp
   cmd_simulate.cpp
   resource_paths.cpp
   simulation_setup.cpp)
@@ -15,7 +17,7 @@ endif ()
 
 add_executable(flexnav ${flexnav_sources})
 target_compile_definitions(flexnav PRIVATE "FLEXNAV_RESOURCE_DIR=\"${FLEXNAV_RESOURCE_DIR}\"")
-target_link_libraries(flexnav PRIVATE flexnav_io flexnav_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(flexnav PRIVATE flexnav_vision flexnav_io flexnav_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 if (FLEXNAV_WITH_VTK)
   target_compile_definitions(flexnav PRIVATE FLEXNAV_WITH_VTK)
   target_link_libraries(flexnav PRIVATE FlexNav::VTK X11::X11

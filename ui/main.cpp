@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   flexnav::addSimulateCommand(app);
   flexnav::addCalibrateCommand(app);
   flexnav::addRegisterCommand(app);
+  flexnav::addDigitizeCommand(app);
+  flexnav::addStereoCommands(app);
   flexnav::addMeshInfoCommand(app);
 #ifdef FLEXNAV_WITH_VTK
   flexnav::rememberArguments(argc, argv);  // the demo may re-run itself under xvfb-run
