@@ -10,6 +10,7 @@ add_library(flexnav_io STATIC
   line_source.cpp
   path_json.cpp
   text_format.cpp
+  transform_json.cpp
   simulation_files.cpp
   triangle_mesh.cpp)
 target_link_libraries(flexnav_io PUBLIC flexnav_core nlohmann_json::nlohmann_json PRIVATE assimp::assimp)

@@ -3,6 +3,7 @@ set(flexnav_sources
   calibration_report.cpp
   cmd_calibrate.cpp
   cmd_digitize.cpp
+  cmd_frames.cpp
   cmd_mesh_info.cpp
   cmd_register.cpp
   cmd_stereo.cpp

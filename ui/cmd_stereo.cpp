@@ -49,8 +49,10 @@ cv::Size parseBoard(const std::string& text) {
 }
 
 void runStereoCalibrate(const std::string& left_glob, const std::string& right_glob, const std::string& board,
-                        double square_mm, const std::string& out) {
-  const cv::Size inner = parseBoard(board);
+                        double square_mm, bool charuco, double marker_mm, const std::string& out) {
+  ChessboardSpec spec{parseBoard(board), square_mm};
+  spec.charuco = charuco;
+  spec.marker_mm = marker_mm;
   const std::vector<std::string> left = expandGlob(left_glob), right = expandGlob(right_glob);
   if (left.size() != right.size())
     throw std::invalid_argument(formatted("%zu left and %zu right images: they must pair up", left.size(), right.size()));
@@ -59,7 +61,7 @@ void runStereoCalibrate(const std::string& left_glob, const std::string& right_g
     l.push_back(readImage(left[i]));
     r.push_back(readImage(right[i]));
   }
-  const StereoRig rig = calibrateStereo(l, r, {inner, square_mm});
+  const StereoRig rig = calibrateStereo(l, r, spec);
   writeStereoRig(out, rig);
   std::cout << formatted("stereo calibration: %.3f px rms over %d of %zu pairs, baseline %.2f mm\n", rig.rms_px,
                          rig.pairs_used, left.size(), cv::norm(rig.T));
@@ -112,6 +114,11 @@ void runSimulateStereo(const std::string& scene, int pairs, std::uint64_t seed, 
     std::cout << "wrote " << pairs << " chessboard pairs (9x6 inner corners, 30 mm squares) to " << out << "\n";
     return;
   }
+  if (scene == "charuco") {
+    for (int i = 0; i < pairs; ++i) writePair(dir, formatted("%02d", i), renderCharuco(rig, {7, 5}, 35.0, boardPose(rng), 2.0, seed + i));
+    std::cout << "wrote " << pairs << " ChArUco pairs (7x5 inner corners, 35 mm squares, DICT_4X4_50) to " << out << "\n";
+    return;
+  }
   std::vector<SyntheticMarker> markers;
   std::vector<Eigen::Vector3d> centres;
   for (int k = 0; k < 6; ++k) {
@@ -141,13 +148,19 @@ void runSimulateStereo(const std::string& scene, int pairs, std::uint64_t seed, 
 void addStereoCommands(CLI::App& app) {
   auto s = std::make_shared<std::map<std::string, std::string>>();
   auto square = std::make_shared<double>(0.0);
-  CLI::App* cal = app.add_subcommand("stereo-calibrate", "Calibrate a stereo camera from chessboard image pairs (OpenCV)");
+  auto marker = std::make_shared<double>(0.0);
+  auto charuco = std::make_shared<bool>(false);
+  CLI::App* cal = app.add_subcommand("stereo-calibrate", "Calibrate a stereo camera from chessboard or ChArUco image pairs (OpenCV)");
   cal->add_option("--left", (*s)["left"], "left images, a glob (quote it), e.g. 'cal/left_*.png'")->required();
   cal->add_option("--right", (*s)["right"], "right images, a glob; sorted names pair up")->required();
   cal->add_option("--board", (*s)["board"], "inner corners COLUMNSxROWS, e.g. 9x6")->required();
   cal->add_option("--square-mm", *square, "chessboard square size (mm)")->required()->check(CLI::PositiveNumber);
+  cal->add_flag("--charuco", *charuco, "a ChArUco board (DICT_4X4_50) instead of a plain chessboard");
+  cal->add_option("--marker-mm", *marker, "ChArUco marker side (default 0.7 of the square)")->check(CLI::PositiveNumber);
   cal->add_option("--out", (*s)["out"], "stereo.json to write")->required();
-  cal->callback([s, square] { runStereoCalibrate((*s)["left"], (*s)["right"], (*s)["board"], *square, (*s)["out"]); });
+  cal->callback([s, square, charuco, marker] {
+    runStereoCalibrate((*s)["left"], (*s)["right"], (*s)["board"], *square, *charuco, *marker, (*s)["out"]);
+  });
 
   auto t = std::make_shared<std::map<std::string, std::string>>();
   CLI::App* tri = app.add_subcommand("triangulate", "Fiducial markers in a stereo pair as labelled 3D points (mm, left camera frame)");
@@ -163,9 +176,10 @@ void addStereoCommands(CLI::App& app) {
   auto pairs = std::make_shared<int>(8);
   auto seed = std::make_shared<std::uint64_t>(1);
   (*v)["scene"] = "aruco";
-  CLI::App* sim = app.add_subcommand("simulate-stereo", "A virtual stereo camera: chessboard pairs to calibrate with, or a pair\n"
+  CLI::App* sim = app.add_subcommand("simulate-stereo", "A virtual stereo camera: chessboard or ChArUco pairs to calibrate with, or a pair\n"
                                      "of ArUco or bright markers with their true positions (truth.csv)");
-  sim->add_option("--scene", (*v)["scene"], "chessboard, aruco or blobs")->check(CLI::IsMember({"chessboard", "aruco", "blobs"}))->capture_default_str();
+  sim->add_option("--scene", (*v)["scene"], "chessboard, charuco, aruco or blobs")
+      ->check(CLI::IsMember({"chessboard", "charuco", "aruco", "blobs"}))->capture_default_str();
   sim->add_option("--pairs", *pairs, "chessboard pairs")->check(CLI::Range(3, 100))->capture_default_str();
   sim->add_option("--seed", *seed, "random seed")->capture_default_str();
   sim->add_option("--out", (*v)["out"], "output folder")->required();

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   flexnav::addCalibrateCommand(app);
   flexnav::addRegisterCommand(app);
   flexnav::addDigitizeCommand(app);
+  flexnav::addFramesCommand(app);
   flexnav::addStereoCommands(app);
   flexnav::addMeshInfoCommand(app);
 #ifdef FLEXNAV_WITH_VTK

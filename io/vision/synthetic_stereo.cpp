@@ -3,6 +3,7 @@
 #include <random>
 
 #include <opencv2/aruco.hpp>
+#include <opencv2/aruco/charuco.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace flexnav {
@@ -93,6 +94,24 @@ RenderedPair renderChessboard(const StereoRig& rig, cv::Size inner, double squar
   // Inner corner (0, 0) is at texture square corner (2, 2).
   const auto at = [&](double c, double r) { return board_to_left * Eigen::Vector3d((c - 2) * square_mm, (r - 2) * square_mm, 0); };
   return renderQuads(rig, {{texture, {at(0, 0), at(cols, 0), at(cols, rows), at(0, rows)}}}, noise_grey, seed);
+}
+
+RenderedPair renderCharuco(const StereoRig& rig, cv::Size inner, double square_mm,
+                           const Eigen::Isometry3d& board_to_left, double noise_grey, std::uint64_t seed) {
+  constexpr int kSquarePx = 80, kMarginPx = 80;
+  const int cols = inner.width + 1, rows = inner.height + 1;
+  const cv::Ptr<cv::aruco::CharucoBoard> board = cv::aruco::CharucoBoard::create(
+      cols, rows, 1.0f, 0.7f, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50));
+  cv::Mat drawn;
+  board->draw({cols * kSquarePx + 2 * kMarginPx, rows * kSquarePx + 2 * kMarginPx}, drawn, kMarginPx, 1);
+  cv::Mat texture = drawn.clone();
+  texture.setTo(20, drawn < 128);
+  texture.setTo(235, drawn >= 128);
+  // OpenCV's board frame: square (0, 0) at the origin; the drawing adds the margin.
+  const double margin = static_cast<double>(kMarginPx) / kSquarePx;
+  const auto at = [&](double c, double r) { return board_to_left * Eigen::Vector3d((c - margin) * square_mm, (r - margin) * square_mm, 0); };
+  const double w = cols + 2 * margin, h = rows + 2 * margin;
+  return renderQuads(rig, {{texture, {at(0, 0), at(w, 0), at(w, h), at(0, h)}}}, noise_grey, seed);
 }
 
 std::vector<Eigen::Vector3d> markerCorners(const SyntheticMarker& m) {

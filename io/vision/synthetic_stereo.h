@@ -25,6 +25,11 @@ struct RenderedPair {
 RenderedPair renderChessboard(const StereoRig& rig, cv::Size inner, double square_mm,
                               const Eigen::Isometry3d& board_to_left, double noise_grey, std::uint64_t seed);
 
+/// A ChArUco board (`inner` corners + 1 squares each way, DICT_4X4_50, markers 0.7 of a
+/// square), its chessboard corner 0 at `board_to_left` as OpenCV numbers them.
+RenderedPair renderCharuco(const StereoRig& rig, cv::Size inner, double square_mm,
+                           const Eigen::Isometry3d& board_to_left, double noise_grey, std::uint64_t seed);
+
 struct SyntheticMarker {
   int id = 0;                      // ArUco DICT_4X4_50 id
   Eigen::Isometry3d pose;          // marker centre and orientation in the left camera frame (z toward the camera's back)

@@ -128,3 +128,24 @@ TEST(StereoTriangulation, BrightMarkersMatchedByTheEpipolarConstraint) {
   const auto found = triangulateMarkers(observations, rig);
   for (size_t k = 0; k < found.size(); ++k) EXPECT_LT((found[k].position_mm - centres[k]).norm(), 1.5) << k;
 }
+
+TEST(StereoCalibration, SyntheticCharucoBoards) {
+  const StereoRig truth = syntheticRig();
+  std::vector<cv::Mat> left, right;
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> tilt(-0.4, 0.4), shift(-100, 100), depth(750, 1050);
+  for (int i = 0; i < 6; ++i) {
+    const RenderedPair pair = renderCharuco(truth, {7, 5}, 35.0,
+                                            pose(tilt(rng), tilt(rng), 0.2 * tilt(rng), {shift(rng) - 120, 0.6 * shift(rng) - 90, depth(rng)}),
+                                            2.0, 30 + i);
+    left.push_back(pair.left);
+    right.push_back(pair.right);
+  }
+  ChessboardSpec board{{7, 5}, 35.0};
+  board.charuco = true;
+  const StereoRig rig = calibrateStereo(left, right, board);
+  EXPECT_GE(rig.pairs_used, 5);
+  EXPECT_LE(rig.rms_px, 0.5);
+  EXPECT_NEAR(cv::norm(rig.T), 120.0, 0.6);
+  EXPECT_NEAR(rig.K_left.at<double>(0, 0), 1400.0, 0.005 * 1400.0);
+}

@@ -39,6 +39,14 @@ check "residuals by label" json_ok "$work/T.json" "sorted(j['residuals_mm']) == 
 "$flexnav" register --fixed "$work/tracker.mrk.json" --moving "$work/instrument.csv" --mode affine --out "$work/A.json" > /dev/null
 check "affine mode (paper eq. 13)" json_ok "$work/A.json" "j['mode'] == 'affine' and j['fre_rms_mm'] < 1e-9"
 
+# Compose: the model sits 50 mm along x in the tracker frame, so InstrumentToModel is
+# InstrumentToTracker moved back by 50 mm.
+printf '{"matrix": [[1,0,0,50],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}' > "$work/M.json"
+"$flexnav" frames --set InstrumentToTracker="$work/T.json" --set ModelToTracker="$work/M.json" --get InstrumentToModel --out "$work/IM.json" > /dev/null
+check "frames composes InstrumentToModel" json_ok "$work/IM.json" "abs(j['matrix'][0][3] - 50) < 1e-9 and abs(j['matrix'][1][3] - 200) < 1e-9"
+expect_error "frames: bad name" "FromToTo" frames --set badname="$work/M.json" --get InstrumentToModel --out "$work/never.json"
+expect_error "frames: not connected" "no chain of transforms" frames --set ModelToTracker="$work/M.json" --get InstrumentToModel --out "$work/never.json"
+
 # Refusals.
 printf 'label,x,y,z\nF1,0,0,0\nF2,1,0,0\n' > "$work/two.csv"
 printf 'label,x,y,z\nF1,0,0,0\nF2,10,10,10\nF3,20,20,20\nF4,30,30,30\n' > "$work/line.csv"

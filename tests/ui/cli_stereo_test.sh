@@ -19,6 +19,12 @@ check "stereo.json has the contract's fields" json_ok "$work/stereo.json" \
 check "rms <= 0.5 px, baseline 120 mm" json_ok "$work/stereo.json" \
   "j['rms_px'] <= 0.5 and abs(abs(j['T'][0][0]) - 120) < 1 and j['pairs_used'] == 6"
 
+"$flexnav" simulate-stereo --scene charuco --pairs 5 --out "$work/charuco" > /dev/null
+"$flexnav" stereo-calibrate --left "$work/charuco/left_*.png" --right "$work/charuco/right_*.png" --board 7x5 --square-mm 35 \
+  --charuco --out "$work/stereo_charuco.json" > /dev/null
+check "ChArUco calibration: rms <= 0.5 px, baseline 120 mm" json_ok "$work/stereo_charuco.json" \
+  "j['rms_px'] <= 0.5 and abs(abs(j['T'][0][0]) - 120) < 1 and j['pairs_used'] == 5"
+
 for kind in aruco blobs; do
   "$flexnav" simulate-stereo --scene $kind --out "$work/$kind" > /dev/null
   "$flexnav" triangulate --stereo "$work/stereo.json" --left "$work/$kind/left_00.png" --right "$work/$kind/right_00.png" \

@@ -1,0 +1,14 @@
+#pragma once
+// Transform files: {"matrix": [[4 rows of 4]], ...} as `flexnav register` writes them (row-major,
+// moving to fixed).
+#include <string>
+
+#include <Eigen/Core>
+
+namespace flexnav {
+
+/// Throws std::runtime_error "FILE: reason".
+Eigen::Matrix4d readTransformJson(const std::string& path);
+void writeTransformJson(const std::string& path, const std::string& name, const Eigen::Matrix4d& t);
+
+}  // namespace flexnav
