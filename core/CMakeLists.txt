@@ -1,5 +1,6 @@
 add_library(flexnav_core STATIC
   calibration_tumble.cpp
+  ahrs.cpp
   chain_calibration.cpp
   chain_simulator.cpp
   cradle_bending.cpp
@@ -12,6 +13,8 @@ add_library(flexnav_core STATIC
   instrument.cpp
   mems_error_model.cpp
   motion_profile.cpp
+  orientation_error.cpp
+  orientation_paper.cpp
   path_smoothing.cpp
   polyline.cpp
   registration.cpp

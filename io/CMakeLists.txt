@@ -8,6 +8,7 @@ add_library(flexnav_io STATIC
   imu_csv.cpp
   instrument_json.cpp
   line_source.cpp
+  orientation_csv.cpp
   path_json.cpp
   text_format.cpp
   transform_json.cpp

@@ -8,6 +8,7 @@ add_executable(flexnav_core_tests
   core/test_instrument.cpp
   core/test_mems_error_model.cpp
   core/test_motion_profile.cpp
+  core/test_orientation.cpp
   core/test_path_fit.cpp
   core/test_registration.cpp
   core/test_simulator.cpp)
@@ -18,6 +19,7 @@ gtest_discover_tests(flexnav_core_tests DISCOVERY_TIMEOUT 60)
 # io, and core on the project's real resources.
 add_executable(flexnav_io_tests
   io/test_atomic_file.cpp
+  io/test_broad_orientation.cpp
   io/test_calibration_data.cpp
   io/test_csv_table.cpp
   io/test_demo_scenario.cpp
@@ -34,6 +36,7 @@ gtest_discover_tests(flexnav_io_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_simulate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_simulate_test.sh"
          "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
 
+add_test(NAME cli_orient COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_orient_test.sh" "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
 add_test(NAME cli_register COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_register_test.sh" "$<TARGET_FILE:flexnav>")
 add_test(NAME cli_stereo COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_stereo_test.sh" "$<TARGET_FILE:flexnav>")
 set_tests_properties(cli_stereo PROPERTIES TIMEOUT 300)
@@ -59,6 +62,9 @@ endif ()
 find_package(benchmark REQUIRED)
 add_executable(flexnav_bench bench/bench_calibration.cpp)
 target_link_libraries(flexnav_bench PRIVATE flexnav_core benchmark::benchmark)
+add_executable(flexnav_bench_orientation bench/bench_orientation.cpp)
+target_link_libraries(flexnav_bench_orientation PRIVATE flexnav_io flexnav_core benchmark::benchmark)
+target_compile_definitions(flexnav_bench_orientation PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 add_executable(flexnav_vision_tests io/test_stereo.cpp)
 target_link_libraries(flexnav_vision_tests PRIVATE flexnav_vision GTest::gtest_main)

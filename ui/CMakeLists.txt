@@ -5,6 +5,7 @@ set(flexnav_sources
   cmd_digitize.cpp
   cmd_frames.cpp
   cmd_mesh_info.cpp
+  cmd_orient.cpp
   cmd_register.cpp
   cmd_stereo.cpp
   cmd_simulate.cpp

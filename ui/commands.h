@@ -9,6 +9,7 @@ void addCalibrateCommand(CLI::App& app);
 void addRegisterCommand(CLI::App& app);
 void addDigitizeCommand(CLI::App& app);
 void addFramesCommand(CLI::App& app);
+void addOrientCommands(CLI::App& app);  // orient, eval-orientation
 void addStereoCommands(CLI::App& app);  // stereo-calibrate, triangulate, simulate-stereo
 void addMeshInfoCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);  // only where FlexNav is built with VTK

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   flexnav::addRegisterCommand(app);
   flexnav::addDigitizeCommand(app);
   flexnav::addFramesCommand(app);
+  flexnav::addOrientCommands(app);
   flexnav::addStereoCommands(app);
   flexnav::addMeshInfoCommand(app);
 #ifdef FLEXNAV_WITH_VTK

@@ -1,0 +1,49 @@
+// Orientation on real IMU data with optical ground truth: excerpts of two BROAD trials.
+#include <gtest/gtest.h>
+
+#include "core/ahrs.h"
+#include "core/orientation_error.h"
+#include "core/orientation_paper.h"
+#include "io/orientation_csv.h"
+
+using namespace flexnav;
+
+namespace {
+const std::string kBroad = std::string(FLEXNAV_SOURCE_DIR) + "/tests/data/broad/";
+
+struct Scores {
+  OrientationErrorRms ahrs, paper;
+};
+
+Scores score(const std::string& trial) {
+  const CsvTable table = CsvTable::read(kBroad + trial + ".csv");
+  const std::vector<ImuSample> samples = readNineAxis(table);
+  const OrientationReference ref = readOrientationReference(table);
+  Ahrs ahrs;
+  std::vector<Eigen::Quaterniond> estimate;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    ahrs.update(samples[i].gyro_radps, samples[i].accel_mps2, samples[i].mag_uT,
+                i == 0 ? samples[1].t_s - samples[0].t_s : samples[i].t_s - samples[i - 1].t_s);
+    estimate.push_back(ahrs.orientation());
+  }
+  int still = 0;
+  while (samples[still].t_s - samples[0].t_s < 1.0) ++still;
+  return {orientationErrorRms(estimate, ref.orientation, ref.counts),
+          orientationErrorRms(paperOrientation(samples, still), ref.orientation, ref.counts)};
+}
+}  // namespace
+
+TEST(BroadOrientation, UndisturbedSlowRotation) {
+  const Scores s = score("01_undisturbed_slow_rotation_A");
+  EXPECT_GT(s.ahrs.samples, 5000);
+  EXPECT_LT(s.ahrs.total_deg, 3.0);       // measured 2.49 on this excerpt
+  EXPECT_LT(s.ahrs.inclination_deg, 1.0);
+  EXPECT_GT(s.paper.total_deg, 10.0);     // gyro integration alone drifts
+}
+
+TEST(BroadOrientation, HeadingSurvivesAStationaryMagnet) {
+  const Scores s = score("28_disturbed_stationary_magnet_A");
+  EXPECT_LT(s.ahrs.total_deg, 2.5);       // measured 1.69 on this excerpt
+  EXPECT_LT(s.ahrs.heading_deg, 2.0);
+  EXPECT_GT(s.paper.total_deg, 5.0);
+}

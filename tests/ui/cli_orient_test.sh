@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# flexnav orient and eval-orientation as a user runs them, on the BROAD excerpts, with bad inputs.
+set -uo pipefail
+flexnav="$1"
+source_dir="$2"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/check_lib.sh"
+trial="$source_dir/tests/data/broad/01_undisturbed_slow_rotation_A.csv"
+
+check "orient --help" "$flexnav" orient --help > /dev/null
+"$flexnav" orient --input "$trial" --method ahrs --out "$work/q.csv" > /dev/null
+check "orient exits 0" test $? -eq 0
+check "one row per input row" test "$(tail -n +2 "$work/q.csv" | wc -l)" -eq "$(grep -v '^#' "$trial" | tail -n +2 | wc -l)"
+check "header t,qw,qx,qy,qz" test "$(head -1 "$work/q.csv")" = "t,qw,qx,qy,qz"
+"$flexnav" eval-orientation --estimate "$work/q.csv" --reference "$trial" > "$work/eval.txt"
+check "eval-orientation prints the three errors" grep -q "01_undisturbed_slow_rotation_A" "$work/eval.txt"
+"$flexnav" eval-orientation --batch "$source_dir/tests/data/broad" --method paper > "$work/batch.txt"
+check "batch mode prints a mean" grep -q "mean over 2 trials" "$work/batch.txt"
+
+printf 't,gyr_x,gyr_y\n0,1,2\n' > "$work/columns.csv"
+printf 't,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z\n0,0,0,0,0,0,9.8,20,0,-40\n0,0,0,0,0,0,9.8,20,0,-40\n' > "$work/time.csv"
+expect_error "missing columns" "missing column(s) gyr_z" orient --input "$work/columns.csv" --out "$work/never.csv"
+expect_error "time not increasing" "time does not increase" orient --input "$work/time.csv" --out "$work/never.csv"
+expect_error "unknown method" "method" orient --input "$trial" --method magic --out "$work/never.csv"
+expect_error "eval needs inputs" "give --estimate and --reference" eval-orientation --estimate "$work/q.csv"
+expect_error "reference without ground truth" "missing column(s) opt_qw" eval-orientation --estimate "$work/q.csv" --reference "$work/q.csv"
+check "bad inputs wrote nothing" test ! -e "$work/never.csv"
+finish orient

@@ -1,0 +1,103 @@
+// flexnav orient and eval-orientation: each sensor's orientation (paper section 3 as the
+// baseline "paper", FlexNav's AHRS as "ahrs") and the BROAD benchmark's error measures.
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <iostream>
+#include <memory>
+
+#include "core/ahrs.h"
+#include "core/orientation_error.h"
+#include "core/orientation_paper.h"
+#include "io/orientation_csv.h"
+#include "io/text_format.h"
+#include "ui/commands.h"
+
+namespace flexnav {
+
+namespace {
+
+constexpr double kStillStart_s = 1.0;  // the paper's initial still period (eq. 2)
+
+std::vector<Eigen::Quaterniond> orient(const std::vector<ImuSample>& samples, const std::string& method) {
+  if (method == "paper") {
+    int still = 0;
+    while (still < static_cast<int>(samples.size()) && samples[still].t_s - samples[0].t_s < kStillStart_s) ++still;
+    return paperOrientation(samples, still);
+  }
+  Ahrs ahrs;
+  std::vector<Eigen::Quaterniond> out;
+  out.reserve(samples.size());
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const double period = i == 0 ? samples[1].t_s - samples[0].t_s : samples[i].t_s - samples[i - 1].t_s;
+    ahrs.update(samples[i].gyro_radps, samples[i].accel_mps2, samples[i].mag_uT, period);
+    out.push_back(ahrs.orientation());
+  }
+  return out;
+}
+
+std::string errorLine(const std::string& name, const OrientationErrorRms& e) {
+  return formatted("%-36s %8.2f %8.2f %8.2f %8d\n", name.c_str(), e.total_deg, e.heading_deg, e.inclination_deg, e.samples);
+}
+
+const char* kHeader = "trial                                   total  heading  inclin.  samples (RMS, deg)\n";
+
+void runBatch(const std::string& folder, const std::string& method) {
+  std::vector<std::filesystem::path> trials;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".csv") trials.push_back(entry.path());
+  std::sort(trials.begin(), trials.end());
+  if (trials.empty()) throw std::invalid_argument(folder + ": no .csv trials");
+  std::cout << "method " << method << "\n" << kHeader;
+  OrientationErrorRms mean;
+  for (const auto& path : trials) {
+    const CsvTable table = CsvTable::read(path.string());
+    const OrientationReference ref = readOrientationReference(table);
+    const OrientationErrorRms e = orientationErrorRms(orient(readNineAxis(table), method), ref.orientation, ref.counts);
+    std::cout << errorLine(path.stem().string(), e) << std::flush;
+    mean.total_deg += e.total_deg / trials.size();
+    mean.heading_deg += e.heading_deg / trials.size();
+    mean.inclination_deg += e.inclination_deg / trials.size();
+    mean.samples += e.samples;
+  }
+  std::cout << errorLine("mean over " + std::to_string(trials.size()) + " trials", mean);
+}
+
+}  // namespace
+
+void addOrientCommands(CLI::App& app) {
+  auto o = std::make_shared<std::map<std::string, std::string>>();
+  (*o)["method"] = "ahrs";
+  CLI::App* c = app.add_subcommand("orient", "Orientation of one sensor (sensor to ENU) from 9-axis samples:\n"
+                                   "ahrs (FlexNav's fusion) or paper (eqs. 3-4: gyro only, no drift correction)");
+  c->add_option("--input", (*o)["input"], "CSV t,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z (s, rad/s, m/s^2, uT)")
+      ->required()->check(CLI::ExistingFile);
+  c->add_option("--method", (*o)["method"], "ahrs or paper")->check(CLI::IsMember({"ahrs", "paper"}))->capture_default_str();
+  c->add_option("--out", (*o)["out"], "CSV t,qw,qx,qy,qz, one row per input row")->required();
+  c->callback([o] {
+    const std::vector<ImuSample> samples = readNineAxis(CsvTable::read((*o)["input"]));
+    writeQuaternionCsv((*o)["out"], samples, orient(samples, (*o)["method"]));
+    std::cout << samples.size() << " orientations (" << (*o)["method"] << ")\nwrote " << (*o)["out"] << "\n";
+  });
+
+  auto e = std::make_shared<std::map<std::string, std::string>>();
+  (*e)["method"] = "ahrs";
+  CLI::App* ev = app.add_subcommand("eval-orientation", "The BROAD benchmark's errors (total, heading, inclination RMS in\n"
+                                    "degrees over movement samples) of an estimate against a trial's reference; --batch: run\n"
+                                    "`orient` on every trial of a folder and print a table with the mean");
+  ev->add_option("--estimate", (*e)["estimate"], "CSV t,qw,qx,qy,qz from orient")->check(CLI::ExistingFile);
+  ev->add_option("--reference", (*e)["reference"], "the trial CSV (opt_qw..opt_qz, movement)")->check(CLI::ExistingFile);
+  ev->add_option("--batch", (*e)["batch"], "folder of BROAD trial CSVs")->check(CLI::ExistingDirectory);
+  ev->add_option("--method", (*e)["method"], "with --batch: ahrs or paper")->check(CLI::IsMember({"ahrs", "paper"}))->capture_default_str();
+  ev->callback([e] {
+    if (!(*e)["batch"].empty()) return runBatch((*e)["batch"], (*e)["method"]);
+    if ((*e)["estimate"].empty() || (*e)["reference"].empty())
+      throw std::invalid_argument("give --estimate and --reference, or --batch FOLDER");
+    const OrientationReference ref = readOrientationReference(CsvTable::read((*e)["reference"]));
+    const auto estimate = readQuaternions(CsvTable::read((*e)["estimate"]));
+    std::cout << kHeader << errorLine(std::filesystem::path((*e)["reference"]).stem().string(),
+                                      orientationErrorRms(estimate, ref.orientation, ref.counts));
+  });
+}
+
+}  // namespace flexnav
