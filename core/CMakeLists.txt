@@ -19,6 +19,7 @@ add_library(flexnav_core STATIC
   polyline.cpp
   registration.cpp
   scenarios.cpp
+  trajectory.cpp
   still_detector.cpp
   triad_calibration.cpp)
 target_include_directories(flexnav_core PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -11,7 +11,8 @@ add_executable(flexnav_core_tests
   core/test_orientation.cpp
   core/test_path_fit.cpp
   core/test_registration.cpp
-  core/test_simulator.cpp)
+  core/test_simulator.cpp
+  core/test_trajectory.cpp)
 target_link_libraries(flexnav_core_tests PRIVATE flexnav_core GTest::gtest_main)
 target_include_directories(flexnav_core_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(flexnav_core_tests DISCOVERY_TIMEOUT 60)
