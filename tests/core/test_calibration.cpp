@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "tests/error_text.h"
+
 #include <cmath>
 #include <random>
 
@@ -13,6 +15,7 @@
 #include "tests/core/ceres_gradient_check.h"
 
 using namespace flexnav;
+using flexnav::testing::errorOf;
 
 namespace {
 
@@ -42,16 +45,6 @@ Synthetic synthetic(const Eigen::Matrix3d& distortion, const Eigen::Vector3d& of
 Eigen::Matrix3d symmetricFactor(const Eigen::Matrix3d& c) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c.transpose() * c);
   return eig.eigenvectors() * eig.eigenvalues().cwiseSqrt().asDiagonal() * eig.eigenvectors().transpose();
-}
-
-template <typename F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TriadCalibrationSettings settingsFor(EllipsoidModel model, double reference) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "tests/error_text.h"
+
 #include <cmath>
 #include <random>
 
@@ -10,6 +12,7 @@
 #include "core/registration.h"
 
 using namespace flexnav;
+using flexnav::testing::errorOf;
 
 namespace {
 
@@ -35,16 +38,6 @@ std::vector<Eigen::Vector3d> jittered(std::vector<Eigen::Vector3d> points, doubl
   std::normal_distribution<double> n(0.0, sigma_per_axis);
   for (auto& p : points) p += Eigen::Vector3d(n(rng), n(rng), n(rng));
   return points;
-}
-
-template <typename F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace

@@ -1,22 +1,14 @@
 #include <gtest/gtest.h>
 
+#include "tests/error_text.h"
+
 #include <cmath>
 
 #include "io/csv_table.h"
 
 using namespace flexnav;
+using flexnav::testing::errorOf;
 
-namespace {
-template <typename F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
-}  // namespace
 
 TEST(CsvTable, CommentsThenHeaderColumnsByNameExtraColumnsIgnored) {
   const CsvTable t = CsvTable::parse("# a comment\n# another\nt, ax ,ay,label\n0,1.5,2,left\n1,-3e-2,nan,right\n", "f.csv");

@@ -2,6 +2,7 @@
 # `expect_error NAME TEXT ARGS...` (flexnav ARGS must fail with one stderr line containing TEXT).
 # Needs $flexnav and $work; counts into $failures.
 failures=0
+py=/usr/bin/python3  # the Debian python, whatever else is first on PATH
 check() {
   local name="$1"; shift
   if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
@@ -16,6 +17,9 @@ expect_error() {
   else
     echo "FAIL $name (rc=$rc, $lines stderr lines):"; cat "$work/err.txt"; failures=$((failures + 1))
   fi
+}
+json_ok() {  # json_ok FILE PYTHON_EXPRESSION_ON_j
+  $py -c "import json,sys; j=json.load(open('$1')); sys.exit(0 if ($2) else 1)"
 }
 finish() {  # finish WHAT
   [ $failures -eq 0 ] && echo "all $1 checks passed" || echo "$failures $1 check(s) failed"

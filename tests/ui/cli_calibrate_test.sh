@@ -7,10 +7,7 @@ source_dir="$2"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/check_lib.sh"
-py=/usr/bin/python3
-json_ok() {  # json_ok FILE PYTHON_EXPRESSION_ON_j
-  $py -c "import json,sys; j=json.load(open('$1')); sys.exit(0 if ($2) else 1)"
-}
+
 
 ck="$source_dir/resources/calibration/ck_acc_log.csv"
 check "calibrate --help" "$flexnav" calibrate --help > /dev/null

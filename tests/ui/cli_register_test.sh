@@ -6,8 +6,6 @@ flexnav="$1"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/check_lib.sh"
-py=/usr/bin/python3
-json_ok() { $py -c "import json,sys; j=json.load(open('$1')); sys.exit(0 if ($2) else 1)"; }
 
 # Cradle fiducials (instrument frame) and the same points seen by the tracker: rotated 30 deg
 # about z and moved by (100, 200, 300) mm; the tracker file is Slicer .mrk.json in RAS.

@@ -7,8 +7,6 @@ flexnav="$1"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/check_lib.sh"
-py=/usr/bin/python3
-json_ok() { $py -c "import json,sys; j=json.load(open('$1')); sys.exit(0 if ($2) else 1)"; }
 
 "$flexnav" simulate-stereo --scene chessboard --pairs 6 --out "$work/cal" > /dev/null
 "$flexnav" stereo-calibrate --left "$work/cal/left_*.png" --right "$work/cal/right_*.png" --board 9x6 --square-mm 30 \
