@@ -9,6 +9,8 @@
 #include "core/ahrs.h"
 #include "core/orientation_error.h"
 #include "core/orientation_paper.h"
+#include "core/trajectory.h"
+#include "io/atomic_file.h"
 #include "io/orientation_csv.h"
 #include "io/text_format.h"
 #include "ui/commands.h"
@@ -65,6 +67,23 @@ void runBatch(const std::string& folder, const std::string& method) {
 
 }  // namespace
 
+void runTrajectory(const std::string& input, const std::string& method, double still_s, const std::string& out) {
+  const std::vector<ImuSample> samples = readNineAxis(CsvTable::read(input));
+  int still = 0;
+  while (still < static_cast<int>(samples.size()) && samples[still].t_s - samples[0].t_s < still_s) ++still;
+  const TrajectoryMethod m = method == "paper" ? TrajectoryMethod::kPaper
+                             : method == "gyro" ? TrajectoryMethod::kExactGyro : TrajectoryMethod::kZeroVelocityUpdates;
+  const std::vector<TrajectoryPoint> points = integrateTrajectory(samples, m, still);
+  AtomicFile file(out);
+  file.stream() << "t,x_mm,y_mm,z_mm,at_rest\n";
+  for (const auto& p : points)
+    file.stream() << formatted("%.6f,%.3f,%.3f,%.3f,%d\n", p.t_s, p.position_mm.x(), p.position_mm.y(), p.position_mm.z(), p.at_rest ? 1 : 0);
+  file.commit();
+  const double distance = points.back().position_mm.norm();
+  std::cout << formatted("%zu positions (%s); %.1f mm from the start at the end: double integration drifts, "
+                         "see README\nwrote %s\n", points.size(), method.c_str(), distance, out.c_str());
+}
+
 void addOrientCommands(CLI::App& app) {
   auto o = std::make_shared<std::map<std::string, std::string>>();
   (*o)["method"] = "ahrs";
@@ -79,6 +98,18 @@ void addOrientCommands(CLI::App& app) {
     writeQuaternionCsv((*o)["out"], samples, orient(samples, (*o)["method"]));
     std::cout << samples.size() << " orientations (" << (*o)["method"] << ")\nwrote " << (*o)["out"] << "\n";
   });
+
+  auto tr = std::make_shared<std::map<std::string, std::string>>();
+  auto still_s = std::make_shared<double>(1.0);
+  (*tr)["method"] = "zupt";
+  CLI::App* t = app.add_subcommand("trajectory", "Position of one sensor by double integration (paper eqs. 2, 5-9), in the\n"
+                                   "sensor's start frame: paper (eq. 3-4 orientation), gyro (exact integration) or zupt (AHRS,\n"
+                                   "velocity zeroed at rest). Drifts by metres within seconds with MEMS sensors");
+  t->add_option("--input", (*tr)["input"], "CSV in the orient layout")->required()->check(CLI::ExistingFile);
+  t->add_option("--method", (*tr)["method"], "paper, gyro or zupt")->check(CLI::IsMember({"paper", "gyro", "zupt"}))->capture_default_str();
+  t->add_option("--still-s", *still_s, "length of the still start that gives gravity (eq. 2)")->check(CLI::PositiveNumber)->capture_default_str();
+  t->add_option("--out", (*tr)["out"], "CSV t,x_mm,y_mm,z_mm,at_rest")->required();
+  t->callback([tr, still_s] { runTrajectory((*tr)["input"], (*tr)["method"], *still_s, (*tr)["out"]); });
 
   auto e = std::make_shared<std::map<std::string, std::string>>();
   (*e)["method"] = "ahrs";

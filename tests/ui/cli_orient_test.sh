@@ -18,6 +18,11 @@ check "eval-orientation prints the three errors" grep -q "01_undisturbed_slow_ro
 "$flexnav" eval-orientation --batch "$source_dir/tests/data/broad" --method paper > "$work/batch.txt"
 check "batch mode prints a mean" grep -q "mean over 2 trials" "$work/batch.txt"
 
+"$flexnav" trajectory --input "$trial" --method zupt --out "$work/r.csv" > /dev/null
+check "trajectory: one position per sample" test "$(tail -n +2 "$work/r.csv" | wc -l)" -eq "$(grep -v '^#' "$trial" | tail -n +2 | wc -l)"
+check "trajectory header" test "$(head -1 "$work/r.csv")" = "t,x_mm,y_mm,z_mm,at_rest"
+check "trajectory: at rest 2 s into the still start" test "$(awk -F, 'NR > 1 && $1 >= 2.0 { print $5; exit }' "$work/r.csv")" = "1"
+
 printf 't,gyr_x,gyr_y\n0,1,2\n' > "$work/columns.csv"
 printf 't,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z\n0,0,0,0,0,0,9.8,20,0,-40\n0,0,0,0,0,0,9.8,20,0,-40\n' > "$work/time.csv"
 expect_error "missing columns" "missing column(s) gyr_z" orient --input "$work/columns.csv" --out "$work/never.csv"
@@ -25,5 +30,7 @@ expect_error "time not increasing" "time does not increase" orient --input "$wor
 expect_error "unknown method" "method" orient --input "$trial" --method magic --out "$work/never.csv"
 expect_error "eval needs inputs" "give --estimate and --reference" eval-orientation --estimate "$work/q.csv"
 expect_error "reference without ground truth" "missing column(s) opt_qw" eval-orientation --estimate "$work/q.csv" --reference "$work/q.csv"
+expect_error "trajectory: unknown method" "method" trajectory --input "$trial" --method magic --out "$work/never.csv"
+expect_error "trajectory: time not increasing" "time does not increase" trajectory --input "$work/time.csv" --out "$work/never.csv"
 check "bad inputs wrote nothing" test ! -e "$work/never.csv"
 finish orient
