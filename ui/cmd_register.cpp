@@ -27,6 +27,12 @@ nlohmann::json perLabel(const std::vector<std::string>& labels, const std::vecto
   return j;
 }
 
+Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : points) c += p / static_cast<double>(points.size());
+  return c;
+}
+
 nlohmann::json matrixRows(const Eigen::Matrix4d& m) {
   nlohmann::json rows = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
@@ -62,12 +68,8 @@ void runRegister(const RegisterOptions& o) {
                       {"moving", o.moving},
                       {"date", utcNow()}};
   if (o.fle_mm > 0.0) {
-    std::vector<Eigen::Vector3d> targets;
-    if (!o.targets.empty()) targets = readFiducials(o.targets).points_mm;
-    else targets.push_back(Eigen::Vector3d::Zero());
-    if (o.targets.empty()) {
-      for (const auto& p : matched.moving) targets.front() += p / matched.moving.size();
-    }
+    const std::vector<Eigen::Vector3d> targets =
+        o.targets.empty() ? std::vector<Eigen::Vector3d>{centroid(matched.moving)} : readFiducials(o.targets).points_mm;
     double sum_squares = 0.0;
     nlohmann::json per_target = nlohmann::json::array();
     for (const auto& t : targets) {
