@@ -1,6 +1,8 @@
 # Shared by the CLI test scripts: `check NAME COMMAND...` and
 # `expect_error NAME TEXT ARGS...` (flexnav ARGS must fail with one stderr line containing TEXT).
-# Needs $flexnav and $work; counts into $failures.
+# Needs $flexnav; makes the scratch folder $work (removed on exit); counts into $failures.
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
 failures=0
 py=/usr/bin/python3  # the Debian python, whatever else is first on PATH
 check() {

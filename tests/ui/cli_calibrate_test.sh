@@ -4,8 +4,6 @@
 set -uo pipefail
 flexnav="$1"
 source_dir="$2"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/check_lib.sh"
 
 

@@ -3,8 +3,6 @@
 set -uo pipefail
 flexnav="$1"
 source_dir="$2"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/check_lib.sh"
 trial="$source_dir/tests/data/broad/01_undisturbed_slow_rotation_A.csv"
 

@@ -3,8 +3,6 @@
 # each format, the predicted TRE, and the refusals (one line on stderr, nothing written).
 set -uo pipefail
 flexnav="$1"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/check_lib.sh"
 
 # Cradle fiducials (instrument frame) and the same points seen by the tracker: rotated 30 deg

@@ -4,8 +4,6 @@
 # digitizer input and the refusals.
 set -uo pipefail
 flexnav="$1"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 source "$(dirname "$0")/check_lib.sh"
 
 "$flexnav" simulate-stereo --scene chessboard --pairs 6 --out "$work/cal" > /dev/null
