@@ -5,6 +5,8 @@ add_library(flexnav_io STATIC
   digitizer.cpp
   eigen_json.cpp
   fiducials.cpp
+  frame_decoder.cpp
+  ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_frame.c
   imu_csv.cpp
   instrument_json.cpp
   line_source.cpp
@@ -14,6 +16,7 @@ add_library(flexnav_io STATIC
   transform_json.cpp
   simulation_files.cpp
   triangle_mesh.cpp)
+target_include_directories(flexnav_io PUBLIC "${PROJECT_SOURCE_DIR}/resources/firmware")
 target_link_libraries(flexnav_io PUBLIC flexnav_core nlohmann_json::nlohmann_json PRIVATE assimp::assimp)
 
 add_subdirectory(vision)

@@ -26,6 +26,7 @@ add_executable(flexnav_io_tests
   io/test_demo_scenario.cpp
   io/test_digitizer.cpp
   io/test_fiducials.cpp
+  io/test_frame_decoder.cpp
   io/test_instrument_json.cpp
   io/test_path_and_mesh.cpp
   io/test_simulation_files.cpp)
