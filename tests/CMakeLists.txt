@@ -71,3 +71,13 @@ target_compile_definitions(flexnav_bench_orientation PRIVATE "FLEXNAV_SOURCE_DIR
 add_executable(flexnav_vision_tests io/test_stereo.cpp)
 target_link_libraries(flexnav_vision_tests PRIVATE flexnav_vision GTest::gtest_main)
 gtest_discover_tests(flexnav_vision_tests DISCOVERY_TIMEOUT 60)
+
+# Decoder fuzzing (clang only): cmake -DFLEXNAV_FUZZ=ON with clang, see tests/fuzz/fuzz_frame_decoder.cpp.
+option(FLEXNAV_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if (FLEXNAV_FUZZ)
+  add_executable(fuzz_frame_decoder fuzz/fuzz_frame_decoder.cpp ${PROJECT_SOURCE_DIR}/io/frame_decoder.cpp
+                 ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_frame.c)
+  target_include_directories(fuzz_frame_decoder PRIVATE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/resources/firmware")
+  target_compile_options(fuzz_frame_decoder PRIVATE -fsanitize=fuzzer,address,undefined -g)
+  target_link_options(fuzz_frame_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
+endif ()
