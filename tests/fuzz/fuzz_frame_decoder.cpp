@@ -1,7 +1,8 @@
 // libFuzzer target: any bytes, fed in arbitrary pieces, must never crash the decoder or make it
 // hold more than two frames (ASan/UBSan catch the rest). Build with clang:
 //   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang -DFLEXNAV_FUZZ=ON
-//   build-fuzz/bin/fuzz_frame_decoder tests/fuzz/corpus_frame_decoder -max_total_time=60
+//   mkdir -p /tmp/corpus && build-fuzz/bin/fuzz_frame_decoder /tmp/corpus tests/fuzz/corpus_frame_decoder -max_total_time=60
+// (new inputs go to the first folder; the committed seeds are a -merge=1 minimised corpus)
 #include <cstddef>
 #include <cstdint>
 
