@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/chain_calibration.h"
+#include "core/still_detector.h"
 #include "core/units.h"
 #include "io/atomic_file.h"
 #include "io/calibration_json.h"
@@ -49,7 +50,8 @@ double defaultReferenceNorm(SensorKind kind, const std::vector<Eigen::Vector3d>&
 
 void runTriad(const CalibrateOptions& o) {
   const std::vector<std::string> columns = splitCommaList(o.columns.empty() ? "ax,ay,az" : o.columns);
-  const std::vector<Eigen::Vector3d> raw = readTriads(CsvTable::read(o.input), columns);
+  const CsvTable table = CsvTable::read(o.input);
+  const std::vector<Eigen::Vector3d> raw = readTriads(table, columns);
   TriadCalibrationSettings settings;
   settings.model = ellipsoidModelFromString(o.model);
   settings.kind = kindFor(o, columns);
@@ -64,11 +66,15 @@ void runTriad(const CalibrateOptions& o) {
   if (settings.kind == SensorKind::kMagnetometer) j["field_magnitude"] = report.calibration.reference_norm;
   if (!o.accel_calibration.empty()) {
     const EllipsoidCalibration accel_cal = readTriadCalibration(o.accel_calibration);
-    std::vector<Eigen::Vector3d> a = readTriads(CsvTable::read(o.input), splitCommaList(o.accel_columns)), m;
-    for (size_t i = 0; i < a.size(); ++i) {
-      a[i] = accel_cal.apply(a[i]);
-      m.push_back(report.calibration.apply(raw[i]));
-    }
+    // Only at rest does the accelerometer point up.
+    const std::vector<Eigen::Vector3d> accel = readTriads(table, splitCommaList(o.accel_columns));
+    const std::vector<bool> still = detectStill(accel, {o.still_window, 4.0});
+    std::vector<Eigen::Vector3d> a, m;
+    for (size_t i = 0; i < accel.size(); ++i)
+      if (still[i]) {
+        a.push_back(accel_cal.apply(accel[i]));
+        m.push_back(report.calibration.apply(raw[i]));
+      }
     const auto [dip, dip_std] = dipAngle_deg(a, m);
     j["dip_deg"] = dip;
     j["dip_std_deg"] = dip_std;

@@ -27,6 +27,11 @@ check "chain calibration exits 0" test $? -eq 0
 check "chain has 32 sensors with accel, gyro, mag" json_ok "$work/chain.json" \
   "len(j['sensors']) == 32 and all(set(['accel','gyro','mag']) <= set(s) for s in j['sensors'])"
 check "chain: dip within 1 deg of 65" json_ok "$work/chain.json" "all(abs(s['mag']['dip_deg'] - 65) < 1 for s in j['sensors'])"
+awk -F, 'NR == 1 || $2 == 0' "$work/sim/imu.csv" > "$work/sensor0.csv"
+"$flexnav" calibrate --input "$work/sensor0.csv" --columns ax,ay,az --reference-norm 9.80665 --out "$work/acc0.json" > /dev/null
+"$flexnav" calibrate --input "$work/sensor0.csv" --columns mx,my,mz --accel-calibration "$work/acc0.json" --out "$work/mag0.json" > /dev/null
+check "magnetometer with its accelerometer: dip within 1.5 deg of 65, field reported" json_ok "$work/mag0.json" \
+  "abs(j['dip_deg'] - 65) < 1.5 and 45 < j['field_magnitude'] < 55"
 "$flexnav" calibrate --gyro --input "$work/sim/imu.csv" --out "$work/gyro.json" > /dev/null 2>&1
 check "gyro bias JSON" json_ok "$work/gyro.json" "len(j['bias']) == 3 and j['still_samples'] > 1000"
 
