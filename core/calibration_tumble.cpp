@@ -5,6 +5,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/motion_profile.h"
 #include "core/units.h"
 
 namespace flexnav {
@@ -13,11 +14,6 @@ namespace {
 constexpr double kStillStart_s = 3.0;
 constexpr double kTurn_s = 1.5;
 constexpr double kHold_s = 2.0;
-
-double minimumJerk(double tau) {
-  tau = std::clamp(tau, 0.0, 1.0);
-  return tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau);
-}
 
 // Point k of n spread evenly over the unit sphere (the golden-angle spiral).
 Eigen::Vector3d fibonacciDirection(int k, int n) {

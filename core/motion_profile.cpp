@@ -4,14 +4,10 @@
 
 namespace flexnav {
 
-namespace {
-
 double minimumJerk(double tau) {
   tau = std::clamp(tau, 0.0, 1.0);
   return tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau);
 }
-
-}  // namespace
 
 MotionProfile& MotionProfile::hold(double seconds) { return move(0.0, seconds); }
 

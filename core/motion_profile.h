@@ -5,6 +5,10 @@
 
 namespace flexnav {
 
+/// The minimum-jerk blend 10 t^3 - 15 t^4 + 6 t^5 of tau in [0, 1] (clamped): zero velocity
+/// and acceleration at both ends.
+double minimumJerk(double tau);
+
 class MotionProfile {
  public:
   explicit MotionProfile(double start_value = 0.0) : start_value_(start_value) {}

@@ -41,7 +41,7 @@ std::vector<Eigen::Quaterniond> paperOrientation(const std::vector<ImuSample>& s
   Eigen::Matrix3d o = alignToEnu(a0, m0).toRotationMatrix();
   std::vector<Eigen::Quaterniond> out = {Eigen::Quaterniond(o)};
   for (size_t i = 1; i < samples.size(); ++i) {
-    o = paperStep(o, samples[i].gyro_radps, samples[i].t_s - samples[i - 1].t_s);
+    o = paperStep(o, samples[i].gyro_radps, samplePeriod_s(samples, i));
     out.push_back(Eigen::Quaterniond(o).normalized());
   }
   return out;

@@ -1,5 +1,7 @@
 #pragma once
 // Sample and pose types shared by every stage of the pipeline.
+#include <vector>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -13,6 +15,18 @@ struct ImuSample {
   Eigen::Vector3d gyro_radps{0, 0, 0};  // angular rate, sensor frame
   Eigen::Vector3d mag_uT{0, 0, 0};      // magnetic field, sensor frame
 };
+
+/// The period before sample i (for sample 0, the one after it). Needs >= 2 samples.
+inline double samplePeriod_s(const std::vector<ImuSample>& samples, size_t i) {
+  return i == 0 ? samples[1].t_s - samples[0].t_s : samples[i].t_s - samples[i - 1].t_s;
+}
+
+/// How many samples from the start fall within the first `seconds` (the still start, eq. 2).
+inline int samplesWithin(const std::vector<ImuSample>& samples, double seconds) {
+  int n = 0;
+  while (n < static_cast<int>(samples.size()) && samples[n].t_s - samples[0].t_s < seconds) ++n;
+  return n;
+}
 
 /// A rigid pose: position in mm and an orientation that rotates local vectors
 /// into the parent frame (quaternion w, x, y, z).

@@ -23,7 +23,7 @@ std::vector<TrajectoryPoint> integrateTrajectory(const std::vector<ImuSample>& s
   Eigen::Vector3d v = Eigen::Vector3d::Zero(), r = start_mm / kMmPerM;  // m/s, m
   std::vector<TrajectoryPoint> out = {{samples[0].t_s, start_mm, true}};
   for (size_t i = 0; i < samples.size(); ++i) {
-    const double period = i == 0 ? samples[1].t_s - samples[0].t_s : samples[i].t_s - samples[i - 1].t_s;
+    const double period = samplePeriod_s(samples, i);
     bool rest = false;
     if (method == TrajectoryMethod::kPaper) {
       if (i > 0) o = paperStep(o, samples[i].gyro_radps, period);

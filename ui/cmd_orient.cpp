@@ -23,16 +23,13 @@ constexpr double kStillStart_s = 1.0;  // the paper's initial still period (eq. 
 
 std::vector<Eigen::Quaterniond> orient(const std::vector<ImuSample>& samples, const std::string& method) {
   if (method == "paper") {
-    int still = 0;
-    while (still < static_cast<int>(samples.size()) && samples[still].t_s - samples[0].t_s < kStillStart_s) ++still;
-    return paperOrientation(samples, still);
+    return paperOrientation(samples, samplesWithin(samples, kStillStart_s));
   }
   Ahrs ahrs;
   std::vector<Eigen::Quaterniond> out;
   out.reserve(samples.size());
   for (size_t i = 0; i < samples.size(); ++i) {
-    const double period = i == 0 ? samples[1].t_s - samples[0].t_s : samples[i].t_s - samples[i - 1].t_s;
-    ahrs.update(samples[i].gyro_radps, samples[i].accel_mps2, samples[i].mag_uT, period);
+    ahrs.update(samples[i].gyro_radps, samples[i].accel_mps2, samples[i].mag_uT, samplePeriod_s(samples, i));
     out.push_back(ahrs.orientation());
   }
   return out;
@@ -69,8 +66,7 @@ void runBatch(const std::string& folder, const std::string& method) {
 
 void runTrajectory(const std::string& input, const std::string& method, double still_s, const std::string& out) {
   const std::vector<ImuSample> samples = readNineAxis(CsvTable::read(input));
-  int still = 0;
-  while (still < static_cast<int>(samples.size()) && samples[still].t_s - samples[0].t_s < still_s) ++still;
+  const int still = samplesWithin(samples, still_s);
   const TrajectoryMethod m = method == "paper" ? TrajectoryMethod::kPaper
                              : method == "gyro" ? TrajectoryMethod::kExactGyro : TrajectoryMethod::kZeroVelocityUpdates;
   const std::vector<TrajectoryPoint> points = integrateTrajectory(samples, m, still);

@@ -22,14 +22,11 @@ Scores score(const std::string& trial) {
   Ahrs ahrs;
   std::vector<Eigen::Quaterniond> estimate;
   for (size_t i = 0; i < samples.size(); ++i) {
-    ahrs.update(samples[i].gyro_radps, samples[i].accel_mps2, samples[i].mag_uT,
-                i == 0 ? samples[1].t_s - samples[0].t_s : samples[i].t_s - samples[i - 1].t_s);
+    ahrs.update(samples[i].gyro_radps, samples[i].accel_mps2, samples[i].mag_uT, samplePeriod_s(samples, i));
     estimate.push_back(ahrs.orientation());
   }
-  int still = 0;
-  while (samples[still].t_s - samples[0].t_s < 1.0) ++still;
   return {orientationErrorRms(estimate, ref.orientation, ref.counts),
-          orientationErrorRms(paperOrientation(samples, still), ref.orientation, ref.counts)};
+          orientationErrorRms(paperOrientation(samples, samplesWithin(samples, 1.0)), ref.orientation, ref.counts)};
 }
 }  // namespace
 
