@@ -2,6 +2,8 @@ add_library(flexnav_core STATIC
   calibration_tumble.cpp
   ahrs.cpp
   chain_calibration.cpp
+  chain_orientation.cpp
+  cradle_reference.cpp
   chain_simulator.cpp
   cradle_bending.cpp
   curvature_curve.cpp
@@ -11,16 +13,25 @@ add_library(flexnav_core STATIC
   frame_graph.cpp
   imu_kinematics.cpp
   instrument.cpp
+  loop_detection.cpp
   mems_error_model.cpp
   motion_profile.cpp
   orientation_error.cpp
   orientation_paper.cpp
   path_smoothing.cpp
   polyline.cpp
+  pose_track.cpp
   registration.cpp
   scenarios.cpp
+  sensor_calibration.cpp
+  shape.cpp
+  shape_curve.cpp
+  shape_error.cpp
+  shape_paper.cpp
+  shape_pipeline.cpp
   trajectory.cpp
   still_detector.cpp
+  tangent_smoother.cpp
   triad_calibration.cpp)
 target_include_directories(flexnav_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(flexnav_core PUBLIC Eigen3::Eigen Ceres::ceres)

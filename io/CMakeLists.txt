@@ -12,6 +12,8 @@ add_library(flexnav_io STATIC
   line_source.cpp
   orientation_csv.cpp
   path_json.cpp
+  pose_csv.cpp
+  shape_csv.cpp
   text_format.cpp
   transform_json.cpp
   simulation_files.cpp

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/gyro_bias.h"
+#include "core/sensor_calibration.h"
 #include "core/triad_calibration.h"
 
 namespace flexnav {
@@ -18,11 +19,6 @@ nlohmann::json gyroBiasJson(const GyroBiasEstimate& estimate);
 /// std::runtime_error "FILE: reason" on a malformed file.
 EllipsoidCalibration readTriadCalibration(const std::string& path);
 
-struct SensorCalibration {
-  EllipsoidCalibration accel;  // raw m/s^2 -> m/s^2
-  EllipsoidCalibration mag;    // raw uT -> uT
-  Eigen::Vector3d gyro_bias_radps = Eigen::Vector3d::Zero();
-};
 
 /// A chain calibration file: {"sensors": [{"id", "accel", "gyro", "mag"}, ...]}.
 std::map<int, SensorCalibration> readChainCalibration(const std::string& path);

@@ -11,6 +11,7 @@ add_executable(flexnav_core_tests
   core/test_orientation.cpp
   core/test_path_fit.cpp
   core/test_registration.cpp
+  core/test_shape.cpp
   core/test_simulator.cpp
   core/test_trajectory.cpp)
 target_link_libraries(flexnav_core_tests PRIVATE flexnav_core GTest::gtest_main)
@@ -29,6 +30,7 @@ add_executable(flexnav_io_tests
   io/test_frame_decoder.cpp
   io/test_instrument_json.cpp
   io/test_path_and_mesh.cpp
+  io/test_shape_simulated.cpp
   io/test_simulation_files.cpp)
 target_link_libraries(flexnav_io_tests PRIVATE flexnav_io flexnav_core nlohmann_json::nlohmann_json GTest::gtest_main util pthread)
 target_compile_definitions(flexnav_io_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
@@ -81,3 +83,9 @@ if (FLEXNAV_FUZZ)
   target_compile_options(fuzz_frame_decoder PRIVATE -fsanitize=fuzzer,address,undefined -g)
   target_link_options(fuzz_frame_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
 endif ()
+add_executable(flexnav_bench_shape bench/bench_shape.cpp)
+target_link_libraries(flexnav_bench_shape PRIVATE flexnav_io flexnav_core benchmark::benchmark)
+target_include_directories(flexnav_bench_shape PRIVATE "${PROJECT_SOURCE_DIR}")
+target_compile_definitions(flexnav_bench_shape PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+add_test(NAME cli_shape COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_shape_test.sh" "$<TARGET_FILE:flexnav>")
+set_tests_properties(cli_shape PROPERTIES TIMEOUT 300)

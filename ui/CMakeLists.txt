@@ -7,8 +7,10 @@ set(flexnav_sources
   cmd_mesh_info.cpp
   cmd_orient.cpp
   cmd_register.cpp
+  cmd_shape.cpp
   cmd_stereo.cpp
   cmd_simulate.cpp
+  progress.cpp
   resource_paths.cpp
   simulation_setup.cpp)
 if (FLEXNAV_WITH_VTK)

@@ -12,6 +12,7 @@ void addFramesCommand(CLI::App& app);
 void addOrientCommands(CLI::App& app);  // orient, eval-orientation
 void addStereoCommands(CLI::App& app);  // stereo-calibrate, triangulate, simulate-stereo
 void addMeshInfoCommand(CLI::App& app);
+void addShapeCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);  // only where FlexNav is built with VTK
 
 }  // namespace flexnav

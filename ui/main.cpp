@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   flexnav::addFramesCommand(app);
   flexnav::addOrientCommands(app);
   flexnav::addStereoCommands(app);
+  flexnav::addShapeCommand(app);
   flexnav::addMeshInfoCommand(app);
 #ifdef FLEXNAV_WITH_VTK
   flexnav::rememberArguments(argc, argv);  // the demo may re-run itself under xvfb-run

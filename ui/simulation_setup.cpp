@@ -1,12 +1,11 @@
 #include "ui/simulation_setup.h"
 
-#include <cstdio>
-#include <unistd.h>
 #include <sstream>
 
 #include "core/scenarios.h"
 #include "io/instrument_json.h"
 #include "io/path_json.h"
+#include "ui/progress.h"
 #include "ui/resource_paths.h"
 
 namespace flexnav {
@@ -67,11 +66,7 @@ PreparedSimulation prepareSimulation(const SimulationOptions& o) {
 }
 
 SimulationResult runWithProgress(const PreparedSimulation& sim) {
-  if (!::isatty(STDERR_FILENO)) return simulateChain(*sim.motion, sim.instrument, sim.settings);
-  return simulateChain(*sim.motion, sim.instrument, sim.settings, [](double fraction) {
-    std::fprintf(stderr, "\rsimulating %3.0f%%", 100.0 * fraction);
-    if (fraction >= 1.0) std::fprintf(stderr, "\n");
-  });
+  return simulateChain(*sim.motion, sim.instrument, sim.settings, terminalProgress("simulating"));
 }
 
 }  // namespace flexnav

@@ -1,0 +1,44 @@
+#pragma once
+// The `smooth` shape's tangent field: unit tangents at knots every `knot_spacing_mm` fitted
+// jointly to every sensor's tangent and the base's, with a penalty on the tangent's second
+// derivative (the change of curvature along the shaft):
+//   min  sum_i |t(s_i) - m_i|^2  +  w_b^2 |t(0) - b|^2  +  (l / h)^3 sum_k |t_{k-1} - 2 t_k + t_{k+1}|^2
+// t(s) linear between knots, h the knot spacing, l the smoothing length. With l well below the
+// sensor spacing the fit interpolates the sensors like a cubic spline; a longer l averages sensor
+// noise. The problem is linear and its matrix depends only on the arcs, so it is factorised once
+// and each reconstruction is three back-substitutions; the knots are normalised afterwards.
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+
+#include "core/shape_curve.h"
+
+namespace flexnav {
+
+struct TangentSmootherSettings {
+  double knot_spacing_mm = 10.0;
+  double smoothing_mm = 5.0;    // l above: on the simulator 2-5 mm fit best, 20 mm is 35 % worse
+  double base_weight = 10.0;    // w_b: the tracked base's tangent is far better than a sensor's
+};
+
+class TangentSmoother {
+ public:
+  /// Throws std::invalid_argument for no sensors, arcs outside [0, length] or a bad spacing.
+  TangentSmoother(std::vector<double> sensor_arcs_mm, double length_mm, const TangentSmootherSettings& settings);
+
+  /// `sensor_tangents[i]` at `sensor_arcs_mm[i]` and the base's at arc 0, all unit, world frame.
+  std::vector<TangentKnot> smooth(const Eigen::Vector3d& base_tangent,
+                                  const std::vector<Eigen::Vector3d>& sensor_tangents) const;
+
+ private:
+  std::vector<double> sensor_arcs_mm_;
+  std::vector<double> knot_arcs_mm_;
+  TangentSmootherSettings settings_;
+  // Sensor i's tangent is (1 - f_i) t_k + f_i t_{k+1}, with k = knot_below_[i].
+  std::vector<int> knot_below_;
+  std::vector<double> fraction_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> normal_equations_;
+};
+
+}  // namespace flexnav

@@ -1,0 +1,84 @@
+// The shape's accuracy and speed (issue: "the instrument's whole shape"). First a table: every
+// method on the simulated insertion (120 s, ICM-20948-class sensors calibrated beforehand, base
+// tracked with 0.2 mm noise) for 32 sensors 50 mm apart, 16 at 100 mm and 8 at 200 mm, against
+// the true centreline at the same arc; then the time of one reconstruction.
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+
+#include <benchmark/benchmark.h>
+
+#include "core/shape_error.h"
+#include "tests/shape_scenario.h"
+
+namespace {
+
+using namespace flexnav;
+
+// The truth's own orientations through the same reconstruction: the method's floor.
+ShapeError floorWithTrueOrientations(const testing::ShapeScenario& s, ShapeMethod method) {
+  const ShapeReconstructor reconstructor(s.instrument, method);
+  const size_t sensors = s.instrument.sensors.size();
+  std::vector<TimedShape> shapes;
+  for (const TruthCentreline& c : s.truth.centrelines) {
+    const size_t n = static_cast<size_t>(std::lround(c.t_s * 100.0));
+    std::vector<Eigen::Quaterniond> q;
+    for (size_t i = 0; i < sensors; ++i) q.push_back(s.truth.poses[n * sensors + i].sensor_to_world.orientation);
+    shapes.push_back({c.t_s, reconstructor.reconstruct(s.truth.base_poses[n].second, q)});
+  }
+  return compareWithTruth(shapes, s.truth.centrelines);
+}
+
+void printRow(int sensors, const char* method, const char* orientations, const ShapeError& e, double seconds) {
+  std::printf("| %2d x %3.0f mm | %-6s | %-10s | %8.2f | %8.1f | %8.2f | %8.1f | %5d | %6.1f |\n", sensors, 1575.0 / sensors,
+              method, orientations, e.rms_mm, e.max_mm, e.tip_rms_mm, e.tip_max_mm, e.frames, seconds);
+}
+
+void accuracyTable(double seconds) {
+  std::printf("Shape accuracy, simulated insertion of %.0f s (seed 7), errors at equal arc against the truth\n", seconds);
+  std::printf("| sensors    | method | orient.    | rms mm   | max mm   | tip rms  | tip max  | times | run s  |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  for (int sensors : {32, 16, 8}) {
+    const testing::ShapeScenario s = testing::makeShapeScenario(sensors, seconds, 7);
+    for (ShapeMethod method : {ShapeMethod::kSmooth, ShapeMethod::kArcs, ShapeMethod::kLinks, ShapeMethod::kPaper}) {
+      ShapePipelineSettings settings;
+      settings.method = method;
+      settings.every_s = 0.5;
+      const auto start = std::chrono::steady_clock::now();
+      const std::vector<TimedShape> shapes = reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings);
+      const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      printRow(sensors, shapeMethodName(method).c_str(), "AHRS", compareWithTruth(shapes, s.truth.centrelines), run_s);
+      if (method != ShapeMethod::kPaper)
+        printRow(sensors, shapeMethodName(method).c_str(), "true", floorWithTrueOrientations(s, method), 0.0);
+    }
+    std::fflush(stdout);
+  }
+}
+
+void BM_Reconstruct32(benchmark::State& state) {
+  static const testing::ShapeScenario s = testing::makeShapeScenario(32, 20.0, 7, false);
+  const ShapeMethod method = static_cast<ShapeMethod>(state.range(0));
+  const ShapeReconstructor reconstructor(s.instrument, method);
+  const size_t sensors = s.instrument.sensors.size(), n = 1500;
+  std::vector<Eigen::Quaterniond> q;
+  for (size_t i = 0; i < sensors; ++i) q.push_back(s.truth.poses[n * sensors + i].sensor_to_world.orientation);
+  for (auto _ : state) benchmark::DoNotOptimize(reconstructor.reconstruct(s.truth.base_poses[n].second, q));
+  state.SetLabel(shapeMethodName(method));
+}
+BENCHMARK(BM_Reconstruct32)->Arg(static_cast<int>(ShapeMethod::kSmooth))->Arg(static_cast<int>(ShapeMethod::kArcs))
+    ->Arg(static_cast<int>(ShapeMethod::kLinks))->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double seconds = 120.0;
+  bool table = true;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--no-table") == 0) table = false;
+    if (std::strncmp(argv[i], "--seconds=", 10) == 0) seconds = std::atof(argv[i] + 10);
+  }
+  if (table) accuracyTable(seconds);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  return 0;
+}

@@ -1,0 +1,62 @@
+// The shape on the simulated insertion along the demo colon (the benchmark's scenario, shorter),
+// against the true centreline: each method's error, and a magnet near part of the shaft.
+#include <gtest/gtest.h>
+
+#include "core/shape_error.h"
+#include "core/units.h"
+#include "tests/shape_scenario.h"
+
+namespace flexnav {
+namespace {
+
+const testing::ShapeScenario& scenario() {
+  static const testing::ShapeScenario s = testing::makeShapeScenario(32, 30.0, 11);
+  return s;
+}
+
+ShapeError errorOf(ShapeMethod method, const std::map<int, std::vector<ImuSample>>& samples) {
+  ShapePipelineSettings settings;
+  settings.method = method;
+  settings.every_s = 0.5;
+  return compareWithTruth(reconstructShapes(scenario().instrument, samples, scenario().tracked_base, settings),
+                          scenario().truth.centrelines);
+}
+
+TEST(ShapeOnTheSimulator, SmoothBeatsLinksArcsAndThePaper) {
+  const auto& s = scenario();
+  const ShapeError smooth = errorOf(ShapeMethod::kSmooth, s.calibrated);
+  const ShapeError arcs = errorOf(ShapeMethod::kArcs, s.calibrated);
+  const ShapeError links = errorOf(ShapeMethod::kLinks, s.calibrated);
+  const ShapeError paper = errorOf(ShapeMethod::kPaper, s.calibrated);
+  EXPECT_EQ(smooth.frames, 55);  // 3 s to 30 s every 0.5 s
+  EXPECT_LT(smooth.rms_mm, 12.0);
+  EXPECT_LT(smooth.rms_mm, arcs.rms_mm);
+  EXPECT_LT(smooth.rms_mm, links.rms_mm * 1.05);
+  EXPECT_GT(paper.rms_mm, 1000.0);  // double integration drifts by metres
+}
+
+TEST(ShapeOnTheSimulator, AMagnetNearSomeSensorsIsOutvotedByTheirNeighbours) {
+  // Sensors 10-12 see the field turned 40 deg about up from 10 s to 20 s.
+  auto disturbed = scenario().calibrated;
+  const Eigen::AngleAxisd turn(40.0 * kDegToRad, Eigen::Vector3d::UnitZ());
+  for (int id : {10, 11, 12})
+    for (ImuSample& sample : disturbed[id])
+      if (sample.t_s >= 10.0 && sample.t_s < 20.0) {
+        // The field in the world turned, seen in the sensor frame: R^T turn R m, with R from the truth.
+        const size_t n = static_cast<size_t>(std::lround(sample.t_s * 100.0));
+        const Eigen::Quaterniond r = scenario().truth.poses[n * 32 + id].sensor_to_world.orientation;
+        sample.mag_uT = r.conjugate() * (turn * (r * sample.mag_uT));
+      }
+  const ShapeError clean = errorOf(ShapeMethod::kSmooth, scenario().calibrated);
+  const ShapeError with_magnet = errorOf(ShapeMethod::kSmooth, disturbed);
+  EXPECT_LT(with_magnet.rms_mm, clean.rms_mm + 1.0);
+  ShapePipelineSettings trusting;
+  trusting.every_s = 0.5;
+  trusting.orientation.field_disagreement_deg = 180.0;  // never reject: the magnet pulls the shape
+  const ShapeError pulled = compareWithTruth(
+      reconstructShapes(scenario().instrument, disturbed, scenario().tracked_base, trusting), scenario().truth.centrelines);
+  EXPECT_GT(pulled.rms_mm, with_magnet.rms_mm + 2.0);
+}
+
+}  // namespace
+}  // namespace flexnav

@@ -1,0 +1,87 @@
+#pragma once
+// The shape benchmark's scenario, shared by its test and its benchmark: the 1.6 m instrument
+// inserted along the demo colon midline (smoothed to a 30 mm bend radius), ICM-20948-class
+// sensors calibrated from their own simulated calibration recording, the base tracked with
+// 0.2 mm (and 0.05 deg) noise.
+#include <map>
+#include <random>
+#include <string>
+
+#include "core/chain_calibration.h"
+#include "core/chain_simulator.h"
+#include "core/pose_track.h"
+#include "core/scenarios.h"
+#include "core/sensor_calibration.h"
+#include "core/units.h"
+#include "io/instrument_json.h"
+#include "io/path_json.h"
+
+namespace flexnav::testing {
+
+struct ShapeScenario {
+  InstrumentConfig instrument;
+  SimulationResult truth;
+  std::map<int, std::vector<ImuSample>> calibrated;
+  PoseTrack tracked_base;
+};
+
+inline std::string resourcePath(const std::string& relative) { return std::string(FLEXNAV_SOURCE_DIR) + "/resources/" + relative; }
+
+/// The demo colonoscope (32 sensors 50 mm apart), or `sensors` spaced evenly with the demo's
+/// mounting rotations, the last one 25 mm before the tip.
+inline InstrumentConfig shapeInstrument(int sensors) {
+  const InstrumentConfig demo = readInstrumentJson(resourcePath("instruments/demo_colonoscope.json"));
+  if (sensors == static_cast<int>(demo.sensors.size())) return demo;
+  InstrumentConfig chain = makeUniformChain(demo.name, demo.length_mm, demo.diameter_mm, sensors,
+                                            (demo.length_mm - 25.0) / sensors, 25.0);
+  for (int i = 0; i < sensors; ++i) chain.sensors[i].sensor_to_segment = demo.sensors[i].sensor_to_segment;
+  chain.base = demo.base;
+  return chain;
+}
+
+inline std::map<int, SensorCalibration> calibrateFromTumble(const InstrumentConfig& instrument,
+                                                            const SimulationSettings& settings) {
+  // The same seed draws the same sensor errors: the chain calibrated before the procedure.
+  const SimulationResult tumble = simulateChain(*makeCalibrationScenario(instrument, 60.0, settings.seed), instrument, settings);
+  std::map<int, std::vector<ImuSample>> per_sensor;
+  for (const ImuSample& s : tumble.imu) per_sensor[s.sensor].push_back(s);
+  std::map<int, SensorCalibration> calibration;
+  for (const auto& [id, samples] : per_sensor) {
+    const SensorCalibrationReport r = calibrateSensor(samples, kStandardGravity_mps2, 25);
+    calibration[id] = {r.accel.calibration, r.mag.calibration, r.gyro.bias_radps};
+  }
+  return calibration;
+}
+
+inline PoseTrack noisyTrack(const std::vector<std::pair<double, Pose>>& truth, double sigma_mm, double sigma_deg,
+                            std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::vector<std::pair<double, Pose>> track;
+  for (const auto& [t, pose] : truth) {
+    const Eigen::Vector3d tilt(n(rng), n(rng), n(rng));
+    const Eigen::Quaterniond jitter(Eigen::AngleAxisd(sigma_deg * kDegToRad * tilt.norm(), tilt.normalized()));
+    track.emplace_back(t, Pose{pose.position_mm + sigma_mm * Eigen::Vector3d(n(rng), n(rng), n(rng)),
+                               (pose.orientation * jitter).normalized()});
+  }
+  return PoseTrack(track);
+}
+
+inline ShapeScenario makeShapeScenario(int sensors, double seconds, std::uint64_t seed, bool sensor_errors = true) {
+  ShapeScenario s;
+  s.instrument = shapeInstrument(sensors);
+  SimulationSettings settings;
+  settings.seed = seed;
+  settings.mems = sensor_errors ? MemsSpec::icm20948() : MemsSpec::ideal();
+  const Polyline midline = readPathJson(resourcePath("anatomy/EdinGCA_3D_00090/large_intestine_path.json"));
+  const InsertionScenario insertion = makeInsertionScenario(midline, s.instrument, seconds, 30.0);
+  s.instrument.base = insertion.motion->segmentFrames(0.0, {0.0}).front();
+  s.truth = simulateChain(*insertion.motion, s.instrument, settings);
+  std::map<int, std::vector<ImuSample>> raw;
+  for (const ImuSample& sample : s.truth.imu) raw[sample.sensor].push_back(sample);
+  s.calibrated = sensor_errors ? applyCalibration(calibrateFromTumble(s.instrument, settings), std::move(raw)) : std::move(raw);
+  s.tracked_base = noisyTrack(s.truth.base_poses, 0.2, 0.05, seed + 1);
+  return s;
+}
+
+}  // namespace flexnav::testing

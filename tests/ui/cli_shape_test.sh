@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# flexnav shape as a user runs it: simulate, calibrate the chain, reconstruct with the tracked
+# base, compare with the truth; every method; bad inputs.
+set -uo pipefail
+flexnav="$1"
+source "$(dirname "$0")/check_lib.sh"
+
+"$flexnav" simulate --seconds 30 --seed 5 --out "$work/ins" > /dev/null
+"$flexnav" simulate --scenario calibration --seconds 40 --seed 5 --out "$work/cal" > /dev/null
+"$flexnav" calibrate --chain --input "$work/cal/imu.csv" --out "$work/chain.json" > /dev/null
+check "shape --help" "$flexnav" shape --help > /dev/null
+"$flexnav" shape --instrument "$work/ins/instrument.json" --imu "$work/ins/imu.csv" --base "$work/ins/base.csv" \
+  --calibration "$work/chain.json" --out "$work/shape.csv" --sensors-out "$work/sensors.csv" \
+  --loops-out "$work/loops.json" --truth "$work/ins/truth_centreline.csv" --every-ms 500 > "$work/report.txt"
+check "shape exits 0" test $? -eq 0
+check "DESIGN columns first" test "$(head -1 "$work/shape.csv" | cut -d, -f1-5)" = "t,arc_mm,x_mm,y_mm,z_mm"
+# 3 s to 30 s every 0.5 s = 55 shapes of 161 points (every 10 mm over 1600 mm). A shorter insertion
+# pushes the tip 1.3 m in seconds: accelerations no AHRS levels through.
+check "55 shapes x 161 points" test "$(tail -n +2 "$work/shape.csv" | wc -l)" -eq $((55 * 161))
+check "32 sensor positions per shape" test "$(tail -n +2 "$work/sensors.csv" | wc -l)" -eq $((55 * 32))
+check "loops file is a JSON list" json_ok "$work/loops.json" "isinstance(j, list)"
+rms=$(sed -n 's/.*: rms \([0-9.]*\) mm.*/\1/p' "$work/report.txt")
+check "error against the truth printed and below 12 mm (was $rms)" $py -c "import sys; sys.exit(0 if float('$rms') < 12 else 1)"
+for method in arcs links paper; do
+  "$flexnav" shape --instrument "$work/ins/instrument.json" --imu "$work/ins/imu.csv" --method $method \
+    --calibration "$work/chain.json" --out "$work/shape_$method.csv" > /dev/null
+  check "method $method writes shapes" test "$(tail -n +2 "$work/shape_$method.csv" | wc -l)" -gt 1000
+done
+
+head -1 "$work/ins/imu.csv" > "$work/empty.csv"
+grep -v '^[0-9.]*,3,' "$work/ins/imu.csv" > "$work/no_sensor_3.csv"
+sed '5s/^\([0-9.]*\),\([0-9]*\),[^,]*,/\1,\2,nan,/' "$work/ins/imu.csv" > "$work/nan.csv"
+printf 't,x,y,z,qw,qx,qy,qz\n0,0,0,0,2,0,0,0\n' > "$work/bad_base.csv"
+args=(--instrument "$work/ins/instrument.json" --out "$work/never.csv")
+expect_error "no samples" "sensor 0 has no samples" shape "${args[@]}" --imu "$work/empty.csv"
+expect_error "a sensor missing" "sensor 3 has no samples" shape "${args[@]}" --imu "$work/no_sensor_3.csv"
+expect_error "a NaN sample" "non-finite sample" shape "${args[@]}" --imu "$work/nan.csv"
+expect_error "unknown method" "method" shape "${args[@]}" --imu "$work/ins/imu.csv" --method magic
+expect_error "bad base quaternion" "not of unit length" shape "${args[@]}" --imu "$work/ins/imu.csv" --base "$work/bad_base.csv"
+expect_error "missing imu file" "imu" shape "${args[@]}" --imu "$work/none.csv"
+expect_error "no still cradle" "did not rest in its cradle" shape "${args[@]}" --imu "$work/ins/imu.csv" --cradle-s 29
+check "bad inputs wrote nothing" test ! -e "$work/never.csv"
+finish shape

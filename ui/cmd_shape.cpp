@@ -1,0 +1,103 @@
+// flexnav shape: the instrument's whole shape over time from its IMU chain (DESIGN.md contract),
+// with loop events, and its error when the simulator's truth is given.
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "core/loop_detection.h"
+#include "core/shape_error.h"
+#include "core/shape_pipeline.h"
+#include "io/atomic_file.h"
+#include "io/calibration_json.h"
+#include "io/csv_table.h"
+#include "io/imu_csv.h"
+#include "io/instrument_json.h"
+#include "io/pose_csv.h"
+#include "io/shape_csv.h"
+#include "io/text_format.h"
+#include "ui/commands.h"
+#include "ui/progress.h"
+
+namespace flexnav {
+
+namespace {
+
+struct ShapeOptions {
+  std::string instrument, imu, base, out, calibration, sensors_out, loops_out, truth;
+  std::string method = "smooth";
+  double every_ms = 100.0, step_mm = 10.0, cradle_s = 3.0;
+};
+
+nlohmann::json loopsJson(const std::vector<TimedShape>& shapes) {
+  nlohmann::json events = nlohmann::json::array();
+  for (const TimedShape& shape : shapes)
+    for (const LoopEvent& e : detectLoops(shape.shape.centreline))
+      events.push_back({{"t", shape.t_s}, {"arc_from_mm", e.arc_from_mm}, {"arc_to_mm", e.arc_to_mm},
+                        {"turning_deg", e.turning_deg}, {"crossing", e.crossing}, {"view", e.view}});
+  return events;
+}
+
+void runShape(const ShapeOptions& o) {
+  const InstrumentConfig instrument = readInstrumentJson(o.instrument);
+  ShapePipelineSettings settings;
+  settings.method = parseShapeMethod(o.method);
+  settings.every_s = o.every_ms / 1000.0;
+  settings.shape.step_mm = o.step_mm;
+  settings.cradle_s = o.cradle_s;
+  const PoseTrack base = o.base.empty() ? PoseTrack() : readPoseTrackCsv(o.base);
+  auto samples = readImuChain(CsvTable::read(o.imu));
+  if (!o.calibration.empty()) samples = applyCalibration(readChainCalibration(o.calibration), std::move(samples));
+  const std::vector<TruthCentreline> truth = o.truth.empty() ? std::vector<TruthCentreline>() : readCentrelinesCsv(o.truth);
+
+  const std::vector<TimedShape> shapes = reconstructShapes(instrument, samples, base, settings, terminalProgress("shape"));
+  if (shapes.empty()) throw std::invalid_argument(o.imu + ": no shape could be made (too few samples after the cradle)");
+  const nlohmann::json loops = loopsJson(shapes);
+  writeShapeCsv(o.out, shapes);
+  if (!o.sensors_out.empty()) writeSensorPositionsCsv(o.sensors_out, shapes, instrument);
+  if (!o.loops_out.empty()) writeFileAtomically(o.loops_out, loops.dump(2) + "\n");
+
+  std::cout << formatted("%zu shapes (%s, every %g ms, %g mm steps) from t = %.2f to %.2f s; %zu loop events\n",
+                         shapes.size(), o.method.c_str(), o.every_ms, o.step_mm, shapes.front().t_s,
+                         shapes.back().t_s, loops.size());
+  if (!truth.empty()) {
+    const ShapeError e = compareWithTruth(shapes, truth);
+    std::cout << formatted("against the truth at %d times: rms %.2f mm (max %.1f), tip rms %.2f mm (max %.1f)\n",
+                           e.frames, e.rms_mm, e.max_mm, e.tip_rms_mm, e.tip_max_mm);
+  }
+  std::cout << "wrote " << o.out << "\n";
+}
+
+}  // namespace
+
+void addShapeCommand(CLI::App& app) {
+  auto o = std::make_shared<ShapeOptions>();
+  CLI::App* c = app.add_subcommand(
+      "shape", "The instrument's shape over time from its IMU chain: each sensor's orientation (AHRS), the\n"
+      "cradle reference from the still start, and the centreline from the sensors' tangents and spacing,\n"
+      "anchored at the base (fixed at the instrument's base pose, or tracked with --base).\n"
+      "Writes t,arc_mm,x_mm,y_mm,z_mm (then tangent tx,ty,tz, normal nx,ny,nz, 1-sigma sigma_mm).");
+  c->add_option("--instrument", o->instrument, "instrument config JSON")->required()->check(CLI::ExistingFile);
+  c->add_option("--imu", o->imu, "IMU chain CSV t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz (m/s^2, rad/s, uT)")
+      ->required()->check(CLI::ExistingFile);
+  c->add_option("--base", o->base, "tracked base pose CSV t,x,y,z,qw,qx,qy,qz (mm)")->check(CLI::ExistingFile);
+  c->add_option("--out", o->out, "shape CSV")->required();
+  c->add_option("--method", o->method, "smooth (one tangent field fitted to all sensors), arcs (constant "
+                "curvature between sensors), links (straight links), paper (double-integrated sensor "
+                "trajectories, eqs. 2-9, joined by a spline)")
+      ->check(CLI::IsMember({"smooth", "arcs", "links", "paper"}))->capture_default_str();
+  c->add_option("--every-ms", o->every_ms, "one shape every this many ms")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--step-mm", o->step_mm, "centreline point spacing along the arc")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--calibration", o->calibration, "chain calibration JSON (flexnav calibrate --chain) applied first")
+      ->check(CLI::ExistingFile);
+  c->add_option("--cradle-s", o->cradle_s, "the instrument rests straight in its cradle (at the base pose) for "
+                "this long at the start: every sensor's heading and mounting offset is taken out there; 0: none")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  c->add_option("--sensors-out", o->sensors_out, "also write the sensors' positions: t,sensor,arc_mm,x_mm,y_mm,z_mm");
+  c->add_option("--loops-out", o->loops_out, "also write the loop events as JSON (t, arc range, turning, view)");
+  c->add_option("--truth", o->truth, "true centrelines t,arc_mm,x_mm,y_mm,z_mm (the simulator's "
+                "truth_centreline.csv): print the error at equal arc")->check(CLI::ExistingFile);
+  c->callback([o] { runShape(*o); });
+}
+
+}  // namespace flexnav
