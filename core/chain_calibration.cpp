@@ -23,6 +23,16 @@ std::pair<double, double> dipAngle_deg(const std::vector<Eigen::Vector3d>& accel
   return {mean, std::sqrt(std::max(0.0, sum_sq / n - mean * mean))};
 }
 
+std::map<int, SensorCalibration> calibrateChain(const std::map<int, std::vector<ImuSample>>& samples,
+                                                double gravity_mps2, int still_window) {
+  std::map<int, SensorCalibration> chain;
+  for (const auto& [id, list] : samples) {
+    const SensorCalibrationReport r = calibrateSensor(list, gravity_mps2, still_window);
+    chain[id] = {r.accel.calibration, r.mag.calibration, r.gyro.bias_radps};
+  }
+  return chain;
+}
+
 SensorCalibrationReport calibrateSensor(const std::vector<ImuSample>& samples, double gravity_mps2,
                                         int still_window) {
   SensorCalibrationReport r;

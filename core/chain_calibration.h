@@ -3,10 +3,12 @@
 // orientations with still holds): accelerometer (full model, still samples, local g),
 // gyroscope bias (still periods), magnetometer (full model, normalised: the fitted field
 // magnitude is reported) and, with both calibrated, the field's dip angle.
+#include <map>
 #include <vector>
 
 #include "core/gyro_bias.h"
 #include "core/samples.h"
+#include "core/sensor_calibration.h"
 #include "core/triad_calibration.h"
 
 namespace flexnav {
@@ -25,6 +27,10 @@ struct SensorCalibrationReport {
 /// calibrated.
 SensorCalibrationReport calibrateSensor(const std::vector<ImuSample>& samples, double gravity_mps2,
                                         int still_window);
+
+/// Every sensor of a chain recording calibrated (calibrateSensor) into what the pipeline applies.
+std::map<int, SensorCalibration> calibrateChain(const std::map<int, std::vector<ImuSample>>& samples,
+                                                double gravity_mps2, int still_window);
 
 /// Dip angle of the field from paired calibrated accelerometer (at rest: points up) and
 /// magnetometer samples: dip = asin(-(f . m) / (|f| |m|)). Returns {mean, std} in degrees.

@@ -1,5 +1,6 @@
 #pragma once
 // Sample and pose types shared by every stage of the pipeline.
+#include <map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,6 +16,14 @@ struct ImuSample {
   Eigen::Vector3d gyro_radps{0, 0, 0};  // angular rate, sensor frame
   Eigen::Vector3d mag_uT{0, 0, 0};      // magnetic field, sensor frame
 };
+
+/// Samples of several sensors (time-major, as the simulator and the chain CSV give them) split
+/// per sensor id, each in time order.
+inline std::map<int, std::vector<ImuSample>> bySensor(const std::vector<ImuSample>& samples) {
+  std::map<int, std::vector<ImuSample>> per_sensor;
+  for (const ImuSample& s : samples) per_sensor[s.sensor].push_back(s);
+  return per_sensor;
+}
 
 /// The period before sample i (for sample 0, the one after it). Needs >= 2 samples.
 inline double samplePeriod_s(const std::vector<ImuSample>& samples, size_t i) {

@@ -43,14 +43,7 @@ inline std::map<int, SensorCalibration> calibrateFromTumble(const InstrumentConf
                                                             const SimulationSettings& settings) {
   // The same seed draws the same sensor errors: the chain calibrated before the procedure.
   const SimulationResult tumble = simulateChain(*makeCalibrationScenario(instrument, 60.0, settings.seed), instrument, settings);
-  std::map<int, std::vector<ImuSample>> per_sensor;
-  for (const ImuSample& s : tumble.imu) per_sensor[s.sensor].push_back(s);
-  std::map<int, SensorCalibration> calibration;
-  for (const auto& [id, samples] : per_sensor) {
-    const SensorCalibrationReport r = calibrateSensor(samples, kStandardGravity_mps2, 25);
-    calibration[id] = {r.accel.calibration, r.mag.calibration, r.gyro.bias_radps};
-  }
-  return calibration;
+  return calibrateChain(bySensor(tumble.imu), kStandardGravity_mps2, 25);
 }
 
 inline PoseTrack noisyTrack(const std::vector<std::pair<double, Pose>>& truth, double sigma_mm, double sigma_deg,
@@ -77,8 +70,7 @@ inline ShapeScenario makeShapeScenario(int sensors, double seconds, std::uint64_
   const InsertionScenario insertion = makeInsertionScenario(midline, s.instrument, seconds, 30.0);
   s.instrument.base = insertion.motion->segmentFrames(0.0, {0.0}).front();
   s.truth = simulateChain(*insertion.motion, s.instrument, settings);
-  std::map<int, std::vector<ImuSample>> raw;
-  for (const ImuSample& sample : s.truth.imu) raw[sample.sensor].push_back(sample);
+  std::map<int, std::vector<ImuSample>> raw = bySensor(s.truth.imu);
   s.calibrated = sensor_errors ? applyCalibration(calibrateFromTumble(s.instrument, settings), std::move(raw)) : std::move(raw);
   s.tracked_base = noisyTrack(s.truth.base_poses, 0.2, 0.05, seed + 1);
   return s;

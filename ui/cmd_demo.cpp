@@ -6,10 +6,17 @@
 #include <iostream>
 #include <memory>
 
+#include "core/chain_calibration.h"
+#include "core/loop_detection.h"
+#include "core/shape_error.h"
+#include "core/units.h"
 #include "io/atomic_file.h"
+#include "io/shape_csv.h"
+#include "io/text_format.h"
 #include "io/simulation_files.h"
 #include "ui/commands.h"
 #include "ui/display_check.h"
+#include "ui/progress.h"
 #include "ui/resource_paths.h"
 #include "ui/scene_renderer.h"
 #include "ui/simulation_setup.h"
@@ -25,19 +32,44 @@ struct DemoOptions {
   int height = 960;
 };
 
-SceneFrame truthFrame(const SimulationResult& result, const TruthCentreline& centreline,
-                      const PreparedSimulation& sim) {
+// The reconstructed shape as the tube with its sensors, the truth as a thin line beside it.
+SceneFrame shapeFrame(const TimedShape& shape, const TruthCentreline& truth, const ShapeError& error) {
   SceneFrame frame;
-  for (const auto& p : centreline.points) frame.centreline_mm.push_back(p.position_mm);
-  const size_t sensors = sim.instrument.sensors.size();
-  const size_t first = static_cast<size_t>(std::lround(centreline.t_s * sim.settings.rate_hz)) * sensors;
-  for (size_t i = first; i < first + sensors && i < result.poses.size(); ++i)
-    frame.sensors_mm.push_back(result.poses[i].sensor_to_world.position_mm);
-  char caption[160];
-  std::snprintf(caption, sizeof caption, "FlexNav demo   t = %5.1f s   simulated truth, %zu sensors",
-                centreline.t_s, frame.sensors_mm.size());
-  frame.caption = caption;
+  for (const auto& p : shape.shape.centreline) frame.centreline_mm.push_back(p.position_mm);
+  frame.sensors_mm = shape.shape.sensor_positions_mm;
+  for (const auto& p : truth.points) frame.reference_mm.push_back(p.position_mm);
+  const size_t loops = detectLoops(shape.shape.centreline).size();
+  frame.caption = formatted("FlexNav  t = %5.1f s   shape from %zu IMUs   white: truth (%.1f mm rms)%s", shape.t_s,
+                            frame.sensors_mm.size(), error.rms_mm, loops ? "   LOOP" : "");
   return frame;
+}
+
+// The chain calibrated the way a user does before the procedure: turned through orientations
+// in a calibration recording of the same sensors (same seed, same drawn errors).
+std::map<int, SensorCalibration> calibrateBeforehand(const SimulationOptions& options) {
+  SimulationOptions tumble = options;
+  tumble.scenario = "calibration";
+  tumble.seconds = 60.0;
+  const PreparedSimulation sim = prepareSimulation(tumble);
+  return calibrateChain(bySensor(simulateChain(*sim.motion, sim.instrument, sim.settings).imu),
+                        kStandardGravity_mps2, 25);
+}
+
+std::vector<TimedShape> reconstruct(const PreparedSimulation& sim, const SimulationResult& result,
+                                    const SimulationOptions& options) {
+  InstrumentConfig instrument = sim.instrument;
+  instrument.base = result.base_poses.front().second;  // the cradle at the start
+  ShapePipelineSettings settings;
+  settings.every_s = sim.settings.centreline_every_s;
+  auto samples = bySensor(result.imu);
+  if (options.noise != "none") samples = applyCalibration(calibrateBeforehand(options), std::move(samples));
+  return reconstructShapes(instrument, samples, PoseTrack(result.base_poses), settings, terminalProgress("shape"));
+}
+
+const TimedShape* shapeAt(const std::vector<TimedShape>& shapes, double t_s) {
+  for (const TimedShape& s : shapes)
+    if (std::abs(s.t_s - t_s) < 1e-6) return &s;
+  return nullptr;
 }
 
 // Indices of `count` centrelines spread evenly over the procedure, the last one included.
@@ -60,14 +92,21 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   std::cout << "simulation: " << (out / "sim").string() << " (" << result.sample_times
             << " samples x " << sim.instrument.sensors.size() << " sensors)\n";
 
+  const std::vector<TimedShape> shapes = reconstruct(sim, result, sim_options);
+  const ShapeError error = compareWithTruth(shapes, result.centrelines);
+  writeShapeCsv((out / "shape.csv").string(), shapes);
+  std::cout << formatted("shape: %s (%zu shapes), %.1f mm rms from the truth, tip %.1f mm rms\n",
+                         (out / "shape.csv").string().c_str(), shapes.size(), error.rms_mm, error.tip_rms_mm);
+
   SceneRenderer renderer(resourcePath("anatomy/EdinGCA_3D_00090/large_intestine_20k.stl"),
                          demo.width, demo.height, 0.5 * sim.instrument.diameter_mm);
   int index = 0;
   for (size_t pick : evenlySpread(result.centrelines.size(), demo.frames)) {
-    char name[64];
-    std::snprintf(name, sizeof name, "frame_%03d.png", index++);
-    const std::string png = (out / name).string();
-    const long lit = renderer.render(truthFrame(result, result.centrelines[pick], sim), png);
+    const TruthCentreline& truth = result.centrelines[pick];
+    const TimedShape* shape = shapeAt(shapes, truth.t_s);
+    if (!shape) continue;  // still in the cradle: no shape yet
+    const std::string png = (out / formatted("frame_%03d.png", index++)).string();
+    const long lit = renderer.render(shapeFrame(*shape, truth, error), png);
     if (lit < 1000) throw std::runtime_error(png + ": the rendered picture is blank");
     std::cout << "picture: " << png << "\n";
   }
@@ -80,7 +119,9 @@ void addDemoCommand(CLI::App& app) {
   auto demo = std::make_shared<DemoOptions>();
   CLI::App* c = app.add_subcommand(
       "demo", "The main job on the embedded default: simulate the demo colonoscope (1.6 m, 32 IMUs)\n"
-      "entering the CT-derived colon and render it inside the translucent colon to PNGs");
+      "entering the CT-derived colon, calibrate its sensors from a simulated calibration recording,\n"
+      "reconstruct its shape from the IMUs and render it (with the true shape as a white line) inside\n"
+      "the translucent colon to PNGs; writes the simulation, shape.csv and the pictures");
   addSimulationOptions(*c, *sim_options);
   c->add_option("--out", demo->out, "output folder")->capture_default_str();
   c->add_option("--frames", demo->frames, "pictures to render, evenly over the procedure")

@@ -80,6 +80,8 @@ struct SceneRenderer::Pipeline {
   vtkNew<vtkPolyDataMapper> tube_mapper;
   vtkNew<vtkGlyph3D> beads;
   vtkNew<vtkTextActor> caption;
+  vtkNew<vtkPolyDataMapper> reference_mapper;
+  vtkNew<vtkActor> reference;
 };
 
 SceneRenderer::SceneRenderer(const std::string& organ_mesh, int width, int height,
@@ -136,6 +138,10 @@ SceneRenderer::SceneRenderer(const std::string& organ_mesh, int width, int heigh
   p.renderer->AddActor(organ_actor);
   p.renderer->AddActor(tube_actor);
   p.renderer->AddActor(bead_actor);
+  p.reference->SetMapper(p.reference_mapper);
+  p.reference->GetProperty()->SetColor(1.0, 1.0, 1.0);
+  p.reference->GetProperty()->SetLineWidth(2.0);
+  p.renderer->AddActor(p.reference);
   p.renderer->AddViewProp(bar);
   p.renderer->AddViewProp(p.caption);
   p.renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
@@ -159,6 +165,8 @@ long SceneRenderer::render(const SceneFrame& frame, const std::string& png_path)
   p.tube_mapper->SetScalarRange(p.tube->GetOutput()->GetPointData()->GetArray("ArcLength")->GetRange());
   p.beads->SetInputData(pointsOf(frame.sensors_mm));
   p.caption->SetInput(frame.caption.c_str());
+  p.reference->SetVisibility(frame.reference_mm.size() >= 2);
+  if (frame.reference_mm.size() >= 2) p.reference_mapper->SetInputData(polylineOf(frame.reference_mm));
   p.window->Render();
 
   return writeWindowPng(p.window, kBackground, png_path.c_str());

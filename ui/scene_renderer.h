@@ -12,6 +12,7 @@ namespace flexnav {
 struct SceneFrame {
   std::vector<Eigen::Vector3d> centreline_mm;  // proximal to distal
   std::vector<Eigen::Vector3d> sensors_mm;
+  std::vector<Eigen::Vector3d> reference_mm;  // optional: a thin white line (the true shape)
   std::string caption;
 };
 

@@ -6,7 +6,8 @@ flexnav="$1"
 source "$(dirname "$0")/check_lib.sh"
 png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{print $1*16777216+$2*65536+$3*256+$4 "x" $5*16777216+$6*65536+$7*256+$8}'; }
 
-env -u DISPLAY "$flexnav" demo --seconds 20 --frames 2 --width 640 --height 480 --out "$work/demo" > "$work/log.txt" 2>&1
+# 60 s: faster insertions turn the shaft faster than the gyros' 500 deg/s range.
+env -u DISPLAY "$flexnav" demo --seconds 60 --frames 2 --width 640 --height 480 --out "$work/demo" > "$work/log.txt" 2>&1
 rc=$?
 cat "$work/log.txt"
 check "demo exits 0" test $rc -eq 0
@@ -18,4 +19,7 @@ for f in frame_000 frame_001; do
 done
 check "the instrument moved between frames" test "$(md5sum < "$work/demo/frame_000.png")" != "$(md5sum < "$work/demo/frame_001.png")"
 check "the simulation is there too" test -s "$work/demo/sim/imu.csv"
+check "the reconstructed shape is there" test -s "$work/demo/shape.csv"
+rms=$(sed -n 's/^shape: .*, \([0-9.]*\) mm rms from the truth.*/\1/p' "$work/log.txt")
+check "the shape is within 15 mm rms of the truth (was $rms)" $py -c "import sys; sys.exit(0 if float('$rms') < 15 else 1)"
 finish demo
