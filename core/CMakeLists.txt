@@ -18,6 +18,7 @@ add_library(flexnav_core STATIC
   motion_profile.cpp
   orientation_error.cpp
   orientation_paper.cpp
+  path_memory.cpp
   path_smoothing.cpp
   polyline.cpp
   pose_track.cpp

@@ -32,11 +32,14 @@ ShapeReconstructor::ShapeReconstructor(const InstrumentConfig& instrument, Shape
     throw std::invalid_argument("the paper's shape comes from sensor trajectories, not one instant's orientations");
   if (method == ShapeMethod::kSmooth)
     smoother_ = std::make_unique<TangentSmoother>(arcs_mm_, instrument.length_mm, settings.smoother);
+  uncertainty_mm_ = shapeUncertainty_mm(arcs_mm_, sampleArcs(instrument.length_mm, settings.step_mm),
+                                        settings.tangent_sigma_rad, settings.base_sigma_mm);
 }
 
 std::vector<TangentKnot> ShapeReconstructor::knots(const Eigen::Vector3d& base_tangent,
-                                                   const std::vector<Eigen::Vector3d>& sensor_tangents) const {
-  if (method_ == ShapeMethod::kSmooth) return smoother_->smooth(base_tangent, sensor_tangents);
+                                                   const std::vector<Eigen::Vector3d>& sensor_tangents,
+                                                   const std::vector<WeightedTangent>& more) const {
+  if (method_ == ShapeMethod::kSmooth) return smoother_->smooth(base_tangent, sensor_tangents, more);
   std::vector<TangentKnot> knots{{0.0, base_tangent}};
   for (size_t i = 0; i < arcs_mm_.size(); ++i) {
     // links: a sensor steers from half-way after its proximal neighbour (or the base).
@@ -48,26 +51,26 @@ std::vector<TangentKnot> ShapeReconstructor::knots(const Eigen::Vector3d& base_t
   return knots;
 }
 
-InstrumentShape ShapeReconstructor::reconstruct(const Pose& base,
-                                                const std::vector<Eigen::Quaterniond>& sensor_to_world) const {
+std::vector<Eigen::Vector3d> ShapeReconstructor::tangents(const std::vector<Eigen::Quaterniond>& sensor_to_world) const {
   if (sensor_to_world.size() != arcs_mm_.size())
     throw std::invalid_argument("one orientation per sensor is needed");
-  std::vector<Eigen::Vector3d> tangents;
+  std::vector<Eigen::Vector3d> t;
   for (size_t i = 0; i < arcs_mm_.size(); ++i) {
     const Eigen::Quaterniond segment_to_world = sensor_to_world[i] * instrument_.sensors[i].sensor_to_segment.conjugate();
-    tangents.push_back(segment_to_world * Eigen::Vector3d::UnitX());
+    t.push_back(segment_to_world * Eigen::Vector3d::UnitX());
   }
+  return t;
+}
+
+InstrumentShape ShapeReconstructor::reconstruct(const Pose& base, const std::vector<Eigen::Quaterniond>& sensor_to_world,
+                                                const std::vector<WeightedTangent>& more) const {
   const Eigen::Vector3d base_tangent = base.orientation * Eigen::Vector3d::UnitX();
   const SegmentShape segment = method_ == ShapeMethod::kLinks ? SegmentShape::kStraight : SegmentShape::kCircularArc;
-  const ShapeCurve curve(base.position_mm, knots(base_tangent, tangents), segment);
+  const ShapeCurve curve(base.position_mm, knots(base_tangent, tangents(sensor_to_world), more), segment);
 
   InstrumentShape shape;
   shape.centreline = curve.sample(instrument_.length_mm, settings_.step_mm, base.orientation * Eigen::Vector3d::UnitY());
-  std::vector<double> at;
-  for (const auto& p : shape.centreline) at.push_back(p.arc_mm);
-  const std::vector<double> sigma =
-      shapeUncertainty_mm(arcs_mm_, at, settings_.tangent_sigma_rad, settings_.base_sigma_mm);
-  for (size_t j = 0; j < sigma.size(); ++j) shape.centreline[j].uncertainty_mm = sigma[j];
+  for (size_t j = 0; j < shape.centreline.size(); ++j) shape.centreline[j].uncertainty_mm = uncertainty_mm_[j];
   for (double arc : arcs_mm_) shape.sensor_positions_mm.push_back(curve.positionAt(arc));
   return shape;
 }

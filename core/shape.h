@@ -40,17 +40,23 @@ class ShapeReconstructor {
   ShapeReconstructor(const InstrumentConfig& instrument, ShapeMethod method, const ShapeSettings& settings = {});
 
   /// `sensor_to_world[i]` belongs to instrument.sensors[i]; `base` is arc 0's pose (x = tangent).
-  InstrumentShape reconstruct(const Pose& base, const std::vector<Eigen::Quaterniond>& sensor_to_world) const;
+  /// `more`: tangents at other arcs (the path memory), used by `smooth` only.
+  InstrumentShape reconstruct(const Pose& base, const std::vector<Eigen::Quaterniond>& sensor_to_world,
+                              const std::vector<WeightedTangent>& more = {}) const;
+
+  /// Each sensor's shaft tangent (world frame): its orientation with the mounting taken out.
+  std::vector<Eigen::Vector3d> tangents(const std::vector<Eigen::Quaterniond>& sensor_to_world) const;
 
  private:
-  std::vector<TangentKnot> knots(const Eigen::Vector3d& base_tangent,
-                                 const std::vector<Eigen::Vector3d>& sensor_tangents) const;
+  std::vector<TangentKnot> knots(const Eigen::Vector3d& base_tangent, const std::vector<Eigen::Vector3d>& sensor_tangents,
+                                 const std::vector<WeightedTangent>& more) const;
 
   InstrumentConfig instrument_;
   ShapeMethod method_;
   ShapeSettings settings_;
   std::vector<double> arcs_mm_;
   std::unique_ptr<TangentSmoother> smoother_;
+  std::vector<double> uncertainty_mm_;  // at the centreline's arcs: depends on the geometry only
 };
 
 /// The expected 1-sigma position error along the arc: the base's error plus each sensor's

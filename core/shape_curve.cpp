@@ -96,8 +96,15 @@ std::vector<CentrelineSample> ShapeCurve::sample(double length_mm, double step_m
   const std::vector<double> arcs = sampleArcs(length_mm, step_mm);
   std::vector<Eigen::Vector3d> positions, tangents;
   for (double arc : arcs) {
-    positions.push_back(positionAt(arc));
-    tangents.push_back(tangentAt(arc));
+    if (arc < knots_[0].arc_mm) {
+      positions.push_back(positionAt(arc));
+      tangents.push_back(knots_[0].tangent);
+      continue;
+    }
+    const size_t k = segmentAt(arc);
+    const auto [displacement, tangent] = walk(k, arc - knots_[k].arc_mm);
+    positions.push_back(positions_mm_[k] + displacement);
+    tangents.push_back(tangent);
   }
   return framedSamples(arcs, positions, tangents, start_normal);
 }

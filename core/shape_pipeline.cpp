@@ -59,42 +59,75 @@ class OutputClock {
   double next_s_, every_s_;
 };
 
-std::vector<TimedShape> orientationShapes(const InstrumentConfig& instrument, const Chain& chain, const PoseTrack& base,
-                                          const ShapePipelineSettings& settings,
-                                          const std::function<void(double)>& progress) {
-  const ShapeReconstructor reconstructor(instrument, settings.method, settings.shape);
-  const std::vector<ImuSample>& times = *chain.front();
-  const size_t sensors = chain.size();
-  ChainOrientation orientation(sensors, settings.orientation);
-  std::vector<OrientationCorrection> corrections(sensors);
-  bool referenced = settings.cradle_s <= 0.0;
-  OutputClock clock(times.front().t_s, settings.every_s);
-  std::vector<TimedShape> shapes;
-  std::vector<const ImuSample*> row(sensors);
-  for (size_t n = 0; n < times.size(); ++n) {
-    for (size_t i = 0; i < sensors; ++i) row[i] = &(*chain[i])[n];
-    orientation.update(row, samplePeriod_s(times, n));
-    const double t = times[n].t_s;
-    const bool cradle_ends = n + 1 == times.size() || times[n + 1].t_s - times.front().t_s > settings.cradle_s;
-    if (!referenced && cradle_ends) {
-      if (!orientation.atRest())
-        throw std::invalid_argument("the instrument did not rest in its cradle for the first " +
-                                    std::to_string(settings.cradle_s) + " s (a cradle time of 0 goes without it)");
-      for (size_t i = 0; i < sensors; ++i)
-        corrections[i] = cradleCorrection(orientation.orientation(i),
-                                          cradleSensorToWorld(baseAt(base, instrument, t), instrument.sensors[i]));
-      referenced = true;
-      clock = OutputClock(t, settings.every_s);
-    }
-    if (referenced && clock.due(t)) {
-      std::vector<Eigen::Quaterniond> sensor_to_world(sensors);
-      for (size_t i = 0; i < sensors; ++i) sensor_to_world[i] = corrections[i].apply(orientation.orientation(i));
-      shapes.push_back({t, reconstructor.reconstruct(baseAt(base, instrument, t), sensor_to_world)});
-    }
-    if (progress && n % 1000 == 0) progress(static_cast<double>(n) / times.size());
-  }
-  return shapes;
+// The base's travel along its own axis since `start`: how far the shaft has been pushed in.
+double insertionDepth_mm(const Pose& start, const Pose& now) {
+  return (now.position_mm - start.position_mm).dot(start.orientation * Eigen::Vector3d::UnitX());
 }
+
+class OrientationShapes {
+ public:
+  OrientationShapes(const InstrumentConfig& instrument, const Chain& chain, const PoseTrack& base,
+                    const ShapePipelineSettings& settings)
+      : instrument_(instrument), chain_(chain), base_(base), settings_(settings),
+        reconstructor_(instrument, settings.method, settings.shape), orientation_(chain.size(), settings.orientation),
+        corrections_(chain.size()), memory_(settings.memory), clock_(0.0, settings.every_s),
+        remember_(settings.path_memory && settings.method == ShapeMethod::kSmooth) {}
+
+  std::vector<TimedShape> run(const std::function<void(double)>& progress) {
+    const std::vector<ImuSample>& times = *chain_.front();
+    std::vector<const ImuSample*> row(chain_.size());
+    for (size_t n = 0; n < times.size(); ++n) {
+      for (size_t i = 0; i < chain_.size(); ++i) row[i] = &(*chain_[i])[n];
+      orientation_.update(row, samplePeriod_s(times, n));
+      const bool cradle_ends = n + 1 == times.size() || times[n + 1].t_s - times.front().t_s > settings_.cradle_s;
+      if (!referenced_ && (settings_.cradle_s <= 0.0 || cradle_ends)) takeReference(times[n].t_s);
+      if (referenced_) step(times[n].t_s);
+      if (progress && n % 1000 == 0) progress(static_cast<double>(n) / times.size());
+    }
+    return std::move(shapes_);
+  }
+
+ private:
+  void takeReference(double t_s) {
+    start_base_ = baseAt(base_, instrument_, t_s);
+    if (settings_.cradle_s > 0.0) {
+      if (!orientation_.atRest())
+        throw std::invalid_argument("the instrument did not rest in its cradle for the first " +
+                                    std::to_string(settings_.cradle_s) + " s (a cradle time of 0 goes without it)");
+      for (size_t i = 0; i < chain_.size(); ++i)
+        corrections_[i] = cradleCorrection(orientation_.orientation(i), cradleSensorToWorld(start_base_, instrument_.sensors[i]));
+    }
+    referenced_ = true;
+    clock_ = OutputClock(t_s, settings_.every_s);
+  }
+
+  void step(double t_s) {
+    std::vector<Eigen::Quaterniond> sensor_to_world(chain_.size());
+    for (size_t i = 0; i < chain_.size(); ++i) sensor_to_world[i] = corrections_[i].apply(orientation_.orientation(i));
+    const Pose base = baseAt(base_, instrument_, t_s);
+    const double depth = insertionDepth_mm(start_base_, base);
+    if (remember_) memory_.observe(t_s, depth, arcs_, reconstructor_.tangents(sensor_to_world));
+    if (!clock_.due(t_s)) return;
+    const std::vector<WeightedTangent> more =
+        remember_ ? memory_.along(t_s, depth, instrument_.length_mm) : std::vector<WeightedTangent>();
+    shapes_.push_back({t_s, reconstructor_.reconstruct(base, sensor_to_world, more)});
+  }
+
+  const InstrumentConfig& instrument_;
+  const Chain& chain_;
+  const PoseTrack& base_;
+  const ShapePipelineSettings& settings_;
+  const std::vector<double> arcs_ = instrument_.sensorArcs_mm();
+  ShapeReconstructor reconstructor_;
+  ChainOrientation orientation_;
+  std::vector<OrientationCorrection> corrections_;
+  PathMemory memory_;
+  OutputClock clock_;
+  const bool remember_;
+  bool referenced_ = false;
+  Pose start_base_;
+  std::vector<TimedShape> shapes_;
+};
 
 std::vector<TimedShape> paperShapes(const InstrumentConfig& instrument, const Chain& chain, const PoseTrack& base,
                                     const ShapePipelineSettings& settings) {
@@ -136,7 +169,7 @@ std::vector<TimedShape> reconstructShapes(const InstrumentConfig& instrument,
   const Chain chain = chainInSensorOrder(instrument, samples);
   std::vector<TimedShape> shapes = settings.method == ShapeMethod::kPaper
                                        ? paperShapes(instrument, chain, base, settings)
-                                       : orientationShapes(instrument, chain, base, settings, progress);
+                                       : OrientationShapes(instrument, chain, base, settings).run(progress);
   if (progress) progress(1.0);
   return shapes;
 }

@@ -22,6 +22,12 @@ struct TangentSmootherSettings {
   double base_weight = 10.0;    // w_b: the tracked base's tangent is far better than a sensor's
 };
 
+struct WeightedTangent {
+  double arc_mm = 0.0;
+  Eigen::Vector3d tangent{1, 0, 0};  // unit, world frame
+  double weight = 1.0;               // 1 = as much as one sensor's tangent now
+};
+
 class TangentSmoother {
  public:
   /// Throws std::invalid_argument for no sensors, arcs outside [0, length] or a bad spacing.
@@ -30,15 +36,23 @@ class TangentSmoother {
   /// `sensor_tangents[i]` at `sensor_arcs_mm[i]` and the base's at arc 0, all unit, world frame.
   std::vector<TangentKnot> smooth(const Eigen::Vector3d& base_tangent,
                                   const std::vector<Eigen::Vector3d>& sensor_tangents) const;
+  /// The same with more tangents along the shaft (the path memory); factorised anew each call.
+  std::vector<TangentKnot> smooth(const Eigen::Vector3d& base_tangent, const std::vector<Eigen::Vector3d>& sensor_tangents,
+                                  const std::vector<WeightedTangent>& more) const;
 
  private:
+  using Solver = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
+  // A tangent at this arc is (1 - fraction) t_knot + fraction t_{knot + 1}.
+  std::pair<int, double> interpolationAt(double arc_mm) const;
+  void factorise(const std::vector<WeightedTangent>& more, Solver& solver) const;
+  std::vector<TangentKnot> solve(const Solver& solver, const Eigen::Vector3d& base_tangent,
+                                 const std::vector<Eigen::Vector3d>& sensor_tangents,
+                                 const std::vector<WeightedTangent>& more) const;
+
   std::vector<double> sensor_arcs_mm_;
   std::vector<double> knot_arcs_mm_;
   TangentSmootherSettings settings_;
-  // Sensor i's tangent is (1 - f_i) t_k + f_i t_{k+1}, with k = knot_below_[i].
-  std::vector<int> knot_below_;
-  std::vector<double> fraction_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> normal_equations_;
+  Solver sensors_only_;
 };
 
 }  // namespace flexnav

@@ -27,6 +27,7 @@ struct ShapeOptions {
   std::string instrument, imu, base, out, calibration, sensors_out, loops_out, truth;
   std::string method = "smooth";
   double every_ms = 100.0, step_mm = 10.0, cradle_s = 3.0;
+  bool no_memory = false;
 };
 
 nlohmann::json loopsJson(const std::vector<TimedShape>& shapes) {
@@ -45,6 +46,7 @@ void runShape(const ShapeOptions& o) {
   settings.every_s = o.every_ms / 1000.0;
   settings.shape.step_mm = o.step_mm;
   settings.cradle_s = o.cradle_s;
+  settings.path_memory = !o.no_memory;
   const PoseTrack base = o.base.empty() ? PoseTrack() : readPoseTrackCsv(o.base);
   auto samples = readImuChain(CsvTable::read(o.imu));
   if (!o.calibration.empty()) samples = applyCalibration(readChainCalibration(o.calibration), std::move(samples));
@@ -93,6 +95,8 @@ void addShapeCommand(CLI::App& app) {
   c->add_option("--cradle-s", o->cradle_s, "the instrument rests straight in its cradle (at the base pose) for "
                 "this long at the start: every sensor's heading and mounting offset is taken out there; 0: none")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  c->add_flag("--no-memory", o->no_memory, "smooth: use only this instant's sensors, not the path memory (where the "
+              "shaft has been, by the insertion depth from the tracked base: it fills the gaps between sensors)");
   c->add_option("--sensors-out", o->sensors_out, "also write the sensors' positions: t,sensor,arc_mm,x_mm,y_mm,z_mm");
   c->add_option("--loops-out", o->loops_out, "also write the loop events as JSON (t, arc range, turning, view)");
   c->add_option("--truth", o->truth, "true centrelines t,arc_mm,x_mm,y_mm,z_mm (the simulator's "

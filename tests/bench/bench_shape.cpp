@@ -30,26 +30,35 @@ ShapeError floorWithTrueOrientations(const testing::ShapeScenario& s, ShapeMetho
 }
 
 void printRow(int sensors, const char* method, const char* orientations, const ShapeError& e, double seconds) {
-  std::printf("| %2d x %3.0f mm | %-6s | %-10s | %8.2f | %8.1f | %8.2f | %8.1f | %5d | %6.1f |\n", sensors, 1575.0 / sensors,
+  std::printf("| %2d x %3.0f mm | %-10s | %-6s | %8.2f | %8.1f | %8.2f | %8.1f | %5d | %6.1f |\n", sensors, 1575.0 / sensors,
               method, orientations, e.rms_mm, e.max_mm, e.tip_rms_mm, e.tip_max_mm, e.frames, seconds);
 }
 
 void accuracyTable(double seconds) {
   std::printf("Shape accuracy, simulated insertion of %.0f s (seed 7), errors at equal arc against the truth\n", seconds);
-  std::printf("| sensors    | method | orient.    | rms mm   | max mm   | tip rms  | tip max  | times | run s  |\n");
+  std::printf("smooth: with the path memory; 'now': this instant's sensors only. orient.: AHRS (calibrated ICM-20948\n"
+              "class sensors) or the simulator's true orientations\n");
+  std::printf("| sensors    | method     | orient. | rms mm   | max mm   | tip rms  | tip max  | times | run s  |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::fflush(stdout);
   for (int sensors : {32, 16, 8}) {
     const testing::ShapeScenario s = testing::makeShapeScenario(sensors, seconds, 7);
     for (ShapeMethod method : {ShapeMethod::kSmooth, ShapeMethod::kArcs, ShapeMethod::kLinks, ShapeMethod::kPaper}) {
-      ShapePipelineSettings settings;
-      settings.method = method;
-      settings.every_s = 0.5;
-      const auto start = std::chrono::steady_clock::now();
-      const std::vector<TimedShape> shapes = reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings);
-      const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      printRow(sensors, shapeMethodName(method).c_str(), "AHRS", compareWithTruth(shapes, s.truth.centrelines), run_s);
+      for (bool memory : {true, false}) {
+        if (!memory && method != ShapeMethod::kSmooth) continue;
+        ShapePipelineSettings settings;
+        settings.method = method;
+        settings.every_s = 0.5;
+        settings.path_memory = memory;
+        const auto start = std::chrono::steady_clock::now();
+        const std::vector<TimedShape> shapes = reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings);
+        const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const std::string name = shapeMethodName(method) + (memory || method != ShapeMethod::kSmooth ? "" : " now");
+        printRow(sensors, name.c_str(), "AHRS", compareWithTruth(shapes, s.truth.centrelines), run_s);
+      }
+      // One instant's true orientations (no memory): what the method itself costs.
       if (method != ShapeMethod::kPaper)
-        printRow(sensors, shapeMethodName(method).c_str(), "true", floorWithTrueOrientations(s, method), 0.0);
+        printRow(sensors, (shapeMethodName(method) + " now").c_str(), "true", floorWithTrueOrientations(s, method), 0.0);
     }
     std::fflush(stdout);
   }
@@ -65,6 +74,20 @@ void BM_Reconstruct32(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(reconstructor.reconstruct(s.truth.base_poses[n].second, q));
   state.SetLabel(shapeMethodName(method));
 }
+// `smooth` with the path memory full between the sensors (a tangent every 5 mm): factorised anew.
+void BM_Reconstruct32WithMemory(benchmark::State& state) {
+  static const testing::ShapeScenario s = testing::makeShapeScenario(32, 20.0, 7, false);
+  const ShapeReconstructor reconstructor(s.instrument, ShapeMethod::kSmooth);
+  const size_t sensors = s.instrument.sensors.size(), n = 1500;
+  std::vector<Eigen::Quaterniond> q;
+  for (size_t i = 0; i < sensors; ++i) q.push_back(s.truth.poses[n * sensors + i].sensor_to_world.orientation);
+  const std::vector<Eigen::Vector3d> t = reconstructor.tangents(q);
+  std::vector<WeightedTangent> memory;
+  for (double arc = 0.0; arc <= s.instrument.length_mm; arc += 5.0) memory.push_back({arc, t[std::min<size_t>(31, arc / 50.0)], 1.0});
+  for (auto _ : state) benchmark::DoNotOptimize(reconstructor.reconstruct(s.truth.base_poses[n].second, q, memory));
+}
+BENCHMARK(BM_Reconstruct32WithMemory)->Unit(benchmark::kMicrosecond);
+
 BENCHMARK(BM_Reconstruct32)->Arg(static_cast<int>(ShapeMethod::kSmooth))->Arg(static_cast<int>(ShapeMethod::kArcs))
     ->Arg(static_cast<int>(ShapeMethod::kLinks))->Unit(benchmark::kMicrosecond);
 

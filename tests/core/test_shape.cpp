@@ -7,6 +7,7 @@
 
 #include "core/cradle_reference.h"
 #include "core/loop_detection.h"
+#include "core/path_memory.h"
 #include "core/shape.h"
 #include "core/shape_pipeline.h"
 #include "core/units.h"
@@ -107,6 +108,24 @@ TEST(CradleReference, RemovesHeadingOnTheWorldSideAndTheRestOnTheSensorSide) {
   EXPECT_NEAR(c.world_side.x(), 0.0, 1e-15);
   EXPECT_NEAR(c.world_side.y(), 0.0, 1e-15);
   EXPECT_NEAR(c.headingOffset_rad(), -0.3, 0.03);  // the tilt leaks a little into heading
+}
+
+TEST(PathMemory, HoldsWhatTheSensorsSawWhereTheShaftIsNow) {
+  PathMemory memory;
+  const Eigen::Vector3d east(1, 0, 0), north(0, 1, 0);
+  // One sensor at arc 100 pushed in from depth 0 to 50 mm: it saw east all the way.
+  for (int n = 0; n <= 50; ++n) memory.observe(0.1 * n, n, {100.0}, {east});
+  const std::vector<WeightedTangent> held = memory.along(5.0, 50.0, 200.0);
+  ASSERT_EQ(held.size(), 11u);  // path arcs 100..150 every 5 mm, now at shaft arcs 50..100
+  EXPECT_DOUBLE_EQ(held.front().arc_mm, 50.0);
+  EXPECT_DOUBLE_EQ(held.back().arc_mm, 100.0);
+  for (const auto& h : held) EXPECT_LT((h.tangent - east).norm(), 1e-12);
+  // Now it sees north at path arc 150: the path changed there, 25 mm around it is forgotten.
+  memory.observe(5.1, 50.0, {100.0}, {north});
+  const std::vector<WeightedTangent> after = memory.along(5.1, 50.0, 200.0);
+  ASSERT_EQ(after.size(), 6u);  // path arcs 100..120 kept, 150 anew
+  EXPECT_LT((after.back().tangent - north).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(after[4].arc_mm, 70.0);
 }
 
 std::vector<CentrelineSample> polylineSamples(const std::vector<Eigen::Vector3d>& points) {

@@ -14,9 +14,10 @@ const testing::ShapeScenario& scenario() {
   return s;
 }
 
-ShapeError errorOf(ShapeMethod method, const std::map<int, std::vector<ImuSample>>& samples) {
+ShapeError errorOf(ShapeMethod method, const std::map<int, std::vector<ImuSample>>& samples, bool memory = true) {
   ShapePipelineSettings settings;
   settings.method = method;
+  settings.path_memory = memory;
   settings.every_s = 0.5;
   return compareWithTruth(reconstructShapes(scenario().instrument, samples, scenario().tracked_base, settings),
                           scenario().truth.centrelines);
@@ -28,10 +29,13 @@ TEST(ShapeOnTheSimulator, SmoothBeatsLinksArcsAndThePaper) {
   const ShapeError arcs = errorOf(ShapeMethod::kArcs, s.calibrated);
   const ShapeError links = errorOf(ShapeMethod::kLinks, s.calibrated);
   const ShapeError paper = errorOf(ShapeMethod::kPaper, s.calibrated);
+  const ShapeError instant = errorOf(ShapeMethod::kSmooth, s.calibrated, false);
   EXPECT_EQ(smooth.frames, 55);  // 3 s to 30 s every 0.5 s
-  EXPECT_LT(smooth.rms_mm, 12.0);
-  EXPECT_LT(smooth.rms_mm, arcs.rms_mm);
-  EXPECT_LT(smooth.rms_mm, links.rms_mm * 1.05);
+  EXPECT_LT(smooth.rms_mm, 4.0);  // 3.06 measured; 11.3 without the path memory
+  EXPECT_LT(smooth.tip_rms_mm, 9.0);
+  EXPECT_LT(instant.rms_mm, 12.0);
+  EXPECT_LT(smooth.rms_mm, arcs.rms_mm / 2.0);
+  EXPECT_LT(smooth.rms_mm, links.rms_mm / 2.0);
   EXPECT_GT(paper.rms_mm, 1000.0);  // double integration drifts by metres
 }
 

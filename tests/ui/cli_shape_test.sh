@@ -20,7 +20,7 @@ check "55 shapes x 161 points" test "$(tail -n +2 "$work/shape.csv" | wc -l)" -e
 check "32 sensor positions per shape" test "$(tail -n +2 "$work/sensors.csv" | wc -l)" -eq $((55 * 32))
 check "loops file is a JSON list" json_ok "$work/loops.json" "isinstance(j, list)"
 rms=$(sed -n 's/.*: rms \([0-9.]*\) mm.*/\1/p' "$work/report.txt")
-check "error against the truth printed and below 12 mm (was $rms)" $py -c "import sys; sys.exit(0 if float('$rms') < 12 else 1)"
+check "error against the truth printed and below 5 mm (was $rms)" $py -c "import sys; sys.exit(0 if float('$rms') < 5 else 1)"
 for method in arcs links paper; do
   "$flexnav" shape --instrument "$work/ins/instrument.json" --imu "$work/ins/imu.csv" --method $method \
     --calibration "$work/chain.json" --out "$work/shape_$method.csv" > /dev/null

@@ -1,0 +1,49 @@
+#include "core/path_memory.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/units.h"
+
+namespace flexnav {
+
+double PathMemory::fade(const Cell& cell, double t_s) const {
+  return std::exp(-std::max(0.0, t_s - cell.t_s) / settings_.fade_s);
+}
+
+void PathMemory::forgetAround(long key) {
+  const long reach = std::lround(settings_.forget_mm / settings_.cell_mm);
+  cells_.erase(cells_.lower_bound(key - reach), cells_.upper_bound(key + reach));
+}
+
+void PathMemory::observe(double t_s, double depth_mm, const std::vector<double>& arcs_mm,
+                         const std::vector<Eigen::Vector3d>& tangents) {
+  const double forget_cos = std::cos(settings_.forget_deg * kDegToRad);
+  for (size_t i = 0; i < arcs_mm.size(); ++i) {
+    const long key = std::lround((arcs_mm[i] + depth_mm) / settings_.cell_mm);
+    auto found = cells_.find(key);
+    if (found != cells_.end() && found->second.weight * fade(found->second, t_s) > 0.5 &&
+        found->second.sum.normalized().dot(tangents[i]) < forget_cos)
+      forgetAround(key);
+    Cell& cell = cells_[key];
+    const double f = fade(cell, t_s);
+    cell.sum = f * cell.sum + tangents[i];
+    cell.weight = f * cell.weight + 1.0;
+    cell.t_s = t_s;
+  }
+}
+
+std::vector<WeightedTangent> PathMemory::along(double t_s, double depth_mm, double length_mm) const {
+  std::vector<WeightedTangent> held;
+  const long first = static_cast<long>(std::ceil(depth_mm / settings_.cell_mm));
+  const long last = static_cast<long>(std::floor((depth_mm + length_mm) / settings_.cell_mm));
+  for (auto it = cells_.lower_bound(first); it != cells_.end() && it->first <= last; ++it) {
+    const double weight = it->second.weight * fade(it->second, t_s);
+    if (weight < 0.05 || it->second.sum.norm() < 1e-9) continue;
+    held.push_back({it->first * settings_.cell_mm - depth_mm, it->second.sum.normalized(),
+                    settings_.weight * std::min(1.0, weight)});
+  }
+  return held;
+}
+
+}  // namespace flexnav
