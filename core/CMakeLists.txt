@@ -7,6 +7,7 @@ add_library(flexnav_core STATIC
   curvature_curve.cpp
   ellipsoid_model.cpp
   gyro_bias.cpp
+  gyro_bias_filter.cpp
   follow_the_leader.cpp
   frame_graph.cpp
   imu_kinematics.cpp

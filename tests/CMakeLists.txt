@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # core: no VTK, no I/O.
 add_executable(flexnav_core_tests
+  core/test_ahrs_filters.cpp
   core/test_calibration.cpp
   core/test_curvature_curve.cpp
   core/test_instrument.cpp

@@ -85,10 +85,11 @@ TEST(Ahrs, TracksATumblingSensorAndLearnsTheGyroBias) {
     counts.push_back(r.imu[i].t_s > 10.0);
   }
   // Turns of up to 180 deg in 1.5 s at 100 Hz: the rectangular integration of instantaneous
-  // simulated rates and the 5 s inclination filter leave about 1.2 deg.
+  // simulated rates, the 2.5 ms gyro delay compensation (the simulator has none) and the 3 s
+  // inclination filter leave about 0.72 deg.
   const OrientationErrorRms e = orientationErrorRms(estimate, truth, counts);
-  EXPECT_LT(e.total_deg, 1.5);
-  EXPECT_LT((ahrs.gyroBias() - bias).norm(), 0.002);  // learnt during the 2 s holds
+  EXPECT_LT(e.total_deg, 1.0);
+  EXPECT_LT((ahrs.gyroBias() - bias).norm(), 0.001);  // 0.0005: learnt during the 2 s holds
   // Gyro integration alone with that bias drifts by tens of degrees.
   const auto paper = paperOrientation(r.imu, 100);
   EXPECT_GT(orientationErrorRms(paper, truth, counts).total_deg, 10.0);
@@ -113,5 +114,5 @@ TEST(Ahrs, HoldsHeadingThroughAMagneticDisturbance) {
     during.push_back(r.imu[i].t_s > 20.0 && r.imu[i].t_s < 40.0);
   }
   EXPECT_TRUE(flagged);
-  EXPECT_LT(orientationErrorRms(estimate, truth, during).heading_deg, 1.0);
+  EXPECT_LT(orientationErrorRms(estimate, truth, during).heading_deg, 0.5);  // measured 0.18
 }

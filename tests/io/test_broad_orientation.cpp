@@ -33,14 +33,14 @@ Scores score(const std::string& trial) {
 TEST(BroadOrientation, UndisturbedSlowRotation) {
   const Scores s = score("01_undisturbed_slow_rotation_A");
   EXPECT_GT(s.ahrs.samples, 5000);
-  EXPECT_LT(s.ahrs.total_deg, 3.0);       // measured 2.49 on this excerpt
-  EXPECT_LT(s.ahrs.inclination_deg, 1.0);
+  EXPECT_LT(s.ahrs.total_deg, 3.0);       // measured 2.50 on this excerpt (heading 2.49)
+  EXPECT_LT(s.ahrs.inclination_deg, 0.4); // measured 0.18
   EXPECT_GT(s.paper.total_deg, 10.0);     // gyro integration alone drifts
 }
 
 TEST(BroadOrientation, HeadingSurvivesAStationaryMagnet) {
   const Scores s = score("28_disturbed_stationary_magnet_A");
-  EXPECT_LT(s.ahrs.total_deg, 2.5);       // measured 1.69 on this excerpt
-  EXPECT_LT(s.ahrs.heading_deg, 2.0);
+  EXPECT_LT(s.ahrs.total_deg, 1.5);       // measured 1.01 on this excerpt
+  EXPECT_LT(s.ahrs.heading_deg, 1.4);     // measured 0.92
   EXPECT_GT(s.paper.total_deg, 5.0);
 }
