@@ -17,6 +17,7 @@ add_library(flexnav_core STATIC
   orientation_paper.cpp
   path_smoothing.cpp
   polyline.cpp
+  raw_chain_generator.cpp
   registration.cpp
   scenarios.cpp
   trajectory.cpp

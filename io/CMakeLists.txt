@@ -1,5 +1,6 @@
 add_library(flexnav_io STATIC
   atomic_file.cpp
+  byte_source.cpp
   calibration_json.cpp
   csv_table.cpp
   digitizer.cpp
@@ -12,6 +13,10 @@ add_library(flexnav_io STATIC
   line_source.cpp
   orientation_csv.cpp
   path_json.cpp
+  pseudo_terminal.cpp
+  raw_scale_json.cpp
+  recording.cpp
+  stream_recorder.cpp
   text_format.cpp
   transform_json.cpp
   simulation_files.cpp

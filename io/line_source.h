@@ -1,6 +1,7 @@
 #pragma once
 // Text lines from a device: a file, a serial port (`/dev/ttyUSB0?baud=115200`, raw 8N1), or a
-// TCP server (`tcp://HOST:PORT`). Used by the digitizer input; each read waits at most a timeout.
+// TCP server (`tcp://HOST:PORT`), read through ByteSource. Used by the digitizer input; each read
+// waits at most a timeout.
 #include <memory>
 #include <optional>
 #include <string>

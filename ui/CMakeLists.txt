@@ -4,13 +4,17 @@ set(flexnav_sources
   cmd_calibrate.cpp
   cmd_digitize.cpp
   cmd_frames.cpp
+  cmd_info.cpp
   cmd_mesh_info.cpp
   cmd_orient.cpp
+  cmd_record.cpp
   cmd_register.cpp
+  cmd_replay.cpp
   cmd_stereo.cpp
   cmd_simulate.cpp
   resource_paths.cpp
-  simulation_setup.cpp)
+  simulation_setup.cpp
+  virtual_device.cpp)
 if (FLEXNAV_WITH_VTK)
   find_package(X11 REQUIRED)
   list(APPEND flexnav_sources calibration_plot.cpp cmd_demo.cpp display_check.cpp scene_renderer.cpp

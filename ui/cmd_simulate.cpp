@@ -1,33 +1,102 @@
-// flexnav simulate: an IMU chain on a moving instrument, with ground truth.
+// flexnav simulate: an IMU chain on a moving instrument, with ground truth; or, with --stream pty,
+// a virtual microcontroller streaming raw frames over a pseudo-terminal.
 #include <iostream>
 #include <memory>
+
+#include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
 #include "io/simulation_files.h"
 #include "ui/commands.h"
 #include "ui/simulation_setup.h"
+#include "ui/virtual_device.h"
 
 namespace flexnav {
 
+namespace {
+
+struct StreamOptions {
+  std::string transport;  // empty: write files instead
+  int sensors = 32;
+  double corrupt_rate = 0.0;
+  double drop_rate = 0.0;
+  double wait_reader_s = 10.0;
+};
+
+void addStreamOptions(CLI::App& c, StreamOptions& o) {
+  c.add_option("--stream", o.transport,
+               "pty: be a virtual microcontroller instead of writing files. Opens a pseudo-terminal, prints "
+               "its device path as the first stdout line, waits up to --wait-reader s for a reader (then "
+               "streams anyway), streams wire-protocol v1 frames in real time for --seconds at --rate, lets "
+               "the reader drain and hangs up. Samples come from a cheap generator (each sensor rocking a "
+               "few degrees under gravity and the Earth field, through the --noise error model and its int16 "
+               "scaling), not the scenario. Ends with one JSON line on stderr: frames_sent (frames written "
+               "whole, corrupted ones included), frames_corrupted (of those sent), frames_dropped (skipped, "
+               "their sequence numbers too), frames_unsent (not taken whole by the pty: no reader or it stalled)")
+      ->check(CLI::IsMember({"pty"}));
+  c.add_option("--sensors", o.sensors, "--stream: sensors in the chain")->check(CLI::Range(1, 64))->capture_default_str();
+  c.add_option("--corrupt-rate", o.corrupt_rate, "--stream: fraction of frames sent with one sample byte changed, so their CRC fails")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  c.add_option("--drop-rate", o.drop_rate, "--stream: fraction of frames not sent (a sequence gap)")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  c.add_option("--wait-reader", o.wait_reader_s, "--stream: seconds to wait for a reader to open the device")
+      ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
+}
+
+void streamOverPty(const SimulationOptions& sim, const StreamOptions& stream) {
+  if (stream.corrupt_rate + stream.drop_rate > 1.0)
+    throw std::invalid_argument("--corrupt-rate plus --drop-rate must not exceed 1");
+  VirtualDeviceSettings s;
+  s.sensors = stream.sensors;
+  s.rate_hz = sim.settings.rate_hz;
+  s.seconds = sim.seconds;
+  s.seed = sim.settings.seed;
+  s.earth = sim.settings.earth;
+  if (sim.noise == "none") {  // no errors, but the same int16 scaling and range
+    s.mems = MemsSpec::ideal();
+    for (auto [ideal, real] : {std::pair{&s.mems.accel, MemsSpec::icm20948().accel},
+                              std::pair{&s.mems.gyro, MemsSpec::icm20948().gyro},
+                              std::pair{&s.mems.mag, MemsSpec::icm20948().mag}}) {
+      ideal->lsb = real.lsb;
+      ideal->full_scale = real.full_scale;
+    }
+  }
+  s.corrupt_rate = stream.corrupt_rate;
+  s.drop_rate = stream.drop_rate;
+  s.wait_reader_s = stream.wait_reader_s;
+  const VirtualDeviceCounts counts = runVirtualDevice(s, std::cout);
+  const nlohmann::json line = {{"frames_sent", counts.frames_sent}, {"frames_corrupted", counts.frames_corrupted},
+                               {"frames_dropped", counts.frames_dropped}, {"frames_unsent", counts.frames_unsent}};
+  std::cerr << line.dump() << std::endl;
+}
+
+void writeSimulationFiles(const SimulationOptions& options, const std::string& out) {
+  const PreparedSimulation sim = prepareSimulation(options);
+  prepareOutputFolder(out);
+  std::cout << sim.description << "\n";
+  const SimulationResult result = runWithProgress(sim);
+  const SimulationFiles files = writeSimulation(out, result, sim.instrument, sim.settings);
+  std::cout << result.sample_times << " samples x " << sim.instrument.sensors.size() << " sensors at "
+            << sim.settings.rate_hz << " Hz, " << result.saturated_samples << " saturated\n";
+  for (const auto& path : files.paths) std::cout << "wrote " << path << "\n";
+}
+
+}  // namespace
+
 void addSimulateCommand(CLI::App& app) {
   auto options = std::make_shared<SimulationOptions>();
+  auto stream = std::make_shared<StreamOptions>();
   auto out = std::make_shared<std::string>("out/sim");
   CLI::App* c = app.add_subcommand(
       "simulate", "Simulate the IMU chain of a moving instrument and write it with ground truth:\n"
       "imu.csv, truth_poses.csv, truth_centreline.csv (every 1 mm), base.csv, instrument.json,\n"
-      "truth_sensors.json");
+      "truth_sensors.json. With --stream pty: a virtual microcontroller streaming frames instead.");
   addSimulationOptions(*c, *options);
+  addStreamOptions(*c, *stream);
   c->add_option("--out", *out, "output folder")->capture_default_str();
-  c->callback([options, out] {
-    const PreparedSimulation sim = prepareSimulation(*options);
-    prepareOutputFolder(*out);
-    std::cout << sim.description << "\n";
-    const SimulationResult result = runWithProgress(sim);
-    const SimulationFiles files = writeSimulation(*out, result, sim.instrument, sim.settings);
-    std::cout << result.sample_times << " samples x " << sim.instrument.sensors.size()
-              << " sensors at " << sim.settings.rate_hz << " Hz, " << result.saturated_samples
-              << " saturated\n";
-    for (const auto& path : files.paths) std::cout << "wrote " << path << "\n";
+  c->callback([options, stream, out] {
+    if (stream->transport.empty()) writeSimulationFiles(*options, *out);
+    else streamOverPty(*options, *stream);
   });
 }
 

@@ -9,6 +9,9 @@ void addCalibrateCommand(CLI::App& app);
 void addRegisterCommand(CLI::App& app);
 void addDigitizeCommand(CLI::App& app);
 void addFramesCommand(CLI::App& app);
+void addRecordCommand(CLI::App& app);
+void addInfoCommand(CLI::App& app);
+void addReplayCommand(CLI::App& app);
 void addOrientCommands(CLI::App& app);  // orient, eval-orientation
 void addStereoCommands(CLI::App& app);  // stereo-calibrate, triangulate, simulate-stereo
 void addMeshInfoCommand(CLI::App& app);

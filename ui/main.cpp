@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
   flexnav::addRegisterCommand(app);
   flexnav::addDigitizeCommand(app);
   flexnav::addFramesCommand(app);
+  flexnav::addRecordCommand(app);
+  flexnav::addInfoCommand(app);
+  flexnav::addReplayCommand(app);
   flexnav::addOrientCommands(app);
   flexnav::addStereoCommands(app);
   flexnav::addMeshInfoCommand(app);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <unistd.h>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/scenarios.h"
 #include "io/instrument_json.h"
@@ -20,7 +21,8 @@ void addSimulationOptions(CLI::App& c, SimulationOptions& o) {
       ->check(CLI::ExistingFile);
   c.add_option("--path", o.path_path, "planned path JSON {\"points\": [[x,y,z],...]} in mm "
                "(default: the demo colon midline)")->check(CLI::ExistingFile);
-  c.add_option("--seconds", o.seconds, "duration (s)")->check(CLI::Range(10.0, 3600.0))->capture_default_str();
+  c.add_option("--seconds", o.seconds, "duration (s); at least 10 for a simulated scenario")
+      ->check(CLI::Range(0.1, 3600.0))->capture_default_str();
   c.add_option("--rate", o.settings.rate_hz, "sample rate (Hz)")->check(CLI::Range(1.0, 4000.0))->capture_default_str();
   c.add_option("--seed", o.settings.seed, "random seed (same seed, same data)")->capture_default_str();
   c.add_option("--noise", o.noise, "sensor errors: datasheet (ICM-20948 class) or none")
@@ -36,6 +38,8 @@ void addSimulationOptions(CLI::App& c, SimulationOptions& o) {
 }
 
 PreparedSimulation prepareSimulation(const SimulationOptions& o) {
+  // The scenarios need time for their still start and their motion.
+  if (o.seconds < 10.0) throw std::invalid_argument("--seconds must be at least 10 for a scenario simulation");
   PreparedSimulation sim;
   sim.instrument = readInstrumentJson(
       o.instrument_path.empty() ? resourcePath("instruments/demo_colonoscope.json") : o.instrument_path);

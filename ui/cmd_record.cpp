@@ -1,0 +1,83 @@
+// flexnav record: a device's frame stream (pty, serial port or TCP) into a crash-safe recording.
+#include <atomic>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/instrument_json.h"
+#include "io/stream_recorder.h"
+#include "ui/commands.h"
+
+namespace flexnav {
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+
+extern "C" void requestStop(int) { stop_requested = true; }
+
+std::string fileText(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open " + what);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Checked now so that a bad file fails before recording, not when the recording is read.
+std::string instrumentText(const std::string& path) {
+  if (path.empty()) return "";
+  const std::string text = fileText(path, "instrument config");
+  parseInstrumentJson(text, path);
+  return text;
+}
+
+std::string calibrationText(const std::string& path) {
+  if (path.empty()) return "";
+  const std::string text = fileText(path, "calibration");
+  if (nlohmann::json::parse(text, nullptr, false).is_discarded()) throw std::runtime_error(path + ": calibration is not JSON");
+  return text;
+}
+
+}  // namespace
+
+void addRecordCommand(CLI::App& app) {
+  auto options = std::make_shared<StreamRecordingOptions>();
+  auto instrument = std::make_shared<std::string>();
+  auto calibration = std::make_shared<std::string>();
+  CLI::App* c = app.add_subcommand(
+      "record", "Record a device's frame stream (wire protocol v1) to a crash-safe recording\n"
+      "(docs/recording.md). Stops at the device's end (EOF, hang-up), after --seconds, or on\n"
+      "SIGINT/SIGTERM; then prints the decoder's counts as JSON. The recording is created at the\n"
+      "first intact frame, replacing any file of that name; a run with none writes nothing.");
+  c->add_option("--device", options->device, "a pty or serial port PATH[?baud=N] (raw 8N1, default 115200), or tcp://HOST:PORT")->required();
+  c->add_option("--out", options->out_path, "recording to write")->required();
+  c->add_option("--seconds", options->seconds, "stop after this long (0: at the device's end)")
+      ->check(CLI::Range(0.0, 1e7))->capture_default_str();
+  c->add_flag("--reconnect", options->reconnect, "when the device goes away, reopen it with back-off (0.1 s doubling to 2 s) "
+              "until --seconds ends; needs --seconds");
+  c->add_option("--instrument", *instrument, "instrument config JSON to store in the recording")->check(CLI::ExistingFile);
+  c->add_option("--calibration", *calibration, "chain calibration JSON to store in the recording")->check(CLI::ExistingFile);
+  c->callback([options, instrument, calibration] {
+    if (options->reconnect && options->seconds <= 0.0) throw std::invalid_argument("--reconnect needs --seconds");
+    options->instrument_json = instrumentText(*instrument);
+    options->calibration_json = calibrationText(*calibration);
+    stop_requested = false;
+    std::signal(SIGINT, requestStop);
+    std::signal(SIGTERM, requestStop);
+    const StreamRecordingSummary summary = recordStream(*options, stop_requested);
+    const DecoderStats& s = summary.stats;
+    const nlohmann::json report = {{"out", options->out_path}, {"frames", s.frames}, {"crc_errors", s.crc_errors},
+                                   {"dropped_frames", s.dropped_frames}, {"out_of_order", s.out_of_order},
+                                   {"resyncs", s.resyncs}, {"bytes_skipped", s.bytes_skipped},
+                                   {"reconnects", summary.reconnects}, {"device_ended", summary.device_ended},
+                                   {"elapsed_s", summary.elapsed_s}};
+    std::cout << report.dump() << std::endl;
+  });
+}
+
+}  // namespace flexnav

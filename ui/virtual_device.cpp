@@ -1,0 +1,99 @@
+#include "ui/virtual_device.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ostream>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "core/raw_chain_generator.h"
+#include "flexnav_frame.h"
+#include "io/pseudo_terminal.h"
+
+namespace flexnav {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr double kMinWriteWait_s = 0.005;  // a reader may lag a few ms behind without losing bytes
+constexpr double kDrainTimeout_s = 3.0;
+
+enum class Fault { kNone, kCorrupt, kDrop };
+
+class FaultInjector {
+ public:
+  FaultInjector(const VirtualDeviceSettings& s) : corrupt_(s.corrupt_rate), drop_(s.drop_rate), rng_(s.seed ^ 0x5EEDFA17u) {}
+
+  Fault next() {
+    const double u = uniform_(rng_);
+    if (u < drop_) return Fault::kDrop;
+    if (u < drop_ + corrupt_) return Fault::kCorrupt;
+    return Fault::kNone;
+  }
+
+  // One byte among the samples changed: CRC-16 catches every single-byte error, and the header
+  // (sync, version, type, sensor count) stays intact, so the decoder counts a CRC error and
+  // finds the next frame's sync word.
+  void corrupt(std::uint8_t* frame, std::size_t sensors) {
+    std::uniform_int_distribution<std::size_t> offset(FLEXNAV_HEADER_BYTES, FLEXNAV_HEADER_BYTES + sensors * FLEXNAV_AXES * 2 - 1);
+    std::uniform_int_distribution<int> flip(1, 255);
+    frame[offset(rng_)] ^= static_cast<std::uint8_t>(flip(rng_));
+  }
+
+ private:
+  double corrupt_, drop_;
+  std::mt19937_64 rng_;
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+};
+
+std::size_t encode(std::uint64_t index, double rate_hz, const std::vector<RawCounts>& counts,
+                   std::vector<std::uint8_t>& frame) {
+  std::vector<std::int16_t> samples;
+  samples.reserve(counts.size() * FLEXNAV_AXES);
+  for (const auto& c : counts) samples.insert(samples.end(), c.begin(), c.end());
+  const auto timestamp_us = static_cast<std::uint32_t>(std::llround(static_cast<double>(index) * 1e6 / rate_hz));
+  return flexnav_encode_frame(frame.data(), frame.size(), static_cast<std::uint16_t>(index), timestamp_us,
+                              static_cast<std::uint8_t>(counts.size()), samples.data());
+}
+
+}  // namespace
+
+VirtualDeviceCounts runVirtualDevice(const VirtualDeviceSettings& s, std::ostream& device_line) {
+  PseudoTerminal pty;
+  device_line << pty.devicePath() << std::endl;
+  pty.waitForReader(s.wait_reader_s);  // and stream anyway without one, as a device would
+
+  RawChainGenerator generator(s.sensors, s.rate_hz, s.mems, s.earth, s.seed);
+  FaultInjector faults(s);
+  VirtualDeviceCounts counts;
+  std::vector<std::uint8_t> frame(FLEXNAV_MAX_FRAME_BYTES);
+  const auto frames = static_cast<std::uint64_t>(std::llround(s.seconds * s.rate_hz));
+  const auto period = std::chrono::duration<double>(1.0 / s.rate_hz);
+  const auto start = Clock::now();
+  for (std::uint64_t i = 0; i < frames; ++i) {
+    const auto due = start + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(i));
+    std::this_thread::sleep_until(due);
+    const std::vector<RawCounts> sample = generator.sample(i);  // the sensors run whether or not a frame goes out
+    const Fault fault = faults.next();
+    if (fault == Fault::kDrop) {
+      ++counts.frames_dropped;
+      continue;
+    }
+    const std::size_t length = encode(i, s.rate_hz, sample, frame);
+    if (fault == Fault::kCorrupt) faults.corrupt(frame.data(), sample.size());
+    const std::chrono::duration<double> until_next = due + period - Clock::now();
+    if (pty.write(frame.data(), length, std::max(kMinWriteWait_s, until_next.count())) != length) {
+      ++counts.frames_unsent;
+      continue;
+    }
+    ++counts.frames_sent;
+    if (fault == Fault::kCorrupt) ++counts.frames_corrupted;
+  }
+  pty.drain(kDrainTimeout_s);
+  return counts;
+}
+
+}  // namespace flexnav

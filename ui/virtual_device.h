@@ -1,0 +1,35 @@
+#pragma once
+// A virtual microcontroller on a pseudo-terminal: streams frames of the wire protocol v1, encoded
+// by the firmware's own C99 encoder, in real time, with injected CRC failures and lost frames.
+#include <cstdint>
+#include <iosfwd>
+
+#include "core/earth_model.h"
+#include "core/mems_error_model.h"
+
+namespace flexnav {
+
+struct VirtualDeviceSettings {
+  int sensors = 32;
+  double rate_hz = 100.0;
+  double seconds = 10.0;
+  std::uint64_t seed = 1;
+  MemsSpec mems = MemsSpec::icm20948();
+  EarthModel earth;
+  double corrupt_rate = 0.0;   // fraction of frames sent with one byte changed (the CRC fails)
+  double drop_rate = 0.0;      // fraction of frames not sent (their sequence numbers are skipped)
+  double wait_reader_s = 10.0; // how long to wait for a reader before streaming anyway
+};
+
+struct VirtualDeviceCounts {
+  std::uint64_t frames_sent = 0;       // written whole to the pty, corrupted ones included
+  std::uint64_t frames_corrupted = 0;  // of those sent, how many had a byte changed
+  std::uint64_t frames_dropped = 0;    // skipped on purpose
+  std::uint64_t frames_unsent = 0;     // not taken whole by the pty (no reader, or it stalled)
+};
+
+/// Opens the pty, writes its device path as the first line of `device_line` (flushed), streams,
+/// lets the reader drain, and hangs up (the reader sees the end of the stream).
+VirtualDeviceCounts runVirtualDevice(const VirtualDeviceSettings& settings, std::ostream& device_line);
+
+}  // namespace flexnav
