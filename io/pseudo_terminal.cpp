@@ -60,8 +60,11 @@ PseudoTerminal::PseudoTerminal() {
   if (probe >= 0) ::close(probe);
 }
 
-PseudoTerminal::~PseudoTerminal() {
+PseudoTerminal::~PseudoTerminal() { hangUp(); }
+
+void PseudoTerminal::hangUp() {
   if (master_ >= 0) ::close(master_);
+  master_ = -1;
 }
 
 bool PseudoTerminal::waitForReader(double timeout_s) {

@@ -30,6 +30,10 @@ class PseudoTerminal {
   /// Waits until the reader has taken every byte written, at most `timeout_s`.
   void drain(double timeout_s);
 
+  /// Closes the master: the reader sees the end of the stream (EIO / POLLHUP). Bytes it has not
+  /// read yet are lost, so drain() first.
+  void hangUp();
+
  private:
   int master_ = -1;
   std::string slave_path_;

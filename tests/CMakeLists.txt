@@ -29,6 +29,7 @@ add_executable(flexnav_io_tests
   io/test_frame_decoder.cpp
   io/test_instrument_json.cpp
   io/test_path_and_mesh.cpp
+  io/test_recording.cpp
   io/test_simulation_files.cpp)
 target_link_libraries(flexnav_io_tests PRIVATE flexnav_io flexnav_core nlohmann_json::nlohmann_json GTest::gtest_main util pthread)
 target_compile_definitions(flexnav_io_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
