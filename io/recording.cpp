@@ -117,6 +117,18 @@ std::uint32_t crc32(const std::uint8_t* data, std::size_t length, std::uint32_t 
   return ~crc;
 }
 
+DecoderStats sumOf(const DecoderStats& a, const DecoderStats& b) {
+  DecoderStats s;
+  s.frames = a.frames + b.frames;
+  s.crc_errors = a.crc_errors + b.crc_errors;
+  s.dropped_frames = a.dropped_frames + b.dropped_frames;
+  s.out_of_order = a.out_of_order + b.out_of_order;
+  s.resyncs = a.resyncs + b.resyncs;
+  s.bytes_skipped = a.bytes_skipped + b.bytes_skipped;
+  s.unsupported = a.unsupported + b.unsupported;
+  return s;
+}
+
 const char* tailName(RecordingTail tail) {
   switch (tail) {
     case RecordingTail::kComplete: return "complete";
@@ -156,6 +168,8 @@ void RecordingWriter::addStats(const DecoderStats& stats) {
   const std::string text = statsJson(stats).dump();
   appendRecord(pending_, RecordType::kStats, std::vector<std::uint8_t>(text.begin(), text.end()));
 }
+
+void RecordingWriter::addRestart() { appendRecord(pending_, RecordType::kRestart, {}); }
 
 void RecordingWriter::flush() {
   if (pending_.empty()) return;
@@ -223,7 +237,7 @@ bool RecordingReader::readRecord(RecordType& type, std::vector<std::uint8_t>& pa
   tail_ = RecordingTail::kTruncated;
   if (got < sizeof head) return false;
   const std::uint32_t length = get32(head + 4);
-  if (length > kMaxPayload || (head[0] != 1 && head[0] != 2)) {
+  if (length > kMaxPayload || head[0] < 1 || head[0] > 3) {
     tail_ = RecordingTail::kDamaged;
     return false;
   }
@@ -252,6 +266,13 @@ bool RecordingReader::nextFrame(DecodedFrame& frame, std::uint64_t* received_uni
       } catch (const std::exception&) {
         break;  // passed its CRC yet is not a stats record: damage all the same
       }
+      tail_offset_ += record_bytes_;
+      continue;
+    }
+    if (type == RecordType::kRestart) {
+      earlier_segments_ = storedStats();
+      decoder_ = FrameDecoder();
+      ++segment_;
       tail_offset_ += record_bytes_;
       continue;
     }

@@ -23,7 +23,14 @@ struct RecordingHeader {
   std::string calibration_json;  // the chain calibration; empty: none given
 };
 
-enum class RecordType : std::uint8_t { kFrame = 1, kStats = 2 };
+enum class RecordType : std::uint8_t {
+  kFrame = 1,    // host receive time u64 (unix us), then one wire frame
+  kStats = 2,    // the live decoder's cumulative counts, JSON
+  kRestart = 3,  // the device was opened again: a new stream whose sequence and clock start afresh
+};
+
+/// Counts of two streams together (a recording across a reconnect).
+DecoderStats sumOf(const DecoderStats& a, const DecoderStats& b);
 
 class RecordingWriter {
  public:
@@ -37,6 +44,8 @@ class RecordingWriter {
   void addFrame(const DecodedFrame& frame, std::uint64_t received_unix_us);
   /// Queues one record of the live decoder's cumulative counts.
   void addStats(const DecoderStats& stats);
+  /// Queues a restart marker: the frames after it come from the device opened again.
+  void addRestart();
   /// Hands the queued records to the kernel in one write(): after this a killed process loses
   /// none of them. Throws std::runtime_error on a write error (disk full).
   void flush();
@@ -71,7 +80,9 @@ class RecordingReader {
   const DecoderStats& liveStats() const { return live_stats_; }
   /// Counts from decoding the stored frames again: frames, dropped_frames, out_of_order. Exact
   /// even after a crash.
-  const DecoderStats& storedStats() const { return decoder_.stats(); }
+  DecoderStats storedStats() const { return sumOf(earlier_segments_, decoder_.stats()); }
+  /// Restart markers read so far: frames of one segment share a sequence and a device clock.
+  int segment() const { return segment_; }
   RecordingTail tail() const { return tail_; }
   std::uint64_t tailOffset() const { return tail_offset_; }  // where the bad or cut record starts
   std::uint64_t fileBytes() const { return file_bytes_; }
@@ -81,7 +92,9 @@ class RecordingReader {
   std::string path_;
   std::ifstream in_;
   RecordingHeader header_;
-  FrameDecoder decoder_;
+  FrameDecoder decoder_;  // one per segment
+  DecoderStats earlier_segments_;
+  int segment_ = 0;
   DecoderStats live_stats_;
   RecordingTail tail_ = RecordingTail::kComplete;
   std::uint64_t tail_offset_ = 0;

@@ -53,10 +53,10 @@ class Recorder {
       }
     }
     if (!writer_) throw std::runtime_error(options_.device + ": no intact frame arrived, nothing recorded");
-    writer_->addStats(decoder_.stats());
+    writer_->addStats(liveStats());
     writer_->flush();
     writer_->sync();
-    summary.stats = decoder_.stats();
+    summary.stats = liveStats();
     summary.elapsed_s = elapsed();
     return summary;
   }
@@ -74,6 +74,7 @@ class Recorder {
       try {
         source_ = ByteSource::open(options_.device);
         ++summary.reconnects;
+        startNewStream();
         return true;
       } catch (const std::runtime_error&) {
         backoff = std::min(2.0 * backoff, kMaxBackoff_s);
@@ -82,15 +83,25 @@ class Recorder {
     return false;
   }
 
+  // The device may have restarted: its sequence and clock need not continue the last ones.
+  void startNewStream() {
+    earlier_streams_ = liveStats();
+    decoder_ = FrameDecoder();
+    if (writer_) writer_->addRestart();
+  }
+
+  DecoderStats liveStats() const { return sumOf(earlier_streams_, decoder_.stats()); }
+
   void store(const std::vector<DecodedFrame>& frames) {
     if (!frames.empty() && !writer_) createRecording(frames.front());
     if (!writer_) return;
     const std::uint64_t now_us = unixMicroseconds();
     for (const auto& frame : frames) writer_->addFrame(frame, now_us);
     const double now = elapsed();
-    if (errorCountsDiffer(decoder_.stats(), stats_written_) && now - last_stats_s_ >= kStatsEvery_s) {
-      writer_->addStats(decoder_.stats());
-      stats_written_ = decoder_.stats();
+    const DecoderStats live = liveStats();
+    if (errorCountsDiffer(live, stats_written_) && now - last_stats_s_ >= kStatsEvery_s) {
+      writer_->addStats(live);
+      stats_written_ = live;
       last_stats_s_ = now;
     }
     writer_->flush();
@@ -114,7 +125,8 @@ class Recorder {
   const std::atomic<bool>& stop_;
   Clock::time_point start_;
   std::unique_ptr<ByteSource> source_;
-  FrameDecoder decoder_;
+  FrameDecoder decoder_;          // of the device as opened last
+  DecoderStats earlier_streams_;  // of the openings before
   std::unique_ptr<RecordingWriter> writer_;
   DecoderStats stats_written_;
   double last_stats_s_ = -1e9;

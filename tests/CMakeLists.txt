@@ -39,6 +39,10 @@ gtest_discover_tests(flexnav_io_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_simulate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_simulate_test.sh"
          "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
 
+add_test(NAME cli_stream COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_stream_test.sh"
+         "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(cli_stream PROPERTIES TIMEOUT 120)
+
 add_test(NAME cli_orient COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_orient_test.sh" "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
 add_test(NAME cli_register COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_register_test.sh" "$<TARGET_FILE:flexnav>")
 add_test(NAME cli_stereo COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_stereo_test.sh" "$<TARGET_FILE:flexnav>")

@@ -15,25 +15,41 @@ namespace {
 
 double rounded(double value, double step) { return std::round(value / step) * step; }
 
+// The device-clock span of the frames, segment by segment (a reconnect starts a new clock).
+struct ClockSpan {
+  double seconds = 0.0;
+  int segments = 0;  // with frames
+  int segment = -1;
+  std::uint64_t first_us = 0, last_us = 0;
+
+  void add(const DecodedFrame& frame, int in_segment) {
+    if (frame.out_of_order) return;  // late frames do not stretch the span
+    if (in_segment != segment) {
+      close();
+      segment = in_segment;
+      first_us = frame.timestamp_us;
+      ++segments;
+    }
+    last_us = frame.timestamp_us;
+  }
+  void close() {
+    if (segment >= 0) seconds += static_cast<double>(last_us - first_us) * 1e-6;
+    segment = -1;
+  }
+};
+
 nlohmann::json recordingInfo(const std::string& path) {
   RecordingReader reader(path);
   DecodedFrame frame;
-  std::uint64_t first_us = 0, last_us = 0;
-  bool any = false;
-  while (reader.nextFrame(frame)) {
-    if (frame.out_of_order) continue;  // late frames do not stretch the span
-    if (!any) first_us = frame.timestamp_us;
-    last_us = frame.timestamp_us;
-    any = true;
-  }
-  const DecoderStats& stored = reader.storedStats();
+  ClockSpan span;
+  while (reader.nextFrame(frame)) span.add(frame, reader.segment());
+  span.close();
+  const DecoderStats stored = reader.storedStats();
   const DecoderStats& live = reader.liveStats();
-  // Device-clock intervals between the first and the last frame: every frame sent counts one,
-  // the lost ones too.
-  const double span_s = static_cast<double>(last_us - first_us) * 1e-6;
-  const double intervals = static_cast<double>(stored.frames - stored.out_of_order + stored.dropped_frames) - 1.0;
-  const double rate_hz = span_s > 0.0 ? intervals / span_s : 0.0;
-  const double duration_s = rate_hz > 0.0 ? span_s + 1.0 / rate_hz : 0.0;
+  // Sample intervals within the segments: every frame the device sent counts, the lost ones too.
+  const double intervals = static_cast<double>(stored.frames - stored.out_of_order + stored.dropped_frames) - span.segments;
+  const double rate_hz = span.seconds > 0.0 ? intervals / span.seconds : 0.0;
+  const double duration_s = rate_hz > 0.0 ? span.seconds + span.segments / rate_hz : 0.0;
   const RecordingHeader& h = reader.header();
   return {{"file", path}, {"format_version", kRecordingFormatVersion}, {"device", h.device},
           {"started_utc", h.started_utc}, {"sensors", h.sensors}, {"frames", stored.frames},
@@ -41,7 +57,7 @@ nlohmann::json recordingInfo(const std::string& path) {
           {"dropped_frames", stored.dropped_frames}, {"resyncs", live.resyncs},
           {"out_of_order", stored.out_of_order}, {"bytes_skipped", live.bytes_skipped},
           {"unsupported_frames", live.unsupported}, {"has_instrument", !h.instrument_json.empty()},
-          {"has_calibration", !h.calibration_json.empty()},
+          {"has_calibration", !h.calibration_json.empty()}, {"segments", reader.segment() + 1},
           {"truncated_tail", reader.tail() != RecordingTail::kComplete}, {"tail", tailName(reader.tail())},
           {"tail_bytes_ignored", reader.fileBytes() - reader.tailOffset()}};
 }

@@ -35,13 +35,19 @@ std::uint64_t exportCsv(const std::string& rec, const std::string& csv_path) {
   writeUnitsComment(out, rec, header, raw.get());
   out << "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz\n";
   DecodedFrame frame;
-  std::uint64_t rows = 0, first_us = 0;
-  bool first = true;
-  while (reader.nextFrame(frame)) {
-    if (first) first_us = frame.timestamp_us;
-    first = false;
-    // A late frame keeps its own (earlier) time; before the first frame it would be negative.
-    const double t_s = (static_cast<double>(frame.timestamp_us) - static_cast<double>(first_us)) * 1e-6;
+  std::uint64_t rows = 0, received_us = 0, first_received_us = 0, segment_first_us = 0;
+  double segment_start_s = 0.0;
+  int segment = -1;
+  while (reader.nextFrame(frame, &received_us)) {
+    if (segment < 0) first_received_us = received_us;
+    if (reader.segment() != segment) {
+      // After a reconnect the device clock may start again: the host clock places the segment.
+      segment = reader.segment();
+      segment_first_us = frame.timestamp_us;
+      segment_start_s = static_cast<double>(received_us - first_received_us) * 1e-6;
+    }
+    // A late frame keeps its own (earlier) time.
+    const double t_s = segment_start_s + (static_cast<double>(frame.timestamp_us) - static_cast<double>(segment_first_us)) * 1e-6;
     for (std::size_t i = 0; i < frame.sensors.size(); ++i, ++rows) {
       const RawCounts& c = frame.sensors[i];
       if (!raw) {
@@ -64,7 +70,8 @@ void addReplayCommand(CLI::App& app) {
   auto csv = std::make_shared<std::string>();
   CLI::App* c = app.add_subcommand(
       "replay", "Replay a recording. --export-csv writes the IMU chain CSV t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz:\n"
-      "t in s from the first frame (device clock), sensor = index in the frame (the instrument's order),\n"
+      "t in s from the first frame (device clock; after a reconnect the host clock places the new\n"
+      "segment), sensor = index in the frame (the instrument's order),\n"
       "one row per sensor per frame. With an instrument in the recording: m/s^2, rad/s, uT from its\n"
       "raw_scale (or the ICM-20948 LSBs); without one: raw int16 counts, said in a # comment line.\n"
       "The CSV is written atomically; a cut recording replays up to its last whole record.");

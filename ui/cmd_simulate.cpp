@@ -21,6 +21,7 @@ struct StreamOptions {
   double corrupt_rate = 0.0;
   double drop_rate = 0.0;
   double wait_reader_s = 10.0;
+  std::string link_path;
 };
 
 void addStreamOptions(CLI::App& c, StreamOptions& o) {
@@ -41,6 +42,8 @@ void addStreamOptions(CLI::App& c, StreamOptions& o) {
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   c.add_option("--wait-reader", o.wait_reader_s, "--stream: seconds to wait for a reader to open the device")
       ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
+  c.add_option("--link", o.link_path, "--stream: also make this symlink to the device path while streaming (a stable name "
+               "across restarts, as udev gives a USB serial port)");
 }
 
 void streamOverPty(const SimulationOptions& sim, const StreamOptions& stream) {
@@ -64,6 +67,7 @@ void streamOverPty(const SimulationOptions& sim, const StreamOptions& stream) {
   s.corrupt_rate = stream.corrupt_rate;
   s.drop_rate = stream.drop_rate;
   s.wait_reader_s = stream.wait_reader_s;
+  s.link_path = stream.link_path;
   const VirtualDeviceCounts counts = runVirtualDevice(s, std::cout);
   const nlohmann::json line = {{"frames_sent", counts.frames_sent}, {"frames_corrupted", counts.frames_corrupted},
                                {"frames_dropped", counts.frames_dropped}, {"frames_unsent", counts.frames_unsent}};

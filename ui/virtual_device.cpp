@@ -1,10 +1,17 @@
 #include "ui/virtual_device.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <optional>
 #include <ostream>
 #include <random>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -49,6 +56,32 @@ class FaultInjector {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
 };
 
+// A symlink to the pty while it lives, like a udev rule's stable name for a USB serial port.
+class DeviceLink {
+ public:
+  DeviceLink(const std::string& link, const std::string& target) : link_(link), target_(target) {
+    if (link_.empty()) return;
+    const std::string temp = link_ + ".tmp." + std::to_string(::getpid());
+    std::remove(temp.c_str());
+    if (::symlink(target_.c_str(), temp.c_str()) != 0 || std::rename(temp.c_str(), link_.c_str()) != 0) {
+      const std::string reason = std::strerror(errno);
+      std::remove(temp.c_str());
+      throw std::runtime_error("cannot create --link " + link_ + ": " + reason);
+    }
+  }
+  ~DeviceLink() {
+    if (link_.empty()) return;
+    char points_to[4096];
+    const ssize_t n = ::readlink(link_.c_str(), points_to, sizeof points_to - 1);
+    if (n > 0 && std::string(points_to, static_cast<std::size_t>(n)) == target_) std::remove(link_.c_str());  // still ours
+  }
+  DeviceLink(const DeviceLink&) = delete;
+  DeviceLink& operator=(const DeviceLink&) = delete;
+
+ private:
+  std::string link_, target_;
+};
+
 std::size_t encode(std::uint64_t index, double rate_hz, const std::vector<RawCounts>& counts,
                    std::vector<std::uint8_t>& frame) {
   std::vector<std::int16_t> samples;
@@ -63,6 +96,8 @@ std::size_t encode(std::uint64_t index, double rate_hz, const std::vector<RawCou
 
 VirtualDeviceCounts runVirtualDevice(const VirtualDeviceSettings& s, std::ostream& device_line) {
   PseudoTerminal pty;
+  std::optional<DeviceLink> link;
+  link.emplace(s.link_path, pty.devicePath());
   device_line << pty.devicePath() << std::endl;
   pty.waitForReader(s.wait_reader_s);  // and stream anyway without one, as a device would
 
@@ -93,6 +128,8 @@ VirtualDeviceCounts runVirtualDevice(const VirtualDeviceSettings& s, std::ostrea
     if (fault == Fault::kCorrupt) ++counts.frames_corrupted;
   }
   pty.drain(kDrainTimeout_s);
+  link.reset();  // before the hang-up, so a reconnecting reader finds no stale name
+  pty.hangUp();
   return counts;
 }
 

@@ -3,6 +3,7 @@
 // by the firmware's own C99 encoder, in real time, with injected CRC failures and lost frames.
 #include <cstdint>
 #include <iosfwd>
+#include <string>
 
 #include "core/earth_model.h"
 #include "core/mems_error_model.h"
@@ -19,6 +20,7 @@ struct VirtualDeviceSettings {
   double corrupt_rate = 0.0;   // fraction of frames sent with one byte changed (the CRC fails)
   double drop_rate = 0.0;      // fraction of frames not sent (their sequence numbers are skipped)
   double wait_reader_s = 10.0; // how long to wait for a reader before streaming anyway
+  std::string link_path;       // if set, a symlink to the device path, for a fixed name across restarts
 };
 
 struct VirtualDeviceCounts {
@@ -28,8 +30,9 @@ struct VirtualDeviceCounts {
   std::uint64_t frames_unsent = 0;     // not taken whole by the pty (no reader, or it stalled)
 };
 
-/// Opens the pty, writes its device path as the first line of `device_line` (flushed), streams,
-/// lets the reader drain, and hangs up (the reader sees the end of the stream).
+/// Opens the pty (and its link), writes its device path as the first line of `device_line`
+/// (flushed), streams, lets the reader drain, removes the link and hangs up (the reader sees the
+/// end of the stream).
 VirtualDeviceCounts runVirtualDevice(const VirtualDeviceSettings& settings, std::ostream& device_line);
 
 }  // namespace flexnav

@@ -1,0 +1,146 @@
+#!/usr/bin/env bash
+# The device stream as a user runs it: a virtual microcontroller on a pseudo-terminal
+# (simulate --stream pty), record, info, replay --export-csv; injected CRC failures and lost
+# frames counted exactly; a recorder killed with -9 leaves a recording that still opens; a
+# reconnect across a device restart; bad inputs (one stderr line, non-zero exit, nothing written).
+set -uo pipefail
+flexnav="$1"
+source_dir="$2"
+source "$(dirname "$0")/check_lib.sh"
+
+for sub in record info replay; do check "$sub --help" "$flexnav" "$sub" --help > /dev/null; done
+
+# start_device NAME ARGS...: the virtual device in the background; sets $device and $device_pid.
+start_device() {
+  local name="$1"; shift
+  "$flexnav" simulate --stream pty "$@" > "$work/$name.out" 2> "$work/$name.err" &
+  device_pid=$!
+  for _ in $(seq 200); do [ -s "$work/$name.out" ] && break; sleep 0.05; done
+  device=$(head -1 "$work/$name.out")
+}
+sent() {  # sent NAME KEY: a count from the device's final JSON line on stderr
+  $py -c "import json; print(json.loads(open('$work/$1.err').read().strip().splitlines()[-1])['$2'])"
+}
+# stream NAME SIMULATE_ARGS...: one device, one recording $work/NAME.rec, its info $work/NAME.json.
+stream() {
+  local name="$1"; shift
+  start_device "$name" --sensors 32 --rate 200 --seconds 3 "$@"
+  "$flexnav" record --device "$device" --out "$work/$name.rec" > "$work/$name.record.json" 2> "$work/$name.record.err"
+  check "$name: record exits 0" test $? -eq 0
+  wait "$device_pid"
+  check "$name: simulate exits 0" test $? -eq 0
+  check "$name: one JSON line on stderr" test "$(wc -l < "$work/$name.err")" -eq 1
+  "$flexnav" info "$work/$name.rec" > "$work/$name.json"
+  check "$name: info exits 0" test $? -eq 0
+}
+
+# A clean stream: every frame sent arrives, none lost.
+stream clean
+check "clean: 600 frames sent, all taken by the pty" test "$(sent clean frames_sent)" -eq 600 -a "$(sent clean frames_unsent)" -eq 0
+check "clean: frames == frames_sent, 0 lost" json_ok "$work/clean.json" \
+  "j['frames'] == 600 and j['crc_errors'] == 0 and j['dropped_frames'] == 0 and j['resyncs'] == 0"
+check "clean: sensors, rate, duration" json_ok "$work/clean.json" \
+  "j['sensors'] == 32 and abs(j['rate_hz'] - 200) < 1e-6 and abs(j['duration_s'] - 3) < 1e-6 and not j['truncated_tail']"
+"$flexnav" replay "$work/clean.rec" --export-csv "$work/clean.csv" > /dev/null
+check "replay: rows == frames x sensors" test "$(grep -vc '^#' "$work/clean.csv")" -eq $((600 * 32 + 1))
+check "replay: the IMU chain header" grep -qx "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz" "$work/clean.csv"
+check "replay: says raw counts without an instrument" grep -q "^# raw int16 counts" "$work/clean.csv"
+check "replay: t from the first frame, last at 2.995 s" test "$(tail -1 "$work/clean.csv" | cut -d, -f1,2)" = "2.995000,31"
+
+# Corrupted frames: each one a CRC error, the rest intact (and a sequence gap each).
+stream corrupt --corrupt-rate 0.01 --seed 5
+corrupted=$(sent corrupt frames_corrupted)
+check "corrupt: some frames corrupted ($corrupted)" test "$corrupted" -gt 0
+check "corrupt: crc_errors == frames_corrupted, frames == sent - corrupted" json_ok "$work/corrupt.json" \
+  "j['crc_errors'] == $corrupted and j['frames'] == $(sent corrupt frames_sent) - $corrupted and j['dropped_frames'] == $corrupted"
+
+# Dropped frames: sequence gaps, counted as dropped_frames.
+stream drop --drop-rate 0.02 --seed 7
+dropped=$(sent drop frames_dropped)
+check "drop: some frames dropped ($dropped)" test "$dropped" -gt 0
+check "drop: dropped_frames == frames_dropped, frames == frames_sent" json_ok "$work/drop.json" \
+  "j['dropped_frames'] == $dropped and j['frames'] == $(sent drop frames_sent) and j['crc_errors'] == 0"
+
+# With the instrument: physical units, 1 g on the accelerometer of a still-ish sensor.
+start_device units --sensors 32 --rate 100 --seconds 1
+"$flexnav" record --device "$device" --out "$work/units.rec" \
+  --instrument "$source_dir/resources/instruments/demo_colonoscope.json" > /dev/null 2>&1
+wait "$device_pid"
+"$flexnav" replay "$work/units.rec" --export-csv "$work/units.csv" > /dev/null
+check "units: says physical units" grep -q "^# physical units" "$work/units.csv"
+check "units: |accel| within 5 % of g (bias up to 25 mg per axis)" $py -c "
+import csv
+rows = [r for r in csv.DictReader(l for l in open('$work/units.csv') if not l.startswith('#'))]
+norms = [sum(float(r[k])**2 for k in ('ax','ay','az'))**0.5 for r in rows]
+raise SystemExit(0 if len(rows) == 100 * 32 and all(abs(n - 9.80665) < 0.5 for n in norms) else 1)"
+check "units: info has_instrument" json_ok <("$flexnav" info "$work/units.rec") "j['has_instrument'] and not j['has_calibration']"
+
+# kill -9 mid-recording: the file opens, with the frames stored before the kill.
+start_device killed --sensors 32 --rate 200 --seconds 4
+"$flexnav" record --device "$device" --out "$work/killed.rec" > /dev/null 2>&1 &
+record_pid=$!
+sleep 1.5
+kill -9 "$record_pid"
+wait "$record_pid" 2> /dev/null
+wait "$device_pid"
+"$flexnav" info "$work/killed.rec" > "$work/killed.json"
+check "killed: info still opens it" test $? -eq 0
+check "killed: about 1.5 s of frames kept" json_ok "$work/killed.json" "100 < j['frames'] < 500 and j['sensors'] == 32"
+
+# A cut inside the last frame record: a truncated tail, reported, not an error.
+last_frame_end=$($py -c "
+import struct
+b = open('$work/clean.rec', 'rb').read()
+at = 16 + struct.unpack_from('<I', b, 12)[0] + 4  # past the header (docs/recording.md)
+end = at
+while at < len(b):
+    kind, length = b[at], struct.unpack_from('<I', b, at + 4)[0]
+    at += 8 + length + 4
+    if kind == 1: end = at
+print(end)")
+head -c $((last_frame_end - 7)) "$work/clean.rec" > "$work/cut.rec"
+"$flexnav" info "$work/cut.rec" > "$work/cut.json"
+check "cut: info exits 0" test $? -eq 0
+check "cut: 599 frames, truncated_tail" json_ok "$work/cut.json" "j['frames'] == 599 and j['truncated_tail'] and j['tail'] == 'truncated'"
+"$flexnav" replay "$work/cut.rec" --export-csv "$work/cut.csv" > /dev/null
+check "cut: replays the whole records" test "$(grep -vc '^#' "$work/cut.csv")" -eq $((599 * 32 + 1))
+
+# Reconnect: the device goes away and comes back under the same name (--link).
+start_device first --sensors 8 --rate 100 --seconds 1.5 --link "$work/ttyFLEX"
+first_pid=$device_pid
+"$flexnav" record --device "$work/ttyFLEX" --out "$work/re.rec" --reconnect --seconds 6 > "$work/re.record.json" 2> "$work/re.record.err" &
+record_pid=$!
+wait "$first_pid"
+sleep 0.5
+start_device second --sensors 8 --rate 100 --seconds 1.5 --link "$work/ttyFLEX" --seed 2
+wait "$device_pid"
+wait "$record_pid"
+check "reconnect: record exits 0" test $? -eq 0
+check "reconnect: reopened the device" json_ok "$work/re.record.json" "j['reconnects'] >= 1"
+"$flexnav" info "$work/re.rec" > "$work/re.json"
+check "reconnect: frames of both runs, none lost" json_ok "$work/re.json" \
+  "j['frames'] == $(sent first frames_sent) + $(sent second frames_sent) and j['dropped_frames'] == 0 and j['out_of_order'] == 0 and j['segments'] == 2"
+check "reconnect: the link is gone" test ! -e "$work/ttyFLEX"
+
+# Bad inputs: one line, non-zero, nothing written.
+printf 'not a recording, just text\n' > "$work/text.rec"
+head -c 20 "$work/clean.rec" > "$work/short_header.rec"
+printf '{"name": "x"' > "$work/bad_instrument.json"
+expect_error "missing device" "No such file" record --device "$work/no-such-tty" --out "$work/bad1.rec"
+expect_error "unknown scheme" "unknown scheme" record --device "udp://127.0.0.1:9" --out "$work/bad2.rec"
+expect_error "bad baud rate" "baud" record --device "/dev/null?baud=300x" --out "$work/bad3.rec"
+expect_error "nobody listening" "cannot connect" record --device "tcp://127.0.0.1:1" --out "$work/bad4.rec"
+expect_error "device without frames" "no intact frame" record --device /dev/null --out "$work/bad5.rec"
+expect_error "bad instrument" "bad_instrument.json" record --device /dev/null --out "$work/bad6.rec" --instrument "$work/bad_instrument.json"
+expect_error "reconnect without seconds" "needs --seconds" record --device /dev/null --out "$work/bad7.rec" --reconnect
+expect_error "bad recording file" "not a FlexNav recording" info "$work/text.rec"
+expect_error "truncated header" "truncated recording header" info "$work/short_header.rec"
+expect_error "missing recording" "cannot open" info "$work/none.rec"
+expect_error "replay of a bad recording" "truncated recording header" replay "$work/short_header.rec" --export-csv "$work/bad8.csv"
+expect_error "unknown transport" "stream" simulate --stream serial --seconds 1
+expect_error "too many sensors" "sensors" simulate --stream pty --sensors 65 --seconds 1
+expect_error "rates above 1" "must not exceed 1" simulate --stream pty --corrupt-rate 0.7 --drop-rate 0.5 --seconds 1
+check "bad runs wrote nothing" test -z "$(find "$work" -name 'bad*' ! -name 'bad_instrument.json')"
+check "no temporary files left" test -z "$(find "$work" -name '*.tmp.*')"
+
+finish stream
