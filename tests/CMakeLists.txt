@@ -10,6 +10,7 @@ add_executable(flexnav_core_tests
   core/test_motion_profile.cpp
   core/test_orientation.cpp
   core/test_path_fit.cpp
+  core/test_raw_chain_generator.cpp
   core/test_registration.cpp
   core/test_simulator.cpp
   core/test_trajectory.cpp)

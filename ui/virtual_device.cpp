@@ -25,7 +25,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr double kMinWriteWait_s = 0.005;  // a reader may lag a few ms behind without losing bytes
+constexpr double kMinWriteWait_s = 0.05;  // a reader may lag 50 ms behind without losing bytes (a TX FIFO)
 constexpr double kDrainTimeout_s = 3.0;
 
 enum class Fault { kNone, kCorrupt, kDrop };
