@@ -13,7 +13,7 @@ namespace flexnav {
 
 namespace {
 
-double rounded(double value, double step) { return std::round(value / step) * step; }
+double rounded(double value, double per_unit) { return std::round(value * per_unit) / per_unit; }
 
 // The device-clock span of the frames, segment by segment (a reconnect starts a new clock).
 struct ClockSpan {
@@ -53,7 +53,7 @@ nlohmann::json recordingInfo(const std::string& path) {
   const RecordingHeader& h = reader.header();
   return {{"file", path}, {"format_version", kRecordingFormatVersion}, {"device", h.device},
           {"started_utc", h.started_utc}, {"sensors", h.sensors}, {"frames", stored.frames},
-          {"rate_hz", rounded(rate_hz, 1e-3)}, {"duration_s", rounded(duration_s, 1e-6)}, {"crc_errors", live.crc_errors},
+          {"rate_hz", rounded(rate_hz, 1e3)}, {"duration_s", rounded(duration_s, 1e6)}, {"crc_errors", live.crc_errors},
           {"dropped_frames", stored.dropped_frames}, {"resyncs", live.resyncs},
           {"out_of_order", stored.out_of_order}, {"bytes_skipped", live.bytes_skipped},
           {"unsupported_frames", live.unsupported}, {"has_instrument", !h.instrument_json.empty()},
