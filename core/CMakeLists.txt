@@ -23,6 +23,7 @@ add_library(flexnav_core STATIC
   path_smoothing.cpp
   polyline.cpp
   pose_track.cpp
+  raw_chain_generator.cpp
   registration.cpp
   scenarios.cpp
   sensor_calibration.cpp

@@ -11,6 +11,7 @@ add_executable(flexnav_core_tests
   core/test_motion_profile.cpp
   core/test_orientation.cpp
   core/test_path_fit.cpp
+  core/test_raw_chain_generator.cpp
   core/test_registration.cpp
   core/test_shape.cpp
   core/test_simulator.cpp
@@ -32,6 +33,7 @@ add_executable(flexnav_io_tests
   io/test_instrument_json.cpp
   io/test_path_and_mesh.cpp
   io/test_shape_simulated.cpp
+  io/test_recording.cpp
   io/test_simulation_files.cpp)
 target_link_libraries(flexnav_io_tests PRIVATE flexnav_io flexnav_core nlohmann_json::nlohmann_json GTest::gtest_main util pthread)
 target_compile_definitions(flexnav_io_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
@@ -40,6 +42,10 @@ gtest_discover_tests(flexnav_io_tests DISCOVERY_TIMEOUT 60)
 # The command line, as a user runs it (bad inputs included).
 add_test(NAME cli_simulate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_simulate_test.sh"
          "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
+
+add_test(NAME cli_stream COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_stream_test.sh"
+         "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(cli_stream PROPERTIES TIMEOUT 120)
 
 add_test(NAME cli_orient COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_orient_test.sh" "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
 add_test(NAME cli_register COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_register_test.sh" "$<TARGET_FILE:flexnav>")
