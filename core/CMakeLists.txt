@@ -32,6 +32,7 @@ add_library(flexnav_core STATIC
   shape_error.cpp
   shape_paper.cpp
   shape_pipeline.cpp
+  shape_tracker.cpp
   trajectory.cpp
   still_detector.cpp
   tangent_smoother.cpp

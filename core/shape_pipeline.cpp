@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/cradle_reference.h"
+#include "core/shape_tracker.h"
 #include "core/shape_paper.h"
 #include "core/trajectory.h"
 
@@ -41,93 +41,21 @@ Pose baseAt(const PoseTrack& base, const InstrumentConfig& instrument, double t_
   return base.empty() ? instrument.base : base.at(t_s);
 }
 
-// In the cradle the shaft is straight along the base's x axis.
-Eigen::Quaterniond cradleSensorToWorld(const Pose& base, const SensorMount& sensor) {
-  return (base.orientation * sensor.sensor_to_segment).normalized();
+std::vector<TimedShape> trackShapes(const InstrumentConfig& instrument, const Chain& chain, const PoseTrack& base,
+                                    const ShapePipelineSettings& settings, const std::function<void(double)>& progress) {
+  ShapeTracker tracker(instrument, settings);
+  const std::vector<ImuSample>& times = *chain.front();
+  std::vector<ImuSample> row(chain.size());
+  std::vector<TimedShape> shapes;
+  for (size_t n = 0; n < times.size(); ++n) {
+    for (size_t i = 0; i < chain.size(); ++i) row[i] = (*chain[i])[n];
+    const bool last = n + 1 == times.size();
+    if (auto shape = tracker.push(row, baseAt(base, instrument, times[n].t_s), samplePeriod_s(times, n), last))
+      shapes.push_back(std::move(*shape));
+    if (progress && n % 1000 == 0) progress(static_cast<double>(n) / times.size());
+  }
+  return shapes;
 }
-
-// Output times: from `start` every `every_s`, taken at the first sample at or after each.
-class OutputClock {
- public:
-  OutputClock(double start_s, double every_s) : next_s_(start_s), every_s_(every_s) {}
-  bool due(double t_s) {
-    if (t_s < next_s_ - 1e-9) return false;
-    while (next_s_ <= t_s + 1e-9) next_s_ += every_s_;
-    return true;
-  }
- private:
-  double next_s_, every_s_;
-};
-
-// The base's travel along its own axis since `start`: how far the shaft has been pushed in.
-double insertionDepth_mm(const Pose& start, const Pose& now) {
-  return (now.position_mm - start.position_mm).dot(start.orientation * Eigen::Vector3d::UnitX());
-}
-
-class OrientationShapes {
- public:
-  OrientationShapes(const InstrumentConfig& instrument, const Chain& chain, const PoseTrack& base,
-                    const ShapePipelineSettings& settings)
-      : instrument_(instrument), chain_(chain), base_(base), settings_(settings),
-        reconstructor_(instrument, settings.method, settings.shape), orientation_(chain.size(), settings.orientation),
-        corrections_(chain.size()), memory_(settings.memory), clock_(0.0, settings.every_s),
-        remember_(settings.path_memory && settings.method == ShapeMethod::kSmooth) {}
-
-  std::vector<TimedShape> run(const std::function<void(double)>& progress) {
-    const std::vector<ImuSample>& times = *chain_.front();
-    std::vector<const ImuSample*> row(chain_.size());
-    for (size_t n = 0; n < times.size(); ++n) {
-      for (size_t i = 0; i < chain_.size(); ++i) row[i] = &(*chain_[i])[n];
-      orientation_.update(row, samplePeriod_s(times, n));
-      const bool cradle_ends = n + 1 == times.size() || times[n + 1].t_s - times.front().t_s > settings_.cradle_s;
-      if (!referenced_ && (settings_.cradle_s <= 0.0 || cradle_ends)) takeReference(times[n].t_s);
-      if (referenced_) step(times[n].t_s);
-      if (progress && n % 1000 == 0) progress(static_cast<double>(n) / times.size());
-    }
-    return std::move(shapes_);
-  }
-
- private:
-  void takeReference(double t_s) {
-    start_base_ = baseAt(base_, instrument_, t_s);
-    if (settings_.cradle_s > 0.0) {
-      if (!orientation_.atRest())
-        throw std::invalid_argument("the instrument did not rest in its cradle for the first " +
-                                    std::to_string(settings_.cradle_s) + " s (a cradle time of 0 goes without it)");
-      for (size_t i = 0; i < chain_.size(); ++i)
-        corrections_[i] = cradleCorrection(orientation_.orientation(i), cradleSensorToWorld(start_base_, instrument_.sensors[i]));
-    }
-    referenced_ = true;
-    clock_ = OutputClock(t_s, settings_.every_s);
-  }
-
-  void step(double t_s) {
-    std::vector<Eigen::Quaterniond> sensor_to_world(chain_.size());
-    for (size_t i = 0; i < chain_.size(); ++i) sensor_to_world[i] = corrections_[i].apply(orientation_.orientation(i));
-    const Pose base = baseAt(base_, instrument_, t_s);
-    const double depth = insertionDepth_mm(start_base_, base);
-    if (remember_) memory_.observe(t_s, depth, arcs_, reconstructor_.tangents(sensor_to_world));
-    if (!clock_.due(t_s)) return;
-    const std::vector<WeightedTangent> more =
-        remember_ ? memory_.along(t_s, depth, instrument_.length_mm) : std::vector<WeightedTangent>();
-    shapes_.push_back({t_s, reconstructor_.reconstruct(base, sensor_to_world, more)});
-  }
-
-  const InstrumentConfig& instrument_;
-  const Chain& chain_;
-  const PoseTrack& base_;
-  const ShapePipelineSettings& settings_;
-  const std::vector<double> arcs_ = instrument_.sensorArcs_mm();
-  ShapeReconstructor reconstructor_;
-  ChainOrientation orientation_;
-  std::vector<OrientationCorrection> corrections_;
-  PathMemory memory_;
-  OutputClock clock_;
-  const bool remember_;
-  bool referenced_ = false;
-  Pose start_base_;
-  std::vector<TimedShape> shapes_;
-};
 
 std::vector<TimedShape> paperShapes(const InstrumentConfig& instrument, const Chain& chain, const PoseTrack& base,
                                     const ShapePipelineSettings& settings) {
@@ -144,9 +72,10 @@ std::vector<TimedShape> paperShapes(const InstrumentConfig& instrument, const Ch
     start_orientation.push_back(cradleSensorToWorld(start_base, instrument.sensors[i]));
   }
   std::vector<TimedShape> shapes;
-  OutputClock clock(times.front().t_s, settings.every_s);
+  double next_s = times.front().t_s;
   for (size_t n = 0; n < times.size(); ++n) {
-    if (!clock.due(times[n].t_s)) continue;
+    if (times[n].t_s < next_s - 1e-9) continue;
+    next_s += settings.every_s * std::ceil((times[n].t_s - next_s + 1e-9) / settings.every_s);
     TimedShape timed{times[n].t_s, {}};
     for (size_t i = 0; i < chain.size(); ++i)
       timed.shape.sensor_positions_mm.push_back(start_mm[i] + start_orientation[i] * trajectories[i][n].position_mm);
@@ -169,7 +98,7 @@ std::vector<TimedShape> reconstructShapes(const InstrumentConfig& instrument,
   const Chain chain = chainInSensorOrder(instrument, samples);
   std::vector<TimedShape> shapes = settings.method == ShapeMethod::kPaper
                                        ? paperShapes(instrument, chain, base, settings)
-                                       : OrientationShapes(instrument, chain, base, settings).run(progress);
+                                       : trackShapes(instrument, chain, base, settings, progress);
   if (progress) progress(1.0);
   return shapes;
 }

@@ -1,0 +1,68 @@
+#include "core/shape_tracker.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace flexnav {
+
+Eigen::Quaterniond cradleSensorToWorld(const Pose& base, const SensorMount& sensor) {
+  return (base.orientation * sensor.sensor_to_segment).normalized();
+}
+
+double insertionDepth_mm(const Pose& start, const Pose& now) {
+  return (now.position_mm - start.position_mm).dot(start.orientation * Eigen::Vector3d::UnitX());
+}
+
+ShapeTracker::ShapeTracker(const InstrumentConfig& instrument, const ShapePipelineSettings& settings)
+    : instrument_(instrument), settings_(settings), arcs_mm_(instrument.sensorArcs_mm()),
+      reconstructor_(instrument, settings.method, settings.shape),
+      orientation_(instrument.sensors.size(), settings.orientation), corrections_(instrument.sensors.size()),
+      memory_(settings.memory), remember_(settings.path_memory && settings.method == ShapeMethod::kSmooth) {
+  if (!(settings.every_s > 0.0)) throw std::invalid_argument("the shape interval must be positive");
+}
+
+void ShapeTracker::takeReference(const Pose& base) {
+  start_base_ = base;
+  if (settings_.cradle_s > 0.0) {
+    if (!orientation_.atRest())
+      throw std::invalid_argument("the instrument did not rest in its cradle for the first " +
+                                  std::to_string(settings_.cradle_s) + " s (a cradle time of 0 goes without it)");
+    for (size_t i = 0; i < corrections_.size(); ++i)
+      corrections_[i] = cradleCorrection(orientation_.orientation(i), cradleSensorToWorld(base, instrument_.sensors[i]));
+  }
+  referenced_ = true;
+}
+
+// Output times every `every_s` from the reference, each at the first sample at or after it.
+bool ShapeTracker::due(double t_s) {
+  if (t_s < next_output_s_ - 1e-9) return false;
+  while (next_output_s_ <= t_s + 1e-9) next_output_s_ += settings_.every_s;
+  return true;
+}
+
+std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,
+                                             bool last) {
+  if (samples.size() != arcs_mm_.size()) throw std::invalid_argument("one sample per sensor is needed");
+  std::vector<const ImuSample*> row;
+  for (const ImuSample& s : samples) row.push_back(&s);
+  orientation_.update(row, period_s);
+  const double t = samples.front().t_s;
+  if (!started_) start_s_ = t;
+  started_ = true;
+  if (!referenced_ && (settings_.cradle_s <= 0.0 || last || t - start_s_ >= settings_.cradle_s - 1e-9)) {
+    takeReference(base);
+    next_output_s_ = t;
+  }
+  if (!referenced_) return std::nullopt;
+
+  std::vector<Eigen::Quaterniond> sensor_to_world(corrections_.size());
+  for (size_t i = 0; i < corrections_.size(); ++i) sensor_to_world[i] = corrections_[i].apply(orientation_.orientation(i));
+  const double depth = insertionDepth_mm(start_base_, base);
+  if (remember_) memory_.observe(t, depth, arcs_mm_, reconstructor_.tangents(sensor_to_world));
+  if (!due(t)) return std::nullopt;
+  const std::vector<WeightedTangent> more =
+      remember_ ? memory_.along(t, depth, instrument_.length_mm) : std::vector<WeightedTangent>();
+  return TimedShape{t, reconstructor_.reconstruct(base, sensor_to_world, more)};
+}
+
+}  // namespace flexnav

@@ -1,0 +1,73 @@
+#pragma once
+// The instrument's shape kept up to date one instant at a time, for recordings and live streams:
+// every sensor's orientation (core/chain_orientation.h), the cradle reference taken when the still
+// start ends (core/cradle_reference.h), the path memory (core/path_memory.h), and one shape every
+// `every_s` (core/shape.h).
+#include <optional>
+#include <vector>
+
+#include "core/chain_orientation.h"
+#include "core/cradle_reference.h"
+#include "core/path_memory.h"
+#include "core/shape.h"
+
+namespace flexnav {
+
+struct ShapePipelineSettings {
+  ShapeMethod method = ShapeMethod::kSmooth;
+  ShapeSettings shape;
+  ChainOrientationSettings orientation;
+  double every_s = 0.1;
+  // The instrument rests straight in its cradle (at instrument.base) for this long at the start.
+  // 0: no cradle reference (orientations are used as the AHRS gives them).
+  double cradle_s = 3.0;
+  // `smooth` only: fill the gaps between sensors from where the shaft has been (core/path_memory.h);
+  // the insertion depth is the base's travel along its own axis since the cradle.
+  bool path_memory = true;
+  PathMemorySettings memory;
+};
+
+struct TimedShape {
+  double t_s = 0.0;
+  InstrumentShape shape;
+};
+
+/// In the cradle the shaft is straight along the base's x axis: each sensor's true orientation.
+Eigen::Quaterniond cradleSensorToWorld(const Pose& base, const SensorMount& sensor);
+
+/// The base's travel along its own axis since `start`: how far the shaft has been pushed in.
+double insertionDepth_mm(const Pose& start, const Pose& now);
+
+class ShapeTracker {
+ public:
+  /// Orientation-based methods (links, arcs, smooth); throws std::invalid_argument otherwise.
+  ShapeTracker(const InstrumentConfig& instrument, const ShapePipelineSettings& settings);
+
+  /// One calibrated sample of every sensor (instrument order) taken at the same instant, the
+  /// base's pose then, and the time since the previous instant (0 for the first). Returns a shape
+  /// when one is due. `last`: the stream ends here (a cradle still running takes its reference).
+  /// Throws std::invalid_argument when the cradle reference is due but the instrument moves.
+  std::optional<TimedShape> push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,
+                                 bool last = false);
+
+  bool referenced() const { return referenced_; }
+  const ChainOrientation& orientation() const { return orientation_; }
+
+ private:
+  void takeReference(const Pose& base);
+  bool due(double t_s);
+
+  InstrumentConfig instrument_;
+  ShapePipelineSettings settings_;
+  std::vector<double> arcs_mm_;
+  ShapeReconstructor reconstructor_;
+  ChainOrientation orientation_;
+  std::vector<OrientationCorrection> corrections_;
+  PathMemory memory_;
+  bool remember_;
+  bool started_ = false, referenced_ = false;
+  double start_s_ = 0.0, next_output_s_ = 0.0;
+  Pose start_base_;
+};
+
+}  // namespace flexnav
