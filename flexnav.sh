@@ -14,6 +14,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev libopencv-dev libassimp-dev
   libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
   xvfb xauth libopenigtlink-dev
+  clang libclang-rt-14-dev
   libopenmpi-dev python3-mpi4py libhdf5-mpi-dev libnetcdf-dev libgdal-dev
   libutfcpp-dev libdouble-conversion-dev liblz4-dev liblzma-dev libtiff-dev libtheora-dev
   libpng-dev libjpeg-dev libxml2-dev libexpat1-dev zlib1g-dev libboost-dev

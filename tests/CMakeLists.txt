@@ -81,6 +81,16 @@ add_executable(flexnav_vision_tests io/test_stereo.cpp)
 target_link_libraries(flexnav_vision_tests PRIVATE flexnav_vision GTest::gtest_main)
 gtest_discover_tests(flexnav_vision_tests DISCOVERY_TIMEOUT 60)
 
+# The decoders fuzzed for a bounded time (FLEXNAV_FUZZ_SECONDS each, default 30) in a clang build of
+# their own, when clang is there (flexnav.sh installs it).
+find_program(FLEXNAV_CLANGXX clang++)
+if (FLEXNAV_CLANGXX AND NOT FLEXNAV_FUZZ)
+  set(FLEXNAV_FUZZ_SECONDS 30 CACHE STRING "seconds each fuzz target runs in ctest")
+  add_test(NAME fuzz_decoders COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz_targets.sh"
+           "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/fuzz" "${FLEXNAV_FUZZ_SECONDS}")
+  set_tests_properties(fuzz_decoders PROPERTIES TIMEOUT 900)
+endif ()
+
 # Decoder fuzzing (clang only): cmake -DFLEXNAV_FUZZ=ON with clang, see tests/fuzz/fuzz_frame_decoder.cpp.
 option(FLEXNAV_FUZZ "Build the libFuzzer targets (clang)" OFF)
 if (FLEXNAV_FUZZ)
