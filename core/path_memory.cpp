@@ -33,14 +33,20 @@ void PathMemory::observe(double t_s, double depth_mm, const std::vector<double>&
   }
 }
 
-std::vector<WeightedTangent> PathMemory::along(double t_s, double depth_mm, double length_mm) const {
+std::vector<WeightedTangent> PathMemory::along(double t_s, double depth_mm, double length_mm,
+                                               const std::vector<double>& sensor_arcs_mm) const {
   std::vector<WeightedTangent> held;
   const long first = static_cast<long>(std::ceil(depth_mm / settings_.cell_mm));
   const long last = static_cast<long>(std::floor((depth_mm + length_mm) / settings_.cell_mm));
   for (auto it = cells_.lower_bound(first); it != cells_.end() && it->first <= last; ++it) {
     const double weight = it->second.weight * fade(it->second, t_s);
-    if (weight < 0.05 || it->second.sum.norm() < 1e-9) continue;
-    held.push_back({it->first * settings_.cell_mm - depth_mm, it->second.sum.normalized(),
+    const double arc = it->first * settings_.cell_mm - depth_mm;
+    const auto nearest = std::lower_bound(sensor_arcs_mm.begin(), sensor_arcs_mm.end(), arc);
+    const bool near_sensor =
+        (nearest != sensor_arcs_mm.end() && *nearest - arc < settings_.clear_of_sensors_mm) ||
+        (nearest != sensor_arcs_mm.begin() && arc - *(nearest - 1) < settings_.clear_of_sensors_mm);
+    if (weight < 0.05 || near_sensor || it->second.sum.norm() < 1e-9) continue;
+    held.push_back({arc, it->second.sum.normalized(),
                     settings_.weight * std::min(1.0, weight)});
   }
   return held;

@@ -18,6 +18,7 @@ struct PathMemorySettings {
   double forget_deg = 10.0;   // a sensor this far from the memory at its place: the path changed there
   double forget_mm = 25.0;    // how much path around it is forgotten then
   double weight = 1.0;        // a full cell counts as much as one sensor's tangent now
+  double clear_of_sensors_mm = 3.0;  // the cell a sensor is in is left out: it measures there now
 };
 
 class PathMemory {
@@ -27,8 +28,10 @@ class PathMemory {
   /// Tangents (unit, world) at shaft arcs `arcs_mm` at time t with the shaft `depth_mm` inserted.
   void observe(double t_s, double depth_mm, const std::vector<double>& arcs_mm, const std::vector<Eigen::Vector3d>& tangents);
 
-  /// What the memory holds for shaft arcs 0..length at the current depth, weighted by age.
-  std::vector<WeightedTangent> along(double t_s, double depth_mm, double length_mm) const;
+  /// What the memory holds for shaft arcs 0..length at the current depth, weighted by age, away
+  /// from the sensors at `sensor_arcs_mm` (there the sensor's tangent now is what counts).
+  std::vector<WeightedTangent> along(double t_s, double depth_mm, double length_mm,
+                                     const std::vector<double>& sensor_arcs_mm) const;
 
   size_t cells() const { return cells_.size(); }
 

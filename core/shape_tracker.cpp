@@ -61,7 +61,7 @@ std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& sampl
   if (remember_) memory_.observe(t, depth, arcs_mm_, reconstructor_.tangents(sensor_to_world));
   if (!due(t)) return std::nullopt;
   const std::vector<WeightedTangent> more =
-      remember_ ? memory_.along(t, depth, instrument_.length_mm) : std::vector<WeightedTangent>();
+      remember_ ? memory_.along(t, depth, instrument_.length_mm, arcs_mm_) : std::vector<WeightedTangent>();
   return TimedShape{t, reconstructor_.reconstruct(base, sensor_to_world, more)};
 }
 

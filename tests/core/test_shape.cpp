@@ -115,17 +115,19 @@ TEST(PathMemory, HoldsWhatTheSensorsSawWhereTheShaftIsNow) {
   const Eigen::Vector3d east(1, 0, 0), north(0, 1, 0);
   // One sensor at arc 100 pushed in from depth 0 to 50 mm: it saw east all the way.
   for (int n = 0; n <= 50; ++n) memory.observe(0.1 * n, n, {100.0}, {east});
-  const std::vector<WeightedTangent> held = memory.along(5.0, 50.0, 200.0);
+  const std::vector<WeightedTangent> held = memory.along(5.0, 50.0, 200.0, {});
   ASSERT_EQ(held.size(), 11u);  // path arcs 100..150 every 5 mm, now at shaft arcs 50..100
   EXPECT_DOUBLE_EQ(held.front().arc_mm, 50.0);
   EXPECT_DOUBLE_EQ(held.back().arc_mm, 100.0);
   for (const auto& h : held) EXPECT_LT((h.tangent - east).norm(), 1e-12);
   // Now it sees north at path arc 150: the path changed there, 25 mm around it is forgotten.
   memory.observe(5.1, 50.0, {100.0}, {north});
-  const std::vector<WeightedTangent> after = memory.along(5.1, 50.0, 200.0);
+  const std::vector<WeightedTangent> after = memory.along(5.1, 50.0, 200.0, {});
   ASSERT_EQ(after.size(), 6u);  // path arcs 100..120 kept, 150 anew
   EXPECT_LT((after.back().tangent - north).norm(), 1e-12);
   EXPECT_DOUBLE_EQ(after[4].arc_mm, 70.0);
+  // Where a sensor is now, the memory keeps out of its way.
+  EXPECT_EQ(memory.along(5.1, 50.0, 200.0, {102.0}).size(), 5u);  // 50..70; 100 is the sensor's
 }
 
 std::vector<CentrelineSample> polylineSamples(const std::vector<Eigen::Vector3d>& points) {

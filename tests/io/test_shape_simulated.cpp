@@ -62,5 +62,24 @@ TEST(ShapeOnTheSimulator, AMagnetNearSomeSensorsIsOutvotedByTheirNeighbours) {
   EXPECT_GT(pulled.rms_mm, with_magnet.rms_mm + 2.0);
 }
 
+TEST(ShapeOnTheSimulator, ThePathMemoryStaysOutOfTheWayWhenTheShaftBendsInPlace) {
+  // The cradle scenario: no insertion, the shaft bends where it lies, so nothing it has been
+  // through tells where it is now. Error-free sensors: its 2 s bends exceed a real gyro's range.
+  const InstrumentConfig instrument = testing::shapeInstrument(32);
+  SimulationSettings settings;
+  settings.mems = MemsSpec::ideal();
+  const SimulationResult truth = simulateChain(*makeCradleScenario(instrument, 30.0, 30.0, 3), instrument, settings);
+  ShapePipelineSettings with, without;
+  with.every_s = without.every_s = 0.5;
+  without.path_memory = false;
+  const auto samples = bySensor(truth.imu);
+  const PoseTrack base(truth.base_poses);
+  const ShapeError remembered = compareWithTruth(reconstructShapes(instrument, samples, base, with), truth.centrelines);
+  const ShapeError instant = compareWithTruth(reconstructShapes(instrument, samples, base, without), truth.centrelines);
+  EXPECT_EQ(remembered.frames, 55);
+  EXPECT_LT(remembered.rms_mm, instant.rms_mm * 1.02);
+  EXPECT_LT(instant.rms_mm, 12.0);
+}
+
 }  // namespace
 }  // namespace flexnav
