@@ -5,9 +5,11 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 
 #include <benchmark/benchmark.h>
 
+#include "core/loop_detection.h"
 #include "core/shape_error.h"
 #include "tests/shape_scenario.h"
 
@@ -29,8 +31,36 @@ ShapeError floorWithTrueOrientations(const testing::ShapeScenario& s, ShapeMetho
   return compareWithTruth(shapes, s.truth.centrelines);
 }
 
-void printRow(int sensors, const char* method, const char* orientations, const ShapeError& e, double seconds) {
-  std::printf("| %2d x %3.0f mm | %-10s | %-6s | %8.2f | %8.1f | %8.2f | %8.1f | %5d | %6.1f |\n", sensors, 1575.0 / sensors,
+// Loop events of the reconstruction against those of the truth, time by time.
+void printLoopAgreement(const std::vector<TimedShape>& shapes, const std::vector<TruthCentreline>& truth) {
+  int times = 0, truth_loops = 0, agree = 0;
+  for (const TimedShape& shape : shapes)
+    for (const TruthCentreline& c : truth) {
+      if (std::abs(c.t_s - shape.t_s) > 1e-6) continue;
+      std::vector<CentrelineSample> line;
+      for (size_t k = 0; k < c.points.size(); k += 10) {
+        CentrelineSample p;
+        p.arc_mm = c.points[k].arc_mm;
+        p.position_mm = c.points[k].position_mm;
+        line.push_back(p);
+      }
+      const std::vector<LoopEvent> expected = detectLoops(line), found = detectLoops(shape.shape.centreline);
+      const bool overlap = !expected.empty() && !found.empty() && found[0].arc_from_mm < expected[0].arc_to_mm &&
+                           expected[0].arc_from_mm < found[0].arc_to_mm;
+      ++times;
+      truth_loops += expected.empty() ? 0 : 1;
+      agree += (expected.empty() && found.empty()) || overlap ? 1 : 0;
+    }
+  std::printf("loops (smooth, 32 sensors): the truth has one at %d of %d times; the reconstruction agrees "
+              "(none, or overlapping arc ranges) at %d\n", truth_loops, times, agree);
+}
+
+void printRow(const InstrumentConfig& instrument, const char* method, const char* orientations, const ShapeError& e,
+              double seconds) {
+  const std::vector<double> arcs = instrument.sensorArcs_mm();
+  const int sensors = static_cast<int>(arcs.size());
+  std::printf("| %2d x %3.0f mm | %-10s | %-6s | %8.2f | %8.1f | %8.2f | %8.1f | %5d | %6.1f |\n", sensors,
+              (arcs.back() - arcs.front()) / (sensors - 1),
               method, orientations, e.rms_mm, e.max_mm, e.tip_rms_mm, e.tip_max_mm, e.frames, seconds);
 }
 
@@ -41,6 +71,7 @@ void accuracyTable(double seconds) {
   std::printf("| sensors    | method     | orient. | rms mm   | max mm   | tip rms  | tip max  | times | run s  |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
+  std::function<void()> loops;
   for (int sensors : {32, 16, 8}) {
     const testing::ShapeScenario s = testing::makeShapeScenario(sensors, seconds, 7);
     for (ShapeMethod method : {ShapeMethod::kSmooth, ShapeMethod::kArcs, ShapeMethod::kLinks, ShapeMethod::kPaper}) {
@@ -54,14 +85,18 @@ void accuracyTable(double seconds) {
         const std::vector<TimedShape> shapes = reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings);
         const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const std::string name = shapeMethodName(method) + (memory || method != ShapeMethod::kSmooth ? "" : " now");
-        printRow(sensors, name.c_str(), "AHRS", compareWithTruth(shapes, s.truth.centrelines), run_s);
+        printRow(s.instrument, name.c_str(), "AHRS", compareWithTruth(shapes, s.truth.centrelines), run_s);
+        if (sensors == 32 && memory && method == ShapeMethod::kSmooth) loops = [shapes, truth = s.truth.centrelines] {
+          printLoopAgreement(shapes, truth);
+        };
       }
       // One instant's true orientations (no memory): what the method itself costs.
       if (method != ShapeMethod::kPaper)
-        printRow(sensors, (shapeMethodName(method) + " now").c_str(), "true", floorWithTrueOrientations(s, method), 0.0);
+        printRow(s.instrument, (shapeMethodName(method) + " now").c_str(), "true", floorWithTrueOrientations(s, method), 0.0);
     }
     std::fflush(stdout);
   }
+  if (loops) loops();
 }
 
 void BM_Reconstruct32(benchmark::State& state) {
