@@ -4,6 +4,7 @@ add_library(flexnav_core STATIC
   chain_calibration.cpp
   chain_orientation.cpp
   cradle_reference.cpp
+  deforming_insertion.cpp
   chain_simulator.cpp
   cradle_bending.cpp
   curvature_curve.cpp

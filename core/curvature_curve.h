@@ -22,6 +22,8 @@ class CurvatureCurve {
   double length_mm() const { return knot_spacing_mm_ * (curvature_.size() - 1); }
   /// Curvature magnitude (1/mm) at an arc.
   double curvatureAt(double arc_mm) const;
+  double knotSpacing_mm() const { return knot_spacing_mm_; }
+  const std::vector<Eigen::Vector2d>& curvatureKnots() const { return curvature_; }
   /// Knot frames, one per knot (the curve passes through their positions).
   const std::vector<Pose>& knotFrames() const { return knot_frames_; }
 

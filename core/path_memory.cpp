@@ -16,14 +16,29 @@ void PathMemory::forgetAround(long key) {
   cells_.erase(cells_.lower_bound(key - reach), cells_.upper_bound(key + reach));
 }
 
+// What the memory says the tangent at `key` is: the cell itself, else the mean of the cells on
+// either side (a sensor that stays in one cell keeps that cell up to date, but not its
+// neighbours: there a bending path shows). Zero when it holds too little.
+Eigen::Vector3d PathMemory::heldAt(long key, double t_s, bool own_cell) const {
+  auto held = [&](long k) -> Eigen::Vector3d {
+    const auto found = cells_.find(k);
+    if (found == cells_.end() || found->second.weight * fade(found->second, t_s) < 0.5) return Eigen::Vector3d::Zero();
+    return found->second.sum.normalized();
+  };
+  if (own_cell) return held(key);
+  const Eigen::Vector3d before = held(key - 1), after = held(key + 1);
+  return before.isZero() || after.isZero() ? Eigen::Vector3d::Zero() : Eigen::Vector3d((before + after).normalized());
+}
+
 void PathMemory::observe(double t_s, double depth_mm, const std::vector<double>& arcs_mm,
                          const std::vector<Eigen::Vector3d>& tangents) {
   const double forget_cos = std::cos(settings_.forget_deg * kDegToRad);
+  auto disagrees = [&](const Eigen::Vector3d& held, const Eigen::Vector3d& seen) {
+    return !held.isZero() && held.dot(seen) < forget_cos;
+  };
   for (size_t i = 0; i < arcs_mm.size(); ++i) {
     const long key = std::lround((arcs_mm[i] + depth_mm) / settings_.cell_mm);
-    auto found = cells_.find(key);
-    if (found != cells_.end() && found->second.weight * fade(found->second, t_s) > 0.5 &&
-        found->second.sum.normalized().dot(tangents[i]) < forget_cos)
+    if (disagrees(heldAt(key, t_s, true), tangents[i]) || disagrees(heldAt(key, t_s, false), tangents[i]))
       forgetAround(key);
     Cell& cell = cells_[key];
     const double f = fade(cell, t_s);

@@ -42,6 +42,7 @@ class PathMemory {
     double t_s = 0.0;
   };
   double fade(const Cell& cell, double t_s) const;
+  Eigen::Vector3d heldAt(long key, double t_s, bool own_cell) const;
   void forgetAround(long key);
 
   PathMemorySettings settings_;

@@ -10,17 +10,35 @@ constexpr double kPathEndMargin_mm = 20.0;     // stop short of the path's blind
 constexpr double kShaftOutside_mm = 150.0;     // keep some shaft outside for the operator's hand
 }  // namespace
 
+namespace {
+
+double finalTipDepth_mm(const CurvatureCurve& path, const InstrumentConfig& instrument) {
+  const double depth = std::min(path.length_mm() - kPathEndMargin_mm, instrument.length_mm - kShaftOutside_mm);
+  if (depth <= 0.0) throw std::invalid_argument("path is too short to insert along");
+  return depth;
+}
+
+}  // namespace
+
 InsertionScenario makeInsertionScenario(const Polyline& midline, const InstrumentConfig& instrument,
                                         double duration_s, double min_bend_radius_mm) {
   InsertionScenario scenario{fitFollowablePath(midline, min_bend_radius_mm), nullptr, 0.0};
   CurvatureCurve curve = scenario.path.curve;
-  scenario.final_tip_depth_mm = std::min(curve.length_mm() - kPathEndMargin_mm,
-                                         instrument.length_mm - kShaftOutside_mm);
-  if (scenario.final_tip_depth_mm <= 0.0) throw std::invalid_argument("path is too short to insert along");
+  scenario.final_tip_depth_mm = finalTipDepth_mm(curve, instrument);
   scenario.motion = std::make_unique<FollowTheLeaderMotion>(
       std::move(curve), instrument.length_mm,
       FollowTheLeaderMotion::insertionCycles(scenario.final_tip_depth_mm, duration_s));
   return scenario;
+}
+
+std::unique_ptr<DeformingInsertionMotion> makeDeformingInsertionScenario(const Polyline& midline,
+                                                                         const InstrumentConfig& instrument,
+                                                                         double duration_s, double min_bend_radius_mm,
+                                                                         const PathDeformation& deformation) {
+  const FollowablePath path = fitFollowablePath(midline, min_bend_radius_mm);
+  return std::make_unique<DeformingInsertionMotion>(
+      path.curve, instrument.length_mm,
+      FollowTheLeaderMotion::insertionCycles(finalTipDepth_mm(path.curve, instrument), duration_s), deformation);
 }
 
 std::unique_ptr<CradleBendingMotion> makeCradleScenario(const InstrumentConfig& instrument,

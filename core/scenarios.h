@@ -5,6 +5,7 @@
 
 #include "core/calibration_tumble.h"
 #include "core/cradle_bending.h"
+#include "core/deforming_insertion.h"
 #include "core/follow_the_leader.h"
 #include "core/instrument.h"
 #include "core/path_smoothing.h"
@@ -21,6 +22,12 @@ struct InsertionScenario {
 /// starting at the path's first point and reaching as deep as path and instrument allow.
 InsertionScenario makeInsertionScenario(const Polyline& midline, const InstrumentConfig& instrument,
                                         double duration_s, double min_bend_radius_mm);
+
+/// The same insertion along a path that bends further during the procedure (a loop pushing it).
+std::unique_ptr<DeformingInsertionMotion> makeDeformingInsertionScenario(const Polyline& midline,
+                                                                         const InstrumentConfig& instrument,
+                                                                         double duration_s, double min_bend_radius_mm,
+                                                                         const PathDeformation& deformation);
 
 /// The straight instrument in its cradle at `instrument.base`, bending with still periods.
 std::unique_ptr<CradleBendingMotion> makeCradleScenario(const InstrumentConfig& instrument,

@@ -60,16 +60,20 @@ inline PoseTrack noisyTrack(const std::vector<std::pair<double, Pose>>& truth, d
   return PoseTrack(track);
 }
 
-inline ShapeScenario makeShapeScenario(int sensors, double seconds, std::uint64_t seed, bool sensor_errors = true) {
+/// `deformation`: the path bends further during the procedure (none when its gain is 0).
+inline ShapeScenario makeShapeScenario(int sensors, double seconds, std::uint64_t seed, bool sensor_errors = true,
+                                       const PathDeformation& deformation = {}) {
   ShapeScenario s;
   s.instrument = shapeInstrument(sensors);
   SimulationSettings settings;
   settings.seed = seed;
   settings.mems = sensor_errors ? MemsSpec::icm20948() : MemsSpec::ideal();
   const Polyline midline = readPathJson(resourcePath("anatomy/EdinGCA_3D_00090/large_intestine_path.json"));
-  const InsertionScenario insertion = makeInsertionScenario(midline, s.instrument, seconds, 30.0);
-  s.instrument.base = insertion.motion->segmentFrames(0.0, {0.0}).front();
-  s.truth = simulateChain(*insertion.motion, s.instrument, settings);
+  std::unique_ptr<InstrumentMotion> motion =
+      deformation.gain != 0.0 ? std::unique_ptr<InstrumentMotion>(makeDeformingInsertionScenario(midline, s.instrument, seconds, 30.0, deformation))
+                              : std::move(makeInsertionScenario(midline, s.instrument, seconds, 30.0).motion);
+  s.instrument.base = motion->segmentFrames(0.0, {0.0}).front();
+  s.truth = simulateChain(*motion, s.instrument, settings);
   std::map<int, std::vector<ImuSample>> raw = bySensor(s.truth.imu);
   s.calibrated = sensor_errors ? applyCalibration(calibrateFromTumble(s.instrument, settings), std::move(raw)) : std::move(raw);
   s.tracked_base = noisyTrack(s.truth.base_poses, 0.2, 0.05, seed + 1);

@@ -64,6 +64,21 @@ void printRow(const InstrumentConfig& instrument, const char* method, const char
               method, orientations, e.rms_mm, e.max_mm, e.tip_rms_mm, e.tip_max_mm, e.frames, seconds);
 }
 
+// The path from 150 to 550 mm bends up to 30 % more (radius 30 -> 23 mm) from 40 % to 60 % of the procedure.
+void deformingPathRows(double seconds) {
+  const PathDeformation deformation{150.0, 550.0, 0.3, 0.4 * seconds, 0.6 * seconds};
+  const testing::ShapeScenario s = testing::makeShapeScenario(32, seconds, 7, true, deformation);
+  std::printf("the same, the path from 150 to 550 mm bending up to 30 %% more between %.0f and %.0f s:\n",
+              deformation.start_s, deformation.end_s);
+  for (bool memory : {true, false}) {
+    ShapePipelineSettings settings;
+    settings.every_s = 0.5;
+    settings.path_memory = memory;
+    const std::vector<TimedShape> shapes = reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings);
+    printRow(s.instrument, memory ? "smooth" : "smooth now", "AHRS", compareWithTruth(shapes, s.truth.centrelines), 0.0);
+  }
+}
+
 void accuracyTable(double seconds) {
   std::printf("Shape accuracy, simulated insertion of %.0f s (seed 7), errors at equal arc against the truth\n", seconds);
   std::printf("smooth: with the path memory; 'now': this instant's sensors only. orient.: AHRS (calibrated ICM-20948\n"
@@ -97,6 +112,7 @@ void accuracyTable(double seconds) {
     std::fflush(stdout);
   }
   if (loops) loops();
+  deformingPathRows(seconds);
 }
 
 void BM_Reconstruct32(benchmark::State& state) {

@@ -62,6 +62,21 @@ TEST(ShapeOnTheSimulator, AMagnetNearSomeSensorsIsOutvotedByTheirNeighbours) {
   EXPECT_GT(pulled.rms_mm, with_magnet.rms_mm + 2.0);
 }
 
+TEST(ShapeOnTheSimulator, ThePathMemoryForgetsWhereThePathBendsFurther) {
+  // Between 15 s and 25 s the path from 150 to 550 mm bends up to 30 % more: where the shaft
+  // has been is no longer where the path is.
+  const testing::ShapeScenario s = testing::makeShapeScenario(32, 35.0, 11, true, {150.0, 550.0, 0.3, 15.0, 25.0});
+  ShapePipelineSettings with, without;
+  with.every_s = without.every_s = 0.5;
+  without.path_memory = false;
+  const ShapeError remembered = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, with),
+                                                 s.truth.centrelines);
+  const ShapeError instant = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, without),
+                                              s.truth.centrelines);
+  EXPECT_LT(remembered.rms_mm, 5.0);
+  EXPECT_LT(remembered.rms_mm, instant.rms_mm / 2.0);
+}
+
 TEST(ShapeOnTheSimulator, ThePathMemoryStaysOutOfTheWayWhenTheShaftBendsInPlace) {
   // The cradle scenario: no insertion, the shaft bends where it lies, so nothing it has been
   // through tells where it is now. Error-free sensors: its 2 s bends exceed a real gyro's range.
