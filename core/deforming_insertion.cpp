@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/follow_the_leader.h"
 #include "core/units.h"
 
 namespace flexnav {
@@ -31,20 +32,12 @@ CurvatureCurve DeformingInsertionMotion::pathAt(double fraction) const {
   return CurvatureCurve(start_, knot_spacing_mm_, std::move(knots));
 }
 
-std::vector<Pose> DeformingInsertionMotion::framesOn(const CurvatureCurve& path, double t_s,
-                                                     const std::vector<double>& arcs_mm) const {
-  const double tip = tip_depth_.valueAt(t_s);
-  std::vector<Pose> frames;
-  frames.reserve(arcs_mm.size());
-  for (double arc : arcs_mm) frames.push_back(path.frameAt(tip - (length_mm_ - arc)));
-  return frames;
-}
-
 std::vector<Pose> DeformingInsertionMotion::segmentFrames(double t_s, const std::vector<double>& arcs_mm) const {
   const double fraction = deformation(t_s);
-  if (fraction <= 0.0) return framesOn(before_, t_s, arcs_mm);
-  if (fraction >= 1.0) return framesOn(after_, t_s, arcs_mm);
-  return framesOn(pathAt(fraction), t_s, arcs_mm);
+  const double tip = tip_depth_.valueAt(t_s);
+  if (fraction <= 0.0) return followTheLeaderFrames(before_, length_mm_, tip, arcs_mm);
+  if (fraction >= 1.0) return followTheLeaderFrames(after_, length_mm_, tip, arcs_mm);
+  return followTheLeaderFrames(pathAt(fraction), length_mm_, tip, arcs_mm);
 }
 
 }  // namespace flexnav

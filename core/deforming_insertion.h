@@ -31,7 +31,6 @@ class DeformingInsertionMotion : public InstrumentMotion {
   double deformation(double t_s) const;      // 0 before, 1 after, minimum jerk between
   double lastDeformation(double t_s) const;  // the same a little earlier: still means unchanged
   CurvatureCurve pathAt(double fraction) const;
-  std::vector<Pose> framesOn(const CurvatureCurve& path, double t_s, const std::vector<double>& arcs_mm) const;
 
   std::vector<Eigen::Vector2d> curvature_;
   Pose start_;

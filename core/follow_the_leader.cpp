@@ -10,13 +10,17 @@ FollowTheLeaderMotion::FollowTheLeaderMotion(CurvatureCurve path, double instrum
                                              MotionProfile tip_depth_mm)
     : path_(std::move(path)), length_mm_(instrument_length_mm), tip_depth_(std::move(tip_depth_mm)) {}
 
-std::vector<Pose> FollowTheLeaderMotion::segmentFrames(double t_s,
-                                                       const std::vector<double>& arcs_mm) const {
-  const double tip = tip_depth_.valueAt(t_s);
+std::vector<Pose> followTheLeaderFrames(const CurvatureCurve& path, double instrument_length_mm, double tip_depth_mm,
+                                        const std::vector<double>& arcs_mm) {
   std::vector<Pose> frames;
   frames.reserve(arcs_mm.size());
-  for (double arc : arcs_mm) frames.push_back(path_.frameAt(tip - (length_mm_ - arc)));
+  for (double arc : arcs_mm) frames.push_back(path.frameAt(tip_depth_mm - (instrument_length_mm - arc)));
   return frames;
+}
+
+std::vector<Pose> FollowTheLeaderMotion::segmentFrames(double t_s,
+                                                       const std::vector<double>& arcs_mm) const {
+  return followTheLeaderFrames(path_, length_mm_, tip_depth_.valueAt(t_s), arcs_mm);
 }
 
 MotionProfile FollowTheLeaderMotion::insertionCycles(double final_depth_mm, double duration_s,

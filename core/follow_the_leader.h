@@ -8,6 +8,10 @@
 
 namespace flexnav {
 
+/// The shaft's frames at `arcs_mm` with its tip `tip_depth_mm` along `path` (follow-the-leader).
+std::vector<Pose> followTheLeaderFrames(const CurvatureCurve& path, double instrument_length_mm, double tip_depth_mm,
+                                        const std::vector<double>& arcs_mm);
+
 class FollowTheLeaderMotion : public InstrumentMotion {
  public:
   /// `tip_depth_mm`: the tip's arc along `path` over time (0 = tip at the path start).
