@@ -34,6 +34,9 @@ void addSimulationOptions(CLI::App& c, SimulationOptions& o) {
       ->check(CLI::Range(-90.0, 90.0))->capture_default_str();
   c.add_option("--truth-every-ms", o.truth_every_ms, "truth centreline sampling interval (ms)")
       ->check(CLI::Range(1.0, 1e6))->capture_default_str();
+  c.add_option("--bend-further", o.bend_further, "insertion: the path from 150 to 550 mm bends by this much more "
+               "(0.3 = 30 % more curvature) between 40 % and 60 % of the run, as a loop pushing the sigmoid")
+      ->check(CLI::Range(-0.9, 1.0))->capture_default_str();
 }
 
 PreparedSimulation prepareSimulation(const SimulationOptions& o) {
@@ -57,6 +60,13 @@ PreparedSimulation prepareSimulation(const SimulationOptions& o) {
          << " mm, max " << scenario.path.max_deviation_mm << " mm); tip to "
          << scenario.final_tip_depth_mm << " mm deep";
     sim.motion = std::move(scenario.motion);
+    if (o.bend_further != 0.0) {
+      const PathDeformation deformation{150.0, 550.0, o.bend_further, 0.4 * o.seconds, 0.6 * o.seconds};
+      sim.motion = makeDeformingInsertionScenario(readPathJson(path), sim.instrument, o.seconds, o.min_bend_radius_mm,
+                                                  deformation);
+      text << "; the path from 150 to 550 mm bends " << 100.0 * o.bend_further << " % further between "
+           << deformation.start_s << " and " << deformation.end_s << " s";
+    }
   } else if (o.scenario == "cradle") {
     sim.motion = makeCradleScenario(sim.instrument, o.seconds, o.min_bend_radius_mm, o.settings.seed);
     text << "cradle bending, base at the instrument's base pose";

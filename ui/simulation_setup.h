@@ -20,6 +20,7 @@ struct SimulationOptions {
   std::string noise = "datasheet";
   SimulationSettings settings;
   double truth_every_ms = 500.0;
+  double bend_further = 0.0;  // insertion: extra relative curvature of the path while the instrument is in it
 };
 
 /// Adds --scenario, --instrument, --path, --seconds, --rate, --seed, --noise, ... to `command`.
