@@ -6,6 +6,7 @@ add_library(flexnav_io STATIC
   digitizer.cpp
   eigen_json.cpp
   fiducials.cpp
+  frame_continuity.cpp
   frame_decoder.cpp
   ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_frame.c
   imu_csv.cpp

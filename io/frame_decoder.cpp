@@ -75,24 +75,7 @@ DecodedFrame FrameDecoder::parse(std::size_t sensors) {
       axes[a] = static_cast<std::int16_t>(get16(p + FLEXNAV_HEADER_BYTES + 2 * (9 * s + a)));
     f.sensors.push_back(axes);
   }
-  if (have_sequence_) {
-    const std::uint16_t gap = static_cast<std::uint16_t>(f.sequence - last_sequence_ - 1);
-    if (gap >= 0x8000u) {  // behind the last one: late, not lost
-      f.out_of_order = true;
-      ++stats_.out_of_order;
-      if (stats_.dropped_frames > 0) --stats_.dropped_frames;  // it was counted lost in its gap
-    } else {
-      stats_.dropped_frames += gap;
-    }
-  }
-  if (!f.out_of_order) {
-    if (have_sequence_ && t < last_timestamp_ && last_timestamp_ - t > 0x80000000u) ++timestamp_wraps_;
-    last_sequence_ = f.sequence;
-    last_timestamp_ = t;
-    have_sequence_ = true;
-  }
-  f.timestamp_us = (timestamp_wraps_ << 32) + t;
-  ++stats_.frames;
+  continuity_.accept(f, t, stats_);
   return f;
 }
 

@@ -3,28 +3,12 @@
 // trusted: finds the sync word, rejects versions and sizes it does not know, checks the CRC,
 // resynchronises after garbage, counts CRC errors, frames lost (sequence gaps) and frames out
 // of order, and unwraps the 32-bit microsecond timestamp. Its buffer never exceeds two frames.
-#include <array>
 #include <cstdint>
 #include <vector>
 
+#include "io/frame_continuity.h"
+
 namespace flexnav {
-
-struct DecodedFrame {
-  std::uint16_t sequence = 0;
-  std::uint64_t timestamp_us = 0;  // unwrapped: counts across the 71.6 min wrap of the device clock
-  std::vector<std::array<std::int16_t, 9>> sensors;  // ax ay az gx gy gz mx my mz, raw counts
-  bool out_of_order = false;
-};
-
-struct DecoderStats {
-  std::uint64_t frames = 0;
-  std::uint64_t crc_errors = 0;
-  std::uint64_t dropped_frames = 0;   // from sequence gaps
-  std::uint64_t out_of_order = 0;
-  std::uint64_t resyncs = 0;          // times bytes were skipped to find the next frame
-  std::uint64_t bytes_skipped = 0;
-  std::uint64_t unsupported = 0;      // frames of a version or type this decoder does not know
-};
 
 class FrameDecoder {
  public:
@@ -40,10 +24,7 @@ class FrameDecoder {
   std::vector<std::uint8_t> buffer_;
   DecoderStats stats_;
   bool skipping_ = false;
-  bool have_sequence_ = false;
-  std::uint16_t last_sequence_ = 0;
-  std::uint32_t last_timestamp_ = 0;
-  std::uint64_t timestamp_wraps_ = 0;
+  FrameContinuity continuity_;
 };
 
 }  // namespace flexnav

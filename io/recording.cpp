@@ -117,18 +117,6 @@ std::uint32_t crc32(const std::uint8_t* data, std::size_t length, std::uint32_t 
   return ~crc;
 }
 
-DecoderStats sumOf(const DecoderStats& a, const DecoderStats& b) {
-  DecoderStats s;
-  s.frames = a.frames + b.frames;
-  s.crc_errors = a.crc_errors + b.crc_errors;
-  s.dropped_frames = a.dropped_frames + b.dropped_frames;
-  s.out_of_order = a.out_of_order + b.out_of_order;
-  s.resyncs = a.resyncs + b.resyncs;
-  s.bytes_skipped = a.bytes_skipped + b.bytes_skipped;
-  s.unsupported = a.unsupported + b.unsupported;
-  return s;
-}
-
 const char* tailName(RecordingTail tail) {
   switch (tail) {
     case RecordingTail::kComplete: return "complete";

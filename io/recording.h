@@ -29,9 +29,6 @@ enum class RecordType : std::uint8_t {
   kRestart = 3,  // the device was opened again: a new stream whose sequence and clock start afresh
 };
 
-/// Counts of two streams together (a recording across a reconnect).
-DecoderStats sumOf(const DecoderStats& a, const DecoderStats& b);
-
 class RecordingWriter {
  public:
   /// Creates (or replaces) `path` and writes the header; throws std::runtime_error.

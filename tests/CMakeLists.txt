@@ -85,6 +85,7 @@ gtest_discover_tests(flexnav_vision_tests DISCOVERY_TIMEOUT 60)
 option(FLEXNAV_FUZZ "Build the libFuzzer targets (clang)" OFF)
 if (FLEXNAV_FUZZ)
   add_executable(fuzz_frame_decoder fuzz/fuzz_frame_decoder.cpp ${PROJECT_SOURCE_DIR}/io/frame_decoder.cpp
+                 ${PROJECT_SOURCE_DIR}/io/frame_continuity.cpp
                  ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_frame.c)
   target_include_directories(fuzz_frame_decoder PRIVATE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/resources/firmware")
   target_compile_options(fuzz_frame_decoder PRIVATE -fsanitize=fuzzer,address,undefined -g)
