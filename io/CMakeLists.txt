@@ -9,6 +9,7 @@ add_library(flexnav_io STATIC
   frame_continuity.cpp
   frame_decoder.cpp
   ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_frame.c
+  ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_text_line.c
   imu_csv.cpp
   instrument_json.cpp
   line_source.cpp
@@ -21,9 +22,11 @@ add_library(flexnav_io STATIC
   recording.cpp
   stream_recorder.cpp
   text_format.cpp
+  text_line_decoder.cpp
   transform_json.cpp
   simulation_files.cpp
-  triangle_mesh.cpp)
+  triangle_mesh.cpp
+  wire_decoder.cpp)
 target_include_directories(flexnav_io PUBLIC "${PROJECT_SOURCE_DIR}/resources/firmware")
 target_link_libraries(flexnav_io PUBLIC flexnav_core nlohmann_json::nlohmann_json PRIVATE assimp::assimp)
 

@@ -11,6 +11,8 @@ DecoderStats sumOf(const DecoderStats& a, const DecoderStats& b) {
   s.resyncs = a.resyncs + b.resyncs;
   s.bytes_skipped = a.bytes_skipped + b.bytes_skipped;
   s.unsupported = a.unsupported + b.unsupported;
+  s.long_lines = a.long_lines + b.long_lines;
+  s.malformed_lines = a.malformed_lines + b.malformed_lines;
   return s;
 }
 

@@ -17,12 +17,14 @@ struct DecodedFrame {
 
 struct DecoderStats {
   std::uint64_t frames = 0;
-  std::uint64_t crc_errors = 0;
+  std::uint64_t crc_errors = 0;       // binary: CRC-16 mismatch; text: checksum mismatch
   std::uint64_t dropped_frames = 0;   // from sequence gaps
   std::uint64_t out_of_order = 0;
   std::uint64_t resyncs = 0;          // times bytes were skipped to find the next frame
   std::uint64_t bytes_skipped = 0;
   std::uint64_t unsupported = 0;      // frames of a version or type this decoder does not know
+  std::uint64_t long_lines = 0;       // text: lines over the maximum length, discarded unread
+  std::uint64_t malformed_lines = 0;  // text: a sound checksum over fields that do not parse
 };
 
 /// Counts of two streams together (a recording across a reconnect).

@@ -46,7 +46,7 @@ json optionalJson(const std::string& text) { return text.empty() ? json(nullptr)
 
 std::vector<std::uint8_t> headerBytes(const RecordingHeader& h) {
   const json j = {{"sensors", h.sensors}, {"device", h.device}, {"started_utc", h.started_utc},
-                  {"instrument", optionalJson(h.instrument_json)},
+                  {"wire_format", h.wire_format}, {"instrument", optionalJson(h.instrument_json)},
                   {"calibration", optionalJson(h.calibration_json)}};
   const std::string text = j.dump();
   std::vector<std::uint8_t> out(kMagic.begin(), kMagic.end());
@@ -83,7 +83,7 @@ std::vector<std::uint8_t> wireFrame(const DecodedFrame& frame) {
 json statsJson(const DecoderStats& s) {
   return {{"frames", s.frames}, {"crc_errors", s.crc_errors}, {"dropped_frames", s.dropped_frames},
           {"out_of_order", s.out_of_order}, {"resyncs", s.resyncs}, {"bytes_skipped", s.bytes_skipped},
-          {"unsupported", s.unsupported}};
+          {"unsupported", s.unsupported}, {"long_lines", s.long_lines}, {"malformed_lines", s.malformed_lines}};
 }
 
 DecoderStats statsFrom(const json& j) {
@@ -95,6 +95,8 @@ DecoderStats statsFrom(const json& j) {
   s.resyncs = j.value("resyncs", 0ull);
   s.bytes_skipped = j.value("bytes_skipped", 0ull);
   s.unsupported = j.value("unsupported", 0ull);
+  s.long_lines = j.value("long_lines", 0ull);
+  s.malformed_lines = j.value("malformed_lines", 0ull);
   return s;
 }
 
@@ -207,6 +209,7 @@ RecordingReader::RecordingReader(const std::string& path) : path_(path), in_(pat
     header_.sensors = j.at("sensors").get<int>();
     header_.device = j.value("device", "");
     header_.started_utc = j.value("started_utc", "");
+    header_.wire_format = j.value("wire_format", "binary");
     header_.instrument_json = jsonText(j.value("instrument", json(nullptr)));
     header_.calibration_json = jsonText(j.value("calibration", json(nullptr)));
   } catch (const std::exception& e) {

@@ -19,6 +19,7 @@ struct RecordingHeader {
   int sensors = 0;               // of the first frame
   std::string device;            // the address it was recorded from
   std::string started_utc;       // ISO 8601
+  std::string wire_format = "binary";  // how the device sent its frames (first segment): "binary" or "text"
   std::string instrument_json;   // the session's instrument config; empty: none given
   std::string calibration_json;  // the chain calibration; empty: none given
 };

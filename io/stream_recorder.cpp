@@ -28,13 +28,13 @@ std::uint64_t unixMicroseconds() {
 
 bool errorCountsDiffer(const DecoderStats& a, const DecoderStats& b) {
   return a.crc_errors != b.crc_errors || a.resyncs != b.resyncs || a.bytes_skipped != b.bytes_skipped ||
-         a.unsupported != b.unsupported;
+         a.unsupported != b.unsupported || a.long_lines != b.long_lines || a.malformed_lines != b.malformed_lines;
 }
 
 class Recorder {
  public:
   Recorder(const StreamRecordingOptions& options, const std::atomic<bool>& stop)
-      : options_(options), stop_(stop), start_(Clock::now()) {}
+      : options_(options), stop_(stop), start_(Clock::now()), decoder_(options.format) {}
 
   StreamRecordingSummary run() {
     source_ = ByteSource::open(options_.device);  // throws before anything is written
@@ -57,6 +57,7 @@ class Recorder {
     writer_->flush();
     writer_->sync();
     summary.stats = liveStats();
+    summary.format = format_;
     summary.elapsed_s = elapsed();
     return summary;
   }
@@ -86,14 +87,17 @@ class Recorder {
   // The device may have restarted: its sequence and clock need not continue the last ones.
   void startNewStream() {
     earlier_streams_ = liveStats();
-    decoder_ = FrameDecoder();
+    decoder_ = WireDecoder(options_.format);
     if (writer_) writer_->addRestart();
   }
 
   DecoderStats liveStats() const { return sumOf(earlier_streams_, decoder_.stats()); }
 
   void store(const std::vector<DecodedFrame>& frames) {
-    if (!frames.empty() && !writer_) createRecording(frames.front());
+    if (!frames.empty() && !writer_) {
+      format_ = decoder_.format();
+      createRecording(frames.front());
+    }
     if (!writer_) return;
     const std::uint64_t now_us = unixMicroseconds();
     for (const auto& frame : frames) writer_->addFrame(frame, now_us);
@@ -116,6 +120,7 @@ class Recorder {
     header.sensors = static_cast<int>(first.sensors.size());
     header.device = options_.device;
     header.started_utc = utcNow();
+    header.wire_format = wireFormatName(format_);
     header.instrument_json = options_.instrument_json;
     header.calibration_json = options_.calibration_json;
     writer_ = std::make_unique<RecordingWriter>(options_.out_path, header);
@@ -125,7 +130,8 @@ class Recorder {
   const std::atomic<bool>& stop_;
   Clock::time_point start_;
   std::unique_ptr<ByteSource> source_;
-  FrameDecoder decoder_;          // of the device as opened last
+  WireDecoder decoder_;           // of the device as opened last
+  WireFormat format_ = WireFormat::kAuto;  // of the first frame
   DecoderStats earlier_streams_;  // of the openings before
   std::unique_ptr<RecordingWriter> writer_;
   DecoderStats stats_written_;

@@ -7,13 +7,14 @@
 #include <cstdint>
 #include <string>
 
-#include "io/frame_decoder.h"
 #include "io/recording.h"
+#include "io/wire_decoder.h"
 
 namespace flexnav {
 
 struct StreamRecordingOptions {
   std::string device;            // address for ByteSource::open
+  WireFormat format = WireFormat::kAuto;  // of the device's stream; kAuto: found out per opening
   std::string out_path;
   double seconds = 0.0;          // 0: until the device ends (or `stop`)
   bool reconnect = false;        // reopen the device when it ends or fails, until `seconds`
@@ -23,6 +24,7 @@ struct StreamRecordingOptions {
 
 struct StreamRecordingSummary {
   DecoderStats stats;       // the live decoder's
+  WireFormat format = WireFormat::kAuto;  // as the first frame settled it; kAuto: no frame
   int reconnects = 0;       // times the device was opened again
   double elapsed_s = 0.0;
   bool device_ended = false;  // stopped because the device ended, not on time or `stop`

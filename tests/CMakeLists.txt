@@ -34,7 +34,8 @@ add_executable(flexnav_io_tests
   io/test_path_and_mesh.cpp
   io/test_shape_simulated.cpp
   io/test_recording.cpp
-  io/test_simulation_files.cpp)
+  io/test_simulation_files.cpp
+  io/test_text_line_decoder.cpp)
 target_link_libraries(flexnav_io_tests PRIVATE flexnav_io flexnav_core nlohmann_json::nlohmann_json GTest::gtest_main util pthread)
 target_compile_definitions(flexnav_io_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(flexnav_io_tests DISCOVERY_TIMEOUT 60)
@@ -90,6 +91,11 @@ if (FLEXNAV_FUZZ)
   target_include_directories(fuzz_frame_decoder PRIVATE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/resources/firmware")
   target_compile_options(fuzz_frame_decoder PRIVATE -fsanitize=fuzzer,address,undefined -g)
   target_link_options(fuzz_frame_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
+  add_executable(fuzz_text_line_decoder fuzz/fuzz_text_line_decoder.cpp ${PROJECT_SOURCE_DIR}/io/text_line_decoder.cpp
+                 ${PROJECT_SOURCE_DIR}/io/frame_continuity.cpp ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_text_line.c)
+  target_include_directories(fuzz_text_line_decoder PRIVATE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/resources/firmware")
+  target_compile_options(fuzz_text_line_decoder PRIVATE -fsanitize=fuzzer,address,undefined -g)
+  target_link_options(fuzz_text_line_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
 endif ()
 add_executable(flexnav_bench_shape bench/bench_shape.cpp)
 target_link_libraries(flexnav_bench_shape PRIVATE flexnav_io flexnav_core benchmark::benchmark)

@@ -56,7 +56,8 @@ nlohmann::json recordingInfo(const std::string& path) {
           {"rate_hz", rounded(rate_hz, 1e3)}, {"duration_s", rounded(duration_s, 1e6)}, {"crc_errors", live.crc_errors},
           {"dropped_frames", stored.dropped_frames}, {"resyncs", live.resyncs},
           {"out_of_order", stored.out_of_order}, {"bytes_skipped", live.bytes_skipped},
-          {"unsupported_frames", live.unsupported}, {"has_instrument", !h.instrument_json.empty()},
+          {"unsupported_frames", live.unsupported}, {"long_lines", live.long_lines},
+          {"malformed_lines", live.malformed_lines}, {"wire_format", h.wire_format}, {"has_instrument", !h.instrument_json.empty()},
           {"has_calibration", !h.calibration_json.empty()}, {"segments", reader.segment() + 1},
           {"truncated_tail", reader.tail() != RecordingTail::kComplete}, {"tail", tailName(reader.tail())},
           {"tail_bytes_ignored", reader.fileBytes() - reader.tailOffset()}};

@@ -49,20 +49,26 @@ void addRecordCommand(CLI::App& app) {
   auto options = std::make_shared<StreamRecordingOptions>();
   auto instrument = std::make_shared<std::string>();
   auto calibration = std::make_shared<std::string>();
+  auto format = std::make_shared<std::string>("auto");
   CLI::App* c = app.add_subcommand(
-      "record", "Record a device's frame stream (wire protocol v1) to a crash-safe recording\n"
-      "(docs/recording.md). Stops at the device's end (EOF, hang-up), after --seconds, or on\n"
-      "SIGINT/SIGTERM; then prints the decoder's counts as JSON. The recording is created at the\n"
+      "record", "Record a device's frame stream (wire protocol v1, binary frames or text lines) to a\n"
+      "crash-safe recording (docs/recording.md; text lines are stored as the binary frames they\n"
+      "encode). Stops at the device's end (EOF, hang-up), after --seconds, or on SIGINT/SIGTERM;\n"
+      "then prints the decoder's counts and the format as JSON. The recording is created at the\n"
       "first intact frame, replacing any file of that name; a run with none writes nothing.");
   c->add_option("--device", options->device, "a pty or serial port PATH[?baud=N] (raw 8N1, default 115200), or tcp://HOST:PORT")->required();
   c->add_option("--out", options->out_path, "recording to write")->required();
+  c->add_option("--format", *format, "what the device sends (docs/protocol.md): binary frames, text lines, or auto: the "
+                "first intact frame or line settles it, at every opening of the device")
+      ->check(CLI::IsMember({"binary", "text", "auto"}))->capture_default_str();
   c->add_option("--seconds", options->seconds, "stop after this long (0: at the device's end)")
       ->check(CLI::Range(0.0, 1e7))->capture_default_str();
   c->add_flag("--reconnect", options->reconnect, "when the device goes away, reopen it with back-off (0.1 s doubling to 2 s) "
               "until --seconds ends; needs --seconds");
   c->add_option("--instrument", *instrument, "instrument config JSON to store in the recording")->check(CLI::ExistingFile);
   c->add_option("--calibration", *calibration, "chain calibration JSON to store in the recording")->check(CLI::ExistingFile);
-  c->callback([options, instrument, calibration] {
+  c->callback([options, instrument, calibration, format] {
+    options->format = parseWireFormat(*format);
     if (options->reconnect && options->seconds <= 0.0) throw std::invalid_argument("--reconnect needs --seconds");
     options->instrument_json = instrumentText(*instrument);
     options->calibration_json = calibrationText(*calibration);
@@ -74,6 +80,8 @@ void addRecordCommand(CLI::App& app) {
     const nlohmann::json report = {{"out", options->out_path}, {"frames", s.frames}, {"crc_errors", s.crc_errors},
                                    {"dropped_frames", s.dropped_frames}, {"out_of_order", s.out_of_order},
                                    {"resyncs", s.resyncs}, {"bytes_skipped", s.bytes_skipped},
+                                   {"unsupported", s.unsupported}, {"long_lines", s.long_lines},
+                                   {"malformed_lines", s.malformed_lines}, {"format", wireFormatName(summary.format)},
                                    {"reconnects", summary.reconnects}, {"device_ended", summary.device_ended},
                                    {"elapsed_s", summary.elapsed_s}};
     std::cout << report.dump() << std::endl;

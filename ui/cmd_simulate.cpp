@@ -18,6 +18,7 @@ namespace {
 struct StreamOptions {
   std::string transport;  // empty: write files instead
   int sensors = 32;
+  bool text_lines = false;
   double corrupt_rate = 0.0;
   double drop_rate = 0.0;
   double wait_reader_s = 10.0;
@@ -28,7 +29,7 @@ void addStreamOptions(CLI::App& c, StreamOptions& o) {
   c.add_option("--stream", o.transport,
                "pty: be a virtual microcontroller instead of writing files. Opens a pseudo-terminal, prints "
                "its device path as the first stdout line, waits up to --wait-reader s for a reader (then "
-               "streams anyway), streams wire-protocol v1 frames in real time for --seconds at --rate, lets "
+               "streams anyway), streams wire-protocol v1 frames (or, with --text, lines) in real time for --seconds at --rate, lets "
                "the reader drain and hangs up. Samples come from a cheap generator (each sensor rocking a "
                "few degrees under gravity and the Earth field, through the --noise error model and its int16 "
                "scaling), not the scenario. Ends with one JSON line on stderr: frames_sent (frames written "
@@ -36,7 +37,10 @@ void addStreamOptions(CLI::App& c, StreamOptions& o) {
                "their sequence numbers too), frames_unsent (not taken whole by the pty: no reader or it stalled)")
       ->check(CLI::IsMember({"pty"}));
   c.add_option("--sensors", o.sensors, "--stream: sensors in the chain")->check(CLI::Range(1, 64))->capture_default_str();
-  c.add_option("--corrupt-rate", o.corrupt_rate, "--stream: fraction of frames sent with one sample byte changed, so their CRC fails")
+  c.add_flag("--text", o.text_lines, "--stream: send the protocol's plain text lines ($FN1,...*XX, docs/protocol.md) "
+              "instead of binary frames");
+  c.add_option("--corrupt-rate", o.corrupt_rate, "--stream: fraction of frames sent with one sample byte changed, so their "
+               "CRC fails (with --text: one digit of a count, so the line's checksum fails)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   c.add_option("--drop-rate", o.drop_rate, "--stream: fraction of frames not sent (a sequence gap)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
@@ -64,6 +68,7 @@ void streamOverPty(const SimulationOptions& sim, const StreamOptions& stream) {
       ideal->full_scale = real.full_scale;
     }
   }
+  s.text_lines = stream.text_lines;
   s.corrupt_rate = stream.corrupt_rate;
   s.drop_rate = stream.drop_rate;
   s.wait_reader_s = stream.wait_reader_s;

@@ -17,6 +17,7 @@
 
 #include "core/raw_chain_generator.h"
 #include "flexnav_frame.h"
+#include "flexnav_text_line.h"
 #include "io/pseudo_terminal.h"
 
 namespace flexnav {
@@ -48,6 +49,21 @@ class FaultInjector {
     std::uniform_int_distribution<std::size_t> offset(FLEXNAV_HEADER_BYTES, FLEXNAV_HEADER_BYTES + sensors * FLEXNAV_AXES * 2 - 1);
     std::uniform_int_distribution<int> flip(1, 255);
     frame[offset(rng_)] ^= static_cast<std::uint8_t>(flip(rng_));
+  }
+
+  // One digit among the counts changed to another digit: the XOR checksum catches every
+  // single-byte error, and the line's shape ('$', tag, commas, '*XX', "\r\n") stays intact.
+  void corruptLine(std::uint8_t* line, std::size_t length) {
+    std::vector<std::size_t> digits;
+    int commas = 0;
+    for (std::size_t i = 0; i < length && line[i] != FLEXNAV_TEXT_CHECKSUM_MARK; ++i) {
+      if (line[i] == ',') ++commas;
+      else if (commas >= 4 && line[i] >= '0' && line[i] <= '9') digits.push_back(i);  // past seq, t, N
+    }
+    std::uniform_int_distribution<std::size_t> pick(0, digits.size() - 1);
+    std::uniform_int_distribution<int> add(1, 9);
+    std::uint8_t& digit = line[digits[pick(rng_)]];
+    digit = static_cast<std::uint8_t>('0' + (digit - '0' + add(rng_)) % 10);
   }
 
  private:
@@ -82,12 +98,15 @@ class DeviceLink {
   std::string link_, target_;
 };
 
-std::size_t encode(std::uint64_t index, double rate_hz, const std::vector<RawCounts>& counts,
+std::size_t encode(std::uint64_t index, double rate_hz, const std::vector<RawCounts>& counts, bool text_line,
                    std::vector<std::uint8_t>& frame) {
   std::vector<std::int16_t> samples;
   samples.reserve(counts.size() * FLEXNAV_AXES);
   for (const auto& c : counts) samples.insert(samples.end(), c.begin(), c.end());
   const auto timestamp_us = static_cast<std::uint32_t>(std::llround(static_cast<double>(index) * 1e6 / rate_hz));
+  if (text_line)
+    return flexnav_encode_text_line(reinterpret_cast<char*>(frame.data()), frame.size(), static_cast<std::uint16_t>(index),
+                                    timestamp_us, static_cast<std::uint8_t>(counts.size()), samples.data());
   return flexnav_encode_frame(frame.data(), frame.size(), static_cast<std::uint16_t>(index), timestamp_us,
                               static_cast<std::uint8_t>(counts.size()), samples.data());
 }
@@ -104,7 +123,7 @@ VirtualDeviceCounts runVirtualDevice(const VirtualDeviceSettings& s, std::ostrea
   RawChainGenerator generator(s.sensors, s.rate_hz, s.mems, s.earth, s.seed);
   FaultInjector faults(s);
   VirtualDeviceCounts counts;
-  std::vector<std::uint8_t> frame(FLEXNAV_MAX_FRAME_BYTES);
+  std::vector<std::uint8_t> frame(std::max<std::size_t>(FLEXNAV_MAX_FRAME_BYTES, FLEXNAV_TEXT_LINE_MAX_BYTES + 1));
   const auto frames = static_cast<std::uint64_t>(std::llround(s.seconds * s.rate_hz));
   const auto period = std::chrono::duration<double>(1.0 / s.rate_hz);
   const auto start = Clock::now();
@@ -117,8 +136,11 @@ VirtualDeviceCounts runVirtualDevice(const VirtualDeviceSettings& s, std::ostrea
       ++counts.frames_dropped;
       continue;
     }
-    const std::size_t length = encode(i, s.rate_hz, sample, frame);
-    if (fault == Fault::kCorrupt) faults.corrupt(frame.data(), sample.size());
+    const std::size_t length = encode(i, s.rate_hz, sample, s.text_lines, frame);
+    if (fault == Fault::kCorrupt) {
+      if (s.text_lines) faults.corruptLine(frame.data(), length);
+      else faults.corrupt(frame.data(), sample.size());
+    }
     const std::chrono::duration<double> until_next = due + period - Clock::now();
     if (pty.write(frame.data(), length, std::max(kMinWriteWait_s, until_next.count())) != length) {
       ++counts.frames_unsent;

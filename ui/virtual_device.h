@@ -1,6 +1,7 @@
 #pragma once
-// A virtual microcontroller on a pseudo-terminal: streams frames of the wire protocol v1, encoded
-// by the firmware's own C99 encoder, in real time, with injected CRC failures and lost frames.
+// A virtual microcontroller on a pseudo-terminal: streams frames of the wire protocol v1 (binary
+// frames or text lines), encoded by the firmware's own C99 encoders, in real time, with injected
+// CRC failures and lost frames.
 #include <cstdint>
 #include <iosfwd>
 #include <string>
@@ -17,7 +18,8 @@ struct VirtualDeviceSettings {
   std::uint64_t seed = 1;
   MemsSpec mems = MemsSpec::icm20948();
   EarthModel earth;
-  double corrupt_rate = 0.0;   // fraction of frames sent with one byte changed (the CRC fails)
+  bool text_lines = false;     // send `$FN1,...*XX` lines instead of binary frames
+  double corrupt_rate = 0.0;   // fraction of frames sent with one byte changed (the CRC or checksum fails)
   double drop_rate = 0.0;      // fraction of frames not sent (their sequence numbers are skipped)
   double wait_reader_s = 10.0; // how long to wait for a reader before streaming anyway
   std::string link_path;       // if set, a symlink to the device path, for a fixed name across restarts

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The device stream as a user runs it: a virtual microcontroller on a pseudo-terminal
 # (simulate --stream pty), record, info, replay --export-csv; injected CRC failures and lost
-# frames counted exactly; a recorder killed with -9 leaves a recording that still opens; a
-# reconnect across a device restart; bad inputs (one stderr line, non-zero exit, nothing written).
+# frames counted exactly; the text line mode (--text) the same way, recorded as the same frames;
+# a recorder killed with -9 leaves a recording that still opens; a reconnect across a device
+# restart; bad inputs (one stderr line, non-zero exit, nothing written).
 set -uo pipefail
 flexnav="$1"
 source_dir="$2"
@@ -21,11 +22,12 @@ start_device() {
 sent() {  # sent NAME KEY: a count from the device's final JSON line on stderr
   $py -c "import json; print(json.loads(open('$work/$1.err').read().strip().splitlines()[-1])['$2'])"
 }
-# stream NAME SIMULATE_ARGS...: one device, one recording $work/NAME.rec, its info $work/NAME.json.
+# stream NAME SIMULATE_ARGS...: one device, one recording $work/NAME.rec, its info $work/NAME.json;
+# record reads with --format $format (default auto).
 stream() {
   local name="$1"; shift
   start_device "$name" --sensors 32 --rate 200 --seconds 3 "$@"
-  "$flexnav" record --device "$device" --out "$work/$name.rec" > "$work/$name.record.json" 2> "$work/$name.record.err"
+  "$flexnav" record --device "$device" --out "$work/$name.rec" --format "${format:-auto}" > "$work/$name.record.json" 2> "$work/$name.record.err"
   check "$name: record exits 0" test $? -eq 0
   wait "$device_pid"
   check "$name: simulate exits 0" test $? -eq 0
@@ -60,6 +62,27 @@ dropped=$(sent drop frames_dropped)
 check "drop: some frames dropped ($dropped)" test "$dropped" -gt 0
 check "drop: dropped_frames == frames_dropped, frames == frames_sent" json_ok "$work/drop.json" \
   "j['dropped_frames'] == $dropped and j['frames'] == $(sent drop frames_sent) and j['crc_errors'] == 0"
+
+# Text lines (simulate --text), found out by record's default --format auto: every line sent is a
+# frame, stored as the binary frame it encodes, so replay gives the binary stream's CSV exactly.
+stream lines --text
+check "lines: 600 lines sent, all taken by the pty" test "$(sent lines frames_sent)" -eq 600 -a "$(sent lines frames_unsent)" -eq 0
+check "lines: record settled on text" json_ok "$work/lines.record.json" "j['format'] == 'text' and j['frames'] == 600"
+check "lines: frames == frames_sent, 0 lost, wire_format text" json_ok "$work/lines.json" \
+  "j['frames'] == 600 and j['crc_errors'] == 0 and j['dropped_frames'] == 0 and j['resyncs'] == 0 and j['wire_format'] == 'text'"
+check "lines: sensors, rate, duration" json_ok "$work/lines.json" \
+  "j['sensors'] == 32 and abs(j['rate_hz'] - 200) < 1e-6 and abs(j['duration_s'] - 3) < 1e-6"
+check "clean: wire_format binary" json_ok "$work/clean.json" "j['wire_format'] == 'binary'"
+"$flexnav" replay "$work/lines.rec" --export-csv "$work/lines.csv" > /dev/null
+check "lines: replay gives the binary stream's rows, byte for byte" \
+  cmp -s <(grep -v '^#' "$work/clean.csv") <(grep -v '^#' "$work/lines.csv")
+
+# Corrupted lines, read with --format text: each one a checksum error, the rest intact.
+format=text stream textcorrupt --text --corrupt-rate 0.05 --seed 5
+corrupted=$(sent textcorrupt frames_corrupted)
+check "textcorrupt: some lines corrupted ($corrupted of $(sent textcorrupt frames_sent) sent)" test "$corrupted" -gt 0
+check "textcorrupt: crc_errors == frames_corrupted, frames == sent - corrupted" json_ok "$work/textcorrupt.json" \
+  "j['crc_errors'] == $corrupted and j['frames'] == $(sent textcorrupt frames_sent) - $corrupted and j['dropped_frames'] == $corrupted and j['malformed_lines'] == 0"
 
 # With the instrument: physical units, 1 g on the accelerometer of a still-ish sensor.
 start_device units --sensors 32 --rate 100 --seconds 1
@@ -140,6 +163,10 @@ expect_error "replay of a bad recording" "truncated recording header" replay "$w
 expect_error "unknown transport" "stream" simulate --stream serial --seconds 1
 expect_error "too many sensors" "sensors" simulate --stream pty --sensors 65 --seconds 1
 expect_error "rates above 1" "must not exceed 1" simulate --stream pty --corrupt-rate 0.7 --drop-rate 0.5 --seconds 1
+start_device mismatch --text --sensors 4 --rate 100 --seconds 0.5
+expect_error "binary reader on a text device" "no intact frame" record --device "$device" --format binary --out "$work/bad9.rec"
+wait "$device_pid"
+expect_error "unknown wire format" "format" record --device /dev/null --format ascii --out "$work/bad10.rec"
 check "bad runs wrote nothing" test -z "$(find "$work" -name 'bad*' ! -name 'bad_instrument.json')"
 check "no temporary files left" test -z "$(find "$work" -name '*.tmp.*')"
 
