@@ -18,6 +18,8 @@ class TextLineDecoder {
   /// Feeds bytes; returns the frames they complete, in stream order.
   std::vector<DecodedFrame> push(const std::uint8_t* data, std::size_t length);
   const DecoderStats& stats() const { return stats_; }
+  /// Bytes of the line read so far: below FLEXNAV_TEXT_LINE_MAX_BYTES, whatever arrives.
+  std::size_t bufferedBytes() const { return line_.size(); }
 
  private:
   void endLine(std::vector<DecodedFrame>& frames);  // at the '\n' of the line in line_

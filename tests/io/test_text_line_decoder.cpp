@@ -3,6 +3,7 @@
 // decoder on either form.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstring>
@@ -198,7 +199,12 @@ TEST(TextLine, AnOverLongLineIsDiscardedAndCounted) {
   text += "$FN1,1,5000,2" + std::string(10000, '7') + "*00\r\n";  // 10 kB, a bounded buffer cannot hold it
   text += line(2, 10000, 2);
   TextLineDecoder d;
-  const auto frames = decodeAll(d, text);
+  std::vector<DecodedFrame> frames;
+  for (size_t at = 0; at < text.size(); at += 100) {  // in pieces, watching the buffer
+    const auto got = d.push(reinterpret_cast<const std::uint8_t*>(text.data() + at), std::min<size_t>(100, text.size() - at));
+    frames.insert(frames.end(), got.begin(), got.end());
+    ASSERT_LT(d.bufferedBytes(), FLEXNAV_TEXT_LINE_MAX_BYTES);
+  }
   ASSERT_EQ(frames.size(), 2u);
   EXPECT_EQ(frames[1].sequence, 2);
   EXPECT_EQ(d.stats().long_lines, 1u);
