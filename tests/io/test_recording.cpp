@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "flexnav_frame.h"
+#include "flexnav_text_line.h"
 #include "io/pseudo_terminal.h"
 #include "io/recording.h"
 #include "io/stream_recorder.h"
@@ -43,6 +44,7 @@ RecordingHeader makeHeader(int sensors) {
   h.sensors = sensors;
   h.device = "/dev/pts/9";
   h.started_utc = "2024-01-02T03:04:05Z";
+  h.wire_format = "text";
   h.instrument_json = R"({"name":"x","length_mm":100})";
   h.calibration_json = R"({"sensors":[]})";
   return h;
@@ -87,6 +89,8 @@ TEST(Recording, RoundTrip) {
     live.crc_errors = 4;
     live.resyncs = 5;
     live.bytes_skipped = 600;
+    live.long_lines = 7;
+    live.malformed_lines = 8;
     writer.addStats(live);
     writer.addFrame(makeFrame(3, 3), 333);  // sequence 2 lost
   }
@@ -96,6 +100,7 @@ TEST(Recording, RoundTrip) {
   EXPECT_EQ(reader.header().started_utc, "2024-01-02T03:04:05Z");
   EXPECT_EQ(reader.header().instrument_json, R"({"length_mm":100,"name":"x"})");  // stored as JSON
   EXPECT_EQ(reader.header().calibration_json, R"({"sensors":[]})");
+  EXPECT_EQ(reader.header().wire_format, "text");
   DecodedFrame f;
   std::uint64_t received = 0;
   ASSERT_TRUE(reader.nextFrame(f, &received));
@@ -117,6 +122,8 @@ TEST(Recording, RoundTrip) {
   EXPECT_EQ(reader.liveStats().crc_errors, 4u);
   EXPECT_EQ(reader.liveStats().resyncs, 5u);
   EXPECT_EQ(reader.liveStats().bytes_skipped, 600u);
+  EXPECT_EQ(reader.liveStats().long_lines, 7u);
+  EXPECT_EQ(reader.liveStats().malformed_lines, 8u);
   std::filesystem::remove(path);
 }
 
@@ -224,6 +231,55 @@ TEST(StreamRecorder, OverTcpOnLoopback) {
   EXPECT_EQ(reader.storedStats().dropped_frames, 2u);  // the lost frame and the corrupted one
   EXPECT_EQ(reader.liveStats().crc_errors, 1u);
   EXPECT_EQ(reader.tail(), RecordingTail::kComplete);
+  std::filesystem::remove(options.out_path);
+}
+
+TEST(StreamRecorder, TextLinesOverTcpAreStoredAsTheirFrames) {
+  const int server = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(server, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  socklen_t length = sizeof address;
+  ::getsockname(server, reinterpret_cast<sockaddr*>(&address), &length);
+  ::listen(server, 1);
+  std::vector<std::int16_t> samples(2 * 9);
+  for (size_t i = 0; i < samples.size(); ++i) samples[i] = static_cast<std::int16_t>(i % 2 ? -32768 + 11 * i : 32767 - 13 * i);
+  std::thread device([server, &samples] {
+    const int client = ::accept(server, nullptr, nullptr);
+    ::send(client, "boot\r\n", 6, 0);
+    char line[FLEXNAV_TEXT_LINE_BYTES(2) + 1];
+    for (std::uint16_t i = 0; i < 50; ++i) {
+      if (i == 20) continue;  // lost
+      const std::size_t n = flexnav_encode_text_line(line, sizeof line, i, 1000u * i, 2, samples.data());
+      if (i == 30) line[n - 4] = line[n - 4] == '0' ? '1' : '0';  // checksum fails
+      ::send(client, line, n, 0);
+    }
+    ::close(client);
+  });
+  StreamRecordingOptions options;
+  options.device = "tcp://127.0.0.1:" + std::to_string(ntohs(address.sin_port));
+  options.out_path = tempPath("tcp_text.rec");
+  options.seconds = 10.0;  // and --format auto
+  std::atomic<bool> stop{false};
+  const StreamRecordingSummary summary = recordStream(options, stop);
+  device.join();
+  ::close(server);
+  EXPECT_EQ(summary.format, WireFormat::kText);
+  EXPECT_EQ(summary.stats.frames, 48u);
+  EXPECT_EQ(summary.stats.crc_errors, 1u);
+  char bad[FLEXNAV_TEXT_LINE_BYTES(2) + 1];
+  const std::size_t bad_bytes = flexnav_encode_text_line(bad, sizeof bad, 30, 30000u, 2, samples.data());
+  EXPECT_EQ(summary.stats.bytes_skipped, 6u + bad_bytes);  // "boot\r\n" and the bad line
+  RecordingReader reader(options.out_path);
+  EXPECT_EQ(reader.header().wire_format, "text");
+  const auto frames = readAll(reader);
+  ASSERT_EQ(frames.size(), 48u);
+  EXPECT_EQ(frames[47].sequence, 49);
+  EXPECT_EQ(frames[47].timestamp_us, 49000u);
+  for (size_t a = 0; a < 9; ++a) EXPECT_EQ(frames[47].sensors[1][a], samples[9 + a]);
+  EXPECT_EQ(reader.storedStats().dropped_frames, 2u);
+  EXPECT_EQ(reader.liveStats().crc_errors, 1u);
   std::filesystem::remove(options.out_path);
 }
 
