@@ -29,10 +29,10 @@ void addStreamOptions(CLI::App& c, StreamOptions& o) {
   c.add_option("--stream", o.transport,
                "pty: be a virtual microcontroller instead of writing files. Opens a pseudo-terminal, prints "
                "its device path as the first stdout line, waits up to --wait-reader s for a reader (then "
-               "streams anyway), streams wire-protocol v1 frames (or, with --text, lines) in real time for --seconds at --rate, lets "
-               "the reader drain and hangs up. Samples come from a cheap generator (each sensor rocking a "
-               "few degrees under gravity and the Earth field, through the --noise error model and its int16 "
-               "scaling), not the scenario. Ends with one JSON line on stderr: frames_sent (frames written "
+               "streams anyway), streams wire-protocol v1 frames (or, with --text, lines) in real time for "
+               "--seconds at --rate, lets the reader drain and hangs up. Samples come from a cheap generator "
+               "(each sensor rocking a few degrees under gravity and the Earth field, through the --noise error "
+               "model and its int16 scaling), not the scenario. Ends with one JSON line on stderr: frames_sent (frames written "
                "whole, corrupted ones included), frames_corrupted (of those sent), frames_dropped (skipped, "
                "their sequence numbers too), frames_unsent (not taken whole by the pty: no reader or it stalled)")
       ->check(CLI::IsMember({"pty"}));
