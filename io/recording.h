@@ -19,6 +19,7 @@ struct RecordingHeader {
   int sensors = 0;               // of the first frame
   std::string device;            // the address it was recorded from
   std::string started_utc;       // ISO 8601
+  std::string wire_format = "binary";  // how the device sent its frames (first segment): "binary" or "text"
   std::string instrument_json;   // the session's instrument config; empty: none given
   std::string calibration_json;  // the chain calibration; empty: none given
 };
@@ -28,9 +29,6 @@ enum class RecordType : std::uint8_t {
   kStats = 2,    // the live decoder's cumulative counts, JSON
   kRestart = 3,  // the device was opened again: a new stream whose sequence and clock start afresh
 };
-
-/// Counts of two streams together (a recording across a reconnect).
-DecoderStats sumOf(const DecoderStats& a, const DecoderStats& b);
 
 class RecordingWriter {
  public:
