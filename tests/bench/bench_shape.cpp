@@ -11,6 +11,7 @@
 
 #include "core/loop_detection.h"
 #include "core/shape_error.h"
+#include "core/shape_paper.h"
 #include "tests/shape_scenario.h"
 
 namespace {
@@ -138,6 +139,21 @@ void BM_Reconstruct32WithMemory(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(reconstructor.reconstruct(s.truth.base_poses[n].second, q, memory));
 }
 BENCHMARK(BM_Reconstruct32WithMemory)->Unit(benchmark::kMicrosecond);
+
+// The paper's spline through 32 sensor positions (the baseline's per-instant cost; its trajectories
+// are integrated sample by sample besides).
+void BM_PaperSpline32(benchmark::State& state) {
+  static const testing::ShapeScenario s = testing::makeShapeScenario(32, 20.0, 7, false);
+  const size_t sensors = s.instrument.sensors.size(), n = 1500;
+  std::vector<Eigen::Vector3d> positions;
+  for (size_t i = 0; i < sensors; ++i) positions.push_back(s.truth.poses[n * sensors + i].sensor_to_world.position_mm);
+  const Pose base = s.truth.base_poses[n].second;
+  const std::vector<double> arcs = s.instrument.sensorArcs_mm();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(splineCentreline(base.position_mm, base.orientation * Eigen::Vector3d::UnitY(), arcs,
+                                              positions, s.instrument.length_mm, 10.0));
+}
+BENCHMARK(BM_PaperSpline32)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK(BM_Reconstruct32)->Arg(static_cast<int>(ShapeMethod::kSmooth))->Arg(static_cast<int>(ShapeMethod::kArcs))
     ->Arg(static_cast<int>(ShapeMethod::kLinks))->Unit(benchmark::kMicrosecond);
