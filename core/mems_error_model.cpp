@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/units.h"
 
@@ -25,6 +26,16 @@ MemsSpec MemsSpec::icm20948() {
 }
 
 MemsSpec MemsSpec::ideal() { return {}; }
+
+MemsSpec MemsSpec::idealQuantised() {
+  const MemsSpec real = icm20948();
+  MemsSpec spec;
+  for (auto [ideal, from] : {std::pair{&spec.accel, real.accel}, std::pair{&spec.gyro, real.gyro}, std::pair{&spec.mag, real.mag}}) {
+    ideal->lsb = from.lsb;
+    ideal->full_scale = from.full_scale;
+  }
+  return spec;
+}
 
 TriadErrors::TriadErrors(const TriadErrorSpec& spec, std::mt19937_64& rng) : spec_(spec) {
   auto uniform = [&rng](double bound) {

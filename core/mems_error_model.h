@@ -28,6 +28,7 @@ struct MemsSpec {
 
   static MemsSpec icm20948();  // the default
   static MemsSpec ideal();     // no errors at all: for tests that check the kinematics
+  static MemsSpec idealQuantised();  // no errors, but the ICM-20948's int16 LSBs and range (raw counts)
 };
 
 /// One sensor triad's drawn errors, and its evolving bias.

@@ -18,7 +18,7 @@ ShapeTracker::ShapeTracker(const InstrumentConfig& instrument, const ShapePipeli
       reconstructor_(instrument, settings.method, settings.shape),
       orientation_(instrument.sensors.size(), settings.orientation), corrections_(instrument.sensors.size()),
       memory_(settings.memory), remember_(settings.path_memory && settings.method == ShapeMethod::kSmooth) {
-  if (!(settings.every_s > 0.0)) throw std::invalid_argument("the shape interval must be positive");
+  if (!(settings.every_s >= 0.0)) throw std::invalid_argument("the shape interval must not be negative");
 }
 
 void ShapeTracker::takeReference(const Pose& base) {
@@ -35,6 +35,7 @@ void ShapeTracker::takeReference(const Pose& base) {
 
 // Output times every `every_s` from the reference, each at the first sample at or after it.
 bool ShapeTracker::due(double t_s) {
+  if (settings_.every_s <= 0.0) return true;
   if (t_s < next_output_s_ - 1e-9) return false;
   while (next_output_s_ <= t_s + 1e-9) next_output_s_ += settings_.every_s;
   return true;

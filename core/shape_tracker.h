@@ -17,7 +17,7 @@ struct ShapePipelineSettings {
   ShapeMethod method = ShapeMethod::kSmooth;
   ShapeSettings shape;
   ChainOrientationSettings orientation;
-  double every_s = 0.1;
+  double every_s = 0.1;  // 0: a shape at every instant (a live view)
   // The instrument rests straight in its cradle (at instrument.base) for this long at the start.
   // 0: no cradle reference (orientations are used as the AHRS gives them).
   double cradle_s = 3.0;
@@ -44,8 +44,8 @@ class ShapeTracker {
   ShapeTracker(const InstrumentConfig& instrument, const ShapePipelineSettings& settings);
 
   /// One calibrated sample of every sensor (instrument order) taken at the same instant, the
-  /// base's pose then, and the time since the previous instant (0 for the first). Returns a shape
-  /// when one is due. `last`: the stream ends here (a cradle still running takes its reference).
+  /// base's pose then, and the time since the previous instant (positive; for the first, the
+  /// sampling period). Returns a shape when one is due. `last`: the stream ends here (a cradle still running takes its reference).
   /// Throws std::invalid_argument when the cradle reference is due but the instrument moves.
   std::optional<TimedShape> push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,
                                  bool last = false);

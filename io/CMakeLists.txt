@@ -1,16 +1,21 @@
+find_package(Threads REQUIRED)
 add_library(flexnav_io STATIC
   atomic_file.cpp
   byte_source.cpp
   calibration_json.cpp
+  chain_shape_setup.cpp
   csv_table.cpp
+  device_stream.cpp
   digitizer.cpp
   eigen_json.cpp
   fiducials.cpp
   frame_decoder.cpp
+  frame_shape_tracker.cpp
   ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_frame.c
   imu_csv.cpp
   instrument_json.cpp
   line_source.cpp
+  live_recording.cpp
   orientation_csv.cpp
   path_json.cpp
   pose_csv.cpp
@@ -18,12 +23,15 @@ add_library(flexnav_io STATIC
   pseudo_terminal.cpp
   raw_scale_json.cpp
   recording.cpp
+  recording_shapes.cpp
+  stream_processor.cpp
   stream_recorder.cpp
   text_format.cpp
   transform_json.cpp
   simulation_files.cpp
-  triangle_mesh.cpp)
+  triangle_mesh.cpp
+  virtual_device.cpp)
 target_include_directories(flexnav_io PUBLIC "${PROJECT_SOURCE_DIR}/resources/firmware")
-target_link_libraries(flexnav_io PUBLIC flexnav_core nlohmann_json::nlohmann_json PRIVATE assimp::assimp)
+target_link_libraries(flexnav_io PUBLIC flexnav_core nlohmann_json::nlohmann_json PRIVATE assimp::assimp Threads::Threads)
 
 add_subdirectory(vision)

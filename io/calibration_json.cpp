@@ -81,23 +81,38 @@ EllipsoidCalibration readTriadCalibration(const std::string& path) {
   }
 }
 
+namespace {
+
+std::map<int, SensorCalibration> chainCalibrationFrom(const json& j) {
+  std::map<int, SensorCalibration> chain;
+  for (const json& s : j.at("sensors")) {
+    SensorCalibration c;
+    c.accel = triadFrom(s.at("accel"));
+    c.mag = triadFrom(s.at("mag"));
+    c.gyro_bias_radps = vectorFromJson(s.at("gyro").at("bias"), "bias");
+    chain[s.at("id").get<int>()] = c;
+  }
+  if (chain.empty()) throw std::invalid_argument("no sensors");
+  return chain;
+}
+
+}  // namespace
+
 std::map<int, SensorCalibration> readChainCalibration(const std::string& path) {
   try {
-    const json j = readJsonFile(path);
-    std::map<int, SensorCalibration> chain;
-    for (const json& s : j.at("sensors")) {
-      SensorCalibration c;
-      c.accel = triadFrom(s.at("accel"));
-      c.mag = triadFrom(s.at("mag"));
-      c.gyro_bias_radps = vectorFromJson(s.at("gyro").at("bias"), "bias");
-      chain[s.at("id").get<int>()] = c;
-    }
-    if (chain.empty()) throw std::invalid_argument("no sensors");
-    return chain;
+    return chainCalibrationFrom(readJsonFile(path));
   } catch (const std::runtime_error&) {
     throw;
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+std::map<int, SensorCalibration> parseChainCalibration(const std::string& text, const std::string& source) {
+  try {
+    return chainCalibrationFrom(json::parse(text));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(source + ": " + e.what());
   }
 }
 

@@ -22,6 +22,8 @@ EllipsoidCalibration readTriadCalibration(const std::string& path);
 
 /// A chain calibration file: {"sensors": [{"id", "accel", "gyro", "mag"}, ...]}.
 std::map<int, SensorCalibration> readChainCalibration(const std::string& path);
+/// The same from a file's text (a recording's header); errors name `source`.
+std::map<int, SensorCalibration> parseChainCalibration(const std::string& text, const std::string& source);
 
 /// The current time as ISO 8601 UTC, for the "date" field.
 std::string utcNow();

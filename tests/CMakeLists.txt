@@ -34,7 +34,8 @@ add_executable(flexnav_io_tests
   io/test_path_and_mesh.cpp
   io/test_shape_simulated.cpp
   io/test_recording.cpp
-  io/test_simulation_files.cpp)
+  io/test_simulation_files.cpp
+  io/test_stream_processor.cpp)
 target_link_libraries(flexnav_io_tests PRIVATE flexnav_io flexnav_core nlohmann_json::nlohmann_json GTest::gtest_main util pthread)
 target_compile_definitions(flexnav_io_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(flexnav_io_tests DISCOVERY_TIMEOUT 60)
@@ -59,7 +60,7 @@ if (FLEXNAV_WITH_VTK)
            "$<TARGET_FILE:flexnav>")
   add_test(NAME plugin_loads_in_pvpython COMMAND xvfb-run -a -s "-screen 0 1920x1080x24"
            pvpython --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/plugin/test_plugin.py"
-           "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}/resources")
+           "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}/resources" "$<TARGET_FILE:flexnav>")
   add_executable(flexnav_vtk_tests plugin/test_vtk_landmark.cpp)
   target_link_libraries(flexnav_vtk_tests PRIVATE flexnav_core VTK::CommonTransforms VTK::CommonCore GTest::gtest_main)
   gtest_discover_tests(flexnav_vtk_tests DISCOVERY_TIMEOUT 60)
@@ -96,3 +97,10 @@ target_include_directories(flexnav_bench_shape PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(flexnav_bench_shape PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 add_test(NAME cli_shape COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_shape_test.sh" "$<TARGET_FILE:flexnav>")
 set_tests_properties(cli_shape PROPERTIES TIMEOUT 300)
+
+if (FLEXNAV_WITH_VTK)
+  # Live latency (not run by ctest): build/bin/flexnav_bench_live [--sensors N --rate HZ --seconds S].
+  add_executable(flexnav_bench_live bench/bench_live.cpp)
+  target_link_libraries(flexnav_bench_live PRIVATE FlexNav::VTK flexnav_io flexnav_core VTK::CommonCore VTK::CommonDataModel)
+  target_include_directories(flexnav_bench_live PRIVATE "${PROJECT_SOURCE_DIR}")
+endif ()

@@ -15,8 +15,7 @@ set(flexnav_sources
   cmd_simulate.cpp
   progress.cpp
   resource_paths.cpp
-  simulation_setup.cpp
-  virtual_device.cpp)
+  simulation_setup.cpp)
 if (FLEXNAV_WITH_VTK)
   find_package(X11 REQUIRED)
   list(APPEND flexnav_sources calibration_plot.cpp cmd_demo.cpp display_check.cpp scene_renderer.cpp

@@ -1,13 +1,12 @@
 // flexnav record: a device's frame stream (pty, serial port or TCP) into a crash-safe recording.
 #include <atomic>
 #include <csignal>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "io/chain_shape_setup.h"
 #include "io/instrument_json.h"
 #include "io/stream_recorder.h"
 #include "ui/commands.h"
@@ -19,14 +18,6 @@ namespace {
 std::atomic<bool> stop_requested{false};
 
 extern "C" void requestStop(int) { stop_requested = true; }
-
-std::string fileText(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open " + what);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Checked now so that a bad file fails before recording, not when the recording is read.
 std::string instrumentText(const std::string& path) {

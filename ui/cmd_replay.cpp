@@ -6,6 +6,7 @@
 #include "io/atomic_file.h"
 #include "io/raw_scale_json.h"
 #include "io/recording.h"
+#include "io/stream_clock.h"
 #include "io/text_format.h"
 #include "ui/commands.h"
 
@@ -35,19 +36,12 @@ std::uint64_t exportCsv(const std::string& rec, const std::string& csv_path) {
   writeUnitsComment(out, rec, header, raw.get());
   out << "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz\n";
   DecodedFrame frame;
-  std::uint64_t rows = 0, received_us = 0, first_received_us = 0, segment_first_us = 0;
-  double segment_start_s = 0.0;
-  int segment = -1;
+  std::uint64_t rows = 0, received_us = 0;
+  StreamClock clock;
+  int segment = 0;
   while (reader.nextFrame(frame, &received_us)) {
-    if (segment < 0) first_received_us = received_us;
-    if (reader.segment() != segment) {
-      // After a reconnect the device clock may start again: the host clock places the segment.
-      segment = reader.segment();
-      segment_first_us = frame.timestamp_us;
-      segment_start_s = static_cast<double>(received_us - first_received_us) * 1e-6;
-    }
-    // A late frame keeps its own (earlier) time.
-    const double t_s = segment_start_s + (static_cast<double>(frame.timestamp_us) - static_cast<double>(segment_first_us)) * 1e-6;
+    const double t_s = clock.seconds(frame, received_us, reader.segment() != segment);
+    segment = reader.segment();
     for (std::size_t i = 0; i < frame.sensors.size(); ++i, ++rows) {
       const RawCounts& c = frame.sensors[i];
       if (!raw) {

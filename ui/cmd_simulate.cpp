@@ -9,7 +9,7 @@
 #include "io/simulation_files.h"
 #include "ui/commands.h"
 #include "ui/simulation_setup.h"
-#include "ui/virtual_device.h"
+#include "io/virtual_device.h"
 
 namespace flexnav {
 
@@ -55,15 +55,7 @@ void streamOverPty(const SimulationOptions& sim, const StreamOptions& stream) {
   s.seconds = sim.seconds;
   s.seed = sim.settings.seed;
   s.earth = sim.settings.earth;
-  if (sim.noise == "none") {  // no errors, but the same int16 scaling and range
-    s.mems = MemsSpec::ideal();
-    for (auto [ideal, real] : {std::pair{&s.mems.accel, MemsSpec::icm20948().accel},
-                              std::pair{&s.mems.gyro, MemsSpec::icm20948().gyro},
-                              std::pair{&s.mems.mag, MemsSpec::icm20948().mag}}) {
-      ideal->lsb = real.lsb;
-      ideal->full_scale = real.full_scale;
-    }
-  }
+  if (sim.noise == "none") s.mems = MemsSpec::idealQuantised();  // no errors, the same int16 scaling and range
   s.corrupt_rate = stream.corrupt_rate;
   s.drop_rate = stream.drop_rate;
   s.wait_reader_s = stream.wait_reader_s;

@@ -31,5 +31,79 @@
         <ReaderFactory extensions="obj ply stl gltf glb off dae fbx 3ds" file_description="FlexNav mesh (assimp)"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="FlexNavDeviceSource" class="vtkFlexNavDeviceSource" label="FlexNav Device Source">
+      <Documentation short_help="The instrument's live shape from a device streaming FlexNav frames.">
+        Reads a device (serial port or pty PATH[?baud=N], or tcp://HOST:PORT) on its own thread,
+        turns every frame into the instrument's shape and shows the newest: the centreline as a
+        polyline and the sensors as vertices (point array ArcLength in mm), with the stream's
+        counts (Frames, CrcErrors, DroppedFrames, StatesDropped, Reconnects) as field data.
+      </Documentation>
+      <StringVectorProperty name="Device" command="SetDevice" number_of_elements="1" default_values="/dev/ttyACM0?baud=921600">
+        <Documentation>Device address: PATH[?baud=N] or tcp://HOST:PORT.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="InstrumentFile" command="SetInstrumentFile" number_of_elements="1">
+        <FileListDomain name="files"/>
+        <Documentation>The instrument config (JSON).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="CalibrationFile" command="SetCalibrationFile" number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>The chain calibration (JSON); empty: none.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="RecordFile" command="SetRecordFile" number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>Also record the stream to this .fnrec file; empty: no recording.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="EveryMilliseconds" command="SetEveryMilliseconds" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>One shape every this many ms of the device clock; 0: every frame.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CradleSeconds" command="SetCradleSeconds" number_of_elements="1" default_values="3">
+        <DoubleRangeDomain name="range" min="0" max="600"/>
+        <Documentation>The instrument rests straight in its cradle this long at the start; 0: no cradle reference (the virtual device).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Reconnect" command="SetReconnect" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Reopen a device that went away, with back-off.</Documentation>
+      </IntVectorProperty>
+      <Property name="Refresh" command="Refresh" panel_widget="command_button">
+        <Documentation>Show the newest state and counts now.</Documentation>
+      </Property>
+      <Hints>
+        <LiveSource interval="20"/>
+        <ShowInMenu category="FlexNav"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="FlexNavRecordingReader" class="vtkFlexNavRecordingReader" label="FlexNav Recording Reader">
+      <Documentation short_help="A FlexNav recording (.fnrec) replayed as the instrument's shape over time.">
+        Runs the live pipeline over the recording once and offers its shapes as time steps, so
+        the time controls scrub the replay.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The recording.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="InstrumentFile" command="SetInstrumentFile" number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>The instrument config; empty: the recording's.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="CalibrationFile" command="SetCalibrationFile" number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>The chain calibration; empty: the recording's, if any.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="EveryMilliseconds" command="SetEveryMilliseconds" number_of_elements="1" default_values="100">
+        <DoubleRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>One time step every this many ms; 0: every frame.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CradleSeconds" command="SetCradleSeconds" number_of_elements="1" default_values="3">
+        <DoubleRangeDomain name="range" min="0" max="600"/>
+        <Documentation>The instrument rests straight in its cradle this long at the start; 0: no cradle reference.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="rec fnrec" file_description="FlexNav recording"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,15 +1,19 @@
 """Loads the built FlexNav plugin into real ParaView (pvpython) and checks its proxies work:
-the centreline tube carries the right arc length, the mesh reader reads the colon, and a view
-with both renders to a non-trivial picture."""
+the centreline tube carries the right arc length, the mesh reader reads the colon, a view with
+both renders to a non-trivial picture, the recording reader offers a recording's shapes as time
+steps, and the device source shows the live shape of a virtual device on a pseudo-terminal."""
+import json
 import os
+import subprocess
 import sys
 import tempfile
+import time
 
 from paraview import servermanager as sm
 from paraview.simple import (CreateRenderView, Delete, LoadPlugin, PolyLineSource, ResetCamera,
                              SaveScreenshot, Show)
 
-plugin_path, resources = sys.argv[1], sys.argv[2]
+plugin_path, resources, flexnav = sys.argv[1], sys.argv[2], sys.argv[3]
 LoadPlugin(plugin_path, remote=False, ns=globals())
 
 failures = []
@@ -36,6 +40,71 @@ mesh = FlexNavMeshReader(FileName=os.path.join(resources, "anatomy/EdinGCA_3D_00
 mesh.UpdatePipeline()
 colon = sm.Fetch(mesh)
 check("mesh reader reads 20000 triangles (got %d)" % colon.GetNumberOfCells(), colon.GetNumberOfCells() == 20000)
+
+# The committed sample recording: 1.5 s of the virtual device (32 sensors at 100 Hz) recorded
+# with the demo instrument; one shape every 100 ms from its first frame, no cradle (the virtual
+# device's sensors rock from the start).
+recording = os.path.join(resources, "recordings/virtual_colonoscope_1.5s.fnrec")
+replay = FlexNavRecordingReader(FileName=recording, EveryMilliseconds=100, CradleSeconds=0)  # noqa: F821
+replay.UpdatePipelineInformation()
+steps = list(replay.TimestepValues)
+check("recording reader: 15 time steps 0.0 .. 1.4 s (got %d, %s .. %s)" % (len(steps), steps[:1], steps[-1:]),
+      len(steps) == 15 and abs(steps[0]) < 1e-9 and abs(steps[-1] - 1.4) < 1e-6)
+replay.UpdatePipeline(0.72)
+shape = sm.Fetch(replay)
+check("recording reader: 161 centreline points + 32 sensors (got %d)" % shape.GetNumberOfPoints(),
+      shape.GetNumberOfPoints() == 161 + 32 and shape.GetNumberOfLines() == 1 and shape.GetNumberOfVerts() == 32)
+shown_t = shape.GetFieldData().GetArray("TimeSeconds").GetValue(0)
+check("recording reader: the nearest shape to t = 0.72 s is t = 0.7 s (got %g)" % shown_t, abs(shown_t - 0.7) < 1e-6)
+arc = shape.GetPointData().GetArray("ArcLength").GetRange()
+check("recording reader: ArcLength 0 .. 1600 mm (got %g .. %g)" % arc, abs(arc[0]) < 1e-9 and abs(arc[1] - 1600) < 1e-6)
+frames = shape.GetFieldData().GetArray("Frames").GetValue(0)
+check("recording reader: 150 frames counted (got %g)" % frames, frames == 150)
+
+broken = FlexNavRecordingReader(FileName=os.path.join(resources, "instruments/demo_colonoscope.json"))  # noqa: F821
+broken.UpdatePipeline()
+check("recording reader: a file that is no recording gives an empty output",
+      sm.Fetch(broken).GetNumberOfPoints() == 0)
+
+# The device source on a virtual device (its --link gives the pty a fixed name).
+scratch = tempfile.mkdtemp()
+link = os.path.join(scratch, "ttyFLEX")
+device = subprocess.Popen([flexnav, "simulate", "--stream", "pty", "--noise", "none", "--sensors", "32", "--rate", "200",
+                           "--seconds", "3", "--link", link], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+for _ in range(200):
+    if os.path.exists(link):
+        break
+    time.sleep(0.05)
+live = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
+                           CradleSeconds=0, Reconnect=0)
+sequences = []
+for _ in range(10):
+    time.sleep(0.1)
+    live.SMProxy.InvokeCommand("Refresh")
+    live.UpdatePipeline()
+    data = sm.Fetch(live)
+    sequences.append(data.GetFieldData().GetArray("Sequence").GetValue(0))
+check("device source: the live shape has 161 + 32 points (got %d)" % data.GetNumberOfPoints(),
+      data.GetNumberOfPoints() == 161 + 32)
+check("device source: newer frames on every update (sequences %s)" % sequences[:4],
+      all(b > a for a, b in zip(sequences, sequences[1:])) and sequences[-1] > 0)
+device.wait()
+sent = json.loads(device.stderr.read().decode().strip().splitlines()[-1])["frames_sent"]
+for _ in range(20):  # the last frames, once the device has ended
+    live.SMProxy.InvokeCommand("Refresh")
+    live.UpdatePipeline()
+    if sm.Fetch(live).GetFieldData().GetArray("Frames").GetValue(0) == sent:
+        break
+    time.sleep(0.1)
+got = sm.Fetch(live).GetFieldData().GetArray("Frames").GetValue(0)
+check("device source: every frame sent was decoded (%g of %d)" % (got, sent), got == sent == 600)
+Delete(live)
+del live
+
+nowhere = FlexNavDeviceSource(Device=os.path.join(scratch, "no-such-tty"),  # noqa: F821
+                              InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"))
+nowhere.UpdatePipeline()
+check("device source: a bad address gives an empty output", sm.Fetch(nowhere).GetNumberOfPoints() == 0)
 
 view = CreateRenderView()
 Show(mesh, view)

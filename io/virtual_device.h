@@ -1,7 +1,10 @@
 #pragma once
 // A virtual microcontroller on a pseudo-terminal: streams frames of the wire protocol v1, encoded
 // by the firmware's own C99 encoder, in real time, with injected CRC failures and lost frames.
+#include <atomic>
+#include <chrono>
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -21,6 +24,9 @@ struct VirtualDeviceSettings {
   double drop_rate = 0.0;      // fraction of frames not sent (their sequence numbers are skipped)
   double wait_reader_s = 10.0; // how long to wait for a reader before streaming anyway
   std::string link_path;       // if set, a symlink to the device path, for a fixed name across restarts
+  // Told each frame's sequence number and the instant its last byte went to the pty (latencies).
+  std::function<void(std::uint16_t sequence, std::chrono::steady_clock::time_point written)> on_frame_written;
+  const std::atomic<bool>* stop = nullptr;  // if set, streaming ends early when it turns true
 };
 
 struct VirtualDeviceCounts {

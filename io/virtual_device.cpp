@@ -1,4 +1,4 @@
-#include "ui/virtual_device.h"
+#include "io/virtual_device.h"
 
 #include <unistd.h>
 
@@ -108,7 +108,7 @@ VirtualDeviceCounts runVirtualDevice(const VirtualDeviceSettings& s, std::ostrea
   const auto frames = static_cast<std::uint64_t>(std::llround(s.seconds * s.rate_hz));
   const auto period = std::chrono::duration<double>(1.0 / s.rate_hz);
   const auto start = Clock::now();
-  for (std::uint64_t i = 0; i < frames; ++i) {
+  for (std::uint64_t i = 0; i < frames && !(s.stop && *s.stop); ++i) {
     const auto due = start + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(i));
     std::this_thread::sleep_until(due);
     const std::vector<RawCounts> sample = generator.sample(i);  // the sensors run whether or not a frame goes out
@@ -124,6 +124,7 @@ VirtualDeviceCounts runVirtualDevice(const VirtualDeviceSettings& s, std::ostrea
       ++counts.frames_unsent;
       continue;
     }
+    if (s.on_frame_written) s.on_frame_written(static_cast<std::uint16_t>(i), Clock::now());
     ++counts.frames_sent;
     if (fault == Fault::kCorrupt) ++counts.frames_corrupted;
   }

@@ -1,0 +1,42 @@
+#pragma once
+// Decoded frames into shapes, the same way live and in replay: raw counts to physical units
+// (the instrument's raw scale), the chain calibration, the stream's time (io/stream_clock.h),
+// then the shape tracker (core/shape_tracker.h) with the base fixed at the instrument's base pose.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/shape_tracker.h"
+#include "io/chain_shape_setup.h"
+#include "io/frame_decoder.h"
+#include "io/stream_clock.h"
+
+namespace flexnav {
+
+class FrameShapeTracker {
+ public:
+  explicit FrameShapeTracker(const ChainShapeSetup& setup);
+
+  /// One frame, received at `received_unix_us`. `new_segment`: the first frame after the device
+  /// was opened again (no integration across the gap). `last`: the stream ends here. Returns a
+  /// shape when one is due; late frames are passed over. Throws std::runtime_error for a frame
+  /// whose sensor count is not the instrument's, or an instrument that moved in its cradle.
+  std::optional<TimedShape> push(const DecodedFrame& frame, std::uint64_t received_unix_us, bool new_segment,
+                                 bool last = false);
+
+  /// The frame's stream time of the last frame pushed, in s.
+  double lastTime_s() const { return last_t_s_; }
+
+ private:
+  const std::vector<ImuSample>& calibratedRow(const DecodedFrame& frame, double t_s);
+
+  ChainShapeSetup setup_;
+  ShapeTracker tracker_;
+  StreamClock clock_;
+  std::vector<ImuSample> row_;
+  bool started_ = false;
+  double last_t_s_ = 0.0;
+  double last_period_s_ = 0.005;
+};
+
+}  // namespace flexnav

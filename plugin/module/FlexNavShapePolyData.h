@@ -1,0 +1,33 @@
+// The one conversion both FlexNav shape sources share: a shape (core/shape.h) and the stream's
+// counts into a vtkPolyData. Private to the module (not wrapped): it speaks FlexNav's C++ types.
+#ifndef FlexNavShapePolyData_h
+#define FlexNavShapePolyData_h
+
+#include <cstdint>
+#include <vector>
+
+#include "core/shape.h"
+#include "io/frame_decoder.h"
+
+class vtkPolyData;
+
+namespace flexnav
+{
+/// The centreline as one polyline (points 0 .. n-1, proximal to distal) followed by the sensors
+/// as vertices; point array "ArcLength" (mm) on both, "IsSensor" (0/1) to tell them apart.
+void ShapeToPolyData(const InstrumentShape& shape, const std::vector<double>& sensor_arcs_mm, vtkPolyData* output);
+
+/// What a consumer wants beside the shape, as field data (one tuple each): "Frames",
+/// "CrcErrors", "DroppedFrames", "OutOfOrder", "Resyncs" from the decoder, and the extras given.
+struct ShapeCounts
+{
+  DecoderStats stats;
+  std::uint64_t states_dropped = 0;
+  int reconnects = 0;
+  int sequence = -1;     // of the frame the shape belongs to; -1: no shape yet
+  double time_s = 0.0;   // stream time of that frame
+};
+void AddShapeCounts(const ShapeCounts& counts, vtkPolyData* output);
+}
+
+#endif

@@ -1,0 +1,85 @@
+/**
+ * @class   vtkFlexNavRecordingReader
+ * @brief   Replays a FlexNav recording (.fnrec) as the instrument's shape over time, so that
+ *          ParaView's time controls scrub through it.
+ *
+ * RequestInformation runs the live pipeline over the whole recording once
+ * (io/recording_shapes.h) and reports the shapes' times as TIME_STEPS and TIME_RANGE (s from
+ * the first frame); RequestData outputs the shape nearest the requested UPDATE_TIME_STEP, in the
+ * same form as vtkFlexNavDeviceSource (centreline polyline, sensor vertices, "ArcLength",
+ * "IsSensor", the counts as field data). The instrument and calibration come from the files
+ * named, else from the recording itself.
+ */
+#ifndef vtkFlexNavRecordingReader_h
+#define vtkFlexNavRecordingReader_h
+
+#include "FlexNavVTKModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string>
+
+class FLEXNAVVTK_EXPORT vtkFlexNavRecordingReader : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkFlexNavRecordingReader* New();
+  vtkTypeMacro(vtkFlexNavRecordingReader, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The recording (from `flexnav record`).
+  vtkSetStdStringFromCharMacro(FileName);
+  vtkGetCharFromStdStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /// The instrument config; empty: the one stored in the recording.
+  vtkSetStdStringFromCharMacro(InstrumentFile);
+  vtkGetCharFromStdStringMacro(InstrumentFile);
+  ///@}
+
+  ///@{
+  /// The chain calibration; empty: the recording's, if it has one.
+  vtkSetStdStringFromCharMacro(CalibrationFile);
+  vtkGetCharFromStdStringMacro(CalibrationFile);
+  ///@}
+
+  ///@{
+  /// One shape (one time step) every this many ms (default 100); 0: one per frame.
+  vtkSetClampMacro(EveryMilliseconds, double, 0.0, 1e4);
+  vtkGetMacro(EveryMilliseconds, double);
+  ///@}
+
+  ///@{
+  /// The instrument rests straight in its cradle for this long at the start (default 3 s);
+  /// 0: no cradle reference.
+  vtkSetClampMacro(CradleSeconds, double, 0.0, 600.0);
+  vtkGetMacro(CradleSeconds, double);
+  ///@}
+
+  /// The number of shapes (time steps) read; 0 before an update or after an error.
+  int GetNumberOfTimeSteps();
+
+protected:
+  vtkFlexNavRecordingReader();
+  ~vtkFlexNavRecordingReader() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::string FileName;
+  std::string InstrumentFile;
+  std::string CalibrationFile;
+  double EveryMilliseconds;
+  double CradleSeconds;
+
+private:
+  vtkFlexNavRecordingReader(const vtkFlexNavRecordingReader&) = delete;
+  void operator=(const vtkFlexNavRecordingReader&) = delete;
+
+  bool Load();
+  std::string LoadKey() const;
+  class vtkInternals;
+  vtkInternals* Internals;
+};
+
+#endif
