@@ -42,7 +42,7 @@ bool ShapeTracker::due(double t_s) {
 }
 
 std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,
-                                             bool last) {
+                                             bool last, bool wanted) {
   if (samples.size() != arcs_mm_.size()) throw std::invalid_argument("one sample per sensor is needed");
   std::vector<const ImuSample*> row;
   for (const ImuSample& s : samples) row.push_back(&s);
@@ -60,7 +60,7 @@ std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& sampl
   for (size_t i = 0; i < corrections_.size(); ++i) sensor_to_world[i] = corrections_[i].apply(orientation_.orientation(i));
   const double depth = insertionDepth_mm(start_base_, base);
   if (remember_) memory_.observe(t, depth, arcs_mm_, reconstructor_.tangents(sensor_to_world));
-  if (!due(t)) return std::nullopt;
+  if (!wanted || !due(t)) return std::nullopt;
   const std::vector<WeightedTangent> more =
       remember_ ? memory_.along(t, depth, instrument_.length_mm) : std::vector<WeightedTangent>();
   return TimedShape{t, reconstructor_.reconstruct(base, sensor_to_world, more)};

@@ -46,9 +46,11 @@ class ShapeTracker {
   /// One calibrated sample of every sensor (instrument order) taken at the same instant, the
   /// base's pose then, and the time since the previous instant (positive; for the first, the
   /// sampling period). Returns a shape when one is due. `last`: the stream ends here (a cradle still running takes its reference).
+  /// `wanted` false: keep the orientations and path memory current but make no shape (a newer
+  /// instant follows at once, as in a live stream's burst); a due shape waits for the next call.
   /// Throws std::invalid_argument when the cradle reference is due but the instrument moves.
   std::optional<TimedShape> push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,
-                                 bool last = false);
+                                 bool last = false, bool wanted = true);
 
   bool referenced() const { return referenced_; }
   const ChainOrientation& orientation() const { return orientation_; }

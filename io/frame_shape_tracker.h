@@ -18,11 +18,12 @@ class FrameShapeTracker {
   explicit FrameShapeTracker(const ChainShapeSetup& setup);
 
   /// One frame, received at `received_unix_us`. `new_segment`: the first frame after the device
-  /// was opened again (no integration across the gap). `last`: the stream ends here. Returns a
-  /// shape when one is due; late frames are passed over. Throws std::runtime_error for a frame
-  /// whose sensor count is not the instrument's, or an instrument that moved in its cradle.
+  /// was opened again (no integration across the gap). `last`: the stream ends here. `wanted`
+  /// false: a newer frame follows at once, so no shape for this one (core/shape_tracker.h).
+  /// Returns a shape when one is due; late frames are passed over. Throws std::runtime_error for
+  /// a frame whose sensor count is not the instrument's, or an instrument that moved in its cradle.
   std::optional<TimedShape> push(const DecodedFrame& frame, std::uint64_t received_unix_us, bool new_segment,
-                                 bool last = false);
+                                 bool last = false, bool wanted = true);
 
   /// The frame's stream time of the last frame pushed, in s.
   double lastTime_s() const { return last_t_s_; }

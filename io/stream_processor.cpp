@@ -64,12 +64,16 @@ void StreamProcessor::process() {
       if (got.restarted) recording->restart();
       recording->store(got.frames, got.received_unix_us, stream_->stats());
     }
+    // Frames that arrived together: only the newest gets a shape, the others would be dropped
+    // from the queue at once anyway (and building them would delay the newest).
     bool new_segment = got.restarted;
     for (const DecodedFrame& frame : got.frames) {
-      if (auto shape = tracker.push(frame, got.received_unix_us, new_segment)) publish(*shape, frame, got);
+      const bool newest = &frame == &got.frames.back();
+      if (auto shape = tracker.push(frame, got.received_unix_us, new_segment, false, newest)) publish(*shape, frame, got);
       new_segment = false;
     }
     std::lock_guard<std::mutex> lock(counts_mutex_);
+    if (!got.frames.empty()) counts_.frames_superseded += got.frames.size() - 1;
     counts_.stats = stream_->stats();
     counts_.reconnects = stream_->reconnects();
   }

@@ -47,7 +47,8 @@ struct StreamProcessorCounts {
   DecoderStats stats;
   int reconnects = 0;
   std::uint64_t shapes = 0;
-  std::uint64_t states_dropped = 0;
+  std::uint64_t frames_superseded = 0;  // arrived with a newer frame in the same read: no shape made
+  std::uint64_t states_dropped = 0;     // shapes no consumer took before a newer one
   bool running = false;
   std::string error;  // why the thread stopped early; empty otherwise
 };

@@ -146,7 +146,8 @@ int vtkFlexNavDeviceSource::RequestData(vtkInformation*, vtkInformationVector**,
     vtkErrorMacro(<< this->Device << ": " << counts.error);
     this->Internals->ErrorReported = true;
   }
-  flexnav::ShapeCounts shown{ counts.stats, counts.states_dropped, counts.reconnects };
+  // Not shown: shapes a newer one pushed out of the queue, and frames that came with a newer one.
+  flexnav::ShapeCounts shown{ counts.stats, counts.states_dropped + counts.frames_superseded, counts.reconnects };
   if (const auto& last = this->Internals->Last)
   {
     flexnav::ShapeToPolyData(last->shape, this->Internals->SensorArcs, output);

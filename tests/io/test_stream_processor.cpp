@@ -133,6 +133,15 @@ TEST(FrameShapeTracker, OneShapePerFrameOrPerIntervalWithTheCentrelineSampledEve
   EXPECT_LT(last->shape.centreline.back().position_mm.tail<2>().norm(), 40.0);
 }
 
+TEST(FrameShapeTracker, FramesNotWantedGetNoShapeAndTheNextWantedOneIsDue) {
+  RawChainGenerator generator(32, 200.0, MemsSpec::idealQuantised(), EarthModel(), 3);
+  FrameShapeTracker tracker(liveSetup(0.1));
+  int shapes = 0;
+  for (int i = 0; i < 200; ++i)  // only every 30th frame wanted (5 ms apart): 0, 30 .. 180
+    if (tracker.push(generatedFrame(generator, i, 200.0), 0, false, false, i % 30 == 0)) ++shapes;
+  EXPECT_EQ(shapes, 7);  // 150 ms apart: each wanted frame is past the next due time
+}
+
 TEST(FrameShapeTracker, TheVirtualDevicesRockingIsNoRestInTheCradle) {
   ChainShapeSetup setup = liveSetup();
   setup.settings.cradle_s = 3.0;
@@ -212,8 +221,9 @@ TEST(StreamProcessor, EveryFrameOfTheVirtualDeviceBecomesAShape) {
   EXPECT_EQ(counts.error, "");
   EXPECT_EQ(sent.frames_sent, 200u);
   EXPECT_EQ(counts.stats.frames, 200u);
-  EXPECT_EQ(counts.shapes, 200u);
-  EXPECT_EQ(taken + counts.states_dropped, 200u);  // each shape either taken or dropped for a newer one
+  // Frames that came together with a newer one get no shape; each shape is taken or dropped.
+  EXPECT_EQ(counts.shapes + counts.frames_superseded, 200u);
+  EXPECT_EQ(taken + counts.states_dropped, counts.shapes);
   ASSERT_TRUE(last);
   EXPECT_EQ(last->sequence, 199);
   EXPECT_EQ(last->shape.centreline.size(), 161u);
