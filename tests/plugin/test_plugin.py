@@ -45,7 +45,8 @@ check("mesh reader reads 20000 triangles (got %d)" % colon.GetNumberOfCells(), c
 # with the demo instrument; one shape every 100 ms from its first frame, no cradle (the virtual
 # device's sensors rock from the start).
 recording = os.path.join(resources, "recordings/virtual_colonoscope_1.5s.fnrec")
-replay = FlexNavRecordingReader(FileName=recording, EveryMilliseconds=100, CradleSeconds=0)  # noqa: F821
+# FileName last: setting it reads the recording, with the properties set so far.
+replay = FlexNavRecordingReader(CradleSeconds=0, EveryMilliseconds=100, FileName=recording)  # noqa: F821
 replay.UpdatePipelineInformation()
 steps = list(replay.TimestepValues)
 check("recording reader: 15 time steps 0.0 .. 1.4 s (got %d, %s .. %s)" % (len(steps), steps[:1], steps[-1:]),
