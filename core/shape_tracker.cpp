@@ -18,7 +18,7 @@ ShapeTracker::ShapeTracker(const InstrumentConfig& instrument, const ShapePipeli
       reconstructor_(instrument, settings.method, settings.shape),
       orientation_(instrument.sensors.size(), settings.orientation), corrections_(instrument.sensors.size()),
       memory_(settings.memory), remember_(settings.path_memory && settings.method == ShapeMethod::kSmooth) {
-  if (!(settings.every_s > 0.0)) throw std::invalid_argument("the shape interval must be positive");
+  if (!(settings.every_s >= 0.0)) throw std::invalid_argument("the shape interval must not be negative");
 }
 
 void ShapeTracker::takeReference(const Pose& base) {
@@ -35,13 +35,14 @@ void ShapeTracker::takeReference(const Pose& base) {
 
 // Output times every `every_s` from the reference, each at the first sample at or after it.
 bool ShapeTracker::due(double t_s) {
+  if (settings_.every_s <= 0.0) return true;
   if (t_s < next_output_s_ - 1e-9) return false;
   while (next_output_s_ <= t_s + 1e-9) next_output_s_ += settings_.every_s;
   return true;
 }
 
 std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,
-                                             bool last) {
+                                             bool last, bool wanted) {
   if (samples.size() != arcs_mm_.size()) throw std::invalid_argument("one sample per sensor is needed");
   std::vector<const ImuSample*> row;
   for (const ImuSample& s : samples) row.push_back(&s);
@@ -59,7 +60,7 @@ std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& sampl
   for (size_t i = 0; i < corrections_.size(); ++i) sensor_to_world[i] = corrections_[i].apply(orientation_.orientation(i));
   const double depth = insertionDepth_mm(start_base_, base);
   if (remember_) memory_.observe(t, depth, arcs_mm_, reconstructor_.tangents(sensor_to_world));
-  if (!due(t)) return std::nullopt;
+  if (!wanted || !due(t)) return std::nullopt;
   const std::vector<WeightedTangent> more =
       remember_ ? memory_.along(t, depth, instrument_.length_mm, arcs_mm_) : std::vector<WeightedTangent>();
   return TimedShape{t, reconstructor_.reconstruct(base, sensor_to_world, more)};

@@ -17,7 +17,7 @@ struct ShapePipelineSettings {
   ShapeMethod method = ShapeMethod::kSmooth;
   ShapeSettings shape;
   ChainOrientationSettings orientation;
-  double every_s = 0.1;
+  double every_s = 0.1;  // 0: a shape at every instant (a live view)
   // The instrument rests straight in its cradle (at instrument.base) for this long at the start.
   // 0: no cradle reference (orientations are used as the AHRS gives them).
   double cradle_s = 3.0;
@@ -44,11 +44,13 @@ class ShapeTracker {
   ShapeTracker(const InstrumentConfig& instrument, const ShapePipelineSettings& settings);
 
   /// One calibrated sample of every sensor (instrument order) taken at the same instant, the
-  /// base's pose then, and the time since the previous instant (0 for the first). Returns a shape
-  /// when one is due. `last`: the stream ends here (a cradle still running takes its reference).
+  /// base's pose then, and the time since the previous instant (positive; for the first, the
+  /// sampling period). Returns a shape when one is due. `last`: the stream ends here (a cradle still running takes its reference).
+  /// `wanted` false: keep the orientations and path memory current but make no shape (a newer
+  /// instant follows at once, as in a live stream's burst); a due shape waits for the next call.
   /// Throws std::invalid_argument when the cradle reference is due but the instrument moves.
   std::optional<TimedShape> push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,
-                                 bool last = false);
+                                 bool last = false, bool wanted = true);
 
   bool referenced() const { return referenced_; }
   const ChainOrientation& orientation() const { return orientation_; }
