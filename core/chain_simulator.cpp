@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/shape_curve.h"
+
 namespace flexnav {
 
 namespace {
@@ -25,9 +27,7 @@ std::vector<SensorErrorState> drawSensorErrors(const InstrumentConfig& instrumen
 
 std::vector<CentrelinePoint> sampleCentreline(const InstrumentMotion& motion, double length_mm,
                                               double t_s, double step_mm) {
-  std::vector<double> arcs;
-  for (double s = 0.0; s < length_mm - 1e-9; s += step_mm) arcs.push_back(s);
-  arcs.push_back(length_mm);
+  const std::vector<double> arcs = sampleArcs(length_mm, step_mm);
   const std::vector<Pose> frames = motion.segmentFrames(t_s, arcs);
   std::vector<CentrelinePoint> points(arcs.size());
   for (size_t i = 0; i < arcs.size(); ++i) points[i] = {arcs[i], frames[i].position_mm};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/follow_the_leader.h"
 #include "core/units.h"
@@ -12,7 +13,10 @@ DeformingInsertionMotion::DeformingInsertionMotion(const CurvatureCurve& path, d
                                                    MotionProfile tip_depth_mm, const PathDeformation& deformation)
     : curvature_(path.curvatureKnots()), start_(path.knotFrames().front()), knot_spacing_mm_(path.knotSpacing_mm()),
       length_mm_(instrument_length_mm), tip_depth_(std::move(tip_depth_mm)), deformation_(deformation),
-      before_(path), after_(pathAt(1.0)) {}
+      before_(path), after_(pathAt(1.0)) {
+  if (!(deformation.to_mm > deformation.from_mm) || !(deformation.end_s > deformation.start_s))
+    throw std::invalid_argument("a path deformation needs a stretch of path and a time span");
+}
 
 double DeformingInsertionMotion::deformation(double t_s) const {
   return minimumJerk((t_s - deformation_.start_s) / (deformation_.end_s - deformation_.start_s));

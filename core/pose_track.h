@@ -15,7 +15,8 @@ class PoseTrack {
   explicit PoseTrack(std::vector<std::pair<double, Pose>> poses);
 
   bool empty() const { return poses_.empty(); }
-  size_t size() const { return poses_.size(); }
+  double firstTime_s() const { return poses_.front().first; }
+  double lastTime_s() const { return poses_.back().first; }
   Pose at(double t_s) const;
 
  private:

@@ -81,7 +81,8 @@ std::vector<double> shapeUncertainty_mm(const std::vector<double>& sensor_arcs_m
   for (double s : at_arcs_mm) {
     double variance = base_sigma_mm * base_sigma_mm;
     for (size_t i = 0; i < sensor_arcs_mm.size(); ++i) {
-      // Sensor i steers from half-way to its proximal neighbour to half-way to its distal one.
+      // Sensor i steers from half-way to its proximal neighbour (sensor 0: from the base) to half-way
+      // to its distal one; conservative near the base, whose tangent is known better.
       const double from = i == 0 ? 0.0 : 0.5 * (sensor_arcs_mm[i - 1] + sensor_arcs_mm[i]);
       const double to = i + 1 == sensor_arcs_mm.size() ? 1e300 : 0.5 * (sensor_arcs_mm[i] + sensor_arcs_mm[i + 1]);
       const double lever = std::max(0.0, std::min(s, to) - from);

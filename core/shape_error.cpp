@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace flexnav {
 
@@ -16,7 +18,10 @@ const TruthCentreline* truthAt(const std::vector<TruthCentreline>& truth, double
 Eigen::Vector3d truthPointAt(const TruthCentreline& truth, double arc_mm) {
   const auto found = std::lower_bound(truth.points.begin(), truth.points.end(), arc_mm - 1e-6,
                                       [](const CentrelinePoint& p, double a) { return p.arc_mm < a; });
-  return found == truth.points.end() ? truth.points.back().position_mm : found->position_mm;
+  if (found == truth.points.end() || std::abs(found->arc_mm - arc_mm) > 1e-6)
+    throw std::invalid_argument("the truth has no point at arc " + std::to_string(arc_mm) +
+                                " mm: its arc step must divide the shape's");
+  return found->position_mm;
 }
 
 }  // namespace

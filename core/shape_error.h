@@ -18,7 +18,8 @@ struct ShapeError {
 };
 
 /// Compares each shape with the truth at the same time (within 1 us); truth points must be
-/// sampled at a step that divides the shape's arcs (the simulator's 1 mm does).
+/// sampled at a step that divides the shape's arcs (the simulator's 1 mm does), else throws
+/// std::invalid_argument.
 ShapeError compareWithTruth(const std::vector<TimedShape>& shapes, const std::vector<TruthCentreline>& truth);
 
 }  // namespace flexnav

@@ -19,7 +19,8 @@ std::vector<CentrelineSample> splineCentreline(const Eigen::Vector3d& base_mm, c
   points.col(0) = base_mm;
   params(0) = 0.0;
   for (int i = 1; i < n; ++i) {
-    if (!(arcs_mm[i - 1] > params(i - 1) * arcs_mm.back())) throw std::invalid_argument("sensor arcs must increase");
+    if (!(arcs_mm[i - 1] > params(i - 1) * arcs_mm.back()))
+      throw std::invalid_argument("the paper's shape needs every sensor past arc 0, in increasing arcs");
     points.col(i) = positions_mm[i - 1];
     params(i) = arcs_mm[i - 1] / arcs_mm.back();
   }

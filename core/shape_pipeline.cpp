@@ -27,6 +27,10 @@ Chain chainInSensorOrder(const InstrumentConfig& instrument, const std::map<int,
   }
   const std::vector<ImuSample>& first = *chain.front();
   if (first.size() < 2) throw std::invalid_argument("the shape needs at least two samples per sensor");
+  for (size_t n = 1; n < first.size(); ++n)
+    if (!(first[n].t_s > first[n - 1].t_s))
+      throw std::invalid_argument("sample times must increase (t = " + std::to_string(first[n].t_s) + " s follows " +
+                                  std::to_string(first[n - 1].t_s) + " s)");
   for (size_t i = 1; i < chain.size(); ++i) {
     bool same = chain[i]->size() == first.size();
     for (size_t n = 0; same && n < first.size(); ++n) same = std::abs((*chain[i])[n].t_s - first[n].t_s) < 1e-6;
@@ -72,16 +76,16 @@ std::vector<TimedShape> paperShapes(const InstrumentConfig& instrument, const Ch
     start_orientation.push_back(cradleSensorToWorld(start_base, instrument.sensors[i]));
   }
   std::vector<TimedShape> shapes;
-  double next_s = times.front().t_s;
+  OutputSchedule schedule(times.front().t_s, settings.every_s);
   for (size_t n = 0; n < times.size(); ++n) {
-    if (times[n].t_s < next_s - 1e-9) continue;
-    next_s += settings.every_s * std::ceil((times[n].t_s - next_s + 1e-9) / settings.every_s);
+    if (!schedule.due(times[n].t_s)) continue;
     TimedShape timed{times[n].t_s, {}};
     for (size_t i = 0; i < chain.size(); ++i)
       timed.shape.sensor_positions_mm.push_back(start_mm[i] + start_orientation[i] * trajectories[i][n].position_mm);
     const Pose b = baseAt(base, instrument, timed.t_s);
     timed.shape.centreline = splineCentreline(b.position_mm, b.orientation * Eigen::Vector3d::UnitY(), arcs,
                                               timed.shape.sensor_positions_mm, instrument.length_mm, settings.shape.step_mm);
+    for (CentrelineSample& p : timed.shape.centreline) p.uncertainty_mm = std::nan("");  // drift: unbounded
     shapes.push_back(std::move(timed));
   }
   return shapes;
@@ -96,6 +100,8 @@ std::vector<TimedShape> reconstructShapes(const InstrumentConfig& instrument,
   validateInstrument(instrument);
   if (!(settings.every_s > 0.0)) throw std::invalid_argument("the shape interval must be positive");
   const Chain chain = chainInSensorOrder(instrument, samples);
+  if (!base.empty() && (base.lastTime_s() < chain.front()->front().t_s || base.firstTime_s() > chain.front()->back().t_s))
+    throw std::invalid_argument("the base poses' times do not overlap the samples' (another clock?)");
   std::vector<TimedShape> shapes = settings.method == ShapeMethod::kPaper
                                        ? paperShapes(instrument, chain, base, settings)
                                        : trackShapes(instrument, chain, base, settings, progress);

@@ -13,8 +13,10 @@ namespace flexnav {
 
 /// `samples` are calibrated (m/s^2, rad/s, uT), per sensor id, with the same sample times for
 /// every sensor of `instrument`. `base` is arc 0's tracked pose; empty: fixed at instrument.base.
-/// Shapes start at the cradle reference (or the first sample without one). Throws
-/// std::invalid_argument for a missing sensor, unequal sample times, or no rest in the cradle.
+/// Shapes start at the cradle reference (or the first sample without one; the paper's method
+/// starts at the first sample and has no uncertainty estimate: NaN). Throws
+/// std::invalid_argument for a missing sensor, unequal or non-increasing sample times, a base
+/// track on another clock, or no rest in the cradle (orientation methods).
 std::vector<TimedShape> reconstructShapes(const InstrumentConfig& instrument,
                                           const std::map<int, std::vector<ImuSample>>& samples,
                                           const PoseTrack& base, const ShapePipelineSettings& settings,

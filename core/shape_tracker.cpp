@@ -1,5 +1,6 @@
 #include "core/shape_tracker.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -33,17 +34,17 @@ void ShapeTracker::takeReference(const Pose& base) {
   referenced_ = true;
 }
 
-// Output times every `every_s` from the reference, each at the first sample at or after it.
-bool ShapeTracker::due(double t_s) {
-  if (settings_.every_s <= 0.0) return true;
-  if (t_s < next_output_s_ - 1e-9) return false;
-  while (next_output_s_ <= t_s + 1e-9) next_output_s_ += settings_.every_s;
+bool OutputSchedule::due(double t_s) {
+  if (every_s_ <= 0.0) return true;
+  if (t_s < next_s_ - 1e-9) return false;
+  next_s_ += every_s_ * std::ceil((t_s - next_s_ + 1e-9) / every_s_);
   return true;
 }
 
 std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,
                                              bool last, bool wanted) {
   if (samples.size() != arcs_mm_.size()) throw std::invalid_argument("one sample per sensor is needed");
+  if (!(period_s > 0.0)) throw std::invalid_argument("the time between samples must be positive");
   std::vector<const ImuSample*> row;
   for (const ImuSample& s : samples) row.push_back(&s);
   orientation_.update(row, period_s);
@@ -52,7 +53,7 @@ std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& sampl
   started_ = true;
   if (!referenced_ && (settings_.cradle_s <= 0.0 || last || t - start_s_ >= settings_.cradle_s - 1e-9)) {
     takeReference(base);
-    next_output_s_ = t;
+    schedule_ = OutputSchedule(t, settings_.every_s);
   }
   if (!referenced_) return std::nullopt;
 
@@ -60,7 +61,7 @@ std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& sampl
   for (size_t i = 0; i < corrections_.size(); ++i) sensor_to_world[i] = corrections_[i].apply(orientation_.orientation(i));
   const double depth = insertionDepth_mm(start_base_, base);
   if (remember_) memory_.observe(t, depth, arcs_mm_, reconstructor_.tangents(sensor_to_world));
-  if (!wanted || !due(t)) return std::nullopt;
+  if (!wanted || !schedule_.due(t)) return std::nullopt;
   const std::vector<WeightedTangent> more =
       remember_ ? memory_.along(t, depth, instrument_.length_mm, arcs_mm_) : std::vector<WeightedTangent>();
   return TimedShape{t, reconstructor_.reconstruct(base, sensor_to_world, more)};

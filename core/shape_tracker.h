@@ -32,6 +32,17 @@ struct TimedShape {
   InstrumentShape shape;
 };
 
+/// Output times every `every_s` from `start`, each taken at the first sample at or after it;
+/// every sample when `every_s` is 0.
+class OutputSchedule {
+ public:
+  OutputSchedule(double start_s, double every_s) : next_s_(start_s), every_s_(every_s) {}
+  bool due(double t_s);
+
+ private:
+  double next_s_, every_s_;
+};
+
 /// In the cradle the shaft is straight along the base's x axis: each sensor's true orientation.
 Eigen::Quaterniond cradleSensorToWorld(const Pose& base, const SensorMount& sensor);
 
@@ -57,7 +68,6 @@ class ShapeTracker {
 
  private:
   void takeReference(const Pose& base);
-  bool due(double t_s);
 
   InstrumentConfig instrument_;
   ShapePipelineSettings settings_;
@@ -68,7 +78,8 @@ class ShapeTracker {
   PathMemory memory_;
   bool remember_;
   bool started_ = false, referenced_ = false;
-  double start_s_ = 0.0, next_output_s_ = 0.0;
+  double start_s_ = 0.0;
+  OutputSchedule schedule_{0.0, 0.0};
   Pose start_base_;
 };
 

@@ -14,6 +14,8 @@ TangentSmoother::TangentSmoother(std::vector<double> sensor_arcs_mm, double leng
     throw std::invalid_argument("the smooth shape needs a positive knot spacing and length");
   for (double arc : sensor_arcs_mm_)
     if (arc < 0.0 || arc > length_mm) throw std::invalid_argument("a sensor lies outside the instrument");
+  if (!(sensor_arcs_mm_.back() > 0.0))
+    throw std::invalid_argument("the smooth shape needs a sensor past arc 0 (the base fixes arc 0 already)");
   const int intervals = std::max(2, static_cast<int>(std::ceil(length_mm / settings.knot_spacing_mm - 1e-9)));
   for (int k = 0; k <= intervals; ++k) knot_arcs_mm_.push_back(k * length_mm / intervals);
   factorise({}, sensors_only_);

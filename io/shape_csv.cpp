@@ -15,9 +15,15 @@ std::vector<TruthCentreline> readCentrelinesCsv(const std::string& path) {
     const std::vector<size_t> c = table.columns({"t", "arc_mm", "x_mm", "y_mm", "z_mm"});
     std::vector<TruthCentreline> lines;
     for (size_t r = 0; r < table.rows(); ++r) {
-      const double t = table.value(r, c[0]);
-      if (lines.empty() || std::abs(lines.back().t_s - t) > 1e-9) lines.push_back({t, {}});
-      lines.back().points.push_back({table.value(r, c[1]), {table.value(r, c[2]), table.value(r, c[3]), table.value(r, c[4])}});
+      const std::string row = "row " + std::to_string(r + 1) + ": ";
+      const double t = table.value(r, c[0]), arc = table.value(r, c[1]);
+      const Eigen::Vector3d p(table.value(r, c[2]), table.value(r, c[3]), table.value(r, c[4]));
+      if (!std::isfinite(t) || !std::isfinite(arc) || !p.allFinite()) throw std::invalid_argument(row + "a value is not finite");
+      if (!lines.empty() && t < lines.back().t_s - 1e-9) throw std::invalid_argument(row + "times must not decrease");
+      if (lines.empty() || t > lines.back().t_s + 1e-9) lines.push_back({t, {}});
+      if (!lines.back().points.empty() && !(arc > lines.back().points.back().arc_mm))
+        throw std::invalid_argument(row + "arcs must increase within one time");
+      lines.back().points.push_back({arc, p});
     }
     if (lines.empty()) throw std::invalid_argument("no centreline rows");
     return lines;

@@ -7,11 +7,11 @@
 #include <random>
 #include <string>
 
-#include "core/chain_calibration.h"
 #include "core/chain_simulator.h"
 #include "core/pose_track.h"
 #include "core/scenarios.h"
 #include "core/sensor_calibration.h"
+#include "core/simulated_calibration.h"
 #include "core/units.h"
 #include "io/instrument_json.h"
 #include "io/path_json.h"
@@ -37,13 +37,6 @@ inline InstrumentConfig shapeInstrument(int sensors) {
   for (int i = 0; i < sensors; ++i) chain.sensors[i].sensor_to_segment = demo.sensors[i].sensor_to_segment;
   chain.base = demo.base;
   return chain;
-}
-
-inline std::map<int, SensorCalibration> calibrateFromTumble(const InstrumentConfig& instrument,
-                                                            const SimulationSettings& settings) {
-  // The same seed draws the same sensor errors: the chain calibrated before the procedure.
-  const SimulationResult tumble = simulateChain(*makeCalibrationScenario(instrument, 60.0, settings.seed), instrument, settings);
-  return calibrateChain(bySensor(tumble.imu), kStandardGravity_mps2, 25);
 }
 
 inline PoseTrack noisyTrack(const std::vector<std::pair<double, Pose>>& truth, double sigma_mm, double sigma_deg,
@@ -75,7 +68,7 @@ inline ShapeScenario makeShapeScenario(int sensors, double seconds, std::uint64_
   s.instrument.base = motion->segmentFrames(0.0, {0.0}).front();
   s.truth = simulateChain(*motion, s.instrument, settings);
   std::map<int, std::vector<ImuSample>> raw = bySensor(s.truth.imu);
-  s.calibrated = sensor_errors ? applyCalibration(calibrateFromTumble(s.instrument, settings), std::move(raw)) : std::move(raw);
+  s.calibrated = sensor_errors ? applyCalibration(calibrateFromSimulatedTumble(s.instrument, settings), std::move(raw)) : std::move(raw);
   s.tracked_base = noisyTrack(s.truth.base_poses, 0.2, 0.05, seed + 1);
   return s;
 }

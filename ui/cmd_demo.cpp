@@ -6,7 +6,7 @@
 #include <iostream>
 #include <memory>
 
-#include "core/chain_calibration.h"
+#include "core/simulated_calibration.h"
 #include "core/loop_detection.h"
 #include "core/shape_error.h"
 #include "core/units.h"
@@ -33,7 +33,8 @@ struct DemoOptions {
 };
 
 // The reconstructed shape as the tube with its sensors, the truth as a thin line beside it.
-SceneFrame shapeFrame(const TimedShape& shape, const TruthCentreline& truth, const ShapeError& error) {
+SceneFrame shapeFrame(const TimedShape& shape, const TruthCentreline& truth) {
+  const ShapeError error = compareWithTruth({shape}, {truth});
   SceneFrame frame;
   for (const auto& p : shape.shape.centreline) frame.centreline_mm.push_back(p.position_mm);
   frame.sensors_mm = shape.shape.sensor_positions_mm;
@@ -44,26 +45,13 @@ SceneFrame shapeFrame(const TimedShape& shape, const TruthCentreline& truth, con
   return frame;
 }
 
-// The chain calibrated the way a user does before the procedure: turned through orientations
-// in a calibration recording of the same sensors (same seed, same drawn errors).
-std::map<int, SensorCalibration> calibrateBeforehand(const SimulationOptions& options) {
-  SimulationOptions tumble = options;
-  tumble.scenario = "calibration";
-  tumble.seconds = 60.0;
-  const PreparedSimulation sim = prepareSimulation(tumble);
-  return calibrateChain(bySensor(simulateChain(*sim.motion, sim.instrument, sim.settings).imu),
-                        kStandardGravity_mps2, 25);
-}
-
 std::vector<TimedShape> reconstruct(const PreparedSimulation& sim, const SimulationResult& result,
                                     const SimulationOptions& options) {
-  InstrumentConfig instrument = sim.instrument;
-  instrument.base = result.base_poses.front().second;  // the cradle at the start
   ShapePipelineSettings settings;
   settings.every_s = sim.settings.centreline_every_s;
   auto samples = bySensor(result.imu);
-  if (options.noise != "none") samples = applyCalibration(calibrateBeforehand(options), std::move(samples));
-  return reconstructShapes(instrument, samples, PoseTrack(result.base_poses), settings, terminalProgress("shape"));
+  if (options.noise != "none") samples = applyCalibration(calibrateFromSimulatedTumble(sim.instrument, sim.settings), std::move(samples));
+  return reconstructShapes(sim.instrument, samples, PoseTrack(result.base_poses), settings, terminalProgress("shape"));
 }
 
 const TimedShape* shapeAt(const std::vector<TimedShape>& shapes, double t_s) {
@@ -106,7 +94,7 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
     const TimedShape* shape = shapeAt(shapes, truth.t_s);
     if (!shape) continue;  // still in the cradle: no shape yet
     const std::string png = (out / formatted("frame_%03d.png", index++)).string();
-    const long lit = renderer.render(shapeFrame(*shape, truth, error), png);
+    const long lit = renderer.render(shapeFrame(*shape, truth), png);
     if (lit < 1000) throw std::runtime_error(png + ": the rendered picture is blank");
     std::cout << "picture: " << png << "\n";
   }

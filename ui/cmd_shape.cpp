@@ -53,7 +53,6 @@ void runShape(const ShapeOptions& o) {
   const std::vector<TruthCentreline> truth = o.truth.empty() ? std::vector<TruthCentreline>() : readCentrelinesCsv(o.truth);
 
   const std::vector<TimedShape> shapes = reconstructShapes(instrument, samples, base, settings, terminalProgress("shape"));
-  if (shapes.empty()) throw std::invalid_argument(o.imu + ": no shape could be made (too few samples after the cradle)");
   const nlohmann::json loops = loopsJson(shapes);
   writeShapeCsv(o.out, shapes);
   if (!o.sensors_out.empty()) writeSensorPositionsCsv(o.sensors_out, shapes, instrument);
@@ -64,6 +63,7 @@ void runShape(const ShapeOptions& o) {
                          shapes.back().t_s, loops.size());
   if (!truth.empty()) {
     const ShapeError e = compareWithTruth(shapes, truth);
+    if (e.frames == 0) throw std::invalid_argument(o.truth + ": no shape time matches a time of the truth");
     std::cout << formatted("against the truth at %d times: rms %.2f mm (max %.1f), tip rms %.2f mm (max %.1f)\n",
                            e.frames, e.rms_mm, e.max_mm, e.tip_rms_mm, e.tip_max_mm);
   }
@@ -89,7 +89,7 @@ void addShapeCommand(CLI::App& app) {
                 "trajectories, eqs. 2-9, joined by a spline)")
       ->check(CLI::IsMember({"smooth", "arcs", "links", "paper"}))->capture_default_str();
   c->add_option("--every-ms", o->every_ms, "one shape every this many ms")->check(CLI::PositiveNumber)->capture_default_str();
-  c->add_option("--step-mm", o->step_mm, "centreline point spacing along the arc")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--step-mm", o->step_mm, "centreline point spacing along the arc")->check(CLI::Range(0.1, 1000.0))->capture_default_str();
   c->add_option("--calibration", o->calibration, "chain calibration JSON (flexnav calibrate --chain) applied first")
       ->check(CLI::ExistingFile);
   c->add_option("--cradle-s", o->cradle_s, "the instrument rests straight in its cradle (at the base pose) for "

@@ -31,6 +31,20 @@ head -1 "$work/ins/imu.csv" > "$work/empty.csv"
 grep -v '^[0-9.]*,3,' "$work/ins/imu.csv" > "$work/no_sensor_3.csv"
 sed '5s/^\([0-9.]*\),\([0-9]*\),[^,]*,/\1,\2,nan,/' "$work/ins/imu.csv" > "$work/nan.csv"
 printf 't,x,y,z,qw,qx,qy,qz\n0,0,0,0,2,0,0,0\n' > "$work/bad_base.csv"
+printf 't,x,y,z,qw,qx,qy,qz\n1700000000,0,0,0,1,0,0,0\n1700000001,0,0,0,1,0,0,0\n' > "$work/other_clock.csv"
+printf 't,arc_mm,x_mm,y_mm,z_mm\n999,0,0,0,0\n999,1,1,0,0\n' > "$work/other_truth.csv"
+printf 't,arc_mm,x_mm,y_mm,z_mm\n5,0,0,0,0\n5,0,1,0,0\n' > "$work/bad_truth.csv"
+# the rows of time 0.01 s and 0.02 s swapped
+$py - "$work/ins/imu.csv" "$work/backwards.csv" <<'PY'
+import sys
+rows = open(sys.argv[1]).read().splitlines()
+head, body = rows[0], rows[1:]
+first = [r for r in body if r.startswith("0.010000,")]
+second = [r for r in body if r.startswith("0.020000,")]
+out = [head] + [r for r in body if r.startswith("0.000000,")] + second + first + \
+      [r for r in body if not r.startswith(("0.000000,", "0.010000,", "0.020000,"))]
+open(sys.argv[2], "w").write("\n".join(out) + "\n")
+PY
 args=(--instrument "$work/ins/instrument.json" --out "$work/never.csv")
 expect_error "no samples" "sensor 0 has no samples" shape "${args[@]}" --imu "$work/empty.csv"
 expect_error "a sensor missing" "sensor 3 has no samples" shape "${args[@]}" --imu "$work/no_sensor_3.csv"
@@ -39,5 +53,10 @@ expect_error "unknown method" "method" shape "${args[@]}" --imu "$work/ins/imu.c
 expect_error "bad base quaternion" "not of unit length" shape "${args[@]}" --imu "$work/ins/imu.csv" --base "$work/bad_base.csv"
 expect_error "missing imu file" "imu" shape "${args[@]}" --imu "$work/none.csv"
 expect_error "no still cradle" "did not rest in its cradle" shape "${args[@]}" --imu "$work/ins/imu.csv" --cradle-s 29
+expect_error "base on another clock" "do not overlap" shape "${args[@]}" --imu "$work/ins/imu.csv" --base "$work/other_clock.csv"
+expect_error "sample times going back" "sample times must increase" shape "${args[@]}" --imu "$work/backwards.csv"
+expect_error "truth of another run" "no shape time matches" shape "${args[@]}" --imu "$work/ins/imu.csv" --calibration "$work/chain.json" --truth "$work/other_truth.csv"
+expect_error "truth with unsorted arcs" "arcs must increase" shape "${args[@]}" --imu "$work/ins/imu.csv" --truth "$work/bad_truth.csv"
+expect_error "a step too small" "step-mm" shape "${args[@]}" --imu "$work/ins/imu.csv" --step-mm 0.001
 check "bad inputs wrote nothing" test ! -e "$work/never.csv"
 finish shape
