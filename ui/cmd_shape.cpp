@@ -54,6 +54,9 @@ void runShape(const ShapeOptions& o) {
 
   const std::vector<TimedShape> shapes = reconstructShapes(instrument, samples, base, settings, terminalProgress("shape"));
   const nlohmann::json loops = loopsJson(shapes);
+  const ShapeError error = truth.empty() ? ShapeError() : compareWithTruth(shapes, truth);
+  if (!truth.empty() && error.frames == 0)
+    throw std::invalid_argument(o.truth + ": no shape time matches a time of the truth");
   writeShapeCsv(o.out, shapes);
   if (!o.sensors_out.empty()) writeSensorPositionsCsv(o.sensors_out, shapes, instrument);
   if (!o.loops_out.empty()) writeFileAtomically(o.loops_out, loops.dump(2) + "\n");
@@ -61,12 +64,9 @@ void runShape(const ShapeOptions& o) {
   std::cout << formatted("%zu shapes (%s, every %g ms, %g mm steps) from t = %.2f to %.2f s; %zu loop events\n",
                          shapes.size(), o.method.c_str(), o.every_ms, o.step_mm, shapes.front().t_s,
                          shapes.back().t_s, loops.size());
-  if (!truth.empty()) {
-    const ShapeError e = compareWithTruth(shapes, truth);
-    if (e.frames == 0) throw std::invalid_argument(o.truth + ": no shape time matches a time of the truth");
+  if (!truth.empty())
     std::cout << formatted("against the truth at %d times: rms %.2f mm (max %.1f), tip rms %.2f mm (max %.1f)\n",
-                           e.frames, e.rms_mm, e.max_mm, e.tip_rms_mm, e.tip_max_mm);
-  }
+                           error.frames, error.rms_mm, error.max_mm, error.tip_rms_mm, error.tip_max_mm);
   std::cout << "wrote " << o.out << "\n";
 }
 
