@@ -26,6 +26,7 @@ add_library(flexnav_io STATIC
   raw_scale_json.cpp
   recording.cpp
   recording_shapes.cpp
+  replay_source.cpp
   stream_processor.cpp
   stream_recorder.cpp
   text_format.cpp

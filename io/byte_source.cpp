@@ -13,6 +13,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "io/replay_source.h"
+
 namespace flexnav {
 
 namespace {
@@ -105,11 +107,21 @@ int parseBaud(const std::string& text) {
 
 std::unique_ptr<ByteSource> ByteSource::open(const std::string& address) {
   try {
+    if (address.rfind(kReplayScheme, 0) == 0) {
+      const ReplayAddress replay = parseReplayAddress(address.substr(std::strlen(kReplayScheme)));
+      try {
+        return std::make_unique<ReplaySource>(replay);
+      } catch (const std::runtime_error& e) {
+        // The reader says "PATH: reason"; the address already names the path.
+        const std::string what = e.what(), prefix = replay.path + ": ";
+        throw std::runtime_error(what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+      }
+    }
     const std::size_t scheme_end = address.find("://");
     if (scheme_end != std::string::npos) {
       const std::string scheme = address.substr(0, scheme_end);
       if (scheme != "tcp")
-        throw std::invalid_argument("unknown scheme '" + scheme + "' (use a device path or tcp://HOST:PORT)");
+        throw std::invalid_argument("unknown scheme '" + scheme + "' (use a device path, tcp://HOST:PORT or replay:FILE)");
       const std::string rest = address.substr(scheme_end + 3);
       const std::size_t colon = rest.rfind(':');
       if (colon == std::string::npos || colon == 0 || colon + 1 == rest.size())

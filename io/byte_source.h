@@ -1,6 +1,7 @@
 #pragma once
 // Bytes from a device: a file, a serial port or pseudo-terminal (`/dev/ttyUSB0?baud=921600`,
-// termios raw 8N1), or a TCP server (`tcp://HOST:PORT`). Each read waits at most a timeout, so a
+// termios raw 8N1), a TCP server (`tcp://HOST:PORT`), or a recording played back
+// (`replay:FILE[?speed=S]`, io/replay_source.h). Each read waits at most a timeout, so a
 // reader can stop on time even when the device goes quiet.
 #include <cstddef>
 #include <cstdint>
@@ -21,7 +22,7 @@ class ByteSource {
   virtual ByteRead read(std::uint8_t* out, std::size_t capacity, double timeout_s) = 0;
 
   /// Opens by address; throws std::runtime_error "ADDRESS: reason" (no such device, unknown
-  /// scheme, unsupported baud rate, nobody listening).
+  /// scheme, unsupported baud rate, nobody listening, not a recording, bad replay speed).
   static std::unique_ptr<ByteSource> open(const std::string& address);
 };
 

@@ -247,7 +247,8 @@ bool RecordingReader::readRecord(RecordType& type, std::vector<std::uint8_t>& pa
   return true;
 }
 
-bool RecordingReader::nextFrame(DecodedFrame& frame, std::uint64_t* received_unix_us) {
+bool RecordingReader::nextFrame(DecodedFrame& frame, std::uint64_t* received_unix_us,
+                                std::vector<std::uint8_t>* wire_bytes) {
   RecordType type;
   std::vector<std::uint8_t> payload;
   while (readRecord(type, payload)) {
@@ -273,6 +274,7 @@ bool RecordingReader::nextFrame(DecodedFrame& frame, std::uint64_t* received_uni
     if (decoded.size() != 1) break;
     frame = std::move(decoded.front());
     if (received_unix_us) *received_unix_us = get64(payload.data());
+    if (wire_bytes) wire_bytes->assign(payload.begin() + 8, payload.end());
     tail_offset_ += record_bytes_;
     return true;
   }

@@ -70,8 +70,10 @@ class RecordingReader {
   explicit RecordingReader(const std::string& path);
 
   const RecordingHeader& header() const { return header_; }
-  /// The next stored frame, decoded again; false after the last complete record.
-  bool nextFrame(DecodedFrame& frame, std::uint64_t* received_unix_us = nullptr);
+  /// The next stored frame, decoded again; false after the last complete record. `wire_bytes`,
+  /// when given, receives the frame's wire bytes exactly as stored.
+  bool nextFrame(DecodedFrame& frame, std::uint64_t* received_unix_us = nullptr,
+                 std::vector<std::uint8_t>* wire_bytes = nullptr);
 
   /// The live decoder's counts at the last stats record read so far: CRC errors, resyncs,
   /// skipped bytes (what the stored frames alone cannot tell).

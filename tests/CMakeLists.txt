@@ -34,6 +34,7 @@ add_executable(flexnav_io_tests
   io/test_path_and_mesh.cpp
   io/test_shape_simulated.cpp
   io/test_recording.cpp
+  io/test_replay_source.cpp
   io/test_simulation_files.cpp
   io/test_text_line_decoder.cpp
   io/test_stream_processor.cpp)

@@ -1,4 +1,4 @@
-// flexnav record: a device's frame stream (pty, serial port or TCP) into a crash-safe recording.
+// flexnav record: a device's frame stream (pty, serial port, TCP or a recording replayed) into a crash-safe recording.
 #include <atomic>
 #include <csignal>
 #include <iostream>
@@ -47,7 +47,9 @@ void addRecordCommand(CLI::App& app) {
       "encode). Stops at the device's end (EOF, hang-up), after --seconds, or on SIGINT/SIGTERM;\n"
       "then prints the decoder's counts and the format as JSON. The recording is created at the\n"
       "first intact frame, replacing any file of that name; a run with none writes nothing.");
-  c->add_option("--device", options->device, "a pty or serial port PATH[?baud=N] (raw 8N1, default 115200), or tcp://HOST:PORT")->required();
+  c->add_option("--device", options->device, "a pty or serial port PATH[?baud=N] (raw 8N1, default 115200), tcp://HOST:PORT, or replay:FILE[?speed=S]: "
+                "a recording played back as a device (S = 1 as recorded, the default; 2 twice as fast; 0 as fast as "
+                "possible), its first segment, then its end")->required();
   c->add_option("--out", options->out_path, "recording to write")->required();
   c->add_option("--format", *format, "what the device sends (docs/protocol.md): binary frames, text lines, or auto: the "
                 "first intact frame or line settles it, at every opening of the device")

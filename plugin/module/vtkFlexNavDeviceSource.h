@@ -28,7 +28,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The device address: a serial port or pty PATH[?baud=N], or tcp://HOST:PORT.
+  /// The device address: a serial port or pty PATH[?baud=N], tcp://HOST:PORT, or a recording
+  /// played back, replay:FILE[?speed=S].
   vtkSetStdStringFromCharMacro(Device);
   vtkGetCharFromStdStringMacro(Device);
   ///@}

@@ -33,13 +33,13 @@
     </SourceProxy>
     <SourceProxy name="FlexNavDeviceSource" class="vtkFlexNavDeviceSource" label="FlexNav Device Source">
       <Documentation short_help="The instrument's live shape from a device streaming FlexNav frames.">
-        Reads a device (serial port or pty PATH[?baud=N], or tcp://HOST:PORT) on its own thread,
+        Reads a device (serial port or pty PATH[?baud=N], tcp://HOST:PORT, or replay:FILE[?speed=S]) on its own thread,
         turns every frame into the instrument's shape and shows the newest: the centreline as a
         polyline and the sensors as vertices (point array ArcLength in mm), with the stream's
         counts (Frames, CrcErrors, DroppedFrames, StatesDropped, Reconnects) as field data.
       </Documentation>
       <StringVectorProperty name="Device" command="SetDevice" number_of_elements="1" default_values="/dev/ttyACM0?baud=921600">
-        <Documentation>Device address: PATH[?baud=N] or tcp://HOST:PORT.</Documentation>
+        <Documentation>Device address: PATH[?baud=N], tcp://HOST:PORT or replay:FILE[?speed=S].</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="InstrumentFile" command="SetInstrumentFile" number_of_elements="1">
         <FileListDomain name="files"/>

@@ -3,7 +3,7 @@
 # (simulate --stream pty), record, info, replay --export-csv; injected CRC failures and lost
 # frames counted exactly; the text line mode (--text) the same way, recorded as the same frames;
 # a recorder killed with -9 leaves a recording that still opens; a reconnect across a device
-# restart; bad inputs (one stderr line, non-zero exit, nothing written).
+# restart; a recording replayed as a device (replay:) and copied; bad inputs (one stderr line, non-zero exit, nothing written).
 set -uo pipefail
 flexnav="$1"
 source_dir="$2"
@@ -145,6 +145,28 @@ check "reconnect: frames of both runs, none lost" json_ok "$work/re.json" \
   "j['frames'] == $(sent first frames_sent) + $(sent second frames_sent) and j['dropped_frames'] == 0 and j['out_of_order'] == 0 and j['segments'] == 2"
 check "reconnect: the link is gone" test ! -e "$work/ttyFLEX"
 
+# A recording replayed as a device (replay:FILE[?speed=S]): copied through the whole live path,
+# the same frames; as fast as possible (speed=0) and as recorded (the default, speed 1).
+sample="$source_dir/resources/recordings/virtual_colonoscope_1.5s.fnrec"
+"$flexnav" record --device "replay:$sample?speed=0" --out "$work/copy.fnrec" \
+  --instrument "$source_dir/resources/instruments/demo_colonoscope.json" > "$work/copy.record.json" 2> "$work/copy.record.err"
+check "replay copy: record exits 0" test $? -eq 0
+check "replay copy: 150 frames, none lost, the device ended" json_ok "$work/copy.record.json" \
+  "j['frames'] == 150 and j['crc_errors'] == 0 and j['dropped_frames'] == 0 and j['device_ended'] and j['format'] == 'binary'"
+"$flexnav" info "$work/copy.fnrec" > "$work/copy.json"
+check "replay copy: info exits 0" test $? -eq 0
+"$flexnav" info "$sample" > "$work/sample.json"
+check "replay copy: info frames 150, the sample's sensors, rate and duration" json_ok "$work/copy.json" "
+j['frames'] == 150 and j['dropped_frames'] == 0 and not j['truncated_tail'] and
+all(j[k] == json.load(open('$work/sample.json'))[k] for k in ('frames', 'sensors', 'rate_hz', 'duration_s'))"
+"$flexnav" replay "$sample" --export-csv "$work/sample.csv" > /dev/null
+"$flexnav" replay "$work/copy.fnrec" --export-csv "$work/copy.csv" > /dev/null
+check "replay copy: the same samples, row for row (the sample's instrument given again)" cmp -s <(grep -v '^#' "$work/sample.csv") <(grep -v '^#' "$work/copy.csv")
+check "replay copy: speed 0 well under the recording's 1.5 s" json_ok "$work/copy.record.json" "j['elapsed_s'] < 0.75"
+"$flexnav" record --device "replay:$sample" --out "$work/copy1.fnrec" > "$work/copy1.record.json" 2> /dev/null
+check "replay copy: speed 1 takes about the recording's 1.49 s" json_ok "$work/copy1.record.json" \
+  "j['frames'] == 150 and j['elapsed_s'] >= 0.9 * 1.49"
+
 # Bad inputs: one line, non-zero, nothing written.
 printf 'not a recording, just text\n' > "$work/text.rec"
 head -c 20 "$work/clean.rec" > "$work/short_header.rec"
@@ -166,6 +188,9 @@ expect_error "rates above 1" "must not exceed 1" simulate --stream pty --corrupt
 start_device mismatch --text --sensors 4 --rate 100 --seconds 0.5
 expect_error "binary reader on a text device" "no intact frame" record --device "$device" --format binary --out "$work/bad9.rec"
 wait "$device_pid"
+expect_error "replay of a missing recording" "cannot open file" record --device "replay:$work/none.fnrec" --out "$work/bad11.rec"
+expect_error "replay of a file that is not a recording" "not a FlexNav recording" record --device "replay:$work/text.rec?speed=0" --out "$work/bad12.rec"
+expect_error "replay at a bad speed" "bad speed" record --device "replay:$sample?speed=-2" --out "$work/bad13.rec"
 expect_error "unknown wire format" "format" record --device /dev/null --format ascii --out "$work/bad10.rec"
 check "bad runs wrote nothing" test -z "$(find "$work" -name 'bad*' ! -name 'bad_instrument.json')"
 check "no temporary files left" test -z "$(find "$work" -name '*.tmp.*')"
