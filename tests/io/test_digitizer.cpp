@@ -2,8 +2,6 @@
 // standing in for the serial port.
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <pty.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -13,6 +11,7 @@
 #include <thread>
 
 #include "io/digitizer.h"
+#include "tests/loopback_server.h"
 
 using namespace flexnav;
 
@@ -37,25 +36,17 @@ TEST(Digitizer, FromAFile) {
 }
 
 TEST(Digitizer, OverTcpOnLoopback) {
-  const int server = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(::bind(server, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
-  socklen_t length = sizeof address;
-  ::getsockname(server, reinterpret_cast<sockaddr*>(&address), &length);
-  ::listen(server, 1);
-  std::thread device([server] {
-    const int client = ::accept(server, nullptr, nullptr);
+  const flexnav::testing::LoopbackServer server;
+  std::thread device([&server] {
+    const int client = server.acceptClient();
     for (const char c : kStylus) {  // byte by byte: lines arrive in pieces
       ::send(client, &c, 1, 0);
     }
     ::close(client);
   });
-  const auto source = LineSource::open("tcp://127.0.0.1:" + std::to_string(ntohs(address.sin_port)));
+  const auto source = LineSource::open(server.address());
   expectStylusPoints(readDigitizer(*source, 0, 2.0));
   device.join();
-  ::close(server);
   EXPECT_THROW(LineSource::open("tcp://127.0.0.1:1"), std::runtime_error);  // nobody listens there
 }
 

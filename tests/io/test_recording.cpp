@@ -2,8 +2,6 @@
 // and the recorder end to end over TCP on loopback and over a pseudo-terminal.
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -17,6 +15,7 @@
 #include "io/recording.h"
 #include "io/stream_recorder.h"
 #include "tests/error_text.h"
+#include "tests/loopback_server.h"
 
 using namespace flexnav;
 using flexnav::testing::errorOf;
@@ -193,16 +192,9 @@ TEST(Recording, BadHeadersFailWithOneClearError) {
 }
 
 TEST(StreamRecorder, OverTcpOnLoopback) {
-  const int server = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(::bind(server, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
-  socklen_t length = sizeof address;
-  ::getsockname(server, reinterpret_cast<sockaddr*>(&address), &length);
-  ::listen(server, 1);
-  std::thread device([server] {
-    const int client = ::accept(server, nullptr, nullptr);
+  const flexnav::testing::LoopbackServer server;
+  std::thread device([&server] {
+    const int client = server.acceptClient();
     std::vector<std::int16_t> samples(2 * 9, 7);
     std::uint8_t frame[FLEXNAV_MAX_FRAME_BYTES];
     for (std::uint16_t i = 0; i < 50; ++i) {
@@ -215,13 +207,12 @@ TEST(StreamRecorder, OverTcpOnLoopback) {
     ::close(client);
   });
   StreamRecordingOptions options;
-  options.device = "tcp://127.0.0.1:" + std::to_string(ntohs(address.sin_port));
+  options.device = server.address();
   options.out_path = tempPath("tcp.rec");
   options.seconds = 10.0;
   std::atomic<bool> stop{false};
   const StreamRecordingSummary summary = recordStream(options, stop);
   device.join();
-  ::close(server);
   EXPECT_TRUE(summary.device_ended);
   EXPECT_EQ(summary.stats.frames, 48u);
   EXPECT_EQ(summary.stats.crc_errors, 1u);
@@ -235,18 +226,11 @@ TEST(StreamRecorder, OverTcpOnLoopback) {
 }
 
 TEST(StreamRecorder, TextLinesOverTcpAreStoredAsTheirFrames) {
-  const int server = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(::bind(server, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
-  socklen_t length = sizeof address;
-  ::getsockname(server, reinterpret_cast<sockaddr*>(&address), &length);
-  ::listen(server, 1);
+  const flexnav::testing::LoopbackServer server;
   std::vector<std::int16_t> samples(2 * 9);
   for (size_t i = 0; i < samples.size(); ++i) samples[i] = static_cast<std::int16_t>(i % 2 ? -32768 + 11 * i : 32767 - 13 * i);
-  std::thread device([server, &samples] {
-    const int client = ::accept(server, nullptr, nullptr);
+  std::thread device([&server, &samples] {
+    const int client = server.acceptClient();
     ::send(client, "boot\r\n", 6, 0);
     char line[FLEXNAV_TEXT_LINE_BYTES(2) + 1];
     for (std::uint16_t i = 0; i < 50; ++i) {
@@ -258,13 +242,12 @@ TEST(StreamRecorder, TextLinesOverTcpAreStoredAsTheirFrames) {
     ::close(client);
   });
   StreamRecordingOptions options;
-  options.device = "tcp://127.0.0.1:" + std::to_string(ntohs(address.sin_port));
+  options.device = server.address();
   options.out_path = tempPath("tcp_text.rec");
   options.seconds = 10.0;  // and --format auto
   std::atomic<bool> stop{false};
   const StreamRecordingSummary summary = recordStream(options, stop);
   device.join();
-  ::close(server);
   EXPECT_EQ(summary.format, WireFormat::kText);
   EXPECT_EQ(summary.stats.frames, 48u);
   EXPECT_EQ(summary.stats.crc_errors, 1u);
