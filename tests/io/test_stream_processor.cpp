@@ -42,6 +42,14 @@ ChainShapeSetup liveSetup(double every_s = 0.0) {
   return setup;
 }
 
+// The processor on `device` with the live setup above.
+StreamProcessorSettings liveSettings(const std::string& device) {
+  StreamProcessorSettings settings;
+  settings.device = device;
+  settings.setup = liveSetup();
+  return settings;
+}
+
 DecodedFrame generatedFrame(RawChainGenerator& generator, std::uint64_t index, double rate_hz) {
   DecodedFrame frame;
   frame.sequence = static_cast<std::uint16_t>(index);
@@ -189,9 +197,7 @@ TEST(RecordingShapes, BadInputsSayWhatIsWrong) {
 }
 
 TEST(StreamProcessor, ABadDeviceAddressFailsAtOnce) {
-  StreamProcessorSettings settings;
-  settings.device = tempPath("no-such-tty");
-  settings.setup = liveSetup();
+  StreamProcessorSettings settings = liveSettings(tempPath("no-such-tty"));
   const std::string error = errorOf<std::runtime_error>([&] { StreamProcessor processor(settings); });
   EXPECT_NE(error.find("no-such-tty: No such file"), std::string::npos) << error;
 }
@@ -204,9 +210,7 @@ TEST(StreamProcessor, EveryFrameOfTheVirtualDeviceBecomesAShape) {
     sent = runVirtualDevice(virtualDevice(link, 1.0), line);
   });
   ASSERT_TRUE(waitForPath(link, 5.0));
-  StreamProcessorSettings settings;
-  settings.device = link;
-  settings.setup = liveSetup();
+  StreamProcessorSettings settings = liveSettings(link);
   settings.reconnect = false;
   StreamProcessor processor(settings);
   std::uint64_t taken = 0;
@@ -237,9 +241,7 @@ TEST(StreamProcessor, FramesThatDoNotFitTheInstrumentStopTheThreadWithAClearErro
     runVirtualDevice(virtualDevice(link, 0.5, 8), line);
   });
   ASSERT_TRUE(waitForPath(link, 5.0));
-  StreamProcessorSettings settings;
-  settings.device = link;
-  settings.setup = liveSetup();
+  StreamProcessorSettings settings = liveSettings(link);
   settings.reconnect = false;
   StreamProcessor processor(settings);
   device.join();
@@ -264,9 +266,7 @@ TEST(StreamProcessor, RecoversFrom20DisconnectsAndTheRecordingKeepsEveryFrame) {
     }
   });
   ASSERT_TRUE(waitForPath(link, 5.0));
-  StreamProcessorSettings settings;
-  settings.device = link;
-  settings.setup = liveSetup();
+  StreamProcessorSettings settings = liveSettings(link);
   settings.record_path = recording;
   StreamProcessor processor(settings);
   device.join();
