@@ -32,8 +32,8 @@ ShapeReconstructor::ShapeReconstructor(const InstrumentConfig& instrument, Shape
     throw std::invalid_argument("the paper's shape comes from sensor trajectories, not one instant's orientations");
   if (method == ShapeMethod::kSmooth)
     smoother_ = std::make_unique<TangentSmoother>(arcs_mm_, instrument.length_mm, settings.smoother);
-  uncertainty_mm_ = shapeUncertainty_mm(arcs_mm_, sampleArcs(instrument.length_mm, settings.step_mm),
-                                        settings.tangent_sigma_rad, settings.base_sigma_mm);
+  centreline_arcs_mm_ = sampleArcs(instrument.length_mm, settings.step_mm);
+  uncertainty_mm_ = shapeUncertainty_mm(arcs_mm_, centreline_arcs_mm_, settings.tangent_sigma_rad, settings.base_sigma_mm);
 }
 
 std::vector<TangentKnot> ShapeReconstructor::knots(const Eigen::Vector3d& base_tangent,
@@ -69,7 +69,7 @@ InstrumentShape ShapeReconstructor::reconstruct(const Pose& base, const std::vec
   const ShapeCurve curve(base.position_mm, knots(base_tangent, tangents(sensor_to_world), more), segment);
 
   InstrumentShape shape;
-  shape.centreline = curve.sample(instrument_.length_mm, settings_.step_mm, base.orientation * Eigen::Vector3d::UnitY());
+  shape.centreline = curve.sampleAt(centreline_arcs_mm_, base.orientation * Eigen::Vector3d::UnitY());
   for (size_t j = 0; j < shape.centreline.size(); ++j) shape.centreline[j].uncertainty_mm = uncertainty_mm_[j];
   for (double arc : arcs_mm_) shape.sensor_positions_mm.push_back(curve.positionAt(arc));
   return shape;

@@ -56,7 +56,8 @@ class ShapeReconstructor {
   ShapeSettings settings_;
   std::vector<double> arcs_mm_;
   std::unique_ptr<TangentSmoother> smoother_;
-  std::vector<double> uncertainty_mm_;  // at the centreline's arcs: depends on the geometry only
+  std::vector<double> centreline_arcs_mm_;  // every step from 0 to the tip
+  std::vector<double> uncertainty_mm_;      // at those arcs: depends on the geometry only
 };
 
 /// The expected 1-sigma position error along the arc: the base's error plus each sensor's

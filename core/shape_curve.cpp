@@ -93,7 +93,11 @@ std::vector<CentrelineSample> framedSamples(const std::vector<double>& arcs_mm, 
 
 std::vector<CentrelineSample> ShapeCurve::sample(double length_mm, double step_mm,
                                                  const Eigen::Vector3d& start_normal) const {
-  const std::vector<double> arcs = sampleArcs(length_mm, step_mm);
+  return sampleAt(sampleArcs(length_mm, step_mm), start_normal);
+}
+
+std::vector<CentrelineSample> ShapeCurve::sampleAt(const std::vector<double>& arcs,
+                                                   const Eigen::Vector3d& start_normal) const {
   std::vector<Eigen::Vector3d> positions, tangents;
   for (double arc : arcs) {
     if (arc < knots_[0].arc_mm) {

@@ -37,6 +37,8 @@ class ShapeCurve {
   /// `start_normal` (made perpendicular to the first tangent) and are parallel-transported.
   std::vector<CentrelineSample> sample(double length_mm, double step_mm,
                                        const Eigen::Vector3d& start_normal) const;
+  /// The same at given arcs (increasing), e.g. sampleArcs() kept by a caller that samples often.
+  std::vector<CentrelineSample> sampleAt(const std::vector<double>& arcs_mm, const Eigen::Vector3d& start_normal) const;
 
  private:
   size_t segmentAt(double arc_mm) const;
