@@ -34,6 +34,7 @@ add_library(flexnav_core STATIC
   shape_paper.cpp
   shape_pipeline.cpp
   shape_tracker.cpp
+  look_ahead_tracker.cpp
   simulated_calibration.cpp
   trajectory.cpp
   still_detector.cpp

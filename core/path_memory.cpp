@@ -67,4 +67,18 @@ std::vector<WeightedTangent> PathMemory::along(double t_s, double depth_mm, doub
   return held;
 }
 
+std::vector<WeightedTangent> combineHeld(const std::vector<WeightedTangent>& a, const std::vector<WeightedTangent>& b,
+                                         double max_weight) {
+  std::vector<WeightedTangent> both;
+  size_t i = 0, j = 0;
+  while (i < a.size() || j < b.size()) {
+    if (j == b.size() || (i < a.size() && a[i].arc_mm < b[j].arc_mm - 1e-6)) { both.push_back(a[i++]); continue; }
+    if (i == a.size() || b[j].arc_mm < a[i].arc_mm - 1e-6) { both.push_back(b[j++]); continue; }
+    const Eigen::Vector3d sum = a[i].weight * a[i].tangent + b[j].weight * b[j].tangent;
+    if (sum.norm() > 1e-9) both.push_back({a[i].arc_mm, sum.normalized(), std::min(max_weight, a[i].weight + b[j].weight)});
+    ++i, ++j;
+  }
+  return both;
+}
+
 }  // namespace flexnav

@@ -34,6 +34,7 @@ class PathMemory {
                                      const std::vector<double>& sensor_arcs_mm) const;
 
   size_t cells() const { return cells_.size(); }
+  const PathMemorySettings& settings() const { return settings_; }
 
  private:
   struct Cell {
@@ -48,5 +49,10 @@ class PathMemory {
   PathMemorySettings settings_;
   std::map<long, Cell> cells_;
 };
+
+/// Two memories' tangents along the same shaft at the same depth (as along() gives them, sorted
+/// by arc) as one: where both hold a cell, their weighted mean, its weight the sum up to `max_weight`.
+std::vector<WeightedTangent> combineHeld(const std::vector<WeightedTangent>& a, const std::vector<WeightedTangent>& b,
+                                         double max_weight);
 
 }  // namespace flexnav

@@ -4,8 +4,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/shape_tracker.h"
+#include "core/look_ahead_tracker.h"
 #include "core/shape_paper.h"
+#include "core/shape_tracker.h"
 #include "core/trajectory.h"
 
 namespace flexnav {
@@ -45,20 +46,37 @@ Pose baseAt(const PoseTrack& base, const InstrumentConfig& instrument, double t_
   return base.empty() ? instrument.base : base.at(t_s);
 }
 
-std::vector<TimedShape> trackShapes(const InstrumentConfig& instrument, const Chain& chain, const PoseTrack& base,
-                                    const ShapePipelineSettings& settings, const std::function<void(double)>& progress) {
-  ShapeTracker tracker(instrument, settings);
+// Either tracker, one instant at a time: `Push` adds that instant's shapes (if any) to `shapes`.
+template <typename Tracker, typename Push>
+std::vector<TimedShape> trackShapes(Tracker& tracker, Push push, const InstrumentConfig& instrument, const Chain& chain,
+                                    const PoseTrack& base, const std::function<void(double)>& progress) {
   const std::vector<ImuSample>& times = *chain.front();
   std::vector<ImuSample> row(chain.size());
   std::vector<TimedShape> shapes;
   for (size_t n = 0; n < times.size(); ++n) {
     for (size_t i = 0; i < chain.size(); ++i) row[i] = (*chain[i])[n];
-    const bool last = n + 1 == times.size();
-    if (auto shape = tracker.push(row, baseAt(base, instrument, times[n].t_s), samplePeriod_s(times, n), last))
-      shapes.push_back(std::move(*shape));
+    push(tracker, row, baseAt(base, instrument, times[n].t_s), samplePeriod_s(times, n), n + 1 == times.size(), shapes);
     if (progress && n % 1000 == 0) progress(static_cast<double>(n) / times.size());
   }
   return shapes;
+}
+
+std::vector<TimedShape> trackShapes(const InstrumentConfig& instrument, const Chain& chain, const PoseTrack& base,
+                                    const ShapePipelineSettings& settings, const std::function<void(double)>& progress) {
+  if (settings.look_ahead_s > 0.0) {
+    LookAheadTracker tracker(instrument, settings);
+    auto push = [](LookAheadTracker& t, const std::vector<ImuSample>& row, const Pose& b, double period, bool last,
+                   std::vector<TimedShape>& shapes) {
+      for (TimedShape& shape : t.push(row, b, period, last)) shapes.push_back(std::move(shape));
+    };
+    return trackShapes(tracker, push, instrument, chain, base, progress);
+  }
+  ShapeTracker tracker(instrument, settings);
+  auto push = [](ShapeTracker& t, const std::vector<ImuSample>& row, const Pose& b, double period, bool last,
+                 std::vector<TimedShape>& shapes) {
+    if (auto shape = t.push(row, b, period, last)) shapes.push_back(std::move(*shape));
+  };
+  return trackShapes(tracker, push, instrument, chain, base, progress);
 }
 
 std::vector<TimedShape> paperShapes(const InstrumentConfig& instrument, const Chain& chain, const PoseTrack& base,

@@ -41,8 +41,8 @@ bool OutputSchedule::due(double t_s) {
   return true;
 }
 
-std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,
-                                             bool last, bool wanted) {
+std::optional<ShapeInstant> ShapeTracker::advance(const std::vector<ImuSample>& samples, const Pose& base,
+                                                  double period_s, bool last) {
   if (samples.size() != arcs_mm_.size()) throw std::invalid_argument("one sample per sensor is needed");
   if (!(period_s > 0.0)) throw std::invalid_argument("the time between samples must be positive");
   std::vector<const ImuSample*> row;
@@ -57,14 +57,28 @@ std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& sampl
   }
   if (!referenced_) return std::nullopt;
 
-  std::vector<Eigen::Quaterniond> sensor_to_world(corrections_.size());
-  for (size_t i = 0; i < corrections_.size(); ++i) sensor_to_world[i] = corrections_[i].apply(orientation_.orientation(i));
-  const double depth = insertionDepth_mm(start_base_, base);
-  if (remember_) memory_.observe(t, depth, arcs_mm_, reconstructor_.tangents(sensor_to_world));
-  if (!wanted || !schedule_.due(t)) return std::nullopt;
-  const std::vector<WeightedTangent> more =
-      remember_ ? memory_.along(t, depth, instrument_.length_mm, arcs_mm_) : std::vector<WeightedTangent>();
-  return TimedShape{t, reconstructor_.reconstruct(base, sensor_to_world, more)};
+  ShapeInstant instant{t, base, insertionDepth_mm(start_base_, base), std::vector<Eigen::Quaterniond>(corrections_.size()), {}};
+  for (size_t i = 0; i < corrections_.size(); ++i)
+    instant.sensor_to_world[i] = corrections_[i].apply(orientation_.orientation(i));
+  instant.tangents = reconstructor_.tangents(instant.sensor_to_world);
+  if (remember_) memory_.observe(t, instant.depth_mm, arcs_mm_, instant.tangents);
+  return instant;
+}
+
+std::vector<WeightedTangent> ShapeTracker::remembered(const ShapeInstant& instant) const {
+  if (!remember_) return {};
+  return memory_.along(instant.t_s, instant.depth_mm, instrument_.length_mm, arcs_mm_);
+}
+
+TimedShape ShapeTracker::shapeAt(const ShapeInstant& instant, const std::vector<WeightedTangent>& more) const {
+  return TimedShape{instant.t_s, reconstructor_.reconstruct(instant.base, instant.sensor_to_world, more)};
+}
+
+std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,
+                                             bool last, bool wanted) {
+  const std::optional<ShapeInstant> instant = advance(samples, base, period_s, last);
+  if (!instant || !wanted || !due(instant->t_s)) return std::nullopt;
+  return shapeAt(*instant, remembered(*instant));
 }
 
 }  // namespace flexnav

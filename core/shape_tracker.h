@@ -25,11 +25,23 @@ struct ShapePipelineSettings {
   // the insertion depth is the base's travel along its own axis since the cradle.
   bool path_memory = true;
   PathMemorySettings memory;
+  // `smooth` with the path memory, recordings: also remember where the shaft goes in the next
+  // look_ahead_s (core/look_ahead_tracker.h). Each shape then waits that long for its data.
+  double look_ahead_s = 0.0;
 };
 
 struct TimedShape {
   double t_s = 0.0;
   InstrumentShape shape;
+};
+
+/// One instant of the chain once the cradle reference is taken: what a shape is made from.
+struct ShapeInstant {
+  double t_s = 0.0;
+  Pose base;
+  double depth_mm = 0.0;                          // insertion depth (insertionDepth_mm)
+  std::vector<Eigen::Quaterniond> sensor_to_world;  // cradle-corrected, instrument order
+  std::vector<Eigen::Vector3d> tangents;            // each sensor's shaft tangent, world
 };
 
 /// Output times every `every_s` from `start`, each taken at the first sample at or after it;
@@ -63,7 +75,19 @@ class ShapeTracker {
   std::optional<TimedShape> push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,
                                  bool last = false, bool wanted = true);
 
+  /// push() in parts, for a caller that adds memory of its own (core/look_ahead_tracker.h):
+  /// the orientations and path memory advanced by one instant, which is returned once the
+  /// cradle reference is taken; due(): a shape is due at t (each due time is answered once);
+  /// remembered(): what the path memory holds along the shaft at that instant (empty without
+  /// it); shapeAt(): the instant's shape with those tangents.
+  std::optional<ShapeInstant> advance(const std::vector<ImuSample>& samples, const Pose& base, double period_s,
+                                      bool last = false);
+  bool due(double t_s) { return schedule_.due(t_s); }
+  std::vector<WeightedTangent> remembered(const ShapeInstant& instant) const;
+  TimedShape shapeAt(const ShapeInstant& instant, const std::vector<WeightedTangent>& more) const;
+
   bool referenced() const { return referenced_; }
+  bool remembers() const { return remember_; }
   const ChainOrientation& orientation() const { return orientation_; }
 
  private:

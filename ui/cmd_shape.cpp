@@ -26,8 +26,8 @@ namespace {
 struct ShapeOptions {
   std::string instrument, imu, base, out, calibration, sensors_out, loops_out, truth;
   std::string method = "smooth";
-  double every_ms = 100.0, step_mm = 10.0, cradle_s = 3.0;
-  bool no_memory = false;
+  double every_ms = 100.0, step_mm = 10.0, cradle_s = 3.0, look_ahead_s = 10.0;
+  bool no_memory = false, look_ahead_given = false;
 };
 
 nlohmann::json loopsJson(const std::vector<TimedShape>& shapes) {
@@ -47,6 +47,10 @@ void runShape(const ShapeOptions& o) {
   settings.shape.step_mm = o.step_mm;
   settings.cradle_s = o.cradle_s;
   settings.path_memory = !o.no_memory;
+  const bool remembers = settings.method == ShapeMethod::kSmooth && settings.path_memory;
+  if (o.look_ahead_given && o.look_ahead_s > 0.0 && !remembers)
+    throw std::invalid_argument("--look-ahead-s needs the smooth method with the path memory");
+  settings.look_ahead_s = remembers ? o.look_ahead_s : 0.0;
   const PoseTrack base = o.base.empty() ? PoseTrack() : readPoseTrackCsv(o.base);
   auto samples = readImuChain(CsvTable::read(o.imu));
   if (!o.calibration.empty()) samples = applyCalibration(readChainCalibration(o.calibration), std::move(samples));
@@ -61,9 +65,10 @@ void runShape(const ShapeOptions& o) {
   if (!o.sensors_out.empty()) writeSensorPositionsCsv(o.sensors_out, shapes, instrument);
   if (!o.loops_out.empty()) writeFileAtomically(o.loops_out, loops.dump(2) + "\n");
 
-  std::cout << formatted("%zu shapes (%s, every %g ms, %g mm steps) from t = %.2f to %.2f s; %zu loop events\n",
-                         shapes.size(), o.method.c_str(), o.every_ms, o.step_mm, shapes.front().t_s,
-                         shapes.back().t_s, loops.size());
+  std::cout << formatted("%zu shapes (%s%s, every %g ms, %g mm steps) from t = %.2f to %.2f s; %zu loop events\n",
+                         shapes.size(), o.method.c_str(),
+                         settings.look_ahead_s > 0.0 ? formatted(", %g s look-ahead", settings.look_ahead_s).c_str() : "",
+                         o.every_ms, o.step_mm, shapes.front().t_s, shapes.back().t_s, loops.size());
   if (!truth.empty())
     std::cout << formatted("against the truth at %d times: rms %.2f mm (max %.1f), tip rms %.2f mm (max %.1f)\n",
                            error.frames, error.rms_mm, error.max_mm, error.tip_rms_mm, error.tip_max_mm);
@@ -97,6 +102,11 @@ void addShapeCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   c->add_flag("--no-memory", o->no_memory, "smooth: use only this instant's sensors, not the path memory (where the "
               "shaft has been, by the insertion depth from the tracked base: it fills the gaps between sensors)");
+  c->add_option("--look-ahead-s", o->look_ahead_s, "smooth with the path memory: also use what the sensors see "
+                "in the next this many s of the recording (the distal sensors pass where the tip was: its lumen is "
+                "then known, not extrapolated); 0: the past only, as a live view gets it")
+      ->check(CLI::Range(0.0, 600.0))->capture_default_str()
+      ->each([o](const std::string&) { o->look_ahead_given = true; });
   c->add_option("--sensors-out", o->sensors_out, "also write the sensors' positions: t,sensor,arc_mm,x_mm,y_mm,z_mm");
   c->add_option("--loops-out", o->loops_out, "also write the loop events as JSON (t, arc range, turning, view)");
   c->add_option("--truth", o->truth, "true centrelines t,arc_mm,x_mm,y_mm,z_mm (the simulator's "

@@ -65,12 +65,24 @@ void printRow(const InstrumentConfig& instrument, const char* method, const char
               method, orientations, e.rms_mm, e.max_mm, e.tip_rms_mm, e.tip_max_mm, e.frames, seconds);
 }
 
+// `smooth` on the recording with hindsight: the path memory also holds the next 10 s.
+void lookAheadRow(const testing::ShapeScenario& s) {
+  ShapePipelineSettings settings;
+  settings.every_s = 0.5;
+  settings.look_ahead_s = 10.0;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<TimedShape> shapes = reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings);
+  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  printRow(s.instrument, "smooth+10s", "AHRS", compareWithTruth(shapes, s.truth.centrelines), run_s);
+}
+
 // The path from 150 to 550 mm bends up to 30 % more (radius 30 -> 23 mm) from 40 % to 60 % of the procedure.
 void deformingPathRows(double seconds) {
   const PathDeformation deformation{150.0, 550.0, 0.3, 0.4 * seconds, 0.6 * seconds};
   const testing::ShapeScenario s = testing::makeShapeScenario(32, seconds, 7, true, deformation);
   std::printf("the same, the path from 150 to 550 mm bending up to 30 %% more between %.0f and %.0f s:\n",
               deformation.start_s, deformation.end_s);
+  lookAheadRow(s);
   for (bool memory : {true, false}) {
     ShapePipelineSettings settings;
     settings.every_s = 0.5;
@@ -82,8 +94,9 @@ void deformingPathRows(double seconds) {
 
 void accuracyTable(double seconds) {
   std::printf("Shape accuracy, simulated insertion of %.0f s (seed 7), errors at equal arc against the truth\n", seconds);
-  std::printf("smooth: with the path memory; 'now': this instant's sensors only. orient.: AHRS (calibrated ICM-20948\n"
-              "class sensors) or the simulator's true orientations\n");
+  std::printf("smooth: with the path memory (the past: what a live view gets); smooth+10s: the memory also holds the\n"
+              "next 10 s (a recording's replay); 'now': this instant's sensors only. orient.: AHRS (calibrated\n"
+              "ICM-20948-class sensors) or the simulator's true orientations\n");
   std::printf("| sensors    | method     | orient. | rms mm   | max mm   | tip rms  | tip max  | times | run s  |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
@@ -91,6 +104,7 @@ void accuracyTable(double seconds) {
   for (int sensors : {32, 16, 8}) {
     const testing::ShapeScenario s = testing::makeShapeScenario(sensors, seconds, 7);
     for (ShapeMethod method : {ShapeMethod::kSmooth, ShapeMethod::kArcs, ShapeMethod::kLinks, ShapeMethod::kPaper}) {
+      if (method == ShapeMethod::kSmooth) lookAheadRow(s);
       for (bool memory : {true, false}) {
         if (!memory && method != ShapeMethod::kSmooth) continue;
         ShapePipelineSettings settings;

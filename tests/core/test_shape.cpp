@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/cradle_reference.h"
+#include "core/look_ahead_tracker.h"
 #include "core/loop_detection.h"
 #include "core/path_memory.h"
 #include "core/shape.h"
@@ -130,6 +131,19 @@ TEST(PathMemory, HoldsWhatTheSensorsSawWhereTheShaftIsNow) {
   EXPECT_EQ(memory.along(5.1, 50.0, 200.0, {102.0}).size(), 5u);  // 50..70; 100 is the sensor's
 }
 
+TEST(PathMemory, TwoMemoriesCombineCellByCell) {
+  const Eigen::Vector3d east(1, 0, 0), north(0, 1, 0);
+  const std::vector<WeightedTangent> before{{10.0, east, 1.0}, {15.0, east, 0.25}};
+  const std::vector<WeightedTangent> after{{15.0, north, 0.25}, {20.0, north, 0.5}};
+  const std::vector<WeightedTangent> both = combineHeld(before, after, 1.0);
+  ASSERT_EQ(both.size(), 3u);
+  EXPECT_DOUBLE_EQ(both[0].weight, 1.0);
+  EXPECT_LT((both[1].tangent - Eigen::Vector3d(1, 1, 0).normalized()).norm(), 1e-12);  // equal weights: half-way
+  EXPECT_DOUBLE_EQ(both[1].weight, 0.5);
+  EXPECT_DOUBLE_EQ(both[2].arc_mm, 20.0);
+  EXPECT_DOUBLE_EQ(combineHeld({{10.0, east, 0.75}}, {{10.0, east, 0.75}}, 1.0)[0].weight, 1.0);  // capped
+}
+
 std::vector<CentrelineSample> polylineSamples(const std::vector<Eigen::Vector3d>& points) {
   std::vector<CentrelineSample> line;
   double arc = 0.0;
@@ -200,6 +214,35 @@ TEST(ShapePipeline, ARestingLevelChainHeadingNorthIsStraightNorth) {
   ASSERT_EQ(shapes.size(), 21u);  // from the cradle's end at 3 s to 5 s, every 0.1 s
   EXPECT_NEAR(shapes.front().t_s, 3.0, 1e-9);
   EXPECT_LT((shapes.back().shape.centreline.back().position_mm - Eigen::Vector3d(0, c.length_mm, 0)).norm(), 1e-6);
+}
+
+TEST(ShapePipeline, TheLookAheadGivesTheSameShapesOnceItsSecondsHavePassed) {
+  InstrumentConfig c = chain(4, 50.0);
+  ShapePipelineSettings settings;
+  settings.look_ahead_s = 1.0;
+  const auto samples = restingChain(c, 501);
+  const auto shapes = reconstructShapes(c, samples, PoseTrack(), settings);
+  ShapePipelineSettings live;
+  const auto live_shapes = reconstructShapes(c, samples, PoseTrack(), live);
+  ASSERT_EQ(shapes.size(), live_shapes.size());  // the last second's too, when the recording ends
+  for (size_t k = 0; k < shapes.size(); ++k) {
+    EXPECT_DOUBLE_EQ(shapes[k].t_s, live_shapes[k].t_s);
+    EXPECT_LT((shapes[k].shape.centreline.back().position_mm - live_shapes[k].shape.centreline.back().position_mm).norm(), 1e-6);
+  }
+  // Pushed one instant at a time, the first shape (3 s) comes with the sample 1 s later.
+  LookAheadTracker tracker(c, settings);
+  std::vector<ImuSample> row(4);
+  for (int n = 0; n < 500; ++n) {
+    for (int i = 0; i < 4; ++i) row[i] = samples.at(i)[n];
+    const std::vector<TimedShape> ready = tracker.push(row, c.base, 0.01);
+    if (n < 400) ASSERT_TRUE(ready.empty()) << n;
+    if (n == 400) {
+      ASSERT_EQ(ready.size(), 1u);
+      EXPECT_NEAR(ready[0].t_s, 3.0, 1e-9);
+    }
+  }
+  settings.method = ShapeMethod::kArcs;
+  EXPECT_EQ(testing::errorOf([&] { LookAheadTracker(c, settings); }), "the look-ahead needs the smooth shape with the path memory");
 }
 
 TEST(ShapePipeline, RefusesWhatItCannotUse) {

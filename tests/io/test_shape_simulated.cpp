@@ -14,10 +14,12 @@ const testing::ShapeScenario& scenario() {
   return s;
 }
 
-ShapeError errorOf(ShapeMethod method, const std::map<int, std::vector<ImuSample>>& samples, bool memory = true) {
+ShapeError errorOf(ShapeMethod method, const std::map<int, std::vector<ImuSample>>& samples, bool memory = true,
+                   double look_ahead_s = 0.0) {
   ShapePipelineSettings settings;
   settings.method = method;
   settings.path_memory = memory;
+  settings.look_ahead_s = look_ahead_s;
   settings.every_s = 0.5;
   return compareWithTruth(reconstructShapes(scenario().instrument, samples, scenario().tracked_base, settings),
                           scenario().truth.centrelines);
@@ -37,6 +39,15 @@ TEST(ShapeOnTheSimulator, SmoothBeatsLinksArcsAndThePaper) {
   EXPECT_LT(smooth.rms_mm, arcs.rms_mm / 2.0);
   EXPECT_LT(smooth.rms_mm, links.rms_mm / 2.0);
   EXPECT_GT(paper.rms_mm, 1000.0);  // double integration drifts by metres
+}
+
+TEST(ShapeOnTheSimulator, TheLookAheadKnowsTheTipsLumenFromTheSensorsThatPassItLater) {
+  const ShapeError live = errorOf(ShapeMethod::kSmooth, scenario().calibrated);
+  const ShapeError replay = errorOf(ShapeMethod::kSmooth, scenario().calibrated, true, 10.0);
+  EXPECT_EQ(replay.frames, live.frames);
+  EXPECT_LT(replay.tip_rms_mm, 6.0);  // 5.01 measured, 7.69 live
+  EXPECT_LT(replay.tip_rms_mm, live.tip_rms_mm - 2.0);
+  EXPECT_LT(replay.rms_mm, live.rms_mm);  // 2.54 and 2.93
 }
 
 TEST(ShapeOnTheSimulator, AMagnetNearSomeSensorsIsOutvotedByTheirNeighbours) {

@@ -21,6 +21,14 @@ check "32 sensor positions per shape" test "$(tail -n +2 "$work/sensors.csv" | w
 check "loops file is a JSON list" json_ok "$work/loops.json" "isinstance(j, list)"
 rms=$(sed -n 's/.*: rms \([0-9.]*\) mm.*/\1/p' "$work/report.txt")
 check "error against the truth printed and below 5 mm (was $rms)" $py -c "import sys; sys.exit(0 if float('$rms') < 5 else 1)"
+check "the report names the look-ahead" grep -q "10 s look-ahead" "$work/report.txt"
+"$flexnav" shape --instrument "$work/ins/instrument.json" --imu "$work/ins/imu.csv" --base "$work/ins/base.csv" \
+  --calibration "$work/chain.json" --out "$work/shape_live.csv" --truth "$work/ins/truth_centreline.csv" \
+  --every-ms 500 --look-ahead-s 0 > "$work/report_live.txt"
+tip=$(sed -n 's/.*tip rms \([0-9.]*\) mm.*/\1/p' "$work/report.txt")
+tip_live=$(sed -n 's/.*tip rms \([0-9.]*\) mm.*/\1/p' "$work/report_live.txt")
+check "the look-ahead's tip ($tip mm) beats the past only ($tip_live mm) by 1 mm" \
+  $py -c "import sys; sys.exit(0 if float('$tip') < float('$tip_live') - 1 else 1)"
 for method in arcs links paper; do
   "$flexnav" shape --instrument "$work/ins/instrument.json" --imu "$work/ins/imu.csv" --method $method \
     --calibration "$work/chain.json" --out "$work/shape_$method.csv" > /dev/null
@@ -58,5 +66,7 @@ expect_error "sample times going back" "sample times must increase" shape "${arg
 expect_error "truth of another run" "no shape time matches" shape "${args[@]}" --imu "$work/ins/imu.csv" --calibration "$work/chain.json" --truth "$work/other_truth.csv"
 expect_error "truth with unsorted arcs" "arcs must increase" shape "${args[@]}" --imu "$work/ins/imu.csv" --truth "$work/bad_truth.csv"
 expect_error "a step too small" "step-mm" shape "${args[@]}" --imu "$work/ins/imu.csv" --step-mm 0.001
+expect_error "a negative look-ahead" "look-ahead-s" shape "${args[@]}" --imu "$work/ins/imu.csv" --look-ahead-s -1
+expect_error "a look-ahead without the memory" "needs the smooth method" shape "${args[@]}" --imu "$work/ins/imu.csv" --method arcs --look-ahead-s 5
 check "bad inputs wrote nothing" test ! -e "$work/never.csv"
 finish shape
