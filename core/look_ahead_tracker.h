@@ -3,7 +3,8 @@
 // memory (core/path_memory.h) knows only where the shaft has been; the tip, pushed into lumen
 // no sensor has seen, is extrapolated. A few seconds later the distal sensors pass where the tip
 // was: a second memory, filled backwards in time from the next `look_ahead_s` of the recording,
-// adds what they saw there. Each shape is given when its look-ahead has been read (or the
+// adds what they saw there where the first holds little or nothing (both everywhere made the
+// 16-sensor shaft 10 % worse: sensors' heading errors differ more across time than within it). Each shape is given when its look-ahead has been read (or the
 // recording ends), so live use would see it that much later.
 #include <deque>
 #include <vector>

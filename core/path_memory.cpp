@@ -67,15 +67,16 @@ std::vector<WeightedTangent> PathMemory::along(double t_s, double depth_mm, doub
   return held;
 }
 
-std::vector<WeightedTangent> combineHeld(const std::vector<WeightedTangent>& a, const std::vector<WeightedTangent>& b,
+std::vector<WeightedTangent> combineHeld(const std::vector<WeightedTangent>& first, const std::vector<WeightedTangent>& second,
                                          double max_weight) {
   std::vector<WeightedTangent> both;
   size_t i = 0, j = 0;
-  while (i < a.size() || j < b.size()) {
-    if (j == b.size() || (i < a.size() && a[i].arc_mm < b[j].arc_mm - 1e-6)) { both.push_back(a[i++]); continue; }
-    if (i == a.size() || b[j].arc_mm < a[i].arc_mm - 1e-6) { both.push_back(b[j++]); continue; }
-    const Eigen::Vector3d sum = a[i].weight * a[i].tangent + b[j].weight * b[j].tangent;
-    if (sum.norm() > 1e-9) both.push_back({a[i].arc_mm, sum.normalized(), std::min(max_weight, a[i].weight + b[j].weight)});
+  while (i < first.size() || j < second.size()) {
+    if (j == second.size() || (i < first.size() && first[i].arc_mm < second[j].arc_mm - 1e-6)) { both.push_back(first[i++]); continue; }
+    if (i == first.size() || second[j].arc_mm < first[i].arc_mm - 1e-6) { both.push_back(second[j++]); continue; }
+    const double topping = std::clamp(max_weight - first[i].weight, 0.0, second[j].weight);
+    const Eigen::Vector3d sum = first[i].weight * first[i].tangent + topping * second[j].tangent;
+    if (sum.norm() > 1e-9) both.push_back({first[i].arc_mm, sum.normalized(), first[i].weight + topping});
     ++i, ++j;
   }
   return both;

@@ -51,8 +51,9 @@ class PathMemory {
 };
 
 /// Two memories' tangents along the same shaft at the same depth (as along() gives them, sorted
-/// by arc) as one: where both hold a cell, their weighted mean, its weight the sum up to `max_weight`.
-std::vector<WeightedTangent> combineHeld(const std::vector<WeightedTangent>& a, const std::vector<WeightedTangent>& b,
+/// by arc) as one: where both hold a cell, `first` counts with its weight and `second` tops it
+/// up to `max_weight` (the mean of the two, weighted so).
+std::vector<WeightedTangent> combineHeld(const std::vector<WeightedTangent>& first, const std::vector<WeightedTangent>& second,
                                          double max_weight);
 
 }  // namespace flexnav

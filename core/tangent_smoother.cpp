@@ -18,6 +18,7 @@ TangentSmoother::TangentSmoother(std::vector<double> sensor_arcs_mm, double leng
     throw std::invalid_argument("the smooth shape needs a sensor past arc 0 (the base fixes arc 0 already)");
   const int intervals = std::max(2, static_cast<int>(std::ceil(length_mm / settings.knot_spacing_mm - 1e-9)));
   for (int k = 0; k <= intervals; ++k) knot_arcs_mm_.push_back(k * length_mm / intervals);
+  fixed_normal_ = fixedNormal();
   factorise({}, sensors_only_);
 }
 
@@ -28,26 +29,44 @@ std::pair<int, double> TangentSmoother::interpolationAt(double arc_mm) const {
   return {k, std::clamp(arc_mm / h - k, 0.0, 1.0)};
 }
 
-void TangentSmoother::factorise(const std::vector<WeightedTangent>& more, Solver& solver) const {
-  std::vector<Eigen::Triplet<double>> entries;
-  auto addRow = [&entries](const std::vector<std::pair<int, double>>& row) {
-    for (const auto& [a, wa] : row)
-      for (const auto& [b, wb] : row) entries.emplace_back(a, b, wa * wb);
-  };
-  auto addTangentRow = [&](double arc, double weight) {
-    const auto [k, f] = interpolationAt(arc);
-    const double w = std::sqrt(weight);
-    addRow({{k, w * (1.0 - f)}, {k + 1, w * f}});
-  };
-  for (double arc : sensor_arcs_mm_) addTangentRow(arc, 1.0);
-  for (const WeightedTangent& m : more) addTangentRow(m.arc_mm, m.weight);
-  addRow({{0, settings_.base_weight}});
+namespace {
+using Triplets = std::vector<Eigen::Triplet<double>>;
+// One least-squares row's contribution to the normal equations.
+void addRow(Triplets& entries, const std::vector<std::pair<int, double>>& row) {
+  for (const auto& [a, wa] : row)
+    for (const auto& [b, wb] : row) entries.emplace_back(a, b, wa * wb);
+}
+}  // namespace
+
+void TangentSmoother::addTangentRow(std::vector<Eigen::Triplet<double>>& entries, double arc_mm, double weight) const {
+  const auto [k, f] = interpolationAt(arc_mm);
+  const double w = std::sqrt(weight);
+  addRow(entries, {{k, w * (1.0 - f)}, {k + 1, w * f}});
+}
+
+// The sensors', the base's and the smoothing rows: the same for every reconstruction.
+Eigen::SparseMatrix<double> TangentSmoother::fixedNormal() const {
+  Triplets entries;
+  for (double arc : sensor_arcs_mm_) addTangentRow(entries, arc, 1.0);
+  addRow(entries, {{0, settings_.base_weight}});
   const int knots = static_cast<int>(knot_arcs_mm_.size());
   const double w = std::pow(settings_.smoothing_mm / knot_arcs_mm_[1], 1.5);
-  for (int k = 1; k + 1 < knots; ++k) addRow({{k - 1, w}, {k, -2.0 * w}, {k + 1, w}});
+  for (int k = 1; k + 1 < knots; ++k) addRow(entries, {{k - 1, w}, {k, -2.0 * w}, {k + 1, w}});
   Eigen::SparseMatrix<double> normal(knots, knots);
   normal.setFromTriplets(entries.begin(), entries.end());
-  solver.compute(normal);
+  return normal;
+}
+
+void TangentSmoother::factorise(const std::vector<WeightedTangent>& more, Solver& solver) const {
+  if (more.empty()) {
+    solver.compute(fixed_normal_);
+  } else {
+    Triplets entries;
+    for (const WeightedTangent& m : more) addTangentRow(entries, m.arc_mm, m.weight);
+    Eigen::SparseMatrix<double> extra(fixed_normal_.rows(), fixed_normal_.cols());
+    extra.setFromTriplets(entries.begin(), entries.end());
+    solver.compute(fixed_normal_ + extra);
+  }
   if (solver.info() != Eigen::Success) throw std::invalid_argument("the smooth shape's equations are singular");
 }
 

@@ -41,9 +41,12 @@ class TangentSmoother {
                                   const std::vector<WeightedTangent>& more) const;
 
  private:
-  using Solver = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>;
+  // The matrix is banded (knots couple only to their neighbours): no fill-reducing ordering.
+  using Solver = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>;
   // A tangent at this arc is (1 - fraction) t_knot + fraction t_{knot + 1}.
   std::pair<int, double> interpolationAt(double arc_mm) const;
+  void addTangentRow(std::vector<Eigen::Triplet<double>>& entries, double arc_mm, double weight) const;
+  Eigen::SparseMatrix<double> fixedNormal() const;
   void factorise(const std::vector<WeightedTangent>& more, Solver& solver) const;
   std::vector<TangentKnot> solve(const Solver& solver, const Eigen::Vector3d& base_tangent,
                                  const std::vector<Eigen::Vector3d>& sensor_tangents,
@@ -52,6 +55,7 @@ class TangentSmoother {
   std::vector<double> sensor_arcs_mm_;
   std::vector<double> knot_arcs_mm_;
   TangentSmootherSettings settings_;
+  Eigen::SparseMatrix<double> fixed_normal_;
   Solver sensors_only_;
 };
 

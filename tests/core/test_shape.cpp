@@ -133,15 +133,17 @@ TEST(PathMemory, HoldsWhatTheSensorsSawWhereTheShaftIsNow) {
 
 TEST(PathMemory, TwoMemoriesCombineCellByCell) {
   const Eigen::Vector3d east(1, 0, 0), north(0, 1, 0);
-  const std::vector<WeightedTangent> before{{10.0, east, 1.0}, {15.0, east, 0.25}};
-  const std::vector<WeightedTangent> after{{15.0, north, 0.25}, {20.0, north, 0.5}};
+  const std::vector<WeightedTangent> before{{10.0, east, 1.0}, {15.0, east, 0.25}, {25.0, east, 0.5}};
+  const std::vector<WeightedTangent> after{{10.0, north, 1.0}, {15.0, north, 0.25}, {20.0, north, 0.5}, {25.0, north, 1.0}};
   const std::vector<WeightedTangent> both = combineHeld(before, after, 1.0);
-  ASSERT_EQ(both.size(), 3u);
+  ASSERT_EQ(both.size(), 4u);
+  EXPECT_LT((both[0].tangent - east).norm(), 1e-12);  // the first is full there: the second adds nothing
   EXPECT_DOUBLE_EQ(both[0].weight, 1.0);
   EXPECT_LT((both[1].tangent - Eigen::Vector3d(1, 1, 0).normalized()).norm(), 1e-12);  // equal weights: half-way
   EXPECT_DOUBLE_EQ(both[1].weight, 0.5);
-  EXPECT_DOUBLE_EQ(both[2].arc_mm, 20.0);
-  EXPECT_DOUBLE_EQ(combineHeld({{10.0, east, 0.75}}, {{10.0, east, 0.75}}, 1.0)[0].weight, 1.0);  // capped
+  EXPECT_DOUBLE_EQ(both[2].arc_mm, 20.0);  // the second alone
+  EXPECT_LT((both[3].tangent - Eigen::Vector3d(1, 1, 0).normalized()).norm(), 1e-12);  // topped up by 0.5
+  EXPECT_DOUBLE_EQ(both[3].weight, 1.0);
 }
 
 std::vector<CentrelineSample> polylineSamples(const std::vector<Eigen::Vector3d>& points) {

@@ -45,9 +45,9 @@ TEST(ShapeOnTheSimulator, TheLookAheadKnowsTheTipsLumenFromTheSensorsThatPassItL
   const ShapeError live = errorOf(ShapeMethod::kSmooth, scenario().calibrated);
   const ShapeError replay = errorOf(ShapeMethod::kSmooth, scenario().calibrated, true, 10.0);
   EXPECT_EQ(replay.frames, live.frames);
-  EXPECT_LT(replay.tip_rms_mm, 6.0);  // 5.01 measured, 7.69 live
-  EXPECT_LT(replay.tip_rms_mm, live.tip_rms_mm - 2.0);
-  EXPECT_LT(replay.rms_mm, live.rms_mm);  // 2.54 and 2.93
+  EXPECT_LT(replay.tip_rms_mm, 6.5);  // 5.55 measured, 7.69 live
+  EXPECT_LT(replay.tip_rms_mm, live.tip_rms_mm - 1.5);
+  EXPECT_LT(replay.rms_mm, live.rms_mm);  // 2.65 and 2.93
 }
 
 TEST(ShapeOnTheSimulator, AMagnetNearSomeSensorsIsOutvotedByTheirNeighbours) {
