@@ -13,6 +13,10 @@
 
 namespace flexnav {
 
+// What replays use: the distal sensors reach the tip's place within one or two insertion
+// pushes (25 mm past the last sensor at 3-30 mm/s).
+constexpr double kReplayLookAhead_s = 10.0;
+
 class LookAheadTracker {
  public:
   /// `settings.look_ahead_s` > 0, `smooth` with the path memory; throws std::invalid_argument otherwise.

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/simulated_calibration.h"
+#include "core/look_ahead_tracker.h"
 #include "core/loop_detection.h"
 #include "core/shape_error.h"
 #include "core/units.h"
@@ -49,6 +50,7 @@ std::vector<TimedShape> reconstruct(const PreparedSimulation& sim, const Simulat
                                     const SimulationOptions& options) {
   ShapePipelineSettings settings;
   settings.every_s = sim.settings.centreline_every_s;
+  settings.look_ahead_s = kReplayLookAhead_s;  // a replay of the recorded procedure, as `flexnav shape` makes it
   auto samples = bySensor(result.imu);
   if (options.noise != "none") samples = applyCalibration(calibrateFromSimulatedTumble(sim.instrument, sim.settings), std::move(samples));
   return reconstructShapes(sim.instrument, samples, PoseTrack(result.base_poses), settings, terminalProgress("shape"));
@@ -83,8 +85,9 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   const std::vector<TimedShape> shapes = reconstruct(sim, result, sim_options);
   const ShapeError error = compareWithTruth(shapes, result.centrelines);
   writeShapeCsv((out / "shape.csv").string(), shapes);
-  std::cout << formatted("shape: %s (%zu shapes), %.1f mm rms from the truth, tip %.1f mm rms\n",
-                         (out / "shape.csv").string().c_str(), shapes.size(), error.rms_mm, error.tip_rms_mm);
+  std::cout << formatted("shape: %s (%zu shapes, %g s look-ahead), %.1f mm rms from the truth, tip %.1f mm rms\n",
+                         (out / "shape.csv").string().c_str(), shapes.size(), kReplayLookAhead_s, error.rms_mm,
+                         error.tip_rms_mm);
 
   SceneRenderer renderer(resourcePath("anatomy/EdinGCA_3D_00090/large_intestine_20k.stl"),
                          demo.width, demo.height, 0.5 * sim.instrument.diameter_mm);

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/look_ahead_tracker.h"
 #include "core/loop_detection.h"
 #include "core/shape_error.h"
 #include "core/shape_pipeline.h"
@@ -26,7 +27,7 @@ namespace {
 struct ShapeOptions {
   std::string instrument, imu, base, out, calibration, sensors_out, loops_out, truth;
   std::string method = "smooth";
-  double every_ms = 100.0, step_mm = 10.0, cradle_s = 3.0, look_ahead_s = 10.0;
+  double every_ms = 100.0, step_mm = 10.0, cradle_s = 3.0, look_ahead_s = kReplayLookAhead_s;
   bool no_memory = false, look_ahead_given = false;
 };
 
