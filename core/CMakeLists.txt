@@ -35,6 +35,7 @@ add_library(flexnav_core STATIC
   shape_pipeline.cpp
   shape_tracker.cpp
   look_ahead_tracker.cpp
+  mag_alignment.cpp
   simulated_calibration.cpp
   trajectory.cpp
   still_detector.cpp

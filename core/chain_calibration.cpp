@@ -5,6 +5,7 @@
 #include <tuple>
 #include <stdexcept>
 
+#include "core/mag_alignment.h"
 #include "core/still_detector.h"
 #include "core/units.h"
 
@@ -59,6 +60,10 @@ SensorCalibrationReport calibrateSensor(const std::vector<ImuSample>& samples, d
       still_accel.push_back(r.accel.calibration.apply(accel[i]));
       still_mag.push_back(r.mag.calibration.apply(mag[i]));
     }
+  const MagAlignment alignment = alignMagnetometer(still_accel, still_mag);
+  r.mag.calibration.matrix = alignment.rotation * r.mag.calibration.matrix;
+  r.mag_alignment_deg = alignment.rotation_deg;
+  for (Eigen::Vector3d& m : still_mag) m = alignment.rotation * m;
   std::tie(r.dip_deg, r.dip_std_deg) = dipAngle_deg(still_accel, still_mag);
   return r;
 }

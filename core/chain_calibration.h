@@ -21,6 +21,7 @@ struct SensorCalibrationReport {
   double field_uT = 0.0;      // the magnetometer's fitted reference norm
   double dip_deg = 0.0;       // mean over still samples, + = field below the horizon
   double dip_std_deg = 0.0;
+  double mag_alignment_deg = 0.0;  // the magnetometer's rotation into the accelerometer's axes (core/mag_alignment.h)
 };
 
 /// Throws std::invalid_argument "sensor N: reason" for the first sensor whose data cannot be

@@ -18,7 +18,8 @@ namespace flexnav {
 
 struct TangentSmootherSettings {
   double knot_spacing_mm = 10.0;
-  double smoothing_mm = 5.0;    // l above: on the simulator 2-5 mm fit best, 20 mm is 35 % worse
+  double smoothing_mm = 2.0;    // l above: with the path memory filling the shaft every 5 mm, 1-3 mm fit
+                                // the simulator best; 5 mm leaves the live tip 15 % worse, 10 mm 55 %
   double base_weight = 10.0;    // w_b: the tracked base's tangent is far better than a sensor's
 };
 

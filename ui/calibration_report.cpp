@@ -23,12 +23,12 @@ void printGyroSummary(std::ostream& out, const GyroBiasEstimate& b) {
 }
 
 void printChainSummary(std::ostream& out, const std::vector<SensorCalibrationReport>& reports) {
-  out << "sensor  accel spread %   mag spread %   field uT   dip deg   gyro bias deg/s   warnings\n";
+  out << "sensor  accel spread %   mag spread %   field uT   dip deg (std)    mag-accel deg   gyro bias deg/s   warnings\n";
   for (const auto& r : reports)
-    out << formatted("%6d  %6.3f -> %5.3f   %5.2f -> %5.3f   %8.2f   %7.2f   %15.3f   %zu\n", r.sensor,
+    out << formatted("%6d  %6.3f -> %5.3f   %5.2f -> %5.3f   %8.2f   %7.2f (%4.2f)   %13.2f   %15.3f   %zu\n", r.sensor,
                 100 * r.accel.rms_norm_error_rel_raw, 100 * r.accel.rms_norm_error_rel, 100 * r.mag.rms_norm_error_rel_raw,
-                100 * r.mag.rms_norm_error_rel, r.field_uT, r.dip_deg, r.gyro.bias_radps.norm() * kRadToDeg,
-                r.accel.warnings.size() + r.mag.warnings.size());
+                100 * r.mag.rms_norm_error_rel, r.field_uT, r.dip_deg, r.dip_std_deg, r.mag_alignment_deg,
+                r.gyro.bias_radps.norm() * kRadToDeg, r.accel.warnings.size() + r.mag.warnings.size());
 }
 
 }  // namespace flexnav

@@ -120,6 +120,7 @@ void runChain(const CalibrateOptions& o) {
     mag["field_magnitude"] = r.field_uT;
     mag["dip_deg"] = r.dip_deg;
     mag["dip_std_deg"] = r.dip_std_deg;
+    mag["alignment_to_accel_deg"] = r.mag_alignment_deg;
     sensors.push_back({{"id", id}, {"accel", triadCalibrationJson(r.accel)}, {"gyro", gyroBiasJson(r.gyro)}, {"mag", mag}});
   }
   const nlohmann::json j = {{"input", o.input}, {"date", utcNow()}, {"gravity_mps2", o.gravity}, {"sensors", sensors}};

@@ -92,6 +92,34 @@ void deformingPathRows(double seconds) {
   }
 }
 
+// The same insertion with other sensors, noise and base noise (seeds): `smooth` over several runs.
+void seedSpreadRows(double seconds) {
+  const std::vector<std::uint64_t> seeds{3, 7, 11, 19};
+  std::printf("smooth over seeds 3, 7, 11, 19 (each its own sensors, calibration and noise): mean (worst)\n");
+  std::printf("| sensors | replay rms | replay tip rms | live rms | live tip rms |\n|---|---|---|---|---|\n");
+  for (int sensors : {32, 16, 8}) {
+    double sum[4] = {0, 0, 0, 0}, worst[4] = {0, 0, 0, 0};
+    for (std::uint64_t seed : seeds) {
+      const testing::ShapeScenario s = testing::makeShapeScenario(sensors, seconds, seed);
+      for (int replay = 0; replay < 2; ++replay) {
+        ShapePipelineSettings settings;
+        settings.every_s = 0.5;
+        settings.look_ahead_s = replay ? 10.0 : 0.0;
+        const ShapeError e = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings),
+                                              s.truth.centrelines);
+        const int k = replay ? 0 : 2;
+        for (auto [i, v] : {std::pair{k, e.rms_mm}, std::pair{k + 1, e.tip_rms_mm}}) {
+          sum[i] += v / seeds.size();
+          worst[i] = std::max(worst[i], v);
+        }
+      }
+    }
+    std::printf("| %2d | %.2f (%.2f) | %.2f (%.2f) | %.2f (%.2f) | %.2f (%.2f) |\n", sensors, sum[0], worst[0], sum[1],
+                worst[1], sum[2], worst[2], sum[3], worst[3]);
+    std::fflush(stdout);
+  }
+}
+
 void accuracyTable(double seconds) {
   std::printf("Shape accuracy, simulated insertion of %.0f s (seed 7), errors at equal arc against the truth\n", seconds);
   std::printf("smooth: with the path memory (the past: what a live view gets); smooth+10s: the memory also holds the\n"
@@ -128,6 +156,7 @@ void accuracyTable(double seconds) {
   }
   if (loops) loops();
   deformingPathRows(seconds);
+  seedSpreadRows(seconds);
 }
 
 void BM_Reconstruct32(benchmark::State& state) {

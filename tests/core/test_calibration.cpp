@@ -9,6 +9,7 @@
 
 #include "core/calibration_residuals.h"
 #include "core/gyro_bias.h"
+#include "core/mag_alignment.h"
 #include "core/still_detector.h"
 #include "core/triad_calibration.h"
 #include "core/units.h"
@@ -177,6 +178,30 @@ TEST(TriadCalibration, DropsSaturatedSamplesAndFlagsImplausibleResults) {
   }
   EXPECT_TRUE(offset_flagged);
   EXPECT_TRUE(gain_flagged);
+}
+
+// Still poses in every direction; the magnetometer's axes turned 1.5 deg from the accelerometer's.
+TEST(MagAlignment, RecoversTheRotationBetweenMagnetometerAndAccelerometer) {
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const Eigen::Vector3d up(0, 0, 1), field = Eigen::Vector3d(0, std::cos(65 * kDegToRad), -std::sin(65 * kDegToRad));
+  const Eigen::Matrix3d mag_axes = Eigen::AngleAxisd(1.5 * kDegToRad, Eigen::Vector3d(1, 2, -1).normalized()).toRotationMatrix();
+  std::vector<Eigen::Vector3d> accel, mag;
+  for (int k = 0; k < 400; ++k) {
+    const Eigen::Quaterniond pose = Eigen::Quaterniond::UnitRandom();
+    accel.push_back(pose.conjugate() * up + 0.002 * Eigen::Vector3d(n(rng), n(rng), n(rng)));
+    mag.push_back(mag_axes.transpose() * (pose.conjugate() * field) + 0.005 * Eigen::Vector3d(n(rng), n(rng), n(rng)));
+  }
+  const MagAlignment a = alignMagnetometer(accel, mag);
+  ASSERT_TRUE(a.fitted);
+  EXPECT_NEAR(a.rotation_deg, 1.5, 0.05);
+  EXPECT_LT(Eigen::AngleAxisd(a.rotation * mag_axes.transpose()).angle() * kRadToDeg, 0.15);  // the rotation itself (0.08)
+  EXPECT_NEAR(a.dip_deg, 65.0, 0.05);
+  EXPECT_LT(a.dip_rms_deg, 0.5);
+  // Too few still samples: nothing is fitted, the identity is kept.
+  const MagAlignment few = alignMagnetometer({accel.begin(), accel.begin() + 10}, {mag.begin(), mag.begin() + 10});
+  EXPECT_FALSE(few.fitted);
+  EXPECT_TRUE(few.rotation.isIdentity());
 }
 
 TEST(StillDetector, FindsTheHoldsBetweenMoves) {

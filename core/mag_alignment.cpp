@@ -1,0 +1,65 @@
+#include "core/mag_alignment.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
+
+#include "core/units.h"
+
+namespace flexnav {
+
+namespace {
+
+constexpr size_t kMinimumSamples = 50;
+
+struct DipResidual {
+  Eigen::Vector3d f, m;  // unit
+  template <typename T> bool operator()(const T* angle_axis, const T* dip, T* r) const {
+    const T m_in[3] = {T(m.x()), T(m.y()), T(m.z())};
+    T turned[3];
+    ceres::AngleAxisRotatePoint(angle_axis, m_in, turned);
+    r[0] = T(f.x()) * turned[0] + T(f.y()) * turned[1] + T(f.z()) * turned[2] + ceres::sin(dip[0]);
+    return true;
+  }
+};
+
+double dipOf_rad(const Eigen::Vector3d& f, const Eigen::Vector3d& m) {
+  return std::asin(std::clamp(-f.dot(m), -1.0, 1.0));
+}
+
+}  // namespace
+
+MagAlignment alignMagnetometer(const std::vector<Eigen::Vector3d>& accel, const std::vector<Eigen::Vector3d>& mag) {
+  MagAlignment a;
+  const size_t n = std::min(accel.size(), mag.size());
+  if (n < kMinimumSamples) return a;
+  double angle_axis[3] = {0.0, 0.0, 0.0}, dip = 0.0;
+  for (size_t k = 0; k < n; ++k) dip += dipOf_rad(accel[k].normalized(), mag[k].normalized()) / n;
+  ceres::Problem problem;
+  for (size_t k = 0; k < n; ++k)
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DipResidual, 1, 3, 1>(
+                                 new DipResidual{accel[k].normalized(), mag[k].normalized()}),
+                             new ceres::HuberLoss(0.02), angle_axis, &dip);
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.logging_type = ceres::SILENT;
+  options.max_num_iterations = 50;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  if (summary.termination_type != ceres::CONVERGENCE) return a;
+  double r[9];
+  ceres::AngleAxisToRotationMatrix(angle_axis, r);  // column-major
+  a.rotation = Eigen::Map<const Eigen::Matrix3d>(r);
+  a.rotation_deg = Eigen::Vector3d(angle_axis[0], angle_axis[1], angle_axis[2]).norm() * kRadToDeg;
+  a.dip_deg = dip * kRadToDeg;
+  double sum_sq = 0.0;
+  for (size_t k = 0; k < n; ++k)
+    sum_sq += std::pow(dipOf_rad(accel[k].normalized(), (a.rotation * mag[k]).normalized()) - dip, 2);
+  a.dip_rms_deg = std::sqrt(sum_sq / n) * kRadToDeg;
+  a.fitted = true;
+  return a;
+}
+
+}  // namespace flexnav
