@@ -3,7 +3,8 @@
 //   paper: matrix diagonal, 1 / s_i (paper eq. 1: sum_i ((a_i - b_i) / s_i)^2 = g^2)
 //   full:  matrix symmetric (scale, non-orthogonality, soft iron). A norm-only fit cannot see
 //          a rotation of the sensor axes, so the symmetric (rotation-free) factor is what is
-//          determined; the sensor's alignment is found later from the cradle reference.
+//          determined; the sensor's alignment is found later from the cradle reference, and
+//          in a chain calibration the magnetometer's to its accelerometer (core/mag_alignment.h).
 #include <string>
 #include <vector>
 
