@@ -13,6 +13,9 @@ namespace flexnav {
 namespace {
 
 constexpr size_t kMinimumSamples = 50;
+// Cross-axis terms of a few per cent turn the axes by a degree or two; far more is a field that
+// changed during the recording (steel, a magnet), not the sensor.
+constexpr double kPlausible_deg = 5.0;
 
 struct DipResidual {
   Eigen::Vector3d f, m;  // unit
@@ -37,22 +40,26 @@ MagAlignment alignMagnetometer(const std::vector<Eigen::Vector3d>& accel, const 
   if (n < kMinimumSamples) return a;
   double angle_axis[3] = {0.0, 0.0, 0.0}, dip = 0.0;
   for (size_t k = 0; k < n; ++k) dip += dipOf_rad(accel[k].normalized(), mag[k].normalized()) / n;
-  ceres::Problem problem;
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  ceres::HuberLoss loss(0.02);  // about 1 deg of dip
   for (size_t k = 0; k < n; ++k)
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DipResidual, 1, 3, 1>(
                                  new DipResidual{accel[k].normalized(), mag[k].normalized()}),
-                             new ceres::HuberLoss(0.02), angle_axis, &dip);
+                             &loss, angle_axis, &dip);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.logging_type = ceres::SILENT;
   options.max_num_iterations = 50;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
-  if (summary.termination_type != ceres::CONVERGENCE) return a;
+  const double angle_deg = Eigen::Vector3d(angle_axis[0], angle_axis[1], angle_axis[2]).norm() * kRadToDeg;
+  if (summary.termination_type != ceres::CONVERGENCE || angle_deg > kPlausible_deg) return a;
   double r[9];
   ceres::AngleAxisToRotationMatrix(angle_axis, r);  // column-major
   a.rotation = Eigen::Map<const Eigen::Matrix3d>(r);
-  a.rotation_deg = Eigen::Vector3d(angle_axis[0], angle_axis[1], angle_axis[2]).norm() * kRadToDeg;
+  a.rotation_deg = angle_deg;
   a.dip_deg = dip * kRadToDeg;
   double sum_sq = 0.0;
   for (size_t k = 0; k < n; ++k)

@@ -18,7 +18,8 @@ struct MagAlignment {
   double rotation_deg = 0.0;
   double dip_deg = 0.0;       // + = field below the horizon
   double dip_rms_deg = 0.0;   // of the samples about it, after the rotation
-  bool fitted = false;        // false: too few still samples, the identity is returned
+  bool fitted = false;        // false: too few still samples, no convergence or a rotation over
+                              // 5 deg (a field that changed, not the sensor): the identity is returned
 };
 
 /// `accel` and `mag` pairs taken at the same still instants.

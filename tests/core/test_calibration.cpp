@@ -202,6 +202,13 @@ TEST(MagAlignment, RecoversTheRotationBetweenMagnetometerAndAccelerometer) {
   const MagAlignment few = alignMagnetometer({accel.begin(), accel.begin() + 10}, {mag.begin(), mag.begin() + 10});
   EXPECT_FALSE(few.fitted);
   EXPECT_TRUE(few.rotation.isIdentity());
+  // A field 20 deg off in half the poses (a magnet nearby) is not taken for the sensor's axes.
+  std::vector<Eigen::Vector3d> disturbed = mag;
+  const Eigen::Matrix3d away = Eigen::AngleAxisd(20 * kDegToRad, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (size_t k = 0; k < disturbed.size(); k += 2) disturbed[k] = away * disturbed[k];
+  const MagAlignment bad = alignMagnetometer(accel, disturbed);
+  EXPECT_FALSE(bad.fitted);
+  EXPECT_TRUE(bad.rotation.isIdentity());
 }
 
 TEST(StillDetector, FindsTheHoldsBetweenMoves) {
