@@ -1,28 +1,11 @@
 #include "core/chain_calibration.h"
 
-#include <algorithm>
-#include <cmath>
-#include <tuple>
 #include <stdexcept>
+#include <string>
 
-#include "core/mag_alignment.h"
 #include "core/still_detector.h"
-#include "core/units.h"
 
 namespace flexnav {
-
-std::pair<double, double> dipAngle_deg(const std::vector<Eigen::Vector3d>& accel,
-                                       const std::vector<Eigen::Vector3d>& mag) {
-  double sum = 0.0, sum_sq = 0.0;
-  for (size_t i = 0; i < accel.size(); ++i) {
-    const double dip = std::asin(std::clamp(-accel[i].normalized().dot(mag[i].normalized()), -1.0, 1.0)) * kRadToDeg;
-    sum += dip;
-    sum_sq += dip * dip;
-  }
-  const double n = std::max<size_t>(accel.size(), 1);
-  const double mean = sum / n;
-  return {mean, std::sqrt(std::max(0.0, sum_sq / n - mean * mean))};
-}
 
 std::map<int, SensorCalibration> calibrateChain(const std::map<int, std::vector<ImuSample>>& samples,
                                                 double gravity_mps2, int still_window) {
@@ -63,8 +46,8 @@ SensorCalibrationReport calibrateSensor(const std::vector<ImuSample>& samples, d
   const MagAlignment alignment = alignMagnetometer(still_accel, still_mag);
   r.mag.calibration.matrix = alignment.rotation * r.mag.calibration.matrix;
   r.mag_alignment_deg = alignment.rotation_deg;
-  for (Eigen::Vector3d& m : still_mag) m = alignment.rotation * m;
-  std::tie(r.dip_deg, r.dip_std_deg) = dipAngle_deg(still_accel, still_mag);
+  r.dip_deg = alignment.dip_deg;
+  r.dip_std_deg = alignment.dip_std_deg;
   return r;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/gyro_bias.h"
+#include "core/mag_alignment.h"
 #include "core/samples.h"
 #include "core/sensor_calibration.h"
 #include "core/triad_calibration.h"
@@ -32,10 +33,5 @@ SensorCalibrationReport calibrateSensor(const std::vector<ImuSample>& samples, d
 /// Every sensor of a chain recording calibrated (calibrateSensor) into what the pipeline applies.
 std::map<int, SensorCalibration> calibrateChain(const std::map<int, std::vector<ImuSample>>& samples,
                                                 double gravity_mps2, int still_window);
-
-/// Dip angle of the field from paired calibrated accelerometer (at rest: points up) and
-/// magnetometer samples: dip = asin(-(f . m) / (|f| |m|)). Returns {mean, std} in degrees.
-std::pair<double, double> dipAngle_deg(const std::vector<Eigen::Vector3d>& accel,
-                                       const std::vector<Eigen::Vector3d>& mag);
 
 }  // namespace flexnav

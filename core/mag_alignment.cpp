@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
@@ -28,18 +29,27 @@ struct DipResidual {
   }
 };
 
-double dipOf_rad(const Eigen::Vector3d& f, const Eigen::Vector3d& m) {
-  return std::asin(std::clamp(-f.dot(m), -1.0, 1.0));
-}
-
 }  // namespace
+
+std::pair<double, double> dipAngle_deg(const std::vector<Eigen::Vector3d>& accel,
+                                       const std::vector<Eigen::Vector3d>& mag) {
+  double sum = 0.0, sum_sq = 0.0;
+  for (size_t i = 0; i < accel.size(); ++i) {
+    const double dip = std::asin(std::clamp(-accel[i].normalized().dot(mag[i].normalized()), -1.0, 1.0)) * kRadToDeg;
+    sum += dip;
+    sum_sq += dip * dip;
+  }
+  const double n = std::max<size_t>(accel.size(), 1);
+  const double mean = sum / n;
+  return {mean, std::sqrt(std::max(0.0, sum_sq / n - mean * mean))};
+}
 
 MagAlignment alignMagnetometer(const std::vector<Eigen::Vector3d>& accel, const std::vector<Eigen::Vector3d>& mag) {
   MagAlignment a;
+  std::tie(a.dip_deg, a.dip_std_deg) = dipAngle_deg(accel, mag);
   const size_t n = std::min(accel.size(), mag.size());
   if (n < kMinimumSamples) return a;
-  double angle_axis[3] = {0.0, 0.0, 0.0}, dip = 0.0;
-  for (size_t k = 0; k < n; ++k) dip += dipOf_rad(accel[k].normalized(), mag[k].normalized()) / n;
+  double angle_axis[3] = {0.0, 0.0, 0.0}, dip = a.dip_deg * kDegToRad;
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
@@ -60,11 +70,9 @@ MagAlignment alignMagnetometer(const std::vector<Eigen::Vector3d>& accel, const 
   ceres::AngleAxisToRotationMatrix(angle_axis, r);  // column-major
   a.rotation = Eigen::Map<const Eigen::Matrix3d>(r);
   a.rotation_deg = angle_deg;
-  a.dip_deg = dip * kRadToDeg;
-  double sum_sq = 0.0;
-  for (size_t k = 0; k < n; ++k)
-    sum_sq += std::pow(dipOf_rad(accel[k].normalized(), (a.rotation * mag[k]).normalized()) - dip, 2);
-  a.dip_rms_deg = std::sqrt(sum_sq / n) * kRadToDeg;
+  std::vector<Eigen::Vector3d> turned;
+  for (size_t k = 0; k < n; ++k) turned.push_back(a.rotation * mag[k]);
+  std::tie(a.dip_deg, a.dip_std_deg) = dipAngle_deg(accel, turned);
   a.fitted = true;
   return a;
 }

@@ -34,7 +34,6 @@ class PathMemory {
                                      const std::vector<double>& sensor_arcs_mm) const;
 
   size_t cells() const { return cells_.size(); }
-  const PathMemorySettings& settings() const { return settings_; }
 
  private:
   struct Cell {

@@ -197,7 +197,7 @@ TEST(MagAlignment, RecoversTheRotationBetweenMagnetometerAndAccelerometer) {
   EXPECT_NEAR(a.rotation_deg, 1.5, 0.05);
   EXPECT_LT(Eigen::AngleAxisd(a.rotation * mag_axes.transpose()).angle() * kRadToDeg, 0.15);  // the rotation itself (0.08)
   EXPECT_NEAR(a.dip_deg, 65.0, 0.05);
-  EXPECT_LT(a.dip_rms_deg, 0.5);
+  EXPECT_LT(a.dip_std_deg, 0.5);
   // Too few still samples: nothing is fitted, the identity is kept.
   const MagAlignment few = alignMagnetometer({accel.begin(), accel.begin() + 10}, {mag.begin(), mag.begin() + 10});
   EXPECT_FALSE(few.fitted);
