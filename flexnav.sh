@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # FlexNav set-up on Debian 12: installs the Debian packages that are missing (idempotent), then
 # configures and builds into build/, then runs what was asked.
-#   ./flexnav.sh build          install + build (the default)
-#   ./flexnav.sh demo [ARGS]    ... then the main job: build/bin/flexnav demo ARGS
+#   ./flexnav.sh build          install + build everything (the default)
+#   ./flexnav.sh demo [ARGS]    install + build the flexnav program, then the main job: build/bin/flexnav demo ARGS
 #   ./flexnav.sh test [ARGS]    ... then every test: ctest ARGS
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -35,17 +35,20 @@ install_missing() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# build [TARGET...]: everything by default; the demo needs only the `flexnav` program.
 build() {
+  local targets=()
+  [ $# -gt 0 ] && targets=(--target "$@")
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build.log 2>&1 || { cat build.log; exit 1; }
-  cmake --build build -j "$(nproc)" >> build.log 2>&1 || { tail -50 build.log; exit 1; }
-  echo "flexnav.sh: built build/bin/flexnav (log: build.log)"
+  cmake --build build -j "$(nproc)" "${targets[@]}" >> build.log 2>&1 || { tail -50 build.log; exit 1; }
+  echo "flexnav.sh: built ${*:-everything} in build/ (log: build.log)"
 }
 
 verb="${1:-build}"
 [ $# -gt 0 ] && shift
 case "$verb" in
   build) install_missing; build ;;
-  demo)  install_missing; build; exec ./build/bin/flexnav demo "$@" ;;
+  demo)  install_missing; build flexnav; exec ./build/bin/flexnav demo "$@" ;;
   test)  install_missing; build; cd build && exec ctest --output-on-failure "$@" ;;
   -h|--help|help) sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//' ;;
   *) echo "flexnav.sh: unknown command '$verb' (build, demo or test)" >&2; exit 2 ;;

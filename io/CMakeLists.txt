@@ -1,42 +1,48 @@
 find_package(Threads REQUIRED)
 add_library(flexnav_io STATIC
-  atomic_file.cpp
-  byte_source.cpp
-  calibration_json.cpp
-  chain_shape_setup.cpp
-  csv_table.cpp
-  device_stream.cpp
-  digitizer.cpp
-  eigen_json.cpp
-  fiducials.cpp
-  frame_continuity.cpp
-  frame_decoder.cpp
-  frame_shape_tracker.cpp
+  files/atomic_file.cpp
+  files/calibration_json.cpp
+  files/csv_rows.cpp
+  files/csv_table.cpp
+  files/eigen_json.cpp
+  files/fiducials.cpp
+  files/imu_csv.cpp
+  files/instrument_json.cpp
+  files/orientation_csv.cpp
+  files/path_json.cpp
+  files/pose_csv.cpp
+  files/raw_scale_json.cpp
+  files/shape_csv.cpp
+  files/text_format.cpp
+  files/transform_json.cpp
+  files/triangle_mesh.cpp
+  protocol/frame_continuity.cpp
+  protocol/frame_decoder.cpp
+  protocol/text_line_decoder.cpp
+  protocol/wire_decoder.cpp
+  transport/byte_source.cpp
+  transport/device_registry.cpp
+  transport/line_source.cpp
+  transport/pseudo_terminal.cpp
+  recording/live_recording.cpp
+  recording/recording.cpp
+  recording/replay_source.cpp
+  live/chain_shape_setup.cpp
+  live/device_stream.cpp
+  live/frame_shape_tracker.cpp
+  live/recording_shapes.cpp
+  live/stream_processor.cpp
+  live/stream_recorder.cpp
+  devices/digitizer.cpp
   ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_frame.c
-  ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_text_line.c
-  imu_csv.cpp
-  instrument_json.cpp
-  line_source.cpp
-  live_recording.cpp
-  orientation_csv.cpp
-  path_json.cpp
-  pose_csv.cpp
-  shape_csv.cpp
-  pseudo_terminal.cpp
-  raw_scale_json.cpp
-  recording.cpp
-  recording_shapes.cpp
-  replay_source.cpp
-  stream_processor.cpp
-  stream_recorder.cpp
-  text_format.cpp
-  text_line_decoder.cpp
-  transform_json.cpp
-  simulation_files.cpp
-  triangle_mesh.cpp
-  wire_decoder.cpp
-  virtual_device.cpp)
+  ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_text_line.c)
 target_include_directories(flexnav_io PUBLIC "${PROJECT_SOURCE_DIR}/resources/firmware")
 target_link_libraries(flexnav_io PUBLIC flexnav_core nlohmann_json::nlohmann_json PRIVATE assimp::assimp Threads::Threads)
+
+# The simulation's own writers and the virtual microcontroller: the only io that links the simulator.
+add_library(flexnav_io_sim STATIC
+  devices/virtual_device.cpp
+  files/simulation_files.cpp)
+target_link_libraries(flexnav_io_sim PUBLIC flexnav_io flexnav_sim)
 
 add_subdirectory(vision)

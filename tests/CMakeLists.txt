@@ -1,44 +1,47 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# core: no VTK, no I/O.
+# core, by concept (tests/core/<concept>), on the simulator and on the project's real data.
 add_executable(flexnav_core_tests
-  core/test_ahrs_filters.cpp
-  core/test_calibration.cpp
-  core/test_curvature_curve.cpp
-  core/test_instrument.cpp
-  core/test_mems_error_model.cpp
-  core/test_motion_profile.cpp
-  core/test_orientation.cpp
-  core/test_path_fit.cpp
-  core/test_raw_chain_generator.cpp
-  core/test_registration.cpp
-  core/test_shape.cpp
-  core/test_simulator.cpp
-  core/test_trajectory.cpp)
-target_link_libraries(flexnav_core_tests PRIVATE flexnav_core GTest::gtest_main)
+  core/calibration/test_calibration.cpp
+  core/calibration/test_calibration_data.cpp
+  core/common/test_instrument.cpp
+  core/geometry/test_curvature_curve.cpp
+  core/geometry/test_path_fit.cpp
+  core/orientation/test_ahrs_filters.cpp
+  core/orientation/test_broad_orientation.cpp
+  core/orientation/test_orientation.cpp
+  core/orientation/test_trajectory.cpp
+  core/registration/test_registration.cpp
+  core/shape/test_shape.cpp
+  core/shape/test_shape_simulated.cpp
+  core/sim/test_demo_scenario.cpp
+  core/sim/test_mems_error_model.cpp
+  core/sim/test_motion_profile.cpp
+  core/sim/test_raw_chain_generator.cpp
+  core/sim/test_simulator.cpp)
+target_link_libraries(flexnav_core_tests PRIVATE flexnav_core flexnav_sim flexnav_io_sim GTest::gtest_main)
 target_include_directories(flexnav_core_tests PRIVATE "${PROJECT_SOURCE_DIR}")
+target_compile_definitions(flexnav_core_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(flexnav_core_tests DISCOVERY_TIMEOUT 60)
 
-# io, and core on the project's real resources.
+# io, by concept (tests/io/<concept>).
 add_executable(flexnav_io_tests
-  io/test_atomic_file.cpp
-  io/test_broad_orientation.cpp
-  io/test_calibration_data.cpp
-  io/test_csv_table.cpp
-  io/test_demo_scenario.cpp
-  io/test_digitizer.cpp
-  io/test_fiducials.cpp
-  io/test_frame_decoder.cpp
-  io/test_instrument_json.cpp
-  io/test_path_and_mesh.cpp
-  io/test_shape_simulated.cpp
-  io/test_recording.cpp
-  io/test_replay_source.cpp
-  io/test_simulation_files.cpp
-  io/test_text_line_decoder.cpp
-  io/test_stream_processor.cpp)
-target_link_libraries(flexnav_io_tests PRIVATE flexnav_io flexnav_core nlohmann_json::nlohmann_json GTest::gtest_main util pthread)
+  io/devices/test_digitizer.cpp
+  io/files/test_atomic_file.cpp
+  io/files/test_csv_table.cpp
+  io/files/test_fiducials.cpp
+  io/files/test_instrument_json.cpp
+  io/files/test_path_and_mesh.cpp
+  io/files/test_simulation_files.cpp
+  io/live/test_stream_processor.cpp
+  io/protocol/test_frame_decoder.cpp
+  io/protocol/test_text_line_decoder.cpp
+  io/recording/test_recording.cpp
+  io/recording/test_replay_source.cpp
+  io/transport/test_device_registry.cpp)
+target_link_libraries(flexnav_io_tests PRIVATE flexnav_io_sim flexnav_io flexnav_core nlohmann_json::nlohmann_json GTest::gtest_main util pthread)
+target_include_directories(flexnav_io_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(flexnav_io_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(flexnav_io_tests DISCOVERY_TIMEOUT 60)
 
@@ -75,12 +78,14 @@ endif ()
 # Benchmarks (not run by ctest): build/bin/flexnav_bench.
 find_package(benchmark REQUIRED)
 add_executable(flexnav_bench bench/bench_calibration.cpp)
-target_link_libraries(flexnav_bench PRIVATE flexnav_core benchmark::benchmark)
+target_link_libraries(flexnav_bench PRIVATE flexnav_sim flexnav_core benchmark::benchmark)
+add_executable(flexnav_bench_csv bench/bench_csv.cpp)
+target_link_libraries(flexnav_bench_csv PRIVATE flexnav_io benchmark::benchmark)
 add_executable(flexnav_bench_orientation bench/bench_orientation.cpp)
 target_link_libraries(flexnav_bench_orientation PRIVATE flexnav_io flexnav_core benchmark::benchmark)
 target_compile_definitions(flexnav_bench_orientation PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
-add_executable(flexnav_vision_tests io/test_stereo.cpp)
+add_executable(flexnav_vision_tests io/vision/test_stereo.cpp)
 target_link_libraries(flexnav_vision_tests PRIVATE flexnav_vision GTest::gtest_main)
 gtest_discover_tests(flexnav_vision_tests DISCOVERY_TIMEOUT 60)
 
@@ -97,20 +102,20 @@ endif ()
 # Decoder fuzzing (clang only): cmake -DFLEXNAV_FUZZ=ON with clang, see tests/fuzz/fuzz_frame_decoder.cpp.
 option(FLEXNAV_FUZZ "Build the libFuzzer targets (clang)" OFF)
 if (FLEXNAV_FUZZ)
-  add_executable(fuzz_frame_decoder fuzz/fuzz_frame_decoder.cpp ${PROJECT_SOURCE_DIR}/io/frame_decoder.cpp
-                 ${PROJECT_SOURCE_DIR}/io/frame_continuity.cpp
+  add_executable(fuzz_frame_decoder fuzz/fuzz_frame_decoder.cpp ${PROJECT_SOURCE_DIR}/io/protocol/frame_decoder.cpp
+                 ${PROJECT_SOURCE_DIR}/io/protocol/frame_continuity.cpp
                  ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_frame.c)
   target_include_directories(fuzz_frame_decoder PRIVATE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/resources/firmware")
   target_compile_options(fuzz_frame_decoder PRIVATE -fsanitize=fuzzer,address,undefined -g)
   target_link_options(fuzz_frame_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
-  add_executable(fuzz_text_line_decoder fuzz/fuzz_text_line_decoder.cpp ${PROJECT_SOURCE_DIR}/io/text_line_decoder.cpp
-                 ${PROJECT_SOURCE_DIR}/io/frame_continuity.cpp ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_text_line.c)
+  add_executable(fuzz_text_line_decoder fuzz/fuzz_text_line_decoder.cpp ${PROJECT_SOURCE_DIR}/io/protocol/text_line_decoder.cpp
+                 ${PROJECT_SOURCE_DIR}/io/protocol/frame_continuity.cpp ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_text_line.c)
   target_include_directories(fuzz_text_line_decoder PRIVATE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/resources/firmware")
   target_compile_options(fuzz_text_line_decoder PRIVATE -fsanitize=fuzzer,address,undefined -g)
   target_link_options(fuzz_text_line_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
 endif ()
 add_executable(flexnav_bench_shape bench/bench_shape.cpp)
-target_link_libraries(flexnav_bench_shape PRIVATE flexnav_io flexnav_core benchmark::benchmark)
+target_link_libraries(flexnav_bench_shape PRIVATE flexnav_io flexnav_sim flexnav_core benchmark::benchmark)
 target_include_directories(flexnav_bench_shape PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(flexnav_bench_shape PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 add_test(NAME cli_shape COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_shape_test.sh" "$<TARGET_FILE:flexnav>")
@@ -119,6 +124,6 @@ set_tests_properties(cli_shape PROPERTIES TIMEOUT 300)
 if (FLEXNAV_WITH_VTK)
   # Live latency (not run by ctest): build/bin/flexnav_bench_live [--sensors N --rate HZ --seconds S].
   add_executable(flexnav_bench_live bench/bench_live.cpp)
-  target_link_libraries(flexnav_bench_live PRIVATE FlexNav::VTK flexnav_io flexnav_core VTK::CommonCore VTK::CommonDataModel)
+  target_link_libraries(flexnav_bench_live PRIVATE FlexNav::VTK flexnav_io_sim flexnav_io flexnav_core VTK::CommonCore VTK::CommonDataModel)
   target_include_directories(flexnav_bench_live PRIVATE "${PROJECT_SOURCE_DIR}")
 endif ()

@@ -29,6 +29,7 @@ class LoopbackServer {
 
   /// The address for ByteSource / LineSource: tcp://127.0.0.1:PORT.
   std::string address() const { return "tcp://127.0.0.1:" + std::to_string(port_); }
+  int port() const { return port_; }
   /// Waits for the one client; the caller closes the descriptor it gets.
   int acceptClient() const { return ::accept(socket_, nullptr, nullptr); }
 

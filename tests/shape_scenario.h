@@ -7,14 +7,14 @@
 #include <random>
 #include <string>
 
-#include "core/chain_simulator.h"
-#include "core/pose_track.h"
-#include "core/scenarios.h"
-#include "core/sensor_calibration.h"
-#include "core/simulated_calibration.h"
-#include "core/units.h"
-#include "io/instrument_json.h"
-#include "io/path_json.h"
+#include "core/calibration/sensor_calibration.h"
+#include "core/common/pose_track.h"
+#include "core/common/units.h"
+#include "core/sim/chain_simulator.h"
+#include "core/sim/scenarios.h"
+#include "core/sim/simulated_calibration.h"
+#include "io/files/instrument_json.h"
+#include "io/files/path_json.h"
 
 namespace flexnav::testing {
 
@@ -62,9 +62,10 @@ inline ShapeScenario makeShapeScenario(int sensors, double seconds, std::uint64_
   settings.seed = seed;
   settings.mems = sensor_errors ? MemsSpec::icm20948() : MemsSpec::ideal();
   const Polyline midline = readPathJson(resourcePath("anatomy/EdinGCA_3D_00090/large_intestine_path.json"));
+  InsertionScenario insertion = makeInsertionScenario(midline, s.instrument, seconds, 30.0);
   std::unique_ptr<InstrumentMotion> motion =
-      deformation.gain != 0.0 ? std::unique_ptr<InstrumentMotion>(makeDeformingInsertionScenario(midline, s.instrument, seconds, 30.0, deformation))
-                              : std::move(makeInsertionScenario(midline, s.instrument, seconds, 30.0).motion);
+      deformation.gain != 0.0 ? std::unique_ptr<InstrumentMotion>(makeDeformingInsertionScenario(insertion, s.instrument, seconds, deformation))
+                              : std::move(insertion.motion);
   s.instrument.base = motion->segmentFrames(0.0, {0.0}).front();
   s.truth = simulateChain(*motion, s.instrument, settings);
   std::map<int, std::vector<ImuSample>> raw = bySensor(s.truth.imu);

@@ -23,8 +23,8 @@ if (FLEXNAV_WITH_VTK)
 endif ()
 
 add_executable(flexnav ${flexnav_sources})
-target_compile_definitions(flexnav PRIVATE "FLEXNAV_RESOURCE_DIR=\"${FLEXNAV_RESOURCE_DIR}\"")
-target_link_libraries(flexnav PRIVATE flexnav_vision flexnav_io flexnav_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(flexnav PRIVATE "FLEXNAV_RESOURCE_DIR=\"${FLEXNAV_RESOURCE_DIR}\"" "FLEXNAV_VERSION=\"${PROJECT_VERSION}\"")
+target_link_libraries(flexnav PRIVATE flexnav_vision flexnav_io_sim flexnav_io flexnav_sim flexnav_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 if (FLEXNAV_WITH_VTK)
   target_compile_definitions(flexnav PRIVATE FLEXNAV_WITH_VTK)
   target_link_libraries(flexnav PRIVATE FlexNav::VTK X11::X11

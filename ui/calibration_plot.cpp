@@ -25,7 +25,7 @@
 #include <vtkVertexGlyphFilter.h>
 #include <vtkLookupTable.h>
 
-#include "io/text_format.h"
+#include "io/files/text_format.h"
 #include "ui/window_capture.h"
 
 namespace flexnav {

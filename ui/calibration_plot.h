@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/ellipsoid_model.h"
+#include "core/calibration/ellipsoid_model.h"
 
 namespace flexnav {
 

@@ -1,7 +1,7 @@
 #include "ui/calibration_report.h"
 
-#include "core/units.h"
-#include "io/text_format.h"
+#include "core/common/units.h"
+#include "io/files/text_format.h"
 
 namespace flexnav {
 

@@ -3,7 +3,7 @@
 #include <ostream>
 #include <vector>
 
-#include "core/chain_calibration.h"
+#include "core/calibration/chain_calibration.h"
 
 namespace flexnav {
 

@@ -5,12 +5,11 @@
 #include <iostream>
 #include <memory>
 
-#include "core/chain_calibration.h"
-#include "core/still_detector.h"
-#include "core/units.h"
-#include "io/atomic_file.h"
-#include "io/calibration_json.h"
-#include "io/imu_csv.h"
+#include "core/calibration/chain_calibration.h"
+#include "core/common/units.h"
+#include "io/files/atomic_file.h"
+#include "io/files/calibration_json.h"
+#include "io/files/imu_csv.h"
 #include "ui/calibration_report.h"
 #include "ui/commands.h"
 #ifdef FLEXNAV_WITH_VTK
@@ -38,16 +37,6 @@ SensorKind kindFor(const CalibrateOptions& o, const std::vector<std::string>& co
   return first == 'a' ? SensorKind::kAccelerometer : first == 'm' ? SensorKind::kMagnetometer : SensorKind::kGeneric;
 }
 
-// Accelerometer data in g or m/s^2 is recognised by its mean norm; anything else is normalised.
-double defaultReferenceNorm(SensorKind kind, const std::vector<Eigen::Vector3d>& raw) {
-  if (kind != SensorKind::kAccelerometer) return 0.0;
-  double mean = 0.0;
-  for (const auto& v : raw) mean += std::isfinite(v.norm()) ? v.norm() / raw.size() : 0.0;
-  if (std::abs(mean - 1.0) < 0.2) return 1.0;
-  if (std::abs(mean / kStandardGravity_mps2 - 1.0) < 0.2) return kStandardGravity_mps2;
-  return 0.0;
-}
-
 void runTriad(const CalibrateOptions& o) {
   const std::vector<std::string> columns = splitCommaList(o.columns.empty() ? "ax,ay,az" : o.columns);
   const CsvTable table = CsvTable::read(o.input);
@@ -55,7 +44,7 @@ void runTriad(const CalibrateOptions& o) {
   TriadCalibrationSettings settings;
   settings.model = ellipsoidModelFromString(o.model);
   settings.kind = kindFor(o, columns);
-  settings.reference_norm = o.reference_norm > 0.0 ? o.reference_norm : defaultReferenceNorm(settings.kind, raw);
+  settings.reference_norm = o.reference_norm > 0.0 ? o.reference_norm : referenceNormOfUnits(settings.kind, raw);
   settings.full_scale = o.full_scale;
   settings.static_only = o.still_only || (settings.kind == SensorKind::kAccelerometer && !o.all_samples);
   settings.still_window = o.still_window;
@@ -66,16 +55,9 @@ void runTriad(const CalibrateOptions& o) {
   if (settings.kind == SensorKind::kMagnetometer) j["field_magnitude"] = report.calibration.reference_norm;
   if (!o.accel_calibration.empty()) {
     const EllipsoidCalibration accel_cal = readTriadCalibration(o.accel_calibration);
-    // Only at rest does the accelerometer point up.
     const std::vector<Eigen::Vector3d> accel = readTriads(table, splitCommaList(o.accel_columns));
-    const std::vector<bool> still = detectStill(accel, {o.still_window, 4.0});
-    std::vector<Eigen::Vector3d> a, m;
-    for (size_t i = 0; i < accel.size(); ++i)
-      if (still[i]) {
-        a.push_back(accel_cal.apply(accel[i]));
-        m.push_back(report.calibration.apply(raw[i]));
-      }
-    const auto [dip, dip_std] = dipAngle_deg(a, m);
+    const StillFieldPairs still = stillFieldPairs(accel, accel_cal, raw, report.calibration, o.still_window);
+    const auto [dip, dip_std] = dipAngle_deg(still.accel, still.mag);
     j["dip_deg"] = dip;
     j["dip_std_deg"] = dip_std;
   }

@@ -2,7 +2,7 @@
 #include <iostream>
 #include <memory>
 
-#include "io/digitizer.h"
+#include "io/devices/digitizer.h"
 #include "ui/commands.h"
 
 namespace flexnav {

@@ -3,9 +3,9 @@
 #include <iostream>
 #include <memory>
 
-#include "core/frame_graph.h"
-#include "io/text_format.h"
-#include "io/transform_json.h"
+#include "core/registration/frame_graph.h"
+#include "io/files/text_format.h"
+#include "io/files/transform_json.h"
 #include "ui/commands.h"
 
 namespace flexnav {

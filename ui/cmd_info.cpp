@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/recording.h"
+#include "io/recording/recording.h"
 #include "ui/commands.h"
 
 namespace flexnav {

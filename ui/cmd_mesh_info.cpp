@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/triangle_mesh.h"
+#include "io/files/triangle_mesh.h"
 #include "ui/commands.h"
 
 namespace flexnav {

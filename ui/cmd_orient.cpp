@@ -6,13 +6,13 @@
 #include <iostream>
 #include <memory>
 
-#include "core/ahrs.h"
-#include "core/orientation_error.h"
-#include "core/orientation_paper.h"
-#include "core/trajectory.h"
-#include "io/atomic_file.h"
-#include "io/orientation_csv.h"
-#include "io/text_format.h"
+#include "core/orientation/ahrs.h"
+#include "core/orientation/orientation_error.h"
+#include "core/orientation/orientation_paper.h"
+#include "core/orientation/trajectory.h"
+#include "io/files/atomic_file.h"
+#include "io/files/orientation_csv.h"
+#include "io/files/text_format.h"
 #include "ui/commands.h"
 
 namespace flexnav {

@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/chain_shape_setup.h"
-#include "io/instrument_json.h"
-#include "io/stream_recorder.h"
+#include "io/files/instrument_json.h"
+#include "io/live/chain_shape_setup.h"
+#include "io/live/stream_recorder.h"
 #include "ui/commands.h"
 
 namespace flexnav {

@@ -5,11 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/registration.h"
-#include "io/atomic_file.h"
-#include "io/calibration_json.h"
-#include "io/fiducials.h"
-#include "io/text_format.h"
+#include "core/registration/registration.h"
+#include "io/files/atomic_file.h"
+#include "io/files/calibration_json.h"
+#include "io/files/fiducials.h"
+#include "io/files/text_format.h"
 #include "ui/commands.h"
 
 namespace flexnav {

@@ -2,25 +2,25 @@
 #include <iostream>
 #include <memory>
 
-#include "core/raw_counts.h"
-#include "io/atomic_file.h"
-#include "io/raw_scale_json.h"
-#include "io/recording.h"
-#include "io/stream_clock.h"
-#include "io/text_format.h"
+#include "core/common/raw_counts.h"
+#include "io/files/atomic_file.h"
+#include "io/files/csv_rows.h"
+#include "io/files/raw_scale_json.h"
+#include "io/files/text_format.h"
+#include "io/protocol/stream_clock.h"
+#include "io/recording/recording.h"
 #include "ui/commands.h"
 
 namespace flexnav {
 
 namespace {
 
-void writeUnitsComment(std::ostream& out, const std::string& rec, const RecordingHeader& header, const InstrumentRawScale* raw) {
-  out << "# flexnav replay of " << rec << " (device " << header.device << ", started " << header.started_utc << ")\n";
-  if (!raw) {
-    out << "# raw int16 counts, not physical units: the recording has no instrument config (record --instrument)\n";
-    return;
-  }
-  out << formatted("# physical units (m/s^2, rad/s, uT) = counts x %.9g, %.9g, %.9g per count (%s)\n",
+constexpr std::size_t kFlushBytes = 1 << 20;
+
+std::string unitsComment(const std::string& rec, const RecordingHeader& header, const InstrumentRawScale* raw) {
+  const std::string about = "# flexnav replay of " + rec + " (device " + header.device + ", started " + header.started_utc + ")\n";
+  if (!raw) return about + "# raw int16 counts, not physical units: the recording has no instrument config (record --instrument)\n";
+  return about + formatted("# physical units (m/s^2, rad/s, uT) = counts x %.9g, %.9g, %.9g per count (%s)\n",
                    raw->scale.accel_mps2_per_count, raw->scale.gyro_radps_per_count, raw->scale.mag_uT_per_count,
                    raw->from_config ? "the instrument's raw_scale" : "ICM-20948 LSBs: the instrument config has no raw_scale");
 }
@@ -32,9 +32,7 @@ std::uint64_t exportCsv(const std::string& rec, const std::string& csv_path) {
   if (!header.instrument_json.empty())
     raw = std::make_unique<InstrumentRawScale>(rawScaleOfInstrument(header.instrument_json, rec));
   AtomicFile file(csv_path);
-  std::ostream& out = file.stream();
-  writeUnitsComment(out, rec, header, raw.get());
-  out << "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz\n";
+  CsvRows out(unitsComment(rec, header, raw.get()) + "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz");
   DecodedFrame frame;
   std::uint64_t rows = 0, received_us = 0;
   StreamClock clock;
@@ -44,15 +42,19 @@ std::uint64_t exportCsv(const std::string& rec, const std::string& csv_path) {
     segment = reader.segment();
     for (std::size_t i = 0; i < frame.sensors.size(); ++i, ++rows) {
       const RawCounts& c = frame.sensors[i];
+      out.fixed(t_s, 6).integer(static_cast<long long>(i));
       if (!raw) {
-        out << formatted("%.6f,%zu,%d,%d,%d,%d,%d,%d,%d,%d,%d\n", t_s, i, c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8]);
-        continue;
+        for (const std::int16_t count : c) out.integer(count);
+      } else {
+        const ImuSample s = physicalSample(c, raw->scale, t_s, static_cast<int>(i));
+        for (const Eigen::Vector3d* v : {&s.accel_mps2, &s.gyro_radps, &s.mag_uT})
+          out.general(v->x(), 7).general(v->y(), 7).general(v->z(), 7);
       }
-      const ImuSample s = physicalSample(c, raw->scale, t_s, static_cast<int>(i));
-      out << formatted("%.6f,%zu,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g\n", t_s, i, s.accel_mps2.x(), s.accel_mps2.y(),
-                       s.accel_mps2.z(), s.gyro_radps.x(), s.gyro_radps.y(), s.gyro_radps.z(), s.mag_uT.x(), s.mag_uT.y(), s.mag_uT.z());
+      out.endRow();
     }
+    if (out.str().size() > kFlushBytes) out.moveTo(file.stream());
   }
+  out.moveTo(file.stream());
   file.commit();
   return rows;
 }

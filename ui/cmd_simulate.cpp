@@ -5,11 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/atomic_file.h"
-#include "io/simulation_files.h"
+#include "io/devices/virtual_device.h"
+#include "io/files/atomic_file.h"
+#include "io/files/simulation_files.h"
 #include "ui/commands.h"
 #include "ui/simulation_setup.h"
-#include "io/virtual_device.h"
 
 namespace flexnav {
 

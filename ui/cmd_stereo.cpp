@@ -12,9 +12,9 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "io/atomic_file.h"
-#include "io/fiducials.h"
-#include "io/text_format.h"
+#include "io/files/atomic_file.h"
+#include "io/files/fiducials.h"
+#include "io/files/text_format.h"
 #include "io/vision/stereo_calibration.h"
 #include "io/vision/stereo_triangulation.h"
 #include "io/vision/synthetic_stereo.h"

@@ -10,7 +10,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"FlexNav: navigation of a flexible endoscope from a chain of MEMS IMUs"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "flexnav 0.1.0");
+  app.set_version_flag("--version", "flexnav " FLEXNAV_VERSION);  // CMakeLists.txt project() VERSION
   flexnav::addSimulateCommand(app);
   flexnav::addCalibrateCommand(app);
   flexnav::addRegisterCommand(app);

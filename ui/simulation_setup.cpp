@@ -3,9 +3,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/scenarios.h"
-#include "io/instrument_json.h"
-#include "io/path_json.h"
+#include "core/sim/scenarios.h"
+#include "io/files/instrument_json.h"
+#include "io/files/path_json.h"
 #include "ui/progress.h"
 #include "ui/resource_paths.h"
 
@@ -59,11 +59,11 @@ PreparedSimulation prepareSimulation(const SimulationOptions& o) {
          << " mm minimum bend radius (midline deviation rms " << scenario.path.rms_deviation_mm
          << " mm, max " << scenario.path.max_deviation_mm << " mm); tip to "
          << scenario.final_tip_depth_mm << " mm deep";
-    sim.motion = std::move(scenario.motion);
-    if (o.bend_further != 0.0) {
+    if (o.bend_further == 0.0) {
+      sim.motion = std::move(scenario.motion);
+    } else {
       const PathDeformation deformation{150.0, 550.0, o.bend_further, 0.4 * o.seconds, 0.6 * o.seconds};
-      sim.motion = makeDeformingInsertionScenario(readPathJson(path), sim.instrument, o.seconds, o.min_bend_radius_mm,
-                                                  deformation);
+      sim.motion = makeDeformingInsertionScenario(scenario, sim.instrument, o.seconds, deformation);
       text << "; the path from 150 to 550 mm bends " << 100.0 * o.bend_further << " % further between "
            << deformation.start_s << " and " << deformation.end_s << " s";
     }

@@ -5,9 +5,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/chain_simulator.h"
-#include "core/instrument.h"
-#include "core/instrument_motion.h"
+#include "core/common/instrument.h"
+#include "core/sim/chain_simulator.h"
+#include "core/sim/instrument_motion.h"
 
 namespace flexnav {
 

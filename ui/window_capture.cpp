@@ -11,7 +11,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
-#include "io/atomic_file.h"
+#include "io/files/atomic_file.h"
 
 namespace flexnav {
 

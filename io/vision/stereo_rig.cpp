@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/atomic_file.h"
+#include "io/files/atomic_file.h"
 
 namespace flexnav {
 

@@ -1,4 +1,4 @@
-// The one conversion both FlexNav shape sources share: a shape (core/shape.h) and the stream's
+// The one conversion both FlexNav shape sources share: a shape (core/shape/shape_reconstructor.h) and the stream's
 // counts into a vtkPolyData. Private to the module (not wrapped): it speaks FlexNav's C++ types.
 #ifndef FlexNavShapePolyData_h
 #define FlexNavShapePolyData_h
@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/shape.h"
-#include "io/frame_decoder.h"
+#include "core/shape/shape_reconstructor.h"
+#include "io/protocol/frame_decoder.h"
 
 class vtkPolyData;
 

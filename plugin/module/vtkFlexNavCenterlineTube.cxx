@@ -11,7 +11,7 @@
 #include "vtkPolyData.h"
 #include "vtkTubeFilter.h"
 
-#include "core/polyline.h"
+#include "core/geometry/polyline.h"
 
 vtkStandardNewMacro(vtkFlexNavCenterlineTube);
 

@@ -6,7 +6,7 @@
 #include "vtkPolyData.h"
 
 #include "FlexNavShapePolyData.h"
-#include "io/stream_processor.h"
+#include "io/live/stream_processor.h"
 
 #include <memory>
 #include <optional>

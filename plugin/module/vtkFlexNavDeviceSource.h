@@ -4,7 +4,7 @@
  *          a pseudo-terminal, tcp://HOST:PORT): the newest centreline on every update.
  *
  * The device is read, decoded, calibrated and turned into shapes on FlexNav's own thread
- * (io/stream_processor.h), outside the VTK pipeline; each RequestData takes the newest state
+ * (io/live/stream_processor.h), outside the VTK pipeline; each RequestData takes the newest state
  * from its bounded queue. The output is one polyline (the centreline, proximal to distal) and
  * the sensors as vertices, with point arrays "ArcLength" (mm) and "IsSensor", and field data
  * "Frames", "CrcErrors", "DroppedFrames", "OutOfOrder", "Resyncs", "StatesDropped",

@@ -8,7 +8,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
-#include "io/triangle_mesh.h"
+#include "io/files/triangle_mesh.h"
 
 #include <stdexcept>
 

@@ -7,7 +7,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include "FlexNavShapePolyData.h"
-#include "io/recording_shapes.h"
+#include "io/live/recording_shapes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -147,7 +147,7 @@ int vtkFlexNavRecordingReader::RequestData(vtkInformation*, vtkInformationVector
   const std::size_t index = in.Nearest(wanted);
   const flexnav::TimedShape& shape = in.Shapes->shapes[index];
   flexnav::ShapeToPolyData(shape.shape, in.SensorArcs, output);
-  flexnav::ShapeCounts counts{ in.Shapes->stats, 0, 0, -1, shape.t_s };
+  flexnav::ShapeCounts counts{ in.Shapes->stats, 0, 0, in.Shapes->sequences[index], shape.t_s };
   flexnav::AddShapeCounts(counts, output);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), shape.t_s);
   return 1;

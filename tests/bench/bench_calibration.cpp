@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "core/triad_calibration.h"
-#include "core/units.h"
+#include "core/calibration/triad_calibration.h"
+#include "core/common/units.h"
 
 namespace {
 

@@ -2,9 +2,9 @@
 // replayed in a loop. One core.
 #include <benchmark/benchmark.h>
 
-#include "core/ahrs.h"
-#include "core/orientation_paper.h"
-#include "io/orientation_csv.h"
+#include "core/orientation/ahrs.h"
+#include "core/orientation/orientation_paper.h"
+#include "io/files/orientation_csv.h"
 
 namespace {
 

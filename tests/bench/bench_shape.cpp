@@ -9,9 +9,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/loop_detection.h"
-#include "core/shape_error.h"
-#include "core/shape_paper.h"
+#include "core/shape/loop_detection.h"
+#include "core/shape/shape_error.h"
+#include "core/shape/shape_paper.h"
 #include "tests/shape_scenario.h"
 
 namespace {

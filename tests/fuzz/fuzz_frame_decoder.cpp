@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "io/frame_decoder.h"
+#include "io/protocol/frame_decoder.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   flexnav::FrameDecoder decoder;

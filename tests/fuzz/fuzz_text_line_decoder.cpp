@@ -11,7 +11,7 @@
 #include <cstdint>
 
 #include "flexnav_text_line.h"
-#include "io/text_line_decoder.h"
+#include "io/protocol/text_line_decoder.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   flexnav::TextLineDecoder decoder;

@@ -57,6 +57,8 @@ check("recording reader: 161 centreline points + 32 sensors (got %d)" % shape.Ge
       shape.GetNumberOfPoints() == 161 + 32 and shape.GetNumberOfLines() == 1 and shape.GetNumberOfVerts() == 32)
 shown_t = shape.GetFieldData().GetArray("TimeSeconds").GetValue(0)
 check("recording reader: the nearest shape to t = 0.72 s is t = 0.7 s (got %g)" % shown_t, abs(shown_t - 0.7) < 1e-6)
+sequence = shape.GetFieldData().GetArray("Sequence").GetValue(0)
+check("recording reader: that shape is frame 70's, as the live source reports it (got %g)" % sequence, sequence == 70)
 arc = shape.GetPointData().GetArray("ArcLength").GetRange()
 check("recording reader: ArcLength 0 .. 1600 mm (got %g .. %g)" % arc, abs(arc[0]) < 1e-9 and abs(arc[1] - 1600) < 1e-6)
 frames = shape.GetFieldData().GetArray("Frames").GetValue(0)

@@ -16,7 +16,7 @@
 
 #include <Eigen/Dense>
 
-#include "core/registration.h"
+#include "core/registration/registration.h"
 
 namespace {
 // Horn 1987: the rotation is the quaternion of the largest eigenvalue of N(M), M = sum a b^T.

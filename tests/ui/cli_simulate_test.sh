@@ -9,6 +9,8 @@ source "$(dirname "$0")/check_lib.sh"
 check "--help" "$flexnav" --help > /dev/null
 check "simulate --help" "$flexnav" simulate --help > /dev/null
 check "mesh-info --help" "$flexnav" mesh-info --help > /dev/null
+project_version="$(sed -n 's/^project(FlexNav VERSION \([0-9.]*\).*/\1/p' "$source_dir/CMakeLists.txt")"
+check "--version is CMakeLists.txt's ($project_version)" test "$("$flexnav" --version)" = "flexnav $project_version"
 
 # A short cradle run and a short insertion run: every file, the right number of rows.
 "$flexnav" simulate --scenario cradle --seconds 10 --rate 50 --out "$work/cradle" > "$work/log.txt" 2>&1

@@ -1,0 +1,30 @@
+#pragma once
+// One sensor's calibration as the pipeline applies it: accelerometer and magnetometer
+// ellipsoid models (calibrated = matrix * (raw - offset)) and the gyroscope's bias.
+#include <map>
+#include <vector>
+
+#include "core/calibration/ellipsoid_model.h"
+#include "core/common/samples.h"
+
+namespace flexnav {
+
+struct SensorCalibration {
+  EllipsoidCalibration accel;  // raw m/s^2 -> m/s^2
+  EllipsoidCalibration mag;    // raw uT -> uT
+  Eigen::Vector3d gyro_bias_radps = Eigen::Vector3d::Zero();
+
+  ImuSample apply(ImuSample raw) const {
+    raw.accel_mps2 = accel.apply(raw.accel_mps2);
+    raw.mag_uT = mag.apply(raw.mag_uT);
+    raw.gyro_radps -= gyro_bias_radps;
+    return raw;
+  }
+};
+
+/// Every sample of every sensor calibrated; throws std::invalid_argument naming a sensor that
+/// has samples but no calibration.
+std::map<int, std::vector<ImuSample>> applyCalibration(const std::map<int, SensorCalibration>& calibration,
+                                                       std::map<int, std::vector<ImuSample>> samples);
+
+}  // namespace flexnav

@@ -1,0 +1,25 @@
+#include "core/common/pose_track.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace flexnav {
+
+PoseTrack::PoseTrack(std::vector<std::pair<double, Pose>> poses) : poses_(std::move(poses)) {
+  for (size_t i = 1; i < poses_.size(); ++i)
+    if (!(poses_[i].first > poses_[i - 1].first)) throw std::invalid_argument("pose times must increase");
+}
+
+Pose PoseTrack::at(double t_s) const {
+  if (poses_.empty()) throw std::invalid_argument("no poses");
+  if (t_s <= poses_.front().first) return poses_.front().second;
+  if (t_s >= poses_.back().first) return poses_.back().second;
+  const auto after = std::upper_bound(poses_.begin(), poses_.end(), t_s,
+                                      [](double t, const std::pair<double, Pose>& p) { return t < p.first; });
+  const auto& [t1, p1] = *after;
+  const auto& [t0, p0] = *(after - 1);
+  const double f = (t_s - t0) / (t1 - t0);
+  return {p0.position_mm + f * (p1.position_mm - p0.position_mm), p0.orientation.slerp(f, p1.orientation)};
+}
+
+}  // namespace flexnav

@@ -1,0 +1,89 @@
+#pragma once
+// FlexNav's AHRS: gyroscope, accelerometer and magnetometer fused into the sensor-to-ENU
+// orientation, in the manner of VQF (Laidig & Seel 2022), written for FlexNav:
+//  - strapdown integration of the bias-corrected gyro rate (exact for a rate held over the period)
+//    into the "gyro frame", which no correction turns;
+//  - inclination: the accelerometer rotated into the gyro frame and low-pass filtered there with a
+//    second-order Butterworth filter (tau_acc), so that the accelerations of motion average out;
+//    the level frame is the gyro frame turned so that the filtered vector points up;
+//  - heading: the offset between the level frame and north, from the horizontal field, low-pass
+//    filtered (tau_mag), and frozen while the field's magnitude or dip differ from the learnt
+//    reference (a magnet nearby); a field that stays different for `new_field_s` is taken as the
+//    new normal;
+//  - gyro bias: a Kalman filter (gyro_bias_filter.h) fed by the rate at rest (rate and
+//    acceleration steady for rest_s) and, in motion, by the inclination corrections;
+//  - sensor delays: the orientation is turned on by the rate over the gyro's delay, and the field
+//    can be turned back by the rate over the magnetometer's delay (both measured on BROAD).
+#include <Eigen/Geometry>
+
+#include "core/orientation/butterworth_lowpass.h"
+#include "core/orientation/gyro_bias_filter.h"
+
+namespace flexnav {
+
+struct AhrsSettings {
+  // VQF's 3 s (Laidig & Seel 2022). The second-order filter at 3 s against the first-order one at
+  // its best 5 s, on the 9 BROAD trials: inclination 0.57 against 0.99 deg, total 1.99 against
+  // 2.23 deg (grid 2..9 s: 3 s and 4 s do equally well, 1.99 and 1.98).
+  double tau_acc_s = 3.0;
+  double tau_mag_s = 15.0;  // VQF uses 9 s; on the 9 BROAD trials 15 s did best (grid 3..60 s)
+  double rest_s = 1.0;               // steady this long counts as rest
+  double rest_gyro_radps = 0.035;    // 2 deg/s deviation from the rate's low-pass
+  double rest_accel_mps2 = 0.5;
+  double field_tolerance = 0.1;      // relative magnitude change that marks a disturbance
+  double dip_tolerance_deg = 10.0;
+  double new_field_s = 20.0;
+  // The myon aktos-t of BROAD: its gyro lags the optical reference by 0.72 samples (2.5 ms) on
+  // all 9 trials (rate cross-correlation), its magnetometer lags the gyro by 3.6 samples (12.6 ms).
+  // Set these to your IMU's filter delays.
+  double gyro_delay_s = 0.0025;
+  // 0: compensating the measured 12.6 ms takes out a field heading error of up to 8 deg in fast
+  // turns, but that error had been cancelling the gyro's heading drift in such turns (about
+  // 0.1 deg/s): on BROAD trials 21 and 28 get worse, five others better, mean 2.06 against 1.99 deg.
+  double mag_delay_s = 0.0;
+  GyroBiasSettings bias;
+};
+
+class Ahrs {
+ public:
+  explicit Ahrs(const AhrsSettings& settings = {});
+
+  /// One 9-axis sample (rad/s, m/s^2, uT) taken `period_s` after the previous one.
+  void update(const Eigen::Vector3d& gyro_radps, const Eigen::Vector3d& accel_mps2, const Eigen::Vector3d& mag_uT,
+              double period_s);
+
+  /// Sensor to ENU.
+  Eigen::Quaterniond orientation() const;
+  const Eigen::Vector3d& gyroBias() const { return bias_filter_.bias(); }
+  bool magneticDisturbance() const { return disturbed_; }
+  bool atRest() const { return rest_time_s_ >= settings_.rest_s; }
+
+ private:
+  void integrateGyro(const Eigen::Vector3d& rate, double period_s);
+  Eigen::Vector2d correctInclination(const Eigen::Vector3d& accel, double period_s);
+  Eigen::Vector3d undelayedField(const Eigen::Vector3d& mag, const Eigen::Vector3d& rate) const;
+  void correctHeading(const Eigen::Vector3d& mag, double period_s);
+  bool fieldDisturbed(const Eigen::Vector3d& level_field, double period_s);
+  void detectRest(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double period_s);
+
+  AhrsSettings settings_;
+  bool started_ = false;
+  Eigen::Quaterniond gyro_q_ = Eigen::Quaterniond::Identity();   // sensor to the gyro frame
+  Eigen::Quaterniond level_q_ = Eigen::Quaterniond::Identity();  // gyro frame to the level frame
+  Eigen::Quaterniond q6_ = Eigen::Quaterniond::Identity();       // sensor to the level frame: z up, heading free
+  ButterworthLowpass<3> accel_lp_;                               // the accelerometer in the gyro frame
+  Eigen::Vector3d rate_ = Eigen::Vector3d::Zero();               // the last bias-corrected rate
+  double heading_offset_ = 0.0;                                  // rad, level frame to ENU about z
+  bool heading_started_ = false;
+  double field_time_s_ = 0.0;                                    // time with an accepted field so far
+  GyroBiasFilter bias_filter_;
+  // Rest detection: low-passed rate and acceleration in the sensor frame.
+  Eigen::Vector3d gyro_lp_ = Eigen::Vector3d::Zero(), accel_sensor_lp_ = Eigen::Vector3d::Zero();
+  double rest_time_s_ = 0.0;
+  // Magnetic reference and disturbance state.
+  double field_norm_ = 0.0, field_dip_ = 0.0;
+  bool disturbed_ = false;
+  double disturbed_time_s_ = 0.0;
+};
+
+}  // namespace flexnav

@@ -1,0 +1,84 @@
+#include "core/shape/shape_tracker.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace flexnav {
+
+Eigen::Quaterniond cradleSensorToWorld(const Pose& base, const SensorMount& sensor) {
+  return (base.orientation * sensor.sensor_to_segment).normalized();
+}
+
+double insertionDepth_mm(const Pose& start, const Pose& now) {
+  return (now.position_mm - start.position_mm).dot(start.orientation * Eigen::Vector3d::UnitX());
+}
+
+ShapeTracker::ShapeTracker(const InstrumentConfig& instrument, const ShapePipelineSettings& settings)
+    : instrument_(instrument), settings_(settings), arcs_mm_(instrument.sensorArcs_mm()),
+      reconstructor_(instrument, settings.method, settings.shape),
+      orientation_(instrument.sensors.size(), settings.orientation), corrections_(instrument.sensors.size()),
+      memory_(settings.memory), remember_(settings.path_memory && settings.method == ShapeMethod::kSmooth) {
+  if (!(settings.every_s >= 0.0)) throw std::invalid_argument("the shape interval must not be negative");
+}
+
+void ShapeTracker::takeReference(const Pose& base) {
+  start_base_ = base;
+  if (settings_.cradle_s > 0.0) {
+    if (!orientation_.atRest())
+      throw std::invalid_argument("the instrument did not rest in its cradle for the first " +
+                                  std::to_string(settings_.cradle_s) + " s (a cradle time of 0 goes without it)");
+    for (size_t i = 0; i < corrections_.size(); ++i)
+      corrections_[i] = cradleCorrection(orientation_.orientation(i), cradleSensorToWorld(base, instrument_.sensors[i]));
+  }
+  referenced_ = true;
+}
+
+bool OutputSchedule::due(double t_s) {
+  if (every_s_ <= 0.0) return true;
+  if (t_s < next_s_ - 1e-9) return false;
+  next_s_ += every_s_ * std::ceil((t_s - next_s_ + 1e-9) / every_s_);
+  return true;
+}
+
+std::optional<ShapeInstant> ShapeTracker::advance(const std::vector<ImuSample>& samples, const Pose& base,
+                                                  double period_s, bool last) {
+  if (samples.size() != arcs_mm_.size()) throw std::invalid_argument("one sample per sensor is needed");
+  if (!(period_s > 0.0)) throw std::invalid_argument("the time between samples must be positive");
+  std::vector<const ImuSample*> row;
+  for (const ImuSample& s : samples) row.push_back(&s);
+  orientation_.update(row, period_s);
+  const double t = samples.front().t_s;
+  if (!started_) start_s_ = t;
+  started_ = true;
+  if (!referenced_ && (settings_.cradle_s <= 0.0 || last || t - start_s_ >= settings_.cradle_s - 1e-9)) {
+    takeReference(base);
+    schedule_ = OutputSchedule(t, settings_.every_s);
+  }
+  if (!referenced_) return std::nullopt;
+
+  ShapeInstant instant{t, base, insertionDepth_mm(start_base_, base), std::vector<Eigen::Quaterniond>(corrections_.size()), {}};
+  for (size_t i = 0; i < corrections_.size(); ++i)
+    instant.sensor_to_world[i] = corrections_[i].apply(orientation_.orientation(i));
+  instant.tangents = reconstructor_.tangents(instant.sensor_to_world);
+  if (remember_) memory_.observe(t, instant.depth_mm, arcs_mm_, instant.tangents);
+  return instant;
+}
+
+std::vector<WeightedTangent> ShapeTracker::remembered(const ShapeInstant& instant) const {
+  if (!remember_) return {};
+  return memory_.along(instant.t_s, instant.depth_mm, instrument_.length_mm, arcs_mm_);
+}
+
+TimedShape ShapeTracker::shapeAt(const ShapeInstant& instant, const std::vector<WeightedTangent>& more) const {
+  return TimedShape{instant.t_s, reconstructor_.reconstruct(instant.base, instant.sensor_to_world, more)};
+}
+
+std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,
+                                             bool last, bool wanted) {
+  const std::optional<ShapeInstant> instant = advance(samples, base, period_s, last);
+  if (!instant || !wanted || !due(instant->t_s)) return std::nullopt;
+  return shapeAt(*instant, remembered(*instant));
+}
+
+}  // namespace flexnav

@@ -1,0 +1,14 @@
+# The simulator: synthetic motion, IMU signals and calibration sessions with ground truth.
+add_library(flexnav_sim STATIC
+  calibration_tumble.cpp
+  chain_simulator.cpp
+  cradle_bending.cpp
+  deforming_insertion.cpp
+  follow_the_leader.cpp
+  imu_kinematics.cpp
+  mems_error_model.cpp
+  motion_profile.cpp
+  raw_chain_generator.cpp
+  scenarios.cpp
+  simulated_calibration.cpp)
+target_link_libraries(flexnav_sim PUBLIC flexnav_core)

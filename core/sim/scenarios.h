@@ -1,0 +1,44 @@
+#pragma once
+// The simulator's standard scenarios, built from an instrument and (for insertion) a planned path.
+#include <cstdint>
+#include <memory>
+
+#include "core/common/instrument.h"
+#include "core/geometry/path_smoothing.h"
+#include "core/sim/calibration_tumble.h"
+#include "core/sim/cradle_bending.h"
+#include "core/sim/deforming_insertion.h"
+#include "core/sim/follow_the_leader.h"
+
+namespace flexnav {
+
+struct InsertionScenario {
+  FollowablePath path;  // the midline as the instrument can follow it (copied into the motion)
+  std::unique_ptr<FollowTheLeaderMotion> motion;
+  double final_tip_depth_mm = 0.0;
+};
+
+/// Follow-the-leader insertion along `midline` (smoothed to `min_bend_radius_mm`), the tip
+/// starting at the path's first point and reaching as deep as path and instrument allow.
+InsertionScenario makeInsertionScenario(const Polyline& midline, const InstrumentConfig& instrument,
+                                        double duration_s, double min_bend_radius_mm);
+
+/// The same insertion (its fitted path and depth) along a path that bends further during the
+/// procedure (a loop pushing it).
+std::unique_ptr<DeformingInsertionMotion> makeDeformingInsertionScenario(const InsertionScenario& insertion,
+                                                                         const InstrumentConfig& instrument,
+                                                                         double duration_s,
+                                                                         const PathDeformation& deformation);
+
+/// The straight instrument in its cradle at `instrument.base`, bending with still periods.
+std::unique_ptr<CradleBendingMotion> makeCradleScenario(const InstrumentConfig& instrument,
+                                                        double duration_s,
+                                                        double min_bend_radius_mm,
+                                                        std::uint64_t seed);
+
+/// The chain turned through many orientations about its middle (at the base's position plus half
+/// the length along the base's x axis), for calibrating every sensor at once.
+std::unique_ptr<CalibrationTumbleMotion> makeCalibrationScenario(const InstrumentConfig& instrument,
+                                                                 double duration_s, std::uint64_t seed);
+
+}  // namespace flexnav

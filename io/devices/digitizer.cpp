@@ -1,0 +1,47 @@
+#include "io/devices/digitizer.h"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace flexnav {
+
+namespace {
+
+bool parsePoint(const std::string& line, size_t index, std::string& label, Eigen::Vector3d& p) {
+  std::vector<std::string> fields;
+  std::stringstream ss(line);
+  std::string field;
+  while (std::getline(ss, field, ',')) fields.push_back(field);
+  if (fields.size() != 3 && fields.size() != 4) return false;
+  const size_t first = fields.size() - 3;
+  label = first == 1 ? fields[0] : "P" + std::to_string(index + 1);
+  for (int k = 0; k < 3; ++k) {
+    char* end = nullptr;
+    p[k] = std::strtod(fields[first + k].c_str(), &end);
+    if (end == fields[first + k].c_str() || !std::isfinite(p[k])) return false;
+  }
+  return !label.empty();
+}
+
+}  // namespace
+
+DigitizedPoints readDigitizer(LineSource& source, int count, double idle_timeout_s) {
+  DigitizedPoints result;
+  while (count <= 0 || static_cast<int>(result.points.labels.size()) < count) {
+    const std::optional<std::string> line = source.nextLine(idle_timeout_s);
+    if (!line) break;
+    if (line->empty() || (*line)[0] == '#') continue;
+    std::string label;
+    Eigen::Vector3d p;
+    if (!parsePoint(*line, result.points.labels.size(), label, p)) {
+      ++result.malformed_lines;
+      continue;
+    }
+    result.points.labels.push_back(label);
+    result.points.points_mm.push_back(p);
+  }
+  return result;
+}
+
+}  // namespace flexnav

@@ -1,0 +1,119 @@
+#include "io/files/calibration_json.h"
+
+#include <ctime>
+#include <fstream>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+
+#include "io/files/eigen_json.h"
+
+namespace flexnav {
+
+namespace {
+
+using nlohmann::json;
+
+EllipsoidCalibration triadFrom(const json& j) {
+  EllipsoidCalibration c;
+  c.model = ellipsoidModelFromString(j.at("model").get<std::string>());
+  c.offset = vectorFromJson(j.at("offset"), "offset");
+  const json& m = j.at("matrix");
+  if (!m.is_array() || m.size() != 3) throw std::invalid_argument("'matrix' must be 3 rows of 3");
+  for (int r = 0; r < 3; ++r) c.matrix.row(r) = vectorFromJson(m[r], "matrix").transpose();
+  c.reference_norm = j.at("reference_norm").get<double>();
+  if (!c.offset.allFinite() || !c.matrix.allFinite() || std::abs(c.matrix.determinant()) < 1e-300)
+    throw std::invalid_argument("offset or matrix is not usable (non-finite or singular)");
+  return c;
+}
+
+json readJsonFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open file");
+  return json::parse(in);
+}
+
+}  // namespace
+
+std::string utcNow() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+json triadCalibrationJson(const TriadCalibrationReport& r) {
+  const EllipsoidCalibration& c = r.calibration;
+  return {{"model", toString(c.model)},
+          {"offset", vectorJson(c.offset)},
+          {"matrix", matrixJson(c.matrix)},
+          {"reference_norm", c.reference_norm},
+          {"rms_norm_error_rel", r.rms_norm_error_rel},
+          {"rms_norm_error_rel_raw", r.rms_norm_error_rel_raw},
+          {"rms_norm_error_rel_all", r.rms_norm_error_rel_all},
+          {"algebraic_rms_norm_error_rel", r.algebraic_rms_norm_error_rel},
+          {"samples_total", r.samples_total},
+          {"samples_used", r.samples_used},
+          {"saturated_dropped", r.saturated_dropped},
+          {"moving_dropped", r.moving_dropped},
+          {"converged", r.converged},
+          {"iterations", r.iterations},
+          {"warnings", r.warnings},
+          {"date", utcNow()}};
+}
+
+json gyroBiasJson(const GyroBiasEstimate& e) {
+  return {{"bias", vectorJson(e.bias_radps)},
+          {"bias_std_error", vectorJson(e.std_error_radps)},
+          {"noise", vectorJson(e.noise_radps)},
+          {"still_samples", e.still_samples},
+          {"units", "rad/s"},
+          {"date", utcNow()}};
+}
+
+EllipsoidCalibration readTriadCalibration(const std::string& path) {
+  try {
+    return triadFrom(readJsonFile(path));
+  } catch (const std::runtime_error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+namespace {
+
+std::map<int, SensorCalibration> chainCalibrationFrom(const json& j) {
+  std::map<int, SensorCalibration> chain;
+  for (const json& s : j.at("sensors")) {
+    SensorCalibration c;
+    c.accel = triadFrom(s.at("accel"));
+    c.mag = triadFrom(s.at("mag"));
+    c.gyro_bias_radps = vectorFromJson(s.at("gyro").at("bias"), "bias");
+    chain[s.at("id").get<int>()] = c;
+  }
+  if (chain.empty()) throw std::invalid_argument("no sensors");
+  return chain;
+}
+
+}  // namespace
+
+std::map<int, SensorCalibration> readChainCalibration(const std::string& path) {
+  try {
+    return chainCalibrationFrom(readJsonFile(path));
+  } catch (const std::runtime_error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+std::map<int, SensorCalibration> parseChainCalibration(const std::string& text, const std::string& source) {
+  try {
+    return chainCalibrationFrom(json::parse(text));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(source + ": " + e.what());
+  }
+}
+
+}  // namespace flexnav

@@ -1,0 +1,31 @@
+#include "io/files/pose_csv.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "io/files/csv_table.h"
+
+namespace flexnav {
+
+PoseTrack readPoseTrackCsv(const std::string& path) {
+  const CsvTable table = CsvTable::read(path);
+  try {
+    const std::vector<size_t> c = table.columns({"t", "x", "y", "z", "qw", "qx", "qy", "qz"});
+    if (table.rows() == 0) throw std::invalid_argument("no poses");
+    std::vector<std::pair<double, Pose>> poses;
+    for (size_t r = 0; r < table.rows(); ++r) {
+      Eigen::Matrix<double, 8, 1> v;
+      for (int k = 0; k < 8; ++k) v[k] = table.value(r, c[k]);
+      if (!v.allFinite()) throw std::invalid_argument("row " + std::to_string(r + 1) + ": a value is not finite");
+      const Eigen::Quaterniond q(v[4], v[5], v[6], v[7]);
+      if (std::abs(q.norm() - 1.0) > 1e-3)
+        throw std::invalid_argument("row " + std::to_string(r + 1) + ": the quaternion is not of unit length");
+      poses.emplace_back(v[0], Pose{v.segment<3>(1), q.normalized()});
+    }
+    return PoseTrack(std::move(poses));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+}  // namespace flexnav

@@ -1,0 +1,27 @@
+#include "io/files/raw_scale_json.h"
+
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace flexnav {
+
+InstrumentRawScale rawScaleOfInstrument(const std::string& instrument_json, const std::string& source) {
+  InstrumentRawScale result{RawScale::icm20948(), false};
+  const nlohmann::json j = nlohmann::json::parse(instrument_json, nullptr, false);
+  if (j.is_discarded()) throw std::runtime_error(source + ": instrument config is not JSON");
+  if (!j.contains("raw_scale")) return result;
+  try {
+    const nlohmann::json& r = j.at("raw_scale");
+    result.scale = {r.at("accel_mps2_per_count").get<double>(), r.at("gyro_radps_per_count").get<double>(),
+                    r.at("mag_uT_per_count").get<double>()};
+  } catch (const std::exception& e) {
+    throw std::runtime_error(source + ": instrument raw_scale: " + e.what());
+  }
+  if (!(result.scale.accel_mps2_per_count > 0 && result.scale.gyro_radps_per_count > 0 && result.scale.mag_uT_per_count > 0))
+    throw std::runtime_error(source + ": instrument raw_scale factors must be positive");
+  result.from_config = true;
+  return result;
+}
+
+}  // namespace flexnav

@@ -1,0 +1,23 @@
+#pragma once
+// Shapes over time as CSV (DESIGN.md's `shape` contract, then extra columns):
+//   centreline: t,arc_mm,x_mm,y_mm,z_mm,tx,ty,tz,nx,ny,nz,sigma_mm  (tangent, normal, 1-sigma)
+//   sensors:    t,sensor,arc_mm,x_mm,y_mm,z_mm
+// Both written atomically.
+#include <string>
+#include <vector>
+
+#include "core/common/instrument.h"
+#include "core/geometry/centreline.h"
+#include "core/shape/shape_pipeline.h"
+
+namespace flexnav {
+
+/// Centrelines over time (t,arc_mm,x_mm,y_mm,z_mm; the simulator's truth_centreline.csv), rows
+/// of one time together. Throws std::runtime_error "FILE: reason".
+std::vector<TruthCentreline> readCentrelinesCsv(const std::string& path);
+
+void writeShapeCsv(const std::string& path, const std::vector<TimedShape>& shapes);
+void writeSensorPositionsCsv(const std::string& path, const std::vector<TimedShape>& shapes,
+                             const InstrumentConfig& instrument);
+
+}  // namespace flexnav

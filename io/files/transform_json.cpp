@@ -1,0 +1,36 @@
+#include "io/files/transform_json.h"
+
+#include <fstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "io/files/atomic_file.h"
+
+namespace flexnav {
+
+Eigen::Matrix4d readTransformJson(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open file");
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json& m = j.at("matrix");
+    if (!m.is_array() || m.size() != 4) throw std::invalid_argument("'matrix' must be 4 rows of 4");
+    Eigen::Matrix4d t;
+    for (int r = 0; r < 4; ++r) {
+      if (!m[r].is_array() || m[r].size() != 4) throw std::invalid_argument("'matrix' must be 4 rows of 4");
+      for (int c = 0; c < 4; ++c) t(r, c) = m[r][c].get<double>();
+    }
+    return t;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+void writeTransformJson(const std::string& path, const std::string& name, const Eigen::Matrix4d& t) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r) rows.push_back({t(r, 0), t(r, 1), t(r, 2), t(r, 3)});
+  writeFileAtomically(path, nlohmann::json({{"name", name}, {"matrix", rows}}).dump(2) + "\n");
+}
+
+}  // namespace flexnav

@@ -1,0 +1,54 @@
+#include "io/files/triangle_mesh.h"
+
+#include <limits>
+#include <stdexcept>
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+namespace flexnav {
+
+Eigen::Vector3f TriangleMesh::boundsMin() const {
+  Eigen::Vector3f m = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+  for (const auto& p : points) m = m.cwiseMin(p);
+  return m;
+}
+
+Eigen::Vector3f TriangleMesh::boundsMax() const {
+  Eigen::Vector3f m = Eigen::Vector3f::Constant(std::numeric_limits<float>::lowest());
+  for (const auto& p : points) m = m.cwiseMax(p);
+  return m;
+}
+
+TriangleMesh readTriangleMesh(const std::string& path) {
+  Assimp::Importer importer;
+  // STL stores each triangle's corners separately, with face normals: drop the normals so that
+  // identical corners can be joined into one connected surface.
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                                          aiComponent_COLORS | aiComponent_TEXCOORDS);
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+    throw std::runtime_error(path + ": cannot read mesh (" + importer.GetErrorString() + ")");
+  TriangleMesh mesh;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* part = scene->mMeshes[m];
+    if (!(part->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+    const unsigned offset = static_cast<unsigned>(mesh.points.size());
+    for (unsigned v = 0; v < part->mNumVertices; ++v)
+      mesh.points.emplace_back(part->mVertices[v].x, part->mVertices[v].y, part->mVertices[v].z);
+    for (unsigned f = 0; f < part->mNumFaces; ++f) {
+      const aiFace& face = part->mFaces[f];
+      if (face.mNumIndices == 3)
+        mesh.triangles.push_back({offset + face.mIndices[0], offset + face.mIndices[1], offset + face.mIndices[2]});
+    }
+    ++mesh.parts;
+  }
+  if (mesh.triangles.empty()) throw std::runtime_error(path + ": mesh has no triangles");
+  return mesh;
+}
+
+}  // namespace flexnav

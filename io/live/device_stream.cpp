@@ -1,0 +1,87 @@
+#include "io/live/device_stream.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <thread>
+
+#include "io/recording/replay_source.h"
+
+namespace flexnav {
+
+namespace {
+
+constexpr double kFirstBackoff_s = 0.1;
+constexpr double kMaxBackoff_s = 2.0;
+constexpr double kStopCheck_s = 0.05;  // a back-off sleeps in slices this long, so a stop is noticed
+constexpr std::size_t kChunkBytes = 1 << 16;
+
+std::uint64_t unixMicroseconds() {
+  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+      std::chrono::system_clock::now().time_since_epoch()).count());
+}
+
+// Sleeps `seconds`, or less when `seconds_left()` runs out first; false when it has.
+bool sleepWhile(double seconds, const std::function<double()>& seconds_left) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < until) {
+    const double left = seconds_left();
+    if (left <= 0.0) return false;
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::min({kStopCheck_s, left, seconds})));
+  }
+  return seconds_left() > 0.0;
+}
+
+}  // namespace
+
+const DeviceRegistry& streamDevices() {
+  static const DeviceRegistry registry = [] {
+    DeviceRegistry r = DeviceRegistry::transports();
+    r.add(kReplayScheme, "replay:FILE", &openReplay);
+    return r;
+  }();
+  return registry;
+}
+
+DeviceStream::DeviceStream(const std::string& address, bool reconnect, WireFormat format)
+    : address_(address), reconnect_(reconnect), source_(streamDevices().open(address)), format_(format), decoder_(format),
+      chunk_(kChunkBytes) {}
+
+DecoderStats DeviceStream::stats() const { return sumOf(earlier_openings_, decoder_.stats()); }
+
+bool DeviceStream::reopen(const std::function<double()>& seconds_left) {
+  for (double backoff = kFirstBackoff_s; sleepWhile(backoff, seconds_left); backoff = std::min(2.0 * backoff, kMaxBackoff_s)) {
+    try {
+      source_ = streamDevices().open(address_);
+    } catch (const std::runtime_error&) {
+      continue;  // not there yet
+    }
+    ++reconnects_;
+    earlier_openings_ = stats();
+    decoder_ = WireDecoder(format_);  // a device reopened may speak the other format: found out again
+    return true;
+  }
+  return false;
+}
+
+ReceivedFrames DeviceStream::read(double timeout_s, const std::function<double()>& seconds_left) {
+  ReceivedFrames out;
+  if (!source_) {
+    if (!reconnect_) {
+      out.ended = true;
+      return out;
+    }
+    if (!reopen(seconds_left)) return out;
+    out.restarted = true;
+  }
+  const ByteRead got = source_->read(chunk_.data(), chunk_.size(), timeout_s);
+  out.received = std::chrono::steady_clock::now();
+  out.received_unix_us = unixMicroseconds();
+  out.frames = decoder_.push(chunk_.data(), got.bytes);
+  if (got.ended) {
+    source_.reset();
+    out.ended = !reconnect_;
+  }
+  return out;
+}
+
+}  // namespace flexnav

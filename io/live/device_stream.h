@@ -1,0 +1,59 @@
+#pragma once
+// A device's decoded frames, from an address that may go away and come back (a USB serial port
+// whose cable is pulled, a virtual device restarted under the same --link name): reads with a
+// timeout so a reader stops on time, and, when asked to, reopens the device with back-off
+// (0.1 s doubling to 2 s). Each opening gets a fresh decoder: a restarted device's sequence and
+// clock need not continue the last ones.
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/protocol/wire_decoder.h"
+#include "io/transport/device_registry.h"
+
+namespace flexnav {
+
+/// The devices a stream can come from: the transports and a recording (`replay:FILE[?speed=S]`).
+const DeviceRegistry& streamDevices();
+
+struct ReceivedFrames {
+  std::vector<DecodedFrame> frames;               // completed by the bytes of one read
+  std::uint64_t received_unix_us = 0;             // host time those bytes arrived
+  std::chrono::steady_clock::time_point received;  // the same instant, for latencies
+  bool restarted = false;  // the device was opened again just before: these frames begin a new segment
+  bool ended = false;      // the device ended and will not be reopened
+};
+
+class DeviceStream {
+ public:
+  /// Opens `address` (streamDevices()); a bad address throws std::runtime_error.
+  DeviceStream(const std::string& address, bool reconnect, WireFormat format = WireFormat::kAuto);
+
+  /// Waits at most `timeout_s` for bytes and decodes them. A device that went away is reopened
+  /// first (with reconnect), trying while `seconds_left()` is positive.
+  ReceivedFrames read(double timeout_s, const std::function<double()>& seconds_left);
+
+  /// The decoders' counts, summed over every opening.
+  DecoderStats stats() const;
+  int reconnects() const { return reconnects_; }
+  /// Binary or text as the device's stream settled it (kAuto before its first intact frame).
+  WireFormat format() const { return decoder_.format(); }
+  const std::string& address() const { return address_; }
+
+ private:
+  bool reopen(const std::function<double()>& seconds_left);
+
+  std::string address_;
+  bool reconnect_;
+  std::unique_ptr<ByteSource> source_;
+  WireFormat format_;
+  WireDecoder decoder_;           // of the device as opened last
+  DecoderStats earlier_openings_;
+  int reconnects_ = 0;
+  std::vector<std::uint8_t> chunk_;
+};
+
+}  // namespace flexnav

@@ -1,0 +1,40 @@
+#include "io/live/frame_shape_tracker.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace flexnav {
+
+FrameShapeTracker::FrameShapeTracker(const ChainShapeSetup& setup)
+    : setup_(setup), tracker_(setup.instrument, setup.settings), row_(setup.instrument.sensors.size()) {}
+
+const std::vector<ImuSample>& FrameShapeTracker::calibratedRow(const DecodedFrame& frame, double t_s) {
+  if (frame.sensors.size() != row_.size())
+    throw std::runtime_error("the device sends " + std::to_string(frame.sensors.size()) + " sensors, the instrument " +
+                             setup_.instrument.name + " has " + std::to_string(row_.size()));
+  for (std::size_t i = 0; i < row_.size(); ++i) {
+    const int id = setup_.instrument.sensors[i].id;
+    row_[i] = physicalSample(frame.sensors[i], setup_.raw_scale, t_s, id);
+    if (!setup_.calibration.empty()) row_[i] = setup_.calibration.at(id).apply(row_[i]);
+  }
+  return row_;
+}
+
+std::optional<TimedShape> FrameShapeTracker::push(const DecodedFrame& frame, std::uint64_t received_unix_us,
+                                                  bool new_segment, bool last, bool wanted) {
+  const double t_s = clock_.seconds(frame, received_unix_us, new_segment);
+  if (started_ && !new_segment && t_s <= last_t_s_) return std::nullopt;  // late: the orientations are past it
+  // The AHRS needs a positive period even for its first sample: there, the last one seen, or
+  // before any, the usual 200 Hz (its gains barely depend on it).
+  if (started_ && !new_segment) last_period_s_ = t_s - last_t_s_;
+  const double period_s = last_period_s_;
+  started_ = true;
+  last_t_s_ = t_s;
+  try {
+    return tracker_.push(calibratedRow(frame, t_s), setup_.instrument.base, period_s, last, wanted);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(e.what());
+  }
+}
+
+}  // namespace flexnav

@@ -1,0 +1,43 @@
+#pragma once
+// Decoded frames into shapes, the same way live and in replay: raw counts to physical units
+// (the instrument's raw scale), the chain calibration, the stream's time (io/protocol/stream_clock.h),
+// then the shape tracker (core/shape/shape_tracker.h) with the base fixed at the instrument's base pose.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/shape/shape_tracker.h"
+#include "io/live/chain_shape_setup.h"
+#include "io/protocol/frame_decoder.h"
+#include "io/protocol/stream_clock.h"
+
+namespace flexnav {
+
+class FrameShapeTracker {
+ public:
+  explicit FrameShapeTracker(const ChainShapeSetup& setup);
+
+  /// One frame, received at `received_unix_us`. `new_segment`: the first frame after the device
+  /// was opened again (no integration across the gap). `last`: the stream ends here. `wanted`
+  /// false: a newer frame follows at once, so no shape for this one (core/shape/shape_tracker.h).
+  /// Returns a shape when one is due; late frames are passed over. Throws std::runtime_error for
+  /// a frame whose sensor count is not the instrument's, or an instrument that moved in its cradle.
+  std::optional<TimedShape> push(const DecodedFrame& frame, std::uint64_t received_unix_us, bool new_segment,
+                                 bool last = false, bool wanted = true);
+
+  /// The frame's stream time of the last frame pushed, in s.
+  double lastTime_s() const { return last_t_s_; }
+
+ private:
+  const std::vector<ImuSample>& calibratedRow(const DecodedFrame& frame, double t_s);
+
+  ChainShapeSetup setup_;
+  ShapeTracker tracker_;
+  StreamClock clock_;
+  std::vector<ImuSample> row_;
+  bool started_ = false;
+  double last_t_s_ = 0.0;
+  double last_period_s_ = 0.005;
+};
+
+}  // namespace flexnav

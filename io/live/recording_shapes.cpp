@@ -1,0 +1,70 @@
+#include "io/live/recording_shapes.h"
+
+#include <optional>
+#include <stdexcept>
+
+#include "io/live/frame_shape_tracker.h"
+
+namespace flexnav {
+
+namespace {
+
+ChainShapeSetup setupFor(const std::string& path, const RecordingHeader& header, const RecordingShapeOptions& options) {
+  std::string instrument = header.instrument_json, instrument_source = path + " (its instrument)";
+  if (!options.instrument_path.empty()) {
+    instrument = fileText(options.instrument_path, "instrument config");
+    instrument_source = options.instrument_path;
+  }
+  if (instrument.empty()) throw std::runtime_error(path + ": the recording has no instrument config; name one");
+  std::string calibration = header.calibration_json, calibration_source = path + " (its calibration)";
+  if (!options.calibration_path.empty()) {
+    calibration = fileText(options.calibration_path, "calibration");
+    calibration_source = options.calibration_path;
+  }
+  ChainShapeSetup setup = chainShapeSetupOf(instrument, instrument_source, calibration, calibration_source);
+  setup.settings = options.settings;
+  return setup;
+}
+
+struct StoredFrame {
+  DecodedFrame frame;
+  std::uint64_t received_unix_us = 0;
+  int segment = 0;
+};
+
+std::optional<StoredFrame> nextStored(RecordingReader& reader) {
+  StoredFrame stored;
+  if (!reader.nextFrame(stored.frame, &stored.received_unix_us)) return std::nullopt;
+  stored.segment = reader.segment();
+  return stored;
+}
+
+}  // namespace
+
+RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeOptions& options) {
+  RecordingReader reader(path);
+  const ChainShapeSetup setup = setupFor(path, reader.header(), options);
+  FrameShapeTracker tracker(setup);
+  RecordingShapes result;
+  result.sensor_arcs_mm = setup.instrument.sensorArcs_mm();
+  // One frame ahead, so that the tracker knows the last one (a cradle still running ends there).
+  std::optional<StoredFrame> current = nextStored(reader);
+  int segment = current ? current->segment : 0;
+  while (current) {
+    std::optional<StoredFrame> next = nextStored(reader);
+    const bool new_segment = current->segment != segment;
+    segment = current->segment;
+    if (auto shape = tracker.push(current->frame, current->received_unix_us, new_segment, !next)) {
+      result.shapes.push_back(std::move(*shape));
+      result.sequences.push_back(current->frame.sequence);
+    }
+    ++result.frames;
+    current = std::move(next);
+  }
+  if (result.frames == 0) throw std::runtime_error(path + ": the recording holds no frame");
+  result.stats = reader.storedStats();
+  result.tail = reader.tail();
+  return result;
+}
+
+}  // namespace flexnav

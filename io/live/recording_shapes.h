@@ -1,0 +1,34 @@
+#pragma once
+// A recording's shapes, made the way the live stream makes them (io/live/frame_shape_tracker.h):
+// for a replay that scrubs through time. The instrument and calibration come from the files
+// named, else from the recording's header.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/shape/shape_tracker.h"
+#include "io/live/chain_shape_setup.h"
+#include "io/recording/recording.h"
+
+namespace flexnav {
+
+struct RecordingShapeOptions {
+  std::string instrument_path;   // empty: the recording's instrument
+  std::string calibration_path;  // empty: the recording's calibration, if it has one
+  ShapePipelineSettings settings;
+};
+
+struct RecordingShapes {
+  std::vector<TimedShape> shapes;  // in time order; t_s from the first frame
+  std::vector<std::uint16_t> sequences;  // of the frame each shape was made at, as the live stream reports it
+  std::vector<double> sensor_arcs_mm;  // of the instrument the shapes were made with
+  DecoderStats stats;              // of the stored frames (recounted)
+  std::uint64_t frames = 0;
+  RecordingTail tail = RecordingTail::kComplete;
+};
+
+/// Throws std::runtime_error with one clear line: not a recording, no instrument anywhere,
+/// frames that do not fit the instrument, an instrument that moved in its cradle.
+RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeOptions& options);
+
+}  // namespace flexnav

@@ -1,0 +1,99 @@
+#include "io/live/stream_processor.h"
+
+#include <stdexcept>
+
+#include "io/live/frame_shape_tracker.h"
+#include "io/recording/live_recording.h"
+
+namespace flexnav {
+
+namespace {
+
+constexpr double kReadTimeout_s = 0.05;  // how late a stop may be noticed
+constexpr double kForever_s = 1e9;
+
+}  // namespace
+
+StreamProcessor::StreamProcessor(StreamProcessorSettings settings)
+    : settings_(std::move(settings)),
+      stream_(std::make_unique<DeviceStream>(settings_.device, settings_.reconnect)),
+      queue_(settings_.queue_capacity) {
+  FrameShapeTracker check(settings_.setup);  // bad shape settings fail here, not in the thread
+  counts_.running = true;
+  thread_ = std::thread([this] { run(); });
+}
+
+StreamProcessor::~StreamProcessor() { stop(); }
+
+void StreamProcessor::stop() {
+  stop_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+StreamProcessorCounts StreamProcessor::counts() const {
+  std::lock_guard<std::mutex> lock(counts_mutex_);
+  StreamProcessorCounts counts = counts_;
+  counts.states_dropped = queue_.dropped();
+  return counts;
+}
+
+void StreamProcessor::run() {
+  std::string error;
+  try {
+    process();
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  std::lock_guard<std::mutex> lock(counts_mutex_);
+  counts_.running = false;
+  counts_.error = error;
+}
+
+void StreamProcessor::process() {
+  FrameShapeTracker tracker(settings_.setup);
+  std::unique_ptr<LiveRecording> recording;
+  if (!settings_.record_path.empty())
+    recording = std::make_unique<LiveRecording>(LiveRecordingSettings{
+        settings_.record_path, settings_.device, settings_.setup.instrument_json, settings_.setup.calibration_json});
+  const auto seconds_left = [this] { return stop_ ? 0.0 : kForever_s; };
+  bool ended = false;
+  while (!stop_ && !ended) {
+    const ReceivedFrames got = stream_->read(kReadTimeout_s, seconds_left);
+    ended = got.ended;
+    if (recording) {
+      if (got.restarted) recording->restart();
+      recording->store(got.frames, got.received_unix_us, stream_->stats());
+    }
+    // Frames that arrived together: only the newest gets a shape, the others would be dropped
+    // from the queue at once anyway (and building them would delay the newest).
+    bool new_segment = got.restarted;
+    for (const DecodedFrame& frame : got.frames) {
+      const bool newest = &frame == &got.frames.back();
+      if (auto shape = tracker.push(frame, got.received_unix_us, new_segment, false, newest)) publish(*shape, frame, got);
+      new_segment = false;
+    }
+    std::lock_guard<std::mutex> lock(counts_mutex_);
+    if (!got.frames.empty()) counts_.frames_superseded += got.frames.size() - 1;
+    counts_.stats = stream_->stats();
+    counts_.reconnects = stream_->reconnects();
+  }
+  if (recording) recording->finish(stream_->stats());
+}
+
+void StreamProcessor::publish(const TimedShape& shape, const DecodedFrame& frame, const ReceivedFrames& got) {
+  LiveState state;
+  state.sequence = frame.sequence;
+  state.timestamp_us = frame.timestamp_us;
+  state.t_s = shape.t_s;
+  state.received_unix_us = got.received_unix_us;
+  state.received = got.received;
+  state.shape = shape.shape;
+  state.stats = stream_->stats();
+  state.reconnects = stream_->reconnects();
+  state.states_dropped = queue_.dropped();
+  queue_.push(std::move(state));
+  std::lock_guard<std::mutex> lock(counts_mutex_);
+  ++counts_.shapes;
+}
+
+}  // namespace flexnav

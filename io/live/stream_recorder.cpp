@@ -1,0 +1,61 @@
+#include "io/live/stream_recorder.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "io/live/device_stream.h"
+#include "io/recording/live_recording.h"
+
+namespace flexnav {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr double kReadTimeout_s = 0.05;  // how late a stop may be noticed
+
+class Recorder {
+ public:
+  Recorder(const StreamRecordingOptions& options, const std::atomic<bool>& stop)
+      : options_(options), stop_(stop), start_(Clock::now()) {}
+
+  StreamRecordingSummary run() {
+    DeviceStream stream(options_.device, options_.reconnect, options_.format);  // throws before anything is written
+    LiveRecording recording({options_.out_path, options_.device, options_.instrument_json, options_.calibration_json});
+    StreamRecordingSummary summary;
+    const auto seconds_left = [this] { return stop_ ? 0.0 : secondsLeft(); };
+    while (seconds_left() > 0.0) {
+      const ReceivedFrames got = stream.read(std::min(kReadTimeout_s, secondsLeft()), seconds_left);
+      if (got.restarted) recording.restart();
+      recording.store(got.frames, got.received_unix_us, stream.stats(), stream.format());
+      if (summary.format == WireFormat::kAuto) summary.format = stream.format();
+      if (got.ended) {
+        summary.device_ended = true;
+        break;
+      }
+    }
+    if (!recording.created()) throw std::runtime_error(options_.device + ": no intact frame arrived, nothing recorded");
+    recording.finish(stream.stats());
+    summary.stats = stream.stats();
+    summary.reconnects = stream.reconnects();
+    summary.elapsed_s = elapsed();
+    return summary;
+  }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  double secondsLeft() const { return options_.seconds > 0.0 ? options_.seconds - elapsed() : 1e9; }
+
+  const StreamRecordingOptions& options_;
+  const std::atomic<bool>& stop_;
+  Clock::time_point start_;
+};
+
+}  // namespace
+
+StreamRecordingSummary recordStream(const StreamRecordingOptions& options, const std::atomic<bool>& stop) {
+  return Recorder(options, stop).run();
+}
+
+}  // namespace flexnav

@@ -1,0 +1,66 @@
+#include "io/recording/live_recording.h"
+
+#include "io/files/calibration_json.h"
+
+namespace flexnav {
+
+namespace {
+
+constexpr double kStatsEvery_s = 0.1;  // a crash loses at most this much of the error counts
+constexpr double kSyncEvery_s = 1.0;   // a power cut loses at most about this much
+
+bool errorCountsDiffer(const DecoderStats& a, const DecoderStats& b) {
+  return a.crc_errors != b.crc_errors || a.resyncs != b.resyncs || a.bytes_skipped != b.bytes_skipped ||
+         a.unsupported != b.unsupported || a.long_lines != b.long_lines || a.malformed_lines != b.malformed_lines;
+}
+
+}  // namespace
+
+LiveRecording::LiveRecording(LiveRecordingSettings settings)
+    : settings_(std::move(settings)), start_(std::chrono::steady_clock::now()) {}
+
+double LiveRecording::elapsed_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void LiveRecording::create(const DecodedFrame& first, WireFormat format) {
+  RecordingHeader header;
+  header.sensors = static_cast<int>(first.sensors.size());
+  header.device = settings_.device;
+  header.started_utc = utcNow();
+  header.wire_format = wireFormatName(format);
+  header.instrument_json = settings_.instrument_json;
+  header.calibration_json = settings_.calibration_json;
+  writer_ = std::make_unique<RecordingWriter>(settings_.path, header);
+}
+
+void LiveRecording::store(const std::vector<DecodedFrame>& frames, std::uint64_t received_unix_us, const DecoderStats& live,
+                          WireFormat format) {
+  if (!frames.empty() && !writer_) create(frames.front(), format);
+  if (!writer_) return;
+  for (const auto& frame : frames) writer_->addFrame(frame, received_unix_us);
+  const double now = elapsed_s();
+  if (errorCountsDiffer(live, stats_written_) && now - last_stats_s_ >= kStatsEvery_s) {
+    writer_->addStats(live);
+    stats_written_ = live;
+    last_stats_s_ = now;
+  }
+  writer_->flush();
+  if (now - last_sync_s_ >= kSyncEvery_s) {
+    writer_->sync();
+    last_sync_s_ = now;
+  }
+}
+
+void LiveRecording::restart() {
+  if (writer_) writer_->addRestart();
+}
+
+void LiveRecording::finish(const DecoderStats& live) {
+  if (!writer_) return;
+  writer_->addStats(live);
+  writer_->flush();
+  writer_->sync();
+}
+
+}  // namespace flexnav

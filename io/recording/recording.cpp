@@ -1,0 +1,288 @@
+#include "io/recording/recording.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "flexnav_frame.h"
+
+namespace flexnav {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr std::array<char, 8> kMagic = {'F', 'L', 'E', 'X', 'N', 'R', 'E', 'C'};
+constexpr std::size_t kHeaderFixedBytes = 16;     // magic, version u16, reserved u16, JSON length u32
+constexpr std::size_t kRecordHeadBytes = 8;       // type u8, reserved 3, payload length u32
+constexpr std::size_t kCrcBytes = 4;
+constexpr std::uint32_t kMaxHeaderJson = 16u << 20;  // instrument and calibration fit many times over
+constexpr std::uint32_t kMaxPayload = 1u << 20;      // a frame is 1174 bytes at most
+
+void put16(std::vector<std::uint8_t>& out, std::uint16_t v) {
+  out.push_back(static_cast<std::uint8_t>(v));
+  out.push_back(static_cast<std::uint8_t>(v >> 8));
+}
+void put32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  put16(out, static_cast<std::uint16_t>(v));
+  put16(out, static_cast<std::uint16_t>(v >> 16));
+}
+void put64(std::vector<std::uint8_t>& out, std::uint64_t v) {
+  put32(out, static_cast<std::uint32_t>(v));
+  put32(out, static_cast<std::uint32_t>(v >> 32));
+}
+std::uint32_t get32(const std::uint8_t* p) {
+  return p[0] | (p[1] << 8) | (p[2] << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
+}
+std::uint64_t get64(const std::uint8_t* p) { return get32(p) | (static_cast<std::uint64_t>(get32(p + 4)) << 32); }
+
+json optionalJson(const std::string& text) { return text.empty() ? json(nullptr) : json::parse(text); }
+
+std::vector<std::uint8_t> headerBytes(const RecordingHeader& h) {
+  const json j = {{"sensors", h.sensors}, {"device", h.device}, {"started_utc", h.started_utc},
+                  {"wire_format", h.wire_format}, {"instrument", optionalJson(h.instrument_json)},
+                  {"calibration", optionalJson(h.calibration_json)}};
+  const std::string text = j.dump();
+  std::vector<std::uint8_t> out(kMagic.begin(), kMagic.end());
+  put16(out, kRecordingFormatVersion);
+  put16(out, 0);
+  put32(out, static_cast<std::uint32_t>(text.size()));
+  out.insert(out.end(), text.begin(), text.end());
+  put32(out, crc32(out.data(), out.size()));
+  return out;
+}
+
+void appendRecord(std::vector<std::uint8_t>& out, RecordType type, const std::vector<std::uint8_t>& payload) {
+  const std::size_t start = out.size();
+  out.push_back(static_cast<std::uint8_t>(type));
+  out.insert(out.end(), 3, 0);
+  put32(out, static_cast<std::uint32_t>(payload.size()));
+  out.insert(out.end(), payload.begin(), payload.end());
+  put32(out, crc32(out.data() + start, out.size() - start));
+}
+
+std::vector<std::uint8_t> wireFrame(const DecodedFrame& frame) {
+  std::vector<std::int16_t> samples;
+  samples.reserve(frame.sensors.size() * FLEXNAV_AXES);
+  for (const auto& sensor : frame.sensors) samples.insert(samples.end(), sensor.begin(), sensor.end());
+  std::vector<std::uint8_t> bytes(FLEXNAV_FRAME_BYTES(frame.sensors.size()));
+  // The same bytes the device sent: the encoding is deterministic and the reserved byte 0.
+  const std::size_t length = flexnav_encode_frame(bytes.data(), bytes.size(), frame.sequence,
+                                                  static_cast<std::uint32_t>(frame.timestamp_us),
+                                                  static_cast<std::uint8_t>(frame.sensors.size()), samples.data());
+  if (length == 0) throw std::invalid_argument("frame with " + std::to_string(frame.sensors.size()) + " sensors cannot be encoded");
+  return bytes;
+}
+
+json statsJson(const DecoderStats& s) {
+  return {{"frames", s.frames}, {"crc_errors", s.crc_errors}, {"dropped_frames", s.dropped_frames},
+          {"out_of_order", s.out_of_order}, {"resyncs", s.resyncs}, {"bytes_skipped", s.bytes_skipped},
+          {"unsupported", s.unsupported}, {"long_lines", s.long_lines}, {"malformed_lines", s.malformed_lines}};
+}
+
+DecoderStats statsFrom(const json& j) {
+  DecoderStats s;
+  s.frames = j.value("frames", 0ull);
+  s.crc_errors = j.value("crc_errors", 0ull);
+  s.dropped_frames = j.value("dropped_frames", 0ull);
+  s.out_of_order = j.value("out_of_order", 0ull);
+  s.resyncs = j.value("resyncs", 0ull);
+  s.bytes_skipped = j.value("bytes_skipped", 0ull);
+  s.unsupported = j.value("unsupported", 0ull);
+  s.long_lines = j.value("long_lines", 0ull);
+  s.malformed_lines = j.value("malformed_lines", 0ull);
+  return s;
+}
+
+std::string jsonText(const json& j) { return j.is_null() ? std::string() : j.dump(); }
+
+}  // namespace
+
+std::uint32_t crc32(const std::uint8_t* data, std::size_t length, std::uint32_t crc) {
+  static const std::array<std::uint32_t, 256> table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  crc = ~crc;
+  for (std::size_t i = 0; i < length; ++i) crc = table[(crc ^ data[i]) & 0xFFu] ^ (crc >> 8);
+  return ~crc;
+}
+
+const char* tailName(RecordingTail tail) {
+  switch (tail) {
+    case RecordingTail::kComplete: return "complete";
+    case RecordingTail::kTruncated: return "truncated";
+    case RecordingTail::kDamaged: return "damaged";
+  }
+  return "?";
+}
+
+// ---- writer
+
+RecordingWriter::RecordingWriter(const std::string& path, const RecordingHeader& header) : path_(path) {
+  const std::vector<std::uint8_t> head = headerBytes(header);  // bad JSON throws before the file exists
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  writeAll(head);
+}
+
+RecordingWriter::~RecordingWriter() {
+  try {
+    flush();
+  } catch (const std::exception&) {
+    // A destructor cannot report it; callers that care flush() first.
+  }
+  ::close(fd_);
+}
+
+void RecordingWriter::addFrame(const DecodedFrame& frame, std::uint64_t received_unix_us) {
+  std::vector<std::uint8_t> payload;
+  put64(payload, received_unix_us);
+  const std::vector<std::uint8_t> wire = wireFrame(frame);
+  payload.insert(payload.end(), wire.begin(), wire.end());
+  appendRecord(pending_, RecordType::kFrame, payload);
+}
+
+void RecordingWriter::addStats(const DecoderStats& stats) {
+  const std::string text = statsJson(stats).dump();
+  appendRecord(pending_, RecordType::kStats, std::vector<std::uint8_t>(text.begin(), text.end()));
+}
+
+void RecordingWriter::addRestart() { appendRecord(pending_, RecordType::kRestart, {}); }
+
+void RecordingWriter::flush() {
+  if (pending_.empty()) return;
+  std::vector<std::uint8_t> bytes;
+  bytes.swap(pending_);
+  writeAll(bytes);
+}
+
+void RecordingWriter::sync() { ::fdatasync(fd_); }
+
+void RecordingWriter::writeAll(const std::vector<std::uint8_t>& bytes) {
+  for (std::size_t done = 0; done < bytes.size();) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw std::runtime_error("writing " + path_ + " failed: " + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+// ---- reader
+
+RecordingReader::RecordingReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+  if (!in_) throw std::runtime_error(path + ": cannot open file");
+  in_.seekg(0, std::ios::end);
+  file_bytes_ = static_cast<std::uint64_t>(in_.tellg());
+  in_.seekg(0);
+  std::vector<std::uint8_t> head(kHeaderFixedBytes);
+  in_.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+  const std::size_t got = static_cast<std::size_t>(in_.gcount());
+  if (got < kMagic.size() || std::memcmp(head.data(), kMagic.data(), kMagic.size()) != 0)
+    throw std::runtime_error(path + ": not a FlexNav recording (bad magic)");
+  if (got < kHeaderFixedBytes) throw std::runtime_error(path + ": truncated recording header");
+  const unsigned version = head[8] | (head[9] << 8);
+  if (version != kRecordingFormatVersion)
+    throw std::runtime_error(path + ": recording format version " + std::to_string(version) +
+                             " is not supported (this build reads version " + std::to_string(kRecordingFormatVersion) + ")");
+  const std::uint32_t json_length = get32(head.data() + 12);
+  if (json_length > kMaxHeaderJson) throw std::runtime_error(path + ": damaged recording header (length)");
+  if (file_bytes_ < kHeaderFixedBytes + json_length + kCrcBytes) throw std::runtime_error(path + ": truncated recording header");
+  head.resize(kHeaderFixedBytes + json_length + kCrcBytes);
+  in_.read(reinterpret_cast<char*>(head.data() + kHeaderFixedBytes), json_length + kCrcBytes);
+  if (static_cast<std::size_t>(in_.gcount()) != json_length + kCrcBytes) throw std::runtime_error(path + ": truncated recording header");
+  if (crc32(head.data(), kHeaderFixedBytes + json_length) != get32(head.data() + kHeaderFixedBytes + json_length))
+    throw std::runtime_error(path + ": damaged recording header (CRC mismatch)");
+  try {
+    const json j = json::parse(head.begin() + kHeaderFixedBytes, head.begin() + kHeaderFixedBytes + json_length);
+    header_.sensors = j.at("sensors").get<int>();
+    header_.device = j.value("device", "");
+    header_.started_utc = j.value("started_utc", "");
+    header_.wire_format = j.value("wire_format", "binary");
+    header_.instrument_json = jsonText(j.value("instrument", json(nullptr)));
+    header_.calibration_json = jsonText(j.value("calibration", json(nullptr)));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": damaged recording header (" + e.what() + ")");
+  }
+  tail_offset_ = kHeaderFixedBytes + json_length + kCrcBytes;
+}
+
+bool RecordingReader::readRecord(RecordType& type, std::vector<std::uint8_t>& payload) {
+  if (done_) return false;
+  done_ = true;  // until a whole, sound record has been read
+  std::uint8_t head[kRecordHeadBytes];
+  in_.read(reinterpret_cast<char*>(head), sizeof head);
+  const std::size_t got = static_cast<std::size_t>(in_.gcount());
+  if (got == 0) return false;  // the end, after a whole record
+  tail_ = RecordingTail::kTruncated;
+  if (got < sizeof head) return false;
+  const std::uint32_t length = get32(head + 4);
+  if (length > kMaxPayload || head[0] < 1 || head[0] > 3) {
+    tail_ = RecordingTail::kDamaged;
+    return false;
+  }
+  payload.resize(length + kCrcBytes);
+  in_.read(reinterpret_cast<char*>(payload.data()), static_cast<std::streamsize>(payload.size()));
+  if (static_cast<std::size_t>(in_.gcount()) < payload.size()) return false;
+  if (crc32(payload.data(), length, crc32(head, sizeof head)) != get32(payload.data() + length)) {
+    tail_ = RecordingTail::kDamaged;
+    return false;
+  }
+  payload.resize(length);
+  type = static_cast<RecordType>(head[0]);
+  tail_ = RecordingTail::kComplete;
+  record_bytes_ = sizeof head + length + kCrcBytes;
+  done_ = false;
+  return true;
+}
+
+bool RecordingReader::nextFrame(DecodedFrame& frame, std::uint64_t* received_unix_us,
+                                std::vector<std::uint8_t>* wire_bytes) {
+  RecordType type;
+  std::vector<std::uint8_t> payload;
+  while (readRecord(type, payload)) {
+    if (type == RecordType::kStats) {
+      try {
+        live_stats_ = statsFrom(json::parse(payload.begin(), payload.end()));
+      } catch (const std::exception&) {
+        break;  // passed its CRC yet is not a stats record: damage all the same
+      }
+      tail_offset_ += record_bytes_;
+      continue;
+    }
+    if (type == RecordType::kRestart) {
+      earlier_segments_ = storedStats();
+      decoder_ = FrameDecoder();
+      ++segment_;
+      tail_offset_ += record_bytes_;
+      continue;
+    }
+    // A frame record holds exactly one wire frame, after the 8-byte receive time.
+    std::vector<DecodedFrame> decoded;
+    if (payload.size() > 8) decoded = decoder_.push(payload.data() + 8, payload.size() - 8);
+    if (decoded.size() != 1) break;
+    frame = std::move(decoded.front());
+    if (received_unix_us) *received_unix_us = get64(payload.data());
+    if (wire_bytes) wire_bytes->assign(payload.begin() + 8, payload.end());
+    tail_offset_ += record_bytes_;
+    return true;
+  }
+  if (!done_) {  // stopped on a whole record that made no sense
+    tail_ = RecordingTail::kDamaged;
+    done_ = true;
+  }
+  return false;
+}
+
+}  // namespace flexnav

@@ -1,0 +1,111 @@
+#pragma once
+// FlexNav recordings (docs/recording.md): append-only and crash-safe. A header (magic, format
+// version, JSON with the sensor count, the device and the session's instrument and calibration)
+// is followed by length-prefixed records, each with its own CRC-32: the wire frames as received
+// (they carry their own CRC too) and, now and then, the live decoder's cumulative statistics.
+// A reader stops at the first truncated or damaged record and reports it; it is not an error.
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "io/protocol/frame_decoder.h"
+
+namespace flexnav {
+
+constexpr std::uint16_t kRecordingFormatVersion = 1;
+
+struct RecordingHeader {
+  int sensors = 0;               // of the first frame
+  std::string device;            // the address it was recorded from
+  std::string started_utc;       // ISO 8601
+  std::string wire_format = "binary";  // how the device sent its frames (first segment): "binary" or "text"
+  std::string instrument_json;   // the session's instrument config; empty: none given
+  std::string calibration_json;  // the chain calibration; empty: none given
+};
+
+enum class RecordType : std::uint8_t {
+  kFrame = 1,    // host receive time u64 (unix us), then one wire frame
+  kStats = 2,    // the live decoder's cumulative counts, JSON
+  kRestart = 3,  // the device was opened again: a new stream whose sequence and clock start afresh
+};
+
+class RecordingWriter {
+ public:
+  /// Creates (or replaces) `path` and writes the header; throws std::runtime_error.
+  RecordingWriter(const std::string& path, const RecordingHeader& header);
+  ~RecordingWriter();  // flushes what is pending, then closes
+  RecordingWriter(const RecordingWriter&) = delete;
+  RecordingWriter& operator=(const RecordingWriter&) = delete;
+
+  /// Queues one frame record: the frame in its wire form, with the host time it arrived.
+  void addFrame(const DecodedFrame& frame, std::uint64_t received_unix_us);
+  /// Queues one record of the live decoder's cumulative counts.
+  void addStats(const DecoderStats& stats);
+  /// Queues a restart marker: the frames after it come from the device opened again.
+  void addRestart();
+  /// Hands the queued records to the kernel in one write(): after this a killed process loses
+  /// none of them. Throws std::runtime_error on a write error (disk full).
+  void flush();
+  /// Asks the disk to keep what was flushed (fdatasync), against power loss.
+  void sync();
+
+ private:
+  void writeAll(const std::vector<std::uint8_t>& bytes);
+  std::string path_;
+  int fd_ = -1;
+  std::vector<std::uint8_t> pending_;
+};
+
+enum class RecordingTail {
+  kComplete,   // the file ends after a whole record
+  kTruncated,  // the last record was cut short (a crash while writing it)
+  kDamaged,    // a record failed its CRC or made no sense; reading stopped there
+};
+
+class RecordingReader {
+ public:
+  /// Opens and checks the header; throws std::runtime_error "PATH: what is wrong" (no such
+  /// file, not a recording, unsupported format version, truncated or damaged header).
+  explicit RecordingReader(const std::string& path);
+
+  const RecordingHeader& header() const { return header_; }
+  /// The next stored frame, decoded again; false after the last complete record. `wire_bytes`,
+  /// when given, receives the frame's wire bytes exactly as stored.
+  bool nextFrame(DecodedFrame& frame, std::uint64_t* received_unix_us = nullptr,
+                 std::vector<std::uint8_t>* wire_bytes = nullptr);
+
+  /// The live decoder's counts at the last stats record read so far: CRC errors, resyncs,
+  /// skipped bytes (what the stored frames alone cannot tell).
+  const DecoderStats& liveStats() const { return live_stats_; }
+  /// Counts from decoding the stored frames again: frames, dropped_frames, out_of_order. Exact
+  /// even after a crash.
+  DecoderStats storedStats() const { return sumOf(earlier_segments_, decoder_.stats()); }
+  /// Restart markers read so far: frames of one segment share a sequence and a device clock.
+  int segment() const { return segment_; }
+  RecordingTail tail() const { return tail_; }
+  std::uint64_t tailOffset() const { return tail_offset_; }  // where the bad or cut record starts
+  std::uint64_t fileBytes() const { return file_bytes_; }
+
+ private:
+  bool readRecord(RecordType& type, std::vector<std::uint8_t>& payload);
+  std::string path_;
+  std::ifstream in_;
+  RecordingHeader header_;
+  FrameDecoder decoder_;  // one per segment
+  DecoderStats earlier_segments_;
+  int segment_ = 0;
+  DecoderStats live_stats_;
+  RecordingTail tail_ = RecordingTail::kComplete;
+  std::uint64_t tail_offset_ = 0;
+  std::uint64_t file_bytes_ = 0;
+  std::uint64_t record_bytes_ = 0;  // of the record just read
+  bool done_ = false;
+};
+
+const char* tailName(RecordingTail tail);  // "complete", "truncated", "damaged"
+
+/// CRC-32 (ISO-HDLC, as zlib: reflected polynomial 0xEDB88320, init and final XOR 0xFFFFFFFF).
+std::uint32_t crc32(const std::uint8_t* data, std::size_t length, std::uint32_t crc = 0);
+
+}  // namespace flexnav

@@ -1,0 +1,276 @@
+// The shape: exact cases (circles, straight lines), the cradle reference, the uncertainty model,
+// loop detection on drawn loops, and refusals.
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/common/units.h"
+#include "core/shape/cradle_reference.h"
+#include "core/shape/look_ahead_tracker.h"
+#include "core/shape/loop_detection.h"
+#include "core/shape/path_memory.h"
+#include "core/shape/shape_pipeline.h"
+#include "core/shape/shape_reconstructor.h"
+#include "tests/error_text.h"
+
+namespace flexnav {
+namespace {
+
+// A circle of radius r in the xy plane starting at the origin heading +x, turning left.
+Eigen::Vector3d circlePoint(double r, double s) { return {r * std::sin(s / r), r * (1.0 - std::cos(s / r)), 0.0}; }
+Eigen::Vector3d circleTangent(double r, double s) { return {std::cos(s / r), std::sin(s / r), 0.0}; }
+
+InstrumentConfig chain(int sensors, double spacing_mm) {
+  InstrumentConfig c = makeUniformChain("test", sensors * spacing_mm + 25.0, 10.0, sensors, spacing_mm, 25.0);
+  return c;
+}
+
+// Orientations of sensors (identity mounting) whose tangent follows a circle of radius r.
+std::vector<Eigen::Quaterniond> onCircle(const InstrumentConfig& c, double r) {
+  std::vector<Eigen::Quaterniond> q;
+  for (const SensorMount& s : c.sensors) q.emplace_back(Eigen::AngleAxisd(s.arc_mm / r, Eigen::Vector3d::UnitZ()));
+  return q;
+}
+
+double maxErrorOnCircle(const InstrumentShape& shape, double r, double up_to_arc) {
+  double worst = 0.0;
+  for (const CentrelineSample& p : shape.centreline)
+    if (p.arc_mm <= up_to_arc) worst = std::max(worst, (p.position_mm - circlePoint(r, p.arc_mm)).norm());
+  return worst;
+}
+
+TEST(ShapeCurve, ArcsBetweenTangentsOfACircleLieOnTheCircle) {
+  std::vector<TangentKnot> knots;
+  for (double s = 0.0; s <= 300.0; s += 50.0) knots.push_back({s, circleTangent(80.0, s)});
+  const ShapeCurve curve({0, 0, 0}, knots, SegmentShape::kCircularArc);
+  for (double s = 0.0; s <= 300.0; s += 7.0) {
+    EXPECT_LT((curve.positionAt(s) - circlePoint(80.0, s)).norm(), 1e-9) << s;
+    EXPECT_LT((curve.tangentAt(s) - circleTangent(80.0, s)).norm(), 1e-9) << s;
+  }
+}
+
+TEST(ShapeCurve, StraightPastTheLastKnotAndSampledToTheEnd) {
+  const ShapeCurve curve({1, 2, 3}, {{0.0, {0, 0, 1}}, {10.0, {0, 0, 1}}}, SegmentShape::kStraight);
+  const auto samples = curve.sample(95.0, 10.0, {1, 0, 0});
+  ASSERT_EQ(samples.size(), 11u);
+  EXPECT_DOUBLE_EQ(samples.back().arc_mm, 95.0);
+  EXPECT_LT((samples.back().position_mm - Eigen::Vector3d(1, 2, 98)).norm(), 1e-12);
+  EXPECT_LT((samples.back().frame.col(1) - Eigen::Vector3d(1, 0, 0)).norm(), 1e-12);  // normal kept
+}
+
+TEST(ShapeReconstructor, EveryMethodIsExactOnAStraightInstrument) {
+  const InstrumentConfig c = chain(8, 50.0);
+  const Pose base{{10, 0, 0}, Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()))};
+  const std::vector<Eigen::Quaterniond> q(8, base.orientation);
+  for (ShapeMethod m : {ShapeMethod::kLinks, ShapeMethod::kArcs, ShapeMethod::kSmooth}) {
+    const InstrumentShape shape = ShapeReconstructor(c, m).reconstruct(base, q);
+    const Eigen::Vector3d tip = base.transformPoint({c.length_mm, 0, 0});
+    EXPECT_LT((shape.centreline.back().position_mm - tip).norm(), 1e-9) << shapeMethodName(m);
+    EXPECT_EQ(shape.sensor_positions_mm.size(), 8u);
+  }
+}
+
+TEST(ShapeReconstructor, ArcsAreExactOnACircleAndSmoothIsClose) {
+  const InstrumentConfig c = chain(10, 50.0);  // sensors at 25..475 mm
+  const double r = 150.0;                      // 19 deg between sensors
+  const std::vector<Eigen::Quaterniond> q = onCircle(c, r);
+  const Pose base;  // at the origin heading +x: the circle's start
+  EXPECT_LT(maxErrorOnCircle(ShapeReconstructor(c, ShapeMethod::kArcs).reconstruct(base, q), r, 475.0), 1e-6);
+  EXPECT_LT(maxErrorOnCircle(ShapeReconstructor(c, ShapeMethod::kSmooth).reconstruct(base, q), r, 475.0), 0.5);
+  // Straight links cut the corners: millimetres off over half a metre.
+  EXPECT_GT(maxErrorOnCircle(ShapeReconstructor(c, ShapeMethod::kLinks).reconstruct(base, q), r, 475.0), 1.0);
+}
+
+TEST(ShapeReconstructor, MountingRotationsAreTakenOut) {
+  InstrumentConfig c = chain(10, 50.0);
+  std::vector<Eigen::Quaterniond> q = onCircle(c, 150.0);
+  for (size_t i = 0; i < c.sensors.size(); ++i) {
+    c.sensors[i].sensor_to_segment = Eigen::AngleAxisd(0.2 + 0.1 * i, Eigen::Vector3d(1, 0.3, -0.2).normalized());
+    q[i] = q[i] * c.sensors[i].sensor_to_segment;  // sensor to world = segment to world * sensor to segment
+  }
+  EXPECT_LT(maxErrorOnCircle(ShapeReconstructor(c, ShapeMethod::kArcs).reconstruct(Pose(), q), 150.0, 475.0), 1e-6);
+}
+
+TEST(ShapeUncertainty, GrowsFromTheBaseLikeARandomWalk) {
+  const std::vector<double> sigma = shapeUncertainty_mm({50, 150}, {0, 100, 200, 300}, 0.01, 0.2);
+  EXPECT_DOUBLE_EQ(sigma[0], 0.2);
+  EXPECT_NEAR(sigma[1], std::hypot(0.2, 1.0), 1e-12);            // sensor 0 steers 0..100
+  EXPECT_NEAR(sigma[3], std::sqrt(0.04 + 1.0 + 4.0), 1e-12);     // sensor 1 steers 100..300
+  EXPECT_LT(sigma[2], sigma[3]);
+}
+
+TEST(CradleReference, RemovesHeadingOnTheWorldSideAndTheRestOnTheSensorSide) {
+  const Eigen::Quaterniond expected(Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.2, 1, 0.4).normalized()));
+  const Eigen::Quaterniond measured = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) * expected *
+                                      Eigen::Quaterniond(Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitX()));
+  const OrientationCorrection c = cradleCorrection(measured, expected);
+  EXPECT_LT(c.apply(measured).angularDistance(expected), 1e-12);
+  EXPECT_NEAR(c.world_side.x(), 0.0, 1e-15);
+  EXPECT_NEAR(c.world_side.y(), 0.0, 1e-15);
+  EXPECT_NEAR(c.headingOffset_rad(), -0.3, 0.03);  // the tilt leaks a little into heading
+}
+
+TEST(PathMemory, HoldsWhatTheSensorsSawWhereTheShaftIsNow) {
+  PathMemory memory;
+  const Eigen::Vector3d east(1, 0, 0), north(0, 1, 0);
+  // One sensor at arc 100 pushed in from depth 0 to 50 mm: it saw east all the way.
+  for (int n = 0; n <= 50; ++n) memory.observe(0.1 * n, n, {100.0}, {east});
+  const std::vector<WeightedTangent> held = memory.along(5.0, 50.0, 200.0, {});
+  ASSERT_EQ(held.size(), 11u);  // path arcs 100..150 every 5 mm, now at shaft arcs 50..100
+  EXPECT_DOUBLE_EQ(held.front().arc_mm, 50.0);
+  EXPECT_DOUBLE_EQ(held.back().arc_mm, 100.0);
+  for (const auto& h : held) EXPECT_LT((h.tangent - east).norm(), 1e-12);
+  // Now it sees north at path arc 150: the path changed there, 25 mm around it is forgotten.
+  memory.observe(5.1, 50.0, {100.0}, {north});
+  const std::vector<WeightedTangent> after = memory.along(5.1, 50.0, 200.0, {});
+  ASSERT_EQ(after.size(), 6u);  // path arcs 100..120 kept, 150 anew
+  EXPECT_LT((after.back().tangent - north).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(after[4].arc_mm, 70.0);
+  // Where a sensor is now, the memory keeps out of its way.
+  EXPECT_EQ(memory.along(5.1, 50.0, 200.0, {102.0}).size(), 5u);  // 50..70; 100 is the sensor's
+}
+
+TEST(PathMemory, TwoMemoriesCombineCellByCell) {
+  const Eigen::Vector3d east(1, 0, 0), north(0, 1, 0);
+  const std::vector<WeightedTangent> before{{10.0, east, 1.0}, {15.0, east, 0.25}, {25.0, east, 0.5}};
+  const std::vector<WeightedTangent> after{{10.0, north, 1.0}, {15.0, north, 0.25}, {20.0, north, 0.5}, {25.0, north, 1.0}};
+  const std::vector<WeightedTangent> both = combineHeld(before, after, 1.0);
+  ASSERT_EQ(both.size(), 4u);
+  EXPECT_LT((both[0].tangent - east).norm(), 1e-12);  // the first is full there: the second adds nothing
+  EXPECT_DOUBLE_EQ(both[0].weight, 1.0);
+  EXPECT_LT((both[1].tangent - Eigen::Vector3d(1, 1, 0).normalized()).norm(), 1e-12);  // equal weights: half-way
+  EXPECT_DOUBLE_EQ(both[1].weight, 0.5);
+  EXPECT_DOUBLE_EQ(both[2].arc_mm, 20.0);  // the second alone
+  EXPECT_LT((both[3].tangent - Eigen::Vector3d(1, 1, 0).normalized()).norm(), 1e-12);  // topped up by 0.5
+  EXPECT_DOUBLE_EQ(both[3].weight, 1.0);
+}
+
+std::vector<CentrelineSample> polylineSamples(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<CentrelineSample> line;
+  double arc = 0.0;
+  for (size_t k = 0; k < points.size(); ++k) {
+    if (k > 0) arc += (points[k] - points[k - 1]).norm();
+    CentrelineSample s;
+    s.arc_mm = arc;
+    s.position_mm = points[k];
+    line.push_back(s);
+  }
+  return line;
+}
+
+// A shaft drawn by its heading along the arc: straight, then turning `turn_deg` over `loop_mm`
+// (with a little wobble out of the plane), then straight again.
+std::vector<Eigen::Vector3d> drawnShaft(double turn_deg, double loop_mm) {
+  std::vector<Eigen::Vector3d> p{{0, 0, 0}};
+  for (double s = 5.0; s <= 300.0 + loop_mm + 300.0; s += 5.0) {
+    const double into_loop = std::clamp(s - 300.0, 0.0, loop_mm) / loop_mm;
+    const double heading = kPi / 2 + turn_deg * kDegToRad * into_loop;
+    p.push_back(p.back() + 5.0 * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.05 * std::sin(6.0 * into_loop)));
+  }
+  return p;
+}
+
+TEST(LoopDetection, FindsADrawnAlphaLoopWithItsArcRange) {
+  // 420 deg over 330 mm: the way out crosses the way in, as an alpha loop does.
+  const std::vector<LoopEvent> loops = detectLoops(polylineSamples(drawnShaft(420.0, 330.0)));
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_EQ(loops[0].view, "z");
+  EXPECT_GT(loops[0].arc_from_mm, 200.0);  // the loop is the stretch from arc 300 to 630
+  EXPECT_LT(loops[0].arc_to_mm, 730.0);
+  EXPECT_GT(std::abs(loops[0].turning_deg), 300.0);
+}
+
+TEST(LoopDetection, AHalfTurnIsNoLoop) {
+  EXPECT_TRUE(detectLoops(polylineSamples(drawnShaft(180.0, 200.0))).empty());
+}
+
+TEST(LoopDetection, NoLoopInAnSBendOrAStraightLine) {
+  std::vector<Eigen::Vector3d> s_bend;
+  for (double y = 0.0; y < 600.0; y += 10.0) s_bend.emplace_back(80.0 * std::sin(y / 60.0), y, 0);
+  EXPECT_TRUE(detectLoops(polylineSamples(s_bend)).empty());
+  std::vector<Eigen::Vector3d> line;
+  for (double z = 0.0; z < 600.0; z += 10.0) line.emplace_back(0.001 * z, 0, z);  // along a view axis too
+  EXPECT_TRUE(detectLoops(polylineSamples(line)).empty());
+}
+
+std::map<int, std::vector<ImuSample>> restingChain(const InstrumentConfig& c, int samples) {
+  std::map<int, std::vector<ImuSample>> chain;
+  for (const SensorMount& s : c.sensors)
+    for (int n = 0; n < samples; ++n) {
+      ImuSample x;
+      x.t_s = 0.01 * n;
+      x.sensor = s.id;
+      x.accel_mps2 = {0, 0, kStandardGravity_mps2};
+      x.mag_uT = {0, 21.1, -45.3};
+      chain[s.id].push_back(x);
+    }
+  return chain;
+}
+
+TEST(ShapePipeline, ARestingLevelChainHeadingNorthIsStraightNorth) {
+  InstrumentConfig c = chain(4, 50.0);
+  c.base.orientation = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ());  // x axis to north
+  ShapePipelineSettings settings;
+  const auto shapes = reconstructShapes(c, restingChain(c, 501), PoseTrack(), settings);
+  ASSERT_EQ(shapes.size(), 21u);  // from the cradle's end at 3 s to 5 s, every 0.1 s
+  EXPECT_NEAR(shapes.front().t_s, 3.0, 1e-9);
+  EXPECT_LT((shapes.back().shape.centreline.back().position_mm - Eigen::Vector3d(0, c.length_mm, 0)).norm(), 1e-6);
+}
+
+TEST(ShapePipeline, TheLookAheadGivesTheSameShapesOnceItsSecondsHavePassed) {
+  InstrumentConfig c = chain(4, 50.0);
+  ShapePipelineSettings settings;
+  settings.look_ahead_s = 1.0;
+  const auto samples = restingChain(c, 501);
+  const auto shapes = reconstructShapes(c, samples, PoseTrack(), settings);
+  ShapePipelineSettings live;
+  const auto live_shapes = reconstructShapes(c, samples, PoseTrack(), live);
+  ASSERT_EQ(shapes.size(), live_shapes.size());  // the last second's too, when the recording ends
+  for (size_t k = 0; k < shapes.size(); ++k) {
+    EXPECT_DOUBLE_EQ(shapes[k].t_s, live_shapes[k].t_s);
+    EXPECT_LT((shapes[k].shape.centreline.back().position_mm - live_shapes[k].shape.centreline.back().position_mm).norm(), 1e-6);
+  }
+  // Pushed one instant at a time, the first shape (3 s) comes with the sample 1 s later.
+  LookAheadTracker tracker(c, settings);
+  std::vector<ImuSample> row(4);
+  for (int n = 0; n < 500; ++n) {
+    for (int i = 0; i < 4; ++i) row[i] = samples.at(i)[n];
+    const std::vector<TimedShape> ready = tracker.push(row, c.base, 0.01);
+    if (n < 400) ASSERT_TRUE(ready.empty()) << n;
+    if (n == 400) {
+      ASSERT_EQ(ready.size(), 1u);
+      EXPECT_NEAR(ready[0].t_s, 3.0, 1e-9);
+    }
+  }
+  settings.method = ShapeMethod::kArcs;
+  EXPECT_EQ(testing::errorOf([&] { LookAheadTracker(c, settings); }), "the look-ahead needs the smooth shape with the path memory");
+}
+
+TEST(ShapePipeline, RefusesWhatItCannotUse) {
+  const InstrumentConfig c = chain(4, 50.0);
+  ShapePipelineSettings settings;
+  auto missing = restingChain(c, 500);
+  missing.erase(2);
+  EXPECT_EQ(testing::errorOf([&] { reconstructShapes(c, missing, PoseTrack(), settings); }), "sensor 2 has no samples");
+  auto shifted = restingChain(c, 500);
+  shifted[3][10].t_s += 0.005;
+  EXPECT_EQ(testing::errorOf([&] { reconstructShapes(c, shifted, PoseTrack(), settings); }),
+            "sensor 3's sample times differ from sensor 0's");
+  auto nan = restingChain(c, 500);
+  nan[1][7].gyro_radps.x() = std::nan("");
+  EXPECT_EQ(testing::errorOf([&] { reconstructShapes(c, nan, PoseTrack(), settings); }),
+            "sensor 1 has a non-finite sample at t = 0.070000 s");
+  auto moving = restingChain(c, 500);
+  for (auto& [id, list] : moving)
+    for (auto& s : list) s.gyro_radps = {0.5 * std::sin(s.t_s * 7.0), 0, 0};
+  EXPECT_NE(testing::errorOf([&] { reconstructShapes(c, moving, PoseTrack(), settings); }).find("did not rest in its cradle"),
+            std::string::npos);
+  settings.method = ShapeMethod::kPaper;
+  settings.cradle_s = 0.0;
+  EXPECT_NE(testing::errorOf([&] { reconstructShapes(c, restingChain(c, 50), PoseTrack(), settings); }).find("still start"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace flexnav

@@ -1,0 +1,111 @@
+// The shape on the simulated insertion along the demo colon (the benchmark's scenario, shorter),
+// against the true centreline: each method's error, and a magnet near part of the shaft.
+#include <gtest/gtest.h>
+
+#include "core/common/units.h"
+#include "core/shape/shape_error.h"
+#include "tests/shape_scenario.h"
+
+namespace flexnav {
+namespace {
+
+const testing::ShapeScenario& scenario() {
+  static const testing::ShapeScenario s = testing::makeShapeScenario(32, 30.0, 11);
+  return s;
+}
+
+ShapeError errorOf(ShapeMethod method, const std::map<int, std::vector<ImuSample>>& samples, bool memory = true,
+                   double look_ahead_s = 0.0) {
+  ShapePipelineSettings settings;
+  settings.method = method;
+  settings.path_memory = memory;
+  settings.look_ahead_s = look_ahead_s;
+  settings.every_s = 0.5;
+  return compareWithTruth(reconstructShapes(scenario().instrument, samples, scenario().tracked_base, settings),
+                          scenario().truth.centrelines);
+}
+
+TEST(ShapeOnTheSimulator, SmoothBeatsLinksArcsAndThePaper) {
+  const auto& s = scenario();
+  const ShapeError smooth = errorOf(ShapeMethod::kSmooth, s.calibrated);
+  const ShapeError arcs = errorOf(ShapeMethod::kArcs, s.calibrated);
+  const ShapeError links = errorOf(ShapeMethod::kLinks, s.calibrated);
+  const ShapeError paper = errorOf(ShapeMethod::kPaper, s.calibrated);
+  const ShapeError instant = errorOf(ShapeMethod::kSmooth, s.calibrated, false);
+  EXPECT_EQ(smooth.frames, 55);  // 3 s to 30 s every 0.5 s
+  EXPECT_LT(smooth.rms_mm, 4.0);  // 2.97 measured; 10.9 without the path memory
+  EXPECT_LT(smooth.tip_rms_mm, 9.0);
+  EXPECT_LT(instant.rms_mm, 12.0);
+  EXPECT_LT(smooth.rms_mm, arcs.rms_mm / 2.0);
+  EXPECT_LT(smooth.rms_mm, links.rms_mm / 2.0);
+  EXPECT_GT(paper.rms_mm, 1000.0);  // double integration drifts by metres
+}
+
+TEST(ShapeOnTheSimulator, TheLookAheadKnowsTheTipsLumenFromTheSensorsThatPassItLater) {
+  const ShapeError live = errorOf(ShapeMethod::kSmooth, scenario().calibrated);
+  const ShapeError replay = errorOf(ShapeMethod::kSmooth, scenario().calibrated, true, 10.0);
+  EXPECT_EQ(replay.frames, live.frames);
+  EXPECT_LT(replay.tip_rms_mm, 6.5);  // 5.73 measured, 7.44 live (a fast insertion: 1.3 m in 27 s)
+  EXPECT_LT(replay.tip_rms_mm, live.tip_rms_mm - 1.0);
+  EXPECT_LT(replay.rms_mm, live.rms_mm);  // 2.61 and 2.97
+}
+
+TEST(ShapeOnTheSimulator, AMagnetNearSomeSensorsIsOutvotedByTheirNeighbours) {
+  // Sensors 10-12 see the field turned 40 deg about up from 10 s to 20 s.
+  auto disturbed = scenario().calibrated;
+  const Eigen::AngleAxisd turn(40.0 * kDegToRad, Eigen::Vector3d::UnitZ());
+  for (int id : {10, 11, 12})
+    for (ImuSample& sample : disturbed[id])
+      if (sample.t_s >= 10.0 && sample.t_s < 20.0) {
+        // The field in the world turned, seen in the sensor frame: R^T turn R m, with R from the truth.
+        const size_t n = static_cast<size_t>(std::lround(sample.t_s * 100.0));
+        const Eigen::Quaterniond r = scenario().truth.poses[n * 32 + id].sensor_to_world.orientation;
+        sample.mag_uT = r.conjugate() * (turn * (r * sample.mag_uT));
+      }
+  const ShapeError clean = errorOf(ShapeMethod::kSmooth, scenario().calibrated);
+  const ShapeError with_magnet = errorOf(ShapeMethod::kSmooth, disturbed);
+  EXPECT_LT(with_magnet.rms_mm, clean.rms_mm + 1.0);
+  ShapePipelineSettings trusting;
+  trusting.every_s = 0.5;
+  trusting.orientation.field_disagreement_deg = 180.0;  // never reject: the magnet pulls the shape
+  const ShapeError pulled = compareWithTruth(
+      reconstructShapes(scenario().instrument, disturbed, scenario().tracked_base, trusting), scenario().truth.centrelines);
+  EXPECT_GT(pulled.rms_mm, with_magnet.rms_mm + 2.0);
+}
+
+TEST(ShapeOnTheSimulator, ThePathMemoryForgetsWhereThePathBendsFurther) {
+  // Between 15 s and 25 s the path from 150 to 550 mm bends up to 30 % more: where the shaft
+  // has been is no longer where the path is.
+  const testing::ShapeScenario s = testing::makeShapeScenario(32, 35.0, 11, true, {150.0, 550.0, 0.3, 15.0, 25.0});
+  ShapePipelineSettings with, without;
+  with.every_s = without.every_s = 0.5;
+  without.path_memory = false;
+  const ShapeError remembered = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, with),
+                                                 s.truth.centrelines);
+  const ShapeError instant = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, without),
+                                              s.truth.centrelines);
+  EXPECT_LT(remembered.rms_mm, 5.0);
+  EXPECT_LT(remembered.rms_mm, instant.rms_mm / 2.0);
+}
+
+TEST(ShapeOnTheSimulator, ThePathMemoryStaysOutOfTheWayWhenTheShaftBendsInPlace) {
+  // The cradle scenario: no insertion, the shaft bends where it lies, so nothing it has been
+  // through tells where it is now. Error-free sensors: its 2 s bends exceed a real gyro's range.
+  const InstrumentConfig instrument = testing::shapeInstrument(32);
+  SimulationSettings settings;
+  settings.mems = MemsSpec::ideal();
+  const SimulationResult truth = simulateChain(*makeCradleScenario(instrument, 30.0, 30.0, 3), instrument, settings);
+  ShapePipelineSettings with, without;
+  with.every_s = without.every_s = 0.5;
+  without.path_memory = false;
+  const auto samples = bySensor(truth.imu);
+  const PoseTrack base(truth.base_poses);
+  const ShapeError remembered = compareWithTruth(reconstructShapes(instrument, samples, base, with), truth.centrelines);
+  const ShapeError instant = compareWithTruth(reconstructShapes(instrument, samples, base, without), truth.centrelines);
+  EXPECT_EQ(remembered.frames, 55);
+  EXPECT_LT(remembered.rms_mm, instant.rms_mm * 1.02);
+  EXPECT_LT(instant.rms_mm, 12.0);
+}
+
+}  // namespace
+}  // namespace flexnav

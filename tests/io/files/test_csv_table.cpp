@@ -1,0 +1,59 @@
+#include <gtest/gtest.h>
+
+#include "tests/error_text.h"
+
+#include <cmath>
+
+#include "io/files/csv_table.h"
+
+using namespace flexnav;
+using flexnav::testing::errorOf;
+
+
+TEST(CsvTable, CommentsThenHeaderColumnsByNameExtraColumnsIgnored) {
+  const CsvTable t = CsvTable::parse("# a comment\n# another\nt, ax ,ay,label\n0,1.5,2,left\n1,-3e-2,nan,right\n", "f.csv");
+  ASSERT_EQ(t.rows(), 2u);
+  const auto c = t.columns({"ay", "ax"});
+  EXPECT_DOUBLE_EQ(t.value(0, c[1]), 1.5);
+  EXPECT_DOUBLE_EQ(t.value(1, c[1]), -0.03);
+  EXPECT_TRUE(std::isnan(t.value(1, c[0])));
+  EXPECT_NE(errorOf([&] { t.column("label"); }).find("f.csv:4: column 'label' is not a number: 'left'"),
+            std::string::npos);
+}
+
+TEST(CsvTable, BadInputsGiveOneClearError) {
+  EXPECT_NE(errorOf([] { CsvTable::parse("", "e.csv"); }).find("e.csv: empty file"), std::string::npos);
+  EXPECT_NE(errorOf([] { CsvTable::parse("# only comments\n", "e.csv"); }).find("empty file"), std::string::npos);
+  const CsvTable t = CsvTable::parse("ax,ay\n1,2\n", "m.csv");
+  EXPECT_NE(errorOf([&] { t.columns({"ax", "az", "gx"}); }).find("m.csv: missing column(s) az,gx"), std::string::npos);
+  EXPECT_NE(errorOf([] { CsvTable::parse("a,b,c\n1,2\n", "s.csv"); }).find("s.csv:2: expected 3 fields, found 2"),
+            std::string::npos);
+  EXPECT_NE(errorOf([] { CsvTable::parse("a,b\n1,\n", "x.csv").column("b"); }).find("x.csv:2: column 'b'"),
+            std::string::npos);
+  EXPECT_NE(errorOf([] { CsvTable::read("/nonexistent/file.csv"); }).find("cannot open"), std::string::npos);
+}
+
+TEST(CsvTable, NumbersAsStrtodReadThemAndNothingElse) {
+  const CsvTable t = CsvTable::parse("a,b,c,d,e,f\n+1.5, -2e3 ,inf,1e400,0.5x,\n", "n.csv");
+  EXPECT_DOUBLE_EQ(t.value(0, t.column("a")), 1.5);
+  EXPECT_DOUBLE_EQ(t.value(0, t.column("b")), -2000.0);
+  EXPECT_TRUE(std::isinf(t.value(0, t.column("c"))));
+  EXPECT_NE(errorOf([&] { t.column("d"); }).find("n.csv:2: column 'd' is not a number: '1e400'"), std::string::npos);
+  EXPECT_NE(errorOf([&] { t.column("e"); }).find("column 'e' is not a number: '0.5x'"), std::string::npos);
+  EXPECT_NE(errorOf([&] { t.column("f"); }).find("column 'f' is not a number: ''"), std::string::npos);
+}
+
+TEST(CsvTable, AnEmptyColumnNameIsMissingNotAnIndex) {
+  // `--columns ax,,az` and `--columns ,,` once read past the end of the column list.
+  const CsvTable t = CsvTable::parse("ax,ay,az\n1,2,3\n", "m.csv");
+  EXPECT_NE(errorOf([&] { t.columns(splitCommaList(",,")); }).find("m.csv: missing column(s) '','',''"), std::string::npos);
+  EXPECT_NE(errorOf([&] { t.columns(splitCommaList("ax,,az")); }).find("missing column(s) ''"), std::string::npos);
+  const CsvTable blank = CsvTable::parse("ax,,az\n1,2,3\n", "b.csv");
+  EXPECT_NE(errorOf([&] { blank.column(""); }).find("missing column(s) ''"), std::string::npos);
+}
+
+TEST(CsvTable, RowsWithoutTheirLastNewlineAndWithCarriageReturns) {
+  const CsvTable t = CsvTable::parse("a,b\r\n1,2\r\n\r\n3,4", "r.csv");
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_DOUBLE_EQ(t.value(1, t.column("b")), 4.0);
+}

@@ -1,0 +1,50 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/files/path_json.h"
+#include "io/files/triangle_mesh.h"
+
+using namespace flexnav;
+
+namespace {
+const std::string kAnatomy = std::string(FLEXNAV_SOURCE_DIR) + "/resources/anatomy/EdinGCA_3D_00090/";
+
+std::string writeScratch(const std::string& name, const std::string& content) {
+  const auto path = std::filesystem::temp_directory_path() / ("flexnav_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(path) << content;
+  return path.string();
+}
+}  // namespace
+
+TEST(PathJson, TheColonMidline) {
+  const Polyline p = readPathJson(kAnatomy + "large_intestine_path.json");
+  ASSERT_EQ(p.size(), 1375u);
+  EXPECT_NEAR(p.front().x(), 262.733, 1e-9);
+}
+
+TEST(PathJson, BadFilesAreRefused) {
+  EXPECT_THROW(readPathJson("/nonexistent.json"), std::runtime_error);
+  EXPECT_THROW(readPathJson(writeScratch("a.json", "{\"n\": 0}")), std::runtime_error);
+  EXPECT_THROW(readPathJson(writeScratch("b.json", "{\"points\": [[1,2,3]]}")), std::runtime_error);
+  EXPECT_THROW(readPathJson(writeScratch("c.json", "{\"points\": [[1,2],[3,4]]}")), std::runtime_error);
+  EXPECT_THROW(readPathJson(writeScratch("d.json", "not json")), std::runtime_error);
+}
+
+TEST(TriangleMesh, TheColonSurfaceThroughAssimp) {
+  const TriangleMesh m = readTriangleMesh(kAnatomy + "large_intestine_20k.stl");
+  EXPECT_EQ(m.triangles.size(), 20000u);
+  EXPECT_EQ(m.parts, 1);
+  // Joined vertices: a closed surface has about half as many points as triangles.
+  EXPECT_LT(m.points.size(), 12000u);
+  const Eigen::Vector3f lo = m.boundsMin(), hi = m.boundsMax();
+  EXPECT_GT((hi - lo).minCoeff(), 50.0f);   // mm: a colon is a big organ
+  EXPECT_LT((hi - lo).maxCoeff(), 400.0f);
+}
+
+TEST(TriangleMesh, NotAMeshIsRefused) {
+  EXPECT_THROW(readTriangleMesh("/nonexistent.stl"), std::runtime_error);
+  EXPECT_THROW(readTriangleMesh(writeScratch("e.stl", "")), std::runtime_error);
+  EXPECT_THROW(readTriangleMesh(writeScratch("f.obj", "this is not a mesh\n")), std::runtime_error);
+}

@@ -1,0 +1,295 @@
+// The live half of the device stream: the bounded queue, frames to shapes (live and from a
+// recording), the processing thread over a real pseudo-terminal fed by the virtual device, bad
+// inputs, and a device closed and reopened 20 times mid-stream while a recording runs.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "core/sim/raw_chain_generator.h"
+#include "io/devices/virtual_device.h"
+#include "io/files/instrument_json.h"
+#include "io/live/bounded_queue.h"
+#include "io/live/frame_shape_tracker.h"
+#include "io/live/recording_shapes.h"
+#include "io/live/stream_processor.h"
+#include "io/recording/recording.h"
+#include "tests/error_text.h"
+
+using namespace flexnav;
+using flexnav::testing::errorOf;
+
+namespace {
+
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("flexnav_live_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+std::string demoInstrumentPath() { return std::string(FLEXNAV_SOURCE_DIR) + "/resources/instruments/demo_colonoscope.json"; }
+
+// The demo colonoscope (32 sensors, 1600 mm) without a cradle: the virtual device's sensors sit
+// at the base orientation already and rock from the first sample, which no rest check passes
+// (docs/live.md). Its samples here have no sensor errors (the int16 counts only): uncalibrated
+// datasheet errors (hard iron up to 40 uT) would scramble the headings.
+ChainShapeSetup liveSetup(double every_s = 0.0) {
+  ChainShapeSetup setup = readChainShapeSetup(demoInstrumentPath(), "");
+  setup.settings.cradle_s = 0.0;
+  setup.settings.every_s = every_s;
+  return setup;
+}
+
+// The processor on `device` with the live setup above.
+StreamProcessorSettings liveSettings(const std::string& device) {
+  StreamProcessorSettings settings;
+  settings.device = device;
+  settings.setup = liveSetup();
+  return settings;
+}
+
+DecodedFrame generatedFrame(RawChainGenerator& generator, std::uint64_t index, double rate_hz) {
+  DecodedFrame frame;
+  frame.sequence = static_cast<std::uint16_t>(index);
+  frame.timestamp_us = static_cast<std::uint64_t>(std::llround(static_cast<double>(index) * 1e6 / rate_hz));
+  frame.sensors = generator.sample(index);
+  return frame;
+}
+
+// `frames` frames of the virtual device's chain at `rate_hz`, in a recording with the instrument.
+void writeRecording(const std::string& path, int frames, double rate_hz, const std::string& instrument_json) {
+  RecordingHeader header;
+  header.sensors = 32;
+  header.device = "test";
+  header.started_utc = "2026-01-01T00:00:00Z";
+  header.instrument_json = instrument_json;
+  RecordingWriter writer(path, header);
+  RawChainGenerator generator(32, rate_hz, MemsSpec::idealQuantised(), EarthModel(), 3);
+  for (int i = 0; i < frames; ++i)
+    writer.addFrame(generatedFrame(generator, i, rate_hz), 1'700'000'000'000'000ull + static_cast<std::uint64_t>(i) * 5000);
+  writer.flush();
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool waitForPath(const std::string& path, double seconds) {
+  for (int i = 0; i < seconds * 100 && !std::filesystem::exists(path); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return std::filesystem::exists(path);
+}
+
+VirtualDeviceSettings virtualDevice(const std::string& link, double seconds, int sensors = 32) {
+  VirtualDeviceSettings s;
+  s.sensors = sensors;
+  s.rate_hz = 200.0;
+  s.seconds = seconds;
+  s.link_path = link;
+  s.wait_reader_s = 10.0;
+  s.mems = MemsSpec::idealQuantised();
+  return s;
+}
+
+// Waits until the processor has decoded `frames` frames or stopped; false after `seconds`.
+bool waitForFrames(const StreamProcessor& processor, std::uint64_t frames, double seconds) {
+  for (int i = 0; i < seconds * 100; ++i) {
+    const StreamProcessorCounts c = processor.counts();
+    if (c.stats.frames >= frames || !c.running) return c.stats.frames >= frames;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST(BoundedQueue, DropsTheOldestWhenFullAndHandsOutTheNewest) {
+  BoundedQueue<int> queue(4);
+  for (int i = 0; i < 10; ++i) queue.push(i);
+  EXPECT_EQ(queue.dropped(), 6u);  // 0..5 pushed out
+  const std::optional<int> newest = queue.takeNewest(0.0);
+  ASSERT_TRUE(newest);
+  EXPECT_EQ(*newest, 9);
+  EXPECT_EQ(queue.dropped(), 9u);  // 6, 7, 8 passed over
+  EXPECT_FALSE(queue.takeNewest(0.01));
+  EXPECT_NE(errorOf<std::invalid_argument>([] { BoundedQueue<int> none(0); }), "");
+}
+
+TEST(FrameShapeTracker, OneShapePerFrameOrPerIntervalWithTheCentrelineSampledEvery10mm) {
+  RawChainGenerator generator(32, 200.0, MemsSpec::idealQuantised(), EarthModel(), 3);
+  FrameShapeTracker every_frame(liveSetup(0.0)), every_100ms(liveSetup(0.1));
+  int shapes_each = 0, shapes_100ms = 0;
+  std::optional<TimedShape> last;
+  for (int i = 0; i < 200; ++i) {  // 1 s at 200 Hz
+    const DecodedFrame frame = generatedFrame(generator, i, 200.0);
+    if ((last = every_frame.push(frame, 0, false))) ++shapes_each;
+    if (every_100ms.push(frame, 0, false)) ++shapes_100ms;
+  }
+  EXPECT_EQ(shapes_each, 200);
+  EXPECT_EQ(shapes_100ms, 10);
+  ASSERT_TRUE(last);
+  EXPECT_EQ(last->shape.centreline.size(), 161u);  // 0..1600 mm every 10 mm
+  EXPECT_EQ(last->shape.sensor_positions_mm.size(), 32u);
+  EXPECT_NEAR(last->t_s, 0.995, 1e-9);
+  // The sensors rock a few degrees about the base orientation: the tip stays near the straight shaft's.
+  EXPECT_GT(last->shape.centreline.back().position_mm.x(), 1590.0);
+  EXPECT_LT(last->shape.centreline.back().position_mm.tail<2>().norm(), 40.0);
+}
+
+TEST(FrameShapeTracker, FramesNotWantedGetNoShapeAndTheNextWantedOneIsDue) {
+  RawChainGenerator generator(32, 200.0, MemsSpec::idealQuantised(), EarthModel(), 3);
+  FrameShapeTracker tracker(liveSetup(0.1));
+  int shapes = 0;
+  for (int i = 0; i < 200; ++i)  // only every 30th frame wanted (5 ms apart): 0, 30 .. 180
+    if (tracker.push(generatedFrame(generator, i, 200.0), 0, false, false, i % 30 == 0)) ++shapes;
+  EXPECT_EQ(shapes, 7);  // 150 ms apart: each wanted frame is past the next due time
+}
+
+TEST(FrameShapeTracker, TheVirtualDevicesRockingIsNoRestInTheCradle) {
+  ChainShapeSetup setup = liveSetup();
+  setup.settings.cradle_s = 3.0;
+  FrameShapeTracker tracker(setup);
+  RawChainGenerator generator(32, 200.0, MemsSpec::idealQuantised(), EarthModel(), 3);
+  const std::string error = errorOf<std::runtime_error>([&] {
+    for (int i = 0; i < 700; ++i) tracker.push(generatedFrame(generator, i, 200.0), 0, false);
+  });
+  EXPECT_NE(error.find("did not rest in its cradle"), std::string::npos) << error;
+}
+
+TEST(FrameShapeTracker, FramesOfAnotherChainAreRefused) {
+  FrameShapeTracker tracker(liveSetup());
+  RawChainGenerator generator(8, 200.0, MemsSpec::icm20948(), EarthModel(), 3);
+  const std::string error = errorOf<std::runtime_error>([&] { tracker.push(generatedFrame(generator, 0, 200.0), 0, false); });
+  EXPECT_NE(error.find("sends 8 sensors"), std::string::npos) << error;
+}
+
+TEST(RecordingShapes, ShapesAtTheRequestedIntervalFromTheRecordingsOwnInstrument) {
+  const std::string path = tempPath("shapes.fnrec");
+  writeRecording(path, 400, 200.0, fileText(demoInstrumentPath()));  // 2 s
+  RecordingShapeOptions options;
+  options.settings.cradle_s = 0.0;
+  options.settings.every_s = 0.1;
+  const RecordingShapes shapes = shapesOfRecording(path, options);
+  EXPECT_EQ(shapes.frames, 400u);
+  ASSERT_EQ(shapes.shapes.size(), 20u);
+  EXPECT_NEAR(shapes.shapes.front().t_s, 0.0, 1e-9);
+  EXPECT_NEAR(shapes.shapes.back().t_s, 1.9, 1e-9);
+  // Each shape knows its frame, as the live stream's do: every 20th at 200 Hz.
+  ASSERT_EQ(shapes.sequences.size(), 20u);
+  EXPECT_EQ(shapes.sequences.front(), 0);
+  EXPECT_EQ(shapes.sequences.back(), 380);
+  EXPECT_EQ(shapes.sensor_arcs_mm.size(), 32u);
+  std::filesystem::remove(path);
+}
+
+TEST(RecordingShapes, BadInputsSayWhatIsWrong) {
+  const std::string bare = tempPath("bare.fnrec"), text = tempPath("text.fnrec");
+  writeRecording(bare, 10, 200.0, "");
+  std::ofstream(text) << "not a recording";
+  RecordingShapeOptions options;
+  EXPECT_NE(errorOf([&] { shapesOfRecording(bare, options); }).find("has no instrument config"), std::string::npos);
+  EXPECT_NE(errorOf([&] { shapesOfRecording(text, options); }).find("not a FlexNav recording"), std::string::npos);
+  options.instrument_path = tempPath("missing.json");
+  EXPECT_NE(errorOf([&] { shapesOfRecording(bare, options); }).find("cannot open instrument config"), std::string::npos);
+  std::filesystem::remove(bare);
+  std::filesystem::remove(text);
+}
+
+TEST(StreamProcessor, ABadDeviceAddressFailsAtOnce) {
+  StreamProcessorSettings settings = liveSettings(tempPath("no-such-tty"));
+  const std::string error = errorOf<std::runtime_error>([&] { StreamProcessor processor(settings); });
+  EXPECT_NE(error.find("no-such-tty: No such file"), std::string::npos) << error;
+}
+
+TEST(StreamProcessor, EveryFrameOfTheVirtualDeviceBecomesAShape) {
+  const std::string link = tempPath("tty_every");
+  VirtualDeviceCounts sent;
+  std::thread device([&] {
+    std::ostringstream line;
+    sent = runVirtualDevice(virtualDevice(link, 1.0), line);
+  });
+  ASSERT_TRUE(waitForPath(link, 5.0));
+  StreamProcessorSettings settings = liveSettings(link);
+  settings.reconnect = false;
+  StreamProcessor processor(settings);
+  std::uint64_t taken = 0;
+  std::optional<LiveState> last;
+  while (processor.counts().running || processor.hasNewState())
+    if (auto state = processor.takeNewest(0.05)) {
+      ++taken;
+      last = std::move(state);
+    }
+  device.join();
+  const StreamProcessorCounts counts = processor.counts();
+  EXPECT_EQ(counts.error, "");
+  EXPECT_EQ(sent.frames_sent, 200u);
+  EXPECT_EQ(counts.stats.frames, 200u);
+  // Frames that came together with a newer one get no shape; each shape is taken or dropped.
+  EXPECT_EQ(counts.shapes + counts.frames_superseded, 200u);
+  EXPECT_EQ(taken + counts.states_dropped, counts.shapes);
+  ASSERT_TRUE(last);
+  EXPECT_EQ(last->sequence, 199);
+  EXPECT_EQ(last->shape.centreline.size(), 161u);
+  EXPECT_GT(last->received_unix_us, 0u);
+}
+
+TEST(StreamProcessor, FramesThatDoNotFitTheInstrumentStopTheThreadWithAClearError) {
+  const std::string link = tempPath("tty_eight");
+  std::thread device([&] {
+    std::ostringstream line;
+    runVirtualDevice(virtualDevice(link, 0.5, 8), line);
+  });
+  ASSERT_TRUE(waitForPath(link, 5.0));
+  StreamProcessorSettings settings = liveSettings(link);
+  settings.reconnect = false;
+  StreamProcessor processor(settings);
+  device.join();
+  for (int i = 0; i < 300 && processor.counts().running; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_NE(processor.counts().error.find("sends 8 sensors"), std::string::npos) << processor.counts().error;
+}
+
+// The device goes away and comes back under its --link name 20 times while the processor
+// records: it recovers every time and the recording keeps every frame the device sent.
+TEST(StreamProcessor, RecoversFrom20DisconnectsAndTheRecordingKeepsEveryFrame) {
+  constexpr int kReopenings = 20;
+  const std::string link = tempPath("tty_reopen"), recording = tempPath("reopen.fnrec");
+  std::uint64_t sent = 0, unsent = 0;
+  std::atomic<int> runs_done{0};
+  std::thread device([&] {
+    for (int run = 0; run <= kReopenings; ++run) {
+      std::ostringstream line;
+      const VirtualDeviceCounts c = runVirtualDevice(virtualDevice(link, 0.25), line);
+      sent += c.frames_sent;
+      unsent += c.frames_unsent;
+      ++runs_done;
+    }
+  });
+  ASSERT_TRUE(waitForPath(link, 5.0));
+  StreamProcessorSettings settings = liveSettings(link);
+  settings.record_path = recording;
+  StreamProcessor processor(settings);
+  device.join();
+  ASSERT_TRUE(waitForFrames(processor, sent, 5.0)) << processor.counts().stats.frames << " of " << sent;
+  processor.stop();
+  const StreamProcessorCounts counts = processor.counts();
+  EXPECT_EQ(counts.error, "");
+  EXPECT_EQ(counts.reconnects, kReopenings);
+  EXPECT_EQ(unsent, 0u);
+  EXPECT_EQ(sent, (kReopenings + 1) * 50u);
+  EXPECT_EQ(counts.stats.frames, sent);
+  EXPECT_EQ(counts.stats.dropped_frames, 0u);
+
+  RecordingReader reader(recording);
+  DecodedFrame frame;
+  std::uint64_t stored = 0;
+  while (reader.nextFrame(frame)) ++stored;
+  EXPECT_EQ(stored, sent);
+  EXPECT_EQ(reader.segment(), kReopenings);
+  EXPECT_EQ(reader.storedStats().dropped_frames, 0u);
+  std::filesystem::remove(recording);
+}
