@@ -19,6 +19,7 @@ add_library(flexnav_core STATIC
   orientation/orientation_paper.cpp
   orientation/trajectory.cpp
   shape/cradle_reference.cpp
+  shape/cradle_start.cpp
   shape/look_ahead_tracker.cpp
   shape/loop_detection.cpp
   shape/path_memory.cpp

@@ -11,6 +11,7 @@
 #include "core/common/pose_track.h"
 #include "core/common/units.h"
 #include "core/sim/chain_simulator.h"
+#include "core/sim/handle_twist.h"
 #include "core/sim/scenarios.h"
 #include "core/sim/simulated_calibration.h"
 #include "io/files/instrument_json.h"
@@ -53,9 +54,10 @@ inline PoseTrack noisyTrack(const std::vector<std::pair<double, Pose>>& truth, d
   return PoseTrack(track);
 }
 
-/// `deformation`: the path bends further during the procedure (none when its gain is 0).
+/// `deformation`: the path bends further during the procedure (none when its gain is 0);
+/// `twist`: the handle twisted as `simulate --twist handle` does.
 inline ShapeScenario makeShapeScenario(int sensors, double seconds, std::uint64_t seed, bool sensor_errors = true,
-                                       const PathDeformation& deformation = {}) {
+                                       const PathDeformation& deformation = {}, bool twist = false) {
   ShapeScenario s;
   s.instrument = shapeInstrument(sensors);
   SimulationSettings settings;
@@ -66,6 +68,7 @@ inline ShapeScenario makeShapeScenario(int sensors, double seconds, std::uint64_
   std::unique_ptr<InstrumentMotion> motion =
       deformation.gain != 0.0 ? std::unique_ptr<InstrumentMotion>(makeDeformingInsertionScenario(insertion, s.instrument, seconds, deformation))
                               : std::move(insertion.motion);
+  if (twist) motion = std::make_unique<TwistedMotion>(std::move(motion), handleTwistProfile(seconds, seed));
   s.instrument.base = motion->segmentFrames(0.0, {0.0}).front();
   s.truth = simulateChain(*motion, s.instrument, settings);
   std::map<int, std::vector<ImuSample>> raw = bySensor(s.truth.imu);

@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/sim/handle_twist.h"
 #include "core/sim/scenarios.h"
 #include "io/files/instrument_json.h"
 #include "io/files/path_json.h"
@@ -37,6 +38,9 @@ void addSimulationOptions(CLI::App& c, SimulationOptions& o) {
   c.add_option("--bend-further", o.bend_further, "insertion: the path from 150 to 550 mm bends by this much more "
                "(0.3 = 30 % more curvature) between 40 % and 60 % of the run, as a loop pushing the sigmoid")
       ->check(CLI::Range(-0.9, 1.0))->capture_default_str();
+  c.add_option("--twist", o.twist, "insertion: handle = the handle twisted as endoscopists do (seeded drifts of "
+               "0.5-5 deg/s and turns of up to 90 deg at up to 30 deg/s, within +-90 deg), none = never twisted")
+      ->check(CLI::IsMember({"handle", "none"}))->capture_default_str();
 }
 
 PreparedSimulation prepareSimulation(const SimulationOptions& o) {
@@ -66,6 +70,10 @@ PreparedSimulation prepareSimulation(const SimulationOptions& o) {
       sim.motion = makeDeformingInsertionScenario(scenario, sim.instrument, o.seconds, deformation);
       text << "; the path from 150 to 550 mm bends " << 100.0 * o.bend_further << " % further between "
            << deformation.start_s << " and " << deformation.end_s << " s";
+    }
+    if (o.twist == "handle") {
+      sim.motion = std::make_unique<TwistedMotion>(std::move(sim.motion), handleTwistProfile(o.seconds, o.settings.seed));
+      text << "; the handle twisted (seeded, within +-90 deg)";
     }
   } else if (o.scenario == "cradle") {
     sim.motion = makeCradleScenario(sim.instrument, o.seconds, o.min_bend_radius_mm, o.settings.seed);

@@ -21,6 +21,7 @@ struct SimulationOptions {
   SimulationSettings settings;
   double truth_every_ms = 500.0;
   double bend_further = 0.0;  // insertion: extra relative curvature of the path while the instrument is in it
+  std::string twist = "handle";  // insertion: the handle twisted as endoscopists do (handle), or not (none)
 };
 
 /// Adds --scenario, --instrument, --path, --seconds, --rate, --seed, --noise, ... to `command`.

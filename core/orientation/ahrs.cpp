@@ -48,14 +48,17 @@ void Ahrs::update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, con
     q6_ = gyro_q_;
     gyro_lp_ = gyro;
     accel_sensor_lp_ = accel;
+    mag_sensor_lp_ = mag;
     started_ = true;
   } else {
     integrateGyro(gyro - bias_filter_.bias(), period_s);
   }
   const Eigen::Vector2d correction = correctInclination(accel, period_s);
-  if (mag.allFinite() && mag.squaredNorm() > 0.0) correctHeading(undelayedField(mag, rate_), period_s);
-  detectRest(gyro, accel, period_s);
-  bias_filter_.update(q6_.toRotationMatrix(), correction / period_s, atRest(), gyro_lp_, period_s);
+  const bool with_field = mag.allFinite() && mag.squaredNorm() > 0.0;
+  if (with_field) correctHeading(undelayedField(mag, rate_), period_s);
+  detectRest(gyro, accel, with_field ? mag : Eigen::Vector3d::Zero(), period_s);
+  const RestRate rest{atRest(), rest_with_field_, atRest() ? restRate(period_s) : Eigen::Vector3d::Zero()};
+  bias_filter_.update(q6_.toRotationMatrix(), correction / period_s, rest, period_s);
 }
 
 void Ahrs::integrateGyro(const Eigen::Vector3d& rate, double period_s) {
@@ -119,14 +122,79 @@ bool Ahrs::fieldDisturbed(const Eigen::Vector3d& m, double period_s) {
   return false;
 }
 
-void Ahrs::detectRest(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double period_s) {
-  const double k = gainFor(0.5, period_s);
-  gyro_lp_ += k * (gyro - gyro_lp_);
-  accel_sensor_lp_ += k * (accel - accel_sensor_lp_);
-  const bool steady = (gyro - gyro_lp_).norm() < settings_.rest_gyro_radps &&
+// The low-passes start from the first sample, with its full noise: they are settled after a few
+// time constants. (A running mean at first instead was tried: docs/orientation.md.)
+constexpr double kRestLowpass_s = 0.5;
+constexpr double kLowpassSettled_s = 3.0 * kRestLowpass_s;
+constexpr double kFieldNoise_s = 5.0;  // the field's noise is learnt over this long
+
+void Ahrs::detectRest(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, const Eigen::Vector3d& mag,
+                      double period_s) {
+  const bool with_field = mag.squaredNorm() > 0.0;
+  rest_lp_gain_ = gainFor(kRestLowpass_s, period_s);
+  gyro_lp_ += rest_lp_gain_ * (gyro - gyro_lp_);
+  accel_sensor_lp_ += rest_lp_gain_ * (accel - accel_sensor_lp_);
+  mag_sensor_lp_ = with_field ? Eigen::Vector3d(mag_sensor_lp_ + rest_lp_gain_ * (mag - mag_sensor_lp_)) : Eigen::Vector3d::Zero();
+  lp_time_s_ += period_s;
+  const bool steady = lp_time_s_ >= kLowpassSettled_s && (gyro - gyro_lp_).norm() < settings_.rest_gyro_radps &&
                       gyro_lp_.norm() < settings_.bias.max_bias_radps &&  // a steady rate above it is a turn
                       (accel - accel_sensor_lp_).norm() < settings_.rest_accel_mps2;
-  rest_time_s_ = steady ? rest_time_s_ + period_s : 0.0;
+  if (with_field && (steady || field_noise_samples_ == 0)) {  // while steady: motion would inflate it
+    // A running mean at first, so the estimate is there from the first rest on.
+    const double gain = std::max(1.0 / ++field_noise_samples_, gainFor(kFieldNoise_s, period_s));
+    field_noise_var_ += gain * ((mag - mag_sensor_lp_).squaredNorm() / 3.0 - field_noise_var_);
+  }
+  if (steady && rest_time_s_ > 0.0 && with_field == rest_with_field_) rest_turn_ = turnSinceRestBegan(with_field);
+  if (!steady || rest_time_s_ == 0.0 || with_field != rest_with_field_ || turnEndsRest(rest_turn_, with_field)) {
+    beginRest(with_field);
+    rest_time_s_ = steady ? period_s : 0.0;
+    return;
+  }
+  rest_time_s_ += period_s;
+  rest_gyro_sum_ += gyro_lp_;
+  ++rest_samples_;
+}
+
+// The sensor's turn since the rest began as the fields see it: for unit directions v,
+// dv = v x turn, solved in least squares for both fields (without a field, about the horizontal
+// axes only).
+Eigen::Vector3d Ahrs::turnSinceRestBegan(bool with_field) const {
+  const Eigen::Vector3d a0 = rest_accel_dir_, a1 = accel_sensor_lp_.normalized();
+  if (!with_field) return (a1 - a0).cross(a0);
+  const Eigen::Vector3d m0 = rest_mag_dir_, m1 = mag_sensor_lp_.normalized();
+  const Eigen::Matrix3d normal = 2.0 * Eigen::Matrix3d::Identity() - a0 * a0.transpose() - m0 * m0.transpose();
+  return normal.inverse() * ((a1 - a0).cross(a0) + (m1 - m0).cross(m0));
+}
+
+// About the horizontal axes the accelerometer sees a turn to a few hundredths of a degree; about
+// gravity only the field's horizontal part turns, so there the field's noise (two low-passed
+// directions, over the sine of the angle between field and gravity) sets how slow a rotation can
+// be told from rest: rest_field_sigmas of it, at least rest_turn_deg.
+bool Ahrs::turnEndsRest(const Eigen::Vector3d& turn, bool with_field) const {
+  const double limit = settings_.rest_turn_deg * kDegToRad;
+  const double about_up = turn.dot(rest_accel_dir_);
+  if ((turn - about_up * rest_accel_dir_).norm() > limit) return true;
+  if (!with_field) return false;
+  const double sin_field_up = std::max(0.1, rest_mag_dir_.cross(rest_accel_dir_).norm());
+  const double direction_noise = std::sqrt(field_noise_var_ * 0.5 * rest_lp_gain_) / mag_sensor_lp_.norm();
+  return std::abs(about_up) > std::max(limit, settings_.rest_field_sigmas * std::sqrt(2.0) * direction_noise / sin_field_up);
+}
+
+// The mean (low-passed) rate since the rest began less the turn the fields saw in that time:
+// what a rotation too slow to end the rest would otherwise leave in the bias.
+Eigen::Vector3d Ahrs::restRate(double period_s) const {
+  const Eigen::Vector3d mean = rest_gyro_sum_ / rest_samples_;
+  const double seconds = (rest_samples_ - 1) * period_s;
+  return seconds > 0.0 ? Eigen::Vector3d(mean - rest_turn_ / seconds) : mean;
+}
+
+void Ahrs::beginRest(bool with_field) {
+  rest_accel_dir_ = accel_sensor_lp_.normalized();
+  rest_mag_dir_ = with_field ? mag_sensor_lp_.normalized() : Eigen::Vector3d::Zero();
+  rest_with_field_ = with_field;
+  rest_gyro_sum_ = gyro_lp_;
+  rest_samples_ = 1;
+  rest_turn_.setZero();
 }
 
 }  // namespace flexnav

@@ -10,8 +10,14 @@
 //    filtered (tau_mag), and frozen while the field's magnitude or dip differ from the learnt
 //    reference (a magnet nearby); a field that stays different for `new_field_s` is taken as the
 //    new normal;
-//  - gyro bias: a Kalman filter (gyro_bias_filter.h) fed by the rate at rest (rate and
-//    acceleration steady for rest_s) and, in motion, by the inclination corrections;
+//  - gyro bias: a Kalman filter (gyro_bias_filter.h) fed by the mean rate at rest and, in
+//    motion, by the inclination corrections. Rest is rate and acceleration steady for rest_s
+//    *and* no turn of the sensor seen by the accelerometer and the magnetometer since the rest
+//    began: a steady slow rotation is steady too, and learnt as bias it would be taken out of
+//    every later rate (VQF's rest detection checks the rate and acceleration only; Laidig & Seel
+//    2023). The turn the fields saw is also taken out of the rest's mean rate. Rotation about
+//    gravity turns only the field, so without a field the rest learns the bias about the
+//    horizontal axes only;
 //  - sensor delays: the orientation is turned on by the rate over the gyro's delay, and the field
 //    can be turned back by the rate over the magnetometer's delay (both measured on BROAD).
 #include <Eigen/Geometry>
@@ -30,6 +36,11 @@ struct AhrsSettings {
   double rest_s = 1.0;               // steady this long counts as rest
   double rest_gyro_radps = 0.035;    // 2 deg/s deviation from the rate's low-pass
   double rest_accel_mps2 = 0.5;
+  // A rest ends when the fields have turned more than this since it began (about gravity: more
+  // than rest_field_sigmas of the field's noise, if that is larger). Grid on the slow-rotation
+  // suite and the undisturbed BROAD trials (docs/orientation.md).
+  double rest_turn_deg = 0.3;
+  double rest_field_sigmas = 5.0;
   double field_tolerance = 0.1;      // relative magnitude change that marks a disturbance
   double dip_tolerance_deg = 10.0;
   double new_field_s = 20.0;
@@ -64,7 +75,12 @@ class Ahrs {
   Eigen::Vector3d undelayedField(const Eigen::Vector3d& mag, const Eigen::Vector3d& rate) const;
   void correctHeading(const Eigen::Vector3d& mag, double period_s);
   bool fieldDisturbed(const Eigen::Vector3d& level_field, double period_s);
-  void detectRest(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double period_s);
+  void detectRest(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, const Eigen::Vector3d& mag,
+                  double period_s);
+  bool turnEndsRest(const Eigen::Vector3d& turn, bool with_field) const;
+  void beginRest(bool with_field);
+  Eigen::Vector3d restRate(double period_s) const;
+  Eigen::Vector3d turnSinceRestBegan(bool with_field) const;
 
   AhrsSettings settings_;
   bool started_ = false;
@@ -77,8 +93,19 @@ class Ahrs {
   bool heading_started_ = false;
   double field_time_s_ = 0.0;                                    // time with an accepted field so far
   GyroBiasFilter bias_filter_;
-  // Rest detection: low-passed rate and acceleration in the sensor frame.
+  // Rest detection: low-passed rate, acceleration and field in the sensor frame; the directions
+  // when the rest began, and the mean rate since.
   Eigen::Vector3d gyro_lp_ = Eigen::Vector3d::Zero(), accel_sensor_lp_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d mag_sensor_lp_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rest_accel_dir_ = Eigen::Vector3d::Zero(), rest_mag_dir_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rest_gyro_sum_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rest_turn_ = Eigen::Vector3d::Zero();  // since the rest began, as the fields saw it
+  int rest_samples_ = 0;
+  bool rest_with_field_ = false;
+  double lp_time_s_ = 0.0;
+  double field_noise_var_ = 0.0;  // uT^2 per axis, learnt while steady
+  long field_noise_samples_ = 0;
+  double rest_lp_gain_ = 0.0;     // of the rest low-passes, this step
   double rest_time_s_ = 0.0;
   // Magnetic reference and disturbance state.
   double field_norm_ = 0.0, field_dip_ = 0.0;

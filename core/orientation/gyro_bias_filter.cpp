@@ -16,14 +16,18 @@ GyroBiasFilter::GyroBiasFilter(const GyroBiasSettings& settings, double tau_acc_
       r_lp_(tau_acc_s) {}
 
 void GyroBiasFilter::update(const Eigen::Matrix3d& sensor_to_level, const Eigen::Vector2d& correction_radps,
-                            bool at_rest, const Eigen::Vector3d& rest_rate, double period_s) {
+                            const RestRate& rest, double period_s) {
   const Eigen::Matrix<double, 2, 3> r = sensor_to_level.topRows<2>();
   Eigen::Matrix<double, 8, 1> now;
   now << r.row(0).transpose(), r.row(1).transpose(), r * bias_;
   const Eigen::Matrix<double, 8, 1> lp = r_lp_.filter(now, period_s);
   grow(period_s);
-  if (at_rest) {
-    correct<3>(Eigen::Matrix3d::Identity(), rest_rate - bias_, measurementNoise(settings_.sigma_rest_radps, period_s));
+  if (rest.at_rest && rest.with_field) {
+    correct<3>(Eigen::Matrix3d::Identity(), rest.mean_radps - bias_, measurementNoise(settings_.sigma_rest_radps, period_s));
+    return;
+  }
+  if (rest.at_rest) {
+    correct<2>(r, r * (rest.mean_radps - bias_), measurementNoise(settings_.sigma_rest_radps, period_s));
     return;
   }
   Eigen::Matrix<double, 2, 3> r_lp;

@@ -16,6 +16,13 @@
 
 namespace flexnav {
 
+/// What the AHRS's rest detection says this step.
+struct RestRate {
+  bool at_rest = false;
+  bool with_field = true;  // the field's direction was steady too, so no rotation about gravity hid in it
+  Eigen::Vector3d mean_radps = Eigen::Vector3d::Zero();  // the mean rate since the rest began
+};
+
 struct GyroBiasSettings {
   // VQF's defaults (Laidig & Seel 2022), in rad/s: 0.5, 0.1 and 0.03 deg/s, 100 s, 2 deg/s.
   double sigma_init_radps = 0.0087;      // prior uncertainty
@@ -32,10 +39,11 @@ class GyroBiasFilter {
   GyroBiasFilter(const GyroBiasSettings& settings, double tau_acc_s);
 
   /// One step: `sensor_to_level` is the current rotation to the level (heading-free) frame,
-  /// `correction_radps` the inclination correction's rate in that frame (x, y), `rest_rate` the
-  /// low-passed rate, used when at rest.
-  void update(const Eigen::Matrix3d& sensor_to_level, const Eigen::Vector2d& correction_radps, bool at_rest,
-              const Eigen::Vector3d& rest_rate, double period_s);
+  /// `correction_radps` the inclination correction's rate in that frame (x, y), `rest` the rest
+  /// detection's verdict and mean rate: at rest that rate is the bias, about every axis when the
+  /// field was steady too, else about the horizontal axes only.
+  void update(const Eigen::Matrix3d& sensor_to_level, const Eigen::Vector2d& correction_radps, const RestRate& rest,
+              double period_s);
 
   const Eigen::Vector3d& bias() const { return bias_; }
   const Eigen::Matrix3d& covariance() const { return p_; }

@@ -1,10 +1,23 @@
 #include "core/shape/shape_tracker.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace flexnav {
+
+namespace {
+
+constexpr double kMinimumCradle_s = 1.0;  // the still start the reference needs at least
+
+std::string formatSeconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", s);
+  return text;
+}
+
+}  // namespace
 
 Eigen::Quaterniond cradleSensorToWorld(const Pose& base, const SensorMount& sensor) {
   return (base.orientation * sensor.sensor_to_segment).normalized();
@@ -22,10 +35,10 @@ ShapeTracker::ShapeTracker(const InstrumentConfig& instrument, const ShapePipeli
   if (!(settings.every_s >= 0.0)) throw std::invalid_argument("the shape interval must not be negative");
 }
 
-void ShapeTracker::takeReference(const Pose& base) {
+void ShapeTracker::takeReference(const Pose& base, bool left_cradle) {
   start_base_ = base;
   if (settings_.cradle_s > 0.0) {
-    if (!orientation_.atRest())
+    if (!left_cradle && !orientation_.atRest())
       throw std::invalid_argument("the instrument did not rest in its cradle for the first " +
                                   std::to_string(settings_.cradle_s) + " s (a cradle time of 0 goes without it)");
     for (size_t i = 0; i < corrections_.size(); ++i)
@@ -51,8 +64,13 @@ std::optional<ShapeInstant> ShapeTracker::advance(const std::vector<ImuSample>& 
   const double t = samples.front().t_s;
   if (!started_) start_s_ = t;
   started_ = true;
-  if (!referenced_ && (settings_.cradle_s <= 0.0 || last || t - start_s_ >= settings_.cradle_s - 1e-9)) {
-    takeReference(base);
+  // The instrument may leave its cradle before the cradle time: the reference is taken then.
+  const bool left_cradle = !referenced_ && settings_.cradle_s > 0.0 && cradle_start_.moved(row, t);
+  if (left_cradle && t - start_s_ < kMinimumCradle_s)
+    throw std::invalid_argument("the instrument rested only " + formatSeconds(t - start_s_) +
+                                " s in its cradle before moving (at least 1 s is needed; a cradle time of 0 goes without it)");
+  if (!referenced_ && (settings_.cradle_s <= 0.0 || last || left_cradle || t - start_s_ >= settings_.cradle_s - 1e-9)) {
+    takeReference(base, left_cradle);
     schedule_ = OutputSchedule(t, settings_.every_s);
   }
   if (!referenced_) return std::nullopt;

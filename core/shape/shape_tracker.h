@@ -8,6 +8,7 @@
 
 #include "core/orientation/chain_orientation.h"
 #include "core/shape/cradle_reference.h"
+#include "core/shape/cradle_start.h"
 #include "core/shape/path_memory.h"
 #include "core/shape/shape_reconstructor.h"
 
@@ -18,7 +19,8 @@ struct ShapePipelineSettings {
   ShapeSettings shape;
   ChainOrientationSettings orientation;
   double every_s = 0.1;  // 0: a shape at every instant (a live view)
-  // The instrument rests straight in its cradle (at instrument.base) for this long at the start.
+  // The instrument rests straight in its cradle (at instrument.base) for this long at the start,
+  // or until it is seen to move (core/shape/cradle_start.h), if that is sooner and after 1 s.
   // 0: no cradle reference (orientations are used as the AHRS gives them).
   double cradle_s = 3.0;
   // `smooth` only: fill the gaps between sensors from where the shaft has been (core/shape/path_memory.h);
@@ -91,7 +93,8 @@ class ShapeTracker {
   const ChainOrientation& orientation() const { return orientation_; }
 
  private:
-  void takeReference(const Pose& base);
+  /// `left_cradle`: the instrument started to move before the cradle time (CradleStart).
+  void takeReference(const Pose& base, bool left_cradle);
 
   InstrumentConfig instrument_;
   ShapePipelineSettings settings_;
@@ -105,6 +108,7 @@ class ShapeTracker {
   double start_s_ = 0.0;
   OutputSchedule schedule_{0.0, 0.0};
   Pose start_base_;
+  CradleStart cradle_start_;
 };
 
 }  // namespace flexnav

@@ -5,10 +5,12 @@ add_library(flexnav_sim STATIC
   cradle_bending.cpp
   deforming_insertion.cpp
   follow_the_leader.cpp
+  handle_twist.cpp
   imu_kinematics.cpp
   mems_error_model.cpp
   motion_profile.cpp
   raw_chain_generator.cpp
   scenarios.cpp
+  sensor_rotation.cpp
   simulated_calibration.cpp)
 target_link_libraries(flexnav_sim PUBLIC flexnav_core)

@@ -92,15 +92,17 @@ void deformingPathRows(double seconds) {
   }
 }
 
-// The same insertion with other sensors, noise and base noise (seeds): `smooth` over several runs.
-void seedSpreadRows(double seconds) {
+// The same insertion with other sensors, noise and base noise (seeds): `smooth` over several runs;
+// `twist`: the handle twisted (each seed its own twist).
+void seedSpreadRows(double seconds, const std::vector<int>& sensor_counts, bool twist) {
   const std::vector<std::uint64_t> seeds{3, 7, 11, 19};
-  std::printf("smooth over seeds 3, 7, 11, 19 (each its own sensors, calibration and noise): mean (worst)\n");
+  std::printf("smooth over seeds 3, 7, 11, 19 (each its own sensors, calibration and noise)%s: mean (worst)\n",
+              twist ? ", the handle twisted" : "");
   std::printf("| sensors | replay rms | replay tip rms | live rms | live tip rms |\n|---|---|---|---|---|\n");
-  for (int sensors : {32, 16, 8}) {
+  for (int sensors : sensor_counts) {
     double sum[4] = {0, 0, 0, 0}, worst[4] = {0, 0, 0, 0};
     for (std::uint64_t seed : seeds) {
-      const testing::ShapeScenario s = testing::makeShapeScenario(sensors, seconds, seed);
+      const testing::ShapeScenario s = testing::makeShapeScenario(sensors, seconds, seed, true, {}, twist);
       for (int replay = 0; replay < 2; ++replay) {
         ShapePipelineSettings settings;
         settings.every_s = 0.5;
@@ -156,7 +158,8 @@ void accuracyTable(double seconds) {
   }
   if (loops) loops();
   deformingPathRows(seconds);
-  seedSpreadRows(seconds);
+  seedSpreadRows(seconds, {32, 16, 8}, false);
+  seedSpreadRows(seconds, {32, 16, 8}, true);
 }
 
 void BM_Reconstruct32(benchmark::State& state) {
@@ -205,10 +208,16 @@ BENCHMARK(BM_Reconstruct32)->Arg(static_cast<int>(ShapeMethod::kSmooth))->Arg(st
 
 int main(int argc, char** argv) {
   double seconds = 120.0;
-  bool table = true;
+  bool table = true, seeds_only = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-table") == 0) table = false;
+    if (std::strcmp(argv[i], "--seeds-only") == 0) seeds_only = true;  // the 32-sensor seed rows, with and without twist
     if (std::strncmp(argv[i], "--seconds=", 10) == 0) seconds = std::atof(argv[i] + 10);
+  }
+  if (seeds_only) {
+    seedSpreadRows(seconds, {32}, false);
+    seedSpreadRows(seconds, {32}, true);
+    return 0;
   }
   if (table) accuracyTable(seconds);
   benchmark::Initialize(&argc, argv);

@@ -19,7 +19,7 @@ check "batch mode prints a mean" grep -q "mean over 2 trials" "$work/batch.txt"
 "$flexnav" trajectory --input "$trial" --method zupt --out "$work/r.csv" > /dev/null
 check "trajectory: one position per sample" test "$(tail -n +2 "$work/r.csv" | wc -l)" -eq "$(grep -v '^#' "$trial" | tail -n +2 | wc -l)"
 check "trajectory header" test "$(head -1 "$work/r.csv")" = "t,x_mm,y_mm,z_mm,at_rest"
-check "trajectory: at rest 2 s into the still start" test "$(awk -F, 'NR > 1 && $1 >= 2.0 { print $5; exit }' "$work/r.csv")" = "1"
+check "trajectory: at rest 3 s into the still start (the rest test settles for 1.5 s, then 1 s steady)" test "$(awk -F, 'NR > 1 && $1 >= 3.0 { print $5; exit }' "$work/r.csv")" = "1"
 
 printf 't,gyr_x,gyr_y\n0,1,2\n' > "$work/columns.csv"
 printf 't,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z\n0,0,0,0,0,0,9.8,20,0,-40\n0,0,0,0,0,0,9.8,20,0,-40\n' > "$work/time.csv"

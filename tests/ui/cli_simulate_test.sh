@@ -24,6 +24,10 @@ check "insertion run exits 0" test $? -eq 0
 "$flexnav" simulate --seconds 12 --rate 20 --seed 3 --out "$work/ins2" > /dev/null 2>&1
 check "same seed, same data" cmp -s "$work/ins/imu.csv" "$work/ins2/imu.csv"
 check "no temporary files left" test -z "$(find "$work/ins" -name '*.tmp.*')"
+# The handle is twisted by default: the sensors turn about the shaft, the centreline does not.
+"$flexnav" simulate --seconds 12 --rate 20 --seed 3 --twist none --out "$work/straight" > /dev/null 2>&1
+check "--twist none: the same centreline" cmp -s "$work/ins/truth_centreline.csv" "$work/straight/truth_centreline.csv"
+check "--twist none: other sensor readings" bash -c "! cmp -s '$work/ins/imu.csv' '$work/straight/imu.csv'"
 check "mesh-info counts the colon's triangles" grep -q '"triangles": 20000' <("$flexnav" mesh-info "$source_dir/resources/anatomy/EdinGCA_3D_00090/large_intestine_20k.stl")
 
 # Bad inputs.
@@ -36,6 +40,7 @@ expect_error "no sensors" "no sensors" simulate --instrument "$work/empty.json" 
 expect_error "missing instrument file" "instrument" simulate --instrument "$work/none.json" --out "$work/bad3"
 expect_error "path too short" "too short" simulate --path "$work/short_path.json" --out "$work/bad4"
 expect_error "unknown scenario" "scenario" simulate --scenario flying --out "$work/bad5"
+expect_error "unknown twist" "twist" simulate --twist sideways --out "$work/bad6"
 expect_error "duration out of range" "seconds" simulate --seconds 1 --out "$work/bad6"
 expect_error "unwritable output folder" "cannot write" simulate --seconds 10 --rate 10 --out /proc/flexnav
 expect_error "not a mesh" "cannot read mesh" mesh-info "$work/bad.stl"

@@ -37,15 +37,22 @@ TEST(GyroBiasFilter, LearnsTheBiasAtRestAndInMotionFromTheCorrections) {
   const double period = 0.01;
   GyroBiasFilter at_rest({}, 3.0);
   const Eigen::Vector3d bias(0.01, -0.005, 0.003);
-  for (int i = 0; i < 300; ++i) at_rest.update(Eigen::Matrix3d::Identity(), Eigen::Vector2d::Zero(), true, bias, period);
+  for (int i = 0; i < 300; ++i) at_rest.update(Eigen::Matrix3d::Identity(), Eigen::Vector2d::Zero(), {true, true, bias}, period);
   EXPECT_LT((at_rest.bias() - bias).norm(), 0.03 * bias.norm());  // 3 s: 99 % learnt
+  // At rest without a field a rotation about gravity could hide in the rate: only the horizontal
+  // components are learnt (level: x and y).
+  GyroBiasFilter without_field({}, 3.0);
+  for (int i = 0; i < 300; ++i)
+    without_field.update(Eigen::Matrix3d::Identity(), Eigen::Vector2d::Zero(), {true, false, bias}, period);
+  EXPECT_LT((without_field.bias() - bias).head<2>().norm(), 0.03 * bias.norm());
+  EXPECT_NEAR(without_field.bias().z(), 0.0, 1e-12);
   // In motion, level, with the corrections exactly undoing the horizontal drift of a 0.5 deg/s
   // bias error: the horizontal components are learnt, slowly (VQF: 0.1 deg/s steady-state std).
   GyroBiasFilter moving({}, 3.0);
   const Eigen::Vector3d error(0.5 * kDegToRad, -0.5 * kDegToRad, 0.0);
   for (int i = 0; i < 6000; ++i) {
     const Eigen::Vector2d correction = -(error - moving.bias()).head<2>();
-    moving.update(Eigen::Matrix3d::Identity(), correction, false, Eigen::Vector3d::Zero(), period);
+    moving.update(Eigen::Matrix3d::Identity(), correction, RestRate{}, period);
   }
   EXPECT_LT((moving.bias() - error).head<2>().norm(), 0.1 * (error.norm()));
   EXPECT_NEAR(moving.bias().z(), 0.0, 1e-9);  // vertical: not observable from the accelerometer

@@ -86,9 +86,10 @@ TEST(Ahrs, TracksATumblingSensorAndLearnsTheGyroBias) {
   }
   // Turns of up to 180 deg in 1.5 s at 100 Hz: the rectangular integration of instantaneous
   // simulated rates, the 2.5 ms gyro delay compensation (the simulator has none) and the 3 s
-  // inclination filter leave about 0.72 deg.
+  // inclination filter leave about 0.72 deg; 1.14 since a rest also needs the fields not to turn
+  // (its low-passes settle first, so each 2 s hold teaches the bias for a shorter time).
   const OrientationErrorRms e = orientationErrorRms(estimate, truth, counts);
-  EXPECT_LT(e.total_deg, 1.0);
+  EXPECT_LT(e.total_deg, 1.25);
   EXPECT_LT((ahrs.gyroBias() - bias).norm(), 0.001);  // 0.0005: learnt during the 2 s holds
   // Gyro integration alone with that bias drifts by tens of degrees.
   const auto paper = paperOrientation(r.imu, 100);

@@ -264,7 +264,8 @@ TEST(ShapePipeline, RefusesWhatItCannotUse) {
   auto moving = restingChain(c, 500);
   for (auto& [id, list] : moving)
     for (auto& s : list) s.gyro_radps = {0.5 * std::sin(s.t_s * 7.0), 0, 0};
-  EXPECT_NE(testing::errorOf([&] { reconstructShapes(c, moving, PoseTrack(), settings); }).find("did not rest in its cradle"),
+  // It moves from the start: the still start it needs is 1 s, and the error says how long it had.
+  EXPECT_NE(testing::errorOf([&] { reconstructShapes(c, moving, PoseTrack(), settings); }).find("rested only 0.5"),
             std::string::npos);
   settings.method = ShapeMethod::kPaper;
   settings.cradle_s = 0.0;

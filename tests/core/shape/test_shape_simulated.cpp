@@ -45,7 +45,9 @@ TEST(ShapeOnTheSimulator, TheLookAheadKnowsTheTipsLumenFromTheSensorsThatPassItL
   const ShapeError live = errorOf(ShapeMethod::kSmooth, scenario().calibrated);
   const ShapeError replay = errorOf(ShapeMethod::kSmooth, scenario().calibrated, true, 10.0);
   EXPECT_EQ(replay.frames, live.frames);
-  EXPECT_LT(replay.tip_rms_mm, 6.5);  // 5.73 measured, 7.44 live (a fast insertion: 1.3 m in 27 s)
+  // 6.74 measured, 7.8 live (a fast insertion: 1.3 m in 27 s; 5.73 before the stricter rest, which
+  // leaves the bias 0.5 s of this 3 s still start to learn from)
+  EXPECT_LT(replay.tip_rms_mm, 7.0);
   EXPECT_LT(replay.tip_rms_mm, live.tip_rms_mm - 1.0);
   EXPECT_LT(replay.rms_mm, live.rms_mm);  // 2.61 and 2.97
 }
@@ -71,6 +73,21 @@ TEST(ShapeOnTheSimulator, AMagnetNearSomeSensorsIsOutvotedByTheirNeighbours) {
   const ShapeError pulled = compareWithTruth(
       reconstructShapes(scenario().instrument, disturbed, scenario().tracked_base, trusting), scenario().truth.centrelines);
   EXPECT_GT(pulled.rms_mm, with_magnet.rms_mm + 2.0);
+}
+
+TEST(ShapeOnTheSimulator, AHandleTwistedSlowlyAndFastLeavesTheShapeAsItWas) {
+  // The handle twisted as endoscopists do (drifts of 0.5-5 deg/s, turns up to 30 deg/s): once taken
+  // for rest and learnt as gyro bias, it took a twisted insertion's shape from 1.5 to 54 mm rms.
+  const testing::ShapeScenario s = testing::makeShapeScenario(32, 40.0, 11, true, {}, true);
+  ShapePipelineSettings live, replay;
+  live.every_s = replay.every_s = 0.5;
+  replay.look_ahead_s = 10.0;
+  const ShapeError now = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, live), s.truth.centrelines);
+  const ShapeError later = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, replay), s.truth.centrelines);
+  EXPECT_EQ(now.frames, 75);
+  EXPECT_LT(now.rms_mm, 3.0);
+  EXPECT_LT(now.tip_rms_mm, 7.0);
+  EXPECT_LT(later.tip_rms_mm, now.tip_rms_mm);
 }
 
 TEST(ShapeOnTheSimulator, ThePathMemoryForgetsWhereThePathBendsFurther) {

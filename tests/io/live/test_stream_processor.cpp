@@ -158,7 +158,8 @@ TEST(FrameShapeTracker, TheVirtualDevicesRockingIsNoRestInTheCradle) {
   const std::string error = errorOf<std::runtime_error>([&] {
     for (int i = 0; i < 700; ++i) tracker.push(generatedFrame(generator, i, 200.0), 0, false);
   });
-  EXPECT_NE(error.find("did not rest in its cradle"), std::string::npos) << error;
+  EXPECT_NE(error.find("rested only 0.5"), std::string::npos) << error;
+  EXPECT_NE(error.find("s in its cradle before moving (at least 1 s is needed"), std::string::npos) << error;
 }
 
 TEST(FrameShapeTracker, FramesOfAnotherChainAreRefused) {
