@@ -30,6 +30,7 @@ gtest_discover_tests(flexnav_core_tests DISCOVERY_TIMEOUT 60)
 add_executable(flexnav_io_tests
   io/devices/test_digitizer.cpp
   io/files/test_atomic_file.cpp
+  io/files/test_bounded_json.cpp
   io/files/test_csv_table.cpp
   io/files/test_fiducials.cpp
   io/files/test_instrument_json.cpp

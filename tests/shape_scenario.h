@@ -3,6 +3,7 @@
 // inserted along the demo colon midline (smoothed to a 30 mm bend radius), ICM-20948-class
 // sensors calibrated from their own simulated calibration recording, the base tracked with
 // 0.2 mm (and 0.05 deg) noise.
+#include <cmath>
 #include <map>
 #include <random>
 #include <string>
@@ -55,15 +56,18 @@ inline PoseTrack noisyTrack(const std::vector<std::pair<double, Pose>>& truth, d
 }
 
 /// `deformation`: the path bends further during the procedure (none when its gain is 0);
-/// `twist`: the handle twisted as `simulate --twist handle` does.
+/// `twist`: the handle twisted as `simulate --twist handle` does; `entry_pitch_deg` (not NaN):
+/// the path turned to enter that steeply (`simulate --entry-pitch-deg`).
 inline ShapeScenario makeShapeScenario(int sensors, double seconds, std::uint64_t seed, bool sensor_errors = true,
-                                       const PathDeformation& deformation = {}, bool twist = false) {
+                                       const PathDeformation& deformation = {}, bool twist = false,
+                                       double entry_pitch_deg = std::nan("")) {
   ShapeScenario s;
   s.instrument = shapeInstrument(sensors);
   SimulationSettings settings;
   settings.seed = seed;
   settings.mems = sensor_errors ? MemsSpec::icm20948() : MemsSpec::ideal();
-  const Polyline midline = readPathJson(resourcePath("anatomy/EdinGCA_3D_00090/large_intestine_path.json"));
+  const Polyline anatomy = readPathJson(resourcePath("anatomy/EdinGCA_3D_00090/large_intestine_path.json"));
+  const Polyline midline = std::isnan(entry_pitch_deg) ? anatomy : withEntryPitch(anatomy, entry_pitch_deg);
   InsertionScenario insertion = makeInsertionScenario(midline, s.instrument, seconds, 30.0);
   std::unique_ptr<InstrumentMotion> motion =
       deformation.gain != 0.0 ? std::unique_ptr<InstrumentMotion>(makeDeformingInsertionScenario(insertion, s.instrument, seconds, deformation))

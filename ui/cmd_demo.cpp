@@ -72,6 +72,9 @@ std::vector<size_t> evenlySpread(size_t available, int count) {
 }
 
 void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
+  // The demo draws the colon mesh, which the path would leave.
+  if (!std::isnan(sim_options.entry_pitch_deg))
+    throw std::invalid_argument("--entry-pitch-deg turns the path but not the colon it draws: use it with simulate");
   ensureDisplay();
   const PreparedSimulation sim = prepareSimulation(sim_options);
   prepareOutputFolder(demo.out);

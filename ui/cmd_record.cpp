@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/files/bounded_json.h"
 #include "io/files/instrument_json.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/stream_recorder.h"
@@ -30,7 +31,8 @@ std::string instrumentText(const std::string& path) {
 std::string calibrationText(const std::string& path) {
   if (path.empty()) return "";
   const std::string text = fileText(path, "calibration");
-  if (nlohmann::json::parse(text, nullptr, false).is_discarded()) throw std::runtime_error(path + ": calibration is not JSON");
+  nlohmann::json j;
+  if (!tryParseJson(text, j)) throw std::runtime_error(path + ": calibration is not JSON (or nested deeper than " + std::to_string(kMaxJsonDepth) + " levels)");
   return text;
 }
 

@@ -40,11 +40,16 @@ cv::Mat readImage(const std::string& path) {
   return image;
 }
 
+// Boards have tens of corners a side; the size drives what the detector allocates, so it is
+// bounded before anything is (100000x100000 once took 3.2 GB), and nothing may follow it (9x6x2).
+constexpr int kMaxBoardCorners = 100;
+
 cv::Size parseBoard(const std::string& text) {
-  int cols = 0, rows = 0;
+  int cols = 0, rows = 0, used = 0;
   char x = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d", &cols, &x, &rows) != 3 || (x != 'x' && x != 'X') || cols < 2 || rows < 2)
-    throw std::invalid_argument("--board must be COLUMNSxROWS of inner corners, e.g. 9x6");
+  if (std::sscanf(text.c_str(), "%d%c%d%n", &cols, &x, &rows, &used) != 3 || used != static_cast<int>(text.size()) ||
+      (x != 'x' && x != 'X') || cols < 2 || rows < 2 || cols > kMaxBoardCorners || rows > kMaxBoardCorners)
+    throw std::invalid_argument("--board must be COLUMNSxROWS of inner corners, 2 to 100 each, e.g. 9x6");
   return {cols, rows};
 }
 

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "ui/commands.h"
+#include "ui/finite_numbers.h"
 #ifdef FLEXNAV_WITH_VTK
 #include "ui/display_check.h"
 #endif
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   flexnav::rememberArguments(argc, argv);  // the demo may re-run itself under xvfb-run
   flexnav::addDemoCommand(app);
 #endif
+  flexnav::requireFiniteNumbers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -41,6 +41,9 @@ void addSimulationOptions(CLI::App& c, SimulationOptions& o) {
   c.add_option("--twist", o.twist, "insertion: handle = the handle twisted as endoscopists do (seeded drifts of "
                "0.5-5 deg/s and turns of up to 90 deg at up to 30 deg/s, within +-90 deg), none = never twisted")
       ->check(CLI::IsMember({"handle", "none"}))->capture_default_str();
+  c.add_option("--entry-pitch-deg", o.entry_pitch_deg, "insertion: turn the path about its start so that its first "
+               "50 mm point this far from horizontal (negative: down; e.g. -65 for a steep entry; default: as it is)")
+      ->check(CLI::Range(-89.0, 89.0));
 }
 
 PreparedSimulation prepareSimulation(const SimulationOptions& o) {
@@ -57,8 +60,8 @@ PreparedSimulation prepareSimulation(const SimulationOptions& o) {
   if (o.scenario == "insertion") {
     const std::string path = o.path_path.empty()
         ? resourcePath("anatomy/EdinGCA_3D_00090/large_intestine_path.json") : o.path_path;
-    InsertionScenario scenario =
-        makeInsertionScenario(readPathJson(path), sim.instrument, o.seconds, o.min_bend_radius_mm);
+    const Polyline midline = std::isnan(o.entry_pitch_deg) ? readPathJson(path) : withEntryPitch(readPathJson(path), o.entry_pitch_deg);
+    InsertionScenario scenario = makeInsertionScenario(midline, sim.instrument, o.seconds, o.min_bend_radius_mm);
     text << "insertion along " << path << ", fitted to a " << scenario.path.min_bend_radius_mm
          << " mm minimum bend radius (midline deviation rms " << scenario.path.rms_deviation_mm
          << " mm, max " << scenario.path.max_deviation_mm << " mm); tip to "
@@ -71,6 +74,7 @@ PreparedSimulation prepareSimulation(const SimulationOptions& o) {
       text << "; the path from 150 to 550 mm bends " << 100.0 * o.bend_further << " % further between "
            << deformation.start_s << " and " << deformation.end_s << " s";
     }
+    if (!std::isnan(o.entry_pitch_deg)) text << "; the path turned to enter " << o.entry_pitch_deg << " deg from horizontal";
     if (o.twist == "handle") {
       sim.motion = std::make_unique<TwistedMotion>(std::move(sim.motion), handleTwistProfile(o.seconds, o.settings.seed));
       text << "; the handle twisted (seeded, within +-90 deg)";

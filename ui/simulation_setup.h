@@ -1,5 +1,6 @@
 #pragma once
 // Options shared by `simulate` and `demo`: which scenario, which instrument, which noise.
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -21,7 +22,8 @@ struct SimulationOptions {
   SimulationSettings settings;
   double truth_every_ms = 500.0;
   double bend_further = 0.0;  // insertion: extra relative curvature of the path while the instrument is in it
-  std::string twist = "handle";  // insertion: the handle twisted as endoscopists do (handle), or not (none)
+  std::string twist = "handle";
+  double entry_pitch_deg = std::nan("");  // insertion: the path turned so that it enters this steeply (NaN: as it is)  // insertion: the handle twisted as endoscopists do (handle), or not (none)
 };
 
 /// Adds --scenario, --instrument, --path, --seconds, --rate, --seed, --noise, ... to `command`.

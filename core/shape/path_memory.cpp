@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/common/units.h"
 
@@ -10,6 +11,24 @@ namespace flexnav {
 double PathMemory::fade(const Cell& cell, double t_s) const {
   return std::exp(-std::max(0.0, t_s - cell.t_s) / settings_.fade_s);
 }
+
+namespace {
+
+// Path arc to a cell index; arcs past 1000 km come only from a broken base track, and would
+// overflow the index (once an abort in map::erase with a reversed range).
+constexpr double kMaxPathArc_mm = 1e9;
+
+long cellOf(double arc_mm, double cell_mm, double (*round_to)(double)) {
+  if (!(std::abs(arc_mm) <= kMaxPathArc_mm))
+    throw std::invalid_argument("the insertion depth is beyond 1000 km: the base poses are implausible");
+  return static_cast<long>(round_to(arc_mm / cell_mm));
+}
+
+double nearest(double x) { return std::round(x); }
+double up(double x) { return std::ceil(x); }
+double down(double x) { return std::floor(x); }
+
+}  // namespace
 
 void PathMemory::forgetAround(long key) {
   const long reach = std::lround(settings_.forget_mm / settings_.cell_mm);
@@ -37,7 +56,7 @@ void PathMemory::observe(double t_s, double depth_mm, const std::vector<double>&
     return !held.isZero() && held.dot(seen) < forget_cos;
   };
   for (size_t i = 0; i < arcs_mm.size(); ++i) {
-    const long key = std::lround((arcs_mm[i] + depth_mm) / settings_.cell_mm);
+    const long key = cellOf(arcs_mm[i] + depth_mm, settings_.cell_mm, nearest);
     if (disagrees(heldAt(key, t_s, true), tangents[i]) || disagrees(heldAt(key, t_s, false), tangents[i]))
       forgetAround(key);
     Cell& cell = cells_[key];
@@ -51,8 +70,8 @@ void PathMemory::observe(double t_s, double depth_mm, const std::vector<double>&
 std::vector<WeightedTangent> PathMemory::along(double t_s, double depth_mm, double length_mm,
                                                const std::vector<double>& sensor_arcs_mm) const {
   std::vector<WeightedTangent> held;
-  const long first = static_cast<long>(std::ceil(depth_mm / settings_.cell_mm));
-  const long last = static_cast<long>(std::floor((depth_mm + length_mm) / settings_.cell_mm));
+  const long first = cellOf(depth_mm, settings_.cell_mm, up);
+  const long last = cellOf(depth_mm + length_mm, settings_.cell_mm, down);
   for (auto it = cells_.lower_bound(first); it != cells_.end() && it->first <= last; ++it) {
     const double weight = it->second.weight * fade(it->second, t_s);
     const double arc = it->first * settings_.cell_mm - depth_mm;

@@ -1,7 +1,10 @@
 #include "core/sim/scenarios.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+
+#include "core/common/units.h"
 
 namespace flexnav {
 
@@ -19,6 +22,22 @@ double finalTipDepth_mm(const CurvatureCurve& path, const InstrumentConfig& inst
 }
 
 }  // namespace
+
+Polyline withEntryPitch(const Polyline& midline, double pitch_deg, double lead_mm) {
+  if (!(std::abs(pitch_deg) <= 89.0)) throw std::invalid_argument("the entry pitch must be within +-89 deg");
+  if (midline.size() < 2) throw std::invalid_argument("the path needs at least 2 points");
+  const std::vector<double> arc = cumulativeArcLength(midline);
+  const size_t lead_end = std::lower_bound(arc.begin(), arc.end(), std::min(lead_mm, arc.back())) - arc.begin();
+  const Eigen::Vector3d lead = (midline[std::max<size_t>(lead_end, 1)] - midline.front()).normalized();
+  const Eigen::Vector3d horizontal(lead.x(), lead.y(), 0.0);
+  if (horizontal.norm() < 1e-6) throw std::invalid_argument("the path's lead is vertical: no heading to keep");
+  const Eigen::Vector3d axis = horizontal.normalized().cross(Eigen::Vector3d::UnitZ());  // horizontal, across the lead
+  const double now = std::asin(std::clamp(lead.z(), -1.0, 1.0));
+  const Eigen::AngleAxisd turn(pitch_deg * kDegToRad - now, axis);  // about h x up: positive raises the lead
+  Polyline turned;
+  for (const Eigen::Vector3d& p : midline) turned.push_back(midline.front() + turn * (p - midline.front()));
+  return turned;
+}
 
 InsertionScenario makeInsertionScenario(const Polyline& midline, const InstrumentConfig& instrument,
                                         double duration_s, double min_bend_radius_mm) {

@@ -18,6 +18,12 @@ struct InsertionScenario {
   double final_tip_depth_mm = 0.0;
 };
 
+/// `midline` turned rigidly about its first point so that its lead (the direction from the first
+/// point to the one `lead_mm` along) is `pitch_deg` from horizontal (negative: downwards), its
+/// heading kept: the same anatomy with the patient lying otherwise, the scope entering steeply.
+/// Throws std::invalid_argument for a lead that is vertical or a pitch outside [-89, 89].
+Polyline withEntryPitch(const Polyline& midline, double pitch_deg, double lead_mm = 50.0);
+
 /// Follow-the-leader insertion along `midline` (smoothed to `min_bend_radius_mm`), the tip
 /// starting at the path's first point and reaching as deep as path and instrument allow.
 InsertionScenario makeInsertionScenario(const Polyline& midline, const InstrumentConfig& instrument,

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 
+#include "io/files/bounded_json.h"
 #include "io/files/eigen_json.h"
 
 namespace flexnav {
@@ -30,7 +31,7 @@ EllipsoidCalibration triadFrom(const json& j) {
 json readJsonFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
-  return json::parse(in);
+  return parseJson(in);
 }
 
 }  // namespace
@@ -110,7 +111,7 @@ std::map<int, SensorCalibration> readChainCalibration(const std::string& path) {
 
 std::map<int, SensorCalibration> parseChainCalibration(const std::string& text, const std::string& source) {
   try {
-    return chainCalibrationFrom(json::parse(text));
+    return chainCalibrationFrom(parseJson(text));
   } catch (const std::exception& e) {
     throw std::runtime_error(source + ": " + e.what());
   }

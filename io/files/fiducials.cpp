@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/files/atomic_file.h"
+#include "io/files/bounded_json.h"
 #include "io/files/csv_table.h"
 #include "io/files/text_format.h"
 
@@ -110,7 +111,7 @@ FiducialSet readFcsv(const std::string& text) {
 // Slicer's markups JSON: {"markups": [{"coordinateSystem": "LPS", "controlPoints": [
 // {"label": ..., "position": [x, y, z]}]}]}.
 FiducialSet readMarkupsJson(const std::string& text) {
-  const nlohmann::json j = nlohmann::json::parse(text);
+  const nlohmann::json j = parseJson(text);
   FiducialSet set;
   if (!j.contains("markups") || !j.at("markups").is_array() || j.at("markups").empty())
     throw std::invalid_argument("no 'markups' list");

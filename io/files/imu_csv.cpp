@@ -5,6 +5,10 @@
 
 namespace flexnav {
 
+namespace {
+constexpr int kMaxSensorId = 1000000;  // far beyond any chain (the wire protocol carries at most 64)
+}  // namespace
+
 std::vector<Eigen::Vector3d> readTriads(const CsvTable& table, const std::vector<std::string>& columns) {
   if (columns.size() != 3) throw std::invalid_argument("--columns needs three names, e.g. ax,ay,az");
   const std::vector<size_t> c = table.columns(columns);
@@ -22,6 +26,8 @@ std::map<int, std::vector<ImuSample>> readImuChain(const CsvTable& table) {
     const double id = table.value(r, c[1]);
     if (!std::isfinite(id) || id != std::floor(id))
       throw std::runtime_error("row " + std::to_string(r + 1) + ": sensor id is not a whole number");
+    if (id < 0.0 || id > kMaxSensorId)  // also keeps the cast to int defined
+      throw std::runtime_error("row " + std::to_string(r + 1) + ": sensor id is outside 0.." + std::to_string(kMaxSensorId));
     ImuSample s;
     s.t_s = table.value(r, c[0]);
     s.sensor = static_cast<int>(id);

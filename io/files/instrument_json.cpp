@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/files/bounded_json.h"
 #include "io/files/eigen_json.h"
 
 namespace flexnav {
@@ -57,7 +58,7 @@ InstrumentConfig fromJson(const json& j) {
 
 InstrumentConfig parseInstrumentJson(const std::string& text, const std::string& source_name) {
   try {
-    return fromJson(json::parse(text));
+    return fromJson(parseJson(text));
   } catch (const std::exception& e) {
     throw std::runtime_error(source_name + ": " + e.what());
   }

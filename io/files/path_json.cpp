@@ -1,4 +1,5 @@
 #include "io/files/path_json.h"
+#include "io/files/bounded_json.h"
 
 #include <cmath>
 #include <fstream>
@@ -12,7 +13,7 @@ Polyline readPathJson(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = parseJson(in);
     if (!j.contains("points") || !j.at("points").is_array())
       throw std::invalid_argument("no 'points' array");
     Polyline points;

@@ -4,12 +4,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/files/bounded_json.h"
+
 namespace flexnav {
 
 InstrumentRawScale rawScaleOfInstrument(const std::string& instrument_json, const std::string& source) {
   InstrumentRawScale result{RawScale::icm20948(), false};
-  const nlohmann::json j = nlohmann::json::parse(instrument_json, nullptr, false);
-  if (j.is_discarded()) throw std::runtime_error(source + ": instrument config is not JSON");
+  nlohmann::json j;
+  if (!tryParseJson(instrument_json, j)) throw std::runtime_error(source + ": instrument config is not JSON");
   if (!j.contains("raw_scale")) return result;
   try {
     const nlohmann::json& r = j.at("raw_scale");

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/files/atomic_file.h"
+#include "io/files/bounded_json.h"
 
 namespace flexnav {
 
@@ -13,7 +14,7 @@ Eigen::Matrix4d readTransformJson(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = parseJson(in);
     const nlohmann::json& m = j.at("matrix");
     if (!m.is_array() || m.size() != 4) throw std::invalid_argument("'matrix' must be 4 rows of 4");
     Eigen::Matrix4d t;

@@ -1,6 +1,9 @@
 #include "io/files/triangle_mesh.h"
 
+#include <algorithm>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include <assimp/Importer.hpp>
@@ -22,7 +25,32 @@ Eigen::Vector3f TriangleMesh::boundsMax() const {
   return m;
 }
 
+namespace {
+
+// A PLY header states its element counts and assimp allocates for them before reading: a 75-byte
+// file claiming 1e9 vertices once grew to 11.8 GB. Every element takes at least a byte.
+void checkPlyCounts(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const std::streamoff bytes = in ? static_cast<std::streamoff>(in.tellg()) : 0;
+  in.seekg(0);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;
+  double elements = 0.0;
+  while (std::getline(in, line) && line.rfind("end_header", 0) != 0) {
+    std::istringstream words(line);
+    std::string keyword, name;
+    double count = 0.0;
+    if (words >> keyword >> name >> count && keyword == "element") elements += std::max(count, 0.0);
+  }
+  if (elements > static_cast<double>(bytes))
+    throw std::runtime_error(path + ": the PLY header claims " + std::to_string(static_cast<long long>(elements)) +
+                             " elements, more than its " + std::to_string(bytes) + " bytes can hold");
+}
+
+}  // namespace
+
 TriangleMesh readTriangleMesh(const std::string& path) {
+  checkPlyCounts(path);
   Assimp::Importer importer;
   // STL stores each triangle's corners separately, with face normals: drop the normals so that
   // identical corners can be joined into one connected surface.

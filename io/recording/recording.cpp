@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "flexnav_frame.h"
+#include "io/files/bounded_json.h"
 
 namespace flexnav {
 
@@ -42,7 +43,7 @@ std::uint32_t get32(const std::uint8_t* p) {
 }
 std::uint64_t get64(const std::uint8_t* p) { return get32(p) | (static_cast<std::uint64_t>(get32(p + 4)) << 32); }
 
-json optionalJson(const std::string& text) { return text.empty() ? json(nullptr) : json::parse(text); }
+json optionalJson(const std::string& text) { return text.empty() ? json(nullptr) : parseJson(text); }
 
 std::vector<std::uint8_t> headerBytes(const RecordingHeader& h) {
   const json j = {{"sensors", h.sensors}, {"device", h.device}, {"started_utc", h.started_utc},
@@ -205,7 +206,7 @@ RecordingReader::RecordingReader(const std::string& path) : path_(path), in_(pat
   if (crc32(head.data(), kHeaderFixedBytes + json_length) != get32(head.data() + kHeaderFixedBytes + json_length))
     throw std::runtime_error(path + ": damaged recording header (CRC mismatch)");
   try {
-    const json j = json::parse(head.begin() + kHeaderFixedBytes, head.begin() + kHeaderFixedBytes + json_length);
+    const json j = parseJson(std::string(head.begin() + kHeaderFixedBytes, head.begin() + kHeaderFixedBytes + json_length));
     header_.sensors = j.at("sensors").get<int>();
     header_.device = j.value("device", "");
     header_.started_utc = j.value("started_utc", "");
@@ -254,7 +255,7 @@ bool RecordingReader::nextFrame(DecodedFrame& frame, std::uint64_t* received_uni
   while (readRecord(type, payload)) {
     if (type == RecordType::kStats) {
       try {
-        live_stats_ = statsFrom(json::parse(payload.begin(), payload.end()));
+        live_stats_ = statsFrom(parseJson(std::string(payload.begin(), payload.end())));
       } catch (const std::exception&) {
         break;  // passed its CRC yet is not a stats record: damage all the same
       }

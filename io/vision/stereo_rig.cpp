@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/files/atomic_file.h"
+#include "io/files/bounded_json.h"
 
 namespace flexnav {
 
@@ -47,7 +48,7 @@ StereoRig readStereoRig(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
   try {
-    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json j = parseJson(in);
     StereoRig rig;
     rig.image_size = {j.at("image_size").at(0).get<int>(), j.at("image_size").at(1).get<int>()};
     rig.K_left = matFrom(j.at("K_left"), 3, 3, "K_left");

@@ -3,6 +3,7 @@
 // tracked with 0.2 mm noise) for 32 sensors 50 mm apart, 16 at 100 mm and 8 at 200 mm, against
 // the true centreline at the same arc; then the time of one reconstruction.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -94,15 +95,16 @@ void deformingPathRows(double seconds) {
 
 // The same insertion with other sensors, noise and base noise (seeds): `smooth` over several runs;
 // `twist`: the handle twisted (each seed its own twist).
-void seedSpreadRows(double seconds, const std::vector<int>& sensor_counts, bool twist) {
+void seedSpreadRows(double seconds, const std::vector<int>& sensor_counts, bool twist,
+                    double entry_pitch_deg = std::nan("")) {
   const std::vector<std::uint64_t> seeds{3, 7, 11, 19};
-  std::printf("smooth over seeds 3, 7, 11, 19 (each its own sensors, calibration and noise)%s: mean (worst)\n",
-              twist ? ", the handle twisted" : "");
+  std::printf("smooth over seeds 3, 7, 11, 19 (each its own sensors, calibration and noise)%s%s: mean (worst)\n",
+              twist ? ", the handle twisted" : "", std::isnan(entry_pitch_deg) ? "" : ", entering steeply");
   std::printf("| sensors | replay rms | replay tip rms | live rms | live tip rms |\n|---|---|---|---|---|\n");
   for (int sensors : sensor_counts) {
     double sum[4] = {0, 0, 0, 0}, worst[4] = {0, 0, 0, 0};
     for (std::uint64_t seed : seeds) {
-      const testing::ShapeScenario s = testing::makeShapeScenario(sensors, seconds, seed, true, {}, twist);
+      const testing::ShapeScenario s = testing::makeShapeScenario(sensors, seconds, seed, true, {}, twist, entry_pitch_deg);
       for (int replay = 0; replay < 2; ++replay) {
         ShapePipelineSettings settings;
         settings.every_s = 0.5;
@@ -160,6 +162,7 @@ void accuracyTable(double seconds) {
   deformingPathRows(seconds);
   seedSpreadRows(seconds, {32, 16, 8}, false);
   seedSpreadRows(seconds, {32, 16, 8}, true);
+  seedSpreadRows(seconds, {32}, true, -65.0);
 }
 
 void BM_Reconstruct32(benchmark::State& state) {
@@ -217,6 +220,7 @@ int main(int argc, char** argv) {
   if (seeds_only) {
     seedSpreadRows(seconds, {32}, false);
     seedSpreadRows(seconds, {32}, true);
+    seedSpreadRows(seconds, {32}, true, -65.0);
     return 0;
   }
   if (table) accuracyTable(seconds);

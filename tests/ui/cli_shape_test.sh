@@ -40,6 +40,7 @@ head -1 "$work/ins/imu.csv" > "$work/empty.csv"
 grep -v '^[0-9.]*,3,' "$work/ins/imu.csv" > "$work/no_sensor_3.csv"
 sed '5s/^\([0-9.]*\),\([0-9]*\),[^,]*,/\1,\2,nan,/' "$work/ins/imu.csv" > "$work/nan.csv"
 printf 't,x,y,z,qw,qx,qy,qz\n0,0,0,0,2,0,0,0\n' > "$work/bad_base.csv"
+awk -F, -v OFS=, 'NR > 1 { $2 = "1e22" } 1' "$work/ins/base.csv" > "$work/far_base.csv"
 printf 't,x,y,z,qw,qx,qy,qz\n1700000000,0,0,0,1,0,0,0\n1700000001,0,0,0,1,0,0,0\n' > "$work/other_clock.csv"
 printf 't,arc_mm,x_mm,y_mm,z_mm\n999,0,0,0,0\n999,1,1,0,0\n' > "$work/other_truth.csv"
 printf 't,arc_mm,x_mm,y_mm,z_mm\n5,0,0,0,0\n5,0,1,0,0\n' > "$work/bad_truth.csv"
@@ -60,6 +61,7 @@ expect_error "a sensor missing" "sensor 3 has no samples" shape "${args[@]}" --i
 expect_error "a NaN sample" "non-finite sample" shape "${args[@]}" --imu "$work/nan.csv"
 expect_error "unknown method" "method" shape "${args[@]}" --imu "$work/ins/imu.csv" --method magic
 expect_error "bad base quaternion" "not of unit length" shape "${args[@]}" --imu "$work/ins/imu.csv" --base "$work/bad_base.csv"
+expect_error "base 1e22 mm away" "more than 1 km from the origin" shape "${args[@]}" --imu "$work/ins/imu.csv" --base "$work/far_base.csv"
 expect_error "missing imu file" "imu" shape "${args[@]}" --imu "$work/none.csv"
 # A cradle time longer than the still start: the start of the motion ends the cradle (3 s here).
 "$flexnav" shape --instrument "$work/ins/instrument.json" --imu "$work/ins/imu.csv" --cradle-s 29 --out "$work/cradle29.csv" > /dev/null 2>&1

@@ -41,6 +41,26 @@ expect_error "missing instrument file" "instrument" simulate --instrument "$work
 expect_error "path too short" "too short" simulate --path "$work/short_path.json" --out "$work/bad4"
 expect_error "unknown scenario" "scenario" simulate --scenario flying --out "$work/bad5"
 expect_error "unknown twist" "twist" simulate --twist sideways --out "$work/bad6"
+expect_error "entry pitch out of range" "entry-pitch-deg" simulate --entry-pitch-deg 95 --out "$work/bad7"
+# NaN and infinity pass a range check (no comparison is true for NaN): every FLOAT option refuses them.
+expect_error "NaN seconds" "--seconds: expected a finite number, got 'nan'" simulate --seconds nan --out "$work/bad8"
+expect_error "NaN rate" "expected a finite number" simulate --rate nan --out "$work/bad9"
+expect_error "infinite field" "--field-uT: " simulate --field-uT inf --out "$work/bad10"  # its range check answers first
+expect_error "calibrate: NaN gravity" "--gravity: expected a finite number" calibrate --chain --gravity nan \
+  --input "$source_dir/resources/calibration/ck_acc_log.csv" --out "$work/never.json"
+expect_error "record: NaN seconds" "--seconds: expected a finite number" record --device /dev/null --seconds nan --out "$work/never.fnrec"
+printf 'label,x,y,z\nA,0,0,0\nB,10,0,0\nC,0,10,0\n' > "$work/fid.csv"
+expect_error "register: NaN FLE" "--fle-mm: expected a finite number" register --fixed "$work/fid.csv" --moving "$work/fid.csv" \
+  --fle-mm nan --out "$work/never.json"
+check "none of the refused runs wrote anything" test ! -e "$work/never.json" -a ! -e "$work/never.fnrec" -a ! -e "$work/bad8"
+# A steep entry: the path turned about its start, its lead 65 deg down; the base follows it.
+"$flexnav" simulate --seconds 12 --rate 20 --seed 3 --entry-pitch-deg -65 --out "$work/steep" > /dev/null 2>&1
+check "a steep entry: the base points 50-70 deg down" $py -c "
+import csv, math
+r = next(csv.DictReader(open('$work/steep/base.csv')))
+w, x, y, z = (float(r[k]) for k in ('qw', 'qx', 'qy', 'qz'))
+down = -math.degrees(math.asin(2 * (x * z - w * y)))
+raise SystemExit(0 if 50 < down < 70 else 1)"
 expect_error "duration out of range" "seconds" simulate --seconds 1 --out "$work/bad6"
 expect_error "unwritable output folder" "cannot write" simulate --seconds 10 --rate 10 --out /proc/flexnav
 expect_error "not a mesh" "cannot read mesh" mesh-info "$work/bad.stl"

@@ -36,6 +36,8 @@ printf 'F1,0,0,0\nF2,100,0,0\nbad line\nF3,0,100,0\n' > "$work/stylus.txt"
 check "digitize a file into .fcsv" grep -q ",F3," "$work/stylus.fcsv"
 
 expect_error "board spec" "COLUMNSxROWS" stereo-calibrate --left "$work/cal/left_*.png" --right "$work/cal/right_*.png" --board 9by6 --square-mm 30 --out "$work/never.json"
+expect_error "a board too large to allocate" "2 to 100 each" stereo-calibrate --left "$work/cal/left_*.png" --right "$work/cal/right_*.png" --board 100000x100000 --square-mm 30 --out "$work/never.json"
+expect_error "a board with a third size" "COLUMNSxROWS" stereo-calibrate --left "$work/cal/left_*.png" --right "$work/cal/right_*.png" --board 9x6x2 --square-mm 30 --out "$work/never.json"
 expect_error "no images" "no files match" stereo-calibrate --left "$work/none_*.png" --right "$work/none_*.png" --board 9x6 --square-mm 30 --out "$work/never.json"
 expect_error "wrong board size" "only 0 pairs" stereo-calibrate --left "$work/cal/left_*.png" --right "$work/cal/right_*.png" --board 7x4 --square-mm 30 --out "$work/never.json"
 expect_error "not an image" "not an image" triangulate --stereo "$work/stereo.json" --left "$work/stylus.txt" --right "$work/stylus.txt" --markers aruco --out "$work/never.csv"

@@ -131,6 +131,15 @@ TEST(PathMemory, HoldsWhatTheSensorsSawWhereTheShaftIsNow) {
   EXPECT_EQ(memory.along(5.1, 50.0, 200.0, {102.0}).size(), 5u);  // 50..70; 100 is the sensor's
 }
 
+TEST(PathMemory, AnImplausibleDepthIsRefusedNotOverflowed) {
+  // A base 1e22 mm away once overflowed the cell index and aborted in map::erase.
+  PathMemory memory;
+  const std::string error = testing::errorOf([&] { memory.observe(0.0, 1e22, {100.0}, {Eigen::Vector3d::UnitX()}); });
+  EXPECT_NE(error.find("insertion depth is beyond 1000 km"), std::string::npos) << error;
+  EXPECT_THROW(memory.along(0.0, std::nan(""), 1600.0, {}), std::invalid_argument);
+  EXPECT_NO_THROW(memory.observe(0.0, 5e8, {100.0}, {Eigen::Vector3d::UnitX()}));  // 500 km: nonsense, but no overflow
+}
+
 TEST(PathMemory, TwoMemoriesCombineCellByCell) {
   const Eigen::Vector3d east(1, 0, 0), north(0, 1, 0);
   const std::vector<WeightedTangent> before{{10.0, east, 1.0}, {15.0, east, 0.25}, {25.0, east, 0.5}};

@@ -2,8 +2,10 @@
 // simulated chain on it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "core/common/units.h"
 #include "core/sim/chain_simulator.h"
 #include "core/sim/scenarios.h"
 #include "io/files/instrument_json.h"
@@ -56,4 +58,20 @@ TEST(DemoScenario, ChainOnTheColonKeepsItsSpacingAndStaysInRange) {
       EXPECT_NEAR((a - c.points[static_cast<size_t>(scope.sensors[k].arc_mm)].position_mm).norm(), 0.0, 1e-6);
     }
   }
+}
+
+TEST(DemoScenario, ASteepEntryTurnsThePathRigidlyAboutItsStart) {
+  const Polyline colon = readPathJson(kResources + "anatomy/EdinGCA_3D_00090/large_intestine_path.json");
+  const Polyline steep = withEntryPitch(colon, -65.0);
+  ASSERT_EQ(steep.size(), colon.size());
+  EXPECT_EQ(steep.front(), colon.front());
+  const std::vector<double> arc = cumulativeArcLength(colon);
+  const size_t lead = std::lower_bound(arc.begin(), arc.end(), 50.0) - arc.begin();
+  const Eigen::Vector3d before = (colon[lead] - colon.front()).normalized(), after = (steep[lead] - steep.front()).normalized();
+  EXPECT_NEAR(std::asin(after.z()) * kRadToDeg, -65.0, 1e-9);
+  EXPECT_NEAR(std::atan2(after.y(), after.x()), std::atan2(before.y(), before.x()), 1e-9);  // the heading kept
+  for (size_t i = 1; i < colon.size(); i += 97)  // rigid: every distance kept
+    EXPECT_NEAR((steep[i] - steep[i - 1]).norm(), (colon[i] - colon[i - 1]).norm(), 1e-9);
+  EXPECT_THROW(withEntryPitch(colon, 90.0), std::invalid_argument);
+  EXPECT_THROW(withEntryPitch({Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()}, 10.0), std::invalid_argument);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "io/files/csv_table.h"
+#include "io/files/imu_csv.h"
 
 using namespace flexnav;
 using flexnav::testing::errorOf;
@@ -56,4 +57,17 @@ TEST(CsvTable, RowsWithoutTheirLastNewlineAndWithCarriageReturns) {
   const CsvTable t = CsvTable::parse("a,b\r\n1,2\r\n\r\n3,4", "r.csv");
   ASSERT_EQ(t.rows(), 2u);
   EXPECT_DOUBLE_EQ(t.value(1, t.column("b")), 4.0);
+}
+
+TEST(ImuChainCsv, SensorIdsAreWholeNumbersInRange) {
+  const std::string header = "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz\n";
+  const auto chainOf = [&](const std::string& id) {
+    return readImuChain(CsvTable::parse(header + "0," + id + ",0,0,9.8,0,0,0,20,0,-40\n", "c.csv"));
+  };
+  EXPECT_EQ(chainOf("7").begin()->first, 7);
+  // 1e30 was once cast to int unchecked (reported as sensor -2147483648).
+  EXPECT_NE(errorOf([&] { chainOf("1e30"); }).find("row 1: sensor id is outside 0..1000000"), std::string::npos);
+  EXPECT_NE(errorOf([&] { chainOf("-1"); }).find("sensor id is outside"), std::string::npos);
+  EXPECT_NE(errorOf([&] { chainOf("2.5"); }).find("sensor id is not a whole number"), std::string::npos);
+  EXPECT_NE(errorOf([&] { chainOf("nan"); }).find("sensor id is not a whole number"), std::string::npos);
 }

@@ -48,3 +48,21 @@ TEST(TriangleMesh, NotAMeshIsRefused) {
   EXPECT_THROW(readTriangleMesh(writeScratch("e.stl", "")), std::runtime_error);
   EXPECT_THROW(readTriangleMesh(writeScratch("f.obj", "this is not a mesh\n")), std::runtime_error);
 }
+
+TEST(TriangleMesh, APlyHeaderClaimingMoreThanTheFileHoldsIsRefusedBeforeReading) {
+  // 75 bytes claiming 1e9 vertices once grew to 11.8 GB inside assimp.
+  const std::string huge = writeScratch("huge.ply", "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nend_header\n");
+  try {
+    readTriangleMesh(huge);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("the PLY header claims 1000000000 elements, more than its"), std::string::npos) << e.what();
+  }
+  // A small honest PLY still reads.
+  const std::string ok = writeScratch("ok.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  const TriangleMesh mesh = readTriangleMesh(ok);
+  EXPECT_EQ(mesh.points.size(), 3u);
+  EXPECT_EQ(mesh.triangles.size(), 1u);
+}

@@ -1,0 +1,27 @@
+#include "ui/finite_numbers.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+namespace flexnav {
+
+namespace {
+
+std::string notFinite(std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || !std::isfinite(value)) return "expected a finite number, got '" + text + "'";
+  return "";  // the option's own conversion reports anything else
+}
+
+}  // namespace
+
+void requireFiniteNumbers(CLI::App& app) {
+  const CLI::Validator finite(notFinite, "", "FINITE");
+  for (CLI::Option* option : app.get_options())
+    if (option->get_type_name().rfind("FLOAT", 0) == 0) option->check(finite);
+  for (CLI::App* sub : app.get_subcommands({})) requireFiniteNumbers(*sub);
+}
+
+}  // namespace flexnav
