@@ -8,6 +8,7 @@ add_library(flexnav_io STATIC
   files/eigen_json.cpp
   files/fiducials.cpp
   files/imu_csv.cpp
+  files/input_paths.cpp
   files/instrument_json.cpp
   files/orientation_csv.cpp
   files/path_json.cpp

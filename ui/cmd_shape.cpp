@@ -10,6 +10,7 @@
 #include "core/shape/shape_error.h"
 #include "core/shape/shape_pipeline.h"
 #include "io/files/atomic_file.h"
+#include "io/files/input_paths.h"
 #include "io/files/calibration_json.h"
 #include "io/files/csv_table.h"
 #include "io/files/imu_csv.h"
@@ -56,6 +57,8 @@ void runShape(const ShapeOptions& o) {
   auto samples = readImuChain(CsvTable::read(o.imu));
   if (!o.calibration.empty()) samples = applyCalibration(readChainCalibration(o.calibration), std::move(samples));
   const std::vector<TruthCentreline> truth = o.truth.empty() ? std::vector<TruthCentreline>() : readCentrelinesCsv(o.truth);
+  for (const std::string& out : {o.out, o.sensors_out, o.loops_out})  // before the long part, not after it
+    if (!out.empty()) refuseOutputOverInput(out);
 
   const std::vector<TimedShape> shapes = reconstructShapes(instrument, samples, base, settings, terminalProgress("shape"));
   const nlohmann::json loops = loopsJson(shapes);

@@ -2,6 +2,7 @@
 // stderr on bad input.
 #include <iostream>
 
+#include "io/files/input_paths.h"
 #include "ui/commands.h"
 #include "ui/finite_numbers.h"
 #ifdef FLEXNAV_WITH_VTK
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   flexnav::addDemoCommand(app);
 #endif
   flexnav::requireFiniteNumbers(app);
+  flexnav::guardInputs(true);  // no output of a run replaces one of its inputs
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -5,10 +5,13 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "io/files/input_paths.h"
+
 namespace flexnav {
 
 AtomicFile::AtomicFile(std::string path)
     : path_(std::move(path)), temp_path_(path_ + ".tmp." + std::to_string(::getpid())) {
+  refuseOutputOverInput(path_);
   out_.open(temp_path_, std::ios::binary | std::ios::trunc);
   if (!out_) throw std::runtime_error("cannot write " + path_ + " (is the folder there and writable?)");
   out_.precision(9);

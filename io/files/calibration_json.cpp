@@ -8,6 +8,7 @@
 
 #include "io/files/bounded_json.h"
 #include "io/files/eigen_json.h"
+#include "io/files/input_paths.h"
 
 namespace flexnav {
 
@@ -30,6 +31,7 @@ EllipsoidCalibration triadFrom(const json& j) {
 
 json readJsonFile(const std::string& path) {
   std::ifstream in(path);
+  if (in) noteInput(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
   return parseJson(in);
 }

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "io/files/input_paths.h"
+
 namespace flexnav {
 
 namespace {
@@ -44,6 +46,7 @@ std::vector<std::string> splitCommaList(const std::string& list) { return splitF
 CsvTable CsvTable::read(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw std::runtime_error(path + ": cannot open file");
+  noteInput(path);
   const std::streamoff size = in.tellg();
   std::string text;
   if (size > 0) {

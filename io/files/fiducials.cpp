@@ -11,6 +11,7 @@
 #include "io/files/atomic_file.h"
 #include "io/files/bounded_json.h"
 #include "io/files/csv_table.h"
+#include "io/files/input_paths.h"
 #include "io/files/text_format.h"
 
 namespace flexnav {
@@ -23,6 +24,7 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
+  if (in) noteInput(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
   std::stringstream s;
   s << in.rdbuf();

@@ -8,6 +8,7 @@
 
 #include "io/files/bounded_json.h"
 #include "io/files/eigen_json.h"
+#include "io/files/input_paths.h"
 
 namespace flexnav {
 
@@ -66,6 +67,7 @@ InstrumentConfig parseInstrumentJson(const std::string& text, const std::string&
 
 InstrumentConfig readInstrumentJson(const std::string& path) {
   std::ifstream in(path);
+  if (in) noteInput(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
   std::stringstream buffer;
   buffer << in.rdbuf();

@@ -1,5 +1,6 @@
 #include "io/files/path_json.h"
 #include "io/files/bounded_json.h"
+#include "io/files/input_paths.h"
 
 #include <cmath>
 #include <fstream>
@@ -11,6 +12,7 @@ namespace flexnav {
 
 Polyline readPathJson(const std::string& path) {
   std::ifstream in(path);
+  if (in) noteInput(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
   try {
     const nlohmann::json j = parseJson(in);

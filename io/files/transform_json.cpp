@@ -7,11 +7,13 @@
 
 #include "io/files/atomic_file.h"
 #include "io/files/bounded_json.h"
+#include "io/files/input_paths.h"
 
 namespace flexnav {
 
 Eigen::Matrix4d readTransformJson(const std::string& path) {
   std::ifstream in(path);
+  if (in) noteInput(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
   try {
     const nlohmann::json j = parseJson(in);

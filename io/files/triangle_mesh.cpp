@@ -11,6 +11,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "io/files/input_paths.h"
+
 namespace flexnav {
 
 Eigen::Vector3f TriangleMesh::boundsMin() const {
@@ -51,6 +53,7 @@ void checkPlyCounts(const std::string& path) {
 
 TriangleMesh readTriangleMesh(const std::string& path) {
   checkPlyCounts(path);
+  noteInput(path);
   Assimp::Importer importer;
   // STL stores each triangle's corners separately, with face normals: drop the normals so that
   // identical corners can be joined into one connected surface.

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "io/files/calibration_json.h"
+#include "io/files/input_paths.h"
 #include "io/files/instrument_json.h"
 #include "io/files/raw_scale_json.h"
 
@@ -12,6 +13,7 @@ namespace flexnav {
 
 std::string fileText(const std::string& path, const std::string& what) {
   std::ifstream in(path);
+  if (in) noteInput(path);
   if (!in) throw std::runtime_error(path + ": cannot open " + what);
   std::stringstream text;
   text << in.rdbuf();

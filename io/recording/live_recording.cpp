@@ -1,6 +1,7 @@
 #include "io/recording/live_recording.h"
 
 #include "io/files/calibration_json.h"
+#include "io/files/input_paths.h"
 
 namespace flexnav {
 
@@ -17,7 +18,9 @@ bool errorCountsDiffer(const DecoderStats& a, const DecoderStats& b) {
 }  // namespace
 
 LiveRecording::LiveRecording(LiveRecordingSettings settings)
-    : settings_(std::move(settings)), start_(std::chrono::steady_clock::now()) {}
+    : settings_(std::move(settings)), start_(std::chrono::steady_clock::now()) {
+  refuseOutputOverInput(settings_.path);
+}
 
 double LiveRecording::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

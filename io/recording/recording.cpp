@@ -12,6 +12,7 @@
 
 #include "flexnav_frame.h"
 #include "io/files/bounded_json.h"
+#include "io/files/input_paths.h"
 
 namespace flexnav {
 
@@ -133,6 +134,7 @@ const char* tailName(RecordingTail tail) {
 
 RecordingWriter::RecordingWriter(const std::string& path, const RecordingHeader& header) : path_(path) {
   const std::vector<std::uint8_t> head = headerBytes(header);  // bad JSON throws before the file exists
+  refuseOutputOverInput(path);
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   writeAll(head);
@@ -184,6 +186,7 @@ void RecordingWriter::writeAll(const std::vector<std::uint8_t>& bytes) {
 
 RecordingReader::RecordingReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
   if (!in_) throw std::runtime_error(path + ": cannot open file");
+  noteInput(path);
   in_.seekg(0, std::ios::end);
   file_bytes_ = static_cast<std::uint64_t>(in_.tellg());
   in_.seekg(0);

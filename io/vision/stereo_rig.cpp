@@ -7,6 +7,7 @@
 
 #include "io/files/atomic_file.h"
 #include "io/files/bounded_json.h"
+#include "io/files/input_paths.h"
 
 namespace flexnav {
 
@@ -46,6 +47,7 @@ void writeStereoRig(const std::string& path, const StereoRig& rig) {
 
 StereoRig readStereoRig(const std::string& path) {
   std::ifstream in(path);
+  if (in) noteInput(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
   try {
     const nlohmann::json j = parseJson(in);

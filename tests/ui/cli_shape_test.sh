@@ -61,6 +61,9 @@ expect_error "a sensor missing" "sensor 3 has no samples" shape "${args[@]}" --i
 expect_error "a NaN sample" "non-finite sample" shape "${args[@]}" --imu "$work/nan.csv"
 expect_error "unknown method" "method" shape "${args[@]}" --imu "$work/ins/imu.csv" --method magic
 expect_error "bad base quaternion" "not of unit length" shape "${args[@]}" --imu "$work/ins/imu.csv" --base "$work/bad_base.csv"
+cp "$work/ins/imu.csv" "$work/imu_copy.csv"
+expect_error "shape over its own IMU file" "is also this run's input" shape --instrument "$work/ins/instrument.json" --imu "$work/imu_copy.csv" --out "$work/imu_copy.csv"
+check "the IMU file is untouched" cmp -s "$work/ins/imu.csv" "$work/imu_copy.csv"
 expect_error "base 1e22 mm away" "more than 1 km from the origin" shape "${args[@]}" --imu "$work/ins/imu.csv" --base "$work/far_base.csv"
 expect_error "missing imu file" "imu" shape "${args[@]}" --imu "$work/none.csv"
 # A cradle time longer than the still start: the start of the motion ends the cradle (3 s here).

@@ -48,6 +48,12 @@ check "replay: rows == frames x sensors" test "$(grep -vc '^#' "$work/clean.csv"
 check "replay: the IMU chain header" grep -qx "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz" "$work/clean.csv"
 check "replay: says raw counts without an instrument" grep -q "^# raw int16 counts" "$work/clean.csv"
 check "replay: t from the first frame, last at 2.995 s" test "$(tail -1 "$work/clean.csv" | cut -d, -f1,2)" = "2.995000,31"
+# An output that is the run's own input is refused, and the input is left as it was.
+cp "$work/clean.rec" "$work/same.rec"
+expect_error "replay over its own recording" "is also this run's input" replay "$work/same.rec" --export-csv "$work/./same.rec"
+check "the recording is untouched" cmp -s "$work/clean.rec" "$work/same.rec"
+expect_error "record over the recording it replays" "is also this run's input" record --device "replay:$work/same.rec?speed=0" --out "$work/same.rec"
+check "the recording is still untouched" cmp -s "$work/clean.rec" "$work/same.rec"
 
 # Corrupted frames: each one a CRC error, the rest intact (and a sequence gap each).
 stream corrupt --corrupt-rate 0.01 --seed 5

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "io/files/atomic_file.h"
+#include "io/files/csv_table.h"
+#include "io/files/input_paths.h"
 
 using namespace flexnav;
 namespace fs = std::filesystem;
@@ -43,4 +45,24 @@ TEST(AtomicFile, CommitReplacesAndUnwritableFolderThrows) {
   writeFileAtomically(path.string(), "two");
   EXPECT_EQ(slurp(path), "two");
   EXPECT_THROW(writeFileAtomically("/nonexistent-folder/x.txt", "x"), std::runtime_error);
+}
+
+TEST(InputGuard, AnOutputNeverReplacesAnInputOfTheSameRun) {
+  const fs::path input = scratch("table.csv");
+  writeFileAtomically(input.string(), "a,b\n1,2\n");
+  guardInputs(true);
+  CsvTable::read(input.string());
+  // The same file, by its name or another: refused before anything is written.
+  for (const fs::path& same : {input, input.parent_path() / "." / input.filename()}) {
+    try {
+      AtomicFile out(same.string());
+      FAIL() << "no error for " << same;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("is also this run's input"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(slurp(input), "a,b\n1,2\n");
+  EXPECT_NO_THROW(writeFileAtomically((input.parent_path() / "other.csv").string(), "x\n"));
+  guardInputs(false);  // off again: the other tests here rewrite what they read
+  EXPECT_NO_THROW(writeFileAtomically(input.string(), "a,b\n3,4\n"));
 }
