@@ -1,6 +1,7 @@
 // flexnav record: a device's frame stream (pty, serial port, TCP or a recording replayed) into a crash-safe recording.
 #include <atomic>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -48,11 +49,14 @@ void addRecordCommand(CLI::App& app) {
       "crash-safe recording (docs/recording.md; text lines are stored as the binary frames they\n"
       "encode). Stops at the device's end (EOF, hang-up), after --seconds, or on SIGINT/SIGTERM;\n"
       "then prints the decoder's counts and the format as JSON. The recording is created at the\n"
-      "first intact frame, replacing any file of that name; a run with none writes nothing.");
+      "first intact frame; a run with none writes nothing. An existing --out is replaced only with\n"
+      "--replace, and only once the new recording holds its first frame.");
   c->add_option("--device", options->device, "a pty or serial port PATH[?baud=N] (raw 8N1, default 115200), tcp://HOST:PORT, or replay:FILE[?speed=S]: "
                 "a recording played back as a device (S = 1 as recorded, the default; 2 twice as fast; 0 as fast as "
                 "possible), its first segment, then its end")->required();
   c->add_option("--out", options->out_path, "recording to write")->required();
+  auto replace = std::make_shared<bool>(false);
+  c->add_flag("--replace", *replace, "write over an existing --out (once the new recording holds a frame)");
   c->add_option("--format", *format, "what the device sends (docs/protocol.md): binary frames, text lines, or auto: the "
                 "first intact frame or line settles it, at every opening of the device")
       ->check(CLI::IsMember({"binary", "text", "auto"}))->capture_default_str();
@@ -62,7 +66,9 @@ void addRecordCommand(CLI::App& app) {
               "until --seconds ends; needs --seconds");
   c->add_option("--instrument", *instrument, "instrument config JSON to store in the recording")->check(CLI::ExistingFile);
   c->add_option("--calibration", *calibration, "chain calibration JSON to store in the recording")->check(CLI::ExistingFile);
-  c->callback([options, instrument, calibration, format] {
+  c->callback([options, instrument, calibration, format, replace] {
+    if (!*replace && std::filesystem::exists(options->out_path))
+      throw std::invalid_argument(options->out_path + " exists: give --replace to write over it");
     options->format = parseWireFormat(*format);
     if (options->reconnect && options->seconds <= 0.0) throw std::invalid_argument("--reconnect needs --seconds");
     options->instrument_json = instrumentText(*instrument);

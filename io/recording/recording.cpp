@@ -132,10 +132,11 @@ const char* tailName(RecordingTail tail) {
 
 // ---- writer
 
-RecordingWriter::RecordingWriter(const std::string& path, const RecordingHeader& header) : path_(path) {
+RecordingWriter::RecordingWriter(const std::string& path, const RecordingHeader& header)
+    : path_(path), temp_path_(path + ".tmp." + std::to_string(::getpid())) {
   const std::vector<std::uint8_t> head = headerBytes(header);  // bad JSON throws before the file exists
   refuseOutputOverInput(path);
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   writeAll(head);
 }
@@ -143,10 +144,22 @@ RecordingWriter::RecordingWriter(const std::string& path, const RecordingHeader&
 RecordingWriter::~RecordingWriter() {
   try {
     flush();
+    if (!failed_) placeFile();  // a recording without frames, closed without error
   } catch (const std::exception&) {
     // A destructor cannot report it; callers that care flush() first.
   }
   ::close(fd_);
+  if (!placed_) ::unlink(temp_path_.c_str());  // an existing file of that name stays as it was
+}
+
+// The recording takes the place of `path` only once it holds its first frame on disk, so a start
+// that fails (a full disk, a device that sends nothing usable) leaves an existing file whole.
+void RecordingWriter::placeFile() {
+  if (placed_) return;
+  ::fdatasync(fd_);
+  if (::rename(temp_path_.c_str(), path_.c_str()) != 0)
+    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+  placed_ = true;
 }
 
 void RecordingWriter::addFrame(const DecodedFrame& frame, std::uint64_t received_unix_us) {
@@ -155,6 +168,7 @@ void RecordingWriter::addFrame(const DecodedFrame& frame, std::uint64_t received
   const std::vector<std::uint8_t> wire = wireFrame(frame);
   payload.insert(payload.end(), wire.begin(), wire.end());
   appendRecord(pending_, RecordType::kFrame, payload);
+  has_frame_ = true;
 }
 
 void RecordingWriter::addStats(const DecoderStats& stats) {
@@ -169,6 +183,7 @@ void RecordingWriter::flush() {
   std::vector<std::uint8_t> bytes;
   bytes.swap(pending_);
   writeAll(bytes);
+  if (has_frame_) placeFile();
 }
 
 void RecordingWriter::sync() { ::fdatasync(fd_); }
@@ -177,7 +192,10 @@ void RecordingWriter::writeAll(const std::vector<std::uint8_t>& bytes) {
   for (std::size_t done = 0; done < bytes.size();) {
     const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error("writing " + path_ + " failed: " + std::strerror(errno));
+    if (n <= 0) {
+      failed_ = true;
+      throw std::runtime_error("writing " + path_ + " failed: " + std::strerror(errno));
+    }
     done += static_cast<std::size_t>(n);
   }
 }

@@ -32,7 +32,8 @@ enum class RecordType : std::uint8_t {
 
 class RecordingWriter {
  public:
-  /// Creates (or replaces) `path` and writes the header; throws std::runtime_error.
+  /// Writes the header beside `path`; the recording replaces `path` at the first flush that holds
+  /// a frame (or on closing without an error), never before. Throws std::runtime_error.
   RecordingWriter(const std::string& path, const RecordingHeader& header);
   ~RecordingWriter();  // flushes what is pending, then closes
   RecordingWriter(const RecordingWriter&) = delete;
@@ -52,9 +53,11 @@ class RecordingWriter {
 
  private:
   void writeAll(const std::vector<std::uint8_t>& bytes);
-  std::string path_;
+  void placeFile();
+  std::string path_, temp_path_;
   int fd_ = -1;
   std::vector<std::uint8_t> pending_;
+  bool has_frame_ = false, placed_ = false, failed_ = false;
 };
 
 enum class RecordingTail {

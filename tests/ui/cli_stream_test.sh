@@ -52,7 +52,14 @@ check "replay: t from the first frame, last at 2.995 s" test "$(tail -1 "$work/c
 cp "$work/clean.rec" "$work/same.rec"
 expect_error "replay over its own recording" "is also this run's input" replay "$work/same.rec" --export-csv "$work/./same.rec"
 check "the recording is untouched" cmp -s "$work/clean.rec" "$work/same.rec"
-expect_error "record over the recording it replays" "is also this run's input" record --device "replay:$work/same.rec?speed=0" --out "$work/same.rec"
+expect_error "record over an existing file" "exists: give --replace to write over it" record --device "replay:$work/clean.rec?speed=0" --out "$work/same.rec"
+expect_error "record over the recording it replays" "is also this run's input" record --device "replay:$work/same.rec?speed=0" --out "$work/same.rec" --replace
+# --replace with a device that gives no frame: the old file stays, whole.
+"$flexnav" record --device /dev/null --out "$work/same.rec" --replace > /dev/null 2>&1
+check "record --replace without a frame leaves the old recording" cmp -s "$work/clean.rec" "$work/same.rec"
+"$flexnav" record --device "replay:$work/clean.rec?speed=0" --out "$work/copy.rec" > /dev/null 2>&1
+"$flexnav" record --device "replay:$work/clean.rec?speed=0" --out "$work/copy.rec" --replace > /dev/null 2>&1
+check "record --replace writes over it once it has frames" test "$("$flexnav" info "$work/copy.rec" | $py -c 'import json,sys; print(json.load(sys.stdin)["frames"])')" = 600
 check "the recording is still untouched" cmp -s "$work/clean.rec" "$work/same.rec"
 
 # Corrupted frames: each one a CRC error, the rest intact (and a sequence gap each).

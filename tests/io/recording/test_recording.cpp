@@ -66,11 +66,19 @@ void writeBytes(const std::string& path, const std::vector<char>& bytes, std::si
 }
 
 // Writes `count` frames; returns the file size before the last frame's record.
+// The bytes of a recording with the header only (a writer closed without frames or errors).
+std::size_t headerOnlyBytes(int sensors) {
+  const std::string path = tempPath("header_only.rec");
+  { RecordingWriter writer(path, makeHeader(sensors)); }
+  return std::filesystem::file_size(path);
+}
+
 std::size_t writeFrames(const std::string& path, int count, int sensors) {
   RecordingWriter writer(path, makeHeader(sensors));
   for (int i = 0; i + 1 < count; ++i) writer.addFrame(makeFrame(static_cast<std::uint16_t>(i), sensors), 100 + i);
   writer.flush();
-  const std::size_t before_last = std::filesystem::file_size(path);
+  // Until it holds a frame the recording is not at `path` yet.
+  const std::size_t before_last = count > 1 ? std::filesystem::file_size(path) : headerOnlyBytes(sensors);
   writer.addFrame(makeFrame(static_cast<std::uint16_t>(count - 1), sensors), 100 + count - 1);
   writer.flush();
   return before_last;
@@ -160,6 +168,27 @@ TEST(Recording, ReadingStopsAtADamagedRecord) {
   EXPECT_EQ(reader.tailOffset(), before_second);
   EXPECT_EQ(reader.fileBytes() - reader.tailOffset(), bytes.size() - before_second);
   std::filesystem::remove(path);
+}
+
+TEST(Recording, AnExistingFileIsReplacedOnlyOnceTheNewRecordingHoldsAFrame) {
+  // `record` on a full disk once truncated a good recording at its first frame.
+  const std::string path = tempPath("keep.rec");
+  writeFrames(path, 10, 2);
+  const std::vector<char> good = fileBytes(path);
+  {
+    RecordingWriter writer(path, makeHeader(2));
+    writer.flush();  // nothing queued: the old file is still there, whole
+    EXPECT_EQ(fileBytes(path), good);
+    writer.addFrame(makeFrame(0, 2), 100);
+    writer.flush();  // the first frame: now the new recording takes the old one's place
+    EXPECT_NE(fileBytes(path), good);
+  }
+  RecordingReader reader(path);
+  DecodedFrame frame;
+  int frames = 0;
+  while (reader.nextFrame(frame)) ++frames;
+  EXPECT_EQ(frames, 1);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp." + std::to_string(::getpid())));
 }
 
 TEST(Recording, BadHeadersFailWithOneClearError) {
