@@ -65,9 +65,10 @@ void runShape(const ShapeOptions& o) {
   const ShapeError error = truth.empty() ? ShapeError() : compareWithTruth(shapes, truth);
   if (!truth.empty() && error.frames == 0)
     throw std::invalid_argument(o.truth + ": no shape time matches a time of the truth");
-  writeShapeCsv(o.out, shapes);
+  // The side outputs first: when one fails, the main output is still the one from before.
   if (!o.sensors_out.empty()) writeSensorPositionsCsv(o.sensors_out, shapes, instrument);
   if (!o.loops_out.empty()) writeFileAtomically(o.loops_out, loops.dump(2) + "\n");
+  writeShapeCsv(o.out, shapes);
 
   std::cout << formatted("%zu shapes (%s%s, every %g ms, %g mm steps) from t = %.2f to %.2f s; %zu loop events\n",
                          shapes.size(), o.method.c_str(),

@@ -21,6 +21,38 @@ nlohmann::json parseJson(std::istream& in) {
   return parseJson(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
 }
 
+namespace {
+
+std::string withArticle(const std::string& type) {
+  return (type.find_first_of("aeiou") == 0 ? "an " : "a ") + type;
+}
+
+// "type must be number, but is string" -> "expected a number, found a string"
+std::string typeReason(const std::string& text) {
+  const std::string must = "type must be ", but = ", but is ";
+  const std::size_t b = text.find(but);
+  if (text.rfind(must, 0) != 0 || b == std::string::npos) return text;
+  return "expected " + withArticle(text.substr(must.size(), b - must.size())) + ", found " + withArticle(text.substr(b + but.size()));
+}
+
+}  // namespace
+
+std::string jsonReason(const std::exception& e) {
+  const auto* json_error = dynamic_cast<const nlohmann::json::exception*>(&e);
+  if (!json_error) return e.what();
+  std::string text = e.what();
+  const std::size_t tag_end = text.find("] ");
+  if (tag_end != std::string::npos) text = text.substr(tag_end + 2);
+  if (dynamic_cast<const nlohmann::json::parse_error*>(&e)) return "not valid JSON (" + text + ")";
+  if (text.rfind("type must be ", 0) == 0) return typeReason(text);
+  const std::string use = "cannot use at() with ";
+  if (text.rfind(use, 0) == 0) return "expected an object or array, found " + withArticle(text.substr(use.size()));
+  const std::size_t key = text.find("key '");
+  if (key != std::string::npos && text.find("' not found") != std::string::npos)
+    return "field " + text.substr(key + 4, text.find("' not found") - key - 3) + " is missing";
+  return text;
+}
+
 bool tryParseJson(const std::string& text, nlohmann::json& out) {
   try {
     out = parseJson(text);

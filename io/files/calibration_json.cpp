@@ -80,7 +80,7 @@ EllipsoidCalibration readTriadCalibration(const std::string& path) {
   } catch (const std::runtime_error&) {
     throw;
   } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    throw std::runtime_error(path + ": " + jsonReason(e));
   }
 }
 
@@ -107,7 +107,7 @@ std::map<int, SensorCalibration> readChainCalibration(const std::string& path) {
   } catch (const std::runtime_error&) {
     throw;
   } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    throw std::runtime_error(path + ": " + jsonReason(e));
   }
 }
 
@@ -115,7 +115,7 @@ std::map<int, SensorCalibration> parseChainCalibration(const std::string& text, 
   try {
     return chainCalibrationFrom(parseJson(text));
   } catch (const std::exception& e) {
-    throw std::runtime_error(source + ": " + e.what());
+    throw std::runtime_error(source + ": " + jsonReason(e));
   }
 }
 

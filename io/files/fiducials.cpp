@@ -154,7 +154,7 @@ FiducialSet readFiducials(const std::string& path) {
   } catch (const std::runtime_error&) {
     throw;
   } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    throw std::runtime_error(path + ": " + jsonReason(e));
   }
 }
 

@@ -61,7 +61,7 @@ InstrumentConfig parseInstrumentJson(const std::string& text, const std::string&
   try {
     return fromJson(parseJson(text));
   } catch (const std::exception& e) {
-    throw std::runtime_error(source_name + ": " + e.what());
+    throw std::runtime_error(source_name + ": " + jsonReason(e));
   }
 }
 

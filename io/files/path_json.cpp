@@ -28,7 +28,7 @@ Polyline readPathJson(const std::string& path) {
     if (points.size() < 2) throw std::invalid_argument("a path needs at least 2 points");
     return points;
   } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    throw std::runtime_error(path + ": " + jsonReason(e));
   }
 }
 

@@ -18,7 +18,7 @@ InstrumentRawScale rawScaleOfInstrument(const std::string& instrument_json, cons
     result.scale = {r.at("accel_mps2_per_count").get<double>(), r.at("gyro_radps_per_count").get<double>(),
                     r.at("mag_uT_per_count").get<double>()};
   } catch (const std::exception& e) {
-    throw std::runtime_error(source + ": instrument raw_scale: " + e.what());
+    throw std::runtime_error(source + ": instrument raw_scale: " + jsonReason(e));
   }
   if (!(result.scale.accel_mps2_per_count > 0 && result.scale.gyro_radps_per_count > 0 && result.scale.mag_uT_per_count > 0))
     throw std::runtime_error(source + ": instrument raw_scale factors must be positive");

@@ -24,9 +24,13 @@ Eigen::Matrix4d readTransformJson(const std::string& path) {
       if (!m[r].is_array() || m[r].size() != 4) throw std::invalid_argument("'matrix' must be 4 rows of 4");
       for (int c = 0; c < 4; ++c) t(r, c) = m[r][c].get<double>();
     }
+    if (!t.allFinite()) throw std::invalid_argument("'matrix' holds a value that is not finite");
+    // FlexNav's transforms are rigid, similar or affine: a projective bottom row is no transform of ours.
+    if ((t.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-9)
+      throw std::invalid_argument("'matrix' bottom row must be 0 0 0 1 (not a projective transform)");
     return t;
   } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    throw std::runtime_error(path + ": " + jsonReason(e));
   }
 }
 

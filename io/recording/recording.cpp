@@ -235,7 +235,7 @@ RecordingReader::RecordingReader(const std::string& path) : path_(path), in_(pat
     header_.instrument_json = jsonText(j.value("instrument", json(nullptr)));
     header_.calibration_json = jsonText(j.value("calibration", json(nullptr)));
   } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": damaged recording header (" + e.what() + ")");
+    throw std::runtime_error(path + ": damaged recording header (" + jsonReason(e) + ")");
   }
   tail_offset_ = kHeaderFixedBytes + json_length + kCrcBytes;
 }

@@ -63,7 +63,7 @@ StereoRig readStereoRig(const std::string& path) {
     rig.pairs_used = j.value("pairs_used", 0);
     return rig;
   } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
+    throw std::runtime_error(path + ": " + jsonReason(e));
   }
 }
 

@@ -42,6 +42,10 @@ printf '{"matrix": [[1,0,0,50],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}' > "$work/M.json"
 check "frames composes InstrumentToModel" json_ok "$work/IM.json" "abs(j['matrix'][0][3] - 50) < 1e-9 and abs(j['matrix'][1][3] - 200) < 1e-9"
 expect_error "frames: bad name" "FromToTo" frames --set badname="$work/M.json" --get InstrumentToModel --out "$work/never.json"
 expect_error "frames: not connected" "no chain of transforms" frames --set ModelToTracker="$work/M.json" --get InstrumentToModel --out "$work/never.json"
+printf '{"matrix": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0.1,0,0,1]]}' > "$work/projective.json"
+expect_error "frames: a projective bottom row" "bottom row must be 0 0 0 1" frames --set AToB="$work/projective.json" --get AToB --out "$work/never.json"
+printf '{"matrix": [[1,0,0,"x"],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}' > "$work/text_entry.json"
+expect_error "frames: text in the matrix, in FlexNav's words" "expected a number, found a string" frames --set AToB="$work/text_entry.json" --get AToB --out "$work/never.json"
 
 # Refusals.
 printf 'label,x,y,z\nF1,0,0,0\nF2,1,0,0\n' > "$work/two.csv"

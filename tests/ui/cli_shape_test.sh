@@ -64,6 +64,10 @@ expect_error "bad base quaternion" "not of unit length" shape "${args[@]}" --imu
 cp "$work/ins/imu.csv" "$work/imu_copy.csv"
 expect_error "shape over its own IMU file" "is also this run's input" shape --instrument "$work/ins/instrument.json" --imu "$work/imu_copy.csv" --out "$work/imu_copy.csv"
 check "the IMU file is untouched" cmp -s "$work/ins/imu.csv" "$work/imu_copy.csv"
+printf 'keep\n' > "$work/kept.csv"
+expect_error "a side output that cannot be written" "cannot write" shape --instrument "$work/ins/instrument.json" \
+  --imu "$work/ins/imu.csv" --calibration "$work/chain.json" --out "$work/kept.csv" --sensors-out "$work/no/such/folder/s.csv"
+check "the main output is still the one from before" test "$(cat "$work/kept.csv")" = "keep"
 expect_error "base 1e22 mm away" "more than 1 km from the origin" shape "${args[@]}" --imu "$work/ins/imu.csv" --base "$work/far_base.csv"
 expect_error "missing imu file" "imu" shape "${args[@]}" --imu "$work/none.csv"
 # A cradle time longer than the still start: the start of the motion ends the cradle (3 s here).

@@ -31,3 +31,24 @@ TEST(BoundedJson, AFileNestedDeepSaysSoInOneLine) {
   const std::string error = errorOf([] { parseInstrumentJson("{\"sensors\": " + nested(500) + "}", "deep.json"); });
   EXPECT_NE(error.find("nested deeper than 64 levels"), std::string::npos) << error;
 }
+
+TEST(BoundedJson, LibraryErrorsInFlexNavsWords) {
+  const auto reason = [](auto&& f) {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      return jsonReason(e);
+    }
+    return std::string();
+  };
+  const nlohmann::json j = parseJson("{\"a\": \"text\", \"n\": 3}");
+  EXPECT_EQ(reason([&] { (void)j.at("a").get<double>(); }), "expected a number, found a string");
+  EXPECT_EQ(reason([&] { (void)j.at("n").at("x"); }), "expected an object or array, found a number");
+  EXPECT_EQ(reason([&] { (void)j.at("length_mm"); }), "field 'length_mm' is missing");
+  EXPECT_EQ(reason([] { parseJson("{\"a\": }"); }).rfind("not valid JSON (", 0), 0u);
+  // Through a reader: one line, the file and the field's trouble, no "[json.exception...]".
+  const std::string error =
+      errorOf([] { parseInstrumentJson("{\"name\":\"x\",\"length_mm\":\"long\",\"diameter_mm\":5,\"sensors\":[]}", "i.json"); });
+  EXPECT_EQ(error.find("json.exception"), std::string::npos) << error;
+  EXPECT_NE(error.find("i.json: expected a number, found a string"), std::string::npos) << error;
+}
