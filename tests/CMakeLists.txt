@@ -84,7 +84,8 @@ target_link_libraries(flexnav_bench PRIVATE flexnav_sim flexnav_core benchmark::
 add_executable(flexnav_bench_csv bench/bench_csv.cpp)
 target_link_libraries(flexnav_bench_csv PRIVATE flexnav_io benchmark::benchmark)
 add_executable(flexnav_bench_orientation bench/bench_orientation.cpp)
-target_link_libraries(flexnav_bench_orientation PRIVATE flexnav_io flexnav_core benchmark::benchmark)
+target_link_libraries(flexnav_bench_orientation PRIVATE flexnav_io flexnav_sim flexnav_core benchmark::benchmark)
+target_include_directories(flexnav_bench_orientation PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(flexnav_bench_orientation PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 add_executable(flexnav_vision_tests io/vision/test_stereo.cpp)

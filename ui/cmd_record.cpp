@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/files/bounded_json.h"
+#include "io/files/input_paths.h"
 #include "io/files/instrument_json.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/stream_recorder.h"

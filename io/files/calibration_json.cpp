@@ -30,9 +30,7 @@ EllipsoidCalibration triadFrom(const json& j) {
 }
 
 json readJsonFile(const std::string& path) {
-  std::ifstream in(path);
-  if (in) noteInput(path);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
+  std::ifstream in = openInput(path);
   return parseJson(in);
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <stdexcept>
 
 #include "io/files/input_paths.h"
@@ -44,18 +43,7 @@ bool parseNumber(std::string_view field, double& value) {
 std::vector<std::string> splitCommaList(const std::string& list) { return splitFields(list); }
 
 CsvTable CsvTable::read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
-  noteInput(path);
-  const std::streamoff size = in.tellg();
-  std::string text;
-  if (size > 0) {
-    text.resize(static_cast<size_t>(size));
-    in.seekg(0);
-    in.read(text.data(), size);
-  }
-  if (!in) throw std::runtime_error(path + ": cannot read file");
-  return parse(text, path);
+  return parse(fileText(path), path);
 }
 
 CsvTable CsvTable::parse(const std::string& text, const std::string& source_name) {

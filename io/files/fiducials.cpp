@@ -23,12 +23,7 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }
 
 std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (in) noteInput(path);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return fileText(path);
 }
 
 std::vector<std::string> splitLine(const std::string& line) {

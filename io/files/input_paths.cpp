@@ -40,6 +40,26 @@ void noteInput(const std::string& path) {
   if (inputs().on) inputs().paths.insert(path);
 }
 
+std::ifstream openInput(const std::string& path, const std::string& what, std::ios::openmode mode) {
+  std::ifstream in(path, mode);
+  if (!in) throw std::runtime_error(path + ": cannot open " + what);
+  noteInput(path);
+  return in;
+}
+
+std::string fileText(const std::string& path, const std::string& what) {
+  std::ifstream in = openInput(path, what, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in.tellg();
+  std::string text;
+  if (size > 0) {
+    text.resize(static_cast<std::size_t>(size));
+    in.seekg(0);
+    in.read(text.data(), size);
+  }
+  if (!in) throw std::runtime_error(path + ": cannot read " + what);
+  return text;
+}
+
 void refuseOutputOverInput(const std::string& path) {
   std::lock_guard<std::mutex> lock(inputs().mutex);
   for (const std::string& input : inputs().paths)

@@ -1,7 +1,5 @@
 #include "io/files/instrument_json.h"
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -66,12 +64,7 @@ InstrumentConfig parseInstrumentJson(const std::string& text, const std::string&
 }
 
 InstrumentConfig readInstrumentJson(const std::string& path) {
-  std::ifstream in(path);
-  if (in) noteInput(path);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parseInstrumentJson(buffer.str(), path);
+  return parseInstrumentJson(fileText(path), path);
 }
 
 std::string instrumentToJson(const InstrumentConfig& config) {

@@ -11,9 +11,7 @@
 namespace flexnav {
 
 Polyline readPathJson(const std::string& path) {
-  std::ifstream in(path);
-  if (in) noteInput(path);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
+  std::ifstream in = openInput(path);
   try {
     const nlohmann::json j = parseJson(in);
     if (!j.contains("points") || !j.at("points").is_array())

@@ -12,9 +12,7 @@
 namespace flexnav {
 
 Eigen::Matrix4d readTransformJson(const std::string& path) {
-  std::ifstream in(path);
-  if (in) noteInput(path);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
+  std::ifstream in = openInput(path);
   try {
     const nlohmann::json j = parseJson(in);
     const nlohmann::json& m = j.at("matrix");

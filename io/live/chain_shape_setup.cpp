@@ -1,7 +1,5 @@
 #include "io/live/chain_shape_setup.h"
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "io/files/calibration_json.h"
@@ -10,15 +8,6 @@
 #include "io/files/raw_scale_json.h"
 
 namespace flexnav {
-
-std::string fileText(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (in) noteInput(path);
-  if (!in) throw std::runtime_error(path + ": cannot open " + what);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 ChainShapeSetup chainShapeSetupOf(const std::string& instrument_json, const std::string& instrument_source,
                                   const std::string& calibration_json, const std::string& calibration_source) {

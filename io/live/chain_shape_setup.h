@@ -29,7 +29,4 @@ ChainShapeSetup chainShapeSetupOf(const std::string& instrument_json, const std:
 /// The same from files; `calibration_path` may be empty. Throws std::runtime_error "FILE: reason".
 ChainShapeSetup readChainShapeSetup(const std::string& instrument_path, const std::string& calibration_path);
 
-/// A whole file as text; throws std::runtime_error "PATH: cannot open WHAT".
-std::string fileText(const std::string& path, const std::string& what);
-
 }  // namespace flexnav

@@ -3,6 +3,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "io/files/input_paths.h"
 #include "io/live/frame_shape_tracker.h"
 
 namespace flexnav {

@@ -202,9 +202,8 @@ void RecordingWriter::writeAll(const std::vector<std::uint8_t>& bytes) {
 
 // ---- reader
 
-RecordingReader::RecordingReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
-  if (!in_) throw std::runtime_error(path + ": cannot open file");
-  noteInput(path);
+RecordingReader::RecordingReader(const std::string& path)
+    : path_(path), in_(openInput(path, "file", std::ios::binary)) {
   in_.seekg(0, std::ios::end);
   file_bytes_ = static_cast<std::uint64_t>(in_.tellg());
   in_.seekg(0);

@@ -46,9 +46,7 @@ void writeStereoRig(const std::string& path, const StereoRig& rig) {
 }
 
 StereoRig readStereoRig(const std::string& path) {
-  std::ifstream in(path);
-  if (in) noteInput(path);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
+  std::ifstream in = openInput(path);
   try {
     const nlohmann::json j = parseJson(in);
     StereoRig rig;

@@ -1,9 +1,12 @@
 // Orientation speed: one 9-axis AHRS update against the paper's eq. 3-4 step, on a BROAD excerpt
-// replayed in a loop. One core.
+// replayed in a loop. One core. First, the slow-rotation suite's errors (docs/orientation.md).
 #include <benchmark/benchmark.h>
+
+#include <cstdio>
 
 #include "core/orientation/ahrs.h"
 #include "core/orientation/orientation_paper.h"
+#include "tests/core/orientation/slow_rotation_suite.h"
 #include "io/files/orientation_csv.h"
 
 namespace {
@@ -40,4 +43,15 @@ void BM_PaperStep(benchmark::State& state) {
 
 BENCHMARK(BM_AhrsUpdate);
 BENCHMARK(BM_PaperStep);
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  std::printf("slow-rotation suite, AHRS error after 3 s (deg): max / rms\n| case | clean | datasheet noise + 0.3 deg/s bias |\n|---|---|---|\n");
+  const auto clean = flexnav::testing::runSlowRotationSuite(flexnav::SensorNoise{});
+  const auto noise = flexnav::testing::runSlowRotationSuite(flexnav::testing::datasheetNoiseAndBias());
+  for (size_t i = 0; i < clean.size(); ++i)
+    std::printf("| %s | %.2f / %.2f | %.2f / %.2f |\n", clean[i].name.c_str(), clean[i].max_deg, clean[i].rms_deg,
+                noise[i].max_deg, noise[i].rms_deg);
+  std::printf("| worst | %.2f | %.2f |\n\n", flexnav::testing::worstOf(clean), flexnav::testing::worstOf(noise));
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  return 0;
+}

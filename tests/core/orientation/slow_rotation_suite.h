@@ -22,6 +22,14 @@ inline Eigen::Quaterniond suiteStart() {
   return Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d(0.3, -0.5, 0.8).normalized())).normalized();
 }
 
+/// The ICM-20948's noise and what a calibration leaves of the gyro bias: 0.3 deg/s per axis.
+inline SensorNoise datasheetNoiseAndBias() {
+  SensorNoise noise;
+  noise.datasheet_noise = true;
+  noise.gyro_bias_radps = Eigen::Vector3d(0.3, -0.3, 0.3) * kDegToRad;
+  return noise;
+}
+
 /// Errors from `from_s` on (after the filter's start-up), at 100 Hz.
 inline std::vector<RotationCaseError> runSlowRotationSuite(const SensorNoise& noise, const AhrsSettings& settings = {},
                                                            double from_s = 3.0) {

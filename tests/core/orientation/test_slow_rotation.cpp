@@ -7,19 +7,9 @@
 #include "tests/core/orientation/slow_rotation_suite.h"
 
 using namespace flexnav;
+using flexnav::testing::datasheetNoiseAndBias;
 using flexnav::testing::runSlowRotationSuite;
 using flexnav::testing::worstOf;
-
-namespace {
-
-SensorNoise datasheetNoiseAndBias() {
-  SensorNoise noise;
-  noise.datasheet_noise = true;
-  noise.gyro_bias_radps = Eigen::Vector3d(0.3, -0.3, 0.3) * kDegToRad;  // what a calibration leaves, per axis
-  return noise;
-}
-
-}  // namespace
 
 TEST(SlowRotation, CleanSignalsStayWithinATenthOfADegree) {
   const auto errors = runSlowRotationSuite(SensorNoise{});
@@ -35,6 +25,8 @@ TEST(SlowRotation, DatasheetNoiseAndA03DegPerSecondBiasStayWithin2Degrees) {
   }
   EXPECT_LT(worstOf(errors), 2.0);
 }
+
+namespace {
 
 struct RestCount {
   int while_still = 0, while_turning = 0;
@@ -54,6 +46,8 @@ RestCount restDuring(const SensorRotationCase& c) {
   count.bias_error_radps = ahrs.gyroBias() - datasheetNoiseAndBias().gyro_bias_radps;
   return count;
 }
+
+}  // namespace
 
 TEST(SlowRotation, ASteadyTurnAboutGravityIsNotRestButAStillSensorIs) {
   // About the vertical the accelerometer sees nothing; only the field's horizontal part turns.

@@ -12,6 +12,7 @@
 
 #include "core/sim/raw_chain_generator.h"
 #include "io/devices/virtual_device.h"
+#include "io/files/input_paths.h"
 #include "io/files/instrument_json.h"
 #include "io/live/bounded_queue.h"
 #include "io/live/frame_shape_tracker.h"
@@ -70,13 +71,6 @@ void writeRecording(const std::string& path, int frames, double rate_hz, const s
   for (int i = 0; i < frames; ++i)
     writer.addFrame(generatedFrame(generator, i, rate_hz), 1'700'000'000'000'000ull + static_cast<std::uint64_t>(i) * 5000);
   writer.flush();
-}
-
-std::string fileText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 bool waitForPath(const std::string& path, double seconds) {
