@@ -18,6 +18,12 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 # core/ must build and test without VTK; the VTK/ParaView half is optional.
 option(FLEXNAV_WITH_VTK "Build the VTK module, ParaView plugin and rendering programs" ON)
 option(FLEXNAV_BUILD_TESTS "Build the tests" ON)
+# The libFuzzer targets (tests/fuzz, clang only): every library they link is instrumented too.
+option(FLEXNAV_FUZZ "Build the libFuzzer targets with ASan and UBSan (clang)" OFF)
+if (FLEXNAV_FUZZ)
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 
 # ParaView first: its bundled VTK 9.2 is the only VTK FlexNav links (see DESIGN.md).
 if (FLEXNAV_WITH_VTK)

@@ -14,6 +14,7 @@ add_library(flexnav_io STATIC
   files/path_json.cpp
   files/pose_csv.cpp
   files/raw_scale_json.cpp
+  files/sample_limits.cpp
   files/shape_csv.cpp
   files/text_format.cpp
   files/transform_json.cpp

@@ -92,30 +92,25 @@ add_executable(flexnav_vision_tests io/vision/test_stereo.cpp)
 target_link_libraries(flexnav_vision_tests PRIVATE flexnav_vision GTest::gtest_main)
 gtest_discover_tests(flexnav_vision_tests DISCOVERY_TIMEOUT 60)
 
-# The decoders fuzzed for a bounded time (FLEXNAV_FUZZ_SECONDS each, default 30) in a clang build of
-# their own, when clang is there (flexnav.sh installs it).
+# Every parser fuzzed for a bounded time (FLEXNAV_FUZZ_SECONDS each, default 30) in a clang build
+# of its own, when clang is there (flexnav.sh installs it).
 find_program(FLEXNAV_CLANGXX clang++)
 if (FLEXNAV_CLANGXX AND NOT FLEXNAV_FUZZ)
   set(FLEXNAV_FUZZ_SECONDS 30 CACHE STRING "seconds each fuzz target runs in ctest")
-  add_test(NAME fuzz_decoders COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz_targets.sh"
+  add_test(NAME fuzz_parsers COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz_targets.sh"
            "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/fuzz" "${FLEXNAV_FUZZ_SECONDS}")
-  set_tests_properties(fuzz_decoders PROPERTIES TIMEOUT 900)
+  set_tests_properties(fuzz_parsers PROPERTIES TIMEOUT 1800)
 endif ()
 
-# Decoder fuzzing (clang only): cmake -DFLEXNAV_FUZZ=ON with clang, see tests/fuzz/fuzz_frame_decoder.cpp.
-option(FLEXNAV_FUZZ "Build the libFuzzer targets (clang)" OFF)
+# The libFuzzer targets (cmake -DFLEXNAV_FUZZ=ON with clang): one per tests/fuzz/fuzz_NAME.cpp,
+# seeded from tests/fuzz/corpus_NAME.
 if (FLEXNAV_FUZZ)
-  add_executable(fuzz_frame_decoder fuzz/fuzz_frame_decoder.cpp ${PROJECT_SOURCE_DIR}/io/protocol/frame_decoder.cpp
-                 ${PROJECT_SOURCE_DIR}/io/protocol/frame_continuity.cpp
-                 ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_frame.c)
-  target_include_directories(fuzz_frame_decoder PRIVATE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/resources/firmware")
-  target_compile_options(fuzz_frame_decoder PRIVATE -fsanitize=fuzzer,address,undefined -g)
-  target_link_options(fuzz_frame_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
-  add_executable(fuzz_text_line_decoder fuzz/fuzz_text_line_decoder.cpp ${PROJECT_SOURCE_DIR}/io/protocol/text_line_decoder.cpp
-                 ${PROJECT_SOURCE_DIR}/io/protocol/frame_continuity.cpp ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_text_line.c)
-  target_include_directories(fuzz_text_line_decoder PRIVATE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/resources/firmware")
-  target_compile_options(fuzz_text_line_decoder PRIVATE -fsanitize=fuzzer,address,undefined -g)
-  target_link_options(fuzz_text_line_decoder PRIVATE -fsanitize=fuzzer,address,undefined)
+  foreach (name frame_decoder text_line_decoder recording_reader csv_table json_files fiducials)
+    add_executable(fuzz_${name} fuzz/fuzz_${name}.cpp)
+    target_link_libraries(fuzz_${name} PRIVATE flexnav_io)
+    target_include_directories(fuzz_${name} PRIVATE "${PROJECT_SOURCE_DIR}")
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  endforeach ()
 endif ()
 add_executable(flexnav_bench_shape bench/bench_shape.cpp)
 target_link_libraries(flexnav_bench_shape PRIVATE flexnav_io flexnav_sim flexnav_core benchmark::benchmark)

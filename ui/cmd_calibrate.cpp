@@ -128,9 +128,9 @@ void addCalibrateCommand(CLI::App& app) {
   c->add_option("--sensor", o->sensor, "accel, mag or generic (auto: from the first column's letter)")
       ->check(CLI::IsMember({"auto", "accel", "mag", "generic"}))->capture_default_str();
   c->add_option("--reference-norm", o->reference_norm, "known magnitude: local g, 1 for data in g, the field in uT "
-                "(default: g for accelerometer data in g or m/s^2, else normalised)")->check(CLI::PositiveNumber);
+                "(default: g for accelerometer data in g or m/s^2, else normalised)")->check(CLI::Range(1e-6, 1e7));
   c->add_option("--full-scale", o->full_scale, "sensor range in the data's units: samples at it are dropped "
-                "(default: detect clipping)")->check(CLI::PositiveNumber);
+                "(default: detect clipping)")->check(CLI::Range(1e-6, 1e7));
   c->add_flag("--all-samples", o->all_samples, "accelerometer: fit every sample, not only the still ones");
   c->add_flag("--still-only", o->still_only, "fit only the still samples (default for accelerometers)");
   c->add_option("--still-window", o->still_window, "samples per window of the still detector")
@@ -141,7 +141,7 @@ void addCalibrateCommand(CLI::App& app) {
   c->add_option("--accel-columns", o->accel_columns, "accelerometer columns for the dip angle")->capture_default_str();
   c->add_flag("--gyro", o->gyro, "gyroscope bias from still periods (rad/s)");
   c->add_flag("--chain", o->chain, "every sensor of an IMU chain CSV (t,sensor,ax,...,mz)");
-  c->add_option("--gravity", o->gravity, "local gravity for --chain (m/s^2)")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--gravity", o->gravity, "local gravity for --chain (m/s^2, 9.7 to 9.9 on Earth)")->check(CLI::Range(9.7, 9.9))->capture_default_str();
   c->callback([o] {
     if (o->gyro && o->chain) throw std::invalid_argument("--gyro and --chain cannot be combined");
     if (o->gyro) runGyro(*o);

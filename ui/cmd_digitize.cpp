@@ -16,8 +16,8 @@ void addDigitizeCommand(CLI::App& app) {
                                    "line per point (mm) over a serial port, TCP, or from a file");
   c->add_option("--device", *device, "/dev/ttyUSB0[?baud=115200], tcp://HOST:PORT, or a file")->required();
   c->add_option("--out", *out, "points file: .csv, .fcsv or .mrk.json")->required();
-  c->add_option("--count", *count, "stop after this many points (default: at the end of the stream)")->check(CLI::NonNegativeNumber);
-  c->add_option("--timeout-s", *timeout, "stop after this long without a line")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--count", *count, "stop after this many points (default: at the end of the stream)")->check(CLI::Range(0, 1000000));
+  c->add_option("--timeout-s", *timeout, "stop after this long without a line")->check(CLI::Range(0.001, 86400.0))->capture_default_str();
   c->callback([device, out, count, timeout] {
     const auto source = LineSource::open(*device);
     const DigitizedPoints got = readDigitizer(*source, *count, *timeout);
@@ -26,7 +26,8 @@ void addDigitizeCommand(CLI::App& app) {
       throw std::invalid_argument(*device + ": only " + std::to_string(got.points.labels.size()) + " of " +
                                   std::to_string(*count) + " points received");
     writeFiducials(*out, got.points);
-    std::cout << got.points.labels.size() << " points, " << got.malformed_lines << " malformed lines skipped\n";
+    std::cout << got.points.labels.size() << " points, " << got.touched_again << " touched again (the last touch kept), "
+              << got.malformed_lines << " malformed lines skipped\n";
     std::cout << "wrote " << *out << "\n";
   });
 }

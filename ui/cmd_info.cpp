@@ -60,7 +60,8 @@ nlohmann::json recordingInfo(const std::string& path) {
           {"malformed_lines", live.malformed_lines}, {"wire_format", h.wire_format}, {"has_instrument", !h.instrument_json.empty()},
           {"has_calibration", !h.calibration_json.empty()}, {"segments", reader.segment() + 1},
           {"truncated_tail", reader.tail() != RecordingTail::kComplete}, {"tail", tailName(reader.tail())},
-          {"tail_bytes_ignored", reader.fileBytes() - reader.tailOffset()}};
+          {"tail_bytes_ignored", reader.fileBytes() - reader.tailOffset()},
+          {"damaged_spans", reader.damage().spans}, {"damaged_bytes", reader.damage().bytes}};
 }
 
 }  // namespace
@@ -71,7 +72,8 @@ void addInfoCommand(CLI::App& app) {
       "info", "Describe a recording as JSON: frames, sensors, rate_hz and duration_s (device clock),\n"
       "crc_errors and resyncs (the live decoder's), dropped_frames (sequence gaps, so corrupted\n"
       "frames count there too), truncated_tail / tail (complete, truncated by a crash, damaged)\n"
-      "and tail_bytes_ignored. A cut or damaged tail is reported, not an error.");
+      "and tail_bytes_ignored, damaged_spans / damaged_bytes (bad records passed over: the sound\n"
+      "records after them are read). A cut or damaged recording is reported, not an error.");
   c->add_option("REC", *path, "recording from flexnav record")->required();
   c->callback([path] { std::cout << recordingInfo(*path).dump(2) << "\n"; });
 }

@@ -103,7 +103,7 @@ void addOrientCommands(CLI::App& app) {
                                    "velocity zeroed at rest). Drifts by metres within seconds with MEMS sensors");
   t->add_option("--input", (*tr)["input"], "CSV in the orient layout")->required()->check(CLI::ExistingFile);
   t->add_option("--method", (*tr)["method"], "paper, gyro or zupt")->check(CLI::IsMember({"paper", "gyro", "zupt"}))->capture_default_str();
-  t->add_option("--still-s", *still_s, "length of the still start that gives gravity (eq. 2)")->check(CLI::PositiveNumber)->capture_default_str();
+  t->add_option("--still-s", *still_s, "length of the still start that gives gravity (eq. 2)")->check(CLI::Range(0.01, 3600.0))->capture_default_str();
   t->add_option("--out", (*tr)["out"], "CSV t,x_mm,y_mm,z_mm,at_rest")->required();
   t->callback([tr, still_s] { runTrajectory((*tr)["input"], (*tr)["method"], *still_s, (*tr)["out"]); });
 

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/files/bounded_json.h"
+#include "io/files/calibration_json.h"
 #include "io/files/input_paths.h"
 #include "io/files/instrument_json.h"
 #include "io/live/chain_shape_setup.h"
@@ -33,8 +33,7 @@ std::string instrumentText(const std::string& path) {
 std::string calibrationText(const std::string& path) {
   if (path.empty()) return "";
   const std::string text = fileText(path, "calibration");
-  nlohmann::json j;
-  if (!tryParseJson(text, j)) throw std::runtime_error(path + ": calibration is not JSON (or nested deeper than " + std::to_string(kMaxJsonDepth) + " levels)");
+  parseChainCalibration(text, path + ": not a chain calibration (flexnav calibrate --chain)");
   return text;
 }
 

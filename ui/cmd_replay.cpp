@@ -1,6 +1,7 @@
 // flexnav replay: a recording back out as the IMU chain CSV the rest of the pipeline reads.
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "core/common/raw_counts.h"
 #include "io/files/atomic_file.h"
@@ -25,14 +26,31 @@ std::string unitsComment(const std::string& rec, const RecordingHeader& header, 
                    raw->from_config ? "the instrument's raw_scale" : "ICM-20948 LSBs: the instrument config has no raw_scale");
 }
 
-std::uint64_t exportCsv(const std::string& rec, const std::string& csv_path) {
+// Read once before anything is written, so that a damaged recording is refused (or its damage
+// said in the CSV's first lines) without a half-written output.
+RecordingDamage damageOf(const std::string& rec) {
+  RecordingReader reader(rec);
+  DecodedFrame frame;
+  while (reader.nextFrame(frame)) {
+  }
+  return reader.damage();
+}
+
+std::string damageComment(const RecordingDamage& damage) {
+  return damage.spans ? "# damaged recording: " + damageSummary(damage) + "; the frames there are lost\n" : "";
+}
+
+std::uint64_t exportCsv(const std::string& rec, const std::string& csv_path, bool accept_damage) {
+  const RecordingDamage damage = damageOf(rec);
+  if (damage.spans && !accept_damage)
+    throw std::runtime_error(rec + ": " + damageSummary(damage) + "; --accept-damage exports the sound records");
   RecordingReader reader(rec);
   const RecordingHeader& header = reader.header();
   std::unique_ptr<InstrumentRawScale> raw;
   if (!header.instrument_json.empty())
     raw = std::make_unique<InstrumentRawScale>(rawScaleOfInstrument(header.instrument_json, rec));
   AtomicFile file(csv_path);
-  CsvRows out(unitsComment(rec, header, raw.get()) + "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz");
+  CsvRows out(unitsComment(rec, header, raw.get()) + damageComment(damage) + "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz");
   DecodedFrame frame;
   std::uint64_t rows = 0, received_us = 0;
   StreamClock clock;
@@ -64,17 +82,21 @@ std::uint64_t exportCsv(const std::string& rec, const std::string& csv_path) {
 void addReplayCommand(CLI::App& app) {
   auto rec = std::make_shared<std::string>();
   auto csv = std::make_shared<std::string>();
+  auto accept_damage = std::make_shared<bool>(false);
   CLI::App* c = app.add_subcommand(
       "replay", "Replay a recording. --export-csv writes the IMU chain CSV t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz:\n"
       "t in s from the first frame (device clock; after a reconnect the host clock places the new\n"
       "segment), sensor = index in the frame (the instrument's order),\n"
       "one row per sensor per frame. With an instrument in the recording: m/s^2, rad/s, uT from its\n"
       "raw_scale (or the ICM-20948 LSBs); without one: raw int16 counts, said in a # comment line.\n"
-      "The CSV is written atomically; a cut recording replays up to its last whole record.");
+      "The CSV is written atomically; a cut recording replays up to its last whole record. A damaged\n"
+      "record (a failed CRC) is an error unless --accept-damage: then the sound records around it\n"
+      "are exported and the damage is said in a # comment line.");
   c->add_option("REC", *rec, "recording from flexnav record")->required();
   c->add_option("--export-csv", *csv, "CSV to write")->required();
-  c->callback([rec, csv] {
-    const std::uint64_t rows = exportCsv(*rec, *csv);
+  c->add_flag("--accept-damage", *accept_damage, "export a damaged recording's sound records");
+  c->callback([rec, csv, accept_damage] {
+    const std::uint64_t rows = exportCsv(*rec, *csv, *accept_damage);
     std::cout << "wrote " << *csv << " (" << rows << " rows)\n";
   });
 }

@@ -98,13 +98,13 @@ void addShapeCommand(CLI::App& app) {
                 "curvature between sensors), links (straight links), paper (double-integrated sensor "
                 "trajectories, eqs. 2-9, joined by a spline)")
       ->check(CLI::IsMember({"smooth", "arcs", "links", "paper"}))->capture_default_str();
-  c->add_option("--every-ms", o->every_ms, "one shape every this many ms")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--every-ms", o->every_ms, "one shape every this many ms")->check(CLI::Range(0.1, 60000.0))->capture_default_str();
   c->add_option("--step-mm", o->step_mm, "centreline point spacing along the arc")->check(CLI::Range(0.1, 1000.0))->capture_default_str();
   c->add_option("--calibration", o->calibration, "chain calibration JSON (flexnav calibrate --chain) applied first")
       ->check(CLI::ExistingFile);
   c->add_option("--cradle-s", o->cradle_s, "the instrument rests straight in its cradle (at the base pose) for "
                 "this long at the start: every sensor's heading and mounting offset is taken out there; 0: none")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
   c->add_flag("--no-memory", o->no_memory, "smooth: use only this instant's sensors, not the path memory (where the "
               "shaft has been, by the insertion depth from the tracked base: it fills the gaps between sensors)");
   c->add_option("--look-ahead-s", o->look_ahead_s, "smooth with the path memory: also use what the sensors see "

@@ -14,6 +14,7 @@
 
 #include "io/files/atomic_file.h"
 #include "io/files/fiducials.h"
+#include "io/files/input_paths.h"
 #include "io/files/text_format.h"
 #include "io/vision/stereo_calibration.h"
 #include "io/vision/stereo_triangulation.h"
@@ -34,8 +35,19 @@ std::vector<std::string> expandGlob(const std::string& pattern) {
   return paths;  // glob sorts: left_03 pairs with right_03
 }
 
+// libpng prints its own line about a cut PNG before OpenCV gives up on it: a whole PNG ends
+// with its IEND chunk, so a file without it is refused here first.
+bool truncatedPng(const std::string& bytes) {
+  static const std::string kSignature = "\x89PNG\r\n\x1a\n", kIend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+  return bytes.compare(0, kSignature.size(), kSignature) == 0 &&
+         (bytes.size() < kIend.size() || bytes.compare(bytes.size() - kIend.size(), kIend.size(), kIend) != 0);
+}
+
 cv::Mat readImage(const std::string& path) {
-  cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  const std::string bytes = fileText(path, "image");
+  if (truncatedPng(bytes)) throw std::invalid_argument(path + ": truncated PNG (it does not end with its IEND chunk)");
+  const cv::Mat encoded(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
+  cv::Mat image = bytes.empty() ? cv::Mat() : cv::imdecode(encoded, cv::IMREAD_GRAYSCALE);
   if (image.empty()) throw std::invalid_argument(path + ": not an image OpenCV can read");
   return image;
 }
@@ -159,9 +171,9 @@ void addStereoCommands(CLI::App& app) {
   cal->add_option("--left", (*s)["left"], "left images, a glob (quote it), e.g. 'cal/left_*.png'")->required();
   cal->add_option("--right", (*s)["right"], "right images, a glob; sorted names pair up")->required();
   cal->add_option("--board", (*s)["board"], "inner corners COLUMNSxROWS, e.g. 9x6")->required();
-  cal->add_option("--square-mm", *square, "chessboard square size (mm)")->required()->check(CLI::PositiveNumber);
+  cal->add_option("--square-mm", *square, "chessboard square size (mm)")->required()->check(CLI::Range(0.1, 1000.0));
   cal->add_flag("--charuco", *charuco, "a ChArUco board (DICT_4X4_50) instead of a plain chessboard");
-  cal->add_option("--marker-mm", *marker, "ChArUco marker side (default 0.7 of the square)")->check(CLI::PositiveNumber);
+  cal->add_option("--marker-mm", *marker, "ChArUco marker side (default 0.7 of the square)")->check(CLI::Range(0.07, 1000.0));
   cal->add_option("--out", (*s)["out"], "stereo.json to write")->required();
   cal->callback([s, square, charuco, marker] {
     runStereoCalibrate((*s)["left"], (*s)["right"], (*s)["board"], *square, *charuco, *marker, (*s)["out"]);

@@ -1,5 +1,6 @@
 #include "io/devices/digitizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -36,6 +37,14 @@ DigitizedPoints readDigitizer(LineSource& source, int count, double idle_timeout
     Eigen::Vector3d p;
     if (!parsePoint(*line, result.points.labels.size(), label, p)) {
       ++result.malformed_lines;
+      continue;
+    }
+    // A fiducial touched again is a correction: the last touch counts (two points of one label
+    // would be refused by `register`).
+    const auto same = std::find(result.points.labels.begin(), result.points.labels.end(), label);
+    if (same != result.points.labels.end()) {
+      result.points.points_mm[static_cast<std::size_t>(same - result.points.labels.begin())] = p;
+      ++result.touched_again;
       continue;
     }
     result.points.labels.push_back(label);

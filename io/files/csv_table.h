@@ -24,6 +24,7 @@ class CsvTable {
   std::vector<size_t> columns(const std::vector<std::string>& names) const;
   double value(size_t row, size_t column) const { return values_[row * header_.size() + column]; }
   const std::vector<std::string>& header() const { return header_; }
+  const std::string& source() const { return source_; }  // the file's name, for errors
 
  private:
   void addRow(std::string_view line, size_t line_number);

@@ -1,6 +1,7 @@
 #include "io/files/fiducials.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -42,7 +43,8 @@ double number(const std::string& text, const std::string& what) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used == 0 || used != text.size()) throw std::invalid_argument(what + " is not a number: '" + text + "'");
+  if (used == 0 || used != text.size() || !std::isfinite(value))
+    throw std::invalid_argument(what + " is not a number: '" + text + "'");
   return value;
 }
 
@@ -123,11 +125,15 @@ FiducialSet readMarkupsJson(const std::string& text) {
   return set;
 }
 
+constexpr double kMaxCoordinateMm = 1e6;  // a kilometre: beyond any operating room
+
 void validate(const FiducialSet& set) {
   if (set.points_mm.empty()) throw std::invalid_argument("no fiducials in the file");
   std::set<std::string> seen;
   for (size_t i = 0; i < set.labels.size(); ++i) {
     if (set.labels[i].empty()) throw std::invalid_argument("fiducial " + std::to_string(i + 1) + " has no label");
+    if (!(set.points_mm[i].cwiseAbs().maxCoeff() <= kMaxCoordinateMm))
+      throw std::invalid_argument(formatted("fiducial '%s' is not a finite point within %g mm", set.labels[i].c_str(), kMaxCoordinateMm));
     if (!seen.insert(set.labels[i]).second) throw std::invalid_argument("label '" + set.labels[i] + "' appears twice");
   }
 }
@@ -154,6 +160,17 @@ FiducialSet readFiducials(const std::string& path) {
 }
 
 void writeFiducials(const std::string& path, const FiducialSet& set) {
+  if (!endsWith(path, ".mrk.json") && !endsWith(path, ".fcsv") && !endsWith(path, ".csv"))
+    throw std::invalid_argument(path + ": unknown fiducial format (use .csv, .fcsv or .mrk.json)");
+  try {
+    validate(set);
+    if (!endsWith(path, ".mrk.json"))
+      for (const std::string& label : set.labels)
+        if (label.find_first_of(",\n\r") != std::string::npos)
+          throw std::invalid_argument("label '" + label + "' holds a comma or a line break, which CSV cannot keep");
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
   std::string text;
   if (endsWith(path, ".mrk.json")) {
     nlohmann::json points = nlohmann::json::array();

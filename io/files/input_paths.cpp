@@ -41,6 +41,9 @@ void noteInput(const std::string& path) {
 }
 
 std::ifstream openInput(const std::string& path, const std::string& what, std::ios::openmode mode) {
+  std::error_code error;
+  // An ifstream opens a directory and then reads nothing: say what it is instead.
+  if (std::filesystem::is_directory(path, error)) throw std::runtime_error(path + ": is a directory, not a " + what);
   std::ifstream in(path, mode);
   if (!in) throw std::runtime_error(path + ": cannot open " + what);
   noteInput(path);

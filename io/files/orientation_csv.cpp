@@ -5,6 +5,7 @@
 
 #include "io/files/atomic_file.h"
 #include "io/files/csv_rows.h"
+#include "io/files/sample_limits.h"
 
 namespace flexnav {
 
@@ -18,10 +19,9 @@ std::vector<ImuSample> readNineAxis(const CsvTable& table) {
     s.gyro_radps = {table.value(r, c[1]), table.value(r, c[2]), table.value(r, c[3])};
     s.accel_mps2 = {table.value(r, c[4]), table.value(r, c[5]), table.value(r, c[6])};
     s.mag_uT = {table.value(r, c[7]), table.value(r, c[8]), table.value(r, c[9])};
-    if (!s.gyro_radps.allFinite() || !s.accel_mps2.allFinite() || !std::isfinite(s.t_s))
-      throw std::runtime_error("row " + std::to_string(r + 1) + ": time, gyroscope or accelerometer is not a number");
+    checkSampleRow(s, table.source(), r, /*field_may_be_missing=*/true);
     if (r > 0 && !(s.t_s > samples[r - 1].t_s))
-      throw std::runtime_error("row " + std::to_string(r + 1) + ": time does not increase");
+      throw std::runtime_error(table.source() + ": row " + std::to_string(r + 1) + ": time does not increase");
   }
   if (samples.size() < 2) throw std::runtime_error("need at least 2 samples");
   return samples;

@@ -69,8 +69,11 @@ TriangleMesh readTriangleMesh(const std::string& path) {
     const aiMesh* part = scene->mMeshes[m];
     if (!(part->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
     const unsigned offset = static_cast<unsigned>(mesh.points.size());
-    for (unsigned v = 0; v < part->mNumVertices; ++v)
+    for (unsigned v = 0; v < part->mNumVertices; ++v) {
       mesh.points.emplace_back(part->mVertices[v].x, part->mVertices[v].y, part->mVertices[v].z);
+      if (!mesh.points.back().allFinite())  // would make every bound and distance NaN
+        throw std::runtime_error(path + ": vertex " + std::to_string(mesh.points.size()) + " is not a finite point");
+    }
     for (unsigned f = 0; f < part->mNumFaces; ++f) {
       const aiFace& face = part->mFaces[f];
       if (face.mNumIndices == 3)

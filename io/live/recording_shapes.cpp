@@ -65,6 +65,7 @@ RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeO
   if (result.frames == 0) throw std::runtime_error(path + ": the recording holds no frame");
   result.stats = reader.storedStats();
   result.tail = reader.tail();
+  result.damage = reader.damage();
   return result;
 }
 

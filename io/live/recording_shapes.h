@@ -25,6 +25,7 @@ struct RecordingShapes {
   DecoderStats stats;              // of the stored frames (recounted)
   std::uint64_t frames = 0;
   RecordingTail tail = RecordingTail::kComplete;
+  RecordingDamage damage;          // bad records passed over
 };
 
 /// Throws std::runtime_error with one clear line: not a recording, no instrument anywhere,

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -130,6 +131,12 @@ const char* tailName(RecordingTail tail) {
   return "?";
 }
 
+std::string damageSummary(const RecordingDamage& damage) {
+  if (damage.spans == 0) return "";
+  return std::to_string(damage.spans) + (damage.spans == 1 ? " damaged span (" : " damaged spans (") +
+         std::to_string(damage.bytes) + " bytes from byte " + std::to_string(damage.first_offset) + ") skipped";
+}
+
 // ---- writer
 
 RecordingWriter::RecordingWriter(const std::string& path, const RecordingHeader& header)
@@ -203,7 +210,7 @@ void RecordingWriter::writeAll(const std::vector<std::uint8_t>& bytes) {
 // ---- reader
 
 RecordingReader::RecordingReader(const std::string& path)
-    : path_(path), in_(openInput(path, "file", std::ios::binary)) {
+    : path_(path), in_(openInput(path, "recording", std::ios::binary)) {
   in_.seekg(0, std::ios::end);
   file_bytes_ = static_cast<std::uint64_t>(in_.tellg());
   in_.seekg(0);
@@ -239,47 +246,92 @@ RecordingReader::RecordingReader(const std::string& path)
   tail_offset_ = kHeaderFixedBytes + json_length + kCrcBytes;
 }
 
-bool RecordingReader::readRecord(RecordType& type, std::vector<std::uint8_t>& payload) {
-  if (done_) return false;
-  done_ = true;  // until a whole, sound record has been read
+// One record at tail_offset_ (the stream is there). kCut: the file ends inside it; kBad: its head
+// or CRC is wrong.
+RecordingReader::ReadResult RecordingReader::readRecord(RecordType& type, std::vector<std::uint8_t>& payload) {
   std::uint8_t head[kRecordHeadBytes];
   in_.read(reinterpret_cast<char*>(head), sizeof head);
   const std::size_t got = static_cast<std::size_t>(in_.gcount());
-  if (got == 0) return false;  // the end, after a whole record
-  tail_ = RecordingTail::kTruncated;
-  if (got < sizeof head) return false;
+  if (got == 0) return ReadResult::kEnd;
+  if (got < sizeof head) return ReadResult::kCut;
   const std::uint32_t length = get32(head + 4);
-  if (length > kMaxPayload || head[0] < 1 || head[0] > 3) {
-    tail_ = RecordingTail::kDamaged;
-    return false;
-  }
+  if (length > kMaxPayload || head[0] < 1 || head[0] > 3) return ReadResult::kBad;
   payload.resize(length + kCrcBytes);
   in_.read(reinterpret_cast<char*>(payload.data()), static_cast<std::streamsize>(payload.size()));
-  if (static_cast<std::size_t>(in_.gcount()) < payload.size()) return false;
-  if (crc32(payload.data(), length, crc32(head, sizeof head)) != get32(payload.data() + length)) {
-    tail_ = RecordingTail::kDamaged;
-    return false;
-  }
+  if (static_cast<std::size_t>(in_.gcount()) < payload.size()) return ReadResult::kCut;
+  if (crc32(payload.data(), length, crc32(head, sizeof head)) != get32(payload.data() + length)) return ReadResult::kBad;
   payload.resize(length);
   type = static_cast<RecordType>(head[0]);
-  tail_ = RecordingTail::kComplete;
   record_bytes_ = sizeof head + length + kCrcBytes;
-  done_ = false;
-  return true;
+  return ReadResult::kRecord;
+}
+
+// Whether a whole record with a sound head and CRC starts at `offset`.
+bool RecordingReader::soundRecordAt(std::uint64_t offset) {
+  in_.clear();
+  in_.seekg(static_cast<std::streamoff>(offset));
+  RecordType type;
+  std::vector<std::uint8_t> payload;
+  return readRecord(type, payload) == ReadResult::kRecord;
+}
+
+// From the bad record at tail_offset_, the next offset where a sound record starts: the writer
+// leaves the three reserved head bytes zero, so few offsets need their CRC checked. Counts the
+// bytes passed over as damage; false (the stream at the end) when no sound record follows.
+bool RecordingReader::skipToNextSoundRecord() {
+  constexpr std::size_t kChunk = 1 << 16;
+  std::vector<std::uint8_t> chunk;
+  for (std::uint64_t base = tail_offset_ + 1; base + kRecordHeadBytes + kCrcBytes <= file_bytes_; base += kChunk) {
+    chunk.resize(static_cast<std::size_t>(std::min<std::uint64_t>(kChunk + kRecordHeadBytes, file_bytes_ - base)));
+    in_.clear();
+    in_.seekg(static_cast<std::streamoff>(base));
+    in_.read(reinterpret_cast<char*>(chunk.data()), static_cast<std::streamsize>(chunk.size()));
+    for (std::size_t i = 0; i + kRecordHeadBytes <= chunk.size() && i < kChunk; ++i) {
+      const std::uint8_t* h = chunk.data() + i;
+      if (h[0] < 1 || h[0] > 3 || h[1] || h[2] || h[3] || get32(h + 4) > kMaxPayload) continue;
+      if (!soundRecordAt(base + i)) continue;
+      if (damage_.spans++ == 0) damage_.first_offset = tail_offset_;
+      damage_.bytes += base + i - tail_offset_;
+      tail_offset_ = base + i;
+      in_.clear();
+      in_.seekg(static_cast<std::streamoff>(tail_offset_));
+      return true;
+    }
+  }
+  return false;
+}
+
+// A sound record whose content makes no sense is damage of its own length.
+void RecordingReader::skipRecord() {
+  if (damage_.spans++ == 0) damage_.first_offset = tail_offset_;
+  damage_.bytes += record_bytes_;
+  tail_offset_ += record_bytes_;
 }
 
 bool RecordingReader::nextFrame(DecodedFrame& frame, std::uint64_t* received_unix_us,
                                 std::vector<std::uint8_t>* wire_bytes) {
   RecordType type;
   std::vector<std::uint8_t> payload;
-  while (readRecord(type, payload)) {
+  while (!done_) {
+    const ReadResult result = readRecord(type, payload);
+    if (result == ReadResult::kEnd) {
+      tail_ = RecordingTail::kComplete;
+      done_ = true;
+      break;
+    }
+    if (result != ReadResult::kRecord) {
+      if (skipToNextSoundRecord()) continue;
+      tail_ = result == ReadResult::kCut ? RecordingTail::kTruncated : RecordingTail::kDamaged;
+      done_ = true;
+      break;
+    }
     if (type == RecordType::kStats) {
       try {
         live_stats_ = statsFrom(parseJson(std::string(payload.begin(), payload.end())));
+        tail_offset_ += record_bytes_;
       } catch (const std::exception&) {
-        break;  // passed its CRC yet is not a stats record: damage all the same
+        skipRecord();  // passed its CRC yet is not a stats record
       }
-      tail_offset_ += record_bytes_;
       continue;
     }
     if (type == RecordType::kRestart) {
@@ -292,16 +344,17 @@ bool RecordingReader::nextFrame(DecodedFrame& frame, std::uint64_t* received_uni
     // A frame record holds exactly one wire frame, after the 8-byte receive time.
     std::vector<DecodedFrame> decoded;
     if (payload.size() > 8) decoded = decoder_.push(payload.data() + 8, payload.size() - 8);
-    if (decoded.size() != 1) break;
+    if (decoded.size() != 1) {
+      earlier_segments_ = storedStats();  // the decoder may hold a part of it: start it afresh
+      decoder_ = FrameDecoder();
+      skipRecord();
+      continue;
+    }
     frame = std::move(decoded.front());
     if (received_unix_us) *received_unix_us = get64(payload.data());
     if (wire_bytes) wire_bytes->assign(payload.begin() + 8, payload.end());
     tail_offset_ += record_bytes_;
     return true;
-  }
-  if (!done_) {  // stopped on a whole record that made no sense
-    tail_ = RecordingTail::kDamaged;
-    done_ = true;
   }
   return false;
 }

@@ -3,7 +3,8 @@
 // version, JSON with the sensor count, the device and the session's instrument and calibration)
 // is followed by length-prefixed records, each with its own CRC-32: the wire frames as received
 // (they carry their own CRC too) and, now and then, the live decoder's cumulative statistics.
-// A reader stops at the first truncated or damaged record and reports it; it is not an error.
+// A reader skips a damaged record to the next sound one (each record's head and CRC make it
+// findable) and reports what it skipped; a cut tail is reported too. Neither is an error.
 #include <cstdint>
 #include <fstream>
 #include <string>
@@ -63,7 +64,14 @@ class RecordingWriter {
 enum class RecordingTail {
   kComplete,   // the file ends after a whole record
   kTruncated,  // the last record was cut short (a crash while writing it)
-  kDamaged,    // a record failed its CRC or made no sense; reading stopped there
+  kDamaged,    // the bytes after the last sound record are no record at all
+};
+
+/// What a reader skipped before its tail: spans of bytes that held no sound record.
+struct RecordingDamage {
+  int spans = 0;
+  std::uint64_t bytes = 0;
+  std::uint64_t first_offset = 0;  // where the first span starts
 };
 
 class RecordingReader {
@@ -86,12 +94,17 @@ class RecordingReader {
   DecoderStats storedStats() const { return sumOf(earlier_segments_, decoder_.stats()); }
   /// Restart markers read so far: frames of one segment share a sequence and a device clock.
   int segment() const { return segment_; }
+  const RecordingDamage& damage() const { return damage_; }
   RecordingTail tail() const { return tail_; }
-  std::uint64_t tailOffset() const { return tail_offset_; }  // where the bad or cut record starts
+  std::uint64_t tailOffset() const { return tail_offset_; }  // the end of the last sound record
   std::uint64_t fileBytes() const { return file_bytes_; }
 
  private:
-  bool readRecord(RecordType& type, std::vector<std::uint8_t>& payload);
+  enum class ReadResult { kRecord, kEnd, kCut, kBad };
+  ReadResult readRecord(RecordType& type, std::vector<std::uint8_t>& payload);
+  bool soundRecordAt(std::uint64_t offset);
+  bool skipToNextSoundRecord();
+  void skipRecord();
   std::string path_;
   std::ifstream in_;
   RecordingHeader header_;
@@ -99,6 +112,7 @@ class RecordingReader {
   DecoderStats earlier_segments_;
   int segment_ = 0;
   DecoderStats live_stats_;
+  RecordingDamage damage_;
   RecordingTail tail_ = RecordingTail::kComplete;
   std::uint64_t tail_offset_ = 0;
   std::uint64_t file_bytes_ = 0;
@@ -107,6 +121,9 @@ class RecordingReader {
 };
 
 const char* tailName(RecordingTail tail);  // "complete", "truncated", "damaged"
+
+/// "2 damaged spans (1186 bytes from byte 14000) skipped", or "" when there is no damage.
+std::string damageSummary(const RecordingDamage& damage);
 
 /// CRC-32 (ISO-HDLC, as zlib: reflected polynomial 0xEDB88320, init and final XOR 0xFFFFFFFF).
 std::uint32_t crc32(const std::uint8_t* data, std::size_t length, std::uint32_t crc = 0);

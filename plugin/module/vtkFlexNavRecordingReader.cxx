@@ -96,6 +96,10 @@ bool vtkFlexNavRecordingReader::Load()
     {
       throw std::runtime_error(this->FileName + ": no shape could be made (the recording ends in the cradle time)");
     }
+    if (shapes.damage.spans)
+    {
+      vtkWarningMacro(<< this->FileName << ": " << flexnav::damageSummary(shapes.damage) << "; the frames there are lost");
+    }
     in.SensorArcs = shapes.sensor_arcs_mm;
     for (const auto& shape : shapes.shapes)
     {

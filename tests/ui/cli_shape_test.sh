@@ -58,7 +58,7 @@ PY
 args=(--instrument "$work/ins/instrument.json" --out "$work/never.csv")
 expect_error "no samples" "sensor 0 has no samples" shape "${args[@]}" --imu "$work/empty.csv"
 expect_error "a sensor missing" "sensor 3 has no samples" shape "${args[@]}" --imu "$work/no_sensor_3.csv"
-expect_error "a NaN sample" "non-finite sample" shape "${args[@]}" --imu "$work/nan.csv"
+expect_error "a NaN sample" "nan.csv: row 4: acceleration (m/s^2) is not a number" shape "${args[@]}" --imu "$work/nan.csv"
 expect_error "unknown method" "method" shape "${args[@]}" --imu "$work/ins/imu.csv" --method magic
 expect_error "bad base quaternion" "not of unit length" shape "${args[@]}" --imu "$work/ins/imu.csv" --base "$work/bad_base.csv"
 cp "$work/ins/imu.csv" "$work/imu_copy.csv"

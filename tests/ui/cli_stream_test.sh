@@ -141,6 +141,33 @@ check "cut: 599 frames, truncated_tail" json_ok "$work/cut.json" "j['frames'] ==
 "$flexnav" replay "$work/cut.rec" --export-csv "$work/cut.csv" > /dev/null
 check "cut: replays the whole records" test "$(grep -vc '^#' "$work/cut.csv")" -eq $((599 * 32 + 1))
 
+# One flipped bit in the 12th frame record once ended replay silently at 8 % of the frames: the
+# record is skipped, the damage reported, and replay refuses unless --accept-damage.
+$py -c "
+import struct
+b = bytearray(open('$work/clean.rec', 'rb').read())
+at = 16 + struct.unpack_from('<I', b, 12)[0] + 4
+frames = 0
+while True:
+    kind, length = b[at], struct.unpack_from('<I', b, at + 4)[0]
+    if kind == 1:
+        frames += 1
+        if frames == 12: break
+    at += 8 + length + 4
+b[at + 40] ^= 0x10
+open('$work/flipped.rec', 'wb').write(b)"
+"$flexnav" info "$work/flipped.rec" > "$work/flipped.json"
+check "flipped bit: info exits 0" test $? -eq 0
+check "flipped bit: 599 frames, one damaged span, a complete tail" json_ok "$work/flipped.json" \
+  "j['frames'] == 599 and j['damaged_spans'] == 1 and j['damaged_bytes'] > 0 and j['tail'] == 'complete' and j['dropped_frames'] == 1"
+echo "an existing export" > "$work/flipped.csv"
+expect_error "flipped bit: replay refuses a damaged recording" "1 damaged span (.* bytes from byte .*) skipped; --accept-damage" \
+  replay "$work/flipped.rec" --export-csv "$work/flipped.csv"
+check "flipped bit: the existing export is untouched" grep -qx "an existing export" "$work/flipped.csv"
+"$flexnav" replay "$work/flipped.rec" --export-csv "$work/flipped.csv" --accept-damage > /dev/null
+check "flipped bit: --accept-damage exports the 599 sound frames" test "$(grep -vc '^#' "$work/flipped.csv")" -eq $((599 * 32 + 1))
+check "flipped bit: the CSV says the damage" grep -q "^# damaged recording: 1 damaged span" "$work/flipped.csv"
+
 # Reconnect: the device goes away and comes back under the same name (--link).
 start_device first --sensors 8 --rate 100 --seconds 1.5 --link "$work/ttyFLEX"
 first_pid=$device_pid
@@ -201,10 +228,15 @@ expect_error "rates above 1" "must not exceed 1" simulate --stream pty --corrupt
 start_device mismatch --text --sensors 4 --rate 100 --seconds 0.5
 expect_error "binary reader on a text device" "no intact frame" record --device "$device" --format binary --out "$work/bad9.rec"
 wait "$device_pid"
-expect_error "replay of a missing recording" "cannot open file" record --device "replay:$work/none.fnrec" --out "$work/bad11.rec"
+expect_error "replay of a missing recording" "cannot open recording" record --device "replay:$work/none.fnrec" --out "$work/bad11.rec"
 expect_error "replay of a file that is not a recording" "not a FlexNav recording" record --device "replay:$work/text.rec?speed=0" --out "$work/bad12.rec"
 expect_error "replay at a bad speed" "bad speed" record --device "replay:$sample?speed=-2" --out "$work/bad13.rec"
 expect_error "unknown wire format" "format" record --device /dev/null --format ascii --out "$work/bad10.rec"
+mkdir -p "$work/a_folder.fnrec"
+expect_error "a directory as a recording" "a_folder.fnrec: is a directory, not a recording" info "$work/a_folder.fnrec"
+echo '{}' > "$work/empty_calibration.json"
+expect_error "any JSON as a calibration" "empty_calibration.json: not a chain calibration (flexnav calibrate --chain): field 'sensors' is missing" \
+  record --device "replay:$sample?speed=0" --calibration "$work/empty_calibration.json" --out "$work/bad14.rec"
 check "bad runs wrote nothing" test -z "$(find "$work" -name 'bad*' ! -name 'bad_instrument.json')"
 check "no temporary files left" test -z "$(find "$work" -name '*.tmp.*')"
 

@@ -35,6 +35,18 @@ TEST(Digitizer, FromAFile) {
   std::filesystem::remove(path);
 }
 
+TEST(Digitizer, AFiducialTouchedAgainKeepsItsLastPoint) {
+  // Two points of one label were once written, and `register` then refused the file.
+  const auto path = std::filesystem::temp_directory_path() / ("flexnav_dig_again_" + std::to_string(::getpid()) + ".txt");
+  std::ofstream(path) << "A,1,2,3\nB,4,5,6\nA,1.5,2,3\n";
+  const auto source = LineSource::open(path.string());
+  const DigitizedPoints got = readDigitizer(*source, 0, 1.0);
+  ASSERT_EQ(got.points.labels.size(), 2u);
+  EXPECT_EQ(got.touched_again, 1);
+  EXPECT_DOUBLE_EQ(got.points.points_mm[0].x(), 1.5);
+  std::filesystem::remove(path);
+}
+
 TEST(Digitizer, OverTcpOnLoopback) {
   const flexnav::testing::LoopbackServer server;
   std::thread device([&server] {

@@ -71,3 +71,17 @@ TEST(ImuChainCsv, SensorIdsAreWholeNumbersInRange) {
   EXPECT_NE(errorOf([&] { chainOf("2.5"); }).find("sensor id is not a whole number"), std::string::npos);
   EXPECT_NE(errorOf([&] { chainOf("nan"); }).find("sensor id is not a whole number"), std::string::npos);
 }
+
+TEST(ImuChainCsv, SamplesAreFiniteAndPhysicallyPossible) {
+  // `orient` once turned accelerations of 1e308 m/s^2 into NaN quaternions.
+  const std::string header = "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz\n";
+  const auto chainOf = [&](const std::string& row) { return readImuChain(CsvTable::parse(header + row + "\n", "c.csv")); };
+  EXPECT_EQ(chainOf("0,0,0,0,9.8,0,0,0,20,0,-40").at(0).size(), 1u);
+  EXPECT_NE(errorOf([&] { chainOf("0,0,0,0,1e308,0,0,0,20,0,-40"); }).find("c.csv: row 1: acceleration (m/s^2) is beyond 10000"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { chainOf("0,0,0,0,9.8,0,-2e3,0,20,0,-40"); }).find("rotation rate (rad/s) is beyond 1000"), std::string::npos);
+  EXPECT_NE(errorOf([&] { chainOf("0,0,0,0,9.8,0,0,0,nan,0,-40"); }).find("magnetic field (uT) is not a number"), std::string::npos);
+  EXPECT_NE(errorOf([&] { chainOf("inf,0,0,0,9.8,0,0,0,20,0,-40"); }).find("time is not a number"), std::string::npos);
+  EXPECT_NE(errorOf([&] { readTriads(CsvTable::parse("ax,ay,az\n1,2,1e9\n", "t.csv"), {"ax", "ay", "az"}); })
+                .find("t.csv: row 1: a value is beyond 1e+07"), std::string::npos);
+}

@@ -85,4 +85,32 @@ TEST(Fiducials, BadFilesGiveTheReason) {
   EXPECT_NE(error(write("f.mrk.json", "{\"markups\": []}")).find("no 'markups'"), std::string::npos);
   EXPECT_NE(error(write("g.fcsv", "# CoordinateSystem = LPS\n1,2,3\n")).find("fewer than 12 fields"), std::string::npos);
   EXPECT_NE(error("/nonexistent.csv").find("cannot open"), std::string::npos);
+  // `register --targets` with NaN once printed "TRE nan".
+  EXPECT_NE(error(write("h.csv", "label,x,y,z\nA,nan,2,3\n")).find("line 2: x is not a number: 'nan'"), std::string::npos);
+  EXPECT_NE(error(write("i.csv", "label,x,y,z\nA,1,inf,3\n")).find("line 2: y is not a number: 'inf'"), std::string::npos);
+  EXPECT_NE(error(write("j.csv", "label,x,y,z\nA,1,2,1e300\n")).find("fiducial 'A' is not a finite point within 1e+06 mm"),
+            std::string::npos);
+  EXPECT_NE(error(scratch("").string()).find("is a directory"), std::string::npos);
+}
+
+TEST(Fiducials, TheWriterRefusesWhatTheReaderWouldRefuse) {
+  // `digitize --out x.txt` once wrote a CSV no reader took, and duplicate labels `register` refused.
+  const auto error = [](const std::string& path, const FiducialSet& set) {
+    try {
+      writeFiducials(path, set);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error(scratch("x.txt").string(), sample()).find("unknown fiducial format"), std::string::npos);
+  EXPECT_FALSE(fs::exists(scratch("x.txt")));
+  FiducialSet twice = sample();
+  twice.labels[2] = "F1";
+  EXPECT_NE(error(scratch("twice.csv").string(), twice).find("label 'F1' appears twice"), std::string::npos);
+  FiducialSet comma = sample();
+  comma.labels[0] = "left,upper";
+  EXPECT_NE(error(scratch("comma.csv").string(), comma).find("holds a comma"), std::string::npos);
+  EXPECT_EQ(error(scratch("comma.mrk.json").string(), comma), "");  // JSON keeps it
+  EXPECT_EQ(readFiducials(scratch("comma.mrk.json").string()).labels[0], "left,upper");
 }

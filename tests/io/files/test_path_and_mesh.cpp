@@ -49,6 +49,16 @@ TEST(TriangleMesh, NotAMeshIsRefused) {
   EXPECT_THROW(readTriangleMesh(writeScratch("f.obj", "this is not a mesh\n")), std::runtime_error);
 }
 
+TEST(TriangleMesh, ANonFiniteVertexIsRefused) {
+  // `mesh-info` once reported bounds with min > max for a NaN vertex.
+  try {
+    readTriangleMesh(writeScratch("nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 1 is not a finite point"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TriangleMesh, APlyHeaderClaimingMoreThanTheFileHoldsIsRefusedBeforeReading) {
   // 75 bytes claiming 1e9 vertices once grew to 11.8 GB inside assimp.
   const std::string huge = writeScratch("huge.ply", "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nend_header\n");

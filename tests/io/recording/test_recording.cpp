@@ -1,4 +1,4 @@
-// Recordings: round trip, a crash at every byte of the last record, a damaged record, bad headers,
+// Recordings: round trip, a crash at every byte of the last record, damaged records skipped, bad headers,
 // and the recorder end to end over TCP on loopback and over a pseudo-terminal.
 #include <gtest/gtest.h>
 
@@ -152,21 +152,48 @@ TEST(Recording, CutAtEveryByteOfTheLastRecordStillOpens) {
   std::filesystem::remove(cut);
 }
 
-TEST(Recording, ReadingStopsAtADamagedRecord) {
+// One flipped bit in a record once silently ended `replay` at 8 % of the frames: the reader now
+// passes over the bad record and reads every sound one after it.
+TEST(Recording, ADamagedRecordIsSkippedToTheNextSoundOne) {
   const std::string path = tempPath("damaged.rec");
-  const std::size_t before_last = writeFrames(path, 3, 2);
-  const std::size_t before_second = writeFrames(path, 2, 2);  // the same file up to frame 1
-  writeFrames(path, 3, 2);
+  const std::size_t before_second = writeFrames(path, 2, 2);
+  const std::size_t record_bytes = fileBytes(path).size() - before_second;
+  writeFrames(path, 6, 2);
+  for (const std::size_t at : {std::size_t{30}, std::size_t{5}, std::size_t{0}}) {  // sample, length, type
+    std::vector<char> bytes = fileBytes(path);
+    bytes[before_second + at] ^= 0x40;
+    const std::string damaged = tempPath("damaged_copy.rec");
+    writeBytes(damaged, bytes, bytes.size());
+    RecordingReader reader(damaged);
+    const auto frames = readAll(reader);
+    ASSERT_EQ(frames.size(), 5u) << "byte " << at;
+    EXPECT_EQ(frames[1].sequence, 2);
+    EXPECT_EQ(reader.storedStats().dropped_frames, 1u);  // the skipped frame is a sequence gap
+    EXPECT_EQ(reader.tail(), RecordingTail::kComplete);
+    EXPECT_EQ(reader.damage().spans, 1);
+    EXPECT_EQ(reader.damage().bytes, record_bytes);
+    EXPECT_EQ(reader.damage().first_offset, before_second);
+    std::filesystem::remove(damaged);
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(Recording, GarbageBetweenAndAfterRecordsIsReportedAsDamage) {
+  const std::string path = tempPath("garbage.rec");
+  const std::size_t before_second = writeFrames(path, 2, 2);
+  writeFrames(path, 4, 2);
   std::vector<char> bytes = fileBytes(path);
-  ASSERT_LT(before_second, before_last);
-  bytes[before_second + 30] ^= 0x40;  // a sample byte of the second frame
+  const std::vector<char> garbage = {1, 0, 0, 0, 9, 0, 0, 0, 'n', 'o', 't', ' ', 'a', ' ', 'r', 'e', 'c', 'o', 'r', 'd'};
+  bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(before_second), garbage.begin(), garbage.end());
+  const std::string trailing = "trailing bytes, no record";
+  bytes.insert(bytes.end(), trailing.begin(), trailing.end());
   writeBytes(path, bytes, bytes.size());
   RecordingReader reader(path);
-  const auto frames = readAll(reader);
-  ASSERT_EQ(frames.size(), 1u);
-  EXPECT_EQ(reader.tail(), RecordingTail::kDamaged);
-  EXPECT_EQ(reader.tailOffset(), before_second);
-  EXPECT_EQ(reader.fileBytes() - reader.tailOffset(), bytes.size() - before_second);
+  EXPECT_EQ(readAll(reader).size(), 4u);
+  EXPECT_EQ(reader.damage().spans, 1);
+  EXPECT_EQ(reader.damage().bytes, garbage.size());
+  EXPECT_EQ(reader.tail(), RecordingTail::kDamaged);  // the trailing garbage holds no record
+  EXPECT_EQ(reader.fileBytes() - reader.tailOffset(), trailing.size());
   std::filesystem::remove(path);
 }
 

@@ -197,7 +197,7 @@ TEST(ReplaySource, BadAddressesFailWithTheAddressAndAReason) {
   std::ofstream(text) << "not a recording, just text\n";
   const std::string none = tempPath("none.fnrec");
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"replay:" + none, "cannot open file"},
+      {"replay:" + none, "cannot open recording"},
       {"replay:" + text, "not a FlexNav recording"},
       {"replay:", "expected replay:PATH"},
       {"replay:" + kSample + "?speed=-1", "bad speed '-1'"},
