@@ -37,13 +37,26 @@ std::string typeReason(const std::string& text) {
 
 }  // namespace
 
+namespace {
+
+// nlohmann quotes the token it stopped at ("; last read: '...'"), raw: any bytes of the file,
+// line breaks included. The line and column say where; the token is left out.
+std::string withoutLastRead(const std::string& text) {
+  const std::size_t start = text.find("; last read: '");
+  if (start == std::string::npos) return text;
+  const std::size_t expected = text.rfind("'; expected ");
+  return text.substr(0, start) + (expected != std::string::npos && expected >= start ? "; " + text.substr(expected + 3) : "");
+}
+
+}  // namespace
+
 std::string jsonReason(const std::exception& e) {
   const auto* json_error = dynamic_cast<const nlohmann::json::exception*>(&e);
   if (!json_error) return e.what();
   std::string text = e.what();
   const std::size_t tag_end = text.find("] ");
   if (tag_end != std::string::npos) text = text.substr(tag_end + 2);
-  if (dynamic_cast<const nlohmann::json::parse_error*>(&e)) return "not valid JSON (" + text + ")";
+  if (dynamic_cast<const nlohmann::json::parse_error*>(&e)) return "not valid JSON (" + withoutLastRead(text) + ")";
   if (text.rfind("type must be ", 0) == 0) return typeReason(text);
   const std::string use = "cannot use at() with ";
   if (text.rfind(use, 0) == 0) return "expected an object or array, found " + withArticle(text.substr(use.size()));

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "io/files/input_paths.h"
+#include "io/files/text_format.h"
 
 namespace flexnav {
 
@@ -76,8 +77,8 @@ void CsvTable::addRow(std::string_view line, size_t line_number) {
     const std::string_view field = nextField(line, pos);
     double value = 0.0;
     if (!parseNumber(field, value) && first_bad_field_[found].empty())
-      first_bad_field_[found] = source_ + ":" + std::to_string(line_number) + ": column '" + header_[found] +
-                                "' is not a number: '" + std::string(field) + "'";
+      first_bad_field_[found] = source_ + ":" + std::to_string(line_number) + ": column '" + quotable(header_[found]) +
+                                "' is not a number: '" + quotable(field) + "'";
     values_.push_back(value);
   }
   if (found < columns) {

@@ -44,7 +44,7 @@ double number(const std::string& text, const std::string& what) {
     used = 0;
   }
   if (used == 0 || used != text.size() || !std::isfinite(value))
-    throw std::invalid_argument(what + " is not a number: '" + text + "'");
+    throw std::invalid_argument(what + " is not a number: '" + quotable(text) + "'");
   return value;
 }
 
@@ -133,8 +133,8 @@ void validate(const FiducialSet& set) {
   for (size_t i = 0; i < set.labels.size(); ++i) {
     if (set.labels[i].empty()) throw std::invalid_argument("fiducial " + std::to_string(i + 1) + " has no label");
     if (!(set.points_mm[i].cwiseAbs().maxCoeff() <= kMaxCoordinateMm))
-      throw std::invalid_argument(formatted("fiducial '%s' is not a finite point within %g mm", set.labels[i].c_str(), kMaxCoordinateMm));
-    if (!seen.insert(set.labels[i]).second) throw std::invalid_argument("label '" + set.labels[i] + "' appears twice");
+      throw std::invalid_argument(formatted("fiducial '%s' is not a finite point within %g mm", quotable(set.labels[i]).c_str(), kMaxCoordinateMm));
+    if (!seen.insert(set.labels[i]).second) throw std::invalid_argument("label '" + quotable(set.labels[i]) + "' appears twice");
   }
 }
 
@@ -167,7 +167,7 @@ void writeFiducials(const std::string& path, const FiducialSet& set) {
     if (!endsWith(path, ".mrk.json"))
       for (const std::string& label : set.labels)
         if (label.find_first_of(",\n\r") != std::string::npos)
-          throw std::invalid_argument("label '" + label + "' holds a comma or a line break, which CSV cannot keep");
+          throw std::invalid_argument("label '" + quotable(label) + "' holds a comma or a line break, which CSV cannot keep");
   } catch (const std::exception& e) {
     throw std::invalid_argument(path + ": " + e.what());
   }

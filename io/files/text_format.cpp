@@ -19,4 +19,13 @@ std::string formatted(const char* format, ...) {
   return std::string(buffer.data(), n > 0 ? n : 0);
 }
 
+std::string quotable(std::string_view text, std::size_t max_chars) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < max_chars; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    out += c < 0x20 || c == 0x7f ? formatted("\\x%02x", c) : std::string(1, static_cast<char>(c));
+  }
+  return text.size() > max_chars ? out + "..." : out;
+}
+
 }  // namespace flexnav

@@ -6,6 +6,7 @@
 
 #include "io/files/bounded_json.h"
 #include "io/files/instrument_json.h"
+#include "io/files/text_format.h"
 #include "tests/error_text.h"
 
 using namespace flexnav;
@@ -51,4 +52,19 @@ TEST(BoundedJson, LibraryErrorsInFlexNavsWords) {
       errorOf([] { parseInstrumentJson("{\"name\":\"x\",\"length_mm\":\"long\",\"diameter_mm\":5,\"sensors\":[]}", "i.json"); });
   EXPECT_EQ(error.find("json.exception"), std::string::npos) << error;
   EXPECT_NE(error.find("i.json: expected a number, found a string"), std::string::npos) << error;
+}
+
+TEST(BoundedJson, AParseErrorDoesNotEchoTheFilesBytes) {
+  // Found by fuzzing: nlohmann quotes the token it stopped at, raw, so a file's line break or
+  // carriage return ended up inside the one-line error.
+  const std::string reason = errorOf([] { parseInstrumentJson("{\n  \"name\r\n: 1}", "i.json"); });
+  EXPECT_NE(reason.find("i.json: not valid JSON (parse error at line 2"), std::string::npos) << reason;
+  EXPECT_EQ(reason.find("last read"), std::string::npos) << reason;
+  EXPECT_EQ(reason.find_first_of("\r\n"), std::string::npos) << reason;
+}
+
+TEST(TextFormat, QuotedInputIsOnePrintableLine) {
+  EXPECT_EQ(quotable("1e400"), "1e400");
+  EXPECT_EQ(quotable("a\nb\rc\x01"), "a\\x0ab\\x0dc\\x01");
+  EXPECT_EQ(quotable(std::string(100, 'x'), 5), "xxxxx...");
 }
