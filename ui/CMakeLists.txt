@@ -13,7 +13,7 @@ set(flexnav_sources
   cmd_replay.cpp
   cmd_stereo.cpp
   cmd_simulate.cpp
-  finite_numbers.cpp
+  option_rules.cpp
   progress.cpp
   resource_paths.cpp
   simulation_setup.cpp)

@@ -109,7 +109,7 @@ void addRegisterCommand(CLI::App& app) {
   c->add_option("--out", o->out, "transform JSON to write")->required();
   c->add_option("--fle-mm", o->fle_mm, "fiducial localisation error (RMS, mm): predicts the TRE")->check(CLI::Range(0.001, 100.0));
   c->add_option("--targets", o->targets, "target points (moving frame) for the predicted TRE; default: the fiducial centroid")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile)->needs("--fle-mm");
   c->callback([o] { runRegister(*o); });
 }
 

@@ -57,18 +57,20 @@ void runShape(const ShapeOptions& o) {
   auto samples = readImuChain(CsvTable::read(o.imu));
   if (!o.calibration.empty()) samples = applyCalibration(readChainCalibration(o.calibration), std::move(samples));
   const std::vector<TruthCentreline> truth = o.truth.empty() ? std::vector<TruthCentreline>() : readCentrelinesCsv(o.truth);
-  for (const std::string& out : {o.out, o.sensors_out, o.loops_out})  // before the long part, not after it
-    if (!out.empty()) refuseOutputOverInput(out);
+  OutputFiles outputs;  // opened before the long part, placed together after it
+  AtomicFile& shape_file = outputs.add(o.out);
+  AtomicFile* sensors_file = o.sensors_out.empty() ? nullptr : &outputs.add(o.sensors_out);
+  AtomicFile* loops_file = o.loops_out.empty() ? nullptr : &outputs.add(o.loops_out);
 
   const std::vector<TimedShape> shapes = reconstructShapes(instrument, samples, base, settings, terminalProgress("shape"));
   const nlohmann::json loops = loopsJson(shapes);
   const ShapeError error = truth.empty() ? ShapeError() : compareWithTruth(shapes, truth);
   if (!truth.empty() && error.frames == 0)
     throw std::invalid_argument(o.truth + ": no shape time matches a time of the truth");
-  // The side outputs first: when one fails, the main output is still the one from before.
-  if (!o.sensors_out.empty()) writeSensorPositionsCsv(o.sensors_out, shapes, instrument);
-  if (!o.loops_out.empty()) writeFileAtomically(o.loops_out, loops.dump(2) + "\n");
-  writeShapeCsv(o.out, shapes);
+  shape_file.stream() << shapeCsv(shapes);
+  if (sensors_file) sensors_file->stream() << sensorPositionsCsv(shapes, instrument);
+  if (loops_file) loops_file->stream() << loops.dump(2) << "\n";
+  outputs.commitAll();
 
   std::cout << formatted("%zu shapes (%s%s, every %g ms, %g mm steps) from t = %.2f to %.2f s; %zu loop events\n",
                          shapes.size(), o.method.c_str(),

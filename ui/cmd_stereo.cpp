@@ -14,8 +14,8 @@
 
 #include "io/files/atomic_file.h"
 #include "io/files/fiducials.h"
-#include "io/files/input_paths.h"
 #include "io/files/text_format.h"
+#include "io/vision/image_file.h"
 #include "io/vision/stereo_calibration.h"
 #include "io/vision/stereo_triangulation.h"
 #include "io/vision/synthetic_stereo.h"
@@ -33,23 +33,6 @@ std::vector<std::string> expandGlob(const std::string& pattern) {
   ::globfree(&matches);
   if (paths.empty()) throw std::invalid_argument("no files match '" + pattern + "'");
   return paths;  // glob sorts: left_03 pairs with right_03
-}
-
-// libpng prints its own line about a cut PNG before OpenCV gives up on it: a whole PNG ends
-// with its IEND chunk, so a file without it is refused here first.
-bool truncatedPng(const std::string& bytes) {
-  static const std::string kSignature = "\x89PNG\r\n\x1a\n", kIend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
-  return bytes.compare(0, kSignature.size(), kSignature) == 0 &&
-         (bytes.size() < kIend.size() || bytes.compare(bytes.size() - kIend.size(), kIend.size(), kIend) != 0);
-}
-
-cv::Mat readImage(const std::string& path) {
-  const std::string bytes = fileText(path, "image");
-  if (truncatedPng(bytes)) throw std::invalid_argument(path + ": truncated PNG (it does not end with its IEND chunk)");
-  const cv::Mat encoded(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
-  cv::Mat image = bytes.empty() ? cv::Mat() : cv::imdecode(encoded, cv::IMREAD_GRAYSCALE);
-  if (image.empty()) throw std::invalid_argument(path + ": not an image OpenCV can read");
-  return image;
 }
 
 // Boards have tens of corners a side; the size drives what the detector allocates, so it is
@@ -75,8 +58,8 @@ void runStereoCalibrate(const std::string& left_glob, const std::string& right_g
     throw std::invalid_argument(formatted("%zu left and %zu right images: they must pair up", left.size(), right.size()));
   std::vector<cv::Mat> l, r;
   for (size_t i = 0; i < left.size(); ++i) {
-    l.push_back(readImage(left[i]));
-    r.push_back(readImage(right[i]));
+    l.push_back(readGrayImage(left[i]));
+    r.push_back(readGrayImage(right[i]));
   }
   const StereoRig rig = calibrateStereo(l, r, spec);
   writeStereoRig(out, rig);
@@ -89,7 +72,7 @@ void runTriangulate(const std::string& stereo, const std::string& left, const st
                     const std::string& markers, const std::string& out) {
   const StereoRig rig = readStereoRig(stereo);
   const MarkerKind kind = markers == "aruco" ? MarkerKind::kAruco : MarkerKind::kBlobs;
-  const auto found = triangulateMarkers(observeMarkers(readImage(left), readImage(right), rig, kind), rig);
+  const auto found = triangulateMarkers(observeMarkers(readGrayImage(left), readGrayImage(right), rig, kind), rig);
   if (found.empty()) throw std::invalid_argument("no " + markers + " markers seen in both images");
   FiducialSet set;
   for (const auto& m : found) {

@@ -4,7 +4,7 @@
 
 #include "io/files/input_paths.h"
 #include "ui/commands.h"
-#include "ui/finite_numbers.h"
+#include "ui/option_rules.h"
 #ifdef FLEXNAV_WITH_VTK
 #include "ui/display_check.h"
 #endif
@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   flexnav::rememberArguments(argc, argv);  // the demo may re-run itself under xvfb-run
   flexnav::addDemoCommand(app);
 #endif
-  flexnav::requireFiniteNumbers(app);
+  flexnav::applyOptionRules(app);
   flexnav::guardInputs(true);  // no output of a run replaces one of its inputs
   try {
     app.parse(argc, argv);

@@ -18,9 +18,12 @@ bool parsePoint(const std::string& line, size_t index, std::string& label, Eigen
   const size_t first = fields.size() - 3;
   label = first == 1 ? fields[0] : "P" + std::to_string(index + 1);
   for (int k = 0; k < 3; ++k) {
+    const std::string& text = fields[first + k];
     char* end = nullptr;
-    p[k] = std::strtod(fields[first + k].c_str(), &end);
-    if (end == fields[first + k].c_str() || !std::isfinite(p[k])) return false;
+    p[k] = std::strtod(text.c_str(), &end);
+    while (*end == ' ' || *end == '\t' || *end == '\r') ++end;
+    // The whole field: "1.5\0junk" or "2mm" is a glitch, not a coordinate.
+    if (end == text.c_str() || end != text.c_str() + text.size() || !std::isfinite(p[k])) return false;
   }
   return !label.empty();
 }

@@ -12,6 +12,8 @@ namespace flexnav {
 AtomicFile::AtomicFile(std::string path)
     : path_(std::move(path)), temp_path_(path_ + ".tmp." + std::to_string(::getpid())) {
   refuseOutputOverInput(path_);
+  std::error_code error;
+  if (std::filesystem::is_directory(path_, error)) throw std::runtime_error(path_ + ": is a folder; give a file name");
   out_.open(temp_path_, std::ios::binary | std::ios::trunc);
   if (!out_) throw std::runtime_error("cannot write " + path_ + " (is the folder there and writable?)");
   out_.precision(9);
@@ -24,15 +26,31 @@ AtomicFile::~AtomicFile() {
   }
 }
 
-void AtomicFile::commit() {
+void AtomicFile::finish() {
   out_.flush();
   const bool ok = static_cast<bool>(out_);
   out_.close();
-  if (!ok || std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
-    std::remove(temp_path_.c_str());
-    throw std::runtime_error("failed writing " + path_);
-  }
+  if (!ok) throw std::runtime_error("failed writing " + path_ + " (is the disk full?)");
+}
+
+void AtomicFile::place() {
+  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) throw std::runtime_error("failed writing " + path_);
   committed_ = true;
+}
+
+AtomicFile& OutputFiles::add(const std::string& path) {
+  std::error_code error;
+  const auto canonical = std::filesystem::weakly_canonical(path, error);
+  for (const auto& file : files_)
+    if (std::filesystem::weakly_canonical(file->path(), error) == canonical)
+      throw std::runtime_error(path + ": given for two outputs of this run");
+  files_.push_back(std::make_unique<AtomicFile>(path));
+  return *files_.back();
+}
+
+void OutputFiles::commitAll() {
+  for (auto& file : files_) file->finish();
+  for (auto& file : files_) file->place();
 }
 
 void prepareOutputFolder(const std::string& folder) {

@@ -29,6 +29,8 @@ PoseTrack readPoseTrackCsv(const std::string& path) {
       poses.emplace_back(v[0], Pose{v.segment<3>(1), q.normalized()});
     }
     return PoseTrack(std::move(poses));
+  } catch (const std::runtime_error&) {
+    throw;  // the table's own errors name the file already
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }

@@ -27,12 +27,14 @@ std::vector<TruthCentreline> readCentrelinesCsv(const std::string& path) {
     }
     if (lines.empty()) throw std::invalid_argument("no centreline rows");
     return lines;
+  } catch (const std::runtime_error&) {
+    throw;  // the table's own errors name the file already
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
 }
 
-void writeShapeCsv(const std::string& path, const std::vector<TimedShape>& shapes) {
+std::string shapeCsv(const std::vector<TimedShape>& shapes) {
   CsvRows rows("t,arc_mm,x_mm,y_mm,z_mm,tx,ty,tz,nx,ny,nz,sigma_mm");
   for (const TimedShape& shape : shapes)
     for (const CentrelineSample& p : shape.shape.centreline) {
@@ -42,11 +44,14 @@ void writeShapeCsv(const std::string& path, const std::vector<TimedShape>& shape
       rows.fixed(t.x(), 6).fixed(t.y(), 6).fixed(t.z(), 6).fixed(n.x(), 6).fixed(n.y(), 6).fixed(n.z(), 6);
       rows.fixed(p.uncertainty_mm, 3).endRow();
     }
-  writeFileAtomically(path, rows.str());
+  return rows.str();
 }
 
-void writeSensorPositionsCsv(const std::string& path, const std::vector<TimedShape>& shapes,
-                             const InstrumentConfig& instrument) {
+void writeShapeCsv(const std::string& path, const std::vector<TimedShape>& shapes) {
+  writeFileAtomically(path, shapeCsv(shapes));
+}
+
+std::string sensorPositionsCsv(const std::vector<TimedShape>& shapes, const InstrumentConfig& instrument) {
   CsvRows rows("t,sensor,arc_mm,x_mm,y_mm,z_mm");
   for (const TimedShape& shape : shapes)
     for (size_t i = 0; i < shape.shape.sensor_positions_mm.size(); ++i) {
@@ -54,7 +59,7 @@ void writeSensorPositionsCsv(const std::string& path, const std::vector<TimedSha
       rows.fixed(shape.t_s, 6).integer(instrument.sensors[i].id).fixed(instrument.sensors[i].arc_mm, 3);
       rows.fixed(p.x(), 4).fixed(p.y(), 4).fixed(p.z(), 4).endRow();
     }
-  writeFileAtomically(path, rows.str());
+  return rows.str();
 }
 
 }  // namespace flexnav

@@ -16,8 +16,8 @@ namespace flexnav {
 /// of one time together. Throws std::runtime_error "FILE: reason".
 std::vector<TruthCentreline> readCentrelinesCsv(const std::string& path);
 
+std::string shapeCsv(const std::vector<TimedShape>& shapes);
+std::string sensorPositionsCsv(const std::vector<TimedShape>& shapes, const InstrumentConfig& instrument);
 void writeShapeCsv(const std::string& path, const std::vector<TimedShape>& shapes);
-void writeSensorPositionsCsv(const std::string& path, const std::vector<TimedShape>& shapes,
-                             const InstrumentConfig& instrument);
 
 }  // namespace flexnav

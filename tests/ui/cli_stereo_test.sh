@@ -45,7 +45,7 @@ expect_error "no markers seen" "no aruco markers" triangulate --stereo "$work/st
 expect_error "digitizer with nothing" "no points received" digitize --device /dev/null --out "$work/never.csv"
 expect_error "a square a light year wide" "--square-mm: Value 1e308 not in range" stereo-calibrate --left "$work/cal/left_*.png" --right "$work/cal/right_*.png" --board 9x6 --square-mm 1e308 --out "$work/never.json"
 head -c 3000 "$work/cal/left_00.png" > "$work/cut.png"
-expect_error "a truncated PNG, without libpng's own line" "cut.png: truncated PNG" triangulate --stereo "$work/stereo.json" --left "$work/cut.png" --right "$work/cal/right_00.png" --markers aruco --out "$work/never.csv"
+expect_error "a truncated PNG, without libpng's own line" "cut.png: damaged PNG: truncated" triangulate --stereo "$work/stereo.json" --left "$work/cut.png" --right "$work/cal/right_00.png" --markers aruco --out "$work/never.csv"
 expect_error "fiducials to a file of no known format" "unknown fiducial format" digitize --device "$work/stylus.txt" --out "$work/never.txt"
 printf 'A,1,2,3\nB,4,5,6\nA,1.5,2,3\n' > "$work/again.txt"
 "$flexnav" digitize --device "$work/again.txt" --out "$work/again.csv" > "$work/again.log"

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <random>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include "io/vision/image_file.h"
 #include "io/vision/stereo_calibration.h"
 #include "io/vision/stereo_triangulation.h"
 #include "io/vision/synthetic_stereo.h"
@@ -148,4 +151,19 @@ TEST(StereoCalibration, SyntheticCharucoBoards) {
   EXPECT_LE(rig.rms_px, 0.5);
   EXPECT_NEAR(cv::norm(rig.T), 120.0, 0.6);
   EXPECT_NEAR(rig.K_left.at<double>(0, 0), 1400.0, 0.005 * 1400.0);
+}
+
+// libpng once added its own stderr line for a damaged PNG ("bad adaptive filter value").
+TEST(ImageFile, DamagedPngsAreToldBeforeDecoding) {
+  std::vector<unsigned char> encoded;
+  cv::imencode(".png", cv::Mat(40, 60, CV_8U, cv::Scalar(128)), encoded);
+  const std::string png(encoded.begin(), encoded.end());
+  EXPECT_EQ(pngDamage(png), "");
+  EXPECT_EQ(pngDamage("not a png"), "");  // left to OpenCV
+  EXPECT_EQ(pngDamage(png.substr(0, png.size() - 12)), "truncated (no IEND chunk)");
+  EXPECT_NE(pngDamage(png.substr(0, png.size() / 2)).find("truncated (chunk at byte 33 is cut)"), std::string::npos)
+      << pngDamage(png.substr(0, png.size() / 2));
+  std::string flipped = png;
+  flipped[45] ^= 0x55;  // inside the IDAT chunk that follows the 33-byte signature and IHDR
+  EXPECT_EQ(pngDamage(flipped), "chunk IDAT at byte 33 fails its CRC");
 }

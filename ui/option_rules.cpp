@@ -1,4 +1,4 @@
-#include "ui/finite_numbers.h"
+#include "ui/option_rules.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -15,13 +15,19 @@ std::string notFinite(std::string& text) {
   return "";  // the option's own conversion reports anything else
 }
 
+std::string empty(std::string& text) { return text.empty() ? "expected a value, got an empty one" : ""; }
+
 }  // namespace
 
-void requireFiniteNumbers(CLI::App& app) {
+void applyOptionRules(CLI::App& app) {
   const CLI::Validator finite(notFinite, "", "FINITE");
-  for (CLI::Option* option : app.get_options())
+  const CLI::Validator not_empty(empty, "", "NONEMPTY");
+  for (CLI::Option* option : app.get_options()) {
+    if (option->get_type_size() == 0) continue;  // a flag
+    option->check(not_empty);
     if (option->get_type_name().rfind("FLOAT", 0) == 0) option->check(finite);
-  for (CLI::App* sub : app.get_subcommands({})) requireFiniteNumbers(*sub);
+  }
+  for (CLI::App* sub : app.get_subcommands({})) applyOptionRules(*sub);
 }
 
 }  // namespace flexnav
