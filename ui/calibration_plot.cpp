@@ -108,8 +108,8 @@ void lookFromOblique(vtkRenderer* renderer) {
 
 }  // namespace
 
-void renderCalibrationPlot(const std::vector<Eigen::Vector3d>& raw, const EllipsoidCalibration& c,
-                           const std::string& title, const std::string& png_path) {
+std::string calibrationPlotPng(const std::vector<Eigen::Vector3d>& raw, const EllipsoidCalibration& c,
+                               const std::string& title) {
   std::vector<Eigen::Vector3d> calibrated;
   std::vector<double> error;
   double worst = 0.0;
@@ -170,8 +170,9 @@ void renderCalibrationPlot(const std::vector<Eigen::Vector3d>& raw, const Ellips
   window->AddRenderer(left);
   window->AddRenderer(right);
   window->Render();
-  if (writeWindowPng(window, kBackground, png_path.c_str()) < 1000)
-    throw std::runtime_error(png_path + ": the rendered plot is blank");
+  WindowPng png = windowPng(window, kBackground);
+  if (png.lit < 1000) throw std::runtime_error("the rendered calibration plot is blank");
+  return std::move(png.bytes);
 }
 
 }  // namespace flexnav

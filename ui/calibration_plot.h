@@ -9,8 +9,9 @@
 
 namespace flexnav {
 
-/// Needs a display (ensureDisplay). Writes the PNG atomically; throws std::runtime_error.
-void renderCalibrationPlot(const std::vector<Eigen::Vector3d>& raw, const EllipsoidCalibration& calibration,
-                           const std::string& title, const std::string& png_path);
+/// The plot as PNG bytes. Needs a display (ensureDisplay); throws std::runtime_error when the
+/// rendered picture is blank.
+std::string calibrationPlotPng(const std::vector<Eigen::Vector3d>& raw, const EllipsoidCalibration& calibration,
+                               const std::string& title);
 
 }  // namespace flexnav

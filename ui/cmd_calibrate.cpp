@@ -64,19 +64,16 @@ void runTriad(const CalibrateOptions& o) {
 #ifndef FLEXNAV_WITH_VTK
   if (!o.plot.empty()) throw std::invalid_argument("--plot needs FlexNav built with VTK (FLEXNAV_WITH_VTK=ON)");
 #else
-  if (!o.plot.empty()) {
-    ensureDisplay();
-    prepareOutputFolder(std::filesystem::path(o.plot).parent_path().empty() ? "." : std::filesystem::path(o.plot).parent_path().string());
-  }
+  if (!o.plot.empty()) ensureDisplay();
 #endif
-  writeFileAtomically(o.out, j.dump(2) + "\n");
-  printTriadSummary(std::cout, report);
+  OutputFiles outputs;  // the calibration and its plot: both or neither
+  outputs.add(o.out).stream() << j.dump(2) << "\n";
 #ifdef FLEXNAV_WITH_VTK
-  if (!o.plot.empty()) {
-    renderCalibrationPlot(raw, report.calibration, o.input, o.plot);
-    std::cout << "plot: " << o.plot << "\n";
-  }
+  if (!o.plot.empty()) outputs.add(o.plot).stream() << calibrationPlotPng(raw, report.calibration, o.input);
 #endif
+  outputs.commitAll();
+  printTriadSummary(std::cout, report);
+  if (!o.plot.empty()) std::cout << "plot: " << o.plot << "\n";
   std::cout << "wrote " << o.out << "\n";
 }
 

@@ -15,18 +15,18 @@
 
 namespace flexnav {
 
-long writeWindowPng(vtkRenderWindow* window, const double background[3], const char* png_path) {
+WindowPng windowPng(vtkRenderWindow* window, const double background[3]) {
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
   grab->Update();
   vtkImageData* image = grab->GetOutput();
   auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
-  long lit = 0;
+  WindowPng png;
   for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
     for (int c = 0; c < 3 && c < pixels->GetNumberOfComponents(); ++c)
       if (std::abs(pixels->GetComponent(i, c) / 255.0 - background[c]) > 0.02) {
-        ++lit;
+        ++png.lit;
         break;
       }
   vtkNew<vtkPNGWriter> writer;
@@ -34,9 +34,14 @@ long writeWindowPng(vtkRenderWindow* window, const double background[3], const c
   writer->WriteToMemoryOn();
   writer->Write();
   vtkUnsignedCharArray* bytes = writer->GetResult();
-  writeFileAtomically(png_path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-                                            static_cast<size_t>(bytes->GetNumberOfTuples())));
-  return lit;
+  png.bytes.assign(reinterpret_cast<const char*>(bytes->GetPointer(0)), static_cast<size_t>(bytes->GetNumberOfTuples()));
+  return png;
+}
+
+long writeWindowPng(vtkRenderWindow* window, const double background[3], const char* png_path) {
+  const WindowPng png = windowPng(window, background);
+  writeFileAtomically(png_path, png.bytes);
+  return png.lit;
 }
 
 }  // namespace flexnav

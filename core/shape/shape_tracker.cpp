@@ -66,7 +66,9 @@ std::optional<ShapeInstant> ShapeTracker::advance(const std::vector<ImuSample>& 
   started_ = true;
   // The instrument may leave its cradle before the cradle time: the reference is taken then.
   const bool left_cradle = !referenced_ && settings_.cradle_s > 0.0 && cradle_start_.moved(row, t);
-  if (left_cradle && t - start_s_ < kMinimumCradle_s)
+  if (left_cradle && t - start_s_ < kMinimumCradle_s && settings_.cradle_if_rested)
+    settings_.cradle_s = 0.0;  // moving from the start: no cradle reference
+  else if (left_cradle && t - start_s_ < kMinimumCradle_s)
     throw std::invalid_argument("the instrument rested only " + formatSeconds(t - start_s_) +
                                 " s in its cradle before moving (at least 1 s is needed; a cradle time of 0 goes without it)");
   if (!referenced_ && (settings_.cradle_s <= 0.0 || last || left_cradle || t - start_s_ >= settings_.cradle_s - 1e-9)) {

@@ -23,6 +23,10 @@ struct ShapePipelineSettings {
   // or until it is seen to move (core/shape/cradle_start.h), if that is sooner and after 1 s.
   // 0: no cradle reference (orientations are used as the AHRS gives them).
   double cradle_s = 3.0;
+  // When the instrument moves within its first second (too soon for a cradle reference): false
+  // refuses (the command line, where the user gave the cradle time), true goes on without one
+  // (the ParaView readers: a user opening a recording cannot know how it began).
+  bool cradle_if_rested = false;
   // `smooth` only: fill the gaps between sensors from where the shaft has been (core/shape/path_memory.h);
   // the insertion depth is the base's travel along its own axis since the cradle.
   bool path_memory = true;

@@ -44,12 +44,13 @@ const DeviceRegistry& streamDevices() {
 
 DeviceStream::DeviceStream(const std::string& address, bool reconnect, WireFormat format)
     : address_(address), reconnect_(reconnect), source_(streamDevices().open(address)), format_(format), decoder_(format),
-      chunk_(kChunkBytes) {}
+      backoff_s_(kFirstBackoff_s), chunk_(kChunkBytes) {}
 
 DecoderStats DeviceStream::stats() const { return sumOf(earlier_openings_, decoder_.stats()); }
 
 bool DeviceStream::reopen(const std::function<double()>& seconds_left) {
-  for (double backoff = kFirstBackoff_s; sleepWhile(backoff, seconds_left); backoff = std::min(2.0 * backoff, kMaxBackoff_s)) {
+  for (; sleepWhile(backoff_s_, seconds_left);) {
+    backoff_s_ = std::min(2.0 * backoff_s_, kMaxBackoff_s);
     try {
       source_ = streamDevices().open(address_);
     } catch (const std::runtime_error&) {
@@ -77,6 +78,7 @@ ReceivedFrames DeviceStream::read(double timeout_s, const std::function<double()
   out.received = std::chrono::steady_clock::now();
   out.received_unix_us = unixMicroseconds();
   out.frames = decoder_.push(chunk_.data(), got.bytes);
+  if (!out.frames.empty()) backoff_s_ = kFirstBackoff_s;
   if (got.ended) {
     source_.reset();
     out.ended = !reconnect_;

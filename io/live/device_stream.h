@@ -53,6 +53,9 @@ class DeviceStream {
   WireDecoder decoder_;           // of the device as opened last
   DecoderStats earlier_openings_;
   int reconnects_ = 0;
+  // Grows with every opening that ended without a frame (a file, /dev/null), so such an address is
+  // not reopened ten times a second; back to the first step once frames arrive.
+  double backoff_s_;
   std::vector<std::uint8_t> chunk_;
 };
 

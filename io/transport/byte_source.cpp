@@ -4,6 +4,7 @@
 #include <netdb.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -58,10 +59,25 @@ speed_t baudConstant(int baud) {
   }
 }
 
+// A device is a character device (a serial port, a pseudo-terminal, /dev/null), a FIFO or a
+// socket. A regular file read as one was once decoded as raw bytes (a recording: 4,350 "frames"
+// and 4,379 resyncs, no warning) and a directory reopened ten times a second, showing nothing.
+void refuseNonDevice(int fd) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode)) return;
+  char magic[8] = {};
+  const bool recording = S_ISREG(st.st_mode) && ::pread(fd, magic, sizeof magic, 0) == 8 && std::memcmp(magic, "FLEXNREC", 8) == 0;
+  ::close(fd);
+  if (S_ISDIR(st.st_mode)) throw std::runtime_error("a directory, not a device");
+  if (recording) throw std::runtime_error("a FlexNav recording, not a device: give replay:PATH to play it");
+  throw std::runtime_error("a regular file, not a device (a serial port, a pseudo-terminal, tcp://HOST:PORT or replay:FILE)");
+}
+
 int openSerial(const std::string& path, int baud) {
   const speed_t speed = baudConstant(baud);  // before opening: a bad rate fails without side effects
   const int fd = ::open(path.c_str(), O_RDONLY | O_NOCTTY | O_NONBLOCK);
   if (fd < 0) throw std::runtime_error(std::strerror(errno));
+  refuseNonDevice(fd);
   if (::isatty(fd)) {
     termios t{};
     ::tcgetattr(fd, &t);

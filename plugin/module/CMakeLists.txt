@@ -2,7 +2,8 @@ set(classes
   vtkFlexNavCenterlineTube
   vtkFlexNavDeviceSource
   vtkFlexNavMeshReader
-  vtkFlexNavRecordingReader)
+  vtkFlexNavRecordingReader
+  vtkFlexNavTransformFilter)
 vtk_module_add_module(FlexNav::VTK
   CLASSES ${classes}
   SOURCES FlexNavShapePolyData.cxx

@@ -56,7 +56,13 @@ int vtkFlexNavCenterlineTube::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (!input || input->GetNumberOfLines() == 0)
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    // Nothing to show yet, or a rank that holds no piece (mpirun pvbatch): not an error.
+    output->Initialize();
+    return 1;
+  }
+  if (input->GetNumberOfLines() == 0)
   {
     vtkErrorMacro("Input has no polylines: a centreline is needed.");
     return 0;

@@ -80,6 +80,7 @@ bool vtkFlexNavDeviceSource::Connect()
     settings.setup = flexnav::readChainShapeSetup(this->InstrumentFile, this->CalibrationFile);
     settings.setup.settings.every_s = this->EveryMilliseconds / 1000.0;
     settings.setup.settings.cradle_s = this->CradleSeconds;
+    settings.setup.settings.cradle_if_rested = true;
     settings.reconnect = this->Reconnect != 0;
     settings.record_path = this->RecordFile;
     this->Internals->SensorArcs = settings.setup.instrument.sensorArcs_mm();

@@ -87,6 +87,7 @@ bool vtkFlexNavRecordingReader::Load()
     options.calibration_path = this->CalibrationFile;
     options.settings.every_s = this->EveryMilliseconds / 1000.0;
     options.settings.cradle_s = this->CradleSeconds;
+    options.settings.cradle_if_rested = true;
     if (this->FileName.empty())
     {
       throw std::runtime_error("no FileName given");

@@ -19,6 +19,26 @@
       </IntVectorProperty>
       <Hints><ShowInMenu category="FlexNav"/></Hints>
     </SourceProxy>
+    <SourceProxy name="FlexNavTransform" class="vtkFlexNavTransformFilter" label="FlexNav Transform">
+      <Documentation short_help="Moves data by a transform file from flexnav register or frames.">
+        Applies the 4x4 From-to-To transform of a FlexNav transform file (the JSON that `flexnav
+        register` and `flexnav frames` write, e.g. InstrumentToModel) to its input, so that the
+        instrument is placed in the patient's model. Invert applies the inverse.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+      </InputProperty>
+      <StringVectorProperty name="TransformFile" command="SetTransformFile" number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>The transform JSON ({"name": ..., "matrix": 4 rows of 4}).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Invert" command="SetInvert" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Apply the inverse transform (To to From).</Documentation>
+      </IntVectorProperty>
+      <Hints><ShowInMenu category="FlexNav"/></Hints>
+    </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="sources">
     <SourceProxy name="FlexNavMeshReader" class="vtkFlexNavMeshReader" label="FlexNav Mesh Reader">
@@ -96,13 +116,15 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CradleSeconds" command="SetCradleSeconds" number_of_elements="1" default_values="3">
         <DoubleRangeDomain name="range" min="0" max="600"/>
-        <Documentation>The instrument rests straight in its cradle this long at the start; 0: no cradle reference.</Documentation>
+        <Documentation>The instrument rests straight in its cradle this long at the start (or until it moves, if sooner); a recording that moves from its first second goes without a cradle reference; 0: none.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TimestepValues" information_only="1">
         <TimeStepsInformationHelper/>
       </DoubleVectorProperty>
       <Hints>
         <ReaderFactory extensions="rec fnrec" file_description="FlexNav recording"/>
+        <!-- File > Open fills this one; without the hint ParaView takes the first file property. -->
+        <DefaultFileNameProperty name="FileName"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

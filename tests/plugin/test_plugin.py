@@ -1,7 +1,9 @@
 """Loads the built FlexNav plugin into real ParaView (pvpython) and checks its proxies work:
-the centreline tube carries the right arc length, the mesh reader reads the colon, a view with
-both renders to a non-trivial picture, the recording reader offers a recording's shapes as time
-steps, and the device source shows the live shape of a virtual device on a pseudo-terminal."""
+the centreline tube carries the right arc length (and an empty input gives an empty tube), the
+mesh reader reads the colon, a view with both renders to a non-trivial picture, the recording
+reader offers a recording's shapes as time steps (also as File > Open creates it, with its
+defaults), the transform filter places data by a registration file, and the device source shows
+the live shape of a virtual device on a pseudo-terminal."""
 import json
 import os
 import subprocess
@@ -10,7 +12,7 @@ import tempfile
 import time
 
 from paraview import servermanager as sm
-from paraview.simple import (CreateRenderView, Delete, LoadPlugin, PolyLineSource, ResetCamera,
+from paraview.simple import (CreateRenderView, Delete, LoadPlugin, OpenDataFile, PolyLineSource, ResetCamera,
                              SaveScreenshot, Show)
 
 plugin_path, resources, flexnav = sys.argv[1], sys.argv[2], sys.argv[3]
@@ -68,6 +70,40 @@ broken = FlexNavRecordingReader(FileName=os.path.join(resources, "instruments/de
 broken.UpdatePipeline()
 check("recording reader: a file that is no recording gives an empty output",
       sm.Fetch(broken).GetNumberOfPoints() == 0)
+
+# File > Open: ParaView picks the reader by extension and fills its file property, then the
+# defaults apply (a 3 s cradle, which the sample, moving from its first frame, goes without once
+# it is seen to move, 0.5 s in).
+opened = OpenDataFile(recording)
+check("File > Open on a .fnrec makes a FlexNav recording reader (got %s)" % opened.GetXMLName(),
+      opened.GetXMLName() == "FlexNavRecordingReader")
+check("File > Open fills FileName, not another file property (got %s)" % opened.FileName, opened.FileName == recording)
+opened.UpdatePipelineInformation()
+opened_steps = list(opened.TimestepValues)
+check("File > Open: with the defaults, 10 time steps 0.5 .. 1.4 s (got %d, %s .. %s)" % (len(opened_steps), opened_steps[:1], opened_steps[-1:]),
+      len(opened_steps) == 10 and abs(opened_steps[0] - 0.5) < 1e-6 and abs(opened_steps[-1] - 1.4) < 1e-6)
+
+empty_tube = FlexNavCenterlineTube(Input=broken)  # noqa: F821
+empty_tube.UpdatePipeline()
+check("tube of an empty input is empty, not an error", sm.Fetch(empty_tube).GetNumberOfPoints() == 0)
+
+# The transform filter with a file as `flexnav register` writes it: 90 deg about z, then +100 mm in x.
+transform_file = os.path.join(tempfile.mkdtemp(), "InstrumentToModel.json")
+with open(transform_file, "w") as f:
+    json.dump({"name": "InstrumentToModel", "matrix": [[0, -1, 0, 100], [1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}, f)
+placed = FlexNavTransform(Input=line, TransformFile=transform_file)  # noqa: F821
+placed.UpdatePipeline()
+moved = sm.Fetch(placed).GetPoint(2)  # (100, 50, 0) -> (100 - 50, 100, 0)
+check("transform: (100, 50, 0) goes to (50, 100, 0) (got %s)" % (moved,),
+      max(abs(a - b) for a, b in zip(moved, (50, 100, 0))) < 1e-9)
+placed.Invert = 1
+placed.UpdatePipeline()
+back = sm.Fetch(placed).GetPoint(2)  # the inverse: (100, 50, 0) -> (50, 0, 0)
+check("transform: inverted, (100, 50, 0) goes to (50, 0, 0) (got %s)" % (back,),
+      max(abs(a - b) for a, b in zip(back, (50, 0, 0))) < 1e-9)
+unusable = FlexNavTransform(Input=line, TransformFile=recording)  # noqa: F821
+unusable.UpdatePipeline()
+check("transform: a file that is no transform gives an empty output", sm.Fetch(unusable).GetNumberOfPoints() == 0)
 
 # The device source on a virtual device (its --link gives the pty a fixed name).
 scratch = tempfile.mkdtemp()

@@ -156,6 +156,18 @@ TEST(FrameShapeTracker, TheVirtualDevicesRockingIsNoRestInTheCradle) {
   EXPECT_NE(error.find("s in its cradle before moving (at least 1 s is needed"), std::string::npos) << error;
 }
 
+TEST(FrameShapeTracker, TheReadersGoOnWithoutACradleWhenTheInstrumentMovesFromTheStart) {
+  // ParaView's File > Open once failed on the sample recording with the default 3 s cradle.
+  ChainShapeSetup setup = liveSetup();
+  setup.settings.cradle_s = 3.0;
+  setup.settings.cradle_if_rested = true;
+  FrameShapeTracker tracker(setup);
+  RawChainGenerator generator(32, 200.0, MemsSpec::idealQuantised(), EarthModel(), 3);
+  int shapes = 0;
+  for (int i = 0; i < 700; ++i) shapes += tracker.push(generatedFrame(generator, i, 200.0), 0, false).has_value();
+  EXPECT_EQ(shapes, 600);  // from the moment it was seen to move, 0.5 s (100 frames) in
+}
+
 TEST(FrameShapeTracker, FramesOfAnotherChainAreRefused) {
   FrameShapeTracker tracker(liveSetup());
   RawChainGenerator generator(8, 200.0, MemsSpec::icm20948(), EarthModel(), 3);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -103,3 +104,32 @@ TEST(ByteSource, NobodyListeningIsRefusedAtOnce) {
   EXPECT_NE(errorOf<std::runtime_error>([] { DeviceRegistry::transports().open("tcp://127.0.0.1"); }).find("expected tcp://HOST:PORT"),
             std::string::npos);
 }
+
+TEST(ByteSource, AFileOrAFolderIsNoDevice) {
+  // A recording given without replay: was once decoded as raw bytes; a folder reopened ten times a second.
+  const std::string folder = ::testing::TempDir() + "flexnav_not_a_device_" + std::to_string(::getpid());
+  ::mkdir(folder.c_str(), 0755);
+  const std::string rec = folder + "/r.fnrec", text = folder + "/t.txt";
+  ::close(::open(text.c_str(), O_CREAT | O_WRONLY, 0644));
+  const int fd = ::open(rec.c_str(), O_CREAT | O_WRONLY, 0644);
+  ASSERT_EQ(::write(fd, "FLEXNREC........", 16), 16);
+  ::close(fd);
+  EXPECT_NE(errorOf([&] { streamDevices().open(rec); }).find("a FlexNav recording, not a device: give replay:PATH"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { streamDevices().open(text); }).find("a regular file, not a device"), std::string::npos);
+  EXPECT_NE(errorOf([&] { streamDevices().open(folder); }).find("a directory, not a device"), std::string::npos);
+  ::unlink(rec.c_str());
+  ::unlink(text.c_str());
+  ::rmdir(folder.c_str());
+}
+
+TEST(DeviceStream, ADeviceThatEndsAtOnceIsReopenedWithAGrowingBackOff) {
+  // /dev/null opens and ends at once, as a device that never sends: it was reopened every 0.1 s.
+  DeviceStream stream("/dev/null", /*reconnect=*/true, WireFormat::kAuto);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(1600);
+  const auto left = [&] { return std::chrono::duration<double>(until - std::chrono::steady_clock::now()).count(); };
+  while (left() > 0.0) stream.read(0.05, left);
+  EXPECT_LE(stream.reconnects(), 4);  // after 0.1, 0.3, 0.7 and 1.5 s; a fixed 0.1 s made 15
+  EXPECT_GE(stream.reconnects(), 3);
+}
+
