@@ -23,7 +23,7 @@ void addVector(CsvRows& rows, const Eigen::Vector3d& v, int digits) {
   rows.general(v.x(), digits).general(v.y(), digits).general(v.z(), digits);
 }
 
-void writeImu(const std::string& path, const SimulationResult& r) {
+std::string imuCsv(const SimulationResult& r) {
   CsvRows rows("t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz", r.imu.size());
   for (const ImuSample& s : r.imu) {
     rows.fixed(s.t_s, 6).integer(s.sensor);
@@ -32,41 +32,40 @@ void writeImu(const std::string& path, const SimulationResult& r) {
     addVector(rows, s.mag_uT, 7);
     rows.endRow();
   }
-  writeFileAtomically(path, rows.str());
+  return rows.str();
 }
 
-void writePoses(const std::string& path, const SimulationResult& r) {
+std::string posesCsv(const SimulationResult& r) {
   CsvRows rows("t,sensor,x_mm,y_mm,z_mm,qw,qx,qy,qz", r.poses.size());
   for (const TruthPose& p : r.poses) {
     rows.fixed(p.t_s, 6).integer(p.sensor);
     addPoseColumns(rows, p.sensor_to_world);
     rows.endRow();
   }
-  writeFileAtomically(path, rows.str());
+  return rows.str();
 }
 
-void writeCentrelines(const std::string& path, const SimulationResult& r) {
+std::string centrelinesCsv(const SimulationResult& r) {
   CsvRows rows("t,arc_mm,x_mm,y_mm,z_mm");
   for (const TruthCentreline& c : r.centrelines)
     for (const CentrelinePoint& p : c.points) {
       rows.fixed(c.t_s, 6).fixed(p.arc_mm, 3);
       rows.fixed(p.position_mm.x(), 4).fixed(p.position_mm.y(), 4).fixed(p.position_mm.z(), 4).endRow();
     }
-  writeFileAtomically(path, rows.str());
+  return rows.str();
 }
 
-void writeBase(const std::string& path, const SimulationResult& r) {
+std::string baseCsv(const SimulationResult& r) {
   CsvRows rows("t,x,y,z,qw,qx,qy,qz", r.base_poses.size());
   for (const auto& [t, pose] : r.base_poses) {
     rows.fixed(t, 6);
     addPoseColumns(rows, pose);
     rows.endRow();
   }
-  writeFileAtomically(path, rows.str());
+  return rows.str();
 }
 
-void writeSensorTruth(const std::string& path, const SimulationResult& r,
-                      const SimulationSettings& settings) {
+std::string sensorTruthJson(const SimulationResult& r, const SimulationSettings& settings) {
   nlohmann::json sensors = nlohmann::json::array();
   for (const SensorErrorTruth& e : r.sensor_errors)
     sensors.push_back({{"id", e.sensor},
@@ -82,7 +81,7 @@ void writeSensorTruth(const std::string& path, const SimulationResult& r,
       {"dip_deg", settings.earth.dip_deg},
       {"saturated_samples", r.saturated_samples},
       {"sensors", sensors}};
-  writeFileAtomically(path, j.dump(2) + "\n");
+  return j.dump(2) + "\n";
 }
 
 }  // namespace
@@ -95,14 +94,17 @@ SimulationFiles writeSimulation(const std::string& folder, const SimulationResul
   SimulationFiles files;
   files.paths = {at("imu.csv"), at("truth_poses.csv"), at("truth_centreline.csv"), at("base.csv"),
                  at("instrument.json"), at("truth_sensors.json")};
-  writeImu(files.paths[0], result);
-  writePoses(files.paths[1], result);
-  writeCentrelines(files.paths[2], result);
-  writeBase(files.paths[3], result);
   InstrumentConfig started = instrument;
   if (!result.base_poses.empty()) started.base = result.base_poses.front().second;
-  writeFileAtomically(files.paths[4], instrumentToJson(started));
-  writeSensorTruth(files.paths[5], result, settings);
+  // One run's files placed together: a failed run leaves an earlier run's set whole, not mixed.
+  OutputFiles outputs;
+  outputs.add(files.paths[0]).stream() << imuCsv(result);
+  outputs.add(files.paths[1]).stream() << posesCsv(result);
+  outputs.add(files.paths[2]).stream() << centrelinesCsv(result);
+  outputs.add(files.paths[3]).stream() << baseCsv(result);
+  outputs.add(files.paths[4]).stream() << instrumentToJson(started);
+  outputs.add(files.paths[5]).stream() << sensorTruthJson(result, settings);
+  outputs.commitAll();
   return files;
 }
 

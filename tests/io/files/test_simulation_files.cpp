@@ -51,3 +51,21 @@ TEST(SimulationFiles, WritesEveryFileWithTheRightRowsAndColumns) {
   EXPECT_NEAR(bias_y, r.sensor_errors[3].gyro_bias_radps.y(), 1e-12);
   fs::remove_all(dir);
 }
+
+TEST(SimulationFiles, ARunThatFailsLeavesTheEarlierRunsFilesWhole) {
+  const InstrumentConfig scope = makeUniformChain("t", 500, 10, 5, 100, 50);
+  const auto motion = makeCradleScenario(scope, 10.0, 30.0, 4);
+  SimulationSettings settings;
+  settings.rate_hz = 20.0;
+  const SimulationResult r = simulateChain(*motion, scope, settings);
+  const fs::path dir = fs::temp_directory_path() / ("flexnav_sim_fail_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "truth_sensors.json");  // the last file cannot be written
+  std::ofstream(dir / "imu.csv") << "an earlier run\n";
+  EXPECT_THROW(writeSimulation(dir.string(), r, scope, settings), std::runtime_error);
+  std::ifstream earlier(dir / "imu.csv");
+  std::string line;
+  std::getline(earlier, line);
+  EXPECT_EQ(line, "an earlier run");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2);  // no temporary left
+  fs::remove_all(dir);
+}
