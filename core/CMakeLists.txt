@@ -4,6 +4,7 @@ add_library(flexnav_core STATIC
   common/pose_track.cpp
   geometry/curvature_curve.cpp
   geometry/path_smoothing.cpp
+  geometry/plan_progress.cpp
   geometry/polyline.cpp
   calibration/chain_calibration.cpp
   calibration/ellipsoid_model.cpp

@@ -8,6 +8,7 @@ add_executable(flexnav_core_tests
   core/common/test_instrument.cpp
   core/geometry/test_curvature_curve.cpp
   core/geometry/test_path_fit.cpp
+  core/geometry/test_plan_progress.cpp
   core/orientation/test_ahrs_filters.cpp
   core/orientation/test_broad_orientation.cpp
   core/orientation/test_orientation.cpp

@@ -13,12 +13,17 @@ std::vector<double> cumulativeArcLength(const Polyline& points) {
 }
 
 double distanceToPolyline(const Eigen::Vector3d& point, const Polyline& line) {
-  if (line.size() == 1) return (point - line.front()).norm();
-  double best = INFINITY;
+  return nearestOnPolyline(point, line, cumulativeArcLength(line)).distance;
+}
+
+NearestOnPolyline nearestOnPolyline(const Eigen::Vector3d& point, const Polyline& line, const std::vector<double>& arcs) {
+  NearestOnPolyline best;
+  if (line.size() == 1) return {(point - line.front()).norm(), 0.0};
   for (size_t i = 0; i + 1 < line.size(); ++i) {
     const Eigen::Vector3d d = line[i + 1] - line[i];
     const double f = std::clamp((point - line[i]).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
-    best = std::min(best, (line[i] + f * d - point).norm());
+    const double distance = (line[i] + f * d - point).norm();
+    if (distance < best.distance) best = {distance, arcs[i] + f * (arcs[i + 1] - arcs[i])};
   }
   return best;
 }

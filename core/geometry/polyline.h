@@ -1,5 +1,6 @@
 #pragma once
 // Polyline helpers: cumulative arc length and uniform resampling.
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,6 +14,16 @@ std::vector<double> cumulativeArcLength(const Polyline& points);
 
 /// Distance from a point to the nearest point of the polyline (infinite for an empty one).
 double distanceToPolyline(const Eigen::Vector3d& point, const Polyline& line);
+
+struct NearestOnPolyline {
+  double distance = INFINITY;  // to the nearest point of the polyline
+  double arc = 0.0;            // of that point, from the first point
+};
+
+/// The nearest point of `line`, with `arcs` = cumulativeArcLength(line) given by the caller (so
+/// that many points against one line measure it once). Every segment is tried: a plan of a few
+/// thousand points against an instrument of 161 takes about a millisecond.
+NearestOnPolyline nearestOnPolyline(const Eigen::Vector3d& point, const Polyline& line, const std::vector<double>& arcs);
 
 /// Points every `spacing` along the polyline, first and last included (the last spacing may be
 /// shorter). Throws std::invalid_argument for fewer than 2 points or zero length.

@@ -1,5 +1,9 @@
 #pragma once
-// Planned paths (e.g. a colon midline) as JSON: {"n": N, "points": [[x, y, z], ...]} in mm.
+// Planned paths (e.g. a colon midline), in mm, from three kinds of file:
+//   - FlexNav's JSON: {"n": N, "points": [[x, y, z], ...]};
+//   - 3D Slicer curve markups (.mrk.json): {"markups": [{"type": "Curve", "controlPoints":
+//     [{"position": [x, y, z]}, ...]}]}, positions as stored (their coordinateSystem is not applied);
+//   - CSV with columns x,y,z (.csv).
 #include <string>
 
 #include "core/geometry/polyline.h"
@@ -8,5 +12,9 @@ namespace flexnav {
 
 /// Throws std::runtime_error "FILE: what is wrong" (missing points, non-numbers, < 2 points).
 Polyline readPathJson(const std::string& path);
+
+/// Any of the three by the file's name (.mrk.json, .csv, else FlexNav's JSON); throws
+/// std::runtime_error "FILE: what is wrong".
+Polyline readPlannedPath(const std::string& path);
 
 }  // namespace flexnav

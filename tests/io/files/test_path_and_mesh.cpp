@@ -32,6 +32,32 @@ TEST(PathJson, BadFilesAreRefused) {
   EXPECT_THROW(readPathJson(writeScratch("d.json", "not json")), std::runtime_error);
 }
 
+TEST(PlannedPath, FromSlicerCurveMarkupsFromCsvAndFromFlexNavsJson) {
+  const std::string curve = writeScratch("plan.mrk.json",
+      R"({"markups": [{"type": "Curve", "coordinateSystem": "LPS", "controlPoints": [)"
+      R"({"label": "rectum", "position": [0, 0, 0]}, {"position": [100, 0, 0]}, {"position": [100, 50, 0]}]}]})");
+  const Polyline from_curve = readPlannedPath(curve);
+  ASSERT_EQ(from_curve.size(), 3u);
+  EXPECT_EQ(from_curve[2], Eigen::Vector3d(100, 50, 0));
+  const Polyline from_csv = readPlannedPath(writeScratch("plan.csv", "# planned\nx,y,z,label\n0,0,0,a\n100,0,0,b\n"));
+  ASSERT_EQ(from_csv.size(), 2u);
+  EXPECT_EQ(from_csv[1], Eigen::Vector3d(100, 0, 0));
+  EXPECT_EQ(readPlannedPath(kAnatomy + "large_intestine_path.json").size(), 1375u);
+  const auto error = [](const std::string& path) {
+    try {
+      readPlannedPath(path);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error(writeScratch("f.mrk.json", R"({"markups": [{"type": "Fiducial", "controlPoints": []}]})"))
+                .find("f.mrk.json: the markup is a Fiducial, not a Curve"), std::string::npos);
+  EXPECT_NE(error(writeScratch("g.csv", "x,y,z\n1,2,3\n")).find("g.csv: a path needs at least 2 points"), std::string::npos);
+  EXPECT_NE(error(writeScratch("h.csv", "x,y\n1,2\n")).find("missing column(s) z"), std::string::npos);
+  EXPECT_NE(error(writeScratch("i.csv", "x,y,z\n1,2,nan\n3,4,5\n")).find("a point is not finite"), std::string::npos);
+}
+
 TEST(TriangleMesh, TheColonSurfaceThroughAssimp) {
   const TriangleMesh m = readTriangleMesh(kAnatomy + "large_intestine_20k.stl");
   EXPECT_EQ(m.triangles.size(), 20000u);
