@@ -21,8 +21,7 @@ struct NearestOnPolyline {
 };
 
 /// The nearest point of `line`, with `arcs` = cumulativeArcLength(line) given by the caller (so
-/// that many points against one line measure it once). Every segment is tried: a plan of a few
-/// thousand points against an instrument of 161 takes about a millisecond.
+/// that many points against one line measure it once). Every segment is tried.
 NearestOnPolyline nearestOnPolyline(const Eigen::Vector3d& point, const Polyline& line, const std::vector<double>& arcs);
 
 /// Points every `spacing` along the polyline, first and last included (the last spacing may be

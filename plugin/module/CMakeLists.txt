@@ -2,6 +2,8 @@ set(classes
   vtkFlexNavCenterlineTube
   vtkFlexNavDeviceSource
   vtkFlexNavMeshReader
+  vtkFlexNavPlanDistance
+  vtkFlexNavPlanReader
   vtkFlexNavRecordingReader
   vtkFlexNavTransformFilter)
 vtk_module_add_module(FlexNav::VTK

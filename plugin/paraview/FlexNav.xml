@@ -39,8 +39,38 @@
       </IntVectorProperty>
       <Hints><ShowInMenu category="FlexNav"/></Hints>
     </SourceProxy>
+    <SourceProxy name="FlexNavPlanDistance" class="vtkFlexNavPlanDistance" label="FlexNav Plan Distance">
+      <Documentation short_help="The instrument's distance to the planned path, and how far along the plan its tip is.">
+        Input: the instrument (its first polyline is the centreline, the tip its last point); Plan:
+        the planned path (FlexNav Plan Reader). Adds the point arrays DistanceToPlan and PlanArc
+        (mm) and the field data TipDistanceToPlan, TipPlanArc, PlanRemaining and PlanLength.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The instrument.</Documentation>
+      </InputProperty>
+      <InputProperty name="Plan" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The planned path.</Documentation>
+      </InputProperty>
+      <Hints><ShowInMenu category="FlexNav"/></Hints>
+    </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="sources">
+    <SourceProxy name="FlexNavPlanReader" class="vtkFlexNavPlanReader" label="FlexNav Plan Reader">
+      <Documentation short_help="A planned path: the colon midline JSON, 3D Slicer curve markups or x,y,z CSV.">
+        Reads a planned path as one polyline with the point array PlanArc (mm from its start).
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The plan file (.json, .mrk.json or .csv).</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory filename_patterns="*_path.json *.plan.json *.mrk.json" file_description="FlexNav planned path"/>
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="FlexNavMeshReader" class="vtkFlexNavMeshReader" label="FlexNav Mesh Reader">
       <Documentation short_help="Organ meshes read with assimp (STL, OBJ, PLY, glTF, ...)."/>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">

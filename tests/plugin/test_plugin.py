@@ -105,6 +105,28 @@ unusable = FlexNavTransform(Input=line, TransformFile=recording)  # noqa: F821
 unusable.UpdatePipeline()
 check("transform: a file that is no transform gives an empty output", sm.Fetch(unusable).GetNumberOfPoints() == 0)
 
+# The plan: the colon midline as FlexNav's JSON, and an L-shaped plan as CSV against an instrument
+# whose answers are known (tests/core/geometry/test_plan_progress.cpp measures the same).
+midline = FlexNavPlanReader(FileName=os.path.join(resources, "anatomy/EdinGCA_3D_00090/large_intestine_path.json"))  # noqa: F821
+midline.UpdatePipeline()
+midline_data = sm.Fetch(midline)
+check("plan reader: the colon midline's 1375 points in one polyline (got %d)" % midline_data.GetNumberOfPoints(),
+      midline_data.GetNumberOfPoints() == 1375 and midline_data.GetNumberOfLines() == 1)
+plan_file = os.path.join(tempfile.mkdtemp(), "plan.csv")
+with open(plan_file, "w") as f:
+    f.write("x,y,z\n0,0,0\n100,0,0\n100,50,0\n")
+plan = FlexNavPlanReader(FileName=plan_file)  # noqa: F821
+scope = PolyLineSource(Points=[10, 3, 0, 60, -3, 0, 96, 20, 0])
+against = FlexNavPlanDistance(Input=scope, Plan=plan)  # noqa: F821
+against.UpdatePipeline()
+measured = sm.Fetch(against)
+field = measured.GetFieldData()
+figures = [field.GetArray(n).GetValue(0) for n in ("TipDistanceToPlan", "TipPlanArc", "PlanRemaining", "PlanLength")]
+check("plan distance: tip 4 mm off the plan, 120 mm along it, 30 of 150 mm to go (got %s)" % figures,
+      max(abs(a - b) for a, b in zip(figures, (4, 120, 30, 150))) < 1e-9)
+first = measured.GetPointData().GetArray("DistanceToPlan").GetValue(0)
+check("plan distance: the first point is 3 mm off (got %g)" % first, abs(first - 3) < 1e-9)
+
 # The device source on a virtual device (its --link gives the pty a fixed name).
 scratch = tempfile.mkdtemp()
 link = os.path.join(scratch, "ttyFLEX")
