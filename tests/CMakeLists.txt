@@ -74,8 +74,10 @@ if (FLEXNAV_WITH_VTK)
   gtest_discover_tests(flexnav_vtk_tests DISCOVERY_TIMEOUT 60)
   add_test(NAME cli_calibrate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_calibrate_test.sh"
            "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
+  add_test(NAME cli_render COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_render_test.sh"
+           "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}/resources")
   # `xvfb-run -a` picks a free display racily: never two X servers starting at once.
-  set_tests_properties(cli_demo_renders plugin_loads_in_pvpython cli_calibrate PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
+  set_tests_properties(cli_demo_renders plugin_loads_in_pvpython cli_calibrate cli_render PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 endif ()
 
 # Benchmarks (not run by ctest): build/bin/flexnav_bench.

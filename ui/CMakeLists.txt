@@ -19,7 +19,7 @@ set(flexnav_sources
   simulation_setup.cpp)
 if (FLEXNAV_WITH_VTK)
   find_package(X11 REQUIRED)
-  list(APPEND flexnav_sources calibration_plot.cpp cmd_demo.cpp display_check.cpp scene_renderer.cpp
+  list(APPEND flexnav_sources calibration_plot.cpp cmd_demo.cpp cmd_render.cpp display_check.cpp scene_renderer.cpp
     window_capture.cpp)
 endif ()
 

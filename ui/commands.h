@@ -17,5 +17,6 @@ void addStereoCommands(CLI::App& app);  // stereo-calibrate, triangulate, simula
 void addMeshInfoCommand(CLI::App& app);
 void addShapeCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);  // only where FlexNav is built with VTK
+void addRenderCommand(CLI::App& app);  // only where FlexNav is built with VTK
 
 }  // namespace flexnav

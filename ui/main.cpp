@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
 #ifdef FLEXNAV_WITH_VTK
   flexnav::rememberArguments(argc, argv);  // the demo may re-run itself under xvfb-run
   flexnav::addDemoCommand(app);
+  flexnav::addRenderCommand(app);
 #endif
   flexnav::applyOptionRules(app);
   flexnav::guardInputs(true);  // no output of a run replaces one of its inputs

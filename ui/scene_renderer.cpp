@@ -1,5 +1,6 @@
 #include "ui/scene_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -54,6 +55,20 @@ vtkNew<vtkPolyData> pointsOf(const std::vector<Eigen::Vector3d>& points) {
   return poly;
 }
 
+vtkNew<vtkActor> meshActor(const std::string& path) {
+  vtkNew<vtkFlexNavMeshReader> organ;
+  organ->SetFileName(path.c_str());
+  organ->Update();
+  if (organ->GetOutput()->GetNumberOfPolys() == 0) throw std::runtime_error(path + ": no triangles to render");
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(organ->GetOutput());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.93, 0.62, 0.55);
+  actor->GetProperty()->SetOpacity(0.22);
+  return actor;
+}
+
 // Look across the organ's thinnest extent: for a colon that is the coronal view.
 void aimCamera(vtkRenderer* renderer, const double bounds[6]) {
   int thinnest = 0;
@@ -71,6 +86,28 @@ void aimCamera(vtkRenderer* renderer, const double bounds[6]) {
   camera->Zoom(1.25);
 }
 
+// The endoscope's view: from the tip along its last segment, the world's z (or y) kept up.
+void aimFromTip(vtkCamera* camera, const std::vector<Eigen::Vector3d>& centreline) {
+  const Eigen::Vector3d tip = centreline.back();
+  const Eigen::Vector3d along = (tip - centreline[centreline.size() - 2]).normalized();
+  const Eigen::Vector3d up = std::abs(along.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d focal = tip + 50.0 * along;
+  camera->SetPosition(tip.data());
+  camera->SetFocalPoint(focal.data());
+  camera->SetViewUp(up.data());
+  camera->SetViewAngle(70.0);
+  camera->SetClippingRange(1.0, 2000.0);
+}
+
+// The fixed view's direction and distance, centred on the tip.
+void follow(vtkCamera* camera, const Eigen::Vector3d& tip) {
+  double position[3], focal[3];
+  camera->GetPosition(position);
+  camera->GetFocalPoint(focal);
+  camera->SetFocalPoint(tip.data());
+  camera->SetPosition(tip.x() + position[0] - focal[0], tip.y() + position[1] - focal[1], tip.z() + position[2] - focal[2]);
+}
+
 }  // namespace
 
 struct SceneRenderer::Pipeline {
@@ -82,23 +119,28 @@ struct SceneRenderer::Pipeline {
   vtkNew<vtkTextActor> caption;
   vtkNew<vtkPolyDataMapper> reference_mapper;
   vtkNew<vtkActor> reference;
+  CameraMode camera = CameraMode::kFixed;
+  bool aimed = false;  // the fixed view is set from the meshes, or else from the first frame
 };
 
-SceneRenderer::SceneRenderer(const std::string& organ_mesh, int width, int height,
-                             double tube_radius_mm)
-    : pipeline_(std::make_unique<Pipeline>()) {
+SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::make_unique<Pipeline>()) {
   Pipeline& p = *pipeline_;
-  vtkNew<vtkFlexNavMeshReader> organ;
-  organ->SetFileName(organ_mesh.c_str());
-  organ->Update();
-  if (organ->GetOutput()->GetNumberOfPolys() == 0)
-    throw std::runtime_error(organ_mesh + ": no triangles to render");
-  vtkNew<vtkPolyDataMapper> organ_mapper;
-  organ_mapper->SetInputConnection(organ->GetOutputPort());
-  vtkNew<vtkActor> organ_actor;
-  organ_actor->SetMapper(organ_mapper);
-  organ_actor->GetProperty()->SetColor(0.93, 0.62, 0.55);
-  organ_actor->GetProperty()->SetOpacity(0.22);
+  p.camera = settings.camera;
+  const double tube_radius_mm = settings.tube_radius_mm;
+  for (const std::string& mesh : settings.meshes) p.renderer->AddActor(meshActor(mesh));
+  if (settings.plan_mm.size() >= 2) {
+    vtkNew<vtkPolyDataMapper> plan_mapper;
+    plan_mapper->SetInputData(polylineOf(settings.plan_mm));
+    vtkNew<vtkActor> plan;
+    plan->SetMapper(plan_mapper);
+    plan->GetProperty()->SetColor(0.35, 0.9, 0.45);
+    plan->GetProperty()->SetLineWidth(2.0);
+    p.renderer->AddActor(plan);
+  }
+  if (!settings.meshes.empty()) {  // before the instrument's actors, which have no data yet
+    aimCamera(p.renderer, p.renderer->ComputeVisiblePropBounds());
+    p.aimed = true;
+  }
 
   p.tube->SetRadius(tube_radius_mm);
   p.tube_mapper->SetInputConnection(p.tube->GetOutputPort());
@@ -128,14 +170,14 @@ SceneRenderer::SceneRenderer(const std::string& organ_mesh, int width, int heigh
   bar->SetLookupTable(lut);
   bar->SetTitle("arc (mm)");
   bar->SetNumberOfLabels(5);
+  bar->SetLabelFormat("%.0f");  // 0 .. 1600 mm, not 0.0e+00 .. 1.6e+03
   bar->SetWidth(0.08);
   bar->SetHeight(0.4);
 
-  p.caption->GetTextProperty()->SetFontSize(22);
+  p.caption->GetTextProperty()->SetFontSize(std::max(12, settings.width / 58));
   p.caption->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
   p.caption->SetDisplayPosition(16, 16);
 
-  p.renderer->AddActor(organ_actor);
   p.renderer->AddActor(tube_actor);
   p.renderer->AddActor(bead_actor);
   p.reference->SetMapper(p.reference_mapper);
@@ -147,11 +189,10 @@ SceneRenderer::SceneRenderer(const std::string& organ_mesh, int width, int heigh
   p.renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
   p.renderer->SetUseDepthPeeling(1);
   p.renderer->SetMaximumNumberOfPeels(8);
-  aimCamera(p.renderer, organ->GetOutput()->GetBounds());
   p.window->SetOffScreenRendering(1);
   p.window->SetAlphaBitPlanes(1);
   p.window->SetMultiSamples(0);
-  p.window->SetSize(width, height);
+  p.window->SetSize(settings.width, settings.height);
   p.window->AddRenderer(p.renderer);
 }
 
@@ -167,6 +208,12 @@ long SceneRenderer::render(const SceneFrame& frame, const std::string& png_path)
   p.caption->SetInput(frame.caption.c_str());
   p.reference->SetVisibility(frame.reference_mm.size() >= 2);
   if (frame.reference_mm.size() >= 2) p.reference_mapper->SetInputData(polylineOf(frame.reference_mm));
+  if (!p.aimed) {
+    aimCamera(p.renderer, p.tube->GetOutput()->GetBounds());
+    p.aimed = true;
+  }
+  if (p.camera == CameraMode::kFollow) follow(p.renderer->GetActiveCamera(), frame.centreline_mm.back());
+  if (p.camera == CameraMode::kTip) aimFromTip(p.renderer->GetActiveCamera(), frame.centreline_mm);
   p.window->Render();
 
   return writeWindowPng(p.window, kBackground, png_path.c_str());

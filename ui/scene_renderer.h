@@ -1,6 +1,7 @@
 #pragma once
 // Off-screen pictures of the instrument inside the patient's organ model (VTK pipeline: the
-// organ mesh translucent, the instrument as a tube coloured by arc length, the sensors as beads).
+// organ meshes translucent, the plan as a line, the instrument as a tube coloured by arc length,
+// the sensors as beads), from a fixed, following or the tip's own camera.
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,10 +17,26 @@ struct SceneFrame {
   std::string caption;
 };
 
+enum class CameraMode {
+  kFixed,   // across the organs' thinnest extent (the coronal view of a colon), still
+  kFollow,  // the same view direction, centred on the tip
+  kTip,     // the endoscope's own view: from the tip along its last segment
+};
+
+struct SceneSettings {
+  std::vector<std::string> meshes;        // organ and body meshes, read with assimp, translucent
+  std::vector<Eigen::Vector3d> plan_mm;   // optional: the planned path, a thin green line
+  int width = 1280, height = 960;
+  double tube_radius_mm = 6.5;
+  CameraMode camera = CameraMode::kFixed;
+};
+
 class SceneRenderer {
  public:
-  /// `organ_mesh` is read with assimp; needs a display (see display_check.h).
-  SceneRenderer(const std::string& organ_mesh, int width, int height, double tube_radius_mm);
+  /// Needs a display (see display_check.h). Throws std::runtime_error for a mesh without triangles.
+  explicit SceneRenderer(const SceneSettings& settings);
+  SceneRenderer(const std::string& organ_mesh, int width, int height, double tube_radius_mm)
+      : SceneRenderer(SceneSettings{{organ_mesh}, {}, width, height, tube_radius_mm, CameraMode::kFixed}) {}
   ~SceneRenderer();
   /// Renders one frame and writes it as PNG, atomically. Returns the number of non-background
   /// pixels, so a caller can refuse a blank picture.

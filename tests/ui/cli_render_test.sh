@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# flexnav render as a user runs it: the sample recording inside the colon mesh, with the plan and a
+# registration transform, from each camera; PNGs of the requested size and count; bad inputs.
+set -uo pipefail
+flexnav="$1" resources="$2"
+source "$(dirname "$0")/check_lib.sh"
+png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{print $1*16777216+$2*65536+$3*256+$4 "x" $5*16777216+$6*65536+$7*256+$8}'; }
+rec="$resources/recordings/virtual_colonoscope_1.5s.fnrec"
+colon="$resources/anatomy/EdinGCA_3D_00090/large_intestine_20k.stl"
+plan="$resources/anatomy/EdinGCA_3D_00090/large_intestine_path.json"
+# The instrument's base at the plan's start, its axis along the plan's first 10 points, as a
+# registration would place it.
+$py - "$plan" "$work/InstrumentToModel.json" <<'PY'
+import json, math, sys
+p = json.load(open(sys.argv[1]))["points"]
+x = [p[10][i] - p[0][i] for i in range(3)]
+n = math.sqrt(sum(v * v for v in x)); x = [v / n for v in x]
+z0 = [0, 0, 1]; y = [z0[1] * x[2] - z0[2] * x[1], z0[2] * x[0] - z0[0] * x[2], z0[0] * x[1] - z0[1] * x[0]]
+n = math.sqrt(sum(v * v for v in y)); y = [v / n for v in y]
+z = [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]]
+m = [[x[i], y[i], z[i], p[0][i]] for i in range(3)] + [[0, 0, 0, 1]]
+json.dump({"name": "InstrumentToModel", "matrix": m}, open(sys.argv[2], "w"))
+PY
+check "render --help" "$flexnav" render --help > /dev/null
+env -u DISPLAY "$flexnav" render "$rec" --mesh "$colon" --plan "$plan" --transform "$work/InstrumentToModel.json" \
+  --size 640x360 --fps 5 --out "$work/fixed" > "$work/fixed.log" 2>&1
+check "render exits 0 (with no display: under xvfb-run)" test $? -eq 0
+# The sample moves from its first frame: shapes from 0.5 s, when it is seen to move, to 1.4 s.
+check "5 frames at 5 fps from 0.5 to 1.3 s" test "$(ls "$work/fixed" | grep -c '^frame_[0-9]\{5\}\.png$')" -eq 5
+check "the log says so" grep -q "rendered 5 frames" "$work/fixed.log"
+check "frames are 640x360" test "$(png_size "$work/fixed/frame_00000.png")" = "640x360"
+check "a frame is not trivial (> 20 kB)" test "$(stat -c %s "$work/fixed/frame_00004.png")" -gt 20000
+check "the instrument moved between frames" test "$(md5sum < "$work/fixed/frame_00000.png")" != "$(md5sum < "$work/fixed/frame_00004.png")"
+for camera in follow tip; do
+  env -u DISPLAY "$flexnav" render "$rec" --mesh "$colon" --transform "$work/InstrumentToModel.json" --camera $camera \
+    --size 320x240 --fps 5 --seconds 0.5 --out "$work/$camera" > /dev/null 2>&1
+  check "camera $camera: 3 frames in the first 0.5 s" test "$(ls "$work/$camera" | wc -l)" -eq 3
+done
+check "the tip's view differs from the following one" test "$(md5sum < "$work/tip/frame_00002.png")" != "$(md5sum < "$work/follow/frame_00002.png")"
+
+expect_error "a size too small" "--size must be WIDTHxHEIGHT" render "$rec" --size 10x10 --out "$work/never"
+expect_error "an unknown camera" "--camera" render "$rec" --camera sideways --out "$work/never"
+expect_error "not a recording" "not a FlexNav recording" render "$colon" --out "$work/never"
+expect_error "a plan that is no plan" "no 'points' array" render "$rec" --plan "$work/InstrumentToModel.json" --out "$work/never"
+expect_error "a transform that is no transform" "field 'matrix' is missing" render "$rec" --transform "$plan" --out "$work/never"
+check "bad runs wrote nothing" test ! -e "$work/never"
+finish render
