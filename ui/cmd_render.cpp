@@ -12,6 +12,7 @@
 #include "core/geometry/plan_progress.h"
 #include "core/shape/loop_detection.h"
 #include "io/files/atomic_file.h"
+#include "io/files/input_paths.h"
 #include "io/files/path_json.h"
 #include "io/files/text_format.h"
 #include "io/files/transform_json.h"
@@ -26,7 +27,7 @@ namespace flexnav {
 namespace {
 
 struct RenderOptions {
-  std::string recording, instrument, calibration, plan, transform, out = "out/render", size = "1280x720", camera = "fixed";
+  std::string recording, instrument, calibration, plan, transform, video, out = "out/render", size = "1280x720", camera = "fixed";
   std::vector<std::string> meshes;
   double seconds = 0.0, fps = 10.0, cradle_s = 3.0;
 };
@@ -80,6 +81,10 @@ void runRender(const RenderOptions& o) {
   prepareOutputFolder(o.out);
   SceneSettings scene{o.meshes, plan, width, height, 6.5, cameraMode(o.camera)};
   SceneRenderer renderer(scene);
+  if (!o.video.empty()) {
+    refuseOutputOverInput(o.video);
+    renderer.startVideo(o.video, o.fps);
+  }
   const double end_s = o.seconds > 0.0 ? recorded.shapes.front().t_s + o.seconds : INFINITY;
   const auto progress = terminalProgress("render");
   int frames = 0;
@@ -89,6 +94,8 @@ void runRender(const RenderOptions& o) {
     if (renderer.render(sceneFrame(shape, to_model, plan), png) < 1000) throw std::runtime_error(png + ": the rendered picture is blank");
     if (progress) progress(static_cast<double>(frames) / static_cast<double>(recorded.shapes.size()));
   }
+  renderer.finishVideo();
+  if (!o.video.empty()) std::cout << "video: " << o.video << "\n";
   std::cout << formatted("rendered %d frames (%.1f s of the recording at %g fps, %s camera) to %s\n", frames,
                          frames / o.fps, o.fps, o.camera.c_str(), o.out.c_str());
 }
@@ -108,6 +115,7 @@ void addRenderCommand(CLI::App& app) {
   c->add_option("--instrument", o->instrument, "instrument config (default: the recording's)")->check(CLI::ExistingFile);
   c->add_option("--calibration", o->calibration, "chain calibration (default: the recording's, if any)")->check(CLI::ExistingFile);
   c->add_option("--out", o->out, "output folder")->capture_default_str();
+  c->add_option("--video", o->video, "also an Ogg Theora video (.ogv) of the frames, at --fps");
   c->add_option("--size", o->size, "picture size WIDTHxHEIGHT")->capture_default_str();
   c->add_option("--seconds", o->seconds, "render only the first S seconds of shapes (0: all)")->check(CLI::Range(0.0, 86400.0));
   c->add_option("--fps", o->fps, "frames per second of the recording's time")->check(CLI::Range(0.1, 1000.0))->capture_default_str();

@@ -9,6 +9,7 @@
 #include <vtkCellArray.h>
 #include <vtkGlyph3D.h>
 #include <vtkLookupTable.h>
+#include <vtkOggTheoraWriter.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -22,6 +23,11 @@
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <unistd.h>
+
+#include <cstdio>
 
 #include "ui/window_capture.h"
 #include "vtkFlexNavCenterlineTube.h"
@@ -120,6 +126,9 @@ struct SceneRenderer::Pipeline {
   vtkNew<vtkPolyDataMapper> reference_mapper;
   vtkNew<vtkActor> reference;
   CameraMode camera = CameraMode::kFixed;
+  vtkNew<vtkWindowToImageFilter> grab;
+  vtkNew<vtkOggTheoraWriter> video;
+  std::string video_path, video_temp;
   bool aimed = false;  // the fixed view is set from the meshes, or else from the first frame
 };
 
@@ -196,7 +205,12 @@ SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::mak
   p.window->AddRenderer(p.renderer);
 }
 
-SceneRenderer::~SceneRenderer() = default;
+SceneRenderer::~SceneRenderer() {
+  if (!pipeline_->video_path.empty()) {  // not finished: an error ended the run
+    pipeline_->video->End();
+    std::remove(pipeline_->video_temp.c_str());
+  }
+}
 
 long SceneRenderer::render(const SceneFrame& frame, const std::string& png_path) {
   Pipeline& p = *pipeline_;
@@ -215,8 +229,36 @@ long SceneRenderer::render(const SceneFrame& frame, const std::string& png_path)
   if (p.camera == CameraMode::kFollow) follow(p.renderer->GetActiveCamera(), frame.centreline_mm.back());
   if (p.camera == CameraMode::kTip) aimFromTip(p.renderer->GetActiveCamera(), frame.centreline_mm);
   p.window->Render();
-
+  if (!p.video_path.empty()) {
+    p.grab->Modified();
+    p.video->Write();
+  }
   return writeWindowPng(p.window, kBackground, png_path.c_str());
+}
+
+void SceneRenderer::startVideo(const std::string& path, double fps) {
+  Pipeline& p = *pipeline_;
+  p.video_path = path;
+  p.video_temp = path + ".tmp." + std::to_string(::getpid()) + ".ogv";
+  p.grab->SetInput(p.window);
+  p.grab->ReadFrontBufferOff();
+  p.video->SetInputConnection(p.grab->GetOutputPort());
+  p.video->SetFileName(p.video_temp.c_str());
+  p.video->SetRate(static_cast<int>(std::lround(std::max(1.0, fps))));
+  p.video->SetQuality(2);
+  p.video->Start();
+}
+
+void SceneRenderer::finishVideo() {
+  Pipeline& p = *pipeline_;
+  if (p.video_path.empty()) return;
+  p.video->End();
+  const int error = p.video->GetError();
+  if (error || std::rename(p.video_temp.c_str(), p.video_path.c_str()) != 0) {
+    std::remove(p.video_temp.c_str());
+    throw std::runtime_error("failed writing " + p.video_path);
+  }
+  p.video_path.clear();
 }
 
 }  // namespace flexnav

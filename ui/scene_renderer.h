@@ -42,6 +42,11 @@ class SceneRenderer {
   /// pixels, so a caller can refuse a blank picture.
   long render(const SceneFrame& frame, const std::string& png_path);
 
+  /// Also encodes every rendered frame into an Ogg Theora video (VTK's vtkOggTheoraWriter), written
+  /// beside `path` and put in its place by finishVideo() (a failed run leaves no half video).
+  void startVideo(const std::string& path, double fps);
+  void finishVideo();
+
  private:
   struct Pipeline;
   std::unique_ptr<Pipeline> pipeline_;

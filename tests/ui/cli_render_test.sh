@@ -36,6 +36,12 @@ for camera in follow tip; do
     --size 320x240 --fps 5 --seconds 0.5 --out "$work/$camera" > /dev/null 2>&1
   check "camera $camera: 3 frames in the first 0.5 s" test "$(ls "$work/$camera" | wc -l)" -eq 3
 done
+env -u DISPLAY "$flexnav" render "$rec" --mesh "$colon" --transform "$work/InstrumentToModel.json" --size 320x240 --fps 10 \
+  --video "$work/replay.ogv" --out "$work/video_frames" > "$work/video.log" 2>&1
+check "video: exits 0, says where" grep -q "video: $work/replay.ogv" "$work/video.log"
+check "video: an Ogg stream" test "$(head -c 4 "$work/replay.ogv")" = "OggS"
+check "video: not trivial (> 20 kB for 10 frames)" test "$(stat -c %s "$work/replay.ogv")" -gt 20000
+check "video: no temporary file left" test -z "$(find "$work" -name 'replay.ogv.tmp.*')"
 check "the tip's view differs from the following one" test "$(md5sum < "$work/tip/frame_00002.png")" != "$(md5sum < "$work/follow/frame_00002.png")"
 
 expect_error "a size too small" "--size must be WIDTHxHEIGHT" render "$rec" --size 10x10 --out "$work/never"
