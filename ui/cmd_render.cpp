@@ -17,6 +17,7 @@
 #include "io/files/text_format.h"
 #include "io/files/transform_json.h"
 #include "io/live/recording_shapes.h"
+#include "io/recording/recording.h"
 #include "ui/commands.h"
 #include "ui/display_check.h"
 #include "ui/progress.h"
@@ -75,6 +76,7 @@ void runRender(const RenderOptions& o) {
   shape_options.settings.cradle_if_rested = true;  // a viewer, as the ParaView reader
   const Eigen::Isometry3d to_model = instrumentToModel(o.transform);
   const Polyline plan = o.plan.empty() ? Polyline() : readPlannedPath(o.plan);
+  RecordingReader{o.recording};  // its header: a file that is no recording fails before the display
   ensureDisplay();  // after the quick checks: without a display the run starts again under xvfb-run
   const RecordingShapes recorded = shapesOfRecording(o.recording, shape_options);
   if (recorded.shapes.empty()) throw std::runtime_error(o.recording + ": no shape could be made (it ends in the cradle time)");
