@@ -33,7 +33,7 @@ if (FLEXNAV_WITH_VTK)
   find_package(VTK REQUIRED PATHS "${ParaView_DIR}/vtk" NO_DEFAULT_PATH COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonTransforms FiltersCore
     FiltersGeneral FiltersSources
-    IOImage IOMovie IOOggTheora InteractionStyle RenderingAnnotation RenderingCore RenderingFreeType RenderingOpenGL2)
+    IOGeometry IOImage IOMovie IOOggTheora InteractionStyle RenderingAnnotation RenderingCore RenderingFreeType RenderingOpenGL2)
 endif ()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)

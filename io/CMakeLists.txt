@@ -1,6 +1,7 @@
 find_package(Threads REQUIRED)
 add_library(flexnav_io STATIC
   files/atomic_file.cpp
+  files/binary_stl.cpp
   files/bounded_json.cpp
   files/calibration_json.cpp
   files/csv_rows.cpp

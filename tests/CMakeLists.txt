@@ -127,6 +127,10 @@ set_tests_properties(cli_bad_input_sweep PROPERTIES TIMEOUT 1800)
 set_tests_properties(cli_shape PROPERTIES TIMEOUT 300)
 
 if (FLEXNAV_WITH_VTK)
+  # Mesh reading against vtkSTLReader (not run by ctest): build/bin/flexnav_bench_mesh.
+  add_executable(flexnav_bench_mesh bench/bench_mesh.cpp)
+  target_link_libraries(flexnav_bench_mesh PRIVATE flexnav_io VTK::IOGeometry VTK::CommonDataModel benchmark::benchmark)
+  target_include_directories(flexnav_bench_mesh PRIVATE "${PROJECT_SOURCE_DIR}")
   # Live latency (not run by ctest): build/bin/flexnav_bench_live [--sensors N --rate HZ --seconds S].
   add_executable(flexnav_bench_live bench/bench_live.cpp)
   target_link_libraries(flexnav_bench_live PRIVATE FlexNav::VTK flexnav_io_sim flexnav_io flexnav_core VTK::CommonCore VTK::CommonDataModel)

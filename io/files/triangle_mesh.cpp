@@ -11,6 +11,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "io/files/binary_stl.h"
 #include "io/files/input_paths.h"
 
 namespace flexnav {
@@ -52,6 +53,10 @@ void checkPlyCounts(const std::string& path) {
 }  // namespace
 
 TriangleMesh readTriangleMesh(const std::string& path) {
+  if (path.size() > 4 && (path.compare(path.size() - 4, 4, ".stl") == 0 || path.compare(path.size() - 4, 4, ".STL") == 0)) {
+    const std::string bytes = fileText(path, "mesh");
+    if (isBinaryStl(bytes)) return parseBinaryStl(bytes, path);
+  }
   checkPlyCounts(path);
   noteInput(path);
   Assimp::Importer importer;

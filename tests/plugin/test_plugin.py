@@ -13,7 +13,7 @@ import time
 
 from paraview import servermanager as sm
 from paraview.simple import (CreateRenderView, Delete, LoadPlugin, OpenDataFile, PolyLineSource, ResetCamera,
-                             SaveScreenshot, Show)
+                             SaveScreenshot, Show, STLReader)
 
 plugin_path, resources, flexnav = sys.argv[1], sys.argv[2], sys.argv[3]
 LoadPlugin(plugin_path, remote=False, ns=globals())
@@ -42,6 +42,12 @@ mesh = FlexNavMeshReader(FileName=os.path.join(resources, "anatomy/EdinGCA_3D_00
 mesh.UpdatePipeline()
 colon = sm.Fetch(mesh)
 check("mesh reader reads 20000 triangles (got %d)" % colon.GetNumberOfCells(), colon.GetNumberOfCells() == 20000)
+vtk_stl = STLReader(FileNames=[os.path.join(resources, "anatomy/EdinGCA_3D_00090/large_intestine_20k.stl")])
+vtk_stl.UpdatePipeline()
+theirs = sm.Fetch(vtk_stl)
+check("mesh reader: the colon's points and triangles as VTK's own STL reader gives them (%d/%d against %d/%d)"
+      % (colon.GetNumberOfPoints(), colon.GetNumberOfCells(), theirs.GetNumberOfPoints(), theirs.GetNumberOfCells()),
+      colon.GetNumberOfPoints() == theirs.GetNumberOfPoints() and colon.GetNumberOfCells() == theirs.GetNumberOfCells())
 
 # The committed sample recording: 1.5 s of the virtual device (32 sensors at 100 Hz) recorded
 # with the demo instrument; one shape every 100 ms from its first frame, no cradle (the virtual

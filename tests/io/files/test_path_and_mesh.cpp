@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -101,4 +105,33 @@ TEST(TriangleMesh, APlyHeaderClaimingMoreThanTheFileHoldsIsRefusedBeforeReading)
   const TriangleMesh mesh = readTriangleMesh(ok);
   EXPECT_EQ(mesh.points.size(), 3u);
   EXPECT_EQ(mesh.triangles.size(), 1u);
+}
+
+TEST(TriangleMesh, BinaryStlIsReadDirectlyWithItsCornersMerged) {
+  // Two triangles sharing an edge, one corner given as -0: 4 corners, as VTK's reader merges them.
+  std::string stl(80, ' ');
+  const std::uint32_t count = 2;
+  stl.append(reinterpret_cast<const char*>(&count), 4);
+  const auto triangle = [&](std::array<float, 9> corners) {
+    const float normal[3] = {0, 0, 1};
+    stl.append(reinterpret_cast<const char*>(normal), 12);
+    stl.append(reinterpret_cast<const char*>(corners.data()), 36);
+    stl.append(2, '\0');
+  };
+  triangle({0, 0, 0, 1, 0, 0, 1, 1, 0});
+  triangle({-0.0f, 0, 0, 1, 1, 0, 0, 1, 0});
+  const TriangleMesh mesh = readTriangleMesh(writeScratch("two.stl", stl));
+  EXPECT_EQ(mesh.points.size(), 4u);
+  ASSERT_EQ(mesh.triangles.size(), 2u);
+  EXPECT_EQ(mesh.triangles[1][0], mesh.triangles[0][0]);
+  EXPECT_EQ(mesh.triangles[1][1], mesh.triangles[0][2]);
+  std::string nan_corner = stl;
+  const float nan = std::nanf("");
+  std::memcpy(&nan_corner[84 + 12], &nan, 4);
+  try {
+    readTriangleMesh(writeScratch("nan.stl", nan_corner));
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("triangle 1 has a corner that is not a finite point"), std::string::npos) << e.what();
+  }
 }
