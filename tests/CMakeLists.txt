@@ -108,7 +108,7 @@ endif ()
 # The libFuzzer targets (cmake -DFLEXNAV_FUZZ=ON with clang): one per tests/fuzz/fuzz_NAME.cpp,
 # seeded from tests/fuzz/corpus_NAME.
 if (FLEXNAV_FUZZ)
-  foreach (name frame_decoder text_line_decoder recording_reader csv_table json_files fiducials)
+  foreach (name frame_decoder text_line_decoder recording_reader csv_table json_files fiducials binary_stl)
     add_executable(fuzz_${name} fuzz/fuzz_${name}.cpp)
     target_link_libraries(fuzz_${name} PRIVATE flexnav_io)
     target_include_directories(fuzz_${name} PRIVATE "${PROJECT_SOURCE_DIR}")
