@@ -76,8 +76,12 @@ if (FLEXNAV_WITH_VTK)
            "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
   add_test(NAME cli_render COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_render_test.sh"
            "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}/resources")
+  add_test(NAME paraview_scene_script COMMAND xvfb-run -a -s "-screen 0 1920x1080x24"
+           bash "${CMAKE_CURRENT_SOURCE_DIR}/plugin/scene_script_test.sh"
+           "$<TARGET_FILE:flexnav>" "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}")
   # `xvfb-run -a` picks a free display racily: never two X servers starting at once.
-  set_tests_properties(cli_demo_renders plugin_loads_in_pvpython cli_calibrate cli_render PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
+  set_tests_properties(cli_demo_renders plugin_loads_in_pvpython cli_calibrate cli_render paraview_scene_script
+                       PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 endif ()
 
 # Benchmarks (not run by ctest): build/bin/flexnav_bench.

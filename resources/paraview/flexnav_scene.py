@@ -1,0 +1,92 @@
+"""The FlexNav scene in ParaView: the colon (translucent), the planned path, the instrument from a
+recording placed in the model by its InstrumentToModel transform, drawn as a tube coloured by its
+distance to the plan, the sensors as beads, a legend in mm and the time.
+
+    pvpython resources/paraview/flexnav_scene.py --plugin build/lib/FlexNav/FlexNav.so \
+        --recording resources/recordings/virtual_colonoscope_1.5s.fnrec \
+        --mesh resources/anatomy/EdinGCA_3D_00090/large_intestine_20k.stl \
+        --plan resources/anatomy/EdinGCA_3D_00090/large_intestine_path.json \
+        --transform InstrumentToModel.json --time 1.0 --screenshot scene.png
+
+In the GUI: View > Python Shell > Run Script builds the same scene (give the arguments by editing
+the defaults below, or run it from pvpython). Runs in pvbatch too.
+"""
+import argparse
+import os
+import sys
+
+from paraview.simple import (ColorBy, CreateRenderView, ExtractCellsByType, GetColorTransferFunction, GetScalarBar,
+                             Glyph, LoadPlugin, Render, ResetCamera, SaveScreenshot, Show, Text)
+
+
+def build_scene(args):
+    LoadPlugin(args.plugin, remote=False, ns=globals())
+    view = CreateRenderView()
+    view.ViewSize = args.size
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.09, 0.10, 0.13]
+    view.OrientationAxesVisibility = 0
+    for path in args.mesh:
+        organ = Show(FlexNavMeshReader(FileName=path), view)  # noqa: F821 (from the plugin)
+        organ.DiffuseColor = [0.93, 0.62, 0.55]
+        organ.Opacity = 0.25
+    recording = FlexNavRecordingReader(FileName=args.recording)  # noqa: F821
+    instrument = FlexNavTransform(Input=recording, TransformFile=args.transform) if args.transform else recording  # noqa: F821
+    colour_by = "ArcLength"
+    if args.plan:
+        plan = FlexNavPlanReader(FileName=args.plan)  # noqa: F821
+        plan_display = Show(plan, view)
+        ColorBy(plan_display, None)
+        plan_display.DiffuseColor = [0.35, 0.9, 0.45]
+        plan_display.LineWidth = 2.0
+        instrument = FlexNavPlanDistance(Input=instrument, Plan=plan)  # noqa: F821
+        colour_by = "DistanceToPlan"
+    tube = Show(FlexNavCenterlineTube(Input=instrument), view)  # noqa: F821
+    ColorBy(tube, ("POINTS", colour_by))
+    legend = GetScalarBar(GetColorTransferFunction(colour_by), view)
+    legend.Title = "distance to plan (mm)" if colour_by == "DistanceToPlan" else "arc (mm)"
+    legend.ComponentTitle = ""
+    legend.RangeLabelFormat = "%.0f"
+    legend.LabelFormat = "%.0f"
+    tube.SetScalarBarVisibility(view, True)
+    sensors = ExtractCellsByType(Input=instrument, CellTypes=["Vertex"])  # the sensors are the output's vertices
+    beads = Show(Glyph(Input=sensors, GlyphType="Sphere", ScaleArray=["POINTS", "No scale array"], ScaleFactor=16.0,
+                       GlyphMode="All Points"), view)
+    ColorBy(beads, None)
+    beads.DiffuseColor = [1.0, 1.0, 1.0]
+    caption = Show(Text(Text="FlexNav  %s  t = %.2f s" % (os.path.basename(args.recording), args.time)), view)
+    caption.FontSize = 14
+    view.ViewTime = args.time
+    ResetCamera(view)
+    view.CameraPosition = [view.CameraFocalPoint[0], view.CameraFocalPoint[1] - 1500.0, view.CameraFocalPoint[2]]
+    view.CameraViewUp = [0, 0, 1]
+    ResetCamera(view)
+    return view
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description="The FlexNav scene in ParaView")
+    parser.add_argument("--plugin", required=True, help="build/lib/FlexNav/FlexNav.so")
+    parser.add_argument("--recording", required=True, help="a FlexNav recording (.fnrec)")
+    parser.add_argument("--mesh", action="append", default=[], help="organ or body mesh (repeat for several)")
+    parser.add_argument("--plan", default="", help="planned path: midline JSON, Slicer curve .mrk.json or x,y,z CSV")
+    parser.add_argument("--transform", default="", help="InstrumentToModel JSON (flexnav register / frames)")
+    parser.add_argument("--time", type=float, default=1.0, help="the recording's time to show (s)")
+    parser.add_argument("--size", type=int, nargs=2, default=[1280, 720], help="picture size")
+    parser.add_argument("--screenshot", default="", help="PNG to save; empty: leave the scene in the view")
+    args = parser.parse_args(argv)
+    for path in [args.plugin, args.recording] + args.mesh + [p for p in (args.plan, args.transform) if p]:
+        if not os.path.exists(path):
+            sys.exit("flexnav_scene.py: error: %s: no such file" % path)
+    view = build_scene(args)
+    Render(view)
+    if args.screenshot:
+        SaveScreenshot(args.screenshot, view, ImageResolution=args.size)
+        print("wrote %s" % args.screenshot)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
+    sys.stdout.flush()
+    # pvpython's own teardown of the GLX context under Xvfb can fail after all work is done.
+    os._exit(0)
