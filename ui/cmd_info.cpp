@@ -58,7 +58,7 @@ nlohmann::json recordingInfo(const std::string& path) {
           {"out_of_order", stored.out_of_order}, {"bytes_skipped", live.bytes_skipped},
           {"unsupported_frames", live.unsupported}, {"long_lines", live.long_lines},
           {"malformed_lines", live.malformed_lines}, {"wire_format", h.wire_format}, {"has_instrument", !h.instrument_json.empty()},
-          {"has_calibration", !h.calibration_json.empty()}, {"segments", reader.segment() + 1},
+          {"has_calibration", !h.calibration_json.empty()}, {"has_instrument_to_model", !h.instrument_to_model_json.empty()}, {"segments", reader.segment() + 1},
           {"truncated_tail", reader.tail() != RecordingTail::kComplete}, {"tail", tailName(reader.tail())},
           {"tail_bytes_ignored", reader.fileBytes() - reader.tailOffset()},
           {"damaged_spans", reader.damage().spans}, {"damaged_bytes", reader.damage().bytes}};

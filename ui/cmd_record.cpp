@@ -10,6 +10,7 @@
 #include "io/files/calibration_json.h"
 #include "io/files/input_paths.h"
 #include "io/files/instrument_json.h"
+#include "io/files/transform_json.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/stream_recorder.h"
 #include "ui/commands.h"
@@ -37,12 +38,20 @@ std::string calibrationText(const std::string& path) {
   return text;
 }
 
+std::string transformText(const std::string& path) {
+  if (path.empty()) return "";
+  const std::string text = fileText(path, "transform");
+  parseTransformJson(text, path);
+  return text;
+}
+
 }  // namespace
 
 void addRecordCommand(CLI::App& app) {
   auto options = std::make_shared<StreamRecordingOptions>();
   auto instrument = std::make_shared<std::string>();
   auto calibration = std::make_shared<std::string>();
+  auto transform = std::make_shared<std::string>();
   auto format = std::make_shared<std::string>("auto");
   CLI::App* c = app.add_subcommand(
       "record", "Record a device's frame stream (wire protocol v1, binary frames or text lines) to a\n"
@@ -66,13 +75,16 @@ void addRecordCommand(CLI::App& app) {
               "until --seconds ends; needs --seconds");
   c->add_option("--instrument", *instrument, "instrument config JSON to store in the recording")->check(CLI::ExistingFile);
   c->add_option("--calibration", *calibration, "chain calibration JSON to store in the recording")->check(CLI::ExistingFile);
-  c->callback([options, instrument, calibration, format, replace] {
+  c->add_option("--transform", *transform, "InstrumentToModel JSON (flexnav register / frames) to store in the recording: "
+                "its readers place the instrument in the model with it")->check(CLI::ExistingFile);
+  c->callback([options, instrument, calibration, transform, format, replace] {
     if (!*replace && std::filesystem::exists(options->out_path))
       throw std::invalid_argument(options->out_path + " exists: give --replace to write over it");
     options->format = parseWireFormat(*format);
     if (options->reconnect && options->seconds <= 0.0) throw std::invalid_argument("--reconnect needs --seconds");
     options->instrument_json = instrumentText(*instrument);
     options->calibration_json = calibrationText(*calibration);
+    options->instrument_to_model_json = transformText(*transform);
     stop_requested = false;
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);

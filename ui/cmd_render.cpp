@@ -74,12 +74,14 @@ void runRender(const RenderOptions& o) {
   shape_options.settings.every_s = 1.0 / o.fps;
   shape_options.settings.cradle_s = o.cradle_s;
   shape_options.settings.cradle_if_rested = true;  // a viewer, as the ParaView reader
-  const Eigen::Isometry3d to_model = instrumentToModel(o.transform);
+
+  Eigen::Isometry3d to_model = instrumentToModel(o.transform);  // --transform, else the recording's own
   const Polyline plan = o.plan.empty() ? Polyline() : readPlannedPath(o.plan);
   RecordingReader{o.recording};  // its header: a file that is no recording fails before the display
   ensureDisplay();  // after the quick checks: without a display the run starts again under xvfb-run
   const RecordingShapes recorded = shapesOfRecording(o.recording, shape_options);
   if (recorded.shapes.empty()) throw std::runtime_error(o.recording + ": no shape could be made (it ends in the cradle time)");
+  if (o.transform.empty() && recorded.instrument_to_model) to_model.matrix() = *recorded.instrument_to_model;
   prepareOutputFolder(o.out);
   SceneSettings scene{o.meshes, plan, width, height, 6.5, cameraMode(o.camera)};
   SceneRenderer renderer(scene);

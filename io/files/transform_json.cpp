@@ -1,6 +1,5 @@
 #include "io/files/transform_json.h"
 
-#include <fstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -11,10 +10,11 @@
 
 namespace flexnav {
 
-Eigen::Matrix4d readTransformJson(const std::string& path) {
-  std::ifstream in = openInput(path);
+Eigen::Matrix4d readTransformJson(const std::string& path) { return parseTransformJson(fileText(path), path); }
+
+Eigen::Matrix4d parseTransformJson(const std::string& text, const std::string& path) {
   try {
-    const nlohmann::json j = parseJson(in);
+    const nlohmann::json j = parseJson(text);
     const nlohmann::json& m = j.at("matrix");
     if (!m.is_array() || m.size() != 4) throw std::invalid_argument("'matrix' must be 4 rows of 4");
     Eigen::Matrix4d t;

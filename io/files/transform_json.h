@@ -9,6 +9,8 @@ namespace flexnav {
 
 /// Throws std::runtime_error "FILE: reason".
 Eigen::Matrix4d readTransformJson(const std::string& path);
+/// The same from a file's text (a recording's header); errors name `source`.
+Eigen::Matrix4d parseTransformJson(const std::string& text, const std::string& source);
 void writeTransformJson(const std::string& path, const std::string& name, const Eigen::Matrix4d& t);
 
 }  // namespace flexnav

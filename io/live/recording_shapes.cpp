@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "io/files/input_paths.h"
+#include "io/files/transform_json.h"
 #include "io/live/frame_shape_tracker.h"
 
 namespace flexnav {
@@ -66,6 +67,8 @@ RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeO
   result.stats = reader.storedStats();
   result.tail = reader.tail();
   result.damage = reader.damage();
+  if (!reader.header().instrument_to_model_json.empty())
+    result.instrument_to_model = parseTransformJson(reader.header().instrument_to_model_json, path + " (its InstrumentToModel)");
   return result;
 }
 

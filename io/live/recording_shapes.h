@@ -3,8 +3,11 @@
 // for a replay that scrubs through time. The instrument and calibration come from the files
 // named, else from the recording's header.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "core/shape/shape_tracker.h"
 #include "io/live/chain_shape_setup.h"
@@ -26,6 +29,7 @@ struct RecordingShapes {
   std::uint64_t frames = 0;
   RecordingTail tail = RecordingTail::kComplete;
   RecordingDamage damage;          // bad records passed over
+  std::optional<Eigen::Matrix4d> instrument_to_model;  // the registration stored with it, if any
 };
 
 /// Throws std::runtime_error with one clear line: not a recording, no instrument anywhere,

@@ -22,7 +22,8 @@ class Recorder {
 
   StreamRecordingSummary run() {
     DeviceStream stream(options_.device, options_.reconnect, options_.format);  // throws before anything is written
-    LiveRecording recording({options_.out_path, options_.device, options_.instrument_json, options_.calibration_json});
+    LiveRecording recording({options_.out_path, options_.device, options_.instrument_json, options_.calibration_json,
+                             options_.instrument_to_model_json});
     StreamRecordingSummary summary;
     const auto seconds_left = [this] { return stop_ ? 0.0 : secondsLeft(); };
     while (seconds_left() > 0.0) {

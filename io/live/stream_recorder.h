@@ -20,6 +20,7 @@ struct StreamRecordingOptions {
   bool reconnect = false;        // reopen the device when it ends or fails, until `seconds`
   std::string instrument_json;   // stored in the header; may be empty
   std::string calibration_json;  // idem
+  std::string instrument_to_model_json;  // idem: the registration (flexnav register / frames)
 };
 
 struct StreamRecordingSummary {

@@ -34,6 +34,7 @@ void LiveRecording::create(const DecodedFrame& first, WireFormat format) {
   header.wire_format = wireFormatName(format);
   header.instrument_json = settings_.instrument_json;
   header.calibration_json = settings_.calibration_json;
+  header.instrument_to_model_json = settings_.instrument_to_model_json;
   writer_ = std::make_unique<RecordingWriter>(settings_.path, header);
 }
 

@@ -21,6 +21,7 @@ struct LiveRecordingSettings {
   std::string device;            // the address, for the header
   std::string instrument_json;   // stored in the header; may be empty
   std::string calibration_json;  // idem
+  std::string instrument_to_model_json;  // idem
 };
 
 class LiveRecording {

@@ -50,7 +50,8 @@ json optionalJson(const std::string& text) { return text.empty() ? json(nullptr)
 std::vector<std::uint8_t> headerBytes(const RecordingHeader& h) {
   const json j = {{"sensors", h.sensors}, {"device", h.device}, {"started_utc", h.started_utc},
                   {"wire_format", h.wire_format}, {"instrument", optionalJson(h.instrument_json)},
-                  {"calibration", optionalJson(h.calibration_json)}};
+                  {"calibration", optionalJson(h.calibration_json)},
+                  {"instrument_to_model", optionalJson(h.instrument_to_model_json)}};
   const std::string text = j.dump();
   std::vector<std::uint8_t> out(kMagic.begin(), kMagic.end());
   put16(out, kRecordingFormatVersion);
@@ -240,6 +241,7 @@ RecordingReader::RecordingReader(const std::string& path)
     header_.wire_format = j.value("wire_format", "binary");
     header_.instrument_json = jsonText(j.value("instrument", json(nullptr)));
     header_.calibration_json = jsonText(j.value("calibration", json(nullptr)));
+    header_.instrument_to_model_json = jsonText(j.value("instrument_to_model", json(nullptr)));
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": damaged recording header (" + jsonReason(e) + ")");
   }

@@ -23,6 +23,7 @@ struct RecordingHeader {
   std::string wire_format = "binary";  // how the device sent its frames (first segment): "binary" or "text"
   std::string instrument_json;   // the session's instrument config; empty: none given
   std::string calibration_json;  // the chain calibration; empty: none given
+  std::string instrument_to_model_json;  // the registration placing the instrument in the model; empty: none
 };
 
 enum class RecordType : std::uint8_t {

@@ -3,6 +3,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -152,6 +153,18 @@ int vtkFlexNavRecordingReader::RequestData(vtkInformation*, vtkInformationVector
   const std::size_t index = in.Nearest(wanted);
   const flexnav::TimedShape& shape = in.Shapes->shapes[index];
   flexnav::ShapeToPolyData(shape.shape, in.SensorArcs, output);
+  if (in.Shapes->instrument_to_model)  // recorded with its registration: drawn in the model's frame
+  {
+    const Eigen::Matrix4d& m = *in.Shapes->instrument_to_model;
+    vtkPoints* points = output->GetPoints();
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      points->GetPoint(i, p);
+      const Eigen::Vector3d moved = m.topLeftCorner<3, 3>() * Eigen::Vector3d(p[0], p[1], p[2]) + m.topRightCorner<3, 1>();
+      points->SetPoint(i, moved.data());
+    }
+  }
   flexnav::ShapeCounts counts{ in.Shapes->stats, 0, 0, in.Shapes->sequences[index], shape.t_s };
   flexnav::AddShapeCounts(counts, output);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), shape.t_s);

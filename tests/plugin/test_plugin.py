@@ -89,6 +89,21 @@ opened_steps = list(opened.TimestepValues)
 check("File > Open: with the defaults, 10 time steps 0.5 .. 1.4 s (got %d, %s .. %s)" % (len(opened_steps), opened_steps[:1], opened_steps[-1:]),
       len(opened_steps) == 10 and abs(opened_steps[0] - 0.5) < 1e-6 and abs(opened_steps[-1] - 1.4) < 1e-6)
 
+# A recording made with its registration (record --transform) opens in the model's frame.
+placed_file = os.path.join(tempfile.mkdtemp(), "placed.fnrec")
+shift_file = os.path.join(os.path.dirname(placed_file), "I2M.json")
+with open(shift_file, "w") as f:
+    json.dump({"name": "InstrumentToModel", "matrix": [[1, 0, 0, 100], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}, f)
+subprocess.run([flexnav, "record", "--device", "replay:%s?speed=0" % recording, "--transform", shift_file,
+                "--instrument", os.path.join(resources, "instruments/demo_colonoscope.json"), "--out", placed_file],
+               check=True, capture_output=True)
+plain = FlexNavRecordingReader(CradleSeconds=0, FileName=recording)  # noqa: F821
+placed_reader = FlexNavRecordingReader(CradleSeconds=0, FileName=placed_file)  # noqa: F821
+plain.UpdatePipeline(0.7)
+placed_reader.UpdatePipeline(0.7)
+dx = sm.Fetch(placed_reader).GetBounds()[0] - sm.Fetch(plain).GetBounds()[0]
+check("recording reader: the stored InstrumentToModel moves the shape 100 mm in x (got %g)" % dx, abs(dx - 100) < 1e-6)
+
 empty_tube = FlexNavCenterlineTube(Input=broken)  # noqa: F821
 empty_tube.UpdatePipeline()
 check("tube of an empty input is empty, not an error", sm.Fetch(empty_tube).GetNumberOfPoints() == 0)

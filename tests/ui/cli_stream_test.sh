@@ -232,6 +232,14 @@ expect_error "replay of a missing recording" "cannot open recording" record --de
 expect_error "replay of a file that is not a recording" "not a FlexNav recording" record --device "replay:$work/text.rec?speed=0" --out "$work/bad12.rec"
 expect_error "replay at a bad speed" "bad speed" record --device "replay:$sample?speed=-2" --out "$work/bad13.rec"
 expect_error "unknown wire format" "format" record --device /dev/null --format ascii --out "$work/bad10.rec"
+# The registration stored with the recording (record --transform): info says so.
+echo '{"name": "InstrumentToModel", "matrix": [[1, 0, 0, 100], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}' > "$work/I2M.json"
+"$flexnav" record --device "replay:$sample?speed=0" --transform "$work/I2M.json" --out "$work/placed.fnrec" > /dev/null 2>&1
+check "record --transform: stored, info says so" json_ok <("$flexnav" info "$work/placed.fnrec") "j['has_instrument_to_model'] and j['frames'] == 150"
+check "no --transform: none stored" json_ok <("$flexnav" info "$sample") "not j['has_instrument_to_model']"
+echo '{}' > "$work/not_a_transform.json"
+expect_error "record --transform with a file that is no transform" "field 'matrix' is missing" \
+  record --device "replay:$sample?speed=0" --transform "$work/not_a_transform.json" --out "$work/bad15.rec"
 mkdir -p "$work/a_folder.fnrec"
 expect_error "a directory as a recording" "a_folder.fnrec: is a directory, not a recording" info "$work/a_folder.fnrec"
 echo '{}' > "$work/empty_calibration.json"

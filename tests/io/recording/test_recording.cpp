@@ -46,6 +46,7 @@ RecordingHeader makeHeader(int sensors) {
   h.wire_format = "text";
   h.instrument_json = R"({"name":"x","length_mm":100})";
   h.calibration_json = R"({"sensors":[]})";
+  h.instrument_to_model_json = R"({"matrix":[[1,0,0,5],[0,1,0,0],[0,0,1,0],[0,0,0,1]],"name":"InstrumentToModel"})";
   return h;
 }
 
@@ -107,7 +108,9 @@ TEST(Recording, RoundTrip) {
   EXPECT_EQ(reader.header().started_utc, "2024-01-02T03:04:05Z");
   EXPECT_EQ(reader.header().instrument_json, R"({"length_mm":100,"name":"x"})");  // stored as JSON
   EXPECT_EQ(reader.header().calibration_json, R"({"sensors":[]})");
+  EXPECT_EQ(reader.header().instrument_to_model_json, R"({"matrix":[[1,0,0,5],[0,1,0,0],[0,0,1,0],[0,0,0,1]],"name":"InstrumentToModel"})");
   EXPECT_EQ(reader.header().wire_format, "text");
+  EXPECT_EQ(reader.header().instrument_to_model_json, R"({"matrix":[[1,0,0,5],[0,1,0,0],[0,0,1,0],[0,0,0,1]],"name":"InstrumentToModel"})");
   DecodedFrame f;
   std::uint64_t received = 0;
   ASSERT_TRUE(reader.nextFrame(f, &received));
