@@ -36,6 +36,7 @@ bool sleepWhile(double seconds, const std::function<double()>& seconds_left) {
 const DeviceRegistry& streamDevices() {
   static const DeviceRegistry registry = [] {
     DeviceRegistry r = DeviceRegistry::transports();
+    r.add("", "a device path", &ByteSource::openDevicePath);  // not a regular file: that is replay:'s
     r.add(kReplayScheme, "replay:FILE", &openReplay);
     return r;
   }();

@@ -60,8 +60,9 @@ speed_t baudConstant(int baud) {
 }
 
 // A device is a character device (a serial port, a pseudo-terminal, /dev/null), a FIFO or a
-// socket. A regular file read as one was once decoded as raw bytes (a recording: 4,350 "frames"
-// and 4,379 resyncs, no warning) and a directory reopened ten times a second, showing nothing.
+// socket. A regular file read as a frame stream was once decoded as raw bytes (a recording: 4,350
+// "frames" and 4,379 resyncs, no warning) and a directory reopened ten times a second, showing
+// nothing. (The digitizer reads points from a file on purpose: openPath.)
 void refuseNonDevice(int fd) {
   struct stat st {};
   if (::fstat(fd, &st) != 0 || S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode)) return;
@@ -73,11 +74,11 @@ void refuseNonDevice(int fd) {
   throw std::runtime_error("a regular file, not a device (a serial port, a pseudo-terminal, tcp://HOST:PORT or replay:FILE)");
 }
 
-int openSerial(const std::string& path, int baud) {
+int openSerial(const std::string& path, int baud, bool device_only) {
   const speed_t speed = baudConstant(baud);  // before opening: a bad rate fails without side effects
   const int fd = ::open(path.c_str(), O_RDONLY | O_NOCTTY | O_NONBLOCK);
   if (fd < 0) throw std::runtime_error(std::strerror(errno));
-  refuseNonDevice(fd);
+  if (device_only) refuseNonDevice(fd);
   if (::isatty(fd)) {
     termios t{};
     ::tcgetattr(fd, &t);
@@ -146,11 +147,19 @@ std::unique_ptr<ByteSource> ByteSource::openTcp(const std::string& host_port) {
   return std::make_unique<DescriptorBytes>(connectTcp(host_port.substr(0, colon), host_port.substr(colon + 1)));
 }
 
-std::unique_ptr<ByteSource> ByteSource::openPath(const std::string& address) {
+namespace {
+
+std::unique_ptr<ByteSource> openAddressPath(const std::string& address, bool device_only) {
   const std::size_t query = address.find("?baud=");
   const std::string path = address.substr(0, query);
   const int baud = query == std::string::npos ? 115200 : parseBaud(address.substr(query + 6));
-  return std::make_unique<DescriptorBytes>(openSerial(path, baud));
+  return std::make_unique<DescriptorBytes>(openSerial(path, baud, device_only));
 }
+
+}  // namespace
+
+std::unique_ptr<ByteSource> ByteSource::openPath(const std::string& address) { return openAddressPath(address, false); }
+
+std::unique_ptr<ByteSource> ByteSource::openDevicePath(const std::string& address) { return openAddressPath(address, true); }
 
 }  // namespace flexnav

@@ -28,6 +28,9 @@ class ByteSource {
   /// A file, serial port or pseudo-terminal: `PATH[?baud=B]` (115200 by default); throws
   /// std::runtime_error or std::invalid_argument "reason" (no such device, unsupported baud rate).
   static std::unique_ptr<ByteSource> openPath(const std::string& address);
+  /// The same, refusing a regular file or a folder: a frame stream comes from a device (a
+  /// recording read as raw bytes once gave 4,350 "frames" and 4,379 resyncs without a warning).
+  static std::unique_ptr<ByteSource> openDevicePath(const std::string& address);
   /// A TCP server: `HOST:PORT`, connected within `kConnectTimeout_s`; throws as openPath.
   static std::unique_ptr<ByteSource> openTcp(const std::string& host_port);
 };
