@@ -34,15 +34,15 @@ class CornerTable {
     slots_.assign(size, kEmpty);
     mask_ = size - 1;
   }
-  unsigned indexOf(const std::uint32_t key[3], std::vector<Eigen::Vector3f>& points, std::vector<std::array<std::uint32_t, 3>>& keys) {
+  // The points hold the keys' floats bit for bit (-0 already made +0), so they are compared directly.
+  unsigned indexOf(const std::uint32_t key[3], std::vector<Eigen::Vector3f>& points) {
     std::size_t slot = (key[0] * 0x9E3779B1u ^ key[1] * 0x85EBCA77u ^ key[2] * 0xC2B2AE3Du) & mask_;
     for (;; slot = (slot + 1) & mask_) {
       const std::uint32_t index = slots_[slot];
       if (index == kEmpty) break;
-      if (keys[index][0] == key[0] && keys[index][1] == key[1] && keys[index][2] == key[2]) return index;
+      if (std::memcmp(points[index].data(), key, 12) == 0) return index;
     }
     slots_[slot] = static_cast<std::uint32_t>(points.size());
-    keys.push_back({key[0], key[1], key[2]});
     float v[3];
     std::memcpy(v, key, 12);
     points.emplace_back(v[0], v[1], v[2]);
@@ -67,8 +67,6 @@ TriangleMesh parseBinaryStl(const std::string& bytes, const std::string& source)
   mesh.parts = 1;
   mesh.triangles.reserve(count);
   mesh.points.reserve(count / 2 + 3);  // a closed surface has about half as many corners as triangles
-  std::vector<std::array<std::uint32_t, 3>> keys;
-  keys.reserve(count / 2 + 3);
   CornerTable table(3 * static_cast<std::size_t>(count));
   for (std::uint32_t t = 0; t < count; ++t) {
     const char* corner = bytes.data() + kHeaderBytes + kTriangleBytes * t + 12;  // past the normal
@@ -79,7 +77,7 @@ TriangleMesh parseBinaryStl(const std::string& bytes, const std::string& source)
       if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
         throw std::runtime_error(source + ": triangle " + std::to_string(t + 1) + " has a corner that is not a finite point");
       const std::uint32_t key[3] = {bitsOf(v[0]), bitsOf(v[1]), bitsOf(v[2])};
-      triangle[k] = table.indexOf(key, mesh.points, keys);
+      triangle[k] = table.indexOf(key, mesh.points);
     }
     mesh.triangles.push_back(triangle);
   }

@@ -35,10 +35,6 @@ std::string typeReason(const std::string& text) {
   return "expected " + withArticle(text.substr(must.size(), b - must.size())) + ", found " + withArticle(text.substr(b + but.size()));
 }
 
-}  // namespace
-
-namespace {
-
 // nlohmann quotes the token it stopped at ("; last read: '...'"), raw: any bytes of the file,
 // line breaks included. The line and column say where; the token is left out.
 std::string withoutLastRead(const std::string& text) {

@@ -19,10 +19,6 @@ namespace flexnav {
 
 namespace {
 
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 std::string slurp(const std::string& path) {
   return fileText(path);
 }

@@ -3,6 +3,7 @@
 #include "io/files/bounded_json.h"
 #include "io/files/csv_table.h"
 #include "io/files/input_paths.h"
+#include "io/files/text_format.h"
 
 #include <cmath>
 #include <fstream>
@@ -13,10 +14,6 @@
 namespace flexnav {
 
 namespace {
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 Eigen::Vector3d pointOf(const nlohmann::json& p) {
   if (!p.is_array() || p.size() != 3) throw std::invalid_argument("every point must be [x, y, z]");

@@ -19,6 +19,10 @@ std::string formatted(const char* format, ...) {
   return std::string(buffer.data(), n > 0 ? n : 0);
 }
 
+bool endsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 std::string quotable(std::string_view text, std::size_t max_chars) {
   std::string out;
   for (std::size_t i = 0; i < text.size() && i < max_chars; ++i) {

@@ -13,6 +13,7 @@
 
 #include "io/files/binary_stl.h"
 #include "io/files/input_paths.h"
+#include "io/files/text_format.h"
 
 namespace flexnav {
 
@@ -53,7 +54,7 @@ void checkPlyCounts(const std::string& path) {
 }  // namespace
 
 TriangleMesh readTriangleMesh(const std::string& path) {
-  if (path.size() > 4 && (path.compare(path.size() - 4, 4, ".stl") == 0 || path.compare(path.size() - 4, 4, ".STL") == 0)) {
+  if (endsWith(path, ".stl") || endsWith(path, ".STL")) {
     const std::string bytes = fileText(path, "mesh");
     if (isBinaryStl(bytes)) return parseBinaryStl(bytes, path);
   }
