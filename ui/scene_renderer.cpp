@@ -29,6 +29,7 @@
 
 #include <cstdio>
 
+#include "io/files/atomic_file.h"
 #include "ui/window_capture.h"
 #include "vtkFlexNavCenterlineTube.h"
 #include "vtkFlexNavMeshReader.h"
@@ -202,6 +203,8 @@ SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::mak
   p.window->SetAlphaBitPlanes(1);
   p.window->SetMultiSamples(0);
   p.window->SetSize(settings.width, settings.height);
+  p.grab->SetInput(p.window);
+  p.grab->ReadFrontBufferOff();
   p.window->AddRenderer(p.renderer);
 }
 
@@ -229,19 +232,18 @@ long SceneRenderer::render(const SceneFrame& frame, const std::string& png_path)
   if (p.camera == CameraMode::kFollow) follow(p.renderer->GetActiveCamera(), frame.centreline_mm.back());
   if (p.camera == CameraMode::kTip) aimFromTip(p.renderer->GetActiveCamera(), frame.centreline_mm);
   p.window->Render();
-  if (!p.video_path.empty()) {
-    p.grab->Modified();
-    p.video->Write();
-  }
-  return writeWindowPng(p.window, kBackground, png_path.c_str());
+  p.grab->Modified();  // one read of the window for the picture and the video
+  p.grab->Update();
+  if (!p.video_path.empty()) p.video->Write();
+  const WindowPng png = imagePng(p.grab->GetOutput(), kBackground);
+  writeFileAtomically(png_path, png.bytes);
+  return png.lit;
 }
 
 void SceneRenderer::startVideo(const std::string& path, double fps) {
   Pipeline& p = *pipeline_;
   p.video_path = path;
   p.video_temp = path + ".tmp." + std::to_string(::getpid()) + ".ogv";
-  p.grab->SetInput(p.window);
-  p.grab->ReadFrontBufferOff();
   p.video->SetInputConnection(p.grab->GetOutputPort());
   p.video->SetFileName(p.video_temp.c_str());
   p.video->SetRate(static_cast<int>(std::lround(std::max(1.0, fps))));

@@ -11,8 +11,6 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
-#include "io/files/atomic_file.h"
-
 namespace flexnav {
 
 WindowPng windowPng(vtkRenderWindow* window, const double background[3]) {
@@ -20,7 +18,10 @@ WindowPng windowPng(vtkRenderWindow* window, const double background[3]) {
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
   grab->Update();
-  vtkImageData* image = grab->GetOutput();
+  return imagePng(grab->GetOutput(), background);
+}
+
+WindowPng imagePng(vtkImageData* image, const double background[3]) {
   auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
   WindowPng png;
   for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
@@ -36,12 +37,6 @@ WindowPng windowPng(vtkRenderWindow* window, const double background[3]) {
   vtkUnsignedCharArray* bytes = writer->GetResult();
   png.bytes.assign(reinterpret_cast<const char*>(bytes->GetPointer(0)), static_cast<size_t>(bytes->GetNumberOfTuples()));
   return png;
-}
-
-long writeWindowPng(vtkRenderWindow* window, const double background[3], const char* png_path) {
-  const WindowPng png = windowPng(window, background);
-  writeFileAtomically(png_path, png.bytes);
-  return png.lit;
 }
 
 }  // namespace flexnav

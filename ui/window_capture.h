@@ -1,7 +1,9 @@
 #pragma once
-// Grabs a rendered VTK window as PNG: in memory, or written atomically.
+// A rendered VTK window, or an image grabbed from one, as PNG bytes in memory, with the count of
+// pixels that differ from the background so that callers can refuse a blank picture.
 #include <string>
 
+class vtkImageData;
 class vtkRenderWindow;
 
 namespace flexnav {
@@ -13,9 +15,7 @@ struct WindowPng {
 
 /// `background` is RGB in 0..1.
 WindowPng windowPng(vtkRenderWindow* window, const double background[3]);
-
-/// Returns the number of pixels that differ from `background` (RGB in 0..1), so that callers
-/// can refuse a blank picture.
-long writeWindowPng(vtkRenderWindow* window, const double background[3], const char* png_path);
+/// The same from an image already grabbed (a renderer that also feeds a video grabs once).
+WindowPng imagePng(vtkImageData* image, const double background[3]);
 
 }  // namespace flexnav
