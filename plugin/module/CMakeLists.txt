@@ -8,6 +8,6 @@ set(classes
   vtkFlexNavTransformFilter)
 vtk_module_add_module(FlexNav::VTK
   CLASSES ${classes}
-  SOURCES FlexNavShapePolyData.cxx
-  PRIVATE_HEADERS FlexNavShapePolyData.h)
+  SOURCES FlexNavMatrix.cxx FlexNavShapePolyData.cxx
+  PRIVATE_HEADERS FlexNavMatrix.h FlexNavShapePolyData.h)
 vtk_module_link(FlexNav::VTK PRIVATE flexnav_io flexnav_core)

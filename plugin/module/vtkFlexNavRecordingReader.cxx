@@ -3,10 +3,11 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
-#include "vtkPoints.h"
+#include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include "FlexNavMatrix.h"
 #include "FlexNavShapePolyData.h"
 #include "io/live/recording_shapes.h"
 
@@ -155,15 +156,9 @@ int vtkFlexNavRecordingReader::RequestData(vtkInformation*, vtkInformationVector
   flexnav::ShapeToPolyData(shape.shape, in.SensorArcs, output);
   if (in.Shapes->instrument_to_model)  // recorded with its registration: drawn in the model's frame
   {
-    const Eigen::Matrix4d& m = *in.Shapes->instrument_to_model;
-    vtkPoints* points = output->GetPoints();
-    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      points->GetPoint(i, p);
-      const Eigen::Vector3d moved = m.topLeftCorner<3, 3>() * Eigen::Vector3d(p[0], p[1], p[2]) + m.topRightCorner<3, 1>();
-      points->SetPoint(i, moved.data());
-    }
+    vtkNew<vtkPolyData> shape;
+    shape->ShallowCopy(output);
+    flexnav::MoveByMatrix(*in.Shapes->instrument_to_model, false, shape, output);
   }
   flexnav::ShapeCounts counts{ in.Shapes->stats, 0, 0, in.Shapes->sequences[index], shape.t_s };
   flexnav::AddShapeCounts(counts, output);

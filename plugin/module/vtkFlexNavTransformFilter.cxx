@@ -2,13 +2,10 @@
 
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMatrix4x4.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
-#include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
 
+#include "FlexNavMatrix.h"
 #include "io/files/transform_json.h"
 
 #include <exception>
@@ -40,25 +37,7 @@ int vtkFlexNavTransformFilter::RequestData(
     vtkErrorMacro(<< e.what());
     return 1;
   }
-  vtkNew<vtkMatrix4x4> vtk_matrix;
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      vtk_matrix->SetElement(r, c, matrix(r, c));
-    }
-  }
-  vtkNew<vtkTransform> transform;
-  transform->SetMatrix(vtk_matrix);
-  if (this->Invert)
-  {
-    transform->Inverse();
-  }
-  vtkNew<vtkTransformPolyDataFilter> apply;
-  apply->SetInputData(input);
-  apply->SetTransform(transform);
-  apply->Update();
-  output->ShallowCopy(apply->GetOutput());
+  flexnav::MoveByMatrix(matrix, this->Invert, input, output);
   return 1;
 }
 
