@@ -139,4 +139,13 @@ if (FLEXNAV_WITH_VTK)
   add_executable(flexnav_bench_live bench/bench_live.cpp)
   target_link_libraries(flexnav_bench_live PRIVATE FlexNav::VTK flexnav_io_sim flexnav_io flexnav_core VTK::CommonCore VTK::CommonDataModel)
   target_include_directories(flexnav_bench_live PRIVATE "${PROJECT_SOURCE_DIR}")
+  # Render speed against a bare VTK render (not run by ctest): xvfb-run -a build/bin/flexnav_bench_render.
+  add_executable(flexnav_bench_render bench/bench_render.cpp "${PROJECT_SOURCE_DIR}/ui/scene_renderer.cpp"
+    "${PROJECT_SOURCE_DIR}/ui/window_capture.cpp")
+  target_link_libraries(flexnav_bench_render PRIVATE FlexNav::VTK flexnav_io flexnav_core benchmark::benchmark
+    VTK::FiltersSources VTK::IOGeometry VTK::IOImage VTK::IOMovie VTK::IOOggTheora VTK::RenderingAnnotation
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+  target_include_directories(flexnav_bench_render PRIVATE "${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(flexnav_bench_render PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+  vtk_module_autoinit(TARGETS flexnav_bench_render MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 endif ()

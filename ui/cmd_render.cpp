@@ -1,19 +1,31 @@
-// flexnav render: a recording replayed off-screen as PNG frames of the instrument inside the
-// patient's organ meshes, with the plan and a caption (time, the tip against the plan, loops),
-// from a fixed, following or the tip's own camera.
+// flexnav render: a recording (or an IMU chain CSV) replayed off-screen as PNG frames of the
+// instrument inside the patient's organ meshes and body outline, with the plan, the true shape
+// where known and a caption (time, the tip against the plan, loops), from a fixed, following or the
+// tip's own camera.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <Eigen/Geometry>
 
+#include "core/calibration/sensor_calibration.h"
 #include "core/geometry/plan_progress.h"
+#include "core/shape/look_ahead_tracker.h"
 #include "core/shape/loop_detection.h"
+#include "core/shape/shape_error.h"
+#include "core/shape/shape_pipeline.h"
 #include "io/files/atomic_file.h"
+#include "io/files/calibration_json.h"
+#include "io/files/csv_table.h"
+#include "io/files/imu_csv.h"
 #include "io/files/input_paths.h"
+#include "io/files/instrument_json.h"
 #include "io/files/path_json.h"
+#include "io/files/pose_csv.h"
+#include "io/files/shape_csv.h"
 #include "io/files/text_format.h"
 #include "io/files/transform_json.h"
 #include "io/live/recording_shapes.h"
@@ -28,9 +40,17 @@ namespace flexnav {
 namespace {
 
 struct RenderOptions {
-  std::string recording, instrument, calibration, plan, transform, video, out = "out/render", size = "1280x720", camera = "fixed";
-  std::vector<std::string> meshes;
-  double seconds = 0.0, fps = 10.0, cradle_s = 3.0;
+  std::string recording, imu, base, truth, instrument, calibration, plan, transform, video;
+  std::string out = "out/render", size = "1280x720", camera = "fixed";
+  std::vector<std::string> meshes, bodies;
+  double seconds = 0.0, fps = 10.0, cradle_s = 3.0, look_ahead_s = kReplayLookAhead_s;
+};
+
+// What is drawn: the shapes over time, the registration they carry, the truth where known.
+struct RenderInput {
+  std::vector<TimedShape> shapes;
+  std::optional<Eigen::Matrix4d> instrument_to_model;
+  std::vector<TruthCentreline> truth;
 };
 
 std::pair<int, int> parseSize(const std::string& text) {
@@ -46,11 +66,16 @@ CameraMode cameraMode(const std::string& name) {
 }
 
 // The shape moved into the model's frame (InstrumentToModel), with its caption.
-SceneFrame sceneFrame(const TimedShape& shape, const Eigen::Isometry3d& to_model, const Polyline& plan) {
+SceneFrame sceneFrame(const TimedShape& shape, const Eigen::Isometry3d& to_model, const Polyline& plan,
+                      const TruthCentreline* truth) {
   SceneFrame frame;
   for (const auto& p : shape.shape.centreline) frame.centreline_mm.push_back(to_model * p.position_mm);
   for (const auto& p : shape.shape.sensor_positions_mm) frame.sensors_mm.push_back(to_model * p);
   frame.caption = formatted("FlexNav  t = %6.2f s", shape.t_s);
+  if (truth) {
+    for (const auto& p : truth->points) frame.reference_mm.push_back(to_model * p.position_mm);
+    frame.caption += formatted("   white: truth, %.1f mm rms", compareWithTruth({shape}, {*truth}).rms_mm);
+  }
   if (plan.size() >= 2) {
     const PlanProgress tip = planProgress(plan, {frame.centreline_mm.back()});
     frame.caption += formatted("   tip %.1f mm off the plan, %.0f mm along, %.0f mm to go", tip.tip_distance_mm,
@@ -66,42 +91,81 @@ Eigen::Isometry3d instrumentToModel(const std::string& path) {
   return t;
 }
 
-void runRender(const RenderOptions& o) {
-  const auto [width, height] = parseSize(o.size);
-  RecordingShapeOptions shape_options;
-  shape_options.instrument_path = o.instrument;
-  shape_options.calibration_path = o.calibration;
-  shape_options.settings.every_s = 1.0 / o.fps;
-  shape_options.settings.cradle_s = o.cradle_s;
-  shape_options.settings.cradle_if_rested = true;  // a viewer, as the ParaView reader
+ShapePipelineSettings shapeSettings(const RenderOptions& o) {
+  ShapePipelineSettings settings;
+  settings.every_s = 1.0 / o.fps;
+  settings.cradle_s = o.cradle_s;
+  settings.cradle_if_rested = true;  // a viewer, as the ParaView reader
+  return settings;
+}
 
+// A recording's shapes as the live stream made them.
+RenderInput recordingInput(const RenderOptions& o) {
+  RecordingShapeOptions shape_options{o.instrument, o.calibration, shapeSettings(o)};
+  RecordingShapes recorded = shapesOfRecording(o.recording, shape_options);
+  if (recorded.shapes.empty()) throw std::runtime_error(o.recording + ": no shape could be made (it ends in the cradle time)");
+  return {std::move(recorded.shapes), recorded.instrument_to_model, {}};
+}
+
+// An IMU chain CSV's shapes as `flexnav shape` makes them (with its look-ahead: a replay).
+RenderInput imuInput(const RenderOptions& o) {
+  const InstrumentConfig instrument = readInstrumentJson(o.instrument);
+  ShapePipelineSettings settings = shapeSettings(o);
+  settings.look_ahead_s = o.look_ahead_s;
+  const PoseTrack base = o.base.empty() ? PoseTrack() : readPoseTrackCsv(o.base);
+  auto samples = readImuChain(CsvTable::read(o.imu));
+  if (!o.calibration.empty()) samples = applyCalibration(readChainCalibration(o.calibration), std::move(samples));
+  RenderInput input{reconstructShapes(instrument, samples, base, settings, terminalProgress("shape")), std::nullopt, {}};
+  if (input.shapes.empty()) throw std::runtime_error(o.imu + ": no shape could be made (it ends in the cradle time)");
+  if (!o.truth.empty()) input.truth = readCentrelinesCsv(o.truth);
+  return input;
+}
+
+void checkInputChoice(const RenderOptions& o) {
+  if (o.recording.empty() == o.imu.empty()) throw std::invalid_argument("give a recording REC or --imu CSV, not both");
+  if (!o.imu.empty() && o.instrument.empty()) throw std::invalid_argument("--imu needs --instrument");
+  if (o.imu.empty() && !(o.base.empty() && o.truth.empty()))
+    throw std::invalid_argument("--base and --truth go with --imu (a recording carries its own base)");
+}
+
+const TruthCentreline* truthAt(const std::vector<TruthCentreline>& truth, double t_s) {
+  for (const TruthCentreline& c : truth)
+    if (std::abs(c.t_s - t_s) < 1e-6) return &c;
+  return nullptr;
+}
+
+void runRender(const RenderOptions& o) {
+  checkInputChoice(o);
+  const auto [width, height] = parseSize(o.size);
   Eigen::Isometry3d to_model = instrumentToModel(o.transform);  // --transform, else the recording's own
   const Polyline plan = o.plan.empty() ? Polyline() : readPlannedPath(o.plan);
-  RecordingReader{o.recording};  // its header: a file that is no recording fails before the display
+  if (!o.recording.empty()) RecordingReader{o.recording};  // its header: a file that is no recording fails before the display
   ensureDisplay();  // after the quick checks: without a display the run starts again under xvfb-run
-  const RecordingShapes recorded = shapesOfRecording(o.recording, shape_options);
-  if (recorded.shapes.empty()) throw std::runtime_error(o.recording + ": no shape could be made (it ends in the cradle time)");
-  if (o.transform.empty() && recorded.instrument_to_model) to_model.matrix() = *recorded.instrument_to_model;
+  SceneRenderer renderer(SceneSettings{o.meshes, plan, width, height, 6.5, cameraMode(o.camera), o.bodies});  // reads the meshes
+  const RenderInput input = o.recording.empty() ? imuInput(o) : recordingInput(o);
+  if (o.transform.empty() && input.instrument_to_model) to_model.matrix() = *input.instrument_to_model;
   prepareOutputFolder(o.out);
-  SceneSettings scene{o.meshes, plan, width, height, 6.5, cameraMode(o.camera)};
-  SceneRenderer renderer(scene);
   if (!o.video.empty()) {
     refuseOutputOverInput(o.video);
     renderer.startVideo(o.video, o.fps);
   }
-  const double end_s = o.seconds > 0.0 ? recorded.shapes.front().t_s + o.seconds : INFINITY;
+  const double end_s = o.seconds > 0.0 ? input.shapes.front().t_s + o.seconds : INFINITY;
   const auto progress = terminalProgress("render");
   int frames = 0;
-  for (const TimedShape& shape : recorded.shapes) {
+  std::string last_caption;
+  for (const TimedShape& shape : input.shapes) {
     if (shape.t_s > end_s + 1e-9) break;
     const std::string png = (std::filesystem::path(o.out) / formatted("frame_%05d.png", frames++)).string();
-    if (renderer.render(sceneFrame(shape, to_model, plan), png) < 1000) throw std::runtime_error(png + ": the rendered picture is blank");
-    if (progress) progress(static_cast<double>(frames) / static_cast<double>(recorded.shapes.size()));
+    const SceneFrame frame = sceneFrame(shape, to_model, plan, truthAt(input.truth, shape.t_s));
+    if (renderer.render(frame, png) < 1000) throw std::runtime_error(png + ": the rendered picture is blank");
+    last_caption = frame.caption;
+    if (progress) progress(static_cast<double>(frames) / static_cast<double>(input.shapes.size()));
   }
   renderer.finishVideo();
   if (!o.video.empty()) std::cout << "video: " << o.video << "\n";
   std::cout << formatted("rendered %d frames (%.1f s of the recording at %g fps, %s camera) to %s\n", frames,
                          frames / o.fps, o.fps, o.camera.c_str(), o.out.c_str());
+  std::cout << "last frame: " << last_caption << "\n";
 }
 
 }  // namespace
@@ -110,13 +174,24 @@ void addRenderCommand(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* c = app.add_subcommand(
       "render", "Replay a recording off-screen: the instrument's shape, as the live pipeline makes it, inside\n"
-      "the organ meshes (translucent), with the plan (a green line) and a caption (time, the tip's distance\n"
-      "to the plan and how far along it, loops), one PNG per frame: DIR/frame_NNNNN.png");
-  c->add_option("REC", o->recording, "recording from flexnav record")->required()->check(CLI::ExistingFile);
-  c->add_option("--mesh", o->meshes, "organ or body mesh (STL, OBJ, PLY, ...; repeat for several)")->check(CLI::ExistingFile);
+      "the organ meshes (translucent) and the body outline, with the plan (a green line) and a caption (time,\n"
+      "the tip's distance to the plan and how far along it, loops), one PNG per frame: DIR/frame_NNNNN.png.\n"
+      "Or the same from an IMU chain CSV (--imu, --instrument, --base) as flexnav shape makes it, with the\n"
+      "true shape (--truth) as a white line");
+  c->add_option("REC", o->recording, "recording from flexnav record")->check(CLI::ExistingFile);
+  c->add_option("--imu", o->imu, "instead of REC: IMU chain CSV t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz (flexnav simulate's imu.csv)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--base", o->base, "with --imu: tracked base pose CSV t,x,y,z,qw,qx,qy,qz (mm)")->check(CLI::ExistingFile);
+  c->add_option("--truth", o->truth, "with --imu: true centrelines (truth_centreline.csv), drawn at the times they have")
+      ->check(CLI::ExistingFile);
+  c->add_option("--look-ahead-s", o->look_ahead_s, "with --imu: also use what the sensors see in the next this many s "
+                "(0: the past only, as live)")->check(CLI::Range(0.0, 600.0))->capture_default_str();
+  c->add_option("--mesh", o->meshes, "organ mesh (STL, OBJ, PLY, ...; repeat for several)")->check(CLI::ExistingFile);
+  c->add_option("--body", o->bodies, "body surface mesh, drawn as a faint outline for context (repeatable)")
+      ->check(CLI::ExistingFile);
   c->add_option("--plan", o->plan, "planned path: midline JSON, Slicer curve .mrk.json or x,y,z CSV")->check(CLI::ExistingFile);
   c->add_option("--transform", o->transform, "InstrumentToModel transform JSON (flexnav register / frames)")->check(CLI::ExistingFile);
-  c->add_option("--instrument", o->instrument, "instrument config (default: the recording's)")->check(CLI::ExistingFile);
+  c->add_option("--instrument", o->instrument, "instrument config (default: the recording's; needed with --imu)")->check(CLI::ExistingFile);
   c->add_option("--calibration", o->calibration, "chain calibration (default: the recording's, if any)")->check(CLI::ExistingFile);
   c->add_option("--out", o->out, "output folder")->capture_default_str();
   c->add_option("--video", o->video, "also an Ogg Theora video (.ogv) of the frames, at --fps");

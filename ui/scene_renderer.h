@@ -1,6 +1,6 @@
 #pragma once
 // Off-screen pictures of the instrument inside the patient's organ model (VTK pipeline: the
-// organ meshes translucent, the plan as a line, the instrument as a tube coloured by arc length,
+// organ meshes translucent inside a faint body outline, the plan as a line, the instrument as a tube coloured by arc length,
 // the sensors as beads), from a fixed, following or the tip's own camera.
 #include <memory>
 #include <string>
@@ -29,6 +29,7 @@ struct SceneSettings {
   int width = 1280, height = 960;
   double tube_radius_mm = 6.5;
   CameraMode camera = CameraMode::kFixed;
+  std::vector<std::string> body_meshes;  // the body surface, a faint grey outline for context
 };
 
 class SceneRenderer {
@@ -36,8 +37,10 @@ class SceneRenderer {
   /// Needs a display (see display_check.h). Throws std::runtime_error for a mesh without triangles.
   explicit SceneRenderer(const SceneSettings& settings);
   SceneRenderer(const std::string& organ_mesh, int width, int height, double tube_radius_mm)
-      : SceneRenderer(SceneSettings{{organ_mesh}, {}, width, height, tube_radius_mm, CameraMode::kFixed}) {}
+      : SceneRenderer(SceneSettings{{organ_mesh}, {}, width, height, tube_radius_mm, CameraMode::kFixed, {}}) {}
   ~SceneRenderer();
+  /// Renders one frame into the (off-screen) window only.
+  void draw(const SceneFrame& frame);
   /// Renders one frame and writes it as PNG, atomically. Returns the number of non-background
   /// pixels, so a caller can refuse a blank picture.
   long render(const SceneFrame& frame, const std::string& png_path);

@@ -1,5 +1,6 @@
 #include "ui/window_capture.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -23,10 +24,14 @@ WindowPng windowPng(vtkRenderWindow* window, const double background[3]) {
 
 WindowPng imagePng(vtkImageData* image, const double background[3]) {
   auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  const int components = pixels->GetNumberOfComponents(), colours = std::min(3, components);
+  int background_byte[3];
+  for (int c = 0; c < 3; ++c) background_byte[c] = static_cast<int>(std::lround(255.0 * background[c]));
+  const unsigned char* pixel = pixels->GetPointer(0);
   WindowPng png;
-  for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
-    for (int c = 0; c < 3 && c < pixels->GetNumberOfComponents(); ++c)
-      if (std::abs(pixels->GetComponent(i, c) / 255.0 - background[c]) > 0.02) {
+  for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i, pixel += components)
+    for (int c = 0; c < colours; ++c)
+      if (std::abs(pixel[c] - background_byte[c]) > 5) {  // 0.02 of full scale
         ++png.lit;
         break;
       }

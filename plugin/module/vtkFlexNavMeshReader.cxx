@@ -1,13 +1,11 @@
 #include "vtkFlexNavMeshReader.h"
 
-#include "vtkCellArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include "FlexNavMeshPolyData.h"
 #include "io/files/triangle_mesh.h"
 
 #include <stdexcept>
@@ -33,23 +31,7 @@ int vtkFlexNavMeshReader::RequestData(
     vtkErrorMacro(<< e.what());
     return 0;
   }
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToFloat();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.points.size()));
-  for (size_t i = 0; i < mesh.points.size(); ++i)
-  {
-    points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
-  }
-  vtkNew<vtkCellArray> triangles;
-  triangles->AllocateExact(static_cast<vtkIdType>(mesh.triangles.size()),
-    3 * static_cast<vtkIdType>(mesh.triangles.size()));
-  for (const auto& t : mesh.triangles)
-  {
-    const vtkIdType ids[3] = { t[0], t[1], t[2] };
-    triangles->InsertNextCell(3, ids);
-  }
-  output->SetPoints(points);
-  output->SetPolys(triangles);
+  output->ShallowCopy(flexnav::MeshPolyData(mesh));
   return 1;
 }
 

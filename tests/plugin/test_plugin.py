@@ -38,16 +38,21 @@ check("arc length runs 0..150 mm (got %g..%g)" % (low, high), abs(low) < 1e-9 an
 bounds = data.GetBounds()
 check("tube radius is 4 mm (z extent %g)" % (bounds[5] - bounds[4]), abs((bounds[5] - bounds[4]) - 8.0) < 0.1)
 
-mesh = FlexNavMeshReader(FileName=os.path.join(resources, "anatomy/EdinGCA_3D_00090/large_intestine_20k.stl"))  # noqa: F821
-mesh.UpdatePipeline()
-colon = sm.Fetch(mesh)
-check("mesh reader reads 20000 triangles (got %d)" % colon.GetNumberOfCells(), colon.GetNumberOfCells() == 20000)
-vtk_stl = STLReader(FileNames=[os.path.join(resources, "anatomy/EdinGCA_3D_00090/large_intestine_20k.stl")])
-vtk_stl.UpdatePipeline()
-theirs = sm.Fetch(vtk_stl)
-check("mesh reader: the colon's points and triangles as VTK's own STL reader gives them (%d/%d against %d/%d)"
-      % (colon.GetNumberOfPoints(), colon.GetNumberOfCells(), theirs.GetNumberOfPoints(), theirs.GetNumberOfCells()),
-      colon.GetNumberOfPoints() == theirs.GetNumberOfPoints() and colon.GetNumberOfCells() == theirs.GetNumberOfCells())
+# The CT-derived meshes (colon at two resolutions, body surface): FlexNav's reader gives the counts
+# VTK's own STL reader gives.
+for name, triangles in (("large_intestine_20k.stl", 20000), ("large_intestine_100k.stl", 97154), ("body.stl", 19998)):
+    path = os.path.join(resources, "anatomy/EdinGCA_3D_00090", name)
+    mesh = FlexNavMeshReader(FileName=path)  # noqa: F821
+    mesh.UpdatePipeline()
+    ours = sm.Fetch(mesh)
+    check("mesh reader reads %s's %d triangles (got %d)" % (name, triangles, ours.GetNumberOfCells()),
+          ours.GetNumberOfCells() == triangles)
+    vtk_stl = STLReader(FileNames=[path])
+    vtk_stl.UpdatePipeline()
+    theirs = sm.Fetch(vtk_stl)
+    check("mesh reader: %s's points and triangles as VTK's own STL reader gives them (%d/%d against %d/%d)"
+          % (name, ours.GetNumberOfPoints(), ours.GetNumberOfCells(), theirs.GetNumberOfPoints(), theirs.GetNumberOfCells()),
+          ours.GetNumberOfPoints() == theirs.GetNumberOfPoints() and ours.GetNumberOfCells() == theirs.GetNumberOfCells())
 
 # The committed sample recording: 1.5 s of the virtual device (32 sensors at 100 Hz) recorded
 # with the demo instrument; one shape every 100 ms from its first frame, no cradle (the virtual
@@ -189,7 +194,7 @@ nowhere.UpdatePipeline()
 check("device source: a bad address gives an empty output", sm.Fetch(nowhere).GetNumberOfPoints() == 0)
 
 view = CreateRenderView()
-Show(mesh, view)
+Show(FlexNavMeshReader(FileName=os.path.join(resources, "anatomy/EdinGCA_3D_00090/large_intestine_20k.stl")), view)  # noqa: F821
 Show(tube, view)
 ResetCamera(view)
 picture = os.path.join(tempfile.mkdtemp(), "plugin.png")

@@ -44,6 +44,30 @@ check "video: not trivial (> 20 kB for 10 frames)" test "$(stat -c %s "$work/rep
 check "video: no temporary file left" test -z "$(find "$work" -name 'replay.ogv.tmp.*')"
 check "the tip's view differs from the following one" test "$(md5sum < "$work/tip/frame_00002.png")" != "$(md5sum < "$work/follow/frame_00002.png")"
 
+# From the simulator's files instead of a recording: a 20 s insertion without sensor errors (so no
+# calibration is needed), the body outline and the true shape; its last frame against the baseline.
+images="$(dirname "$0")/../images"
+body="$resources/anatomy/EdinGCA_3D_00090/body.stl"
+"$flexnav" simulate --seconds 20 --noise none --seed 3 --out "$work/ins" > /dev/null
+imu_args=(--imu "$work/ins/imu.csv" --instrument "$work/ins/instrument.json" --base "$work/ins/base.csv")
+env -u DISPLAY "$flexnav" render "${imu_args[@]}" --truth "$work/ins/truth_centreline.csv" --mesh "$colon" --body "$body" \
+  --plan "$plan" --fps 1 --size 640x360 --out "$work/imu" > "$work/imu.log" 2>&1
+check "imu: exits 0" test $? -eq 0
+check "imu: 18 frames at 1 fps after the 3 s cradle start (3 to 20 s)" test "$(ls "$work/imu" | wc -l)" -eq 18
+tip_off=$(sed -n 's/^last frame:.* tip \([0-9.]*\) mm off the plan.*/\1/p' "$work/imu.log")
+rms=$(sed -n 's/^last frame:.*truth, \([0-9.]*\) mm rms.*/\1/p' "$work/imu.log")
+check "imu: the last frame's shape is within 5 mm rms of the truth (was $rms)" $py -c "import sys; sys.exit(0 if 0 < float('$rms') < 5 else 1)"
+check "imu: the tip is within 15 mm of the plan at 20 s (was $tip_off)" $py -c "import sys; sys.exit(0 if float('$tip_off') < 15 else 1)"
+compare() { pvpython "$images/compare_png.py" "$@" --tolerance 40 --max-share 0.003; }
+check "imu: the last frame looks as the baseline does" compare "$images/render_insertion_20s.png" "$work/imu/frame_00017.png"
+differs() { ! compare "$@"; }
+check "imu: the frame 3 s earlier does not (the comparison can fail)" differs "$images/render_insertion_20s.png" "$work/imu/frame_00014.png"
+
+expect_error "a recording and --imu" "give a recording REC or --imu CSV, not both" render "$rec" "${imu_args[@]}" --out "$work/never"
+expect_error "neither" "give a recording REC or --imu CSV, not both" render --out "$work/never"
+expect_error "--imu without an instrument" "--imu needs --instrument" render --imu "$work/ins/imu.csv" --out "$work/never"
+expect_error "--truth with a recording" "--base and --truth go with --imu" render "$rec" --truth "$work/ins/truth_centreline.csv" --out "$work/never"
+expect_error "a body that is no mesh" "cannot read mesh" render "$rec" --body "$plan" --out "$work/never"
 expect_error "a size too small" "--size must be WIDTHxHEIGHT" render "$rec" --size 10x10 --out "$work/never"
 expect_error "an unknown camera" "--camera" render "$rec" --camera sideways --out "$work/never"
 expect_error "not a recording" "not a FlexNav recording" render "$colon" --out "$work/never"
