@@ -13,7 +13,7 @@ PACKAGES=(
   paraview paraview-dev python3-paraview
   libeigen3-dev libceres-dev libopencv-dev libassimp-dev
   libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
-  xvfb xauth libopenigtlink-dev
+  xvfb xauth libopenigtlink-dev openmpi-bin iproute2
   clang libclang-rt-14-dev
   libopenmpi-dev python3-mpi4py libhdf5-mpi-dev libnetcdf-dev libgdal-dev
   libutfcpp-dev libdouble-conversion-dev liblz4-dev liblzma-dev libtiff-dev libtheora-dev

@@ -79,9 +79,12 @@ if (FLEXNAV_WITH_VTK)
   add_test(NAME paraview_scene_script COMMAND xvfb-run -a -s "-screen 0 1920x1080x24"
            bash "${CMAKE_CURRENT_SOURCE_DIR}/plugin/scene_script_test.sh"
            "$<TARGET_FILE:flexnav>" "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}")
+  add_test(NAME paraview_client_server COMMAND xvfb-run -a -s "-screen 0 1920x1080x24"
+           bash "${CMAKE_CURRENT_SOURCE_DIR}/plugin/client_server_test.sh" "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(paraview_client_server PROPERTIES SKIP_RETURN_CODE 77)
   # `xvfb-run -a` picks a free display racily: never two X servers starting at once.
   set_tests_properties(cli_demo_renders plugin_loads_in_pvpython cli_calibrate cli_render paraview_scene_script
-                       PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
+                       paraview_client_server PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 endif ()
 
 # Benchmarks (not run by ctest): build/bin/flexnav_bench.

@@ -1,22 +1,27 @@
-"""The FlexNav scene in ParaView: the colon (translucent), the planned path, the instrument from a
-recording placed in the model by its InstrumentToModel transform, drawn as a tube coloured by its
-distance to the plan, the sensors as beads, a legend in mm and the time.
+"""The FlexNav scene in ParaView: the colon (translucent) inside a faint body outline, the planned
+path, the instrument from a recording placed in the model by its InstrumentToModel transform, drawn
+as a tube coloured by its distance to the plan, the sensors as beads, a legend in mm and the time.
 
     pvpython resources/paraview/flexnav_scene.py --plugin build/lib/FlexNav/FlexNav.so \
         --recording resources/recordings/virtual_colonoscope_1.5s.fnrec \
         --mesh resources/anatomy/EdinGCA_3D_00090/large_intestine_20k.stl \
+        --body resources/anatomy/EdinGCA_3D_00090/body.stl \
         --plan resources/anatomy/EdinGCA_3D_00090/large_intestine_path.json \
-        --transform InstrumentToModel.json --time 1.0 --screenshot scene.png
+        --transform InstrumentToModel.json --time 1.0 --screenshot scene.png --state scene.pvsm
 
-In the GUI: View > Python Shell > Run Script builds the same scene (give the arguments by editing
-the defaults below, or run it from pvpython). Runs in pvbatch too.
+`--state` saves the scene as a ParaView state: File > Load State opens it in the GUI (the plugin
+loaded first), with the time controls scrubbing the recording. The same runs in pvbatch, also in
+parallel (`mpirun -np 2 pvbatch ...`: the FlexNav readers give their data to rank 0, the other
+ranks hold empty pieces). resources/paraview/replay.py renders every time step to PNGs.
 """
 import argparse
 import os
 import sys
 
-from paraview.simple import (ColorBy, CreateRenderView, ExtractCellsByType, GetColorTransferFunction, GetScalarBar,
-                             Glyph, LoadPlugin, Render, ResetCamera, SaveScreenshot, Show, Text)
+from paraview import servermanager
+from paraview.simple import (AnnotateTime, ColorBy, CreateRenderView, ExtractCellsByType, GetAnimationScene,
+                             GetColorTransferFunction, GetScalarBar, Glyph, LoadPlugin, Render, ResetCamera,
+                             SaveScreenshot, SaveState, Show, Text)
 
 
 def build_scene(args):
@@ -26,8 +31,12 @@ def build_scene(args):
     view.UseColorPaletteForBackground = 0
     view.Background = [0.09, 0.10, 0.13]
     view.OrientationAxesVisibility = 0
+    for path in args.body:
+        body = Show(FlexNavMeshReader(FileName=path), view)  # noqa: F821 (from the plugin)
+        body.DiffuseColor = [0.75, 0.78, 0.85]
+        body.Opacity = 0.07  # seen through: the organs stay in view
     for path in args.mesh:
-        organ = Show(FlexNavMeshReader(FileName=path), view)  # noqa: F821 (from the plugin)
+        organ = Show(FlexNavMeshReader(FileName=path), view)  # noqa: F821
         organ.DiffuseColor = [0.93, 0.62, 0.55]
         organ.Opacity = 0.25
     recording = FlexNavRecordingReader(FileName=args.recording)  # noqa: F821
@@ -54,8 +63,14 @@ def build_scene(args):
                        GlyphMode="All Points"), view)
     ColorBy(beads, None)
     beads.DiffuseColor = [1.0, 1.0, 1.0]
-    caption = Show(Text(Text="FlexNav  %s  t = %.2f s" % (os.path.basename(args.recording), args.time)), view)
+    caption = Show(Text(Text="FlexNav  %s" % os.path.basename(args.recording)), view)
     caption.FontSize = 14
+    clock = Show(AnnotateTime(Format="t = {time:.2f} s"), view)  # follows the time controls
+    clock.FontSize = 14
+    clock.WindowLocation = "Upper Right Corner"
+    scene = GetAnimationScene()
+    scene.UpdateAnimationUsingDataTimeSteps()
+    scene.AnimationTime = args.time
     view.ViewTime = args.time
     ResetCamera(view)
     view.CameraPosition = [view.CameraFocalPoint[0], view.CameraFocalPoint[1] - 1500.0, view.CameraFocalPoint[2]]
@@ -64,29 +79,50 @@ def build_scene(args):
     return view
 
 
-def main(argv):
-    parser = argparse.ArgumentParser(description="The FlexNav scene in ParaView")
+def add_scene_arguments(parser):
     parser.add_argument("--plugin", required=True, help="build/lib/FlexNav/FlexNav.so")
     parser.add_argument("--recording", required=True, help="a FlexNav recording (.fnrec)")
-    parser.add_argument("--mesh", action="append", default=[], help="organ or body mesh (repeat for several)")
+    parser.add_argument("--mesh", action="append", default=[], help="organ mesh (repeat for several)")
+    parser.add_argument("--body", action="append", default=[], help="body surface mesh, a faint outline (repeatable)")
     parser.add_argument("--plan", default="", help="planned path: midline JSON, Slicer curve .mrk.json or x,y,z CSV")
     parser.add_argument("--transform", default="", help="InstrumentToModel JSON (flexnav register / frames)")
     parser.add_argument("--time", type=float, default=1.0, help="the recording's time to show (s)")
     parser.add_argument("--size", type=int, nargs=2, default=[1280, 720], help="picture size")
-    parser.add_argument("--screenshot", default="", help="PNG to save; empty: leave the scene in the view")
-    args = parser.parse_args(argv)
-    for path in [args.plugin, args.recording] + args.mesh + [p for p in (args.plan, args.transform) if p]:
+
+
+def check_inputs(args, program):
+    for path in [args.plugin, args.recording] + args.mesh + args.body + [p for p in (args.plan, args.transform) if p]:
         if not os.path.exists(path):
-            sys.exit("flexnav_scene.py: error: %s: no such file" % path)
+            sys.exit("%s: error: %s: no such file" % (program, path))
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description="The FlexNav scene in ParaView")
+    add_scene_arguments(parser)
+    parser.add_argument("--screenshot", default="", help="PNG to save; empty: leave the scene in the view")
+    parser.add_argument("--state", default="", help="also save the scene as a ParaView state (.pvsm)")
+    args = parser.parse_args(argv)
+    if args.state and not args.state.endswith(".pvsm"):
+        sys.exit("flexnav_scene.py: error: %s: a ParaView state file ends in .pvsm" % args.state)
+    check_inputs(args, "flexnav_scene.py")
     view = build_scene(args)
     Render(view)
     if args.screenshot:
         SaveScreenshot(args.screenshot, view, ImageResolution=args.size)
         print("wrote %s" % args.screenshot)
+    if args.state:
+        SaveState(args.state)
+        print("wrote %s" % args.state)
+
+
+def in_parallel():
+    """True under mpirun pvbatch, where every rank must leave through MPI's own ending."""
+    return servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions() > 1
 
 
 if __name__ == "__main__":
     main(sys.argv[1:])
     sys.stdout.flush()
-    # pvpython's own teardown of the GLX context under Xvfb can fail after all work is done.
-    os._exit(0)
+    if not in_parallel():
+        # pvpython's own teardown of the GLX context under Xvfb can fail after all work is done.
+        os._exit(0)

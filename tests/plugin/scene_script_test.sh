@@ -1,24 +1,59 @@
 #!/usr/bin/env bash
-# resources/paraview/flexnav_scene.py as a user runs it in pvpython: the colon, the plan, the
-# sample recording placed by a transform, coloured by its distance to the plan, to a screenshot.
+# resources/paraview/flexnav_scene.py as a user runs it: the colon inside the body outline, the
+# plan, the sample recording placed by a transform (its base at the anus, along the plan's start),
+# coloured by its distance to the plan, to a screenshot and a ParaView state. The picture against
+# the committed baseline, the state reopened, the same scene in `mpirun -np 2 pvbatch`, and every
+# time step of it from resources/paraview/replay.py.
 # Runs under one xvfb-run (ctest starts it): X servers started back to back once raced.
 set -uo pipefail
 flexnav="$1" plugin="$2" source_dir="$3"
 source "$source_dir/tests/ui/check_lib.sh"
 resources="$source_dir/resources"
-plan="$resources/anatomy/EdinGCA_3D_00090/large_intestine_path.json"
-echo '{"name": "InstrumentToModel", "matrix": [[0.8, -0.6, 0, 262.7], [0.6, 0.8, 0, 323.6], [0, 0, 1, 63.1], [0, 0, 0, 1]]}' \
-  > "$work/InstrumentToModel.json"
-run_scene() {
-  pvpython --force-offscreen-rendering "$resources/paraview/flexnav_scene.py" \
-    --plugin "$plugin" --recording "$resources/recordings/virtual_colonoscope_1.5s.fnrec" \
-    --mesh "$resources/anatomy/EdinGCA_3D_00090/large_intestine_20k.stl" "$@"
-}
-run_scene --plan "$plan" --transform "$work/InstrumentToModel.json" --time 1.0 --size 640 360 --screenshot "$work/scene.png" \
+anatomy="$resources/anatomy/EdinGCA_3D_00090"
+images="$source_dir/tests/images"
+plan="$anatomy/large_intestine_path.json"
+$py - "$plan" "$work/InstrumentToModel.json" <<'PY'
+import json, math, sys
+p = json.load(open(sys.argv[1]))["points"]
+x = [p[10][i] - p[0][i] for i in range(3)]
+n = math.sqrt(sum(v * v for v in x)); x = [v / n for v in x]
+y = [-x[1], x[0], 0.0]
+n = math.sqrt(sum(v * v for v in y)); y = [v / n for v in y]
+z = [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]]
+m = [[x[i], y[i], z[i], p[0][i]] for i in range(3)] + [[0, 0, 0, 1]]
+json.dump({"name": "InstrumentToModel", "matrix": m}, open(sys.argv[2], "w"))
+PY
+scene_args=("$resources/paraview/flexnav_scene.py" --plugin "$plugin"
+  --recording "$resources/recordings/virtual_colonoscope_1.5s.fnrec" --mesh "$anatomy/large_intestine_20k.stl"
+  --body "$anatomy/body.stl" --plan "$plan" --transform "$work/InstrumentToModel.json" --time 1.0 --size 640 360)
+compare() { pvpython "$images/compare_png.py" "$@" --tolerance 40 --max-share 0.003; }
+
+pvpython --force-offscreen-rendering "${scene_args[@]}" --screenshot "$work/scene.png" --state "$work/scene.pvsm" \
   > "$work/scene.log" 2>&1
 check "the scene script says where the picture is" grep -q "wrote $work/scene.png" "$work/scene.log"
-check "the picture is not trivial (> 10 kB)" test "$(stat -c %s "$work/scene.png" 2>/dev/null || echo 0)" -gt 10000
-run_scene --plan "$work/no_such_plan.json" --screenshot "$work/never.png" > "$work/bad.log" 2>&1
-check "a missing plan: a non-zero exit and one clear line" grep -q "flexnav_scene.py: error: $work/no_such_plan.json: no such file" "$work/bad.log"
+check "and where the state is" grep -q "wrote $work/scene.pvsm" "$work/scene.log"
+check "the scene looks as the baseline does" compare "$images/scene_sample_1s.png" "$work/scene.png"
+pvpython --force-offscreen-rendering "$source_dir/tests/plugin/load_state.py" "$plugin" "$work/scene.pvsm" \
+  "$work/state.png" 640 360 > "$work/state.log" 2>&1
+check "the saved state reopens to the same picture" compare "$work/scene.png" "$work/state.png"
+
+mpirun --allow-run-as-root --oversubscribe -np 2 pvbatch --force-offscreen-rendering "${scene_args[@]}" \
+  --screenshot "$work/parallel.png" > "$work/parallel.log" 2>&1
+check "mpirun -np 2 pvbatch: exits 0" test $? -eq 0
+check "mpirun -np 2 pvbatch: no error on any rank" bash -c "! grep -q -E 'ERR|Error' '$work/parallel.log'"
+check "mpirun -np 2 pvbatch: the picture serial pvpython makes" compare "$work/scene.png" "$work/parallel.png"
+
+replay_args=("${scene_args[@]/flexnav_scene.py/replay.py}")
+pvbatch --force-offscreen-rendering "${replay_args[@]}" --out "$work/replay" > "$work/replay.log" 2>&1
+check "replay.py in pvbatch: a frame per time step (10, 0.5 to 1.4 s)" test "$(ls "$work/replay" | grep -c '^frame\.[0-9]\{4\}\.png$')" -eq 10
+check "replay.py: its frame at 1.0 s is the scene at 1.0 s" compare "$work/scene.png" "$work/replay/frame.0005.png"
+pvbatch --force-offscreen-rendering "${replay_args[@]}" --out "$work/scene.png" > "$work/bad_replay.log" 2>&1
+check "replay.py onto a file: one clear line" grep -q "replay.py: error: $work/scene.png: is a file, not a folder" "$work/bad_replay.log"
+
+pvpython --force-offscreen-rendering "${scene_args[@]}" --plan "$work/no_such_plan.json" --screenshot "$work/never.png" \
+  > "$work/bad.log" 2>&1
+check "a missing plan: one clear line" grep -q "flexnav_scene.py: error: $work/no_such_plan.json: no such file" "$work/bad.log"
 check "a missing plan: no picture" test ! -e "$work/never.png"
+pvpython --force-offscreen-rendering "${scene_args[@]}" --state "$work/scene.txt" > "$work/bad_state.log" 2>&1
+check "a state name without .pvsm: one clear line" grep -q "a ParaView state file ends in .pvsm" "$work/bad_state.log"
 finish "scene script"
