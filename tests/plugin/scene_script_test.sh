@@ -12,17 +12,8 @@ resources="$source_dir/resources"
 anatomy="$resources/anatomy/EdinGCA_3D_00090"
 images="$source_dir/tests/images"
 plan="$anatomy/large_intestine_path.json"
-$py - "$plan" "$work/InstrumentToModel.json" <<'PY'
-import json, math, sys
-p = json.load(open(sys.argv[1]))["points"]
-x = [p[10][i] - p[0][i] for i in range(3)]
-n = math.sqrt(sum(v * v for v in x)); x = [v / n for v in x]
-y = [-x[1], x[0], 0.0]
-n = math.sqrt(sum(v * v for v in y)); y = [v / n for v in y]
-z = [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]]
-m = [[x[i], y[i], z[i], p[0][i]] for i in range(3)] + [[0, 0, 0, 1]]
-json.dump({"name": "InstrumentToModel", "matrix": m}, open(sys.argv[2], "w"))
-PY
+# The base at the plan's start, along it, as a registration would place it.
+$py "$source_dir/tests/ui/entry_transform.py" "$plan" "$work/InstrumentToModel.json"
 scene_args=("$resources/paraview/flexnav_scene.py" --plugin "$plugin"
   --recording "$resources/recordings/virtual_colonoscope_1.5s.fnrec" --mesh "$anatomy/large_intestine_20k.stl"
   --body "$anatomy/body.stl" --plan "$plan" --transform "$work/InstrumentToModel.json" --time 1.0 --size 640 360)

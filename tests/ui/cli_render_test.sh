@@ -8,19 +8,8 @@ png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{print $1*16777216+$2*65536+$3*256
 rec="$resources/recordings/virtual_colonoscope_1.5s.fnrec"
 colon="$resources/anatomy/EdinGCA_3D_00090/large_intestine_20k.stl"
 plan="$resources/anatomy/EdinGCA_3D_00090/large_intestine_path.json"
-# The instrument's base at the plan's start, its axis along the plan's first 10 points, as a
-# registration would place it.
-$py - "$plan" "$work/InstrumentToModel.json" <<'PY'
-import json, math, sys
-p = json.load(open(sys.argv[1]))["points"]
-x = [p[10][i] - p[0][i] for i in range(3)]
-n = math.sqrt(sum(v * v for v in x)); x = [v / n for v in x]
-z0 = [0, 0, 1]; y = [z0[1] * x[2] - z0[2] * x[1], z0[2] * x[0] - z0[0] * x[2], z0[0] * x[1] - z0[1] * x[0]]
-n = math.sqrt(sum(v * v for v in y)); y = [v / n for v in y]
-z = [x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]]
-m = [[x[i], y[i], z[i], p[0][i]] for i in range(3)] + [[0, 0, 0, 1]]
-json.dump({"name": "InstrumentToModel", "matrix": m}, open(sys.argv[2], "w"))
-PY
+# The base at the plan's start, along it, as a registration would place it.
+$py "$(dirname "$0")/entry_transform.py" "$plan" "$work/InstrumentToModel.json"
 check "render --help" "$flexnav" render --help > /dev/null
 env -u DISPLAY "$flexnav" render "$rec" --mesh "$colon" --plan "$plan" --transform "$work/InstrumentToModel.json" \
   --size 640x360 --fps 5 --out "$work/fixed" > "$work/fixed.log" 2>&1
