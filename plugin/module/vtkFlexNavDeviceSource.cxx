@@ -133,6 +133,12 @@ void vtkFlexNavDeviceSource::Refresh()
   this->Modified();
 }
 
+vtkMTimeType vtkFlexNavDeviceSource::GetMTime()
+{
+  this->GetNeedsUpdate();
+  return this->Superclass::GetMTime();
+}
+
 int vtkFlexNavDeviceSource::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);

@@ -88,6 +88,8 @@ public:
   /// Marks the source modified, so that the next update shows the newest state and counts
   /// (ParaView's "Refresh" button, and scripts).
   void Refresh();
+  /// Newer whenever a new state waits: a plain update (pvpython's UpdatePipeline()) shows it.
+  vtkMTimeType GetMTime() override;
 
 protected:
   vtkFlexNavDeviceSource();

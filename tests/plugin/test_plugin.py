@@ -167,8 +167,7 @@ live = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "
 sequences = []
 for _ in range(10):
     time.sleep(0.1)
-    live.SMProxy.InvokeCommand("Refresh")
-    live.UpdatePipeline()
+    live.UpdatePipeline()  # a plain update shows the newest state (no Refresh needed)
     data = sm.Fetch(live)
     sequences.append(data.GetFieldData().GetArray("Sequence").GetValue(0))
 check("device source: the live shape has 161 + 32 points (got %d)" % data.GetNumberOfPoints(),
