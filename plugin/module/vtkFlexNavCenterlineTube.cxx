@@ -1,14 +1,18 @@
 #include "vtkFlexNavCenterlineTube.h"
 
+#include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkGlyph3D.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSphereSource.h"
 #include "vtkTubeFilter.h"
 
 #include "core/geometry/polyline.h"
@@ -18,6 +22,7 @@ vtkStandardNewMacro(vtkFlexNavCenterlineTube);
 vtkFlexNavCenterlineTube::vtkFlexNavCenterlineTube()
   : Radius(6.5)
   , NumberOfSides(16)
+  , BeadScale(1.35)
 {
 }
 
@@ -30,6 +35,11 @@ vtkNew<vtkDoubleArray> ArcLengthOfLines(vtkPolyData* input)
   arc->SetName("ArcLength");
   arc->SetNumberOfTuples(input->GetNumberOfPoints());
   arc->Fill(0.0);
+  if (vtkDataArray* given = input->GetPointData()->GetArray("ArcLength"))
+  {
+    arc->DeepCopy(given);  // the sensors' own arcs: no line visits their points
+    arc->SetName("ArcLength");
+  }
   vtkNew<vtkIdList> ids;
   auto lines = input->GetLines();
   for (lines->InitTraversal(); lines->GetNextCell(ids);)
@@ -78,8 +88,47 @@ int vtkFlexNavCenterlineTube::RequestData(
   tube->SetNumberOfSides(this->NumberOfSides);
   tube->CappingOn();
   tube->Update();
-  output->ShallowCopy(tube->GetOutput());
+  if (this->BeadScale <= 0.0 || input->GetNumberOfVerts() == 0)
+  {
+    output->ShallowCopy(tube->GetOutput());
+    return 1;
+  }
+  vtkNew<vtkAppendPolyData> both;
+  both->AddInputConnection(tube->GetOutputPort());
+  both->AddInputData(this->Beads(withArc));
+  both->Update();
+  output->ShallowCopy(both->GetOutput());
   return 1;
+}
+
+vtkSmartPointer<vtkPolyData> vtkFlexNavCenterlineTube::Beads(vtkPolyData* withArc)
+{
+  vtkNew<vtkPoints> points;  // the vertices' points alone, with their arrays
+  vtkNew<vtkPolyData> sensors;
+  sensors->GetPointData()->CopyAllocate(withArc->GetPointData(), withArc->GetNumberOfVerts());
+  vtkNew<vtkIdList> ids;
+  auto verts = withArc->GetVerts();
+  for (verts->InitTraversal(); verts->GetNextCell(ids);)
+  {
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      const vtkIdType at = points->InsertNextPoint(withArc->GetPoint(ids->GetId(i)));
+      sensors->GetPointData()->CopyData(withArc->GetPointData(), ids->GetId(i), at);
+    }
+  }
+  sensors->SetPoints(points);
+  vtkNew<vtkSphereSource> bead;
+  bead->SetRadius(this->BeadScale * this->Radius);
+  bead->SetThetaResolution(16);
+  bead->SetPhiResolution(12);
+  vtkNew<vtkGlyph3D> beads;
+  beads->SetInputData(sensors);
+  beads->SetSourceConnection(bead->GetOutputPort());
+  beads->SetScaleModeToDataScalingOff();
+  beads->OrientOff();
+  beads->Update();
+  vtkSmartPointer<vtkPolyData> result = beads->GetOutput();
+  return result;
 }
 
 void vtkFlexNavCenterlineTube::PrintSelf(ostream& os, vtkIndent indent)
@@ -87,4 +136,5 @@ void vtkFlexNavCenterlineTube::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Radius: " << this->Radius << " mm\n";
   os << indent << "NumberOfSides: " << this->NumberOfSides << "\n";
+  os << indent << "BeadScale: " << this->BeadScale << "\n";
 }

@@ -5,12 +5,17 @@
  *
  * The output's point array "ArcLength" (mm) lets a colour map show distance along the
  * instrument. The arc length comes from FlexNav's core geometry; the tube from vtkTubeFilter.
+ * The input's vertices (the sensors, in FlexNav's readers and device source) become beads on
+ * the tube, spheres of BeadScale times the tube's radius carrying their points' arrays.
  */
 #ifndef vtkFlexNavCenterlineTube_h
 #define vtkFlexNavCenterlineTube_h
 
 #include "FlexNavVTKModule.h"
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkSmartPointer.h"
+
+class vtkPolyData;
 
 class FLEXNAVVTK_EXPORT vtkFlexNavCenterlineTube : public vtkPolyDataAlgorithm
 {
@@ -31,6 +36,12 @@ public:
   vtkGetMacro(NumberOfSides, int);
   ///@}
 
+  ///@{
+  /// Sensor bead radius as a multiple of the tube's (default 1.35; 0: no beads).
+  vtkSetClampMacro(BeadScale, double, 0.0, 100.0);
+  vtkGetMacro(BeadScale, double);
+  ///@}
+
 protected:
   vtkFlexNavCenterlineTube();
   ~vtkFlexNavCenterlineTube() override = default;
@@ -39,6 +50,10 @@ protected:
 
   double Radius;
   int NumberOfSides;
+  double BeadScale;
+
+  /// Spheres at the input's vertex points, with their point arrays.
+  vtkSmartPointer<vtkPolyData> Beads(vtkPolyData* withArc);
 
 private:
   vtkFlexNavCenterlineTube(const vtkFlexNavCenterlineTube&) = delete;

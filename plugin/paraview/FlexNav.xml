@@ -4,7 +4,7 @@
                  label="FlexNav Centerline Tube">
       <Documentation short_help="Instrument centreline to a tube with arc length (mm).">
         Turns a polyline (proximal to distal) into a tube whose point array ArcLength holds the
-        distance in mm from the proximal end.
+        distance in mm from the proximal end; the input's vertices (the sensors) become beads.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
@@ -17,6 +17,10 @@
       <IntVectorProperty name="NumberOfSides" command="SetNumberOfSides" number_of_elements="1" default_values="16">
         <IntRangeDomain name="range" min="3" max="256"/>
       </IntVectorProperty>
+      <DoubleVectorProperty name="BeadScale" command="SetBeadScale" number_of_elements="1" default_values="1.35">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Sensor bead radius as a multiple of the tube's; 0: no beads.</Documentation>
+      </DoubleVectorProperty>
       <Hints><ShowInMenu category="FlexNav"/></Hints>
     </SourceProxy>
     <SourceProxy name="FlexNavTransform" class="vtkFlexNavTransformFilter" label="FlexNav Transform">

@@ -19,8 +19,8 @@ import os
 import sys
 
 from paraview import servermanager
-from paraview.simple import (AnnotateTime, ColorBy, CreateRenderView, ExtractCellsByType, GetAnimationScene,
-                             GetColorTransferFunction, GetScalarBar, Glyph, LoadPlugin, Render, ResetCamera,
+from paraview.simple import (AnnotateTime, ColorBy, CreateRenderView, GetAnimationScene,
+                             GetColorTransferFunction, GetScalarBar, LoadPlugin, Render, ResetCamera,
                              SaveScreenshot, SaveState, Show, Text)
 
 
@@ -50,7 +50,7 @@ def build_scene(args):
         plan_display.LineWidth = 2.0
         instrument = FlexNavPlanDistance(Input=instrument, Plan=plan)  # noqa: F821
         colour_by = "DistanceToPlan"
-    tube = Show(FlexNavCenterlineTube(Input=instrument), view)  # noqa: F821
+    tube = Show(FlexNavCenterlineTube(Input=instrument), view)  # noqa: F821 (the sensors are beads on it)
     ColorBy(tube, ("POINTS", colour_by))
     legend = GetScalarBar(GetColorTransferFunction(colour_by), view)
     legend.Title = "distance to plan (mm)" if colour_by == "DistanceToPlan" else "arc (mm)"
@@ -58,11 +58,6 @@ def build_scene(args):
     legend.RangeLabelFormat = "%.0f"
     legend.LabelFormat = "%.0f"
     tube.SetScalarBarVisibility(view, True)
-    sensors = ExtractCellsByType(Input=instrument, CellTypes=["Vertex"])  # the sensors are the output's vertices
-    beads = Show(Glyph(Input=sensors, GlyphType="Sphere", ScaleArray=["POINTS", "No scale array"], ScaleFactor=16.0,
-                       GlyphMode="All Points"), view)
-    ColorBy(beads, None)
-    beads.DiffuseColor = [1.0, 1.0, 1.0]
     caption = Show(Text(Text="FlexNav  %s" % os.path.basename(args.recording)), view)
     caption.FontSize = 14
     clock = Show(AnnotateTime(Format="t = {time:.2f} s"), view)  # follows the time controls

@@ -109,6 +109,22 @@ placed_reader.UpdatePipeline(0.7)
 dx = sm.Fetch(placed_reader).GetBounds()[0] - sm.Fetch(plain).GetBounds()[0]
 check("recording reader: the stored InstrumentToModel moves the shape 100 mm in x (got %g)" % dx, abs(dx - 100) < 1e-6)
 
+# The tube of a recording's shape: its 32 sensors as beads (spheres of 162 points) on the tube,
+# each bead carrying its sensor's arc.
+beaded = FlexNavCenterlineTube(Input=plain)  # noqa: F821
+bare = FlexNavCenterlineTube(Input=plain, BeadScale=0)  # noqa: F821
+beaded.UpdatePipeline(0.7)
+bare.UpdatePipeline(0.7)
+with_beads, without = sm.Fetch(beaded), sm.Fetch(bare)
+added = with_beads.GetNumberOfPoints() - without.GetNumberOfPoints()
+check("tube: 32 sensor beads of 162 points each (got %d more points)" % added, added == 32 * 162)
+shape = sm.Fetch(plain)
+last_sensor_arc = shape.GetPointData().GetArray("ArcLength").GetValue(shape.GetNumberOfPoints() - 1)
+bead_arcs = with_beads.GetPointData().GetArray("ArcLength")
+last_bead = [bead_arcs.GetValue(with_beads.GetNumberOfPoints() - 1 - k) for k in range(162)]
+check("tube: the last bead carries the last sensor's arc, %g mm (got %g..%g)" % (last_sensor_arc, min(last_bead), max(last_bead)),
+      last_sensor_arc > 1500 and max(abs(a - last_sensor_arc) for a in last_bead) < 1e-6)
+
 empty_tube = FlexNavCenterlineTube(Input=broken)  # noqa: F821
 empty_tube.UpdatePipeline()
 check("tube of an empty input is empty, not an error", sm.Fetch(empty_tube).GetNumberOfPoints() == 0)
