@@ -146,7 +146,7 @@ if (FLEXNAV_WITH_VTK)
   add_executable(flexnav_bench_render bench/bench_render.cpp "${PROJECT_SOURCE_DIR}/ui/scene_renderer.cpp"
     "${PROJECT_SOURCE_DIR}/ui/window_capture.cpp")
   target_link_libraries(flexnav_bench_render PRIVATE FlexNav::VTK flexnav_io flexnav_core benchmark::benchmark
-    VTK::FiltersSources VTK::IOGeometry VTK::IOImage VTK::IOMovie VTK::IOOggTheora VTK::RenderingAnnotation
+    VTK::FiltersSources VTK::IOGeometry VTK::IOImage VTK::IOMovie VTK::IOFFMPEG VTK::IOOggTheora VTK::RenderingAnnotation
     VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType)
   target_include_directories(flexnav_bench_render PRIVATE "${PROJECT_SOURCE_DIR}")
   target_compile_definitions(flexnav_bench_render PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

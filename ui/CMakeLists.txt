@@ -29,7 +29,7 @@ target_link_libraries(flexnav PRIVATE flexnav_vision flexnav_io_sim flexnav_io f
 if (FLEXNAV_WITH_VTK)
   target_compile_definitions(flexnav PRIVATE FLEXNAV_WITH_VTK)
   target_link_libraries(flexnav PRIVATE FlexNav::VTK X11::X11
-    VTK::FiltersGeneral VTK::FiltersSources VTK::IOImage VTK::IOMovie VTK::IOOggTheora VTK::RenderingAnnotation VTK::RenderingCore
+    VTK::FiltersGeneral VTK::FiltersSources VTK::IOImage VTK::IOMovie VTK::IOFFMPEG VTK::IOOggTheora VTK::RenderingAnnotation VTK::RenderingCore
     VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
   vtk_module_autoinit(TARGETS flexnav MODULES
     VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)

@@ -121,6 +121,11 @@ RenderInput imuInput(const RenderOptions& o) {
   return input;
 }
 
+void checkVideoName(const std::string& video) {
+  if (!video.empty() && !endsWith(video, ".ogv") && !endsWith(video, ".avi"))
+    throw std::invalid_argument("--video " + video + ": give a .ogv (Ogg Theora) or .avi (Motion JPEG) name");
+}
+
 void checkInputChoice(const RenderOptions& o) {
   if (o.recording.empty() == o.imu.empty()) throw std::invalid_argument("give a recording REC or --imu CSV, not both");
   if (!o.imu.empty() && o.instrument.empty()) throw std::invalid_argument("--imu needs --instrument");
@@ -136,6 +141,7 @@ const TruthCentreline* truthAt(const std::vector<TruthCentreline>& truth, double
 
 void runRender(const RenderOptions& o) {
   checkInputChoice(o);
+  checkVideoName(o.video);
   const auto [width, height] = parseSize(o.size);
   Eigen::Isometry3d to_model = instrumentToModel(o.transform);  // --transform, else the recording's own
   const Polyline plan = o.plan.empty() ? Polyline() : readPlannedPath(o.plan);
@@ -194,7 +200,7 @@ void addRenderCommand(CLI::App& app) {
   c->add_option("--instrument", o->instrument, "instrument config (default: the recording's; needed with --imu)")->check(CLI::ExistingFile);
   c->add_option("--calibration", o->calibration, "chain calibration (default: the recording's, if any)")->check(CLI::ExistingFile);
   c->add_option("--out", o->out, "output folder")->capture_default_str();
-  c->add_option("--video", o->video, "also an Ogg Theora video (.ogv) of the frames, at --fps");
+  c->add_option("--video", o->video, "also a video of the frames at --fps: .ogv (Ogg Theora, small) or .avi (Motion JPEG, faster to write, plays everywhere)");
   c->add_option("--size", o->size, "picture size WIDTHxHEIGHT")->capture_default_str();
   c->add_option("--seconds", o->seconds, "render only the first S seconds of shapes (0: all)")->check(CLI::Range(0.0, 86400.0));
   c->add_option("--fps", o->fps, "frames per second of the recording's time")->check(CLI::Range(0.1, 1000.0))->capture_default_str();

@@ -9,7 +9,10 @@
 #include <vtkCellArray.h>
 #include <vtkGlyph3D.h>
 #include <vtkLookupTable.h>
+#include <vtkFFMPEGWriter.h>
+#include <vtkGenericMovieWriter.h>
 #include <vtkOggTheoraWriter.h>
+#include <vtkSmartPointer.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -31,6 +34,7 @@
 
 #include "FlexNavMeshPolyData.h"
 #include "io/files/atomic_file.h"
+#include "io/files/text_format.h"
 #include "io/files/triangle_mesh.h"
 #include "ui/window_capture.h"
 #include "vtkFlexNavCenterlineTube.h"
@@ -134,7 +138,7 @@ struct SceneRenderer::Pipeline {
   vtkNew<vtkActor> reference;
   CameraMode camera = CameraMode::kFixed;
   vtkNew<vtkWindowToImageFilter> grab;
-  vtkNew<vtkOggTheoraWriter> video;
+  vtkSmartPointer<vtkGenericMovieWriter> video;
   std::string video_path, video_temp;
   bool aimed = false;  // the fixed view is set from the meshes, or else from the first frame
 };
@@ -261,12 +265,23 @@ long SceneRenderer::render(const SceneFrame& frame, const std::string& png_path)
 
 void SceneRenderer::startVideo(const std::string& path, double fps) {
   Pipeline& p = *pipeline_;
+  const bool avi = endsWith(path, ".avi");
   p.video_path = path;
-  p.video_temp = path + ".tmp." + std::to_string(::getpid()) + ".ogv";
+  p.video_temp = path + ".tmp." + std::to_string(::getpid()) + (avi ? ".avi" : ".ogv");
+  if (avi) {  // Motion JPEG through FFmpeg: several times faster to encode than Theora, larger
+    auto mjpeg = vtkSmartPointer<vtkFFMPEGWriter>::New();
+    mjpeg->SetRate(static_cast<int>(std::lround(std::max(1.0, fps))));
+    mjpeg->SetQuality(2);
+    p.video = mjpeg;
+  } else {
+    auto theora = vtkSmartPointer<vtkOggTheoraWriter>::New();
+    theora->SetRate(static_cast<int>(std::lround(std::max(1.0, fps))));
+    theora->SetQuality(2);
+    theora->SubsamplingOn();  // 4:2:0, as players expect
+    p.video = theora;
+  }
   p.video->SetInputConnection(p.grab->GetOutputPort());
   p.video->SetFileName(p.video_temp.c_str());
-  p.video->SetRate(static_cast<int>(std::lround(std::max(1.0, fps))));
-  p.video->SetQuality(2);
   p.video->Start();
 }
 

@@ -31,6 +31,12 @@ check "video: exits 0, says where" grep -q "video: $work/replay.ogv" "$work/vide
 check "video: an Ogg stream" test "$(head -c 4 "$work/replay.ogv")" = "OggS"
 check "video: not trivial (> 20 kB for 10 frames)" test "$(stat -c %s "$work/replay.ogv")" -gt 20000
 check "video: no temporary file left" test -z "$(find "$work" -name 'replay.ogv.tmp.*')"
+env -u DISPLAY "$flexnav" render "$rec" --mesh "$colon" --transform "$work/InstrumentToModel.json" --size 320x240 --fps 10 \
+  --video "$work/replay.avi" --out "$work/avi_frames" > "$work/avi.log" 2>&1
+check "video .avi: exits 0, says where" grep -q "video: $work/replay.avi" "$work/avi.log"
+check "video .avi: a RIFF AVI of Motion JPEG" $py -c "import sys; d = open('$work/replay.avi', 'rb').read(); sys.exit(0 if d[:4] == b'RIFF' and d[8:12] == b'AVI ' and b'MJPG' in d[:4096] else 1)"
+check "video .avi: no temporary file left" test -z "$(find "$work" -name 'replay.avi.tmp.*')"
+expect_error "a video of another kind" "give a .ogv (Ogg Theora) or .avi (Motion JPEG) name" render "$rec" --video "$work/never.mp4" --out "$work/never"
 check "the tip's view differs from the following one" test "$(md5sum < "$work/tip/frame_00002.png")" != "$(md5sum < "$work/follow/frame_00002.png")"
 
 # From the simulator's files instead of a recording: a 20 s insertion without sensor errors (so no
