@@ -94,6 +94,16 @@ opened_steps = list(opened.TimestepValues)
 check("File > Open: with the defaults, 10 time steps 0.5 .. 1.4 s (got %d, %s .. %s)" % (len(opened_steps), opened_steps[:1], opened_steps[-1:]),
       len(opened_steps) == 10 and abs(opened_steps[0] - 0.5) < 1e-6 and abs(opened_steps[-1] - 1.4) < 1e-6)
 
+# File > Open on the other FlexNav files: the organ mesh and the planned path.
+for name, reader, count in (("large_intestine_20k.stl", "FlexNavMeshReader", 20000),
+                            ("large_intestine_path.json", "FlexNavPlanReader", 1)):
+    path = os.path.join(resources, "anatomy/EdinGCA_3D_00090", name)
+    made = OpenDataFile(path)
+    made.UpdatePipeline()
+    cells = sm.Fetch(made).GetNumberOfCells()
+    check("File > Open on %s makes a %s with %d cells (got %s, %d)" % (name, reader, count, made.GetXMLName(), cells),
+          made.GetXMLName() == reader and cells == count)
+
 # A recording made with its registration (record --transform) opens in the model's frame.
 placed_file = os.path.join(tempfile.mkdtemp(), "placed.fnrec")
 shift_file = os.path.join(os.path.dirname(placed_file), "I2M.json")
