@@ -69,8 +69,8 @@ if (FLEXNAV_WITH_VTK)
   add_test(NAME plugin_loads_in_pvpython COMMAND xvfb-run -a -s "-screen 0 1920x1080x24"
            pvpython --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/plugin/test_plugin.py"
            "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}/resources" "$<TARGET_FILE:flexnav>")
-  add_executable(flexnav_vtk_tests plugin/test_vtk_landmark.cpp)
-  target_link_libraries(flexnav_vtk_tests PRIVATE flexnav_core VTK::CommonTransforms VTK::CommonCore GTest::gtest_main)
+  add_executable(flexnav_vtk_tests plugin/test_vtk_landmark.cpp ui/test_frame_writer.cpp)
+  target_link_libraries(flexnav_vtk_tests PRIVATE flexnav_render flexnav_core VTK::CommonTransforms VTK::CommonCore GTest::gtest_main)
   gtest_discover_tests(flexnav_vtk_tests DISCOVERY_TIMEOUT 60)
   add_test(NAME cli_calibrate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_calibrate_test.sh"
            "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
@@ -143,12 +143,8 @@ if (FLEXNAV_WITH_VTK)
   target_link_libraries(flexnav_bench_live PRIVATE FlexNav::VTK flexnav_io_sim flexnav_io flexnav_core VTK::CommonCore VTK::CommonDataModel)
   target_include_directories(flexnav_bench_live PRIVATE "${PROJECT_SOURCE_DIR}")
   # Render speed against a bare VTK render (not run by ctest): xvfb-run -a build/bin/flexnav_bench_render.
-  add_executable(flexnav_bench_render bench/bench_render.cpp "${PROJECT_SOURCE_DIR}/ui/scene_renderer.cpp"
-    "${PROJECT_SOURCE_DIR}/ui/window_capture.cpp")
-  target_link_libraries(flexnav_bench_render PRIVATE FlexNav::VTK flexnav_io flexnav_core benchmark::benchmark
-    VTK::FiltersSources VTK::IOGeometry VTK::IOImage VTK::IOMovie VTK::IOFFMPEG VTK::IOOggTheora VTK::RenderingAnnotation
-    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType)
-  target_include_directories(flexnav_bench_render PRIVATE "${PROJECT_SOURCE_DIR}")
+  add_executable(flexnav_bench_render bench/bench_render.cpp)
+  target_link_libraries(flexnav_bench_render PRIVATE flexnav_render benchmark::benchmark VTK::IOGeometry)
   target_compile_definitions(flexnav_bench_render PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
   vtk_module_autoinit(TARGETS flexnav_bench_render MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 endif ()

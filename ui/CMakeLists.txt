@@ -19,8 +19,14 @@ set(flexnav_sources
   simulation_setup.cpp)
 if (FLEXNAV_WITH_VTK)
   find_package(X11 REQUIRED)
-  list(APPEND flexnav_sources calibration_plot.cpp cmd_demo.cpp cmd_render.cpp display_check.cpp scene_renderer.cpp
-    window_capture.cpp)
+  list(APPEND flexnav_sources calibration_plot.cpp cmd_demo.cpp cmd_render.cpp display_check.cpp)
+  # The off-screen scene and its frame writer: the program's, the render benchmark's and tests'.
+  find_library(FLEXNAV_AVUTIL avutil REQUIRED)  # to quiet FFmpeg's per-frame log lines
+  add_library(flexnav_render STATIC frame_writer.cpp scene_renderer.cpp window_capture.cpp)
+  target_include_directories(flexnav_render PUBLIC "${PROJECT_SOURCE_DIR}")
+  target_link_libraries(flexnav_render PUBLIC flexnav_io flexnav_core FlexNav::VTK ${FLEXNAV_AVUTIL}
+    VTK::FiltersSources VTK::IOImage VTK::IOMovie VTK::IOFFMPEG VTK::IOOggTheora VTK::RenderingAnnotation
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 endif ()
 
 add_executable(flexnav ${flexnav_sources})
@@ -28,8 +34,8 @@ target_compile_definitions(flexnav PRIVATE "FLEXNAV_RESOURCE_DIR=\"${FLEXNAV_RES
 target_link_libraries(flexnav PRIVATE flexnav_vision flexnav_io_sim flexnav_io flexnav_sim flexnav_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 if (FLEXNAV_WITH_VTK)
   target_compile_definitions(flexnav PRIVATE FLEXNAV_WITH_VTK)
-  target_link_libraries(flexnav PRIVATE FlexNav::VTK X11::X11
-    VTK::FiltersGeneral VTK::FiltersSources VTK::IOImage VTK::IOMovie VTK::IOFFMPEG VTK::IOOggTheora VTK::RenderingAnnotation VTK::RenderingCore
+  target_link_libraries(flexnav PRIVATE flexnav_render FlexNav::VTK X11::X11
+    VTK::FiltersGeneral VTK::FiltersSources VTK::IOImage VTK::RenderingAnnotation VTK::RenderingCore
     VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
   vtk_module_autoinit(TARGETS flexnav MODULES
     VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)

@@ -100,10 +100,10 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
     const TimedShape* shape = shapeAt(shapes, truth.t_s);
     if (!shape) continue;  // still in the cradle: no shape yet
     const std::string png = (out / formatted("frame_%03d.png", index++)).string();
-    const long lit = renderer.render(shapeFrame(*shape, truth), png);
-    if (lit < 1000) throw std::runtime_error(png + ": the rendered picture is blank");
+    renderer.render(shapeFrame(*shape, truth), png);
     std::cout << "picture: " << png << "\n";
   }
+  renderer.finish();
 }
 
 }  // namespace

@@ -163,11 +163,11 @@ void runRender(const RenderOptions& o) {
     if (shape.t_s > end_s + 1e-9) break;
     const std::string png = (std::filesystem::path(o.out) / formatted("frame_%05d.png", frames++)).string();
     const SceneFrame frame = sceneFrame(shape, to_model, plan, truthAt(input.truth, shape.t_s));
-    if (renderer.render(frame, png) < 1000) throw std::runtime_error(png + ": the rendered picture is blank");
+    renderer.render(frame, png);
     last_caption = frame.caption;
     if (progress) progress(static_cast<double>(frames) / static_cast<double>(input.shapes.size()));
   }
-  renderer.finishVideo();
+  renderer.finish();
   if (!o.video.empty()) std::cout << "video: " << o.video << "\n";
   std::cout << formatted("rendered %d frames (%.1f s of the recording at %g fps, %s camera) to %s\n", frames,
                          frames / o.fps, o.fps, o.camera.c_str(), o.out.c_str());

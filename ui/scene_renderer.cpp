@@ -8,10 +8,8 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkGlyph3D.h>
+#include <vtkImageData.h>
 #include <vtkLookupTable.h>
-#include <vtkFFMPEGWriter.h>
-#include <vtkGenericMovieWriter.h>
-#include <vtkOggTheoraWriter.h>
 #include <vtkSmartPointer.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -28,15 +26,11 @@
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
 
-#include <unistd.h>
-
 #include <cstdio>
 
 #include "FlexNavMeshPolyData.h"
-#include "io/files/atomic_file.h"
-#include "io/files/text_format.h"
 #include "io/files/triangle_mesh.h"
-#include "ui/window_capture.h"
+#include "ui/frame_writer.h"
 #include "vtkFlexNavCenterlineTube.h"
 
 namespace flexnav {
@@ -138,8 +132,7 @@ struct SceneRenderer::Pipeline {
   vtkNew<vtkActor> reference;
   CameraMode camera = CameraMode::kFixed;
   vtkNew<vtkWindowToImageFilter> grab;
-  vtkSmartPointer<vtkGenericMovieWriter> video;
-  std::string video_path, video_temp;
+  FrameWriter frames{kBackground};
   bool aimed = false;  // the fixed view is set from the meshes, or else from the first frame
 };
 
@@ -222,12 +215,7 @@ SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::mak
   p.window->AddRenderer(p.renderer);
 }
 
-SceneRenderer::~SceneRenderer() {
-  if (!pipeline_->video_path.empty()) {  // not finished: an error ended the run
-    pipeline_->video->End();
-    std::remove(pipeline_->video_temp.c_str());
-  }
-}
+SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::draw(const SceneFrame& frame) {
   Pipeline& p = *pipeline_;
@@ -252,49 +240,18 @@ void SceneRenderer::draw(const SceneFrame& frame) {
   p.window->Render();
 }
 
-long SceneRenderer::render(const SceneFrame& frame, const std::string& png_path) {
+void SceneRenderer::render(const SceneFrame& frame, const std::string& png_path) {
   Pipeline& p = *pipeline_;
   draw(frame);
   p.grab->Modified();  // one read of the window for the picture and the video
   p.grab->Update();
-  if (!p.video_path.empty()) p.video->Write();
-  const WindowPng png = imagePng(p.grab->GetOutput(), kBackground);
-  writeFileAtomically(png_path, png.bytes);
-  return png.lit;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(p.grab->GetOutput());  // the writer's own: the next frame reuses the grab's
+  p.frames.submit(image, png_path);
 }
 
-void SceneRenderer::startVideo(const std::string& path, double fps) {
-  Pipeline& p = *pipeline_;
-  const bool avi = endsWith(path, ".avi");
-  p.video_path = path;
-  p.video_temp = path + ".tmp." + std::to_string(::getpid()) + (avi ? ".avi" : ".ogv");
-  if (avi) {  // Motion JPEG through FFmpeg: several times faster to encode than Theora, larger
-    auto mjpeg = vtkSmartPointer<vtkFFMPEGWriter>::New();
-    mjpeg->SetRate(static_cast<int>(std::lround(std::max(1.0, fps))));
-    mjpeg->SetQuality(2);
-    p.video = mjpeg;
-  } else {
-    auto theora = vtkSmartPointer<vtkOggTheoraWriter>::New();
-    theora->SetRate(static_cast<int>(std::lround(std::max(1.0, fps))));
-    theora->SetQuality(2);
-    theora->SubsamplingOn();  // 4:2:0, as players expect
-    p.video = theora;
-  }
-  p.video->SetInputConnection(p.grab->GetOutputPort());
-  p.video->SetFileName(p.video_temp.c_str());
-  p.video->Start();
-}
+void SceneRenderer::startVideo(const std::string& path, double fps) { pipeline_->frames.startVideo(path, fps); }
 
-void SceneRenderer::finishVideo() {
-  Pipeline& p = *pipeline_;
-  if (p.video_path.empty()) return;
-  p.video->End();
-  const int error = p.video->GetError();
-  if (error || std::rename(p.video_temp.c_str(), p.video_path.c_str()) != 0) {
-    std::remove(p.video_temp.c_str());
-    throw std::runtime_error("failed writing " + p.video_path);
-  }
-  p.video_path.clear();
-}
+void SceneRenderer::finish() { pipeline_->frames.finish(); }
 
 }  // namespace flexnav

@@ -41,14 +41,16 @@ class SceneRenderer {
   ~SceneRenderer();
   /// Renders one frame into the (off-screen) window only.
   void draw(const SceneFrame& frame);
-  /// Renders one frame and writes it as PNG, atomically. Returns the number of non-background
-  /// pixels, so a caller can refuse a blank picture.
-  long render(const SceneFrame& frame, const std::string& png_path);
+  /// Renders one frame; it is written as PNG (atomically), and into the video if one was
+  /// started, on the writer's thread (ui/frame_writer.h) while the next frame renders. Throws
+  /// the error of an earlier frame (a blank picture, a failed write).
+  void render(const SceneFrame& frame, const std::string& png_path);
 
-  /// Also encodes every rendered frame into an Ogg Theora video (VTK's vtkOggTheoraWriter), written
-  /// beside `path` and put in its place by finishVideo() (a failed run leaves no half video).
+  /// Also encodes every rendered frame into a video: .avi (Motion JPEG) or .ogv (Ogg Theora),
+  /// written beside `path` and put in its place by finish() (a failed run leaves no half video).
   void startVideo(const std::string& path, double fps);
-  void finishVideo();
+  /// Waits until every frame is written and places the video; throws the first frame's error.
+  void finish();
 
  private:
   struct Pipeline;

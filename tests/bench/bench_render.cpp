@@ -2,7 +2,8 @@
 // the plan, the instrument's tube and sensor beads, legend and caption; a new shape every frame)
 // against a bare VTK render of the same mesh with the same look, in one run; and a whole frame of
 // `flexnav render` (the scene read back and written as PNG). Needs a display: run it under
-// `xvfb-run -a` (llvmpipe), as `flexnav render` does.
+// `xvfb-run -a` (llvmpipe), as `flexnav render` does. The PNG is written on the frame writer's
+// thread while the next frame renders, as in `flexnav render`.
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
@@ -87,6 +88,7 @@ void BM_FlexNavFrameToPng(benchmark::State& state) {
   const std::string png = (std::filesystem::temp_directory_path() / ("flexnav_bench_" + std::to_string(::getpid()) + ".png")).string();
   double advanced_mm = 0.0;
   for (auto _ : state) scene.render(lyingAlong(plan, advanced_mm += 10.0), png);
+  scene.finish();
   state.SetItemsProcessed(state.iterations());
   std::remove(png.c_str());
 }
