@@ -2,6 +2,7 @@
 // instrument inside the patient's organ meshes and body outline, with the plan, the true shape
 // where known and a caption (time, the tip against the plan, loops), from a fixed, following or the
 // tip's own camera.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -51,6 +52,7 @@ struct RenderInput {
   std::vector<TimedShape> shapes;
   std::optional<Eigen::Matrix4d> instrument_to_model;
   std::vector<TruthCentreline> truth;
+  bool tracked_base = false;  // the insertion depth means something
 };
 
 std::pair<int, int> parseSize(const std::string& text) {
@@ -67,18 +69,19 @@ CameraMode cameraMode(const std::string& name) {
 
 // The shape moved into the model's frame (InstrumentToModel), with its caption.
 SceneFrame sceneFrame(const TimedShape& shape, const Eigen::Isometry3d& to_model, const Polyline& plan,
-                      const TruthCentreline* truth) {
+                      const TruthCentreline* truth, bool tracked_base) {
   SceneFrame frame;
   for (const auto& p : shape.shape.centreline) frame.centreline_mm.push_back(to_model * p.position_mm);
   for (const auto& p : shape.shape.sensor_positions_mm) frame.sensors_mm.push_back(to_model * p);
   frame.caption = formatted("FlexNav  t = %6.2f s", shape.t_s);
+  if (tracked_base) frame.caption += formatted("   inserted %.0f mm", shape.depth_mm);
   if (truth) {
     for (const auto& p : truth->points) frame.reference_mm.push_back(to_model * p.position_mm);
     frame.caption += formatted("   white: truth, %.1f mm rms", compareWithTruth({shape}, {*truth}).rms_mm);
   }
   if (plan.size() >= 2) {
     const PlanProgress tip = planProgress(plan, {frame.centreline_mm.back()});
-    frame.caption += formatted("   tip %.1f mm off the plan, %.0f mm along, %.0f mm to go", tip.tip_distance_mm,
+    frame.caption += formatted("\ntip %.1f mm off the plan, %.0f mm along, %.0f mm to go", tip.tip_distance_mm,
                                tip.tip_plan_arc_mm, tip.remaining_mm);
   }
   if (!detectLoops(shape.shape.centreline).empty()) frame.caption += "   LOOP";
@@ -104,7 +107,7 @@ RenderInput recordingInput(const RenderOptions& o) {
   RecordingShapeOptions shape_options{o.instrument, o.calibration, shapeSettings(o)};
   RecordingShapes recorded = shapesOfRecording(o.recording, shape_options);
   if (recorded.shapes.empty()) throw std::runtime_error(o.recording + ": no shape could be made (it ends in the cradle time)");
-  return {std::move(recorded.shapes), recorded.instrument_to_model, {}};
+  return {std::move(recorded.shapes), recorded.instrument_to_model, {}, false};
 }
 
 // An IMU chain CSV's shapes as `flexnav shape` makes them (with its look-ahead: a replay).
@@ -115,7 +118,8 @@ RenderInput imuInput(const RenderOptions& o) {
   const PoseTrack base = o.base.empty() ? PoseTrack() : readPoseTrackCsv(o.base);
   auto samples = readImuChain(CsvTable::read(o.imu));
   if (!o.calibration.empty()) samples = applyCalibration(readChainCalibration(o.calibration), std::move(samples));
-  RenderInput input{reconstructShapes(instrument, samples, base, settings, terminalProgress("shape")), std::nullopt, {}};
+  RenderInput input{reconstructShapes(instrument, samples, base, settings, terminalProgress("shape")), std::nullopt, {},
+                    !o.base.empty()};
   if (input.shapes.empty()) throw std::runtime_error(o.imu + ": no shape could be made (it ends in the cradle time)");
   if (!o.truth.empty()) input.truth = readCentrelinesCsv(o.truth);
   return input;
@@ -162,7 +166,7 @@ void runRender(const RenderOptions& o) {
   for (const TimedShape& shape : input.shapes) {
     if (shape.t_s > end_s + 1e-9) break;
     const std::string png = (std::filesystem::path(o.out) / formatted("frame_%05d.png", frames++)).string();
-    const SceneFrame frame = sceneFrame(shape, to_model, plan, truthAt(input.truth, shape.t_s));
+    const SceneFrame frame = sceneFrame(shape, to_model, plan, truthAt(input.truth, shape.t_s), input.tracked_base);
     renderer.render(frame, png);
     last_caption = frame.caption;
     if (progress) progress(static_cast<double>(frames) / static_cast<double>(input.shapes.size()));
@@ -171,6 +175,7 @@ void runRender(const RenderOptions& o) {
   if (!o.video.empty()) std::cout << "video: " << o.video << "\n";
   std::cout << formatted("rendered %d frames (%.1f s of the recording at %g fps, %s camera) to %s\n", frames,
                          frames / o.fps, o.fps, o.camera.c_str(), o.out.c_str());
+  std::replace(last_caption.begin(), last_caption.end(), '\n', ' ');
   std::cout << "last frame: " << last_caption << "\n";
 }
 

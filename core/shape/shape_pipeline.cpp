@@ -97,10 +97,11 @@ std::vector<TimedShape> paperShapes(const InstrumentConfig& instrument, const Ch
   OutputSchedule schedule(times.front().t_s, settings.every_s);
   for (size_t n = 0; n < times.size(); ++n) {
     if (!schedule.due(times[n].t_s)) continue;
-    TimedShape timed{times[n].t_s, {}};
+    TimedShape timed{times[n].t_s, {}, 0.0};
     for (size_t i = 0; i < chain.size(); ++i)
       timed.shape.sensor_positions_mm.push_back(start_mm[i] + start_orientation[i] * trajectories[i][n].position_mm);
     const Pose b = baseAt(base, instrument, timed.t_s);
+    timed.depth_mm = insertionDepth_mm(start_base, b);
     timed.shape.centreline = splineCentreline(b.position_mm, b.orientation * Eigen::Vector3d::UnitY(), arcs,
                                               timed.shape.sensor_positions_mm, instrument.length_mm, settings.shape.step_mm);
     for (CentrelineSample& p : timed.shape.centreline) p.uncertainty_mm = std::nan("");  // drift: unbounded

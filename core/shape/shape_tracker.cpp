@@ -91,7 +91,7 @@ std::vector<WeightedTangent> ShapeTracker::remembered(const ShapeInstant& instan
 }
 
 TimedShape ShapeTracker::shapeAt(const ShapeInstant& instant, const std::vector<WeightedTangent>& more) const {
-  return TimedShape{instant.t_s, reconstructor_.reconstruct(instant.base, instant.sensor_to_world, more)};
+  return TimedShape{instant.t_s, reconstructor_.reconstruct(instant.base, instant.sensor_to_world, more), instant.depth_mm};
 }
 
 std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,

@@ -39,6 +39,7 @@ struct ShapePipelineSettings {
 struct TimedShape {
   double t_s = 0.0;
   InstrumentShape shape;
+  double depth_mm = 0.0;  // insertion depth of the base (insertionDepth_mm; 0 with a fixed base)
 };
 
 /// One instant of the chain once the cradle reference is taken: what a shape is made from.

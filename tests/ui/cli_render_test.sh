@@ -52,6 +52,10 @@ check "imu: 18 frames at 1 fps after the 3 s cradle start (3 to 20 s)" test "$(l
 tip_off=$(sed -n 's/^last frame:.* tip \([0-9.]*\) mm off the plan.*/\1/p' "$work/imu.log")
 rms=$(sed -n 's/^last frame:.*truth, \([0-9.]*\) mm rms.*/\1/p' "$work/imu.log")
 check "imu: the last frame's shape is within 5 mm rms of the truth (was $rms)" $py -c "import sys; sys.exit(0 if 0 < float('$rms') < 5 else 1)"
+inserted=$(sed -n 's/^last frame:.* inserted \([0-9.]*\) mm.*/\1/p' "$work/imu.log")
+along=$(sed -n 's/^last frame:.* mm off the plan, \([0-9.]*\) mm along.*/\1/p' "$work/imu.log")
+check "imu: the caption's insertion depth ($inserted mm) is within 30 mm of how far along the plan the tip is ($along mm)" \
+  $py -c "import sys; sys.exit(0 if abs(float('$inserted') - float('$along')) < 30 else 1)"
 check "imu: the tip is within 15 mm of the plan at 20 s (was $tip_off)" $py -c "import sys; sys.exit(0 if float('$tip_off') < 15 else 1)"
 compare() { pvpython "$images/compare_png.py" "$@" --tolerance 40 --max-share 0.003; }
 check "imu: the last frame looks as the baseline does" compare "$images/render_insertion_20s.png" "$work/imu/frame_00017.png"

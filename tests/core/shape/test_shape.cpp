@@ -246,7 +246,9 @@ TEST(ShapePipeline, TheLookAheadGivesTheSameShapesOnceItsSecondsHavePassed) {
   for (int n = 0; n < 500; ++n) {
     for (int i = 0; i < 4; ++i) row[i] = samples.at(i)[n];
     const std::vector<TimedShape> ready = tracker.push(row, c.base, 0.01);
-    if (n < 400) ASSERT_TRUE(ready.empty()) << n;
+    if (n < 400) {
+      ASSERT_TRUE(ready.empty()) << n;
+    }
     if (n == 400) {
       ASSERT_EQ(ready.size(), 1u);
       EXPECT_NEAR(ready[0].t_s, 3.0, 1e-9);
