@@ -13,6 +13,8 @@ add_library(flexnav_io STATIC
   files/instrument_json.cpp
   files/orientation_csv.cpp
   files/path_json.cpp
+  files/plus_sequence.cpp
+  files/shape_plus_sequence.cpp
   files/pose_csv.cpp
   files/raw_scale_json.cpp
   files/sample_limits.cpp

@@ -35,6 +35,7 @@ add_executable(flexnav_io_tests
   io/files/test_csv_table.cpp
   io/files/test_fiducials.cpp
   io/files/test_instrument_json.cpp
+  io/files/test_plus_sequence.cpp
   io/files/test_path_and_mesh.cpp
   io/files/test_simulation_files.cpp
   io/live/test_stream_processor.cpp
@@ -115,7 +116,7 @@ endif ()
 # The libFuzzer targets (cmake -DFLEXNAV_FUZZ=ON with clang): one per tests/fuzz/fuzz_NAME.cpp,
 # seeded from tests/fuzz/corpus_NAME.
 if (FLEXNAV_FUZZ)
-  foreach (name frame_decoder text_line_decoder recording_reader csv_table json_files fiducials binary_stl)
+  foreach (name frame_decoder text_line_decoder recording_reader csv_table json_files fiducials binary_stl plus_sequence)
     add_executable(fuzz_${name} fuzz/fuzz_${name}.cpp)
     target_link_libraries(fuzz_${name} PRIVATE flexnav_io)
     target_include_directories(fuzz_${name} PRIVATE "${PROJECT_SOURCE_DIR}")
@@ -127,6 +128,8 @@ target_link_libraries(flexnav_bench_shape PRIVATE flexnav_io flexnav_sim flexnav
 target_include_directories(flexnav_bench_shape PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(flexnav_bench_shape PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 add_test(NAME cli_shape COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_shape_test.sh" "$<TARGET_FILE:flexnav>")
+add_test(NAME cli_plus_sequence COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_mha_test.sh" "$<TARGET_FILE:flexnav>"
+         "${PROJECT_SOURCE_DIR}/resources")
 # Every subcommand over a table of bad inputs, numbers and outputs (ui/cli_bad_input_sweep.py).
 add_test(NAME cli_bad_input_sweep COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_bad_input_sweep.py"
          "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@ set(flexnav_sources
   cmd_calibrate.cpp
   cmd_digitize.cpp
   cmd_frames.cpp
+  cmd_import_mha.cpp
   cmd_info.cpp
   cmd_mesh_info.cpp
   cmd_orient.cpp

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   flexnav::addRecordCommand(app);
   flexnav::addInfoCommand(app);
   flexnav::addReplayCommand(app);
+  flexnav::addImportMhaCommand(app);
   flexnav::addOrientCommands(app);
   flexnav::addStereoCommands(app);
   flexnav::addShapeCommand(app);

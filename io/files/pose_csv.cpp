@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "io/files/csv_rows.h"
 #include "io/files/csv_table.h"
 
 namespace flexnav {
@@ -34,6 +35,17 @@ PoseTrack readPoseTrackCsv(const std::string& path) {
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
+}
+
+std::string poseTrackCsv(const std::vector<std::pair<double, Pose>>& poses) {
+  CsvRows rows("t,x,y,z,qw,qx,qy,qz", poses.size());
+  for (const auto& [t, pose] : poses) {
+    const Eigen::Quaterniond& q = pose.orientation;
+    rows.fixed(t, 6).fixed(pose.position_mm.x(), 4).fixed(pose.position_mm.y(), 4).fixed(pose.position_mm.z(), 4);
+    rows.fixed(q.w(), 9).fixed(q.x(), 9).fixed(q.y(), 9).fixed(q.z(), 9);
+    rows.endRow();
+  }
+  return rows.str();
 }
 
 }  // namespace flexnav

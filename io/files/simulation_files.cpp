@@ -8,6 +8,7 @@
 #include "io/files/csv_rows.h"
 #include "io/files/eigen_json.h"
 #include "io/files/instrument_json.h"
+#include "io/files/pose_csv.h"
 
 namespace flexnav {
 
@@ -55,15 +56,7 @@ std::string centrelinesCsv(const SimulationResult& r) {
   return rows.str();
 }
 
-std::string baseCsv(const SimulationResult& r) {
-  CsvRows rows("t,x,y,z,qw,qx,qy,qz", r.base_poses.size());
-  for (const auto& [t, pose] : r.base_poses) {
-    rows.fixed(t, 6);
-    addPoseColumns(rows, pose);
-    rows.endRow();
-  }
-  return rows.str();
-}
+std::string baseCsv(const SimulationResult& r) { return poseTrackCsv(r.base_poses); }
 
 std::string sensorTruthJson(const SimulationResult& r, const SimulationSettings& settings) {
   nlohmann::json sensors = nlohmann::json::array();

@@ -67,6 +67,7 @@ def set_up_good_inputs():
             "--board", "9x6", "--square-mm", "30", "--out", good("stereo.json"))
     flexnav("simulate-stereo", "--scene", "blobs", "--out", good("blobs"))
     shutil.copy(os.path.join(SOURCE, "resources/anatomy/EdinGCA_3D_00090/large_intestine_20k.stl"), good("mesh.stl"))
+    flexnav("replay", good("rec.fnrec"), "--export-mha", good("poses.seq.mha"))
 
 
 def recording_variants(rec):
@@ -250,6 +251,10 @@ def commands():
         "record_device": dict(args=["record", "--device", "IN:rec:" + good("rec.fnrec"), "--seconds", "2", "--out", "OUT:fnrec"]),
         "info": dict(args=["info", "IN:rec:" + good("rec.fnrec")]),
         "replay": dict(args=["replay", "IN:rec:" + good("rec.fnrec"), "--export-csv", "OUT:csv"]),
+        "replay_mha": dict(args=["replay", "IN:rec:" + good("rec.fnrec"), "--export-mha", "OUT:mha"],
+                           numbers=["--every-ms", "--cradle-s"]),
+        "import-mha": dict(args=["import-mha", "IN:any:" + good("poses.seq.mha"), "--transform", "BaseToTracker",
+                                 "--out", "OUT:csv"]),
         "mesh-info": dict(args=["mesh-info", "IN:mesh:" + good("mesh.stl")]),
         "digitize": dict(args=["digitize", "--device", "IN:any:" + good("stylus.txt"), "--out", "OUT:csv"],
                          numbers=["--count", "--timeout-s"]),

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# PLUS sequence files as a user meets them: a recording's poses exported for 3D Slicer, and a
+# base track recorded by PlusServer (written here as PlusServer writes it, a few frames MISSING)
+# imported and used as the tracked base of a shape; bad inputs.
+set -uo pipefail
+flexnav="$1" resources="$2"
+source "$(dirname "$0")/check_lib.sh"
+rec="$resources/recordings/virtual_colonoscope_1.5s.fnrec"
+
+"$flexnav" replay "$rec" --export-mha "$work/poses.seq.mha" > "$work/export.log" 2>&1
+check "export: 10 shapes (0.5 to 1.4 s, every 100 ms)" grep -q "wrote $work/poses.seq.mha (10 frames)" "$work/export.log"
+"$flexnav" import-mha "$work/poses.seq.mha" > "$work/list.json"
+check "list: the base and 32 sensors, each OK in all 10 frames" json_ok "$work/list.json" \
+  "j['frames'] == 10 and len(j['transforms']) == 33 and all(v == {'frames': 10, 'ok': 10} for v in j['transforms'].values())"
+"$flexnav" import-mha "$work/poses.seq.mha" --transform Sensor31ToTracker --out "$work/sensor31.csv" > /dev/null
+check "the last sensor's track: 10 poses" test "$(tail -n +2 "$work/sensor31.csv" | wc -l)" -eq 10
+check "the last sensor lies 1575 mm along the straight instrument (within 10 mm)" $py -c "
+import csv, sys
+rows = list(csv.DictReader(open('$work/sensor31.csv')))
+sys.exit(0 if all(abs(float(r['x']) - 1575) < 10 for r in rows) else 1)"
+
+# A 20 s insertion's base as PlusServer would record it from an optical tracker, 10 frames MISSING.
+"$flexnav" simulate --seconds 20 --noise none --seed 4 --out "$work/ins" > /dev/null
+$py - "$work/ins/base.csv" "$work/base.igs.mha" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+out = open(sys.argv[2], "w")
+out.write("ObjectType = Image\nNDims = 3\nBinaryData = True\nCompressedData = False\nDimSize = 0 0 %d\n"
+          "ElementType = MET_UCHAR\nKinds = domain domain list\nUltrasoundImageOrientation = MF\n" % len(rows))
+for n, r in enumerate(rows):
+    w, x, y, z = (float(r[k]) for k in ("qw", "qx", "qy", "qz"))
+    m = [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w), float(r["x"]),
+         2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w), float(r["y"]),
+         2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y), float(r["z"]), 0, 0, 0, 1]
+    f = "Seq_Frame%04d_" % n
+    out.write(f + "FrameNumber = %d\n" % n)
+    out.write(f + "BaseToTrackerTransform = " + " ".join("%.9g" % v for v in m) + "\n")
+    out.write(f + "BaseToTrackerTransformStatus = %s\n" % ("MISSING" if 500 <= n < 510 else "OK"))
+    out.write(f + "Timestamp = %s\n" % r["t"])
+out.write("ElementDataFile = LOCAL\n")
+PY
+"$flexnav" import-mha "$work/base.igs.mha" --transform BaseToTracker --out "$work/base_plus.csv" > "$work/import.log"
+check "import: the 10 MISSING of 2001 frames left out and said so" grep -q "(1991 poses; 10 frames left out, their status not OK)" "$work/import.log"
+cp "$work/ins/base.csv" "$work/base.csv"
+for base in base base_plus; do
+  "$flexnav" shape --instrument "$work/ins/instrument.json" --imu "$work/ins/imu.csv" --base "$work/$base.csv" \
+    --truth "$work/ins/truth_centreline.csv" --every-ms 500 --out "$work/shape_$base.csv" > "$work/shape_$base.log"
+done
+rms=$(sed -n 's/.*: rms \([0-9.]*\) mm.*/\1/p' "$work/shape_base.log")
+rms_plus=$(sed -n 's/.*: rms \([0-9.]*\) mm.*/\1/p' "$work/shape_base_plus.log")
+check "the shape with the imported base is the shape with the simulator's ($rms_plus against $rms mm rms)" \
+  $py -c "import sys; sys.exit(0 if abs(float('$rms_plus') - float('$rms')) < 0.05 and float('$rms') < 5 else 1)"
+
+echo "ObjectType = Image" > "$work/cut.mha"
+expect_error "a cut file" "no DimSize line" import-mha "$work/cut.mha"
+expect_error "not a MetaImage" "not a 'Name = value' line" import-mha "$rec"
+expect_error "an unknown transform" "no ProbeToTrackerTransform; it has" import-mha "$work/poses.seq.mha" --transform ProbeToTracker --out "$work/never.csv"
+expect_error "--transform without --out" "--out CSV is needed" import-mha "$work/poses.seq.mha" --transform BaseToTracker
+expect_error "replay with both exports" "excludes" replay "$rec" --export-csv "$work/never.csv" --export-mha "$work/never.mha"
+expect_error "replay with no export" "give --export-csv FILE or --export-mha FILE" replay "$rec"
+expect_error "export over the recording itself" "is also this run's input" replay "$rec" --export-mha "$rec"
+check "bad runs wrote nothing" test ! -e "$work/never.csv" -a ! -e "$work/never.mha"
+finish "PLUS sequence"
