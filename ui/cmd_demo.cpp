@@ -1,5 +1,6 @@
 // flexnav demo: the main job on the embedded default. Simulates the demo colonoscope entering
-// the CT-derived colon and renders it inside the translucent colon, off-screen, to PNGs.
+// the CT-derived colon and renders it inside the translucent colon (97k triangles) and the body
+// outline, with the colon midline as the plan, off-screen, to PNGs.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "core/shape/shape_error.h"
 #include "core/sim/simulated_calibration.h"
 #include "io/files/atomic_file.h"
+#include "io/files/path_json.h"
 #include "io/files/shape_csv.h"
 #include "io/files/simulation_files.h"
 #include "io/files/text_format.h"
@@ -92,8 +94,11 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
                          (out / "shape.csv").string().c_str(), shapes.size(), kReplayLookAhead_s, error.rms_mm,
                          error.tip_rms_mm);
 
-  SceneRenderer renderer(resourcePath("anatomy/EdinGCA_3D_00090/large_intestine_20k.stl"),
-                         demo.width, demo.height, 0.5 * sim.instrument.diameter_mm);
+  const std::string anatomy = "anatomy/EdinGCA_3D_00090/";
+  SceneRenderer renderer(SceneSettings{{resourcePath(anatomy + "large_intestine_100k.stl")},
+                                       readPlannedPath(resourcePath(anatomy + "large_intestine_path.json")), demo.width,
+                                       demo.height, 0.5 * sim.instrument.diameter_mm, CameraMode::kFixed,
+                                       {resourcePath(anatomy + "body.stl")}});
   int index = 0;
   for (size_t pick : evenlySpread(result.centrelines.size(), demo.frames)) {
     const TruthCentreline& truth = result.centrelines[pick];

@@ -36,8 +36,6 @@ class SceneRenderer {
  public:
   /// Needs a display (see display_check.h). Throws std::runtime_error for a mesh without triangles.
   explicit SceneRenderer(const SceneSettings& settings);
-  SceneRenderer(const std::string& organ_mesh, int width, int height, double tube_radius_mm)
-      : SceneRenderer(SceneSettings{{organ_mesh}, {}, width, height, tube_radius_mm, CameraMode::kFixed, {}}) {}
   ~SceneRenderer();
   /// Renders one frame into the (off-screen) window only.
   void draw(const SceneFrame& frame);
