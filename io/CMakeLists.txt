@@ -19,6 +19,7 @@ add_library(flexnav_io STATIC
   files/raw_scale_json.cpp
   files/sample_limits.cpp
   files/shape_csv.cpp
+  files/slicer_markups.cpp
   files/text_format.cpp
   files/transform_json.cpp
   files/triangle_mesh.cpp

@@ -128,7 +128,7 @@ target_link_libraries(flexnav_bench_shape PRIVATE flexnav_io flexnav_sim flexnav
 target_include_directories(flexnav_bench_shape PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(flexnav_bench_shape PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 add_test(NAME cli_shape COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_shape_test.sh" "$<TARGET_FILE:flexnav>")
-add_test(NAME cli_plus_sequence COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_mha_test.sh" "$<TARGET_FILE:flexnav>"
+add_test(NAME cli_interop COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_interop_test.sh" "$<TARGET_FILE:flexnav>"
          "${PROJECT_SOURCE_DIR}/resources")
 # Every subcommand over a table of bad inputs, numbers and outputs (ui/cli_bad_input_sweep.py).
 add_test(NAME cli_bad_input_sweep COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_bad_input_sweep.py"

@@ -8,6 +8,7 @@ set(flexnav_sources
   cmd_info.cpp
   cmd_mesh_info.cpp
   cmd_orient.cpp
+  cmd_plan.cpp
   cmd_record.cpp
   cmd_register.cpp
   cmd_shape.cpp

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   flexnav::addInfoCommand(app);
   flexnav::addReplayCommand(app);
   flexnav::addImportMhaCommand(app);
+  flexnav::addPlanCommand(app);
   flexnav::addOrientCommands(app);
   flexnav::addStereoCommands(app);
   flexnav::addShapeCommand(app);

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,7 @@
 #include "io/files/bounded_json.h"
 #include "io/files/csv_table.h"
 #include "io/files/input_paths.h"
+#include "io/files/slicer_markups.h"
 #include "io/files/text_format.h"
 
 namespace flexnav {
@@ -175,11 +177,7 @@ void writeFiducials(const std::string& path, const FiducialSet& set) {
       points.push_back({{"id", std::to_string(i + 1)}, {"label", set.labels[i]}, {"position", {p.x(), p.y(), p.z()}},
                         {"positionStatus", "defined"}});
     }
-    const nlohmann::json j = {
-        {"@schema", "https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/Markups/Resources/Schema/markups-schema-v1.0.3.json#"},
-        {"markups", {{{"type", "Fiducial"}, {"coordinateSystem", conventionName(set.convention)}, {"coordinateUnits", "mm"},
-                      {"controlPoints", points}}}}};
-    text = j.dump(2) + "\n";
+    text = slicerMarkups("Fiducial", conventionName(set.convention), std::move(points)).dump(2) + "\n";
   } else if (endsWith(path, ".fcsv")) {
     text = "# Markups fiducial file version = 4.11\n# CoordinateSystem = " + conventionName(set.convention) +
            "\n# columns = id,x,y,z,ow,ox,oy,oz,vis,sel,lock,label,desc,associatedNodeID\n";

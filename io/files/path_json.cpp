@@ -1,15 +1,19 @@
 #include "io/files/path_json.h"
 
-#include "io/files/bounded_json.h"
-#include "io/files/csv_table.h"
-#include "io/files/input_paths.h"
-#include "io/files/text_format.h"
-
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 
 #include <nlohmann/json.hpp>
+
+#include "io/files/atomic_file.h"
+#include "io/files/bounded_json.h"
+#include "io/files/csv_rows.h"
+#include "io/files/csv_table.h"
+#include "io/files/input_paths.h"
+#include "io/files/slicer_markups.h"
+#include "io/files/text_format.h"
 
 namespace flexnav {
 
@@ -72,6 +76,44 @@ Polyline readPlannedPath(const std::string& path) {
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + jsonReason(e));
   }
+}
+
+namespace {
+
+std::string markupsCurveText(const Polyline& points) {
+  nlohmann::json control_points = nlohmann::json::array();
+  for (size_t i = 0; i < points.size(); ++i)
+    control_points.push_back({{"id", std::to_string(i + 1)}, {"label", "P-" + std::to_string(i + 1)},
+                              {"position", {points[i].x(), points[i].y(), points[i].z()}}, {"positionStatus", "defined"}});
+  return slicerMarkups("Curve", "LPS", std::move(control_points)).dump(2) + "\n";
+}
+
+std::string pointsCsvText(const Polyline& points) {
+  CsvRows rows("x,y,z", points.size());
+  for (const Eigen::Vector3d& p : points) {
+    rows.fixed(p.x(), 4).fixed(p.y(), 4).fixed(p.z(), 4);
+    rows.endRow();
+  }
+  return rows.str();
+}
+
+std::string pathJsonText(const Polyline& points) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Eigen::Vector3d& p : points) list.push_back({p.x(), p.y(), p.z()});
+  return nlohmann::json{{"n", points.size()}, {"points", list}}.dump() + "\n";
+}
+
+}  // namespace
+
+void writePlannedPath(const std::string& path, const Polyline& points) {
+  try {
+    checked(points);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  writeFileAtomically(path, endsWith(path, ".mrk.json") ? markupsCurveText(points)
+                            : endsWith(path, ".csv")    ? pointsCsvText(points)
+                                                        : pathJsonText(points));
 }
 
 }  // namespace flexnav

@@ -253,6 +253,7 @@ def commands():
         "replay": dict(args=["replay", "IN:rec:" + good("rec.fnrec"), "--export-csv", "OUT:csv"]),
         "replay_mha": dict(args=["replay", "IN:rec:" + good("rec.fnrec"), "--export-mha", "OUT:mha"],
                            numbers=["--every-ms", "--cradle-s"]),
+        "plan": dict(args=["plan", "IN:json:" + good("path.json"), "--out", "OUT:json"], numbers=["--spacing-mm"]),
         "import-mha": dict(args=["import-mha", "IN:any:" + good("poses.seq.mha"), "--transform", "BaseToTracker",
                                  "--out", "OUT:csv"]),
         "mesh-info": dict(args=["mesh-info", "IN:mesh:" + good("mesh.stl")]),

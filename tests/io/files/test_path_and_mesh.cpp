@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -60,6 +61,27 @@ TEST(PlannedPath, FromSlicerCurveMarkupsFromCsvAndFromFlexNavsJson) {
   EXPECT_NE(error(writeScratch("g.csv", "x,y,z\n1,2,3\n")).find("g.csv: a path needs at least 2 points"), std::string::npos);
   EXPECT_NE(error(writeScratch("h.csv", "x,y\n1,2\n")).find("missing column(s) z"), std::string::npos);
   EXPECT_NE(error(writeScratch("i.csv", "x,y,z\n1,2,nan\n3,4,5\n")).find("a point is not finite"), std::string::npos);
+}
+
+TEST(PlannedPath, WrittenInEachKindReadsBackAsItWas) {
+  const Polyline midline = readPathJson(kAnatomy + "large_intestine_path.json");
+  for (const std::string name : {"w.mrk.json", "w.csv", "w.json"}) {
+    const std::string path = writeScratch(name, "");
+    writePlannedPath(path, midline);
+    const Polyline back = readPlannedPath(path);
+    ASSERT_EQ(back.size(), midline.size()) << name;
+    double worst = 0.0;
+    for (size_t i = 0; i < back.size(); ++i) worst = std::max(worst, (back[i] - midline[i]).norm());
+    EXPECT_LT(worst, 1e-3) << name << ": mm (the CSV keeps 4 decimals)";
+  }
+}
+
+TEST(PlannedPath, APathThatIsNoPathIsNotWritten) {
+  const std::string path = (std::filesystem::temp_directory_path() / "flexnav_never.mrk.json").string();
+  std::filesystem::remove(path);
+  EXPECT_THROW(writePlannedPath(path, {{0, 0, 0}}), std::invalid_argument);
+  EXPECT_THROW(writePlannedPath(path, {{0, 0, 0}, {NAN, 0, 0}}), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(path));
 }
 
 TEST(TriangleMesh, TheColonSurfaceThroughAssimp) {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# PLUS sequence files as a user meets them: a recording's poses exported for 3D Slicer, and a
+# 3D Slicer and PLUS files as a user meets them: a recording's poses exported as a PLUS sequence, a
 # base track recorded by PlusServer (written here as PlusServer writes it, a few frames MISSING)
-# imported and used as the tracked base of a shape; bad inputs.
+# imported and used as the tracked base of a shape, the colon midline as a Slicer curve and back;
+# bad inputs.
 set -uo pipefail
 flexnav="$1" resources="$2"
 source "$(dirname "$0")/check_lib.sh"
@@ -60,4 +61,22 @@ expect_error "replay with both exports" "excludes" replay "$rec" --export-csv "$
 expect_error "replay with no export" "give --export-csv FILE or --export-mha FILE" replay "$rec"
 expect_error "export over the recording itself" "is also this run's input" replay "$rec" --export-mha "$rec"
 check "bad runs wrote nothing" test ! -e "$work/never.csv" -a ! -e "$work/never.mha"
-finish "PLUS sequence"
+
+midline="$resources/anatomy/EdinGCA_3D_00090/large_intestine_path.json"
+"$flexnav" plan "$midline" --spacing-mm 10 --out "$work/plan.mrk.json" > "$work/plan.log"
+check "plan: the midline as a Slicer curve every 10 mm (141 points, 1358 mm: chords of the 1 mm midline)" grep -q "141 points, 1358 mm long" "$work/plan.log"
+check "plan: one Curve markup in LPS, every point defined" json_ok "$work/plan.mrk.json" \
+  "j['markups'][0]['type'] == 'Curve' and j['markups'][0]['coordinateSystem'] == 'LPS' and len(j['markups'][0]['controlPoints']) == 141 and all(p['positionStatus'] == 'defined' for p in j['markups'][0]['controlPoints'])"
+"$flexnav" plan "$work/plan.mrk.json" --out "$work/plan.csv" > "$work/back.log"
+check "plan: the curve read back, as CSV" grep -q "141 points, 1358 mm long" "$work/back.log"
+check "plan: the CSV's first point is the midline's" $py -c "
+import csv, json, sys
+first = next(csv.DictReader(open('$work/plan.csv')))
+m = json.load(open('$midline'))['points'][0]
+sys.exit(0 if all(abs(float(first[k]) - v) < 1e-3 for k, v in zip('xyz', m)) else 1)"
+echo '{"markups": [{"type": "Fiducial", "controlPoints": [{"position": [0, 0, 0]}, {"position": [1, 0, 0]}]}]}' > "$work/fid.mrk.json"
+expect_error "plan of a fiducial markup" "the markup is a Fiducial, not a Curve" plan "$work/fid.mrk.json" --out "$work/never.json"
+expect_error "plan over its input" "is also this run's input" plan "$work/plan.csv" --out "$work/plan.csv"
+expect_error "a negative spacing" "--spacing-mm" plan "$midline" --spacing-mm -1 --out "$work/never.json"
+check "bad plan runs wrote nothing" test ! -e "$work/never.json"
+finish "interoperability"
