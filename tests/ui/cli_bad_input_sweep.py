@@ -199,7 +199,7 @@ def set_up_bad_inputs():
 BAD_NUMBERS = ["nan", "inf", "-inf", "-1", "0", "1e308", "-1e308", "1e400", "abc", "", "1,5", "2x"]
 # Values in BAD_NUMBERS that are good for an option (any seed is a seed; angles may be 0 or negative).
 GOOD_NUMBERS = {"--seed": {"0", "-1"}, "--dip-deg": {"0", "-1"}, "--entry-pitch-deg": {"0", "-1"}, "--bend-further": {"0"},
-                "--cradle-s": {"0"}, "--look-ahead-s": {"0"}, "--count": {"0"}}
+                "--cradle-s": {"0"}, "--look-ahead-s": {"0"}, "--count": {"0"}, "--spacing-mm": {"0"}}
 # Bad inputs that an option rightly accepts: --gyro reads only the rate columns; targets need no
 # common labels and may lie on a line.
 ACCEPTED = {"calibrate_gyro --input": {"csv_sensor_1e30", "csv_sensor_negative", "csv_sensor_fraction", "csv_time_backwards"},
