@@ -63,7 +63,7 @@ void runImport(const ImportOptions& o) {
     return;
   }
   std::string name = o.transform;
-  if (name.size() > 9 && name.substr(name.size() - 9) == "Transform") name.resize(name.size() - 9);
+  if (name.size() > 9 && endsWith(name, "Transform")) name.resize(name.size() - 9);  // the field name given whole
   if (!sequence.transforms.count(name)) throw std::invalid_argument(o.input + ": no " + name + "Transform; it has " + namesOf(sequence));
   const std::vector<std::pair<double, Pose>> poses = posesOf(sequence, name);
   if (poses.empty()) throw std::invalid_argument(o.input + ": " + name + "Transform is OK in no frame");
