@@ -41,6 +41,13 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
+# Debian's OpenIGTLink 1.11 ships an old-style config (variables, no imported target): wrapped in one.
+find_package(OpenIGTLink REQUIRED NO_MODULE)
+find_library(FLEXNAV_OPENIGTLINK_LIBRARY NAMES ${OpenIGTLink_LIBRARIES} HINTS ${OpenIGTLink_LIBRARY_DIRS} REQUIRED)
+add_library(FlexNav::OpenIGTLink INTERFACE IMPORTED GLOBAL)
+set_target_properties(FlexNav::OpenIGTLink PROPERTIES
+  INTERFACE_INCLUDE_DIRECTORIES "${OpenIGTLink_INCLUDE_DIRS}"
+  INTERFACE_LINK_LIBRARIES "${FLEXNAV_OPENIGTLINK_LIBRARY}")
 
 set(FLEXNAV_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
 

@@ -22,6 +22,7 @@ add_library(flexnav_core STATIC
   shape/cradle_reference.cpp
   shape/cradle_start.cpp
   shape/look_ahead_tracker.cpp
+  shape/centreline_poses.cpp
   shape/loop_detection.cpp
   shape/path_memory.cpp
   shape/shape_curve.cpp

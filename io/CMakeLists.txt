@@ -41,10 +41,13 @@ add_library(flexnav_io STATIC
   live/stream_processor.cpp
   live/stream_recorder.cpp
   devices/digitizer.cpp
+  igtl/igtl_messages.cpp
+  igtl/igtl_server.cpp
+  igtl/igtl_shape_state.cpp
   ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_frame.c
   ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_text_line.c)
 target_include_directories(flexnav_io PUBLIC "${PROJECT_SOURCE_DIR}/resources/firmware")
-target_link_libraries(flexnav_io PUBLIC flexnav_core nlohmann_json::nlohmann_json PRIVATE assimp::assimp Threads::Threads)
+target_link_libraries(flexnav_io PUBLIC flexnav_core nlohmann_json::nlohmann_json PRIVATE assimp::assimp FlexNav::OpenIGTLink Threads::Threads)
 
 # The simulation's own writers and the virtual microcontroller: the only io that links the simulator.
 add_library(flexnav_io_sim STATIC

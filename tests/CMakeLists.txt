@@ -38,13 +38,14 @@ add_executable(flexnav_io_tests
   io/files/test_plus_sequence.cpp
   io/files/test_path_and_mesh.cpp
   io/files/test_simulation_files.cpp
+  io/igtl/test_igtl_server.cpp
   io/live/test_stream_processor.cpp
   io/protocol/test_frame_decoder.cpp
   io/protocol/test_text_line_decoder.cpp
   io/recording/test_recording.cpp
   io/recording/test_replay_source.cpp
   io/transport/test_device_registry.cpp)
-target_link_libraries(flexnav_io_tests PRIVATE flexnav_io_sim flexnav_io flexnav_core nlohmann_json::nlohmann_json GTest::gtest_main util pthread)
+target_link_libraries(flexnav_io_tests PRIVATE flexnav_io_sim flexnav_io flexnav_core FlexNav::OpenIGTLink nlohmann_json::nlohmann_json GTest::gtest_main util pthread)
 target_include_directories(flexnav_io_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(flexnav_io_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(flexnav_io_tests DISCOVERY_TIMEOUT 60)

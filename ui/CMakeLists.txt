@@ -11,6 +11,7 @@ set(flexnav_sources
   cmd_plan.cpp
   cmd_record.cpp
   cmd_register.cpp
+  cmd_serve_igtl.cpp
   cmd_shape.cpp
   cmd_replay.cpp
   cmd_stereo.cpp

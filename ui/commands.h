@@ -14,6 +14,7 @@ void addInfoCommand(CLI::App& app);
 void addReplayCommand(CLI::App& app);
 void addImportMhaCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
+void addServeIgtlCommand(CLI::App& app);
 void addOrientCommands(CLI::App& app);  // orient, eval-orientation
 void addStereoCommands(CLI::App& app);  // stereo-calibrate, triangulate, simulate-stereo
 void addMeshInfoCommand(CLI::App& app);

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   flexnav::addReplayCommand(app);
   flexnav::addImportMhaCommand(app);
   flexnav::addPlanCommand(app);
+  flexnav::addServeIgtlCommand(app);
   flexnav::addOrientCommands(app);
   flexnav::addStereoCommands(app);
   flexnav::addShapeCommand(app);

@@ -11,23 +11,6 @@ namespace flexnav {
 
 namespace {
 
-ChainShapeSetup setupFor(const std::string& path, const RecordingHeader& header, const RecordingShapeOptions& options) {
-  std::string instrument = header.instrument_json, instrument_source = path + " (its instrument)";
-  if (!options.instrument_path.empty()) {
-    instrument = fileText(options.instrument_path, "instrument config");
-    instrument_source = options.instrument_path;
-  }
-  if (instrument.empty()) throw std::runtime_error(path + ": the recording has no instrument config; name one");
-  std::string calibration = header.calibration_json, calibration_source = path + " (its calibration)";
-  if (!options.calibration_path.empty()) {
-    calibration = fileText(options.calibration_path, "calibration");
-    calibration_source = options.calibration_path;
-  }
-  ChainShapeSetup setup = chainShapeSetupOf(instrument, instrument_source, calibration, calibration_source);
-  setup.settings = options.settings;
-  return setup;
-}
-
 struct StoredFrame {
   DecodedFrame frame;
   std::uint64_t received_unix_us = 0;
@@ -43,9 +26,26 @@ std::optional<StoredFrame> nextStored(RecordingReader& reader) {
 
 }  // namespace
 
+ChainShapeSetup recordingShapeSetup(const std::string& path, const RecordingHeader& header,
+                                    const std::string& instrument_path, const std::string& calibration_path) {
+  std::string instrument = header.instrument_json, instrument_source = path + " (its instrument)";
+  if (!instrument_path.empty()) {
+    instrument = fileText(instrument_path, "instrument config");
+    instrument_source = instrument_path;
+  }
+  if (instrument.empty()) throw std::runtime_error(path + ": the recording has no instrument config; name one");
+  std::string calibration = header.calibration_json, calibration_source = path + " (its calibration)";
+  if (!calibration_path.empty()) {
+    calibration = fileText(calibration_path, "calibration");
+    calibration_source = calibration_path;
+  }
+  return chainShapeSetupOf(instrument, instrument_source, calibration, calibration_source);
+}
+
 RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeOptions& options) {
   RecordingReader reader(path);
-  const ChainShapeSetup setup = setupFor(path, reader.header(), options);
+  ChainShapeSetup setup = recordingShapeSetup(path, reader.header(), options.instrument_path, options.calibration_path);
+  setup.settings = options.settings;
   FrameShapeTracker tracker(setup);
   RecordingShapes result;
   result.sensor_arcs_mm = setup.instrument.sensorArcs_mm();

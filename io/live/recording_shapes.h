@@ -32,6 +32,11 @@ struct RecordingShapes {
   std::optional<Eigen::Matrix4d> instrument_to_model;  // the registration stored with it, if any
 };
 
+/// What a recording's frames become shapes with: the files named (may be empty), else the texts
+/// in its header. Throws std::runtime_error "FILE: reason" (no instrument anywhere, a bad file).
+ChainShapeSetup recordingShapeSetup(const std::string& path, const RecordingHeader& header,
+                                    const std::string& instrument_path, const std::string& calibration_path);
+
 /// Throws std::runtime_error with one clear line: not a recording, no instrument anywhere,
 /// frames that do not fit the instrument, an instrument that moved in its cradle.
 RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeOptions& options);

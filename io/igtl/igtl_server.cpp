@@ -1,0 +1,262 @@
+#include "io/igtl/igtl_server.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <igtlMessageHeader.h>
+#include <igtl_header.h>
+
+namespace flexnav {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr std::size_t kMaxClients = 16;
+constexpr std::size_t kMaxRequestBytes = 1 << 16;  // clients send requests only: more is not a client of ours
+constexpr auto kHeldEvery = std::chrono::seconds(1);
+
+int listeningSocket(const std::string& address, int port, int& bound_port) {
+  const std::string where = address + ":" + std::to_string(port);
+  sockaddr_in in{};
+  in.sin_family = AF_INET;
+  in.sin_port = htons(static_cast<std::uint16_t>(port));
+  if (inet_pton(AF_INET, address.c_str(), &in.sin_addr) != 1)
+    throw std::runtime_error("cannot listen on " + where + ": not an IPv4 address");
+  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  const int yes = 1;
+  if (fd < 0 || ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes) != 0 ||
+      ::bind(fd, reinterpret_cast<sockaddr*>(&in), sizeof in) != 0 || ::listen(fd, 8) != 0) {
+    const std::string reason = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
+    throw std::runtime_error("cannot listen on " + where + ": " + reason);
+  }
+  socklen_t length = sizeof in;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&in), &length);
+  bound_port = ntohs(in.sin_port);
+  return fd;
+}
+
+}  // namespace
+
+struct IgtlServer::Client {
+  int fd = -1;
+  IgtlBytes out;  // the messages being sent now
+  std::size_t sent = 0;
+  bool out_is_state = false;
+  Clock::time_point out_received;
+  std::uint64_t state_serial = 0;  // the newest state this client has begun to receive
+  Clock::time_point last_state_start{};
+  Clock::time_point held_due{};
+  std::uint64_t held_serial = 0;
+  bool tdata = false;
+  IgtlBytes in;  // request bytes not yet a whole message
+  ~Client() {
+    if (fd >= 0) ::close(fd);
+  }
+  bool sending() const { return sent < out.size(); }
+};
+
+IgtlServer::IgtlServer(IgtlServerSettings settings) : settings_(std::move(settings)) {
+  listen_fd_ = listeningSocket(settings_.bind_address, settings_.port, port_);
+  int pipe_fds[2];
+  if (::pipe2(pipe_fds, O_NONBLOCK | O_CLOEXEC) != 0) {
+    ::close(listen_fd_);
+    throw std::runtime_error(std::string("cannot start the OpenIGTLink server: ") + std::strerror(errno));
+  }
+  wake_read_ = pipe_fds[0];
+  wake_write_ = pipe_fds[1];
+  thread_ = std::thread([this] { run(); });
+}
+
+IgtlServer::~IgtlServer() {
+  stop_ = true;
+  const char byte = 0;
+  [[maybe_unused]] const auto ignored = ::write(wake_write_, &byte, 1);
+  if (thread_.joinable()) thread_.join();
+  clients_.clear();
+  ::close(listen_fd_);
+  ::close(wake_read_);
+  ::close(wake_write_);
+}
+
+void IgtlServer::publish(std::shared_ptr<const IgtlState> state) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    newest_ = std::move(state);
+    ++newest_serial_;
+    ++counts_.states_published;
+  }
+  const char byte = 0;
+  [[maybe_unused]] const auto ignored = ::write(wake_write_, &byte, 1);  // a full pipe is already a wake-up
+}
+
+void IgtlServer::setHeld(IgtlBytes held) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  held_ = std::make_shared<const IgtlBytes>(std::move(held));
+  ++held_serial_;
+}
+
+IgtlServerCounts IgtlServer::counts() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return counts_;
+}
+
+std::vector<double> IgtlServer::takeLatencies_us() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<double> taken;
+  taken.swap(latencies_us_);
+  return taken;
+}
+
+void IgtlServer::run() {
+  std::vector<pollfd> fds;
+  while (!stop_) {
+    fds.assign({{listen_fd_, POLLIN, 0}, {wake_read_, POLLIN, 0}});
+    for (const auto& client : clients_)
+      fds.push_back({client->fd, static_cast<short>(POLLIN | (client->sending() ? POLLOUT : 0)), 0});
+    if (::poll(fds.data(), fds.size(), pollTimeout_ms(Clock::now())) < 0 && errno != EINTR) break;
+    if (fds[1].revents & POLLIN) {
+      char drain[256];
+      while (::read(wake_read_, drain, sizeof drain) > 0) {
+      }
+    }
+    const std::size_t polled = clients_.size();
+    if (fds[0].revents & POLLIN) acceptClients();  // served at once: the newest state and the held ones
+    std::vector<std::unique_ptr<Client>> kept;
+    for (std::size_t i = 0; i < clients_.size(); ++i) {
+      const short events = i < polled ? fds[i + 2].revents : 0;
+      if (serviceClient(*clients_[i], events & (POLLIN | POLLHUP | POLLERR))) kept.push_back(std::move(clients_[i]));
+    }
+    clients_.swap(kept);
+    std::lock_guard<std::mutex> lock(mutex_);
+    counts_.clients_now = clients_.size();
+    counts_.tdata_clients = std::count_if(clients_.begin(), clients_.end(), [](const auto& c) { return c->tdata; });
+  }
+}
+
+void IgtlServer::acceptClients() {
+  for (;;) {
+    const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
+    if (fd < 0) return;
+    if (clients_.size() >= kMaxClients) {
+      ::close(fd);
+      continue;
+    }
+    const int yes = 1;
+    ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);  // a pose is late once it waits for the next
+    ::setsockopt(fd, SOL_SOCKET, SO_KEEPALIVE, &yes, sizeof yes);  // notice clients that vanished
+    auto client = std::make_unique<Client>();
+    client->fd = fd;
+    std::lock_guard<std::mutex> lock(mutex_);
+    client->state_serial = newest_serial_ > 0 ? newest_serial_ - 1 : 0;  // the newest state at once
+    ++counts_.clients_accepted;
+    clients_.push_back(std::move(client));
+  }
+}
+
+bool IgtlServer::serviceClient(Client& client, bool readable) {
+  if (readable && !readRequests(client)) return false;
+  return writePending(client);
+}
+
+bool IgtlServer::readRequests(Client& client) {
+  std::uint8_t buffer[4096];
+  for (;;) {
+    const ssize_t got = ::recv(client.fd, buffer, sizeof buffer, 0);
+    if (got == 0) return false;  // the client closed
+    if (got < 0) {
+      if (errno == EAGAIN || errno == EWOULDBLOCK) break;
+      if (errno == EINTR) continue;
+      return false;
+    }
+    client.in.insert(client.in.end(), buffer, buffer + got);
+    if (client.in.size() > kMaxRequestBytes) return false;
+  }
+  igtl::MessageHeader::Pointer header = igtl::MessageHeader::New();
+  while (client.in.size() >= static_cast<std::size_t>(IGTL_HEADER_SIZE)) {
+    header->InitPack();
+    std::memcpy(header->GetPackPointer(), client.in.data(), IGTL_HEADER_SIZE);
+    header->Unpack();
+    const std::size_t whole = IGTL_HEADER_SIZE + static_cast<std::size_t>(header->GetBodySizeToRead());
+    if (whole > kMaxRequestBytes) return false;
+    if (client.in.size() < whole) break;
+    const std::string type = header->GetDeviceType();
+    if (type == "STT_TDATA") client.tdata = true;
+    if (type == "STP_TDATA") client.tdata = false;
+    if (type == "GET_STATUS") client.held_due = {};
+    client.in.erase(client.in.begin(), client.in.begin() + static_cast<std::ptrdiff_t>(whole));
+  }
+  return true;
+}
+
+bool IgtlServer::writePending(Client& client) {
+  for (;;) {
+    if (!client.sending()) startNext(client, Clock::now());
+    if (!client.sending()) return true;
+    const ssize_t sent = ::send(client.fd, client.out.data() + client.sent, client.out.size() - client.sent, MSG_NOSIGNAL);
+    if (sent < 0) {
+      if (errno == EAGAIN || errno == EWOULDBLOCK) return true;
+      if (errno == EINTR) continue;
+      return false;
+    }
+    client.sent += static_cast<std::size_t>(sent);
+    if (!client.sending() && client.out_is_state) {
+      const double latency_us = std::chrono::duration<double, std::micro>(Clock::now() - client.out_received).count();
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++counts_.states_sent;
+      latencies_us_.push_back(latency_us);
+    }
+  }
+}
+
+// What the client gets next once the last send is done: the held messages when due, else the
+// newest state when there is one it has not had and the rate allows it.
+void IgtlServer::startNext(Client& client, Clock::time_point now) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  client.out.clear();
+  client.sent = 0;
+  client.out_is_state = false;
+  if (held_ && (now >= client.held_due || client.held_serial != held_serial_)) {
+    client.out = *held_;
+    client.held_due = now + kHeldEvery;
+    client.held_serial = held_serial_;
+  } else if (newest_ && newest_serial_ > client.state_serial &&
+             (settings_.max_rate_hz <= 0.0 ||
+              now - client.last_state_start >= std::chrono::duration<double>(1.0 / settings_.max_rate_hz))) {
+    counts_.states_superseded += newest_serial_ - client.state_serial - 1;
+    client.state_serial = newest_serial_;
+    client.last_state_start = now;
+    client.out = newest_->stream;
+    if (client.tdata) client.out.insert(client.out.end(), newest_->tdata.begin(), newest_->tdata.end());
+    client.out_is_state = true;
+    client.out_received = newest_->received;
+  }
+  counts_.pending_bytes_max = std::max(counts_.pending_bytes_max, client.out.size());
+}
+
+int IgtlServer::pollTimeout_ms(Clock::time_point now) const {
+  Clock::time_point wake = now + kHeldEvery;
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& client : clients_) {
+    if (client->sending()) continue;  // POLLOUT wakes it
+    if (held_) wake = std::min(wake, client->held_due);
+    if (newest_ && newest_serial_ > client->state_serial && settings_.max_rate_hz > 0.0)
+      wake = std::min(wake, client->last_state_start + std::chrono::duration_cast<Clock::duration>(
+                                                          std::chrono::duration<double>(1.0 / settings_.max_rate_hz)));
+  }
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(wake - now).count();
+  return static_cast<int>(std::clamp<long long>(ms + 1, 0, 1000));
+}
+
+}  // namespace flexnav

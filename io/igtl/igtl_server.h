@@ -1,0 +1,86 @@
+#pragma once
+// An OpenIGTLink server for 3D Slicer and other clients: listens on one address (loopback unless
+// told otherwise), takes clients as they come and go, and sends each the newest published state.
+// A client that reads slower than states come gets the newest one whenever its socket takes more:
+// it is never queued a backlog, so per client the server holds at most the state being sent and
+// the next. Clients may ask for TDATA (STT_TDATA / STP_TDATA) and STATUS (GET_STATUS). The held
+// messages (fixed transforms) and the status go to every new client and again every second.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "io/igtl/igtl_messages.h"
+
+namespace flexnav {
+
+struct IgtlServerSettings {
+  std::string bind_address = "127.0.0.1";  // an IPv4 address; 0.0.0.0: every interface
+  int port = 18944;                        // 0: a free one (port() tells which)
+  double max_rate_hz = 60.0;               // per client; 0: every published state
+};
+
+/// One state as sent: the stream every client gets, and the TDATA for those that asked.
+struct IgtlState {
+  IgtlBytes stream;
+  IgtlBytes tdata;
+  std::chrono::steady_clock::time_point received;  // when its frame arrived, for latencies
+};
+
+struct IgtlServerCounts {
+  std::uint64_t clients_accepted = 0;
+  std::uint64_t clients_now = 0;
+  std::uint64_t states_published = 0;
+  std::uint64_t states_sent = 0;        // summed over clients: states whose last byte went out
+  std::uint64_t states_superseded = 0;  // summed over clients: replaced by a newer one before sending began
+  std::uint64_t tdata_clients = 0;      // clients now receiving TDATA
+  std::size_t pending_bytes_max = 0;    // the most bytes held for one client at any time
+};
+
+class IgtlServer {
+ public:
+  /// Listens at once; throws std::runtime_error "cannot listen on ADDRESS:PORT: reason".
+  explicit IgtlServer(IgtlServerSettings settings);
+  ~IgtlServer();  // closes every client
+  IgtlServer(const IgtlServer&) = delete;
+  IgtlServer& operator=(const IgtlServer&) = delete;
+
+  int port() const { return port_; }
+  /// The newest state: replaces any a client has not begun to receive. Thread-safe.
+  void publish(std::shared_ptr<const IgtlState> state);
+  /// Messages every client gets on connecting and every second (fixed transforms, the status).
+  void setHeld(IgtlBytes held);
+  IgtlServerCounts counts() const;
+  /// Microseconds from each sent state's frame arrival to its last byte handed to a socket, since the last call.
+  std::vector<double> takeLatencies_us();
+
+ private:
+  struct Client;
+  void run();
+  void acceptClients();
+  bool serviceClient(Client& client, bool readable);
+  bool readRequests(Client& client);
+  bool writePending(Client& client);
+  void startNext(Client& client, std::chrono::steady_clock::time_point now);
+  int pollTimeout_ms(std::chrono::steady_clock::time_point now) const;
+
+  IgtlServerSettings settings_;
+  int listen_fd_ = -1, wake_read_ = -1, wake_write_ = -1;
+  int port_ = 0;
+  std::vector<std::unique_ptr<Client>> clients_;  // the server thread's only
+  mutable std::mutex mutex_;                      // guards what follows
+  std::shared_ptr<const IgtlState> newest_;
+  std::uint64_t newest_serial_ = 0;
+  std::shared_ptr<const IgtlBytes> held_;
+  std::uint64_t held_serial_ = 0;
+  IgtlServerCounts counts_;
+  std::vector<double> latencies_us_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+}  // namespace flexnav

@@ -1,0 +1,26 @@
+#include "io/igtl/igtl_shape_state.h"
+
+#include <string>
+#include <utility>
+
+#include "core/shape/centreline_poses.h"
+
+namespace flexnav {
+
+IgtlState igtlStateOfShape(const InstrumentShape& shape, const std::vector<double>& sensor_arcs_mm,
+                           std::uint64_t unix_us, std::chrono::steady_clock::time_point received) {
+  IgtlState state;
+  state.received = received;
+  const std::vector<Eigen::Matrix4d> poses = sensorPoses(shape, sensor_arcs_mm);
+  std::vector<std::pair<std::string, Eigen::Matrix4d>> elements;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    appendTransform(state.stream, sensorTransformName(i), poses[i], unix_us);
+    elements.emplace_back(sensorTransformName(i), poses[i]);
+  }
+  appendTransform(state.stream, "BaseToTracker", basePose(shape), unix_us);
+  appendCentreline(state.stream, "Centreline", shape.centreline, unix_us);
+  appendTrackingData(state.tdata, "FlexNav", elements, unix_us);
+  return state;
+}
+
+}  // namespace flexnav

@@ -1,0 +1,18 @@
+#pragma once
+// One shape as the OpenIGTLink state every client gets (io/igtl/igtl_server.h): a TRANSFORM per
+// sensor (Sensor07ToTracker), the base (BaseToTracker), the centreline as POLYDATA `Centreline`;
+// and for clients that asked, one TDATA `FlexNav` whose elements are the sensors' transforms.
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "core/shape/shape_reconstructor.h"
+#include "io/igtl/igtl_server.h"
+
+namespace flexnav {
+
+/// `sensor_arcs_mm`: the instrument's, one per sensor position; `unix_us`: the frame's time.
+IgtlState igtlStateOfShape(const InstrumentShape& shape, const std::vector<double>& sensor_arcs_mm,
+                           std::uint64_t unix_us, std::chrono::steady_clock::time_point received);
+
+}  // namespace flexnav

@@ -1,0 +1,241 @@
+// The OpenIGTLink server against a client made with the OpenIGTLink library: TRANSFORM, POLYDATA,
+// TDATA on request and STATUS arrive and match the state to float precision; 20 clients come
+// and go while states stream; a client that stops reading costs the server at most two states;
+// bad addresses, a port in use and long names are refused.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <thread>
+
+#include "core/shape/centreline_poses.h"
+#include "io/igtl/igtl_server.h"
+#include "io/igtl/igtl_shape_state.h"
+#include "tests/error_text.h"
+#include "tests/io/igtl/igtl_test_client.h"
+
+using namespace flexnav;
+using flexnav::testing::errorOf;
+using flexnav::testing::IgtlMessage;
+using flexnav::testing::IgtlTestClient;
+
+namespace {
+
+constexpr int kSensors = 32;
+constexpr double kSpacing_mm = 50.0;
+
+std::vector<double> sensorArcs() {
+  std::vector<double> arcs;
+  for (int i = 0; i < kSensors; ++i) arcs.push_back(kSpacing_mm * (i + 1));
+  return arcs;
+}
+
+// A circular arc of radius 400 mm in the xy plane, turned by `phase` rad: samples every 5 mm with
+// their frames (tangent, normal, binormal), sensors at sensorArcs().
+InstrumentShape arcShape(double phase) {
+  InstrumentShape shape;
+  const double radius = 400.0;
+  for (double s = 0.0; s <= kSpacing_mm * kSensors + 1e-9; s += 5.0) {
+    const double a = s / radius + phase;
+    CentrelineSample sample;
+    sample.arc_mm = s;
+    sample.position_mm = {radius * std::sin(a), radius * (1.0 - std::cos(a)), 10.0};
+    sample.frame.col(0) = Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    sample.frame.col(1) = Eigen::Vector3d(-std::sin(a), std::cos(a), 0.0);
+    sample.frame.col(2) = Eigen::Vector3d::UnitZ();
+    shape.centreline.push_back(sample);
+  }
+  for (double arc : sensorArcs()) {
+    const double a = arc / radius + phase;
+    shape.sensor_positions_mm.emplace_back(radius * std::sin(a), radius * (1.0 - std::cos(a)), 10.0);
+  }
+  return shape;
+}
+
+constexpr std::uint64_t kUnix_us = 1765900000123456ULL;
+
+std::shared_ptr<const IgtlState> stateAt(double phase, std::uint64_t unix_us = kUnix_us) {
+  return std::make_shared<const IgtlState>(igtlStateOfShape(arcShape(phase), sensorArcs(), unix_us, std::chrono::steady_clock::now()));
+}
+
+IgtlServerSettings anyPort(double max_rate_hz = 0.0) {
+  IgtlServerSettings settings;
+  settings.port = 0;
+  settings.max_rate_hz = max_rate_hz;
+  return settings;
+}
+
+Eigen::Matrix4d matrixOf(igtl::TransformMessage::Pointer& message) {
+  igtl::Matrix4x4 m;
+  message->GetMatrix(m);
+  Eigen::Matrix4d out;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out(r, c) = m[r][c];
+  return out;
+}
+
+bool waitFor(const std::function<bool()>& done, double seconds = 5.0) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(IgtlServer, SendsEverySensorTheBaseAndTheCentrelineToFloatPrecision) {
+  IgtlServer server(anyPort());
+  server.publish(stateAt(0.3));
+  IgtlTestClient client(server.port());
+  const InstrumentShape shape = arcShape(0.3);
+  const std::vector<Eigen::Matrix4d> poses = sensorPoses(shape, sensorArcs());
+  for (int i = 0; i < kSensors; ++i) {
+    IgtlMessage m = client.next();
+    ASSERT_EQ(m.type, "TRANSFORM");
+    EXPECT_EQ(m.name, sensorTransformName(i));
+    EXPECT_NEAR(m.time_s, kUnix_us * 1e-6, 1e-6);
+    EXPECT_LT((matrixOf(m.transform) - poses[i]).cwiseAbs().maxCoeff(), 1e-4 * 400.0) << m.name;
+  }
+  IgtlMessage base = client.next();
+  EXPECT_EQ(base.name, "BaseToTracker");
+  EXPECT_LT((matrixOf(base.transform) - basePose(shape)).cwiseAbs().maxCoeff(), 1e-5);
+  IgtlMessage line = client.next();
+  ASSERT_EQ(line.type, "POLYDATA");
+  EXPECT_EQ(line.name, "Centreline");
+  igtl::PolyDataPointArray::Pointer points = line.polydata->GetPoints();
+  ASSERT_EQ(points->GetNumberOfPoints(), static_cast<int>(shape.centreline.size()));
+  float p[3];
+  points->GetPoint(20, p);
+  EXPECT_LT((Eigen::Vector3f(p[0], p[1], p[2]) - shape.centreline[20].position_mm.cast<float>()).norm(), 1e-3);
+  ASSERT_EQ(line.polydata->GetLines()->GetNumberOfCells(), 1u);
+  ASSERT_EQ(line.polydata->GetNumberOfAttributes(), 1);
+  igtl::PolyDataAttribute* arc = line.polydata->GetAttribute(0);
+  EXPECT_STREQ(arc->GetName(), "ArcLength");
+  std::vector<float> arcs(arc->GetSize());
+  arc->GetData(arcs.data());
+  EXPECT_FLOAT_EQ(arcs.back(), static_cast<float>(shape.centreline.back().arc_mm));
+}
+
+TEST(IgtlServer, SendsTrackingDataOnlyBetweenStartAndStopRequests) {
+  IgtlServer server(anyPort());
+  IgtlTestClient client(server.port());
+  igtl::StartTrackingDataMessage::Pointer start = igtl::StartTrackingDataMessage::New();
+  start->SetDeviceName("Client");
+  client.send(start);
+  ASSERT_TRUE(waitFor([&] { return server.counts().tdata_clients == 1; }));
+  server.publish(stateAt(0.1));
+  IgtlMessage m = client.nextOf("TDATA");
+  EXPECT_EQ(m.name, "FlexNav");
+  ASSERT_EQ(m.tdata->GetNumberOfTrackingDataElements(), kSensors);
+  igtl::TrackingDataElement::Pointer element;
+  m.tdata->GetTrackingDataElement(7, element);
+  EXPECT_STREQ(element->GetName(), "Sensor07ToTracker");
+  igtl::Matrix4x4 matrix;
+  element->GetMatrix(matrix);
+  const Eigen::Matrix4d truth = sensorPoses(arcShape(0.1), sensorArcs())[7];
+  EXPECT_NEAR(matrix[0][3], truth(0, 3), 1e-3);
+  EXPECT_NEAR(matrix[1][0], truth(1, 0), 1e-6);
+
+  igtl::StopTrackingDataMessage::Pointer stop = igtl::StopTrackingDataMessage::New();
+  stop->SetDeviceName("Client");
+  client.send(stop);
+  ASSERT_TRUE(waitFor([&] { return server.counts().tdata_clients == 0; }));
+  server.publish(stateAt(0.2));
+  for (int i = 0; i < kSensors + 2; ++i) EXPECT_NE(client.next().type, "TDATA");
+}
+
+TEST(IgtlServer, SendsTheHeldTransformsAndStatusToEachNewClient) {
+  IgtlServer server(anyPort());
+  IgtlBytes held;
+  Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
+  model(0, 3) = 12.5;
+  appendTransform(held, "ModelToTracker", model, kUnix_us);
+  appendStatus(held, "FlexNav", IgtlStatusCode::kOk, "frames 10", kUnix_us);
+  server.setHeld(held);
+  for (int round = 0; round < 2; ++round) {
+    IgtlTestClient client(server.port());
+    IgtlMessage transform = client.next();
+    EXPECT_EQ(transform.name, "ModelToTracker");
+    EXPECT_NEAR(matrixOf(transform.transform)(0, 3), 12.5, 1e-6);
+    IgtlMessage status = client.next();
+    ASSERT_EQ(status.type, "STATUS");
+    EXPECT_EQ(status.status->GetCode(), 1);
+    EXPECT_STREQ(status.status->GetStatusString(), "frames 10");
+  }
+}
+
+TEST(IgtlServer, KeepsServingWhileTwentyClientsComeAndGo) {
+  IgtlServer server(anyPort());
+  std::atomic<bool> stop{false};
+  std::thread publisher([&] {
+    for (int i = 0; !stop; ++i) {
+      server.publish(stateAt(0.001 * i, kUnix_us + i));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  });
+  for (int i = 0; i < 20; ++i) {
+    IgtlTestClient client(server.port());
+    EXPECT_EQ(client.nextOf("POLYDATA").name, "Centreline") << "client " << i;
+  }
+  IgtlTestClient last(server.port());
+  EXPECT_EQ(last.nextOf("TRANSFORM").name.substr(0, 6), "Sensor");
+  ASSERT_TRUE(waitFor([&] { return server.counts().clients_now == 1; }));
+  stop = true;
+  publisher.join();
+  EXPECT_EQ(server.counts().clients_accepted, 21u);
+}
+
+TEST(IgtlServer, AClientThatStopsReadingCostsAtMostOneStateAndThenGetsTheNewest) {
+  IgtlServer server(anyPort());
+  IgtlTestClient client(server.port(), 5000);
+  ASSERT_TRUE(waitFor([&] { return server.counts().clients_now == 1; }));
+  const std::shared_ptr<const IgtlState> older = stateAt(0.0, kUnix_us);
+  const int states = 10000;  // ~70 MB in all: far more than the kernel's socket buffers hold
+  for (int i = 1; i < states; ++i) server.publish(older);
+  server.publish(stateAt(0.5, kUnix_us + 1));
+  // Read what the kernel buffered: the stream goes on to the newest state, whole.
+  int messages = 0;
+  for (;; ++messages) {
+    const IgtlMessage m = client.next();
+    if (m.name == "Centreline" && std::llround(m.time_s * 1e6) == static_cast<long long>(kUnix_us + 1)) break;
+    ASSERT_LT(messages, states * (kSensors + 2));
+  }
+  // Every state was sent or passed over; those sent are what the kernel's buffers took.
+  const IgtlServerCounts counts = server.counts();
+  EXPECT_EQ(counts.states_sent + counts.states_superseded, static_cast<std::uint64_t>(states));
+  EXPECT_LT(counts.states_sent, static_cast<std::uint64_t>(states) / 2);
+  EXPECT_LE(counts.pending_bytes_max, older->stream.size());
+}
+
+TEST(IgtlServer, SendsAtMostTheRateLimit) {
+  IgtlServer server(anyPort(20.0));
+  IgtlTestClient client(server.port());
+  ASSERT_TRUE(waitFor([&] { return server.counts().clients_now == 1; }));
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500)) {
+    server.publish(stateAt(0.0));
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const IgtlServerCounts counts = server.counts();
+  EXPECT_GE(counts.states_sent, 8u);
+  EXPECT_LE(counts.states_sent, 12u);  // 20 Hz for 0.5 s
+  EXPECT_GT(counts.states_superseded, 100u);
+}
+
+TEST(IgtlServer, RefusesBadAddressesAPortInUseAndLongNames) {
+  IgtlServerSettings bad = anyPort();
+  bad.bind_address = "localhost:x";
+  EXPECT_EQ(errorOf<std::runtime_error>([&] { IgtlServer s(bad); }),
+            "cannot listen on localhost:x:0: not an IPv4 address");
+  IgtlServer first(anyPort());
+  IgtlServerSettings same = anyPort();
+  same.port = first.port();
+  EXPECT_EQ(errorOf<std::runtime_error>([&] { IgtlServer s(same); }),
+            "cannot listen on 127.0.0.1:" + std::to_string(first.port()) + ": Address already in use");
+  EXPECT_EQ(errorOf<std::invalid_argument>([] { checkIgtlName("InstrumentToTrackerXYZ", "--set"); }),
+            "--set 'InstrumentToTrackerXYZ': an OpenIGTLink name has 1 to 20 characters");
+  EXPECT_NO_THROW(checkIgtlName("InstrumentToTracker", "--set"));
+}
