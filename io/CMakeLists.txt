@@ -34,14 +34,17 @@ add_library(flexnav_io STATIC
   recording/live_recording.cpp
   recording/recording.cpp
   recording/replay_source.cpp
+  live/base_feed.cpp
   live/chain_shape_setup.cpp
   live/device_stream.cpp
   live/frame_shape_tracker.cpp
+  live/live_base_track.cpp
   live/recording_shapes.cpp
   live/stream_processor.cpp
   live/stream_recorder.cpp
   devices/digitizer.cpp
   igtl/igtl_messages.cpp
+  igtl/igtl_pose_receiver.cpp
   igtl/igtl_server.cpp
   igtl/igtl_shape_state.cpp
   ${PROJECT_SOURCE_DIR}/resources/firmware/flexnav_frame.c

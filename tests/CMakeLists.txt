@@ -38,6 +38,7 @@ add_executable(flexnav_io_tests
   io/files/test_plus_sequence.cpp
   io/files/test_path_and_mesh.cpp
   io/files/test_simulation_files.cpp
+  io/igtl/test_base_feed.cpp
   io/igtl/test_igtl_server.cpp
   io/live/test_stream_processor.cpp
   io/protocol/test_frame_decoder.cpp
@@ -152,3 +153,18 @@ if (FLEXNAV_WITH_VTK)
   target_compile_definitions(flexnav_bench_render PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
   vtk_module_autoinit(TARGETS flexnav_bench_render MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 endif ()
+
+# OpenIGTLink peers made with the OpenIGTLink library only, for the command-line test of serve-igtl and --base-igtl.
+foreach (tool igtl_pose_sender igtl_probe)
+  add_executable(${tool} tools/${tool}.cpp)
+  target_link_libraries(${tool} PRIVATE FlexNav::OpenIGTLink Eigen3::Eigen nlohmann_json::nlohmann_json pthread)
+  target_include_directories(${tool} PRIVATE "${PROJECT_SOURCE_DIR}")
+endforeach ()
+# OpenIGTLink throughput and latency (not run by ctest): build/bin/flexnav_bench_igtl [--sensors N --rate HZ --seconds S | --sweep].
+add_executable(flexnav_bench_igtl bench/bench_igtl.cpp)
+target_link_libraries(flexnav_bench_igtl PRIVATE flexnav_io_sim flexnav_io flexnav_core FlexNav::OpenIGTLink pthread)
+target_include_directories(flexnav_bench_igtl PRIVATE "${PROJECT_SOURCE_DIR}")
+target_compile_definitions(flexnav_bench_igtl PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+add_test(NAME cli_igtl COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_igtl_test.sh" "$<TARGET_FILE:flexnav>"
+         "$<TARGET_FILE:igtl_pose_sender>" "$<TARGET_FILE:igtl_probe>" "${PROJECT_SOURCE_DIR}/resources")
+set_tests_properties(cli_igtl PROPERTIES TIMEOUT 300)

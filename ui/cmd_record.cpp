@@ -11,6 +11,7 @@
 #include "io/files/input_paths.h"
 #include "io/files/instrument_json.h"
 #include "io/files/transform_json.h"
+#include "io/igtl/igtl_pose_receiver.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/stream_recorder.h"
 #include "ui/commands.h"
@@ -77,6 +78,8 @@ void addRecordCommand(CLI::App& app) {
   c->add_option("--calibration", *calibration, "chain calibration JSON to store in the recording")->check(CLI::ExistingFile);
   c->add_option("--transform", *transform, "InstrumentToModel JSON (flexnav register / frames) to store in the recording: "
                 "its readers place the instrument in the model with it")->check(CLI::ExistingFile);
+  c->add_option("--base-igtl", options->base_address, "HOST:PORT:NAME: the instrument's base tracked by an OpenIGTLink "
+                "server (PlusServer's BaseToTracker, say), recorded with the frames; replays place the shape with it");
   c->callback([options, instrument, calibration, transform, format, replace] {
     if (!*replace && std::filesystem::exists(options->out_path))
       throw std::invalid_argument(options->out_path + " exists: give --replace to write over it");
@@ -85,6 +88,7 @@ void addRecordCommand(CLI::App& app) {
     options->instrument_json = instrumentText(*instrument);
     options->calibration_json = calibrationText(*calibration);
     options->instrument_to_model_json = transformText(*transform);
+    if (!options->base_address.empty()) parseIgtlAddress(options->base_address);  // before anything is opened
     stop_requested = false;
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
@@ -96,7 +100,7 @@ void addRecordCommand(CLI::App& app) {
                                    {"unsupported", s.unsupported}, {"long_lines", s.long_lines},
                                    {"malformed_lines", s.malformed_lines}, {"format", wireFormatName(summary.format)},
                                    {"reconnects", summary.reconnects}, {"device_ended", summary.device_ended},
-                                   {"elapsed_s", summary.elapsed_s}};
+                                   {"elapsed_s", summary.elapsed_s}, {"base_poses", summary.base_poses}};
     std::cout << report.dump() << std::endl;
   });
 }

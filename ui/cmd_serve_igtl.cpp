@@ -15,6 +15,7 @@
 
 #include "io/files/text_format.h"
 #include "io/files/transform_json.h"
+#include "io/igtl/igtl_pose_receiver.h"
 #include "io/igtl/igtl_server.h"
 #include "io/igtl/igtl_shape_state.h"
 #include "io/live/chain_shape_setup.h"
@@ -32,7 +33,7 @@ std::atomic<bool> stop_requested{false};
 extern "C" void requestServeStop(int) { stop_requested = true; }
 
 struct ServeOptions {
-  std::string device, recording, instrument, calibration;
+  std::string device, recording, instrument, calibration, base_address;
   double speed = 1.0;
   IgtlServerSettings server;
   std::vector<std::string> held;  // NAME=FILE
@@ -60,10 +61,13 @@ StreamProcessorSettings processorSettings(const ServeOptions& o) {
     settings.device = "replay:" + o.recording + "?speed=" + formatted("%g", o.speed);
     settings.setup = recordingShapeSetup(o.recording, RecordingReader(o.recording).header(), o.instrument, o.calibration);
     settings.reconnect = false;
+    if (!o.base_address.empty()) throw std::invalid_argument("--base-igtl goes with --device");
   } else {
     if (o.instrument.empty()) throw std::invalid_argument("--device needs --instrument");
+    if (!o.base_address.empty()) parseIgtlAddress(o.base_address);
     settings.device = o.device;
     settings.setup = readChainShapeSetup(o.instrument, o.calibration);
+    settings.base_address = o.base_address;
   }
   settings.setup.settings.every_s = 0.0;  // every frame: the server sends the newest
   settings.setup.settings.cradle_s = o.cradle_s;
@@ -156,10 +160,13 @@ void addServeIgtlCommand(CLI::App& app) {
       "device clock as Unix time. A slow client gets the newest shape, never a backlog. Stops at the\n"
       "stream's end, after --seconds, or on SIGINT/SIGTERM, then prints its counts as JSON.");
   auto* device = c->add_option("--device", o->device, "a pty or serial port, tcp://HOST:PORT or replay:FILE[?speed=S] (flexnav record --help)");
-  auto* recording = c->add_option("--recording", o->recording, "a recording to play back as the device")->check(CLI::ExistingFile);
+  auto* recording = c->add_option("--recording", o->recording, "a recording to play back as the device (its base fixed at the "
+                                  "instrument's pose even when it recorded a tracked one: flexnav replay and render use that)")->check(CLI::ExistingFile);
   device->excludes(recording);
   c->add_option("--instrument", o->instrument, "instrument config JSON (needed with --device; a recording's own otherwise)")
       ->check(CLI::ExistingFile);
+  c->add_option("--base-igtl", o->base_address, "--device: HOST:PORT:NAME, the instrument's base tracked by an "
+                "OpenIGTLink server (PlusServer's BaseToTracker); without it the base stays at the instrument's pose");
   c->add_option("--calibration", o->calibration, "chain calibration JSON (a recording's own otherwise)")->check(CLI::ExistingFile);
   c->add_option("--speed", o->speed, "--recording: 1 as recorded, 2 twice as fast")->check(CLI::Range(0.01, 100.0))->capture_default_str();
   c->add_option("--port", o->server.port, "TCP port (0: a free one, told on stderr)")->check(CLI::Range(0, 65535))->capture_default_str();

@@ -18,8 +18,11 @@ Pose PoseTrack::at(double t_s) const {
                                       [](double t, const std::pair<double, Pose>& p) { return t < p.first; });
   const auto& [t1, p1] = *after;
   const auto& [t0, p0] = *(after - 1);
-  const double f = (t_s - t0) / (t1 - t0);
-  return {p0.position_mm + f * (p1.position_mm - p0.position_mm), p0.orientation.slerp(f, p1.orientation)};
+  return interpolatePose(p0, p1, (t_s - t0) / (t1 - t0));
+}
+
+Pose interpolatePose(const Pose& a, const Pose& b, double f) {
+  return {a.position_mm + f * (b.position_mm - a.position_mm), a.orientation.slerp(f, b.orientation)};
 }
 
 }  // namespace flexnav

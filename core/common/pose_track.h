@@ -1,12 +1,23 @@
 #pragma once
 // A pose over time (the tracked base of the instrument), read at any time by linear
 // interpolation of position and slerp of orientation; held constant outside its span.
+#include <cstdint>
 #include <utility>
 #include <vector>
 
 #include "core/common/samples.h"
 
 namespace flexnav {
+
+/// A pose from an external tracker: its time stamp and its arrival, both Unix time in us.
+struct TrackedPose {
+  std::uint64_t unix_us = 0;           // the sender's stamp; its arrival when the sender stamps none
+  std::uint64_t received_unix_us = 0;
+  Pose pose;                           // mm
+};
+
+/// The pose a fraction `f` (0..1) of the way from `a` to `b`: positions linear, orientations slerped.
+Pose interpolatePose(const Pose& a, const Pose& b, double f);
 
 class PoseTrack {
  public:

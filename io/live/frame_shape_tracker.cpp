@@ -21,7 +21,8 @@ const std::vector<ImuSample>& FrameShapeTracker::calibratedRow(const DecodedFram
 }
 
 std::optional<TimedShape> FrameShapeTracker::push(const DecodedFrame& frame, std::uint64_t received_unix_us,
-                                                  bool new_segment, bool last, bool wanted) {
+                                                  bool new_segment, bool last, bool wanted,
+                                                  const std::optional<Pose>& base) {
   const double t_s = clock_.seconds(frame, received_unix_us, new_segment);
   if (started_ && !new_segment && t_s <= last_t_s_) return std::nullopt;  // late: the orientations are past it
   // The AHRS needs a positive period even for its first sample: there, the last one seen, or
@@ -31,7 +32,7 @@ std::optional<TimedShape> FrameShapeTracker::push(const DecodedFrame& frame, std
   started_ = true;
   last_t_s_ = t_s;
   try {
-    return tracker_.push(calibratedRow(frame, t_s), setup_.instrument.base, period_s, last, wanted);
+    return tracker_.push(calibratedRow(frame, t_s), base.value_or(setup_.instrument.base), period_s, last, wanted);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(e.what());
   }

@@ -1,7 +1,7 @@
 #pragma once
 // Decoded frames into shapes, the same way live and in replay: raw counts to physical units
 // (the instrument's raw scale), the chain calibration, the stream's time (io/protocol/stream_clock.h),
-// then the shape tracker (core/shape/shape_tracker.h) with the base fixed at the instrument's base pose.
+// then the shape tracker (core/shape/shape_tracker.h) with the base tracked or fixed at the instrument's base pose.
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -20,10 +20,11 @@ class FrameShapeTracker {
   /// One frame, received at `received_unix_us`. `new_segment`: the first frame after the device
   /// was opened again (no integration across the gap). `last`: the stream ends here. `wanted`
   /// false: a newer frame follows at once, so no shape for this one (core/shape/shape_tracker.h).
+  /// `base`: the base's pose then (a tracked base); none: fixed at the instrument's base pose.
   /// Returns a shape when one is due; late frames are passed over. Throws std::runtime_error for
   /// a frame whose sensor count is not the instrument's, or an instrument that moved in its cradle.
   std::optional<TimedShape> push(const DecodedFrame& frame, std::uint64_t received_unix_us, bool new_segment,
-                                 bool last = false, bool wanted = true);
+                                 bool last = false, bool wanted = true, const std::optional<Pose>& base = std::nullopt);
 
   /// The frame's stream time of the last frame pushed, in s.
   double lastTime_s() const { return last_t_s_; }

@@ -24,6 +24,18 @@ std::optional<StoredFrame> nextStored(RecordingReader& reader) {
   return stored;
 }
 
+// The tracked base as recorded, on the frames' clock (Unix s); empty without base records.
+PoseTrack recordedBase(const std::string& path) {
+  RecordingReader reader(path);
+  DecodedFrame frame;
+  while (reader.nextFrame(frame)) {
+  }
+  std::vector<std::pair<double, Pose>> poses;
+  for (const TrackedPose& p : reader.basePoses())
+    if (poses.empty() || p.unix_us * 1e-6 > poses.back().first) poses.emplace_back(p.unix_us * 1e-6, p.pose);
+  return poses.empty() ? PoseTrack() : PoseTrack(std::move(poses));
+}
+
 }  // namespace
 
 ChainShapeSetup recordingShapeSetup(const std::string& path, const RecordingHeader& header,
@@ -47,6 +59,7 @@ RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeO
   ChainShapeSetup setup = recordingShapeSetup(path, reader.header(), options.instrument_path, options.calibration_path);
   setup.settings = options.settings;
   FrameShapeTracker tracker(setup);
+  const PoseTrack base = reader.header().base_source.empty() ? PoseTrack() : recordedBase(path);
   RecordingShapes result;
   result.sensor_arcs_mm = setup.instrument.sensorArcs_mm();
   // One frame ahead, so that the tracker knows the last one (a cradle still running ends there).
@@ -56,7 +69,9 @@ RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeO
     std::optional<StoredFrame> next = nextStored(reader);
     const bool new_segment = current->segment != segment;
     segment = current->segment;
-    if (auto shape = tracker.push(current->frame, current->received_unix_us, new_segment, !next)) {
+    const std::optional<Pose> base_then =
+        base.empty() ? std::nullopt : std::optional<Pose>(base.at(current->received_unix_us * 1e-6));
+    if (auto shape = tracker.push(current->frame, current->received_unix_us, new_segment, !next, true, base_then)) {
       result.shapes.push_back(std::move(*shape));
       result.sequences.push_back(current->frame.sequence);
     }

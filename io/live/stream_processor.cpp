@@ -19,6 +19,7 @@ StreamProcessor::StreamProcessor(StreamProcessorSettings settings)
       stream_(std::make_unique<DeviceStream>(settings_.device, settings_.reconnect)),
       queue_(settings_.queue_capacity) {
   FrameShapeTracker check(settings_.setup);  // bad shape settings fail here, not in the thread
+  if (!settings_.base_address.empty()) base_ = std::make_unique<BaseFeed>(settings_.base_address);
   counts_.running = true;
   thread_ = std::thread([this] { run(); });
 }
@@ -34,6 +35,10 @@ StreamProcessorCounts StreamProcessor::counts() const {
   std::lock_guard<std::mutex> lock(counts_mutex_);
   StreamProcessorCounts counts = counts_;
   counts.states_dropped = queue_.dropped();
+  if (base_) {
+    counts.base_poses = base_->counts().poses;
+    counts.base_connected = base_->counts().connected;
+  }
   return counts;
 }
 
@@ -54,7 +59,8 @@ void StreamProcessor::process() {
   std::unique_ptr<LiveRecording> recording;
   if (!settings_.record_path.empty())
     recording = std::make_unique<LiveRecording>(LiveRecordingSettings{
-        settings_.record_path, settings_.device, settings_.setup.instrument_json, settings_.setup.calibration_json, ""});
+        settings_.record_path, settings_.device, settings_.setup.instrument_json, settings_.setup.calibration_json, "",
+        settings_.base_address});
   const auto seconds_left = [this] { return stop_ ? 0.0 : kForever_s; };
   bool ended = false;
   while (!stop_ && !ended) {
@@ -62,14 +68,16 @@ void StreamProcessor::process() {
     ended = got.ended;
     if (recording) {
       if (got.restarted) recording->restart();
+      if (base_) recording->storeBase(base_->takeNew());
       recording->store(got.frames, got.received_unix_us, stream_->stats());
     }
     // Frames that arrived together: only the newest gets a shape, the others would be dropped
     // from the queue at once anyway (and building them would delay the newest).
     bool new_segment = got.restarted;
+    const std::optional<Pose> base = base_ ? base_->at(got.received_unix_us) : std::nullopt;
     for (const DecodedFrame& frame : got.frames) {
       const bool newest = &frame == &got.frames.back();
-      if (auto shape = tracker.push(frame, got.received_unix_us, new_segment, false, newest)) publish(*shape, frame, got);
+      if (auto shape = tracker.push(frame, got.received_unix_us, new_segment, false, newest, base)) publish(*shape, frame, got);
       new_segment = false;
     }
     std::lock_guard<std::mutex> lock(counts_mutex_);
@@ -88,6 +96,7 @@ void StreamProcessor::publish(const TimedShape& shape, const DecodedFrame& frame
   state.received_unix_us = got.received_unix_us;
   state.received = got.received;
   state.shape = shape.shape;
+  state.depth_mm = shape.depth_mm;
   state.stats = stream_->stats();
   state.reconnects = stream_->reconnects();
   state.states_dropped = queue_.dropped();

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "core/shape/shape_reconstructor.h"
+#include "io/live/base_feed.h"
 #include "io/live/bounded_queue.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/device_stream.h"
@@ -27,6 +28,7 @@ struct StreamProcessorSettings {
   bool reconnect = true;     // reopen a device that went away, with back-off
   std::size_t queue_capacity = 4;
   std::string record_path;   // also record what arrives here; empty: no recording
+  std::string base_address;  // the tracked base over OpenIGTLink, HOST:PORT:NAME (io/live/base_feed.h); empty: fixed
 };
 
 /// One shape and what it came from.
@@ -37,6 +39,7 @@ struct LiveState {
   std::uint64_t received_unix_us = 0; // host time the frame's bytes arrived
   std::chrono::steady_clock::time_point received;  // the same instant, for latencies
   InstrumentShape shape;              // centreline (arc, position) and sensor positions, mm
+  double depth_mm = 0.0;              // insertion depth of the tracked base (0 with a fixed base)
   DecoderStats stats;                 // the decoder's counts after the read that brought the frame, every opening summed
   int reconnects = 0;
   std::uint64_t states_dropped = 0;   // states no consumer took before this one
@@ -49,6 +52,8 @@ struct StreamProcessorCounts {
   std::uint64_t shapes = 0;
   std::uint64_t frames_superseded = 0;  // arrived with a newer frame in the same read: no shape made
   std::uint64_t states_dropped = 0;     // shapes no consumer took before a newer one
+  std::uint64_t base_poses = 0;         // of the tracked base, received
+  bool base_connected = false;
   bool running = false;
   std::string error;  // why the thread stopped early; empty otherwise
 };
@@ -78,6 +83,7 @@ class StreamProcessor {
 
   StreamProcessorSettings settings_;
   std::unique_ptr<DeviceStream> stream_;
+  std::unique_ptr<BaseFeed> base_;
   BoundedQueue<LiveState> queue_;
   std::atomic<bool> stop_{false};
   mutable std::mutex counts_mutex_;

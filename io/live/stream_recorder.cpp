@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <stdexcept>
 
+#include "io/live/base_feed.h"
 #include "io/live/device_stream.h"
 #include "io/recording/live_recording.h"
 
@@ -23,12 +25,15 @@ class Recorder {
   StreamRecordingSummary run() {
     DeviceStream stream(options_.device, options_.reconnect, options_.format);  // throws before anything is written
     LiveRecording recording({options_.out_path, options_.device, options_.instrument_json, options_.calibration_json,
-                             options_.instrument_to_model_json});
+                             options_.instrument_to_model_json, options_.base_address});
+    std::unique_ptr<BaseFeed> base;
+    if (!options_.base_address.empty()) base = std::make_unique<BaseFeed>(options_.base_address);
     StreamRecordingSummary summary;
     const auto seconds_left = [this] { return stop_ ? 0.0 : secondsLeft(); };
     while (seconds_left() > 0.0) {
       const ReceivedFrames got = stream.read(std::min(kReadTimeout_s, secondsLeft()), seconds_left);
       if (got.restarted) recording.restart();
+      if (base) recording.storeBase(base->takeNew());
       recording.store(got.frames, got.received_unix_us, stream.stats(), stream.format());
       if (summary.format == WireFormat::kAuto) summary.format = stream.format();
       if (got.ended) {
@@ -37,7 +42,9 @@ class Recorder {
       }
     }
     if (!recording.created()) throw std::runtime_error(options_.device + ": no intact frame arrived, nothing recorded");
+    if (base) recording.storeBase(base->takeNew());
     recording.finish(stream.stats());
+    if (base) summary.base_poses = base->counts().poses;
     summary.stats = stream.stats();
     summary.reconnects = stream.reconnects();
     summary.elapsed_s = elapsed();

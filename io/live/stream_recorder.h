@@ -21,6 +21,7 @@ struct StreamRecordingOptions {
   std::string instrument_json;   // stored in the header; may be empty
   std::string calibration_json;  // idem
   std::string instrument_to_model_json;  // idem: the registration (flexnav register / frames)
+  std::string base_address;      // the tracked base over OpenIGTLink, HOST:PORT:NAME; empty: none
 };
 
 struct StreamRecordingSummary {
@@ -29,6 +30,7 @@ struct StreamRecordingSummary {
   int reconnects = 0;       // times the device was opened again
   double elapsed_s = 0.0;
   bool device_ended = false;  // stopped because the device ended, not on time or `stop`
+  std::uint64_t base_poses = 0;  // of the tracked base, received
 };
 
 /// Opens the device first (a bad address throws std::runtime_error and writes nothing), then

@@ -35,7 +35,21 @@ void LiveRecording::create(const DecodedFrame& first, WireFormat format) {
   header.instrument_json = settings_.instrument_json;
   header.calibration_json = settings_.calibration_json;
   header.instrument_to_model_json = settings_.instrument_to_model_json;
+  header.base_source = settings_.base_source;
   writer_ = std::make_unique<RecordingWriter>(settings_.path, header);
+  storeBase(base_waiting_);
+  base_waiting_.clear();
+}
+
+void LiveRecording::storeBase(const std::vector<TrackedPose>& poses) {
+  if (!writer_) {
+    constexpr std::size_t kMaxWaiting = 10000;  // the last ones before the first frame are the ones that matter
+    base_waiting_.insert(base_waiting_.end(), poses.begin(), poses.end());
+    if (base_waiting_.size() > kMaxWaiting)
+      base_waiting_.erase(base_waiting_.begin(), base_waiting_.end() - static_cast<std::ptrdiff_t>(kMaxWaiting));
+    return;
+  }
+  for (const TrackedPose& pose : poses) writer_->addBasePose(pose);
 }
 
 void LiveRecording::store(const std::vector<DecodedFrame>& frames, std::uint64_t received_unix_us, const DecoderStats& live,

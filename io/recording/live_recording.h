@@ -22,6 +22,7 @@ struct LiveRecordingSettings {
   std::string instrument_json;   // stored in the header; may be empty
   std::string calibration_json;  // idem
   std::string instrument_to_model_json;  // idem
+  std::string base_source;       // the tracked base's source (HOST:PORT:NAME); empty: none
 };
 
 class LiveRecording {
@@ -33,6 +34,8 @@ class LiveRecording {
   /// `format`: the stream's, written into the header with the first frame.
   void store(const std::vector<DecodedFrame>& frames, std::uint64_t received_unix_us, const DecoderStats& live,
              WireFormat format = WireFormat::kBinary);
+  /// Poses of the tracked base; those before the first frame wait for the file to be created.
+  void storeBase(const std::vector<TrackedPose>& poses);
   /// The device was opened again: the frames after this begin a new segment.
   void restart();
   /// The last counts, flushed and synced. Nothing happens when no frame ever came.
@@ -47,6 +50,7 @@ class LiveRecording {
   LiveRecordingSettings settings_;
   std::chrono::steady_clock::time_point start_;
   std::unique_ptr<RecordingWriter> writer_;
+  std::vector<TrackedPose> base_waiting_;
   DecoderStats stats_written_;
   double last_stats_s_ = -1e9;
   double last_sync_s_ = 0.0;

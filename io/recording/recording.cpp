@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <optional>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -44,6 +46,35 @@ std::uint32_t get32(const std::uint8_t* p) {
   return p[0] | (p[1] << 8) | (p[2] << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
 }
 std::uint64_t get64(const std::uint8_t* p) { return get32(p) | (static_cast<std::uint64_t>(get32(p + 4)) << 32); }
+void putDouble(std::vector<std::uint8_t>& out, double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  put64(out, bits);
+}
+double getDouble(const std::uint8_t* p) {
+  const std::uint64_t bits = get64(p);
+  double v;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+
+constexpr std::size_t kBasePoseBytes = 16 + 7 * 8;
+constexpr std::uint8_t kLastRecordType = 4;
+
+// A base record's pose; nullopt when its numbers make no pose (a sound CRC over nonsense).
+std::optional<TrackedPose> basePoseOf(const std::vector<std::uint8_t>& payload) {
+  if (payload.size() != kBasePoseBytes) return std::nullopt;
+  TrackedPose pose;
+  pose.unix_us = get64(payload.data());
+  pose.received_unix_us = get64(payload.data() + 8);
+  double v[7];
+  for (int i = 0; i < 7; ++i) v[i] = getDouble(payload.data() + 16 + 8 * i);
+  pose.pose.position_mm = {v[0], v[1], v[2]};
+  const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
+  if (!pose.pose.position_mm.allFinite() || !q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-3) return std::nullopt;
+  pose.pose.orientation = q.normalized();
+  return pose;
+}
 
 json optionalJson(const std::string& text) { return text.empty() ? json(nullptr) : parseJson(text); }
 
@@ -51,10 +82,10 @@ std::vector<std::uint8_t> headerBytes(const RecordingHeader& h) {
   const json j = {{"sensors", h.sensors}, {"device", h.device}, {"started_utc", h.started_utc},
                   {"wire_format", h.wire_format}, {"instrument", optionalJson(h.instrument_json)},
                   {"calibration", optionalJson(h.calibration_json)},
-                  {"instrument_to_model", optionalJson(h.instrument_to_model_json)}};
+                  {"instrument_to_model", optionalJson(h.instrument_to_model_json)}, {"base", h.base_source}};
   const std::string text = j.dump();
   std::vector<std::uint8_t> out(kMagic.begin(), kMagic.end());
-  put16(out, kRecordingFormatVersion);
+  put16(out, h.base_source.empty() ? 1 : kRecordingFormatVersion);
   put16(out, 0);
   put32(out, static_cast<std::uint32_t>(text.size()));
   out.insert(out.end(), text.begin(), text.end());
@@ -186,6 +217,16 @@ void RecordingWriter::addStats(const DecoderStats& stats) {
 
 void RecordingWriter::addRestart() { appendRecord(pending_, RecordType::kRestart, {}); }
 
+void RecordingWriter::addBasePose(const TrackedPose& pose) {
+  std::vector<std::uint8_t> payload;
+  put64(payload, pose.unix_us);
+  put64(payload, pose.received_unix_us);
+  const Eigen::Vector3d& p = pose.pose.position_mm;
+  const Eigen::Quaterniond& q = pose.pose.orientation;
+  for (double v : {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}) putDouble(payload, v);
+  appendRecord(pending_, RecordType::kBasePose, payload);
+}
+
 void RecordingWriter::flush() {
   if (pending_.empty()) return;
   std::vector<std::uint8_t> bytes;
@@ -222,9 +263,9 @@ RecordingReader::RecordingReader(const std::string& path)
     throw std::runtime_error(path + ": not a FlexNav recording (bad magic)");
   if (got < kHeaderFixedBytes) throw std::runtime_error(path + ": truncated recording header");
   const unsigned version = head[8] | (head[9] << 8);
-  if (version != kRecordingFormatVersion)
+  if (version < 1 || version > kRecordingFormatVersion)
     throw std::runtime_error(path + ": recording format version " + std::to_string(version) +
-                             " is not supported (this build reads version " + std::to_string(kRecordingFormatVersion) + ")");
+                             " is not supported (this build reads versions 1 to " + std::to_string(kRecordingFormatVersion) + ")");
   const std::uint32_t json_length = get32(head.data() + 12);
   if (json_length > kMaxHeaderJson) throw std::runtime_error(path + ": damaged recording header (length)");
   if (file_bytes_ < kHeaderFixedBytes + json_length + kCrcBytes) throw std::runtime_error(path + ": truncated recording header");
@@ -242,6 +283,7 @@ RecordingReader::RecordingReader(const std::string& path)
     header_.instrument_json = jsonText(j.value("instrument", json(nullptr)));
     header_.calibration_json = jsonText(j.value("calibration", json(nullptr)));
     header_.instrument_to_model_json = jsonText(j.value("instrument_to_model", json(nullptr)));
+    header_.base_source = j.value("base", "");
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": damaged recording header (" + jsonReason(e) + ")");
   }
@@ -257,7 +299,7 @@ RecordingReader::ReadResult RecordingReader::readRecord(RecordType& type, std::v
   if (got == 0) return ReadResult::kEnd;
   if (got < sizeof head) return ReadResult::kCut;
   const std::uint32_t length = get32(head + 4);
-  if (length > kMaxPayload || head[0] < 1 || head[0] > 3) return ReadResult::kBad;
+  if (length > kMaxPayload || head[0] < 1 || head[0] > kLastRecordType) return ReadResult::kBad;
   payload.resize(length + kCrcBytes);
   in_.read(reinterpret_cast<char*>(payload.data()), static_cast<std::streamsize>(payload.size()));
   if (static_cast<std::size_t>(in_.gcount()) < payload.size()) return ReadResult::kCut;
@@ -290,7 +332,7 @@ bool RecordingReader::skipToNextSoundRecord() {
     in_.read(reinterpret_cast<char*>(chunk.data()), static_cast<std::streamsize>(chunk.size()));
     for (std::size_t i = 0; i + kRecordHeadBytes <= chunk.size() && i < kChunk; ++i) {
       const std::uint8_t* h = chunk.data() + i;
-      if (h[0] < 1 || h[0] > 3 || h[1] || h[2] || h[3] || get32(h + 4) > kMaxPayload) continue;
+      if (h[0] < 1 || h[0] > kLastRecordType || h[1] || h[2] || h[3] || get32(h + 4) > kMaxPayload) continue;
       if (!soundRecordAt(base + i)) continue;
       if (damage_.spans++ == 0) damage_.first_offset = tail_offset_;
       damage_.bytes += base + i - tail_offset_;
@@ -333,6 +375,15 @@ bool RecordingReader::nextFrame(DecodedFrame& frame, std::uint64_t* received_uni
         tail_offset_ += record_bytes_;
       } catch (const std::exception&) {
         skipRecord();  // passed its CRC yet is not a stats record
+      }
+      continue;
+    }
+    if (type == RecordType::kBasePose) {
+      if (const auto pose = basePoseOf(payload)) {
+        base_poses_.push_back(*pose);
+        tail_offset_ += record_bytes_;
+      } else {
+        skipRecord();
       }
       continue;
     }

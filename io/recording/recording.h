@@ -10,11 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "core/common/pose_track.h"
 #include "io/protocol/frame_decoder.h"
 
 namespace flexnav {
 
-constexpr std::uint16_t kRecordingFormatVersion = 1;
+// Version 2 adds the tracked base's records; a recording without them is written as version 1,
+// which older readers still open.
+constexpr std::uint16_t kRecordingFormatVersion = 2;
 
 struct RecordingHeader {
   int sensors = 0;               // of the first frame
@@ -24,12 +27,14 @@ struct RecordingHeader {
   std::string instrument_json;   // the session's instrument config; empty: none given
   std::string calibration_json;  // the chain calibration; empty: none given
   std::string instrument_to_model_json;  // the registration placing the instrument in the model; empty: none
+  std::string base_source;       // where the tracked base came from (an OpenIGTLink HOST:PORT:NAME); empty: no base records
 };
 
 enum class RecordType : std::uint8_t {
   kFrame = 1,    // host receive time u64 (unix us), then one wire frame
   kStats = 2,    // the live decoder's cumulative counts, JSON
   kRestart = 3,  // the device was opened again: a new stream whose sequence and clock start afresh
+  kBasePose = 4, // the tracked base: its time stamp and arrival (u64 unix us each), position mm, quaternion w x y z (f64)
 };
 
 class RecordingWriter {
@@ -47,6 +52,8 @@ class RecordingWriter {
   void addStats(const DecoderStats& stats);
   /// Queues a restart marker: the frames after it come from the device opened again.
   void addRestart();
+  /// Queues one pose of the tracked base (the header names its source).
+  void addBasePose(const TrackedPose& pose);
   /// Hands the queued records to the kernel in one write(): after this a killed process loses
   /// none of them. Throws std::runtime_error on a write error (disk full).
   void flush();
@@ -93,6 +100,8 @@ class RecordingReader {
   /// Counts from decoding the stored frames again: frames, dropped_frames, out_of_order. Exact
   /// even after a crash.
   DecoderStats storedStats() const { return sumOf(earlier_segments_, decoder_.stats()); }
+  /// The tracked base's poses read so far, in file order.
+  const std::vector<TrackedPose>& basePoses() const { return base_poses_; }
   /// Restart markers read so far: frames of one segment share a sequence and a device clock.
   int segment() const { return segment_; }
   const RecordingDamage& damage() const { return damage_; }
@@ -113,6 +122,7 @@ class RecordingReader {
   DecoderStats earlier_segments_;
   int segment_ = 0;
   DecoderStats live_stats_;
+  std::vector<TrackedPose> base_poses_;
   RecordingDamage damage_;
   RecordingTail tail_ = RecordingTail::kComplete;
   std::uint64_t tail_offset_ = 0;

@@ -83,6 +83,7 @@ bool vtkFlexNavDeviceSource::Connect()
     settings.setup.settings.cradle_if_rested = true;
     settings.reconnect = this->Reconnect != 0;
     settings.record_path = this->RecordFile;
+    settings.base_address = this->BaseAddress;
     this->Internals->SensorArcs = settings.setup.instrument.sensorArcs_mm();
     this->Internals->Processor = std::make_unique<flexnav::StreamProcessor>(std::move(settings));
   }
@@ -172,6 +173,7 @@ void vtkFlexNavDeviceSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InstrumentFile: " << this->InstrumentFile << "\n";
   os << indent << "CalibrationFile: " << this->CalibrationFile << "\n";
   os << indent << "RecordFile: " << this->RecordFile << "\n";
+  os << indent << "BaseAddress: " << this->BaseAddress << "\n";
   os << indent << "EveryMilliseconds: " << this->EveryMilliseconds << "\n";
   os << indent << "CradleSeconds: " << this->CradleSeconds << "\n";
   os << indent << "Reconnect: " << this->Reconnect << "\n";

@@ -53,6 +53,13 @@ public:
   ///@}
 
   ///@{
+  /// The instrument's base tracked by an OpenIGTLink server, HOST:PORT:NAME (PlusServer's
+  /// BaseToTracker, say); empty (the default): the base stays at the instrument's pose.
+  vtkSetStdStringFromCharMacro(BaseAddress);
+  vtkGetCharFromStdStringMacro(BaseAddress);
+  ///@}
+
+  ///@{
   /// One shape every this many ms of the device clock; 0 (the default): one per frame.
   vtkSetClampMacro(EveryMilliseconds, double, 0.0, 1e4);
   vtkGetMacro(EveryMilliseconds, double);
@@ -101,6 +108,7 @@ protected:
   std::string InstrumentFile;
   std::string CalibrationFile;
   std::string RecordFile;
+  std::string BaseAddress;
   double EveryMilliseconds;
   double CradleSeconds;
   vtkTypeBool Reconnect;

@@ -107,6 +107,9 @@
         <FileListDomain name="files"/>
         <Documentation>Also record the stream to this .fnrec file; empty: no recording.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="BaseAddress" command="SetBaseAddress" number_of_elements="1" default_values="">
+        <Documentation>The instrument's base tracked by an OpenIGTLink server, HOST:PORT:NAME (PlusServer's BaseToTracker); empty: the base stays at the instrument's pose.</Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="EveryMilliseconds" command="SetEveryMilliseconds" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" max="10000"/>
         <Documentation>One shape every this many ms of the device clock; 0: every frame.</Documentation>

@@ -231,10 +231,10 @@ TEST(Recording, BadHeadersFailWithOneClearError) {
   writeBytes(path, std::vector<char>{'h', 'e', 'l', 'l', 'o', ' ', 'w', 'o', 'r', 'l', 'd', '!', '!', '!', '!', '!', '!'}, 17);
   EXPECT_NE(errorOf([&] { RecordingReader r(path); }).find("not a FlexNav recording"), std::string::npos);
 
-  std::vector<char> v2 = bytes;
-  v2[8] = 2;
+  std::vector<char> v2 = bytes;  // a version from the future
+  v2[8] = 3;
   writeBytes(path, v2, v2.size());
-  EXPECT_NE(errorOf([&] { RecordingReader r(path); }).find("format version 2 is not supported"), std::string::npos);
+  EXPECT_NE(errorOf([&] { RecordingReader r(path); }).find("format version 3 is not supported"), std::string::npos);
 
   for (std::size_t length : {std::size_t{4}, std::size_t{12}, std::size_t{20}}) {
     writeBytes(path, bytes, length);

@@ -1,0 +1,147 @@
+// The tracked base from an OpenIGTLink server made with the OpenIGTLink library (as PlusServer):
+// the feed picks the named tool out of the stream and reads it at any time, reconnects after the
+// server drops it; the live shape's insertion depth follows the base as sent, the recording holds
+// the base and its replay follows it too; bad addresses are refused.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <sstream>
+#include <thread>
+
+#include <unistd.h>
+
+#include "io/devices/virtual_device.h"
+#include "io/live/base_feed.h"
+#include "io/live/recording_shapes.h"
+#include "io/live/stream_processor.h"
+#include "io/recording/recording.h"
+#include "tests/error_text.h"
+#include "tests/io/igtl/igtl_test_server.h"
+
+using namespace flexnav;
+using flexnav::testing::errorOf;
+using flexnav::testing::IgtlPoseSender;
+
+namespace {
+
+const double kStart_s =
+    std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+constexpr double kSpeed_mmps = 20.0;
+
+std::string demoInstrumentPath() { return std::string(FLEXNAV_SOURCE_DIR) + "/resources/instruments/demo_colonoscope.json"; }
+
+// The demo instrument's base, pushed along its own axis at 20 mm/s from the test's start.
+Pose movingBase(const Pose& rest, double unix_s) {
+  Pose pose = rest;
+  pose.position_mm += rest.orientation * Eigen::Vector3d::UnitX() * (kSpeed_mmps * (unix_s - kStart_s));
+  return pose;
+}
+
+double depthAt(std::uint64_t unix_us) { return kSpeed_mmps * (unix_us * 1e-6 - kStart_s); }
+
+std::uint64_t unixNow_us() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+bool waitFor(const std::function<bool()>& done, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+struct IgnoreSigpipe {
+  IgnoreSigpipe() { std::signal(SIGPIPE, SIG_IGN); }  // the test server writes to clients that left
+} ignore_sigpipe;
+
+}  // namespace
+
+TEST(BaseFeed, ReadsTheNamedToolAtAnyTimeAndReconnectsAfterADrop) {
+  const Pose rest;
+  IgtlPoseSender sender("BaseToTracker", [&](double t) { return movingBase(rest, t); });
+  BaseFeed feed("127.0.0.1:" + std::to_string(sender.port()) + ":BaseToTracker");
+  ASSERT_TRUE(waitFor([&] { return feed.counts().poses >= 20; }, 5.0));
+  const std::uint64_t now = unixNow_us() - 20000;  // between poses already received
+  const std::optional<Pose> pose = feed.at(now);
+  ASSERT_TRUE(pose);
+  EXPECT_NEAR(pose->position_mm.x(), depthAt(now), 0.01);   // interpolated: float matrices, 5 ms apart
+  EXPECT_NEAR(pose->position_mm.y(), 0.0, 1e-6);           // the stylus at x = 10 m was passed over
+  EXPECT_FALSE(feed.at(0)->position_mm.x() > depthAt(unixNow_us()));
+  sender.dropClient();
+  ASSERT_TRUE(waitFor([&] { return feed.counts().connects == 2 && feed.counts().connected; }, 5.0));
+  const std::vector<TrackedPose> taken = feed.takeNew();
+  EXPECT_GE(taken.size(), 20u);
+  EXPECT_TRUE(feed.takeNew().size() < taken.size());
+  for (const TrackedPose& p : taken) EXPECT_NEAR(p.received_unix_us, p.unix_us, 200000.0);
+}
+
+TEST(BaseFeed, RefusesMalformedAddresses) {
+  EXPECT_EQ(errorOf<std::invalid_argument>([] { BaseFeed f("127.0.0.1:18944"); }),
+            "'127.0.0.1:18944' is not HOST:PORT:NAME (e.g. 127.0.0.1:18944:BaseToTracker)");
+  EXPECT_EQ(errorOf<std::invalid_argument>([] { BaseFeed f("host:0:Base"); }), "'host:0:Base': the port '0' is not 1 to 65535");
+  EXPECT_EQ(errorOf<std::invalid_argument>([] { BaseFeed f("host:12x:Base"); }), "'host:12x:Base': the port '12x' is not 1 to 65535");
+  EXPECT_EQ(errorOf<std::invalid_argument>([] { BaseFeed f("host:1:"); }), "'host:1:': the transform name has 1 to 20 characters");
+  EXPECT_EQ(errorOf<std::invalid_argument>([] { BaseFeed f("host:1:ABaseNameLongerThan20"); }),
+            "'host:1:ABaseNameLongerThan20': the transform name has 1 to 20 characters");
+  EXPECT_EQ(errorOf<std::invalid_argument>([] { BaseFeed f(":1:Base"); }), "':1:Base' is not HOST:PORT:NAME (e.g. 127.0.0.1:18944:BaseToTracker)");
+}
+
+TEST(BaseFeed, TheLiveShapeFollowsTheTrackedBaseAndTheRecordingAndItsReplayHoldIt) {
+  ChainShapeSetup setup = readChainShapeSetup(demoInstrumentPath(), "");
+  setup.settings.cradle_s = 0.0;  // the virtual device rocks from its first sample
+  setup.settings.every_s = 0.0;
+  const Pose rest = setup.instrument.base;
+  IgtlPoseSender sender("BaseToTracker", [&](double t) { return movingBase(rest, t); });
+  const std::string stem = (std::filesystem::temp_directory_path() / ("flexnav_base_" + std::to_string(::getpid()))).string();
+  std::thread device([&] {
+    VirtualDeviceSettings s;
+    s.seconds = 1.5;
+    s.rate_hz = 200.0;
+    s.link_path = stem + ".tty";
+    s.mems = MemsSpec::idealQuantised();
+    std::ostringstream line;
+    runVirtualDevice(s, line);
+  });
+  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(stem + ".tty"); }, 5.0));
+  StreamProcessorSettings settings;
+  settings.device = stem + ".tty";
+  settings.setup = setup;
+  settings.reconnect = false;
+  settings.record_path = stem + ".fnrec";
+  settings.base_address = "127.0.0.1:" + std::to_string(sender.port()) + ":BaseToTracker";
+  StreamProcessor processor(settings);
+  // The first frames may come before the first pose (the fixed base then); the start is taken from the first frame.
+  std::vector<LiveState> states;
+  while (processor.counts().running || processor.hasNewState())
+    if (auto state = processor.takeNewest(0.05)) states.push_back(std::move(*state));
+  device.join();
+  ASSERT_EQ(processor.counts().error, "");
+  ASSERT_GT(states.size(), 50u);
+  const double start_depth = depthAt(states.front().received_unix_us);
+  double worst_mm = 0.0;
+  for (const LiveState& s : states)
+    worst_mm = std::max(worst_mm, std::abs(s.depth_mm - (depthAt(s.received_unix_us) - start_depth)));
+  EXPECT_LT(worst_mm, 0.5);
+  EXPECT_NEAR(states.back().depth_mm, kSpeed_mmps * 1.5, 6.0);  // 1.5 s of stream, started within 0.3 s
+  // The base sits where it was sent: arc 0 of the centreline.
+  const LiveState& last = states.back();
+  EXPECT_NEAR((last.shape.centreline.front().position_mm - movingBase(rest, last.received_unix_us * 1e-6).position_mm).norm(), 0.0, 0.5);
+
+  RecordingReader reader(stem + ".fnrec");
+  EXPECT_EQ(reader.header().base_source, settings.base_address);
+  DecodedFrame frame;
+  while (reader.nextFrame(frame)) {
+  }
+  EXPECT_GE(reader.basePoses().size(), 200u);  // 1.5 s at 200 Hz, less a start
+  EXPECT_EQ(reader.damage().spans, 0);
+  RecordingShapeOptions options;
+  options.settings = setup.settings;
+  options.settings.every_s = 0.0;
+  const RecordingShapes replay = shapesOfRecording(stem + ".fnrec", options);
+  ASSERT_GE(replay.shapes.size(), 10u);
+  EXPECT_NEAR(replay.shapes.back().depth_mm, states.back().depth_mm, 1.0);
+  std::filesystem::remove(stem + ".fnrec");
+}

@@ -1,0 +1,47 @@
+// An OpenIGTLink client for the command-line tests (tests/io/igtl/igtl_test_client.h): connects to
+// 127.0.0.1:PORT, asks for TDATA, reads until the server closes or SECONDS pass, and prints what
+// came as JSON: counts by type, the distinct names, the last status and the last centreline's size.
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <set>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/io/igtl/igtl_test_client.h"
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::cerr << "usage: igtl_probe PORT SECONDS\n";
+    return 2;
+  }
+  const int port = std::atoi(argv[1]);
+  const double seconds = std::atof(argv[2]);
+  std::map<std::string, int> counts;
+  std::set<std::string> names;
+  std::string status;
+  int centreline_points = 0;
+  try {
+    flexnav::testing::IgtlTestClient client(port, 2000);
+    igtl::StartTrackingDataMessage::Pointer start = igtl::StartTrackingDataMessage::New();
+    start->SetDeviceName("probe");
+    client.send(start);
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      const flexnav::testing::IgtlMessage m = client.next();
+      ++counts[m.type];
+      names.insert(m.name);
+      if (m.status) status = m.status->GetStatusString();
+      if (m.polydata) centreline_points = m.polydata->GetPoints()->GetNumberOfPoints();
+    }
+  } catch (const std::exception& e) {
+    if (counts.empty()) {
+      std::cerr << "igtl_probe: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  std::cout << nlohmann::json{{"counts", counts}, {"names", names}, {"status", status},
+                              {"centreline_points", centreline_points}}.dump() << std::endl;
+  return 0;
+}

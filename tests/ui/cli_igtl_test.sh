@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# OpenIGTLink as a user meets it, against peers made with the OpenIGTLink library only: a tracker's
+# server sends a moving BaseToTracker while `record --base-igtl` records the virtual device; the
+# recording holds the base and its PLUS export follows it; `serve-igtl` plays the recording to a
+# client that gets every sensor, the base, the centreline, TDATA and the status; bad inputs.
+set -uo pipefail
+flexnav="$1" sender="$2" probe="$3" resources="$4"
+source "$(dirname "$0")/check_lib.sh"
+instrument="$resources/instruments/demo_colonoscope.json"
+
+check "serve-igtl --help" "$flexnav" serve-igtl --help > /dev/null
+
+# The tracker: BaseToTracker moving 20 mm/s along x.
+"$sender" --speed 20 --seconds 8 > "$work/sender.out" &
+sender_pid=$!
+for _ in $(seq 100); do [ -s "$work/sender.out" ] && break; sleep 0.05; done
+port=$(awk '/^port/ {print $2}' "$work/sender.out")
+"$flexnav" simulate --stream pty --noise none --sensors 32 --rate 200 --seconds 3 > "$work/dev.out" 2> "$work/dev.err" &
+for _ in $(seq 200); do [ -s "$work/dev.out" ] && break; sleep 0.05; done
+"$flexnav" record --device "$(head -1 "$work/dev.out")" --out "$work/r.fnrec" --instrument "$instrument" \
+  --base-igtl "127.0.0.1:$port:BaseToTracker" > "$work/record.json"
+check "record: 600 frames and the base at about 200 Hz" json_ok "$work/record.json" "j['frames'] == 600 and j['base_poses'] > 450"
+wait "$sender_pid"
+
+"$flexnav" replay "$work/r.fnrec" --export-mha "$work/r.seq.mha" --every-ms 500 > /dev/null
+"$flexnav" import-mha "$work/r.seq.mha" --transform BaseToTracker --out "$work/base.csv" > /dev/null
+check "replay: the exported base moves 20 mm/s along x, as the tracker sent it (within 1 mm)" $py -c "
+import csv, sys
+rows = list(csv.DictReader(open('$work/base.csv')))
+moved = float(rows[-1]['x']) - float(rows[0]['x'])
+took = float(rows[-1]['t']) - float(rows[0]['t'])
+print('moved %.2f mm in %.2f s' % (moved, took))
+sys.exit(0 if len(rows) >= 5 and abs(moved - 20 * took) < 1.0 else 1)"
+
+# serve-igtl plays the recording; the client asks for TDATA.
+"$flexnav" serve-igtl --recording "$work/r.fnrec" --port 0 --max-rate-hz 50 > "$work/serve.json" 2> "$work/serve.err" &
+serve_pid=$!
+for _ in $(seq 100); do grep -q "listening on" "$work/serve.err" 2>/dev/null && break; sleep 0.05; done
+serve_port=$(sed -n 's/.*listening on 127.0.0.1:\([0-9]*\).*/\1/p' "$work/serve.err" | head -1)
+"$probe" "$serve_port" 2.5 > "$work/probe.json"
+wait "$serve_pid"
+check "serve-igtl: exits 0 at the recording's end" test $? -eq 0
+check "probe: 32 sensors, the base, the centreline (161 points), TDATA and an OK status" json_ok "$work/probe.json" \
+  "all('Sensor%02dToTracker' % i in j['names'] for i in range(32)) and 'BaseToTracker' in j['names'] and
+   j['centreline_points'] == 161 and j['counts'].get('TDATA', 0) > 20 and j['status'].startswith('frames ')"
+check "probe: at most 50 shapes a second (2.5 s)" json_ok "$work/probe.json" "20 < j['counts']['POLYDATA'] <= 130"
+echo "serve-igtl: $(cat "$work/serve.json")"
+check "serve-igtl: 600 frames, one client, no backlog (p99 under 50 ms; the 2 ms target is flexnav_bench_igtl's)" json_ok "$work/serve.json" \
+  "j['frames'] == 600 and j['clients_accepted'] == 1 and j['latency_p99_us'] < 50000"
+
+expect_error "serve-igtl without a source" "give --device DEV or --recording REC" serve-igtl
+expect_error "serve-igtl --device without an instrument" "--device needs --instrument" serve-igtl --device /dev/null
+expect_error "serve-igtl: a bad bind address" "not an IPv4 address" serve-igtl --recording "$work/r.fnrec" --bind localhost
+expect_error "serve-igtl: --set with a long name" "an OpenIGTLink name has 1 to 20 characters" \
+  serve-igtl --recording "$work/r.fnrec" --set "ModelToTrackerTransform=$work/none.json"
+expect_error "serve-igtl: --base-igtl with a recording" "--base-igtl goes with --device" \
+  serve-igtl --recording "$work/r.fnrec" --base-igtl 127.0.0.1:1:Base
+expect_error "record: a malformed --base-igtl" "is not HOST:PORT:NAME" \
+  record --device /dev/null --out "$work/x.fnrec" --base-igtl 127.0.0.1:18944
+check "record: nothing written for a malformed --base-igtl" test ! -e "$work/x.fnrec"
+finish igtl
