@@ -40,6 +40,7 @@ add_library(flexnav_io STATIC
   live/frame_shape_tracker.cpp
   live/live_base_track.cpp
   live/recording_shapes.cpp
+  live/replayed_base.cpp
   live/stream_processor.cpp
   live/stream_recorder.cpp
   devices/digitizer.cpp

@@ -51,14 +51,15 @@ nlohmann::json recordingInfo(const std::string& path) {
   const double rate_hz = span.seconds > 0.0 ? intervals / span.seconds : 0.0;
   const double duration_s = rate_hz > 0.0 ? span.seconds + span.segments / rate_hz : 0.0;
   const RecordingHeader& h = reader.header();
-  return {{"file", path}, {"format_version", kRecordingFormatVersion}, {"device", h.device},
+  return {{"file", path}, {"format_version", reader.formatVersion()}, {"device", h.device},
           {"started_utc", h.started_utc}, {"sensors", h.sensors}, {"frames", stored.frames},
           {"rate_hz", rounded(rate_hz, 1e3)}, {"duration_s", rounded(duration_s, 1e6)}, {"crc_errors", live.crc_errors},
           {"dropped_frames", stored.dropped_frames}, {"resyncs", live.resyncs},
           {"out_of_order", stored.out_of_order}, {"bytes_skipped", live.bytes_skipped},
           {"unsupported_frames", live.unsupported}, {"long_lines", live.long_lines},
           {"malformed_lines", live.malformed_lines}, {"wire_format", h.wire_format}, {"has_instrument", !h.instrument_json.empty()},
-          {"has_calibration", !h.calibration_json.empty()}, {"has_instrument_to_model", !h.instrument_to_model_json.empty()}, {"segments", reader.segment() + 1},
+          {"has_calibration", !h.calibration_json.empty()}, {"has_instrument_to_model", !h.instrument_to_model_json.empty()},
+          {"base_source", h.base_source}, {"base_poses", reader.basePoses().size()}, {"segments", reader.segment() + 1},
           {"truncated_tail", reader.tail() != RecordingTail::kComplete}, {"tail", tailName(reader.tail())},
           {"tail_bytes_ignored", reader.fileBytes() - reader.tailOffset()},
           {"damaged_spans", reader.damage().spans}, {"damaged_bytes", reader.damage().bytes}};

@@ -104,8 +104,8 @@ void serve(const ServeOptions& o) {
   StreamProcessorSettings settings = processorSettings(o);
   const std::vector<double> arcs = settings.setup.instrument.sensorArcs_mm();
   IgtlServer server(o.server);
+  StreamProcessor processor(std::move(settings));  // a bad device fails here, before the line below
   std::cerr << "serve-igtl: listening on " << o.server.bind_address << ":" << server.port() << std::endl;
-  StreamProcessor processor(std::move(settings));
   const auto start = std::chrono::steady_clock::now();
   auto next_held = start;
   std::vector<double> latencies;
@@ -117,7 +117,8 @@ void serve(const ServeOptions& o) {
     if (auto state = processor.takeNewest(0.05)) {
       if (shapes++ == 0) unix_origin_us = static_cast<std::int64_t>(state->received_unix_us) - static_cast<std::int64_t>(state->t_s * 1e6);
       const auto unix_us = static_cast<std::uint64_t>(unix_origin_us + static_cast<std::int64_t>(state->t_s * 1e6));
-      server.publish(std::make_shared<const IgtlState>(igtlStateOfShape(state->shape, arcs, unix_us, state->received)));
+      const bool tdata = server.counts().tdata_clients > 0;
+      server.publish(std::make_shared<const IgtlState>(igtlStateOfShape(state->shape, arcs, unix_us, state->received, tdata)));
     }
     const StreamProcessorCounts counts = processor.counts();
     if (!counts.error.empty()) throw std::runtime_error(processor.counts().error);
@@ -160,8 +161,8 @@ void addServeIgtlCommand(CLI::App& app) {
       "device clock as Unix time. A slow client gets the newest shape, never a backlog. Stops at the\n"
       "stream's end, after --seconds, or on SIGINT/SIGTERM, then prints its counts as JSON.");
   auto* device = c->add_option("--device", o->device, "a pty or serial port, tcp://HOST:PORT or replay:FILE[?speed=S] (flexnav record --help)");
-  auto* recording = c->add_option("--recording", o->recording, "a recording to play back as the device (its base fixed at the "
-                                  "instrument's pose even when it recorded a tracked one: flexnav replay and render use that)")->check(CLI::ExistingFile);
+  auto* recording = c->add_option("--recording", o->recording, "a recording to play back as the device (with its tracked base, "
+                                  "if it recorded one)")->check(CLI::ExistingFile);
   device->excludes(recording);
   c->add_option("--instrument", o->instrument, "instrument config JSON (needed with --device; a recording's own otherwise)")
       ->check(CLI::ExistingFile);

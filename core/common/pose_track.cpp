@@ -21,6 +21,13 @@ Pose PoseTrack::at(double t_s) const {
   return interpolatePose(p0, p1, (t_s - t0) / (t1 - t0));
 }
 
+PoseTrack trackOfStamps(const std::vector<TrackedPose>& tracked) {
+  std::vector<std::pair<double, Pose>> poses;
+  for (const TrackedPose& p : tracked)
+    if (poses.empty() || p.unix_us * 1e-6 > poses.back().first) poses.emplace_back(p.unix_us * 1e-6, p.pose);
+  return poses.empty() ? PoseTrack() : PoseTrack(std::move(poses));
+}
+
 Pose interpolatePose(const Pose& a, const Pose& b, double f) {
   return {a.position_mm + f * (b.position_mm - a.position_mm), a.orientation.slerp(f, b.orientation)};
 }

@@ -34,4 +34,8 @@ class PoseTrack {
   std::vector<std::pair<double, Pose>> poses_;
 };
 
+/// Tracked poses as a track over their stamps (Unix s); a stamp not after the last is passed over.
+/// Empty for no poses.
+PoseTrack trackOfStamps(const std::vector<TrackedPose>& poses);
+
 }  // namespace flexnav

@@ -60,6 +60,7 @@ struct IgtlServer::Client {
   Clock::time_point held_due{};
   std::uint64_t held_serial = 0;
   bool tdata = false;
+  bool failed = false;  // a send failed: closed by the server thread
   IgtlBytes in;  // request bytes not yet a whole message
   ~Client() {
     if (fd >= 0) ::close(fd);
@@ -91,12 +92,23 @@ IgtlServer::~IgtlServer() {
 }
 
 void IgtlServer::publish(std::shared_ptr<const IgtlState> state) {
+  bool wake = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     newest_ = std::move(state);
     ++newest_serial_;
     ++counts_.states_published;
+    // Sent from here to clients that are free: no hand-over to the server thread, whose turn on
+    // a busy CPU may come milliseconds later. What a full socket leaves is the server thread's.
+    for (const auto& client : clients_) {
+      if (!client->failed && !writePending(*client)) client->failed = true;
+      wake = wake || client->failed || client->sending() || client->state_serial < newest_serial_;
+    }
   }
+  // The server thread is woken only for what is left to it (a full socket, a failed client, a
+  // state the rate limit holds back until its poll times out): waking it for nothing would make
+  // it hold the lock when the next state comes.
+  if (!wake) return;
   const char byte = 0;
   [[maybe_unused]] const auto ignored = ::write(wake_write_, &byte, 1);  // a full pipe is already a wake-up
 }
@@ -122,16 +134,22 @@ std::vector<double> IgtlServer::takeLatencies_us() {
 void IgtlServer::run() {
   std::vector<pollfd> fds;
   while (!stop_) {
-    fds.assign({{listen_fd_, POLLIN, 0}, {wake_read_, POLLIN, 0}});
-    for (const auto& client : clients_)
-      fds.push_back({client->fd, static_cast<short>(POLLIN | (client->sending() ? POLLOUT : 0)), 0});
-    if (::poll(fds.data(), fds.size(), pollTimeout_ms(Clock::now())) < 0 && errno != EINTR) break;
+    int timeout_ms;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      fds.assign({{listen_fd_, POLLIN, 0}, {wake_read_, POLLIN, 0}});
+      for (const auto& client : clients_)
+        fds.push_back({client->fd, static_cast<short>(POLLIN | (client->sending() ? POLLOUT : 0)), 0});
+      timeout_ms = pollTimeout_ms(Clock::now());
+    }
+    if (::poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) break;
     if (fds[1].revents & POLLIN) {
       char drain[256];
       while (::read(wake_read_, drain, sizeof drain) > 0) {
       }
     }
-    const std::size_t polled = clients_.size();
+    std::lock_guard<std::mutex> lock(mutex_);
+    const std::size_t polled = fds.size() - 2;  // clients are added and removed only here
     if (fds[0].revents & POLLIN) acceptClients();  // served at once: the newest state and the held ones
     std::vector<std::unique_ptr<Client>> kept;
     for (std::size_t i = 0; i < clients_.size(); ++i) {
@@ -139,7 +157,6 @@ void IgtlServer::run() {
       if (serviceClient(*clients_[i], events & (POLLIN | POLLHUP | POLLERR))) kept.push_back(std::move(clients_[i]));
     }
     clients_.swap(kept);
-    std::lock_guard<std::mutex> lock(mutex_);
     counts_.clients_now = clients_.size();
     counts_.tdata_clients = std::count_if(clients_.begin(), clients_.end(), [](const auto& c) { return c->tdata; });
   }
@@ -158,7 +175,6 @@ void IgtlServer::acceptClients() {
     ::setsockopt(fd, SOL_SOCKET, SO_KEEPALIVE, &yes, sizeof yes);  // notice clients that vanished
     auto client = std::make_unique<Client>();
     client->fd = fd;
-    std::lock_guard<std::mutex> lock(mutex_);
     client->state_serial = newest_serial_ > 0 ? newest_serial_ - 1 : 0;  // the newest state at once
     ++counts_.clients_accepted;
     clients_.push_back(std::move(client));
@@ -166,7 +182,7 @@ void IgtlServer::acceptClients() {
 }
 
 bool IgtlServer::serviceClient(Client& client, bool readable) {
-  if (readable && !readRequests(client)) return false;
+  if (client.failed || (readable && !readRequests(client))) return false;
   return writePending(client);
 }
 
@@ -212,10 +228,8 @@ bool IgtlServer::writePending(Client& client) {
     }
     client.sent += static_cast<std::size_t>(sent);
     if (!client.sending() && client.out_is_state) {
-      const double latency_us = std::chrono::duration<double, std::micro>(Clock::now() - client.out_received).count();
-      std::lock_guard<std::mutex> lock(mutex_);
       ++counts_.states_sent;
-      latencies_us_.push_back(latency_us);
+      latencies_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - client.out_received).count());
     }
   }
 }
@@ -223,7 +237,6 @@ bool IgtlServer::writePending(Client& client) {
 // What the client gets next once the last send is done: the held messages when due, else the
 // newest state when there is one it has not had and the rate allows it.
 void IgtlServer::startNext(Client& client, Clock::time_point now) {
-  std::lock_guard<std::mutex> lock(mutex_);
   client.out.clear();
   client.sent = 0;
   client.out_is_state = false;
@@ -247,7 +260,6 @@ void IgtlServer::startNext(Client& client, Clock::time_point now) {
 
 int IgtlServer::pollTimeout_ms(Clock::time_point now) const {
   Clock::time_point wake = now + kHeldEvery;
-  std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& client : clients_) {
     if (client->sending()) continue;  // POLLOUT wakes it
     if (held_) wake = std::min(wake, client->held_due);

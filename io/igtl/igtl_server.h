@@ -60,6 +60,7 @@ class IgtlServer {
 
  private:
   struct Client;
+  // All but run() with mutex_ held.
   void run();
   void acceptClients();
   bool serviceClient(Client& client, bool readable);
@@ -71,8 +72,8 @@ class IgtlServer {
   IgtlServerSettings settings_;
   int listen_fd_ = -1, wake_read_ = -1, wake_write_ = -1;
   int port_ = 0;
-  std::vector<std::unique_ptr<Client>> clients_;  // the server thread's only
   mutable std::mutex mutex_;                      // guards what follows
+  std::vector<std::unique_ptr<Client>> clients_;  // added and removed by the server thread only
   std::shared_ptr<const IgtlState> newest_;
   std::uint64_t newest_serial_ = 0;
   std::shared_ptr<const IgtlBytes> held_;

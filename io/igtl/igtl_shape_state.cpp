@@ -8,7 +8,8 @@
 namespace flexnav {
 
 IgtlState igtlStateOfShape(const InstrumentShape& shape, const std::vector<double>& sensor_arcs_mm,
-                           std::uint64_t unix_us, std::chrono::steady_clock::time_point received) {
+                           std::uint64_t unix_us, std::chrono::steady_clock::time_point received,
+                           bool with_tdata) {
   IgtlState state;
   state.received = received;
   const std::vector<Eigen::Matrix4d> poses = sensorPoses(shape, sensor_arcs_mm);
@@ -19,7 +20,7 @@ IgtlState igtlStateOfShape(const InstrumentShape& shape, const std::vector<doubl
   }
   appendTransform(state.stream, "BaseToTracker", basePose(shape), unix_us);
   appendCentreline(state.stream, "Centreline", shape.centreline, unix_us);
-  appendTrackingData(state.tdata, "FlexNav", elements, unix_us);
+  if (with_tdata) appendTrackingData(state.tdata, "FlexNav", elements, unix_us);
   return state;
 }
 

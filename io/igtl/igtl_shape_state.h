@@ -12,7 +12,9 @@
 namespace flexnav {
 
 /// `sensor_arcs_mm`: the instrument's, one per sensor position; `unix_us`: the frame's time.
+/// `with_tdata` false: no TDATA (no client asked for it; packing it costs a third of the time).
 IgtlState igtlStateOfShape(const InstrumentShape& shape, const std::vector<double>& sensor_arcs_mm,
-                           std::uint64_t unix_us, std::chrono::steady_clock::time_point received);
+                           std::uint64_t unix_us, std::chrono::steady_clock::time_point received,
+                           bool with_tdata = true);
 
 }  // namespace flexnav

@@ -23,10 +23,17 @@ ChainShapeSetup chainShapeSetupOf(const std::string& instrument_json, const std:
   return setup;
 }
 
+std::string calibrationFileText(const std::string& path) {
+  const std::string text = fileText(path, "calibration");
+  // An empty text means "no calibration" to chainShapeSetupOf: a file named must hold one.
+  if (text.empty()) throw std::runtime_error(path + ": an empty file, not a chain calibration (flexnav calibrate --chain)");
+  return text;
+}
+
 ChainShapeSetup readChainShapeSetup(const std::string& instrument_path, const std::string& calibration_path) {
   if (instrument_path.empty()) throw std::runtime_error("no instrument config given");
   const std::string instrument = fileText(instrument_path, "instrument config");
-  const std::string calibration = calibration_path.empty() ? "" : fileText(calibration_path, "calibration");
+  const std::string calibration = calibration_path.empty() ? "" : calibrationFileText(calibration_path);
   return chainShapeSetupOf(instrument, instrument_path, calibration, calibration_path);
 }
 

@@ -26,6 +26,9 @@ struct ChainShapeSetup {
 ChainShapeSetup chainShapeSetupOf(const std::string& instrument_json, const std::string& instrument_source,
                                   const std::string& calibration_json, const std::string& calibration_source);
 
+/// A calibration file's text; throws std::runtime_error "FILE: reason" (unreadable, empty).
+std::string calibrationFileText(const std::string& path);
+
 /// The same from files; `calibration_path` may be empty. Throws std::runtime_error "FILE: reason".
 ChainShapeSetup readChainShapeSetup(const std::string& instrument_path, const std::string& calibration_path);
 

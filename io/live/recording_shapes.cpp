@@ -30,10 +30,7 @@ PoseTrack recordedBase(const std::string& path) {
   DecodedFrame frame;
   while (reader.nextFrame(frame)) {
   }
-  std::vector<std::pair<double, Pose>> poses;
-  for (const TrackedPose& p : reader.basePoses())
-    if (poses.empty() || p.unix_us * 1e-6 > poses.back().first) poses.emplace_back(p.unix_us * 1e-6, p.pose);
-  return poses.empty() ? PoseTrack() : PoseTrack(std::move(poses));
+  return trackOfStamps(reader.basePoses());
 }
 
 }  // namespace
@@ -48,7 +45,7 @@ ChainShapeSetup recordingShapeSetup(const std::string& path, const RecordingHead
   if (instrument.empty()) throw std::runtime_error(path + ": the recording has no instrument config; name one");
   std::string calibration = header.calibration_json, calibration_source = path + " (its calibration)";
   if (!calibration_path.empty()) {
-    calibration = fileText(calibration_path, "calibration");
+    calibration = calibrationFileText(calibration_path);
     calibration_source = calibration_path;
   }
   return chainShapeSetupOf(instrument, instrument_source, calibration, calibration_source);

@@ -20,6 +20,7 @@ StreamProcessor::StreamProcessor(StreamProcessorSettings settings)
       queue_(settings_.queue_capacity) {
   FrameShapeTracker check(settings_.setup);  // bad shape settings fail here, not in the thread
   if (!settings_.base_address.empty()) base_ = std::make_unique<BaseFeed>(settings_.base_address);
+  else replayed_base_ = ReplayedBase::of(settings_.device);
   counts_.running = true;
   thread_ = std::thread([this] { run(); });
 }
@@ -74,10 +75,10 @@ void StreamProcessor::process() {
     // Frames that arrived together: only the newest gets a shape, the others would be dropped
     // from the queue at once anyway (and building them would delay the newest).
     bool new_segment = got.restarted;
-    const std::optional<Pose> base = base_ ? base_->at(got.received_unix_us) : std::nullopt;
     for (const DecodedFrame& frame : got.frames) {
       const bool newest = &frame == &got.frames.back();
-      if (auto shape = tracker.push(frame, got.received_unix_us, new_segment, false, newest, base)) publish(*shape, frame, got);
+      if (auto shape = tracker.push(frame, got.received_unix_us, new_segment, false, newest, baseOf(frame, got)))
+        publish(*shape, frame, got);
       new_segment = false;
     }
     std::lock_guard<std::mutex> lock(counts_mutex_);
@@ -86,6 +87,12 @@ void StreamProcessor::process() {
     counts_.reconnects = stream_->reconnects();
   }
   if (recording) recording->finish(stream_->stats());
+}
+
+std::optional<Pose> StreamProcessor::baseOf(const DecodedFrame& frame, const ReceivedFrames& got) const {
+  if (base_) return base_->at(got.received_unix_us);
+  if (replayed_base_) return replayed_base_->at(frame.timestamp_us);
+  return std::nullopt;
 }
 
 void StreamProcessor::publish(const TimedShape& shape, const DecodedFrame& frame, const ReceivedFrames& got) {

@@ -18,6 +18,7 @@
 #include "io/live/bounded_queue.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/device_stream.h"
+#include "io/live/replayed_base.h"
 #include "io/protocol/frame_decoder.h"
 
 namespace flexnav {
@@ -28,7 +29,9 @@ struct StreamProcessorSettings {
   bool reconnect = true;     // reopen a device that went away, with back-off
   std::size_t queue_capacity = 4;
   std::string record_path;   // also record what arrives here; empty: no recording
-  std::string base_address;  // the tracked base over OpenIGTLink, HOST:PORT:NAME (io/live/base_feed.h); empty: fixed
+  // The tracked base over OpenIGTLink, HOST:PORT:NAME (io/live/base_feed.h); empty: a replay:FILE
+  // device's recorded base (io/live/replayed_base.h), else fixed at the instrument's base pose.
+  std::string base_address;
 };
 
 /// One shape and what it came from.
@@ -80,10 +83,12 @@ class StreamProcessor {
   void run();
   void process();
   void publish(const TimedShape& shape, const DecodedFrame& frame, const ReceivedFrames& got);
+  std::optional<Pose> baseOf(const DecodedFrame& frame, const ReceivedFrames& got) const;
 
   StreamProcessorSettings settings_;
   std::unique_ptr<DeviceStream> stream_;
   std::unique_ptr<BaseFeed> base_;
+  std::optional<ReplayedBase> replayed_base_;  // a recording played back as the device, with its tracked base
   BoundedQueue<LiveState> queue_;
   std::atomic<bool> stop_{false};
   mutable std::mutex counts_mutex_;

@@ -266,6 +266,7 @@ RecordingReader::RecordingReader(const std::string& path)
   if (version < 1 || version > kRecordingFormatVersion)
     throw std::runtime_error(path + ": recording format version " + std::to_string(version) +
                              " is not supported (this build reads versions 1 to " + std::to_string(kRecordingFormatVersion) + ")");
+  format_version_ = static_cast<int>(version);
   const std::uint32_t json_length = get32(head.data() + 12);
   if (json_length > kMaxHeaderJson) throw std::runtime_error(path + ": damaged recording header (length)");
   if (file_bytes_ < kHeaderFixedBytes + json_length + kCrcBytes) throw std::runtime_error(path + ": truncated recording header");

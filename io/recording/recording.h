@@ -89,6 +89,7 @@ class RecordingReader {
   explicit RecordingReader(const std::string& path);
 
   const RecordingHeader& header() const { return header_; }
+  int formatVersion() const { return format_version_; }
   /// The next stored frame, decoded again; false after the last complete record. `wire_bytes`,
   /// when given, receives the frame's wire bytes exactly as stored.
   bool nextFrame(DecodedFrame& frame, std::uint64_t* received_unix_us = nullptr,
@@ -118,6 +119,7 @@ class RecordingReader {
   std::string path_;
   std::ifstream in_;
   RecordingHeader header_;
+  int format_version_ = 0;
   FrameDecoder decoder_;  // one per segment
   DecoderStats earlier_segments_;
   int segment_ = 0;

@@ -1,6 +1,7 @@
 // An OpenIGTLink client for the command-line tests (tests/io/igtl/igtl_test_client.h): connects to
 // 127.0.0.1:PORT, asks for TDATA, reads until the server closes or SECONDS pass, and prints what
-// came as JSON: counts by type, the distinct names, the last status and the last centreline's size.
+// came as JSON: counts by type, the distinct names, the last status, the last centreline's size
+// and how far BaseToTracker moved along x.
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -22,6 +23,8 @@ int main(int argc, char** argv) {
   std::set<std::string> names;
   std::string status;
   int centreline_points = 0;
+  double base_first_x = 0.0, base_last_x = 0.0;
+  int bases = 0;
   try {
     flexnav::testing::IgtlTestClient client(port, 2000);
     igtl::StartTrackingDataMessage::Pointer start = igtl::StartTrackingDataMessage::New();
@@ -34,6 +37,11 @@ int main(int argc, char** argv) {
       names.insert(m.name);
       if (m.status) status = m.status->GetStatusString();
       if (m.polydata) centreline_points = m.polydata->GetPoints()->GetNumberOfPoints();
+      if (m.transform && m.name == "BaseToTracker") {
+        igtl::Matrix4x4 matrix;
+        m.transform->GetMatrix(matrix);
+        (bases++ == 0 ? base_first_x : base_last_x) = matrix[0][3];
+      }
     }
   } catch (const std::exception& e) {
     if (counts.empty()) {
@@ -42,6 +50,7 @@ int main(int argc, char** argv) {
     }
   }
   std::cout << nlohmann::json{{"counts", counts}, {"names", names}, {"status", status},
-                              {"centreline_points", centreline_points}}.dump() << std::endl;
+                              {"centreline_points", centreline_points},
+                              {"base_moved_mm", bases > 1 ? base_last_x - base_first_x : 0.0}}.dump() << std::endl;
   return 0;
 }

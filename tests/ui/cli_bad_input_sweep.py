@@ -199,7 +199,8 @@ def set_up_bad_inputs():
 BAD_NUMBERS = ["nan", "inf", "-inf", "-1", "0", "1e308", "-1e308", "1e400", "abc", "", "1,5", "2x"]
 # Values in BAD_NUMBERS that are good for an option (any seed is a seed; angles may be 0 or negative).
 GOOD_NUMBERS = {"--seed": {"0", "-1"}, "--dip-deg": {"0", "-1"}, "--entry-pitch-deg": {"0", "-1"}, "--bend-further": {"0"},
-                "--cradle-s": {"0"}, "--look-ahead-s": {"0"}, "--count": {"0"}, "--spacing-mm": {"0"}}
+                "--cradle-s": {"0"}, "--look-ahead-s": {"0"}, "--count": {"0"}, "--spacing-mm": {"0"},
+                "--port": {"0"}, "--max-rate-hz": {"0"}}
 # Bad inputs that an option rightly accepts: --gyro reads only the rate columns; targets need no
 # common labels and may lie on a line.
 ACCEPTED = {"calibrate_gyro --input": {"csv_sensor_1e30", "csv_sensor_negative", "csv_sensor_fraction", "csv_time_backwards"},
@@ -246,7 +247,9 @@ def commands():
                          numbers=["--fle-mm"], inputs={"--targets": "fid"}),
         "frames": dict(args=["frames", "--set", "InstrumentToTracker=IN:json:" + good("T.json"), "--get", "TrackerToInstrument",
                              "--out", "OUT:json"]),
-        "record": dict(args=["record", "--device", "replay:" + good("rec.fnrec") + "?speed=0", "--seconds", "5", "--out", "OUT:fnrec"],
+        # No tracker listens at --base-igtl: the base is tried for in the background, the recording made.
+        "record": dict(args=["record", "--device", "replay:" + good("rec.fnrec") + "?speed=0", "--seconds", "5", "--out", "OUT:fnrec",
+                             "--base-igtl", "127.0.0.1:9:BaseToTracker"],
                        numbers=["--seconds"], inputs={"--instrument": "json", "--calibration": "json"}),
         "record_device": dict(args=["record", "--device", "IN:rec:" + good("rec.fnrec"), "--seconds", "2", "--out", "OUT:fnrec"]),
         "info": dict(args=["info", "IN:rec:" + good("rec.fnrec")]),
@@ -256,6 +259,9 @@ def commands():
         "plan": dict(args=["plan", "IN:json:" + good("path.json"), "--out", "OUT:json"], numbers=["--spacing-mm"]),
         "import-mha": dict(args=["import-mha", "IN:any:" + good("poses.seq.mha"), "--transform", "BaseToTracker",
                                  "--out", "OUT:csv"]),
+        "serve-igtl": dict(args=["serve-igtl", "--recording", "IN:rec:" + good("rec.fnrec"), "--speed", "100", "--port", "0",
+                                 "--bind", "127.0.0.1"],
+                           numbers=["--speed", "--port", "--max-rate-hz", "--cradle-s"], inputs={"--calibration": "json"}),
         "mesh-info": dict(args=["mesh-info", "IN:mesh:" + good("mesh.stl")]),
         "digitize": dict(args=["digitize", "--device", "IN:any:" + good("stylus.txt"), "--out", "OUT:csv"],
                          numbers=["--count", "--timeout-s"]),
@@ -277,6 +283,8 @@ BAD_WORDS = {
     "--set": ["Nonsense", "=x", "AToB=", "AToA=" + os.path.join(GOOD, "T.json")], "--get": ["", "Nothing"],
     "--device": ["", "tcp://127.0.0.1:1", "tcp://999.0.0.1:5", "replay:", "replay:/no/such.fnrec", "/dev/null",
                  "replay:" + os.path.join(GOOD, "rec.fnrec") + "?speed=abc"],
+    "--base-igtl": ["", "host", "host:1", "host:0:Base", "host:65536:Base", ":1:Base", "host:1:", "host:1:" + "B" * 21],
+    "--bind": ["", "localhost", "256.0.0.1", "::1"],
     "--twist": ["sideways"], "--noise": ["loud"], "--scenario": ["flight"],
 }
 
@@ -415,6 +423,9 @@ def main():
     set_up_good_inputs()
     table = cases()
     inputs_before = fingerprint(GOOD)
+    if "--only" in sys.argv:  # --only CMD[,CMD...]: a subset, while working on those commands
+        wanted = set(sys.argv[sys.argv.index("--only") + 1].split(","))
+        table = [case for case in table if case[0] in wanted]
     if "--list" in sys.argv:
         for command, name, args in table:
             print(command, "|", name)

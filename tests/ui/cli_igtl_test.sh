@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # OpenIGTLink as a user meets it, against peers made with the OpenIGTLink library only: a tracker's
 # server sends a moving BaseToTracker while `record --base-igtl` records the virtual device; the
-# recording holds the base and its PLUS export follows it; `serve-igtl` plays the recording to a
-# client that gets every sensor, the base, the centreline, TDATA and the status; bad inputs.
+# recording holds the base and its PLUS export follows it; `serve-igtl` plays the recording (its
+# base moving as recorded) to a client that gets every sensor, the base, the centreline, TDATA and
+# the status; bad inputs.
 set -uo pipefail
 flexnav="$1" sender="$2" probe="$3" resources="$4"
 source "$(dirname "$0")/check_lib.sh"
@@ -21,6 +22,9 @@ for _ in $(seq 200); do [ -s "$work/dev.out" ] && break; sleep 0.05; done
   --base-igtl "127.0.0.1:$port:BaseToTracker" > "$work/record.json"
 check "record: 600 frames and the base at about 200 Hz" json_ok "$work/record.json" "j['frames'] == 600 and j['base_poses'] > 450"
 wait "$sender_pid"
+"$flexnav" info "$work/r.fnrec" > "$work/info.json"
+check "info: format version 2, the base's source and its poses" json_ok "$work/info.json" \
+  "j['format_version'] == 2 and j['base_source'] == '127.0.0.1:$port:BaseToTracker' and j['base_poses'] > 450"
 
 "$flexnav" replay "$work/r.fnrec" --export-mha "$work/r.seq.mha" --every-ms 500 > /dev/null
 "$flexnav" import-mha "$work/r.seq.mha" --transform BaseToTracker --out "$work/base.csv" > /dev/null
@@ -33,7 +37,8 @@ print('moved %.2f mm in %.2f s' % (moved, took))
 sys.exit(0 if len(rows) >= 5 and abs(moved - 20 * took) < 1.0 else 1)"
 
 # serve-igtl plays the recording; the client asks for TDATA.
-"$flexnav" serve-igtl --recording "$work/r.fnrec" --port 0 --max-rate-hz 50 > "$work/serve.json" 2> "$work/serve.err" &
+echo '{"name": "ModelToTracker", "matrix": [[1,0,0,5],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}' > "$work/model.json"
+"$flexnav" serve-igtl --recording "$work/r.fnrec" --port 0 --max-rate-hz 50 --set "ModelToTracker=$work/model.json" > "$work/serve.json" 2> "$work/serve.err" &
 serve_pid=$!
 for _ in $(seq 100); do grep -q "listening on" "$work/serve.err" 2>/dev/null && break; sleep 0.05; done
 serve_port=$(sed -n 's/.*listening on 127.0.0.1:\([0-9]*\).*/\1/p' "$work/serve.err" | head -1)
@@ -43,6 +48,9 @@ check "serve-igtl: exits 0 at the recording's end" test $? -eq 0
 check "probe: 32 sensors, the base, the centreline (161 points), TDATA and an OK status" json_ok "$work/probe.json" \
   "all('Sensor%02dToTracker' % i in j['names'] for i in range(32)) and 'BaseToTracker' in j['names'] and
    j['centreline_points'] == 161 and j['counts'].get('TDATA', 0) > 20 and j['status'].startswith('frames ')"
+check "probe: the --set transform too" json_ok "$work/probe.json" "'ModelToTracker' in j['names']"
+check "probe: the recorded base moves as the tracker sent it (20 mm/s)" json_ok "$work/probe.json" \
+  "print('base moved %.1f mm' % j['base_moved_mm']) or 30 < j['base_moved_mm'] < 55"
 check "probe: at most 50 shapes a second (2.5 s)" json_ok "$work/probe.json" "20 < j['counts']['POLYDATA'] <= 130"
 echo "serve-igtl: $(cat "$work/serve.json")"
 check "serve-igtl: 600 frames, one client, no backlog (p99 under 50 ms; the 2 ms target is flexnav_bench_igtl's)" json_ok "$work/serve.json" \

@@ -203,6 +203,16 @@ TEST(RecordingShapes, BadInputsSayWhatIsWrong) {
   EXPECT_NE(errorOf([&] { shapesOfRecording(text, options); }).find("not a FlexNav recording"), std::string::npos);
   options.instrument_path = tempPath("missing.json");
   EXPECT_NE(errorOf([&] { shapesOfRecording(bare, options); }).find("cannot open instrument config"), std::string::npos);
+  // An empty calibration file named is an error, never "no calibration".
+  const std::string empty = tempPath("empty.json");
+  std::ofstream(empty).close();
+  options.instrument_path = demoInstrumentPath();
+  options.calibration_path = empty;
+  EXPECT_EQ(errorOf([&] { shapesOfRecording(bare, options); }),
+            empty + ": an empty file, not a chain calibration (flexnav calibrate --chain)");
+  EXPECT_EQ(errorOf([&] { readChainShapeSetup(demoInstrumentPath(), empty); }),
+            empty + ": an empty file, not a chain calibration (flexnav calibrate --chain)");
+  std::filesystem::remove(empty);
   std::filesystem::remove(bare);
   std::filesystem::remove(text);
 }
