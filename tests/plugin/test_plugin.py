@@ -15,7 +15,7 @@ from paraview import servermanager as sm
 from paraview.simple import (CreateRenderView, Delete, LoadPlugin, OpenDataFile, PolyLineSource, ResetCamera,
                              SaveScreenshot, Show, STLReader)
 
-plugin_path, resources, flexnav = sys.argv[1], sys.argv[2], sys.argv[3]
+plugin_path, resources, flexnav, pose_sender = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
 LoadPlugin(plugin_path, remote=False, ns=globals())
 
 failures = []
@@ -212,6 +212,31 @@ got = sm.Fetch(live).GetFieldData().GetArray("Frames").GetValue(0)
 check("device source: every frame sent was decoded (%g of %d)" % (got, sent), got == sent == 600)
 Delete(live)
 del live
+
+# The device source with its base tracked over OpenIGTLink (BaseAddress): a tracker's server made
+# with the OpenIGTLink library sends BaseToTracker from the origin along x at 20 mm/s.
+tracker = subprocess.Popen([pose_sender, "--speed", "20", "--seconds", "8"], stdout=subprocess.PIPE)
+port = int(tracker.stdout.readline().decode().split()[1])
+device = subprocess.Popen([flexnav, "simulate", "--stream", "pty", "--noise", "none", "--sensors", "32", "--rate", "200",
+                           "--seconds", "3", "--link", link], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+for _ in range(200):
+    if os.path.exists(link):
+        break
+    time.sleep(0.05)
+tracked = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
+                              CradleSeconds=0, Reconnect=0, BaseAddress="127.0.0.1:%d:BaseToTracker" % port)
+bases = []
+for _ in range(2):
+    time.sleep(1.0)
+    tracked.UpdatePipeline()
+    bases.append(sm.Fetch(tracked).GetPoint(0))
+moved = bases[1][0] - bases[0][0]
+check("device source with BaseAddress: the base follows the tracker, 20 mm in 1 s (moved %.1f mm, at %s)" % (moved, bases[1]),
+      15 < moved < 25 and abs(bases[1][1]) < 1e-3 and abs(bases[1][2]) < 1e-3)
+device.wait()
+tracker.wait()
+Delete(tracked)
+del tracked
 
 nowhere = FlexNavDeviceSource(Device=os.path.join(scratch, "no-such-tty"),  # noqa: F821
                               InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"))
