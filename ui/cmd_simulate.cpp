@@ -1,13 +1,20 @@
 // flexnav simulate: an IMU chain on a moving instrument, with ground truth; or, with --stream pty,
 // a virtual microcontroller streaming raw frames over a pseudo-terminal.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "io/devices/virtual_device.h"
 #include "io/files/atomic_file.h"
 #include "io/files/simulation_files.h"
+#include "io/igtl/igtl_server.h"
 #include "ui/commands.h"
 #include "ui/simulation_setup.h"
 
@@ -23,6 +30,10 @@ struct StreamOptions {
   double drop_rate = 0.0;
   double wait_reader_s = 10.0;
   std::string link_path;
+  std::string motion = "rocking";  // or "scenario"
+  double speed = 1.0;
+  int serve_base_port = -1;        // the simulated tracker's OpenIGTLink port; -1: none
+  double base_rate_hz = 50.0;
 };
 
 void addStreamOptions(CLI::App& c, StreamOptions& o) {
@@ -32,7 +43,7 @@ void addStreamOptions(CLI::App& c, StreamOptions& o) {
                "streams anyway), streams wire-protocol v1 frames (or, with --text, lines) in real time for "
                "--seconds at --rate, lets the reader drain and hangs up. Samples come from a cheap generator "
                "(each sensor rocking a few degrees under gravity and the Earth field, through the --noise error "
-               "model and its int16 scaling), not the scenario. Ends with one JSON line on stderr: frames_sent (frames written "
+               "model and its int16 scaling), or with --motion scenario from the scenario itself. Ends with one JSON line on stderr: frames_sent (frames written "
                "whole, corrupted ones included), frames_corrupted (of those sent), frames_dropped (skipped, "
                "their sequence numbers too), frames_unsent (not taken whole by the pty: no reader or it stalled)")
       ->check(CLI::IsMember({"pty"}));
@@ -48,11 +59,76 @@ void addStreamOptions(CLI::App& c, StreamOptions& o) {
       ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
   c.add_option("--link", o.link_path, "--stream: also make this symlink to the device path while streaming (a stable name "
                "across restarts, as udev gives a USB serial port)");
+  c.add_option("--motion", o.motion, "--stream: rocking (the cheap generator, --sensors of them) or scenario: the simulated "
+               "--scenario itself on its instrument, computed first, its files (the truth) written to --out, then streamed")
+      ->check(CLI::IsMember({"rocking", "scenario"}))->capture_default_str();
+  c.add_option("--speed", o.speed, "--stream: frames go out this many times faster than real time (their time stamps "
+               "stay the device's)")->check(CLI::Range(0.01, 100.0))->capture_default_str();
+  c.add_option("--serve-base", o.serve_base_port, "--motion scenario: be the optical tracker too: an OpenIGTLink server on "
+               "127.0.0.1:PORT (0: a free one, told on stderr) sending the base's pose as TRANSFORM BaseToTracker, as "
+               "PlusServer does, for record/serve-igtl --base-igtl 127.0.0.1:PORT:BaseToTracker")
+      ->check(CLI::Range(0, 65535));
+  c.add_option("--base-rate", o.base_rate_hz, "--serve-base: poses a second (trackers send 20-60)")
+      ->check(CLI::Range(1.0, 1000.0))->capture_default_str();
 }
 
-void streamOverPty(const SimulationOptions& sim, const StreamOptions& stream) {
+// The simulated procedure as the device sends it: each instant's samples as int16 counts.
+struct StreamedScenario {
+  SimulationResult result;
+  std::size_t sensors = 0;
+  RawScale scale;
+  std::vector<RawCounts> countsAt(std::uint64_t index) const {
+    std::vector<RawCounts> counts;
+    for (std::size_t k = 0; k < sensors; ++k) counts.push_back(rawCountsOf(result.imu[index * sensors + k], scale));
+    return counts;
+  }
+};
+
+StreamedScenario simulateForStreaming(const SimulationOptions& options, const std::string& out) {
+  const PreparedSimulation sim = prepareSimulation(options);
+  prepareOutputFolder(out);
+  std::cerr << sim.description << "\n";
+  StreamedScenario scenario{runWithProgress(sim), sim.instrument.sensors.size(),
+                            {sim.settings.mems.accel.lsb, sim.settings.mems.gyro.lsb, sim.settings.mems.mag.lsb}};
+  if (scenario.scale.accel_mps2_per_count <= 0.0) scenario.scale = RawScale::icm20948();  // --noise none: the same LSBs
+  for (const auto& path : writeSimulation(out, scenario.result, sim.instrument, sim.settings).paths)
+    std::cerr << "wrote " << path << "\n";
+  return scenario;
+}
+
+// The tracker's server: the base's pose at the frame's instant, stamped with the time it goes out.
+std::function<void(std::uint64_t)> baseSender(IgtlServer& server, const SimulationResult& result, double rate_hz,
+                                             double base_rate_hz) {
+  const auto every = static_cast<std::uint64_t>(std::max(1.0, std::round(rate_hz / base_rate_hz)));
+  return [&server, &result, every](std::uint64_t index) {
+    if (index % every != 0 || index >= result.base_poses.size()) return;
+    const Pose& base = result.base_poses[index].second;
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m.block<3, 3>(0, 0) = base.orientation.toRotationMatrix();
+    m.block<3, 1>(0, 3) = base.position_mm;
+    auto state = std::make_shared<IgtlState>();
+    const auto now = std::chrono::system_clock::now().time_since_epoch();
+    appendTransform(state->stream, "BaseToTracker", m, std::chrono::duration_cast<std::chrono::microseconds>(now).count());
+    state->received = std::chrono::steady_clock::now();
+    server.publish(std::move(state));
+  };
+}
+
+void streamOverPty(const SimulationOptions& sim, const StreamOptions& stream, const std::string& out) {
   if (stream.corrupt_rate + stream.drop_rate > 1.0)
     throw std::invalid_argument("--corrupt-rate plus --drop-rate must not exceed 1");
+  const bool scenario = stream.motion == "scenario";
+  if (stream.serve_base_port >= 0 && !scenario) throw std::invalid_argument("--serve-base needs --motion scenario");
+  std::optional<StreamedScenario> played;
+  std::optional<IgtlServer> tracker;
+  if (scenario) played = simulateForStreaming(sim, out);
+  if (stream.serve_base_port >= 0) {
+    IgtlServerSettings settings;
+    settings.port = stream.serve_base_port;
+    settings.max_rate_hz = 0.0;
+    tracker.emplace(settings);
+    std::cerr << "tracker: BaseToTracker on 127.0.0.1:" << tracker->port() << std::endl;
+  }
   VirtualDeviceSettings s;
   s.sensors = stream.sensors;
   s.rate_hz = sim.settings.rate_hz;
@@ -65,6 +141,13 @@ void streamOverPty(const SimulationOptions& sim, const StreamOptions& stream) {
   s.drop_rate = stream.drop_rate;
   s.wait_reader_s = stream.wait_reader_s;
   s.link_path = stream.link_path;
+  s.speed = stream.speed;
+  if (played) {
+    s.sensors = static_cast<int>(played->sensors);
+    s.frames = static_cast<std::uint64_t>(played->result.sample_times);
+    s.samples = [&played](std::uint64_t index) { return played->countsAt(index); };
+  }
+  if (tracker) s.on_frame_due = baseSender(*tracker, played->result, s.rate_hz, stream.base_rate_hz);
   const VirtualDeviceCounts counts = runVirtualDevice(s, std::cout);
   const nlohmann::json line = {{"frames_sent", counts.frames_sent}, {"frames_corrupted", counts.frames_corrupted},
                                {"frames_dropped", counts.frames_dropped}, {"frames_unsent", counts.frames_unsent}};
@@ -97,7 +180,7 @@ void addSimulateCommand(CLI::App& app) {
   c->add_option("--out", *out, "output folder")->capture_default_str();
   c->callback([options, stream, out] {
     if (stream->transport.empty()) writeSimulationFiles(*options, *out);
-    else streamOverPty(*options, *stream);
+    else streamOverPty(*options, *stream, *out);
   });
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // Raw int16 counts of a 9-axis MEMS sensor and their physical units. One count is one LSB of
 // the sensor's output, so physical = counts * lsb, counts = round(physical / lsb).
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "core/common/samples.h"
@@ -33,6 +35,22 @@ inline ImuSample physicalSample(const RawCounts& c, const RawScale& scale, doubl
   s.gyro_radps = scale.gyro_radps_per_count * Eigen::Vector3d(c[3], c[4], c[5]);
   s.mag_uT = scale.mag_uT_per_count * Eigen::Vector3d(c[6], c[7], c[8]);
   return s;
+}
+
+/// The count a sensor sends for `value`: the nearest, held at the int16 range as a saturating sensor does.
+inline std::int16_t countOf(double value, double lsb) {
+  return static_cast<std::int16_t>(std::clamp(std::round(value / lsb), -32768.0, 32767.0));
+}
+
+/// The counts a sensor sends for `sample` (physical units).
+inline RawCounts rawCountsOf(const ImuSample& sample, const RawScale& scale) {
+  RawCounts c;
+  const Eigen::Vector3d* triads[3] = {&sample.accel_mps2, &sample.gyro_radps, &sample.mag_uT};
+  const double lsb[3] = {scale.accel_mps2_per_count, scale.gyro_radps_per_count, scale.mag_uT_per_count};
+  for (int t = 0; t < 3; ++t)
+    for (int a = 0; a < 3; ++a)
+      c[3 * t + a] = countOf((*triads[t])[a], lsb[t]);
+  return c;
 }
 
 }  // namespace flexnav

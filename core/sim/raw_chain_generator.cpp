@@ -8,14 +8,6 @@
 
 namespace flexnav {
 
-namespace {
-
-std::int16_t countsOf(double value, double lsb) {
-  return static_cast<std::int16_t>(std::clamp(std::round(value / lsb), -32768.0, 32767.0));
-}
-
-}  // namespace
-
 RawChainGenerator::RawChainGenerator(int sensors, double rate_hz, const MemsSpec& spec,
                                      const EarthModel& earth, std::uint64_t seed)
     : rate_hz_(rate_hz), spec_(spec), earth_(earth), rng_(seed) {
@@ -50,9 +42,9 @@ std::vector<RawCounts> RawChainGenerator::sample(std::uint64_t index) {
     const Eigen::Vector3d mag = s.mag.measure(field, rate_hz_, rng_, nullptr);
     RawCounts c{};
     for (int k = 0; k < 3; ++k) {
-      c[k] = countsOf(accel[k], spec_.accel.lsb);
-      c[3 + k] = countsOf(gyro[k], spec_.gyro.lsb);
-      c[6 + k] = countsOf(mag[k], spec_.mag.lsb);
+      c[k] = countOf(accel[k], spec_.accel.lsb);
+      c[3 + k] = countOf(gyro[k], spec_.gyro.lsb);
+      c[6 + k] = countOf(mag[k], spec_.mag.lsb);
     }
     out.push_back(c);
   }

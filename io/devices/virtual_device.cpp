@@ -120,17 +120,19 @@ VirtualDeviceCounts runVirtualDevice(const VirtualDeviceSettings& s, std::ostrea
   device_line << pty.devicePath() << std::endl;
   pty.waitForReader(s.wait_reader_s);  // and stream anyway without one, as a device would
 
-  RawChainGenerator generator(s.sensors, s.rate_hz, s.mems, s.earth, s.seed);
+  std::optional<RawChainGenerator> generator;
+  if (!s.samples) generator.emplace(s.sensors, s.rate_hz, s.mems, s.earth, s.seed);
   FaultInjector faults(s);
   VirtualDeviceCounts counts;
   std::vector<std::uint8_t> frame(std::max<std::size_t>(FLEXNAV_MAX_FRAME_BYTES, FLEXNAV_TEXT_LINE_MAX_BYTES + 1));
-  const auto frames = static_cast<std::uint64_t>(std::llround(s.seconds * s.rate_hz));
-  const auto period = std::chrono::duration<double>(1.0 / s.rate_hz);
+  const auto frames = s.samples ? s.frames : static_cast<std::uint64_t>(std::llround(s.seconds * s.rate_hz));
+  const auto period = std::chrono::duration<double>(1.0 / (s.rate_hz * s.speed));
   const auto start = Clock::now();
   for (std::uint64_t i = 0; i < frames && !(s.stop && *s.stop); ++i) {
     const auto due = start + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(i));
     std::this_thread::sleep_until(due);
-    const std::vector<RawCounts> sample = generator.sample(i);  // the sensors run whether or not a frame goes out
+    const std::vector<RawCounts> sample = s.samples ? s.samples(i) : generator->sample(i);  // sampled whether or not it goes out
+    if (s.on_frame_due) s.on_frame_due(i);
     const Fault fault = faults.next();
     if (fault == Fault::kDrop) {
       ++counts.frames_dropped;

@@ -8,6 +8,9 @@
 #include <functional>
 #include <iosfwd>
 #include <string>
+#include <vector>
+
+#include "core/common/raw_counts.h"
 
 #include "core/sim/earth_model.h"
 #include "core/sim/mems_error_model.h"
@@ -29,6 +32,13 @@ struct VirtualDeviceSettings {
   // Told each frame's sequence number and the instant its last byte went to the pty (latencies).
   std::function<void(std::uint16_t sequence, std::chrono::steady_clock::time_point written)> on_frame_written;
   const std::atomic<bool>* stop = nullptr;  // if set, streaming ends early when it turns true
+  // The counts to stream, asked for in order, one frame each (a simulated procedure), `frames`
+  // of them; unset: the rocking generator for --seconds (core/sim/raw_chain_generator.h).
+  std::function<std::vector<RawCounts>(std::uint64_t index)> samples;
+  std::uint64_t frames = 0;
+  double speed = 1.0;  // frames go out `speed` times faster than their time stamps advance
+  // Told each frame's index just before it goes out (to send what else happens at that instant).
+  std::function<void(std::uint64_t index)> on_frame_due;
 };
 
 struct VirtualDeviceCounts {

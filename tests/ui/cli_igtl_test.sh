@@ -3,7 +3,7 @@
 # server sends a moving BaseToTracker while `record --base-igtl` records the virtual device; the
 # recording holds the base and its PLUS export follows it; `serve-igtl` plays the recording (its
 # base moving as recorded) to a client that gets every sensor, the base, the centreline, TDATA and
-# the status; bad inputs.
+# the status; the simulated procedure streamed with its base from the simulated tracker; bad inputs.
 set -uo pipefail
 flexnav="$1" sender="$2" probe="$3" resources="$4"
 source "$(dirname "$0")/check_lib.sh"
@@ -55,6 +55,33 @@ check "probe: at most 50 shapes a second (2.5 s)" json_ok "$work/probe.json" "20
 echo "serve-igtl: $(cat "$work/serve.json")"
 check "serve-igtl: 600 frames, one client, no backlog (p99 under 50 ms; the 2 ms target is flexnav_bench_igtl's)" json_ok "$work/serve.json" \
   "j['frames'] == 600 and j['clients_accepted'] == 1 and j['latency_p99_us'] < 50000"
+
+# The simulated procedure itself streamed (60 s of insertion at 10x), its base sent by the
+# simulated tracker over OpenIGTLink, recorded together: the recording's shape is as good as the
+# simulation files' (the int16 counts and the tracker's float poses cost a few tenths of a mm).
+"$flexnav" simulate --stream pty --motion scenario --seconds 60 --rate 100 --noise none --speed 10 --serve-base 0 \
+  --out "$work/sim" --link "$work/ttySIM" > "$work/sim.out" 2> "$work/sim.err" &
+sim_pid=$!
+for _ in $(seq 300); do grep -q "^tracker:" "$work/sim.err" 2>/dev/null && [ -e "$work/ttySIM" ] && break; sleep 0.1; done
+tracker_port=$(sed -n 's/^tracker: BaseToTracker on 127.0.0.1:\([0-9]*\)$/\1/p' "$work/sim.err")
+"$flexnav" record --device "$work/ttySIM" --out "$work/proc.fnrec" --instrument "$work/sim/instrument.json" \
+  --base-igtl "127.0.0.1:$tracker_port:BaseToTracker" > "$work/proc.json"
+wait "$sim_pid"
+check "streamed procedure: 6001 frames, the base at 50 Hz" json_ok "$work/proc.json" "j['frames'] == 6001 and j['base_poses'] >= 2900"
+"$flexnav" replay "$work/proc.fnrec" --export-csv "$work/proc.csv" > /dev/null
+"$flexnav" replay "$work/proc.fnrec" --export-mha "$work/proc.seq.mha" > /dev/null
+"$flexnav" import-mha "$work/proc.seq.mha" --transform BaseToTracker --out "$work/proc_base.csv" > /dev/null
+shape_rms() {  # shape_rms IMU BASE: the shape's rms error against the truth, mm
+  "$flexnav" shape --instrument "$work/sim/instrument.json" --imu "$1" --base "$2" --truth "$work/sim/truth_centreline.csv" \
+    --out "$work/s.csv" | sed -n 's/.*against the truth .*: rms \([0-9.]*\) mm.*/\1/p'
+}
+files_rms=$(shape_rms "$work/sim/imu.csv" "$work/sim/base.csv")
+stream_rms=$(shape_rms "$work/proc.csv" "$work/proc_base.csv")
+echo "shape rms: from the files $files_rms mm, from the streamed recording and its tracked base $stream_rms mm"
+check "streamed procedure: its shape within 0.5 mm rms of the files' and under 2 mm" \
+  $py -c "import sys; f, s = $files_rms, $stream_rms; sys.exit(0 if s < 2.0 and s - f < 0.5 else 1)"
+expect_error "simulate: --serve-base without the scenario" "--serve-base needs --motion scenario" \
+  simulate --stream pty --serve-base 0 --seconds 1
 
 expect_error "serve-igtl without a source" "give --device DEV or --recording REC" serve-igtl
 expect_error "serve-igtl --device without an instrument" "--device needs --instrument" serve-igtl --device /dev/null
