@@ -200,7 +200,7 @@ BAD_NUMBERS = ["nan", "inf", "-inf", "-1", "0", "1e308", "-1e308", "1e400", "abc
 # Values in BAD_NUMBERS that are good for an option (any seed is a seed; angles may be 0 or negative).
 GOOD_NUMBERS = {"--seed": {"0", "-1"}, "--dip-deg": {"0", "-1"}, "--entry-pitch-deg": {"0", "-1"}, "--bend-further": {"0"},
                 "--cradle-s": {"0"}, "--look-ahead-s": {"0"}, "--count": {"0"}, "--spacing-mm": {"0"},
-                "--port": {"0"}, "--max-rate-hz": {"0"}}
+                "--port": {"0"}, "--max-rate-hz": {"0"}, "--serve-base": {"0"}}
 # Bad inputs that an option rightly accepts: --gyro reads only the rate columns; targets need no
 # common labels and may lie on a line.
 ACCEPTED = {"calibrate_gyro --input": {"csv_sensor_1e30", "csv_sensor_negative", "csv_sensor_fraction", "csv_time_backwards"},
@@ -225,6 +225,9 @@ def commands():
                          numbers=["--seconds", "--rate", "--seed", "--min-bend-radius-mm", "--field-uT", "--dip-deg",
                                   "--truth-every-ms", "--bend-further", "--entry-pitch-deg", "--sensors"],
                          inputs={"--instrument": "json", "--path": "json"}),
+        "simulate_stream": dict(args=["simulate", "--stream", "pty", "--motion", "scenario", "--seconds", "2", "--speed", "100",
+                                      "--wait-reader", "0", "--serve-base", "0", "--out", "OUT:dir"],
+                                numbers=["--speed", "--base-rate", "--serve-base"]),
         "calibrate": dict(args=["calibrate", "--input", "IN:csv:" + good("triads.csv"), "--all-samples", "--out", "OUT:json"],
                           numbers=["--reference-norm", "--full-scale", "--still-window"],
                           inputs={"--accel-calibration": "json"}),
@@ -285,7 +288,7 @@ BAD_WORDS = {
                  "replay:" + os.path.join(GOOD, "rec.fnrec") + "?speed=abc"],
     "--base-igtl": ["", "host", "host:1", "host:0:Base", "host:65536:Base", ":1:Base", "host:1:", "host:1:" + "B" * 21],
     "--bind": ["", "localhost", "256.0.0.1", "::1"],
-    "--twist": ["sideways"], "--noise": ["loud"], "--scenario": ["flight"],
+    "--twist": ["sideways"], "--motion": ["sway", ""], "--noise": ["loud"], "--scenario": ["flight"],
 }
 
 
