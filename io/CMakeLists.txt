@@ -55,6 +55,7 @@ target_link_libraries(flexnav_io PUBLIC flexnav_core nlohmann_json::nlohmann_jso
 
 # The simulation's own writers and the virtual microcontroller: the only io that links the simulator.
 add_library(flexnav_io_sim STATIC
+  devices/simulated_stream.cpp
   devices/virtual_device.cpp
   files/simulation_files.cpp)
 target_link_libraries(flexnav_io_sim PUBLIC flexnav_io flexnav_sim)

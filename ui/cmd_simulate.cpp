@@ -1,16 +1,12 @@
 // flexnav simulate: an IMU chain on a moving instrument, with ground truth; or, with --stream pty,
 // a virtual microcontroller streaming raw frames over a pseudo-terminal.
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "io/devices/simulated_stream.h"
 #include "io/devices/virtual_device.h"
 #include "io/files/atomic_file.h"
 #include "io/files/simulation_files.h"
@@ -72,46 +68,13 @@ void addStreamOptions(CLI::App& c, StreamOptions& o) {
       ->check(CLI::Range(1.0, 1000.0))->capture_default_str();
 }
 
-// The simulated procedure as the device sends it: each instant's samples as int16 counts.
-struct StreamedScenario {
-  SimulationResult result;
-  std::size_t sensors = 0;
-  RawScale scale;
-  std::vector<RawCounts> countsAt(std::uint64_t index) const {
-    std::vector<RawCounts> counts;
-    for (std::size_t k = 0; k < sensors; ++k) counts.push_back(rawCountsOf(result.imu[index * sensors + k], scale));
-    return counts;
-  }
-};
-
-StreamedScenario simulateForStreaming(const SimulationOptions& options, const std::string& out) {
-  const PreparedSimulation sim = prepareSimulation(options);
+SimulationResult simulateForStreaming(const SimulationOptions& options, const std::string& out, PreparedSimulation& sim) {
+  sim = prepareSimulation(options);
   prepareOutputFolder(out);
   std::cerr << sim.description << "\n";
-  StreamedScenario scenario{runWithProgress(sim), sim.instrument.sensors.size(),
-                            {sim.settings.mems.accel.lsb, sim.settings.mems.gyro.lsb, sim.settings.mems.mag.lsb}};
-  if (scenario.scale.accel_mps2_per_count <= 0.0) scenario.scale = RawScale::icm20948();  // --noise none: the same LSBs
-  for (const auto& path : writeSimulation(out, scenario.result, sim.instrument, sim.settings).paths)
-    std::cerr << "wrote " << path << "\n";
-  return scenario;
-}
-
-// The tracker's server: the base's pose at the frame's instant, stamped with the time it goes out.
-std::function<void(std::uint64_t)> baseSender(IgtlServer& server, const SimulationResult& result, double rate_hz,
-                                             double base_rate_hz) {
-  const auto every = static_cast<std::uint64_t>(std::max(1.0, std::round(rate_hz / base_rate_hz)));
-  return [&server, &result, every](std::uint64_t index) {
-    if (index % every != 0 || index >= result.base_poses.size()) return;
-    const Pose& base = result.base_poses[index].second;
-    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-    m.block<3, 3>(0, 0) = base.orientation.toRotationMatrix();
-    m.block<3, 1>(0, 3) = base.position_mm;
-    auto state = std::make_shared<IgtlState>();
-    const auto now = std::chrono::system_clock::now().time_since_epoch();
-    appendTransform(state->stream, "BaseToTracker", m, std::chrono::duration_cast<std::chrono::microseconds>(now).count());
-    state->received = std::chrono::steady_clock::now();
-    server.publish(std::move(state));
-  };
+  SimulationResult result = runWithProgress(sim);
+  for (const auto& path : writeSimulation(out, result, sim.instrument, sim.settings).paths) std::cerr << "wrote " << path << "\n";
+  return result;
 }
 
 void streamOverPty(const SimulationOptions& sim, const StreamOptions& stream, const std::string& out) {
@@ -119,9 +82,10 @@ void streamOverPty(const SimulationOptions& sim, const StreamOptions& stream, co
     throw std::invalid_argument("--corrupt-rate plus --drop-rate must not exceed 1");
   const bool scenario = stream.motion == "scenario";
   if (stream.serve_base_port >= 0 && !scenario) throw std::invalid_argument("--serve-base needs --motion scenario");
-  std::optional<StreamedScenario> played;
+  PreparedSimulation prepared;
+  std::optional<SimulationResult> played;
   std::optional<IgtlServer> tracker;
-  if (scenario) played = simulateForStreaming(sim, out);
+  if (scenario) played = simulateForStreaming(sim, out, prepared);
   if (stream.serve_base_port >= 0) {
     IgtlServerSettings settings;
     settings.port = stream.serve_base_port;
@@ -142,12 +106,8 @@ void streamOverPty(const SimulationOptions& sim, const StreamOptions& stream, co
   s.wait_reader_s = stream.wait_reader_s;
   s.link_path = stream.link_path;
   s.speed = stream.speed;
-  if (played) {
-    s.sensors = static_cast<int>(played->sensors);
-    s.frames = static_cast<std::uint64_t>(played->result.sample_times);
-    s.samples = [&played](std::uint64_t index) { return played->countsAt(index); };
-  }
-  if (tracker) s.on_frame_due = baseSender(*tracker, played->result, s.rate_hz, stream.base_rate_hz);
+  if (played) streamSimulation(s, *played, prepared.instrument.sensors.size(), prepared.settings);
+  if (tracker) s.on_frame_due = simulatedTracker(*tracker, *played, s.rate_hz, stream.base_rate_hz);
   const VirtualDeviceCounts counts = runVirtualDevice(s, std::cout);
   const nlohmann::json line = {{"frames_sent", counts.frames_sent}, {"frames_corrupted", counts.frames_corrupted},
                                {"frames_dropped", counts.frames_dropped}, {"frames_unsent", counts.frames_unsent}};
