@@ -69,7 +69,7 @@ if (FLEXNAV_WITH_VTK)
   # no display (the test checks that), the plugin test runs under one.
   add_test(NAME cli_demo_renders COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_demo_test.sh"
            "$<TARGET_FILE:flexnav>")
-  add_test(NAME plugin_loads_in_pvpython COMMAND xvfb-run -a -s "-screen 0 1920x1080x24"
+  add_test(NAME plugin_loads_in_pvpython COMMAND xvfb-run -a -s "-screen 0 1920x1080x24 -noreset"
            pvpython --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/plugin/test_plugin.py"
            "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}/resources" "$<TARGET_FILE:flexnav>" "$<TARGET_FILE:igtl_pose_sender>")
   add_executable(flexnav_vtk_tests plugin/test_vtk_landmark.cpp ui/test_frame_writer.cpp)
@@ -79,13 +79,15 @@ if (FLEXNAV_WITH_VTK)
            "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
   add_test(NAME cli_render COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_render_test.sh"
            "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}/resources")
-  add_test(NAME paraview_scene_script COMMAND xvfb-run -a -s "-screen 0 1920x1080x24"
+  add_test(NAME paraview_scene_script COMMAND xvfb-run -a -s "-screen 0 1920x1080x24 -noreset"
            bash "${CMAKE_CURRENT_SOURCE_DIR}/plugin/scene_script_test.sh"
            "$<TARGET_FILE:flexnav>" "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}")
-  add_test(NAME paraview_client_server COMMAND xvfb-run -a -s "-screen 0 1920x1080x24"
+  add_test(NAME paraview_client_server COMMAND xvfb-run -a -s "-screen 0 1920x1080x24 -noreset"
            bash "${CMAKE_CURRENT_SOURCE_DIR}/plugin/client_server_test.sh" "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}")
   set_tests_properties(paraview_client_server PROPERTIES SKIP_RETURN_CODE 77)
-  # `xvfb-run -a` picks a free display racily: never two X servers starting at once.
+  # `xvfb-run -a` picks a free display racily: never two X servers starting at once. And every
+  # server runs with -noreset: by default Xvfb resets when its last client leaves, dropping a
+  # client that connects meanwhile ("bad X server connection"; a pvpython run after another).
   set_tests_properties(cli_demo_renders plugin_loads_in_pvpython cli_calibrate cli_render paraview_scene_script
                        paraview_client_server PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 endif ()
@@ -133,9 +135,14 @@ add_test(NAME cli_shape COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_shape_t
 add_test(NAME cli_interop COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_interop_test.sh" "$<TARGET_FILE:flexnav>"
          "${PROJECT_SOURCE_DIR}/resources")
 # Every subcommand over a table of bad inputs, numbers and outputs (ui/cli_bad_input_sweep.py).
-add_test(NAME cli_bad_input_sweep COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_bad_input_sweep.py"
+add_test(NAME cli_bad_input_sweep COMMAND xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_bad_input_sweep.py"
          "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(cli_bad_input_sweep PROPERTIES TIMEOUT 1800)
+if (FLEXNAV_WITH_VTK)
+  # Its demo cases would each start an X server (`xvfb-run -a`, racing the X tests' for a display
+  # number: a plugin test once lost its server to one). One server for the whole sweep, under the lock.
+  set_tests_properties(cli_bad_input_sweep PROPERTIES RESOURCE_LOCK xvfb)
+endif ()
 set_tests_properties(cli_shape PROPERTIES TIMEOUT 300)
 
 if (FLEXNAV_WITH_VTK)

@@ -52,7 +52,7 @@ void ensureDisplay() {
     throw std::runtime_error("no X display to render with: install xvfb and xauth "
                              "(apt-get install xvfb xauth) or run under 'xvfb-run -a'");
   ::setenv("FLEXNAV_UNDER_XVFB", "1", 1);
-  std::vector<std::string> args = {"xvfb-run", "-a", "-s", "-screen 0 1920x1080x24", "/proc/self/exe"};
+  std::vector<std::string> args = {"xvfb-run", "-a", "-s", "-screen 0 1920x1080x24 -noreset", "/proc/self/exe"};
   for (int i = 1; i < g_argc; ++i) args.emplace_back(g_argv[i]);
   std::vector<char*> raw;
   for (auto& a : args) raw.push_back(a.data());
