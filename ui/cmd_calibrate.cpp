@@ -90,19 +90,12 @@ void runGyro(const CalibrateOptions& o) {
 void runChain(const CalibrateOptions& o) {
   const auto chain = readImuChain(CsvTable::read(o.input));
   if (chain.empty()) throw std::invalid_argument(o.input + ": no samples");
-  nlohmann::json sensors = nlohmann::json::array();
   std::vector<SensorCalibrationReport> reports;
   for (const auto& [id, samples] : chain) {
     reports.push_back(calibrateSensor(samples, o.gravity, o.still_window));
-    const SensorCalibrationReport& r = reports.back();
-    nlohmann::json mag = triadCalibrationJson(r.mag);
-    mag["field_magnitude"] = r.field_uT;
-    mag["dip_deg"] = r.dip_deg;
-    mag["dip_std_deg"] = r.dip_std_deg;
-    mag["alignment_to_accel_deg"] = r.mag_alignment_deg;
-    sensors.push_back({{"id", id}, {"accel", triadCalibrationJson(r.accel)}, {"gyro", gyroBiasJson(r.gyro)}, {"mag", mag}});
+    reports.back().sensor = id;
   }
-  const nlohmann::json j = {{"input", o.input}, {"date", utcNow()}, {"gravity_mps2", o.gravity}, {"sensors", sensors}};
+  const nlohmann::json j = chainCalibrationJson(reports, o.input, o.gravity);
   writeFileAtomically(o.out, j.dump(2) + "\n");
   printChainSummary(std::cout, reports);
   std::cout << "wrote " << o.out << "\n";

@@ -6,12 +6,29 @@
 
 namespace flexnav {
 
+namespace {
+
+constexpr int kStillWindow = 25;  // samples, as `flexnav calibrate --chain` uses by default
+
+SimulationResult simulatedTumble(const InstrumentConfig& instrument, const SimulationSettings& settings, double seconds) {
+  return simulateChain(*makeCalibrationScenario(instrument, seconds, settings.seed), instrument, settings);
+}
+
+}  // namespace
+
+std::vector<SensorCalibrationReport> simulatedTumbleReports(const InstrumentConfig& instrument,
+                                                            const SimulationSettings& settings, double seconds) {
+  std::vector<SensorCalibrationReport> reports;
+  for (const auto& [id, samples] : bySensor(simulatedTumble(instrument, settings, seconds).imu)) {
+    reports.push_back(calibrateSensor(samples, kStandardGravity_mps2, kStillWindow));
+    reports.back().sensor = id;
+  }
+  return reports;
+}
+
 std::map<int, SensorCalibration> calibrateFromSimulatedTumble(const InstrumentConfig& instrument,
                                                               const SimulationSettings& settings, double seconds) {
-  constexpr int kStillWindow = 25;  // samples, as `flexnav calibrate --chain` uses by default
-  const SimulationResult tumble =
-      simulateChain(*makeCalibrationScenario(instrument, seconds, settings.seed), instrument, settings);
-  return calibrateChain(bySensor(tumble.imu), kStandardGravity_mps2, kStillWindow);
+  return calibrateChain(bySensor(simulatedTumble(instrument, settings, seconds).imu), kStandardGravity_mps2, kStillWindow);
 }
 
 }  // namespace flexnav

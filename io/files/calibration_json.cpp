@@ -117,4 +117,18 @@ std::map<int, SensorCalibration> parseChainCalibration(const std::string& text, 
   }
 }
 
+nlohmann::json chainCalibrationJson(const std::vector<SensorCalibrationReport>& reports, const std::string& input,
+                                    double gravity_mps2) {
+  nlohmann::json sensors = nlohmann::json::array();
+  for (const SensorCalibrationReport& r : reports) {
+    nlohmann::json mag = triadCalibrationJson(r.mag);
+    mag["field_magnitude"] = r.field_uT;
+    mag["dip_deg"] = r.dip_deg;
+    mag["dip_std_deg"] = r.dip_std_deg;
+    mag["alignment_to_accel_deg"] = r.mag_alignment_deg;
+    sensors.push_back({{"id", r.sensor}, {"accel", triadCalibrationJson(r.accel)}, {"gyro", gyroBiasJson(r.gyro)}, {"mag", mag}});
+  }
+  return {{"input", input}, {"date", utcNow()}, {"gravity_mps2", gravity_mps2}, {"sensors", sensors}};
+}
+
 }  // namespace flexnav

@@ -4,9 +4,11 @@
 // loads. Field names follow DESIGN.md's command-line contract.
 #include <map>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/calibration/chain_calibration.h"
 #include "core/calibration/gyro_bias.h"
 #include "core/calibration/sensor_calibration.h"
 #include "core/calibration/triad_calibration.h"
@@ -19,6 +21,11 @@ nlohmann::json gyroBiasJson(const GyroBiasEstimate& estimate);
 /// std::runtime_error "FILE: reason" on a malformed file.
 EllipsoidCalibration readTriadCalibration(const std::string& path);
 
+
+/// The text of a chain calibration file (`calibrate --chain`): every sensor's report as fitted
+/// from `input`, with local gravity `gravity_mps2`.
+nlohmann::json chainCalibrationJson(const std::vector<SensorCalibrationReport>& reports, const std::string& input,
+                                    double gravity_mps2);
 
 /// A chain calibration file: {"sensors": [{"id", "accel", "gyro", "mag"}, ...]}.
 std::map<int, SensorCalibration> readChainCalibration(const std::string& path);

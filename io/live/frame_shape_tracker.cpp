@@ -6,7 +6,9 @@
 namespace flexnav {
 
 FrameShapeTracker::FrameShapeTracker(const ChainShapeSetup& setup)
-    : setup_(setup), tracker_(setup.instrument, setup.settings), row_(setup.instrument.sensors.size()) {}
+    : setup_(setup), tracker_(setup.instrument, setup.settings), row_(setup.instrument.sensors.size()) {
+  if (setup.settings.look_ahead_s > 0.0) ahead_.emplace(setup.instrument, setup.settings);
+}
 
 const std::vector<ImuSample>& FrameShapeTracker::calibratedRow(const DecodedFrame& frame, double t_s) {
   if (frame.sensors.size() != row_.size())
@@ -20,19 +22,41 @@ const std::vector<ImuSample>& FrameShapeTracker::calibratedRow(const DecodedFram
   return row_;
 }
 
-std::optional<TimedShape> FrameShapeTracker::push(const DecodedFrame& frame, std::uint64_t received_unix_us,
-                                                  bool new_segment, bool last, bool wanted,
-                                                  const std::optional<Pose>& base) {
+std::optional<double> FrameShapeTracker::advanceClock(const DecodedFrame& frame, std::uint64_t received_unix_us,
+                                                      bool new_segment) {
   const double t_s = clock_.seconds(frame, received_unix_us, new_segment);
   if (started_ && !new_segment && t_s <= last_t_s_) return std::nullopt;  // late: the orientations are past it
   // The AHRS needs a positive period even for its first sample: there, the last one seen, or
   // before any, the usual 200 Hz (its gains barely depend on it).
   if (started_ && !new_segment) last_period_s_ = t_s - last_t_s_;
-  const double period_s = last_period_s_;
   started_ = true;
   last_t_s_ = t_s;
+  return t_s;
+}
+
+std::vector<TimedShape> FrameShapeTracker::pushRecorded(const DecodedFrame& frame, std::uint64_t received_unix_us,
+                                                        bool new_segment, bool last, const std::optional<Pose>& base) {
+  std::vector<TimedShape> shapes;
+  if (!ahead_) {
+    if (auto shape = push(frame, received_unix_us, new_segment, last, true, base)) shapes.push_back(std::move(*shape));
+    return shapes;
+  }
+  const std::optional<double> t_s = advanceClock(frame, received_unix_us, new_segment);
+  if (!t_s) return shapes;
   try {
-    return tracker_.push(calibratedRow(frame, t_s), base.value_or(setup_.instrument.base), period_s, last, wanted);
+    return ahead_->push(calibratedRow(frame, *t_s), base.value_or(setup_.instrument.base), last_period_s_, last);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(e.what());
+  }
+}
+
+std::optional<TimedShape> FrameShapeTracker::push(const DecodedFrame& frame, std::uint64_t received_unix_us,
+                                                  bool new_segment, bool last, bool wanted,
+                                                  const std::optional<Pose>& base) {
+  const std::optional<double> t_s = advanceClock(frame, received_unix_us, new_segment);
+  if (!t_s) return std::nullopt;
+  try {
+    return tracker_.push(calibratedRow(frame, *t_s), base.value_or(setup_.instrument.base), last_period_s_, last, wanted);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(e.what());
   }

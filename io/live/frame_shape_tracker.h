@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/shape/look_ahead_tracker.h"
 #include "core/shape/shape_tracker.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/protocol/frame_decoder.h"
@@ -26,14 +27,23 @@ class FrameShapeTracker {
   std::optional<TimedShape> push(const DecodedFrame& frame, std::uint64_t received_unix_us, bool new_segment,
                                  bool last = false, bool wanted = true, const std::optional<Pose>& base = std::nullopt);
 
+  /// push() for a recording read whole: with `settings.look_ahead_s` > 0 each shape comes once
+  /// its look-ahead has been read (core/shape/look_ahead_tracker.h), all of them at `last`;
+  /// without, as push().
+  std::vector<TimedShape> pushRecorded(const DecodedFrame& frame, std::uint64_t received_unix_us, bool new_segment,
+                                       bool last, const std::optional<Pose>& base);
+
   /// The frame's stream time of the last frame pushed, in s.
   double lastTime_s() const { return last_t_s_; }
 
  private:
   const std::vector<ImuSample>& calibratedRow(const DecodedFrame& frame, double t_s);
+  /// The frame's stream time, the period since the last one kept; none for a late frame.
+  std::optional<double> advanceClock(const DecodedFrame& frame, std::uint64_t received_unix_us, bool new_segment);
 
   ChainShapeSetup setup_;
   ShapeTracker tracker_;
+  std::optional<LookAheadTracker> ahead_;  // recordings with a look-ahead
   StreamClock clock_;
   std::vector<ImuSample> row_;
   bool started_ = false;

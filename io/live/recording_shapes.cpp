@@ -1,5 +1,7 @@
 #include "io/live/recording_shapes.h"
 
+#include <iterator>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -62,15 +64,22 @@ RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeO
   // One frame ahead, so that the tracker knows the last one (a cradle still running ends there).
   std::optional<StoredFrame> current = nextStored(reader);
   int segment = current ? current->segment : 0;
+  std::map<double, std::uint16_t> sequences;  // of the frames whose shapes are yet to come
   while (current) {
     std::optional<StoredFrame> next = nextStored(reader);
     const bool new_segment = current->segment != segment;
     segment = current->segment;
     const std::optional<Pose> base_then =
         base.empty() ? std::nullopt : std::optional<Pose>(base.at(current->received_unix_us * 1e-6));
-    if (auto shape = tracker.push(current->frame, current->received_unix_us, new_segment, !next, true, base_then)) {
-      result.shapes.push_back(std::move(*shape));
-      result.sequences.push_back(current->frame.sequence);
+    const double before_s = tracker.lastTime_s();
+    std::vector<TimedShape> shapes = tracker.pushRecorded(current->frame, current->received_unix_us, new_segment, !next, base_then);
+    if (tracker.lastTime_s() != before_s) sequences.emplace(tracker.lastTime_s(), current->frame.sequence);
+    for (TimedShape& shape : shapes) {
+      // A shape with a look-ahead comes later than its frame: the sequence of the frame at its time.
+      const auto at = sequences.find(shape.t_s);
+      result.sequences.push_back(at == sequences.end() ? current->frame.sequence : at->second);
+      sequences.erase(sequences.begin(), at == sequences.end() ? at : std::next(at));
+      result.shapes.push_back(std::move(shape));
     }
     ++result.frames;
     current = std::move(next);

@@ -1,6 +1,7 @@
 #pragma once
 // A recording's shapes, made the way the live stream makes them (io/live/frame_shape_tracker.h):
-// for a replay that scrubs through time. The instrument and calibration come from the files
+// for a replay that scrubs through time; with `settings.look_ahead_s` > 0 with hindsight, as
+// `flexnav shape` makes them (core/shape/look_ahead_tracker.h). The instrument and calibration come from the files
 // named, else from the recording's header.
 #include <cstdint>
 #include <optional>

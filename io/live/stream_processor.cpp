@@ -70,15 +70,17 @@ void StreamProcessor::process() {
     if (recording) {
       if (got.restarted) recording->restart();
       if (base_) recording->storeBase(base_->takeNew());
-      recording->store(got.frames, got.received_unix_us, stream_->stats());
+      recording->store(got, stream_->stats());
     }
     // Frames that arrived together: only the newest gets a shape, the others would be dropped
     // from the queue at once anyway (and building them would delay the newest).
     bool new_segment = got.restarted;
-    for (const DecodedFrame& frame : got.frames) {
-      const bool newest = &frame == &got.frames.back();
-      if (auto shape = tracker.push(frame, got.received_unix_us, new_segment, false, newest, baseOf(frame, got)))
-        publish(*shape, frame, got);
+    for (std::size_t k = 0; k < got.frames.size(); ++k) {
+      const DecodedFrame& frame = got.frames[k];
+      const std::uint64_t frame_unix_us = got.frameUnix_us(k);
+      const bool newest = k + 1 == got.frames.size();
+      if (auto shape = tracker.push(frame, frame_unix_us, new_segment, false, newest, baseOf(frame, frame_unix_us)))
+        publish(*shape, frame, frame_unix_us, got.received);
       new_segment = false;
     }
     std::lock_guard<std::mutex> lock(counts_mutex_);
@@ -89,19 +91,20 @@ void StreamProcessor::process() {
   if (recording) recording->finish(stream_->stats());
 }
 
-std::optional<Pose> StreamProcessor::baseOf(const DecodedFrame& frame, const ReceivedFrames& got) const {
-  if (base_) return base_->at(got.received_unix_us);
+std::optional<Pose> StreamProcessor::baseOf(const DecodedFrame& frame, std::uint64_t frame_unix_us) const {
+  if (base_) return base_->at(frame_unix_us);
   if (replayed_base_) return replayed_base_->at(frame.timestamp_us);
   return std::nullopt;
 }
 
-void StreamProcessor::publish(const TimedShape& shape, const DecodedFrame& frame, const ReceivedFrames& got) {
+void StreamProcessor::publish(const TimedShape& shape, const DecodedFrame& frame, std::uint64_t frame_unix_us,
+                              std::chrono::steady_clock::time_point received) {
   LiveState state;
   state.sequence = frame.sequence;
   state.timestamp_us = frame.timestamp_us;
   state.t_s = shape.t_s;
-  state.received_unix_us = got.received_unix_us;
-  state.received = got.received;
+  state.received_unix_us = frame_unix_us;
+  state.received = received;
   state.shape = shape.shape;
   state.depth_mm = shape.depth_mm;
   state.stats = stream_->stats();

@@ -39,8 +39,8 @@ struct LiveState {
   std::uint16_t sequence = 0;         // of the frame the shape belongs to
   std::uint64_t timestamp_us = 0;     // the device clock (unwrapped) at that frame
   double t_s = 0.0;                   // stream time from the first frame (io/protocol/stream_clock.h)
-  std::uint64_t received_unix_us = 0; // host time the frame's bytes arrived
-  std::chrono::steady_clock::time_point received;  // the same instant, for latencies
+  std::uint64_t received_unix_us = 0; // host time of the frame (ReceivedFrames::frameUnix_us)
+  std::chrono::steady_clock::time_point received;  // when the read that brought it arrived, for latencies
   InstrumentShape shape;              // centreline (arc, position) and sensor positions, mm
   double depth_mm = 0.0;              // insertion depth of the tracked base (0 with a fixed base)
   DecoderStats stats;                 // the decoder's counts after the read that brought the frame, every opening summed
@@ -82,8 +82,9 @@ class StreamProcessor {
  private:
   void run();
   void process();
-  void publish(const TimedShape& shape, const DecodedFrame& frame, const ReceivedFrames& got);
-  std::optional<Pose> baseOf(const DecodedFrame& frame, const ReceivedFrames& got) const;
+  void publish(const TimedShape& shape, const DecodedFrame& frame, std::uint64_t frame_unix_us,
+               std::chrono::steady_clock::time_point received);
+  std::optional<Pose> baseOf(const DecodedFrame& frame, std::uint64_t frame_unix_us) const;
 
   StreamProcessorSettings settings_;
   std::unique_ptr<DeviceStream> stream_;

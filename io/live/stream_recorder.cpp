@@ -34,7 +34,7 @@ class Recorder {
       const ReceivedFrames got = stream.read(std::min(kReadTimeout_s, secondsLeft()), seconds_left);
       if (got.restarted) recording.restart();
       if (base) recording.storeBase(base->takeNew());
-      recording.store(got.frames, got.received_unix_us, stream.stats(), stream.format());
+      recording.store(got, stream.stats(), stream.format());
       if (summary.format == WireFormat::kAuto) summary.format = stream.format();
       if (got.ended) {
         summary.device_ended = true;

@@ -52,11 +52,10 @@ void LiveRecording::storeBase(const std::vector<TrackedPose>& poses) {
   for (const TrackedPose& pose : poses) writer_->addBasePose(pose);
 }
 
-void LiveRecording::store(const std::vector<DecodedFrame>& frames, std::uint64_t received_unix_us, const DecoderStats& live,
-                          WireFormat format) {
-  if (!frames.empty() && !writer_) create(frames.front(), format);
+void LiveRecording::store(const ReceivedFrames& got, const DecoderStats& live, WireFormat format) {
+  if (!got.frames.empty() && !writer_) create(got.frames.front(), format);
   if (!writer_) return;
-  for (const auto& frame : frames) writer_->addFrame(frame, received_unix_us);
+  for (std::size_t k = 0; k < got.frames.size(); ++k) writer_->addFrame(got.frames[k], got.frameUnix_us(k));
   const double now = elapsed_s();
   if (errorCountsDiffer(live, stats_written_) && now - last_stats_s_ >= kStatsEvery_s) {
     writer_->addStats(live);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "io/live/device_stream.h"
 #include "io/protocol/frame_decoder.h"
 #include "io/protocol/wire_decoder.h"
 #include "io/recording/recording.h"
@@ -29,11 +30,10 @@ class LiveRecording {
  public:
   explicit LiveRecording(LiveRecordingSettings settings);
 
-  /// The frames of one read, received at `received_unix_us`; `live` the decoder's counts after them.
+  /// The frames of one read (io/live/device_stream.h), each stored with its host time; `live` the decoder's counts after them.
   /// Throws std::runtime_error when the file cannot be created or written.
   /// `format`: the stream's, written into the header with the first frame.
-  void store(const std::vector<DecodedFrame>& frames, std::uint64_t received_unix_us, const DecoderStats& live,
-             WireFormat format = WireFormat::kBinary);
+  void store(const ReceivedFrames& got, const DecoderStats& live, WireFormat format = WireFormat::kBinary);
   /// Poses of the tracked base; those before the first frame wait for the file to be created.
   void storeBase(const std::vector<TrackedPose>& poses);
   /// The device was opened again: the frames after this begin a new segment.

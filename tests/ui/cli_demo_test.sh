@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # flexnav demo as the README runs it: with no DISPLAY it must re-run itself under xvfb-run,
-# simulate, and write non-trivial pictures of the requested size.
+# simulate, stream the procedure through the device with its tracked base, and write the
+# report and non-trivial pictures of the requested size.
 set -uo pipefail
 flexnav="$1"
 source "$(dirname "$0")/check_lib.sh"
@@ -22,4 +23,11 @@ check "the simulation is there too" test -s "$work/demo/sim/imu.csv"
 check "the reconstructed shape is there" test -s "$work/demo/shape.csv"
 rms=$(sed -n 's/^shape: .*, \([0-9.]*\) mm rms from the truth.*/\1/p' "$work/log.txt")
 check "the shape is within 15 mm rms of the truth (was $rms)" $py -c "import sys; sys.exit(0 if float('$rms') < 15 else 1)"
+check "the procedure went through the device: every frame received, none lost, the base tracked" \
+  json_ok "$work/demo/report.json" "j['device']['frames_received'] == j['device']['frames_sent'] == 6001 and
+  j['device']['frames_lost'] == 0 and j['device']['base_poses'] > 2900"
+check "report.json: the live and replayed shapes against the truth (replay rms < 3 mm, live < 5 mm), the pictures" \
+  json_ok "$work/demo/report.json" "j['shape_replay']['rms_mm'] < 3 and j['shape_live']['rms_mm'] < 5 and
+  j['shape_replay']['times'] > 100 and len(j['files']['pictures']) == 2"
+check "the recording is there" test -s "$work/demo/procedure.fnrec"
 finish demo

@@ -56,10 +56,10 @@ echo "serve-igtl: $(cat "$work/serve.json")"
 check "serve-igtl: 600 frames, one client, no backlog (p99 under 50 ms; the 2 ms target is flexnav_bench_igtl's)" json_ok "$work/serve.json" \
   "j['frames'] == 600 and j['clients_accepted'] == 1 and j['latency_p99_us'] < 50000"
 
-# The simulated procedure itself streamed (60 s of insertion at 10x), its base sent by the
+# The simulated procedure itself streamed (60 s of insertion at 5x), its base sent by the
 # simulated tracker over OpenIGTLink, recorded together: the recording's shape is as good as the
 # simulation files' (the int16 counts and the tracker's float poses cost a few tenths of a mm).
-"$flexnav" simulate --stream pty --motion scenario --seconds 60 --rate 100 --noise none --speed 10 --serve-base 0 \
+"$flexnav" simulate --stream pty --motion scenario --seconds 60 --rate 100 --noise none --speed 5 --serve-base 0 \
   --out "$work/sim" --link "$work/ttySIM" > "$work/sim.out" 2> "$work/sim.err" &
 sim_pid=$!
 for _ in $(seq 300); do grep -q "^tracker:" "$work/sim.err" 2>/dev/null && [ -e "$work/ttySIM" ] && break; sleep 0.1; done
@@ -67,7 +67,14 @@ tracker_port=$(sed -n 's/^tracker: BaseToTracker on 127.0.0.1:\([0-9]*\)$/\1/p' 
 "$flexnav" record --device "$work/ttySIM" --out "$work/proc.fnrec" --instrument "$work/sim/instrument.json" \
   --base-igtl "127.0.0.1:$tracker_port:BaseToTracker" > "$work/proc.json"
 wait "$sim_pid"
-check "streamed procedure: 6001 frames, the base at 50 Hz" json_ok "$work/proc.json" "j['frames'] == 6001 and j['base_poses'] >= 2900"
+echo "record: $(cat "$work/proc.json"); simulate: $(tail -1 "$work/sim.err")"
+check "streamed procedure: every frame sent recorded (6001 less any the pty could not take), the base at 50 Hz" \
+  $py -c "
+import json, sys
+rec = json.load(open('$work/proc.json'))
+sent = json.loads(open('$work/sim.err').read().strip().splitlines()[-1])
+sys.exit(0 if rec['frames'] == sent['frames_sent'] and sent['frames_sent'] + sent['frames_unsent'] == 6001
+         and sent['frames_unsent'] < 60 and rec['base_poses'] >= 2900 else 1)"
 "$flexnav" replay "$work/proc.fnrec" --export-csv "$work/proc.csv" > /dev/null
 "$flexnav" replay "$work/proc.fnrec" --export-mha "$work/proc.seq.mha" > /dev/null
 "$flexnav" import-mha "$work/proc.seq.mha" --transform BaseToTracker --out "$work/proc_base.csv" > /dev/null
