@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/percentile.h"
 #include "core/common/units.h"
 #include "core/shape/look_ahead_tracker.h"
 #include "core/shape/loop_detection.h"
@@ -66,12 +67,6 @@ std::string writeCalibration(const PreparedSimulation& sim, const SimulationOpti
   writeFileAtomically(path, chainCalibrationJson(reports, "a simulated calibration session", kStandardGravity_mps2).dump(2) + "\n");
   std::cout << "calibration: " << path << " (" << reports.size() << " sensors, from a 60 s simulated calibration session)\n";
   return path;
-}
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  return values[static_cast<size_t>(p * static_cast<double>(values.size() - 1))];
 }
 
 nlohmann::json errorJson(const ShapeError& e) {

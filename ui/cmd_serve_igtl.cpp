@@ -1,6 +1,5 @@
 // flexnav serve-igtl: the live shape (a device or a recording played back) to 3D Slicer and other
 // OpenIGTLink clients (io/igtl/igtl_server.h).
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -13,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/percentile.h"
 #include "io/files/text_format.h"
 #include "io/files/transform_json.h"
 #include "io/igtl/igtl_pose_receiver.h"
@@ -22,6 +22,7 @@
 #include "io/live/recording_shapes.h"
 #include "io/live/stream_processor.h"
 #include "io/recording/recording.h"
+#include "io/transport/host_clock.h"
 #include "ui/commands.h"
 
 namespace flexnav {
@@ -75,10 +76,6 @@ StreamProcessorSettings processorSettings(const ServeOptions& o) {
   return settings;
 }
 
-std::uint64_t unixNow_us() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
 IgtlBytes heldMessages(const HeldTransforms& held, const StreamProcessorCounts& counts) {
   IgtlBytes bytes;
   const std::uint64_t now = unixNow_us();
@@ -91,12 +88,6 @@ IgtlBytes heldMessages(const HeldTransforms& held, const StreamProcessorCounts& 
   appendStatus(bytes, "FlexNav", counts.running ? IgtlStatusCode::kOk : IgtlStatusCode::kNotReady,
                counts.running ? text : "stream ended; " + text, now);
   return bytes;
-}
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  return values[static_cast<std::size_t>(p * (values.size() - 1))];
 }
 
 void serve(const ServeOptions& o) {

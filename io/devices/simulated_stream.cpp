@@ -8,6 +8,7 @@
 
 #include "core/common/raw_counts.h"
 #include "io/igtl/igtl_messages.h"
+#include "io/transport/host_clock.h"
 
 namespace flexnav {
 
@@ -36,8 +37,7 @@ std::function<void(std::uint64_t)> simulatedTracker(IgtlServer& tracker, const S
     m.block<3, 3>(0, 0) = base.orientation.toRotationMatrix();
     m.block<3, 1>(0, 3) = base.position_mm;
     auto state = std::make_shared<IgtlState>();
-    const auto now = std::chrono::system_clock::now().time_since_epoch();
-    appendTransform(state->stream, "BaseToTracker", m, std::chrono::duration_cast<std::chrono::microseconds>(now).count());
+    appendTransform(state->stream, "BaseToTracker", m, unixNow_us());
     state->received = std::chrono::steady_clock::now();
     tracker.publish(std::move(state));
   };

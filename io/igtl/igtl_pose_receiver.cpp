@@ -17,16 +17,14 @@
 #include <igtlTransformMessage.h>
 #include <igtl_header.h>
 
+#include "io/transport/host_clock.h"
+
 namespace flexnav {
 
 namespace {
 
 constexpr int kPoll_ms = 100;  // how late a stop may be noticed
 constexpr std::size_t kMaxMessageBytes = 64u << 20;  // an image stream on the same server is passed over, not refused
-
-std::uint64_t unixNow_us() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 Pose poseOf(igtl::TransformMessage* message) {
   igtl::Matrix4x4 m;

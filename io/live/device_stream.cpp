@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "io/recording/replay_source.h"
+#include "io/transport/host_clock.h"
 
 namespace flexnav {
 
@@ -14,11 +15,6 @@ constexpr double kFirstBackoff_s = 0.1;
 constexpr double kMaxBackoff_s = 2.0;
 constexpr double kStopCheck_s = 0.05;  // a back-off sleeps in slices this long, so a stop is noticed
 constexpr std::size_t kChunkBytes = 1 << 16;
-
-std::uint64_t unixMicroseconds() {
-  return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
-      std::chrono::system_clock::now().time_since_epoch()).count());
-}
 
 // Sleeps `seconds`, or less when `seconds_left()` runs out first; false when it has.
 bool sleepWhile(double seconds, const std::function<double()>& seconds_left) {
@@ -95,7 +91,7 @@ ReceivedFrames DeviceStream::read(double timeout_s, const std::function<double()
   }
   const ByteRead got = source_->read(chunk_.data(), chunk_.size(), timeout_s);
   out.received = std::chrono::steady_clock::now();
-  out.received_unix_us = unixMicroseconds();
+  out.received_unix_us = unixNow_us();
   out.frames = decoder_.push(chunk_.data(), got.bytes);
   if (!out.frames.empty()) {
     backoff_s_ = kFirstBackoff_s;

@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "core/common/instrument.h"
+#include "core/common/percentile.h"
 #include "io/devices/virtual_device.h"
 #include "io/igtl/igtl_server.h"
 #include "io/igtl/igtl_shape_state.h"
@@ -43,12 +44,6 @@ struct Run {
   std::uint64_t frames = 0, shapes = 0, published = 0, sent = 0, received = 0, superseded = 0;
   std::vector<double> total_us, shape_us, pack_us, server_us;
 };
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(p * (v.size() - 1))];
-}
 
 double us(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
 
@@ -142,9 +137,9 @@ void print(const Options& o, const Run& r) {
               "latency p50 %6.0f p99 %6.0f us (shape p50 %5.0f p99 %5.0f, pack p50 %4.0f p99 %4.0f, server p50 %4.0f p99 %4.0f)\n",
               o.sensors, o.rate_hz, o.seconds, static_cast<unsigned long long>(r.frames), static_cast<unsigned long long>(r.shapes),
               static_cast<unsigned long long>(r.sent), static_cast<unsigned long long>(r.received),
-              static_cast<unsigned long long>(r.superseded), percentile(r.total_us, 0.5), percentile(r.total_us, 0.99),
-              percentile(r.shape_us, 0.5), percentile(r.shape_us, 0.99), percentile(r.pack_us, 0.5), percentile(r.pack_us, 0.99),
-              percentile(r.server_us, 0.5), percentile(r.server_us, 0.99));
+              static_cast<unsigned long long>(r.superseded), flexnav::percentile(r.total_us, 0.5), flexnav::percentile(r.total_us, 0.99),
+              flexnav::percentile(r.shape_us, 0.5), flexnav::percentile(r.shape_us, 0.99), flexnav::percentile(r.pack_us, 0.5), flexnav::percentile(r.pack_us, 0.99),
+              flexnav::percentile(r.server_us, 0.5), flexnav::percentile(r.server_us, 0.99));
   std::fflush(stdout);
 }
 

@@ -182,12 +182,20 @@ check("plan distance: the first point is 3 mm off (got %g)" % first, abs(first -
 # The device source on a virtual device (its --link gives the pty a fixed name).
 scratch = tempfile.mkdtemp()
 link = os.path.join(scratch, "ttyFLEX")
-device = subprocess.Popen([flexnav, "simulate", "--stream", "pty", "--noise", "none", "--sensors", "32", "--rate", "200",
-                           "--seconds", "3", "--link", link], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-for _ in range(200):
-    if os.path.exists(link):
-        break
-    time.sleep(0.05)
+
+
+def start_virtual_device():
+    """The virtual device (3 s of 32 sensors at 200 Hz) at `link`, once its pty is there."""
+    started = subprocess.Popen([flexnav, "simulate", "--stream", "pty", "--noise", "none", "--sensors", "32", "--rate", "200",
+                                "--seconds", "3", "--link", link], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    for _ in range(200):
+        if os.path.exists(link):
+            break
+        time.sleep(0.05)
+    return started
+
+
+device = start_virtual_device()
 live = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
                            CradleSeconds=0, Reconnect=0)
 sequences = []
@@ -217,12 +225,7 @@ del live
 # with the OpenIGTLink library sends BaseToTracker from the origin along x at 20 mm/s.
 tracker = subprocess.Popen([pose_sender, "--speed", "20", "--seconds", "8"], stdout=subprocess.PIPE)
 port = int(tracker.stdout.readline().decode().split()[1])
-device = subprocess.Popen([flexnav, "simulate", "--stream", "pty", "--noise", "none", "--sensors", "32", "--rate", "200",
-                           "--seconds", "3", "--link", link], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-for _ in range(200):
-    if os.path.exists(link):
-        break
-    time.sleep(0.05)
+device = start_virtual_device()
 tracked = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
                               CradleSeconds=0, Reconnect=0, BaseAddress="127.0.0.1:%d:BaseToTracker" % port)
 bases = []

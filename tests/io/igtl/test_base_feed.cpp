@@ -16,6 +16,7 @@
 #include "io/live/recording_shapes.h"
 #include "io/live/stream_processor.h"
 #include "io/recording/recording.h"
+#include "io/transport/host_clock.h"
 #include "tests/error_text.h"
 #include "tests/io/igtl/igtl_test_server.h"
 
@@ -39,10 +40,6 @@ Pose movingBase(const Pose& rest, double unix_s) {
 }
 
 double depthAt(std::uint64_t unix_us) { return kSpeed_mmps * (unix_us * 1e-6 - kStart_s); }
-
-std::uint64_t unixNow_us() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 bool waitFor(const std::function<bool()>& done, double seconds) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
