@@ -57,6 +57,7 @@ target_link_libraries(flexnav_io PUBLIC flexnav_core nlohmann_json::nlohmann_jso
 add_library(flexnav_io_sim STATIC
   devices/simulated_stream.cpp
   devices/virtual_device.cpp
+  files/loop_truth_json.cpp
   files/simulation_files.cpp)
 target_link_libraries(flexnav_io_sim PUBLIC flexnav_io flexnav_sim)
 

@@ -18,6 +18,7 @@ add_executable(flexnav_core_tests
   core/shape/test_shape.cpp
   core/shape/test_shape_simulated.cpp
   core/sim/test_demo_scenario.cpp
+  core/sim/test_loop_forming.cpp
   core/sim/test_mems_error_model.cpp
   core/sim/test_motion_profile.cpp
   core/sim/test_raw_chain_generator.cpp

@@ -9,6 +9,7 @@
 #include "io/devices/simulated_stream.h"
 #include "io/devices/virtual_device.h"
 #include "io/files/atomic_file.h"
+#include "io/files/loop_truth_json.h"
 #include "io/files/simulation_files.h"
 #include "io/igtl/igtl_server.h"
 #include "ui/commands.h"
@@ -74,6 +75,7 @@ SimulationResult simulateForStreaming(const SimulationOptions& options, const st
   std::cerr << sim.description << "\n";
   SimulationResult result = runWithProgress(sim);
   for (const auto& path : writeSimulation(out, result, sim.instrument, sim.settings).paths) std::cerr << "wrote " << path << "\n";
+  if (sim.loop) std::cerr << "wrote " << writeLoopTruth(out, *sim.loop) << "\n";
   return result;
 }
 
@@ -123,6 +125,7 @@ void writeSimulationFiles(const SimulationOptions& options, const std::string& o
   std::cout << result.sample_times << " samples x " << sim.instrument.sensors.size() << " sensors at "
             << sim.settings.rate_hz << " Hz, " << result.saturated_samples << " saturated\n";
   for (const auto& path : files.paths) std::cout << "wrote " << path << "\n";
+  if (sim.loop) std::cout << "wrote " << writeLoopTruth(out, *sim.loop) << "\n";
 }
 
 }  // namespace
@@ -134,7 +137,7 @@ void addSimulateCommand(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "simulate", "Simulate the IMU chain of a moving instrument and write it with ground truth:\n"
       "imu.csv, truth_poses.csv, truth_centreline.csv (every 1 mm), base.csv, instrument.json,\n"
-      "truth_sensors.json. With --stream pty: a virtual microcontroller streaming frames instead.");
+      "truth_sensors.json, and truth_loop.json with --loop-bulge-mm. With --stream pty: a virtual microcontroller streaming frames instead.");
   addSimulationOptions(*c, *options);
   addStreamOptions(*c, *stream);
   c->add_option("--out", *out, "output folder")->capture_default_str();

@@ -44,7 +44,34 @@ void addSimulationOptions(CLI::App& c, SimulationOptions& o) {
   c.add_option("--entry-pitch-deg", o.entry_pitch_deg, "insertion: turn the path about its start so that its first "
                "50 mm point this far from horizontal (negative: down; e.g. -65 for a steep entry; default: as it is)")
       ->check(CLI::Range(-89.0, 89.0));
+  c.add_option("--loop-bulge-mm", o.loop_bulge_mm, "insertion: a loop forms: a stretch of the colon is pushed this far "
+               "sideways (its ends staying put), the path lengthens and the tip lags the shaft (e.g. 60; 0: no loop)")
+      ->check(CLI::Range(0.0, 500.0))->capture_default_str();
+  c.add_option("--loop-stretch-mm", o.loop_stretch_mm, "insertion: the loop's stretch of path, FROM TO (mm of path arc)")
+      ->expected(2)->check(CLI::Range(0.0, 1e5))->capture_default_str();
+  c.add_option("--loop-times-s", o.loop_times_s, "insertion: the loop starts, peaks and has relaxed to half by, "
+               "START PEAK RELAXED (s; default 1/3, 0.48 and 0.75 of --seconds)")
+      ->expected(3)->check(CLI::Range(0.0, 3600.0));
 }
+
+namespace {
+
+LoopFormation loopOf(const SimulationOptions& o) {
+  const std::vector<double> times = o.loop_times_s.empty()
+      ? std::vector<double>{o.seconds / 3.0, 0.48 * o.seconds, 0.75 * o.seconds} : o.loop_times_s;
+  if (times.back() > o.seconds) throw std::invalid_argument("--loop-times-s must lie within --seconds");
+  return LoopFormation{o.loop_stretch_mm[0], o.loop_stretch_mm[1], o.loop_bulge_mm, times[0], times[1], times[2], 0.5};
+}
+
+std::string loopDescription(const LoopFormation& loop) {
+  std::ostringstream text;
+  text << "the path from " << loop.from_mm << " to " << loop.to_mm << " mm bulges " << loop.bulge_mm
+       << " mm sideways between " << loop.start_s << " and " << loop.peak_s << " s, relaxing to half by "
+       << loop.relaxed_s << " s";
+  return text.str();
+}
+
+}  // namespace
 
 PreparedSimulation prepareSimulation(const SimulationOptions& o) {
   // The scenarios need time for their still start and their motion.
@@ -66,7 +93,13 @@ PreparedSimulation prepareSimulation(const SimulationOptions& o) {
          << " mm minimum bend radius (midline deviation rms " << scenario.path.rms_deviation_mm
          << " mm, max " << scenario.path.max_deviation_mm << " mm); tip to "
          << scenario.final_tip_depth_mm << " mm deep";
-    if (o.bend_further == 0.0) {
+    if (o.loop_bulge_mm > 0.0) {
+      if (o.bend_further != 0.0) throw std::invalid_argument("--loop-bulge-mm and --bend-further cannot be combined");
+      auto loop = makeLoopFormingInsertionScenario(scenario, sim.instrument, o.seconds, loopOf(o));
+      sim.loop = loop.get();
+      text << "; a loop forms: " << loopDescription(loop->loop());
+      sim.motion = std::move(loop);
+    } else if (o.bend_further == 0.0) {
       sim.motion = std::move(scenario.motion);
     } else {
       const PathDeformation deformation{150.0, 550.0, o.bend_further, 0.4 * o.seconds, 0.6 * o.seconds};

@@ -7,6 +7,7 @@ add_library(flexnav_sim STATIC
   follow_the_leader.cpp
   handle_twist.cpp
   imu_kinematics.cpp
+  loop_forming_insertion.cpp
   mems_error_model.cpp
   motion_profile.cpp
   raw_chain_generator.cpp

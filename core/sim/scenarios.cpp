@@ -59,6 +59,14 @@ std::unique_ptr<DeformingInsertionMotion> makeDeformingInsertionScenario(const I
       FollowTheLeaderMotion::insertionCycles(insertion.final_tip_depth_mm, duration_s), deformation);
 }
 
+std::unique_ptr<LoopFormingInsertionMotion> makeLoopFormingInsertionScenario(const InsertionScenario& insertion,
+                                                                             const InstrumentConfig& instrument,
+                                                                             double duration_s, const LoopFormation& loop) {
+  return std::make_unique<LoopFormingInsertionMotion>(
+      insertion.path.curve, instrument.length_mm,
+      FollowTheLeaderMotion::insertionCycles(insertion.final_tip_depth_mm, duration_s), loop);
+}
+
 std::unique_ptr<CradleBendingMotion> makeCradleScenario(const InstrumentConfig& instrument,
                                                         double duration_s,
                                                         double min_bend_radius_mm,

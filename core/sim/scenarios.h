@@ -9,6 +9,7 @@
 #include "core/sim/cradle_bending.h"
 #include "core/sim/deforming_insertion.h"
 #include "core/sim/follow_the_leader.h"
+#include "core/sim/loop_forming_insertion.h"
 
 namespace flexnav {
 
@@ -35,6 +36,12 @@ std::unique_ptr<DeformingInsertionMotion> makeDeformingInsertionScenario(const I
                                                                          const InstrumentConfig& instrument,
                                                                          double duration_s,
                                                                          const PathDeformation& deformation);
+
+/// The same insertion (its fitted path and the handle's pushes) while a loop forms in a stretch of
+/// the path and relaxes part way.
+std::unique_ptr<LoopFormingInsertionMotion> makeLoopFormingInsertionScenario(const InsertionScenario& insertion,
+                                                                             const InstrumentConfig& instrument,
+                                                                             double duration_s, const LoopFormation& loop);
 
 /// The straight instrument in its cradle at `instrument.base`, bending with still periods.
 std::unique_ptr<CradleBendingMotion> makeCradleScenario(const InstrumentConfig& instrument,

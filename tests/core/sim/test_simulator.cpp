@@ -8,45 +8,21 @@
 #include "core/geometry/polyline.h"
 #include "core/sim/chain_simulator.h"
 #include "core/sim/scenarios.h"
+#include "tests/core/sim/simulator_checks.h"
 
 using namespace flexnav;
+using flexnav::testing::ideal;
+using flexnav::testing::wavyPath;
+using flexnav::testing::worstGyroIntegrationError_deg;
 
 namespace {
 
-Polyline wavyPath() {
-  Polyline p;
-  for (double u = 0.0; u <= 800.0; u += 1.0) p.emplace_back(u, 60.0 * std::sin(u / 80.0), 30.0 * std::sin(u / 120.0));
-  return p;
-}
-
 InstrumentConfig smallChain() { return makeUniformChain("test", 600.0, 10.0, 8, 70.0, 20.0); }
-
-SimulationSettings ideal(double rate_hz) {
-  SimulationSettings s;
-  s.rate_hz = rate_hz;
-  s.mems = MemsSpec::ideal();
-  s.centreline_every_s = 0.5;
-  return s;
-}
 
 struct Insertion {
   InstrumentConfig instrument = smallChain();
   InsertionScenario scenario = makeInsertionScenario(wavyPath(), instrument, 20.0, 30.0);
 };
-
-double worstGyroIntegrationError_deg(const SimulationResult& r, size_t sensors, double rate_hz) {
-  double worst = 0.0;
-  for (size_t i = 0; i < sensors; ++i) {
-    Eigen::Quaterniond q = r.poses[i].sensor_to_world.orientation;
-    for (size_t n = 1; n * sensors + i < r.imu.size(); ++n) {
-      const Eigen::Vector3d w = 0.5 * (r.imu[(n - 1) * sensors + i].gyro_radps + r.imu[n * sensors + i].gyro_radps);
-      const double angle = w.norm() / rate_hz;
-      if (angle > 0.0) q = (q * Eigen::Quaterniond(Eigen::AngleAxisd(angle, w.normalized()))).normalized();
-      worst = std::max(worst, q.angularDistance(r.poses[n * sensors + i].sensor_to_world.orientation));
-    }
-  }
-  return worst * kRadToDeg;
-}
 
 }  // namespace
 
