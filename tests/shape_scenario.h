@@ -5,6 +5,7 @@
 // 0.2 mm (and 0.05 deg) noise.
 #include <cmath>
 #include <map>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -25,6 +26,8 @@ struct ShapeScenario {
   SimulationResult truth;
   std::map<int, std::vector<ImuSample>> calibrated;
   PoseTrack tracked_base;
+  std::shared_ptr<InstrumentMotion> motion;
+  std::shared_ptr<const LoopFormingInsertionMotion> loop;  // when a loop forms: its truth
 };
 
 inline std::string resourcePath(const std::string& relative) { return std::string(FLEXNAV_SOURCE_DIR) + "/resources/" + relative; }
@@ -55,29 +58,54 @@ inline PoseTrack noisyTrack(const std::vector<std::pair<double, Pose>>& truth, d
   return PoseTrack(track);
 }
 
+/// The scenario's simulation of `motion` (kept in the scenario) with the instrument's base where
+/// the motion starts.
+inline ShapeScenario simulatedScenario(InstrumentConfig instrument, std::shared_ptr<InstrumentMotion> motion,
+                                       std::uint64_t seed, bool sensor_errors) {
+  ShapeScenario s;
+  s.instrument = std::move(instrument);
+  s.motion = std::move(motion);
+  SimulationSettings settings;
+  settings.seed = seed;
+  settings.mems = sensor_errors ? MemsSpec::icm20948() : MemsSpec::ideal();
+  s.instrument.base = s.motion->segmentFrames(0.0, {0.0}).front();
+  s.truth = simulateChain(*s.motion, s.instrument, settings);
+  std::map<int, std::vector<ImuSample>> raw = bySensor(s.truth.imu);
+  s.calibrated = sensor_errors ? applyCalibration(calibrateFromSimulatedTumble(s.instrument, settings), std::move(raw)) : std::move(raw);
+  s.tracked_base = noisyTrack(s.truth.base_poses, 0.2, 0.05, seed + 1);
+  return s;
+}
+
+inline InsertionScenario demoInsertion(const InstrumentConfig& instrument, double seconds, double entry_pitch_deg = std::nan("")) {
+  const Polyline anatomy = readPathJson(resourcePath("anatomy/EdinGCA_3D_00090/large_intestine_path.json"));
+  const Polyline midline = std::isnan(entry_pitch_deg) ? anatomy : withEntryPitch(anatomy, entry_pitch_deg);
+  return makeInsertionScenario(midline, instrument, seconds, 30.0);
+}
+
 /// `deformation`: the path bends further during the procedure (none when its gain is 0);
 /// `twist`: the handle twisted as `simulate --twist handle` does; `entry_pitch_deg` (not NaN):
 /// the path turned to enter that steeply (`simulate --entry-pitch-deg`).
 inline ShapeScenario makeShapeScenario(int sensors, double seconds, std::uint64_t seed, bool sensor_errors = true,
                                        const PathDeformation& deformation = {}, bool twist = false,
                                        double entry_pitch_deg = std::nan("")) {
-  ShapeScenario s;
-  s.instrument = shapeInstrument(sensors);
-  SimulationSettings settings;
-  settings.seed = seed;
-  settings.mems = sensor_errors ? MemsSpec::icm20948() : MemsSpec::ideal();
-  const Polyline anatomy = readPathJson(resourcePath("anatomy/EdinGCA_3D_00090/large_intestine_path.json"));
-  const Polyline midline = std::isnan(entry_pitch_deg) ? anatomy : withEntryPitch(anatomy, entry_pitch_deg);
-  InsertionScenario insertion = makeInsertionScenario(midline, s.instrument, seconds, 30.0);
+  const InstrumentConfig instrument = shapeInstrument(sensors);
+  InsertionScenario insertion = demoInsertion(instrument, seconds, entry_pitch_deg);
   std::unique_ptr<InstrumentMotion> motion =
-      deformation.gain != 0.0 ? std::unique_ptr<InstrumentMotion>(makeDeformingInsertionScenario(insertion, s.instrument, seconds, deformation))
+      deformation.gain != 0.0 ? std::unique_ptr<InstrumentMotion>(makeDeformingInsertionScenario(insertion, instrument, seconds, deformation))
                               : std::move(insertion.motion);
   if (twist) motion = std::make_unique<TwistedMotion>(std::move(motion), handleTwistProfile(seconds, seed));
-  s.instrument.base = motion->segmentFrames(0.0, {0.0}).front();
-  s.truth = simulateChain(*motion, s.instrument, settings);
-  std::map<int, std::vector<ImuSample>> raw = bySensor(s.truth.imu);
-  s.calibrated = sensor_errors ? applyCalibration(calibrateFromSimulatedTumble(s.instrument, settings), std::move(raw)) : std::move(raw);
-  s.tracked_base = noisyTrack(s.truth.base_poses, 0.2, 0.05, seed + 1);
+  return simulatedScenario(instrument, std::move(motion), seed, sensor_errors);
+}
+
+/// The insertion while a loop forms (`simulate --loop-bulge-mm`), the handle twisted or not.
+inline ShapeScenario makeLoopScenario(int sensors, double seconds, std::uint64_t seed, const LoopFormation& loop,
+                                      bool twist = false) {
+  const InstrumentConfig instrument = shapeInstrument(sensors);
+  const InsertionScenario insertion = demoInsertion(instrument, seconds);
+  std::unique_ptr<InstrumentMotion> motion = makeLoopFormingInsertionScenario(insertion, instrument, seconds, loop);
+  if (twist) motion = std::make_unique<TwistedMotion>(std::move(motion), handleTwistProfile(seconds, seed));
+  ShapeScenario s = simulatedScenario(instrument, std::move(motion), seed, true);
+  s.loop = makeLoopFormingInsertionScenario(insertion, instrument, seconds, loop);  // the same loop, for its truth
   return s;
 }
 

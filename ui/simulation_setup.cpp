@@ -76,6 +76,8 @@ std::string loopDescription(const LoopFormation& loop) {
 PreparedSimulation prepareSimulation(const SimulationOptions& o) {
   // The scenarios need time for their still start and their motion.
   if (o.seconds < 10.0) throw std::invalid_argument("--seconds must be at least 10 for a scenario simulation");
+  if (o.loop_bulge_mm > 0.0 && o.scenario != "insertion")
+    throw std::invalid_argument("--loop-bulge-mm needs --scenario insertion");
   PreparedSimulation sim;
   sim.instrument = readInstrumentJson(
       o.instrument_path.empty() ? resourcePath("instruments/demo_colonoscope.json") : o.instrument_path);

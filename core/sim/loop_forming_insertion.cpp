@@ -137,13 +137,17 @@ double LoopFormingInsertionMotion::extraLength_mm(double t_s) const {
   return currentPath(t_s).arc_mm.back() - (loop_.to_mm - loop_.from_mm);
 }
 
-double LoopFormingInsertionMotion::tipPathArc_mm(double t_s) const {
+std::vector<double> LoopFormingInsertionMotion::pathArcsBefore_mm(double t_s, const std::vector<double>& current_arcs_mm) const {
   const CurrentPath path = currentPath(t_s);
-  const double tip = shaft_depth_.valueAt(t_s);
-  if (tip <= loop_.from_mm) return tip;
-  if (tip - loop_.from_mm >= path.arc_mm.back()) return tip - (path.arc_mm.back() - (loop_.to_mm - loop_.from_mm));
-  size_t node = 0;
-  return originalArc(path, tip - loop_.from_mm, node);
+  std::vector<double> before;
+  for (double current : current_arcs_mm) {
+    const double into = current - loop_.from_mm;
+    size_t node = 0;
+    if (into <= 0.0) before.push_back(current);
+    else if (into >= path.arc_mm.back()) before.push_back(current - (path.arc_mm.back() - (loop_.to_mm - loop_.from_mm)));
+    else before.push_back(originalArc(path, into, node));
+  }
+  return before;
 }
 
 double LoopFormingInsertionMotion::tipLag_mm(double t_s) const {

@@ -38,8 +38,14 @@ class LoopFormingInsertionMotion : public InstrumentMotion {
   /// How much longer the path is at time t than before the loop: beyond the loop, the tip is that
   /// much less deep along the colon than the shaft is inserted.
   double extraLength_mm(double t_s) const;
-  /// The tip's place along the path as it lay before the loop (the anatomy's arc).
-  double tipPathArc_mm(double t_s) const;
+  /// The place along the path as it lay before the loop (the anatomy's arc) of the point
+  /// `current_arc_mm` along the path as it is at time t.
+  double pathArcBefore_mm(double t_s, double current_arc_mm) const {
+    return pathArcsBefore_mm(t_s, {current_arc_mm}).front();
+  }
+  std::vector<double> pathArcsBefore_mm(double t_s, const std::vector<double>& current_arcs_mm) const;
+  /// The tip's place along the path as it lay before the loop.
+  double tipPathArc_mm(double t_s) const { return pathArcBefore_mm(t_s, shaftDepth_mm(t_s)); }
   /// How far the tip has lagged the handle since the loop started: the shaft pushed in since then
   /// less the tip's advance along the colon (the paradoxical-motion figure).
   double tipLag_mm(double t_s) const;

@@ -124,6 +124,35 @@ void seedSpreadRows(double seconds, const std::vector<int>& sensor_counts, bool 
   }
 }
 
+// The loop scenario (simulate --loop-bulge-mm 34): the path from 200 to 420 mm bulging 34 mm
+// sideways (42 mm longer at the peak) from 1/3 to 0.48 of the run and relaxing to half by 0.75
+// of it; every seed, replay and live, with and without the handle twisted.
+void loopRows(double seconds) {
+  const LoopFormation loop{200.0, 420.0, 34.0, seconds / 3.0, 0.48 * seconds, 0.75 * seconds, 0.5};
+  const InstrumentConfig instrument = testing::shapeInstrument(32);
+  const auto truth = makeLoopFormingInsertionScenario(testing::demoInsertion(instrument, seconds), instrument, seconds, loop);
+  std::printf("a loop forming (the path from 200 to 420 mm bulging %.0f mm, %.1f mm longer at the peak, between %.0f and "
+              "%.0f s, relaxing to half by %.0f s), 32 sensors, smooth\n", loop.bulge_mm, truth->extraLength_mm(loop.peak_s),
+              loop.start_s, loop.peak_s, loop.relaxed_s);
+  std::printf("| seed | twist | replay rms | replay tip rms | replay max | live rms | live tip rms | live max | live tip max |\n"
+              "|---|---|---|---|---|---|---|---|---|\n");
+  for (bool twist : {false, true})
+    for (std::uint64_t seed : {3, 7, 11, 19}) {
+      const testing::ShapeScenario s = testing::makeLoopScenario(32, seconds, seed, loop, twist);
+      ShapeError e[2];
+      for (int replay = 0; replay < 2; ++replay) {
+        ShapePipelineSettings settings;
+        settings.every_s = 0.5;
+        settings.look_ahead_s = replay ? 10.0 : 0.0;
+        e[replay] = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings), s.truth.centrelines);
+      }
+      std::printf("| %2d | %-3s | %.2f | %.2f | %.1f | %.2f | %.2f | %.1f | %.1f |\n", static_cast<int>(seed),
+                  twist ? "yes" : "no", e[1].rms_mm, e[1].tip_rms_mm, e[1].max_mm, e[0].rms_mm, e[0].tip_rms_mm,
+                  e[0].max_mm, e[0].tip_max_mm);
+      std::fflush(stdout);
+    }
+}
+
 void accuracyTable(double seconds) {
   std::printf("Shape accuracy, simulated insertion of %.0f s (seed 7), errors at equal arc against the truth\n", seconds);
   std::printf("smooth: with the path memory (the past: what a live view gets); smooth+10s: the memory also holds the\n"
@@ -160,6 +189,7 @@ void accuracyTable(double seconds) {
   }
   if (loops) loops();
   deformingPathRows(seconds);
+  loopRows(seconds);
   seedSpreadRows(seconds, {32, 16, 8}, false);
   seedSpreadRows(seconds, {32, 16, 8}, true);
   seedSpreadRows(seconds, {32}, true, -65.0);
@@ -211,11 +241,17 @@ BENCHMARK(BM_Reconstruct32)->Arg(static_cast<int>(ShapeMethod::kSmooth))->Arg(st
 
 int main(int argc, char** argv) {
   double seconds = 120.0;
-  bool table = true, seeds_only = false;
+  bool table = true, seeds_only = false, loops_only = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-table") == 0) table = false;
     if (std::strcmp(argv[i], "--seeds-only") == 0) seeds_only = true;  // the 32-sensor seed rows, with and without twist
+    if (std::strcmp(argv[i], "--loops-only") == 0) loops_only = true;  // the loop rows and the 32-sensor no-loop rows
     if (std::strncmp(argv[i], "--seconds=", 10) == 0) seconds = std::atof(argv[i] + 10);
+  }
+  if (loops_only) {
+    loopRows(seconds);
+    seedSpreadRows(seconds, {32}, false);
+    return 0;
   }
   if (seeds_only) {
     seedSpreadRows(seconds, {32}, false);

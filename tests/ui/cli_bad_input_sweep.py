@@ -200,7 +200,8 @@ BAD_NUMBERS = ["nan", "inf", "-inf", "-1", "0", "1e308", "-1e308", "1e400", "abc
 # Values in BAD_NUMBERS that are good for an option (any seed is a seed; angles may be 0 or negative).
 GOOD_NUMBERS = {"--seed": {"0", "-1"}, "--dip-deg": {"0", "-1"}, "--entry-pitch-deg": {"0", "-1"}, "--bend-further": {"0"},
                 "--cradle-s": {"0"}, "--look-ahead-s": {"0"}, "--count": {"0"}, "--spacing-mm": {"0"},
-                "--port": {"0"}, "--max-rate-hz": {"0"}, "--serve-base": {"0"}}
+                "--port": {"0"}, "--max-rate-hz": {"0"}, "--serve-base": {"0"},
+                "--loop-bulge-mm": {"0"}}
 # Bad inputs that an option rightly accepts: --gyro reads only the rate columns; targets need no
 # common labels and may lie on a line.
 ACCEPTED = {"calibrate_gyro --input": {"csv_sensor_1e30", "csv_sensor_negative", "csv_sensor_fraction", "csv_time_backwards"},
@@ -225,6 +226,20 @@ def commands():
                          numbers=["--seconds", "--rate", "--seed", "--min-bend-radius-mm", "--field-uT", "--dip-deg",
                                   "--truth-every-ms", "--bend-further", "--entry-pitch-deg", "--sensors"],
                          inputs={"--instrument": "json", "--path": "json"}),
+        "simulate_loop": dict(args=["simulate", "--seconds", "12", "--seed", "1", "--rate", "50", "--twist", "none",
+                                    "--loop-bulge-mm", "30", "--out", "OUT:dir"],
+                              numbers=["--loop-bulge-mm"],
+                              bad={"stretch beyond the path": ["--loop-stretch-mm", "200", "99999"],
+                                   "stretch reversed": ["--loop-stretch-mm", "420", "200"],
+                                   "stretch of one value": ["--loop-stretch-mm", "200"],
+                                   "stretch nan": ["--loop-stretch-mm", "nan", "300"],
+                                   "times out of order": ["--loop-times-s", "8", "5", "10"],
+                                   "times beyond the run": ["--loop-times-s", "4", "6", "30"],
+                                   "times of two values": ["--loop-times-s", "4", "6"],
+                                   "times inf": ["--loop-times-s", "4", "inf", "8"],
+                                   "bulge wider than its stretch": ["--loop-bulge-mm", "400"],
+                                   "with --bend-further": ["--bend-further", "0.3"],
+                                   "with the cradle scenario": ["--scenario", "cradle"]}),
         "simulate_stream": dict(args=["simulate", "--stream", "pty", "--motion", "scenario", "--seconds", "2", "--speed", "100",
                                       "--wait-reader", "0", "--serve-base", "0", "--out", "OUT:dir"],
                                 numbers=["--speed", "--base-rate", "--serve-base"]),
@@ -316,6 +331,8 @@ def cases():
                     table.append((command, f"{option} '{value}'", substitute(args, args.index(option) + 1, value)))
                 else:
                     table.append((command, f"{option} '{value}'", args + [option, value]))
+        for name, extra in spec.get("bad", {}).items():
+            table.append((command, name, args + extra))
         for option, values in BAD_WORDS.items():
             if option in args:
                 for value in values:

@@ -2,12 +2,24 @@
 // against the true centreline: each method's error, and a magnet near part of the shaft.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <utility>
+
 #include "core/common/units.h"
 #include "core/shape/shape_error.h"
 #include "tests/shape_scenario.h"
 
 namespace flexnav {
 namespace {
+
+// The shape every 0.5 s as a live view gets it, and as a replay gets it (the 10 s look-ahead).
+std::pair<ShapeError, ShapeError> liveAndReplayErrors(const testing::ShapeScenario& s) {
+  ShapePipelineSettings live, replay;
+  live.every_s = replay.every_s = 0.5;
+  replay.look_ahead_s = 10.0;
+  return {compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, live), s.truth.centrelines),
+          compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, replay), s.truth.centrelines)};
+}
 
 const testing::ShapeScenario& scenario() {
   static const testing::ShapeScenario s = testing::makeShapeScenario(32, 30.0, 11);
@@ -79,11 +91,7 @@ TEST(ShapeOnTheSimulator, AHandleTwistedSlowlyAndFastLeavesTheShapeAsItWas) {
   // The handle twisted as endoscopists do (drifts of 0.5-5 deg/s, turns up to 30 deg/s): once taken
   // for rest and learnt as gyro bias, it took a twisted insertion's shape from 1.5 to 54 mm rms.
   const testing::ShapeScenario s = testing::makeShapeScenario(32, 40.0, 11, true, {}, true);
-  ShapePipelineSettings live, replay;
-  live.every_s = replay.every_s = 0.5;
-  replay.look_ahead_s = 10.0;
-  const ShapeError now = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, live), s.truth.centrelines);
-  const ShapeError later = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, replay), s.truth.centrelines);
+  const auto [now, later] = liveAndReplayErrors(s);
   EXPECT_EQ(now.frames, 75);
   EXPECT_LT(now.rms_mm, 3.0);
   EXPECT_LT(now.tip_rms_mm, 7.0);
@@ -103,6 +111,24 @@ TEST(ShapeOnTheSimulator, ThePathMemoryForgetsWhereThePathBendsFurther) {
                                               s.truth.centrelines);
   EXPECT_LT(remembered.rms_mm, 5.0);
   EXPECT_LT(remembered.rms_mm, instant.rms_mm / 2.0);
+}
+
+TEST(ShapeOnTheSimulator, ALoopFormingPushesTheColonAndTheTipLags) {
+  // Between 12 and 18 s the path from 200 to 420 mm bulges 34 mm sideways (44 mm longer) and
+  // relaxes to half by 28 s: the shaft's tip, beyond it, lags the handle. Today's path memory
+  // takes the path for still (issue: the shape while a loop forms); these bounds hold what it
+  // does now, so that a change for the better shows and one for the worse fails.
+  const LoopFormation loop{200.0, 420.0, 34.0, 12.0, 18.0, 28.0, 0.5};
+  const testing::ShapeScenario s = testing::makeLoopScenario(32, 40.0, 11, loop);
+  EXPECT_NEAR(s.loop->extraLength_mm(18.0), 44.2, 0.5);
+  EXPECT_GT(s.loop->tipLag_mm(18.0), 40.0);
+  const auto [now, later] = liveAndReplayErrors(s);
+  EXPECT_EQ(now.frames, 75);
+  EXPECT_LT(now.rms_mm, 4.5);
+  EXPECT_LT(now.max_mm, 40.0);
+  EXPECT_LT(later.tip_rms_mm, 8.0);
+  std::printf("loop: live rms %.2f tip %.2f max %.1f; replay rms %.2f tip %.2f max %.1f\n", now.rms_mm, now.tip_rms_mm,
+              now.max_mm, later.rms_mm, later.tip_rms_mm, later.max_mm);
 }
 
 TEST(ShapeOnTheSimulator, ThePathMemoryStaysOutOfTheWayWhenTheShaftBendsInPlace) {
