@@ -24,7 +24,10 @@ add_library(flexnav_core STATIC
   shape/look_ahead_tracker.cpp
   shape/centreline_poses.cpp
   shape/loop_detection.cpp
+  shape/forming_loop.cpp
+  shape/lumen_atlas.cpp
   shape/path_memory.cpp
+  shape/path_slip.cpp
   shape/shape_curve.cpp
   shape/shape_error.cpp
   shape/shape_paper.cpp

@@ -3,15 +3,19 @@
 // inserted along the demo colon midline (smoothed to a 30 mm bend radius), ICM-20948-class
 // sensors calibrated from their own simulated calibration recording, the base tracked with
 // 0.2 mm (and 0.05 deg) noise.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 
 #include "core/calibration/sensor_calibration.h"
 #include "core/common/pose_track.h"
 #include "core/common/units.h"
+#include "core/shape/forming_loop.h"
+#include "core/shape/shape_pipeline.h"
 #include "core/sim/chain_simulator.h"
 #include "core/sim/handle_twist.h"
 #include "core/sim/scenarios.h"
@@ -107,6 +111,37 @@ inline ShapeScenario makeLoopScenario(int sensors, double seconds, std::uint64_t
   ShapeScenario s = simulatedScenario(instrument, std::move(motion), seed, true);
   s.loop = makeLoopFormingInsertionScenario(insertion, instrument, seconds, loop);  // the same loop, for its truth
   return s;
+}
+
+// The forming-loop events of live shapes against the loop's truth: when it was first reported,
+// when it was said to have begun, and the tip lag's error while it was held (up to the truth's
+// relaxed time). Without a loop, the number of events reported (none is right).
+struct LoopEventCheck {
+  double reported_s = -1.0, began_s = -1.0, lag_rms_mm = 0.0, lag_max_mm = 0.0;
+  int events = 0;
+};
+
+inline LoopEventCheck checkLoopEvents(const std::vector<TimedShape>& shapes, const InstrumentConfig& instrument,
+                               const LoopFormingInsertionMotion* truth) {
+  LoopEventCheck check;
+  FormingLoopDetector detector;
+  bool held = false;
+  double sum = 0.0;
+  int compared = 0;
+  for (const TimedShape& shape : shapes) {
+    const std::optional<FormingLoop> loop = detector.update(shape.t_s, shape.depth_mm, instrument.sensorArcs_mm(), shape.slips_mm);
+    if (loop && !held) ++check.events;
+    held = loop.has_value();
+    if (!loop || !truth) continue;
+    if (check.reported_s < 0.0) check.reported_s = shape.t_s, check.began_s = loop->began_s;
+    if (shape.t_s > truth->loop().relaxed_s) continue;
+    const double error = loop->tip_lag_mm - truth->tipLag_mm(shape.t_s);
+    sum += error * error;
+    ++compared;
+    check.lag_max_mm = std::max(check.lag_max_mm, std::abs(error));
+  }
+  check.lag_rms_mm = compared ? std::sqrt(sum / compared) : 0.0;
+  return check;
 }
 
 }  // namespace flexnav::testing

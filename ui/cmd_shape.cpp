@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/shape/look_ahead_tracker.h"
+#include "core/shape/forming_loop.h"
 #include "core/shape/loop_detection.h"
 #include "core/shape/shape_error.h"
 #include "core/shape/shape_pipeline.h"
@@ -32,13 +33,41 @@ struct ShapeOptions {
   bool no_memory = false, look_ahead_given = false;
 };
 
-nlohmann::json loopsJson(const std::vector<TimedShape>& shapes) {
+// Per shape: the shaft's loops in view ("kind": "coil") and a loop forming or held ("forming":
+// the tip lagging the handle, core/shape/forming_loop.h).
+nlohmann::json loopsJson(const std::vector<TimedShape>& shapes, const InstrumentConfig& instrument) {
   nlohmann::json events = nlohmann::json::array();
-  for (const TimedShape& shape : shapes)
+  FormingLoopDetector forming;
+  for (const TimedShape& shape : shapes) {
     for (const LoopEvent& e : detectLoops(shape.shape.centreline))
-      events.push_back({{"t", shape.t_s}, {"arc_from_mm", e.arc_from_mm}, {"arc_to_mm", e.arc_to_mm},
+      events.push_back({{"t", shape.t_s}, {"kind", "coil"}, {"arc_from_mm", e.arc_from_mm}, {"arc_to_mm", e.arc_to_mm},
                         {"turning_deg", e.turning_deg}, {"crossing", e.crossing}, {"view", e.view}});
+    if (const auto loop = forming.update(shape.t_s, shape.depth_mm, instrument.sensorArcs_mm(), shape.slips_mm))
+      events.push_back({{"t", shape.t_s}, {"kind", "forming"}, {"began_s", loop->began_s}, {"arc_from_mm", loop->arc_from_mm},
+                        {"arc_to_mm", loop->arc_to_mm}, {"tip_lag_mm", loop->tip_lag_mm}, {"inserted_mm", loop->inserted_mm}});
+  }
   return events;
+}
+
+// One line per forming loop: when it began and was first seen, the largest lag, where.
+std::string formingLoopsSummary(const nlohmann::json& events) {
+  std::string text;
+  double began = -1.0, seen = 0.0, lag = 0.0, from = 0.0, to = 0.0;
+  auto flush = [&] {
+    if (began >= 0.0)
+      text += formatted("loop forming from %.1f s (seen at %.1f s): the tip lagged the handle by up to %.1f mm, "
+                        "the shaft from %.0f to %.0f mm\n", began, seen, lag, from, to);
+  };
+  for (const auto& e : events) {
+    if (e["kind"] != "forming") continue;
+    if (e["began_s"].get<double>() != began) {
+      flush();
+      began = e["began_s"], seen = e["t"], lag = 0.0;
+    }
+    if (e["tip_lag_mm"].get<double>() > lag) lag = e["tip_lag_mm"], from = e["arc_from_mm"], to = e["arc_to_mm"];
+  }
+  flush();
+  return text;
 }
 
 void runShape(const ShapeOptions& o) {
@@ -63,7 +92,7 @@ void runShape(const ShapeOptions& o) {
   AtomicFile* loops_file = o.loops_out.empty() ? nullptr : &outputs.add(o.loops_out);
 
   const std::vector<TimedShape> shapes = reconstructShapes(instrument, samples, base, settings, terminalProgress("shape"));
-  const nlohmann::json loops = loopsJson(shapes);
+  const nlohmann::json loops = loopsJson(shapes, instrument);
   const ShapeError error = truth.empty() ? ShapeError() : compareWithTruth(shapes, truth);
   if (!truth.empty() && error.frames == 0)
     throw std::invalid_argument(o.truth + ": no shape time matches a time of the truth");
@@ -76,6 +105,7 @@ void runShape(const ShapeOptions& o) {
                          shapes.size(), o.method.c_str(),
                          settings.look_ahead_s > 0.0 ? formatted(", %g s look-ahead", settings.look_ahead_s).c_str() : "",
                          o.every_ms, o.step_mm, shapes.front().t_s, shapes.back().t_s, loops.size());
+  std::cout << formingLoopsSummary(loops);
   if (!truth.empty())
     std::cout << formatted("against the truth at %d times: rms %.2f mm (max %.1f), tip rms %.2f mm (max %.1f)\n",
                            error.frames, error.rms_mm, error.max_mm, error.tip_rms_mm, error.tip_max_mm);
@@ -115,7 +145,9 @@ void addShapeCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 600.0))->capture_default_str()
       ->each([o](const std::string&) { o->look_ahead_given = true; });
   c->add_option("--sensors-out", o->sensors_out, "also write the sensors' positions: t,sensor,arc_mm,x_mm,y_mm,z_mm");
-  c->add_option("--loops-out", o->loops_out, "also write the loop events as JSON (t, arc range, turning, view)");
+  c->add_option("--loops-out", o->loops_out, "also write the loop events as JSON, per shape: kind coil (the shaft "
+                "looping in view: t, arc range, turning, view) or forming (the tip lagging the handle as a loop forms: t, "
+                "began_s, arc range, tip_lag_mm, inserted_mm)");
   c->add_option("--truth", o->truth, "true centrelines t,arc_mm,x_mm,y_mm,z_mm (the simulator's "
                 "truth_centreline.csv): print the error at equal arc")->check(CLI::ExistingFile);
   c->callback([o] { runShape(*o); });

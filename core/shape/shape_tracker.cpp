@@ -31,7 +31,7 @@ ShapeTracker::ShapeTracker(const InstrumentConfig& instrument, const ShapePipeli
     : instrument_(instrument), settings_(settings), arcs_mm_(instrument.sensorArcs_mm()),
       reconstructor_(instrument, settings.method, settings.shape),
       orientation_(instrument.sensors.size(), settings.orientation), corrections_(instrument.sensors.size()),
-      memory_(settings.memory), remember_(settings.path_memory && settings.method == ShapeMethod::kSmooth) {
+      memory_(settings.memory), slip_(settings.slip), remember_(settings.path_memory && settings.method == ShapeMethod::kSmooth) {
   if (!(settings.every_s >= 0.0)) throw std::invalid_argument("the shape interval must not be negative");
 }
 
@@ -77,12 +77,20 @@ std::optional<ShapeInstant> ShapeTracker::advance(const std::vector<ImuSample>& 
   }
   if (!referenced_) return std::nullopt;
 
-  ShapeInstant instant{t, base, insertionDepth_mm(start_base_, base), std::vector<Eigen::Quaterniond>(corrections_.size()), {}};
+  ShapeInstant instant{t, base, insertionDepth_mm(start_base_, base), std::vector<Eigen::Quaterniond>(corrections_.size()), {}, {}};
   for (size_t i = 0; i < corrections_.size(); ++i)
     instant.sensor_to_world[i] = corrections_[i].apply(orientation_.orientation(i));
   instant.tangents = reconstructor_.tangents(instant.sensor_to_world);
+  if (remember_ && settings_.track_slip) followSlip(instant);
   if (remember_) memory_.observe(t, instant.depth_mm, arcs_mm_, instant.tangents);
   return instant;
+}
+
+void ShapeTracker::followSlip(ShapeInstant& instant) {
+  instant.slips_mm = slip_.update(atlas_, instant.depth_mm, arcs_mm_, instant.tangents);
+  std::vector<double> places(arcs_mm_.size());
+  for (size_t i = 0; i < places.size(); ++i) places[i] = arcs_mm_[i] + instant.depth_mm - instant.slips_mm[i];
+  atlas_.observe(instant.t_s, places, instant.tangents);
 }
 
 std::vector<WeightedTangent> ShapeTracker::remembered(const ShapeInstant& instant) const {
@@ -91,7 +99,8 @@ std::vector<WeightedTangent> ShapeTracker::remembered(const ShapeInstant& instan
 }
 
 TimedShape ShapeTracker::shapeAt(const ShapeInstant& instant, const std::vector<WeightedTangent>& more) const {
-  return TimedShape{instant.t_s, reconstructor_.reconstruct(instant.base, instant.sensor_to_world, more), instant.depth_mm};
+  return TimedShape{instant.t_s, reconstructor_.reconstruct(instant.base, instant.sensor_to_world, more), instant.depth_mm,
+                    instant.slips_mm};
 }
 
 std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,

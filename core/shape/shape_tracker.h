@@ -9,7 +9,9 @@
 #include "core/orientation/chain_orientation.h"
 #include "core/shape/cradle_reference.h"
 #include "core/shape/cradle_start.h"
+#include "core/shape/lumen_atlas.h"
 #include "core/shape/path_memory.h"
+#include "core/shape/path_slip.h"
 #include "core/shape/shape_reconstructor.h"
 
 namespace flexnav {
@@ -31,6 +33,9 @@ struct ShapePipelineSettings {
   // the insertion depth is the base's travel along its own axis since the cradle.
   bool path_memory = true;
   PathMemorySettings memory;
+  // With the path memory: follow each sensor's slip back along the lumen (core/shape/path_slip.h).
+  bool track_slip = true;
+  PathSlipSettings slip;
   // `smooth` with the path memory, recordings: also remember where the shaft goes in the next
   // look_ahead_s (core/shape/look_ahead_tracker.h). Each shape then waits that long for its data.
   double look_ahead_s = 0.0;
@@ -40,6 +45,7 @@ struct TimedShape {
   double t_s = 0.0;
   InstrumentShape shape;
   double depth_mm = 0.0;  // insertion depth of the base (insertionDepth_mm; 0 with a fixed base)
+  std::vector<double> slips_mm;  // each sensor's slip back along the lumen (empty without the path memory)
 };
 
 /// One instant of the chain once the cradle reference is taken: what a shape is made from.
@@ -49,6 +55,7 @@ struct ShapeInstant {
   double depth_mm = 0.0;                          // insertion depth (insertionDepth_mm)
   std::vector<Eigen::Quaterniond> sensor_to_world;  // cradle-corrected, instrument order
   std::vector<Eigen::Vector3d> tangents;            // each sensor's shaft tangent, world
+  std::vector<double> slips_mm;                     // each sensor's slip back along the lumen (core/shape/path_slip.h)
 };
 
 /// Output times every `every_s` from `start`, each taken at the first sample at or after it;
@@ -100,6 +107,7 @@ class ShapeTracker {
  private:
   /// `left_cradle`: the instrument started to move before the cradle time (CradleStart).
   void takeReference(const Pose& base, bool left_cradle);
+  void followSlip(ShapeInstant& instant);
 
   InstrumentConfig instrument_;
   ShapePipelineSettings settings_;
@@ -108,6 +116,8 @@ class ShapeTracker {
   ChainOrientation orientation_;
   std::vector<OrientationCorrection> corrections_;
   PathMemory memory_;
+  LumenAtlas atlas_;
+  PathSlip slip_;
   bool remember_;
   bool started_ = false, referenced_ = false;
   double start_s_ = 0.0;

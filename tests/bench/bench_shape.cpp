@@ -11,6 +11,8 @@
 #include <benchmark/benchmark.h>
 
 #include "core/shape/loop_detection.h"
+#include "core/shape/lumen_atlas.h"
+#include "core/shape/path_slip.h"
 #include "core/shape/shape_error.h"
 #include "core/shape/shape_paper.h"
 #include "tests/shape_scenario.h"
@@ -28,7 +30,7 @@ ShapeError floorWithTrueOrientations(const testing::ShapeScenario& s, ShapeMetho
     const size_t n = static_cast<size_t>(std::lround(c.t_s * 100.0));
     std::vector<Eigen::Quaterniond> q;
     for (size_t i = 0; i < sensors; ++i) q.push_back(s.truth.poses[n * sensors + i].sensor_to_world.orientation);
-    shapes.push_back({c.t_s, reconstructor.reconstruct(s.truth.base_poses[n].second, q)});
+    shapes.push_back({c.t_s, reconstructor.reconstruct(s.truth.base_poses[n].second, q), 0.0, {}});
   }
   return compareWithTruth(shapes, s.truth.centrelines);
 }
@@ -125,32 +127,47 @@ void seedSpreadRows(double seconds, const std::vector<int>& sensor_counts, bool 
 }
 
 // The loop scenario (simulate --loop-bulge-mm 34): the path from 200 to 420 mm bulging 34 mm
-// sideways (42 mm longer at the peak) from 1/3 to 0.48 of the run and relaxing to half by 0.75
-// of it; every seed, replay and live, with and without the handle twisted.
+// sideways (44 mm longer at the peak) from 1/3 to 0.48 of the run and relaxing to half by 0.75
+// of it; every seed, replay and live, with and without the handle twisted; then the same seeds
+// without the loop, for events that should not be there.
 void loopRows(double seconds) {
   const LoopFormation loop{200.0, 420.0, 34.0, seconds / 3.0, 0.48 * seconds, 0.75 * seconds, 0.5};
   const InstrumentConfig instrument = testing::shapeInstrument(32);
   const auto truth = makeLoopFormingInsertionScenario(testing::demoInsertion(instrument, seconds), instrument, seconds, loop);
   std::printf("a loop forming (the path from 200 to 420 mm bulging %.0f mm, %.1f mm longer at the peak, between %.0f and "
-              "%.0f s, relaxing to half by %.0f s), 32 sensors, smooth\n", loop.bulge_mm, truth->extraLength_mm(loop.peak_s),
-              loop.start_s, loop.peak_s, loop.relaxed_s);
-  std::printf("| seed | twist | replay rms | replay tip rms | replay max | live rms | live tip rms | live max | live tip max |\n"
-              "|---|---|---|---|---|---|---|---|---|\n");
+              "%.0f s, relaxing to half by %.0f s), 32 sensors, smooth; the loop event from the live shapes every 0.5 s\n",
+              loop.bulge_mm, truth->extraLength_mm(loop.peak_s), loop.start_s, loop.peak_s, loop.relaxed_s);
+  std::printf("| seed | twist | replay rms | replay tip rms | replay max | live rms | live tip rms | live max | live tip max "
+              "| reported (true lag) | began | lag error rms / max |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (bool twist : {false, true})
     for (std::uint64_t seed : {3, 7, 11, 19}) {
       const testing::ShapeScenario s = testing::makeLoopScenario(32, seconds, seed, loop, twist);
       ShapeError e[2];
+      testing::LoopEventCheck events;
       for (int replay = 0; replay < 2; ++replay) {
         ShapePipelineSettings settings;
         settings.every_s = 0.5;
         settings.look_ahead_s = replay ? 10.0 : 0.0;
-        e[replay] = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings), s.truth.centrelines);
+        const std::vector<TimedShape> shapes = reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings);
+        e[replay] = compareWithTruth(shapes, s.truth.centrelines);
+        if (!replay) events = testing::checkLoopEvents(shapes, s.instrument, s.loop.get());
       }
-      std::printf("| %2d | %-3s | %.2f | %.2f | %.1f | %.2f | %.2f | %.1f | %.1f |\n", static_cast<int>(seed),
-                  twist ? "yes" : "no", e[1].rms_mm, e[1].tip_rms_mm, e[1].max_mm, e[0].rms_mm, e[0].tip_rms_mm,
-                  e[0].max_mm, e[0].tip_max_mm);
+      std::printf("| %2d | %-3s | %.2f | %.2f | %.1f | %.2f | %.2f | %.1f | %.1f | %.1f s (%.1f mm) | %.1f s | %.1f / %.1f mm |\n",
+                  static_cast<int>(seed), twist ? "yes" : "no", e[1].rms_mm, e[1].tip_rms_mm, e[1].max_mm, e[0].rms_mm,
+                  e[0].tip_rms_mm, e[0].max_mm, e[0].tip_max_mm, events.reported_s, truth->tipLag_mm(events.reported_s),
+                  events.began_s, events.lag_rms_mm, events.lag_max_mm);
       std::fflush(stdout);
     }
+  std::printf("loop events without the loop (live, every 0.5 s), seeds 3, 7, 11, 19 plain and twisted:");
+  for (bool twist : {false, true})
+    for (std::uint64_t seed : {3, 7, 11, 19}) {
+      const testing::ShapeScenario s = testing::makeShapeScenario(32, seconds, seed, true, {}, twist);
+      ShapePipelineSettings settings;
+      settings.every_s = 0.5;
+      std::printf(" %d", testing::checkLoopEvents(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings), s.instrument, nullptr).events);
+      std::fflush(stdout);
+    }
+  std::printf("\n");
 }
 
 void accuracyTable(double seconds) {
@@ -218,6 +235,26 @@ void BM_Reconstruct32WithMemory(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(reconstructor.reconstruct(s.truth.base_poses[n].second, q, memory));
 }
 BENCHMARK(BM_Reconstruct32WithMemory)->Unit(benchmark::kMicrosecond);
+
+// Following 32 sensors' slips (core/shape/path_slip.h) and writing the lumen atlas: what every
+// sample adds to the live path memory's work.
+void BM_SlipUpdate32(benchmark::State& state) {
+  static const testing::ShapeScenario s = testing::makeShapeScenario(32, 20.0, 7, false);
+  const std::vector<double> arcs = s.instrument.sensorArcs_mm();
+  const size_t sensors = arcs.size(), n = 1500;
+  LumenAtlas atlas;
+  for (double place = -1600.0; place <= 1600.0; place += 1.0) atlas.observe(0.0, {place}, {Eigen::Vector3d(std::cos(place / 60.0), std::sin(place / 60.0), 0.0)});
+  std::vector<Eigen::Vector3d> tangents;
+  for (size_t i = 0; i < sensors; ++i) tangents.push_back(s.truth.poses[n * sensors + i].sensor_to_world.orientation * Eigen::Vector3d::UnitX());
+  PathSlip slip;
+  std::vector<double> places(sensors);
+  for (auto _ : state) {
+    const std::vector<double>& slips = slip.update(atlas, 400.0, arcs, tangents);
+    for (size_t i = 0; i < sensors; ++i) places[i] = arcs[i] + 400.0 - slips[i];
+    atlas.observe(1.0, places, tangents);
+  }
+}
+BENCHMARK(BM_SlipUpdate32)->Unit(benchmark::kMicrosecond);
 
 // The paper's spline through 32 sensor positions (the baseline's per-instant cost; its trajectories
 // are integrated sample by sample besides).

@@ -36,6 +36,27 @@ for method in arcs links paper; do
   check "method $method writes shapes" test "$(tail -n +2 "$work/shape_$method.csv" | wc -l)" -gt 1000
 done
 
+# A loop forming (simulate --loop-bulge-mm): the live shape's loop events against the loop's truth.
+"$flexnav" simulate --seconds 60 --seed 5 --twist none --loop-bulge-mm 34 --loop-times-s 20 29 45 --out "$work/loop" > /dev/null
+check "simulate --loop-bulge-mm writes the loop's truth" json_ok "$work/loop/truth_loop.json" \
+  "j['bulge_mm'] == 34 and max(s['tip_lag_mm'] for s in j['samples']) > 40"
+"$flexnav" shape --instrument "$work/loop/instrument.json" --imu "$work/loop/imu.csv" --base "$work/loop/base.csv" \
+  --calibration "$work/chain.json" --out "$work/loop_shape.csv" --loops-out "$work/loop_events.json" \
+  --every-ms 500 --look-ahead-s 0 > "$work/loop_report.txt"
+check "shape reports the loop forming" grep -q "loop forming from" "$work/loop_report.txt"
+cat > "$work/loop_check.py" <<'PY'
+import json, sys
+events = [e for e in json.load(open(sys.argv[1])) if e["kind"] == "forming"]
+truth = json.load(open(sys.argv[2]))
+lag = {round(s["t"], 1): s["tip_lag_mm"] for s in truth["samples"]}
+began = events[0]["began_s"]
+errors = [abs(e["tip_lag_mm"] - lag[round(e["t"], 1)]) for e in events if e["t"] <= truth["relaxed_s"]]
+print(f"began {began} s, first seen {events[0]['t']} s, tip lag error max {max(errors):.1f} mm over {len(errors)} shapes")
+sys.exit(0 if abs(began - truth["start_s"]) < 1.5 and events[0]["t"] < truth["start_s"] + 6 and max(errors) < 5 else 1)
+PY
+check "the forming loop's start and tip lag match the truth ($($py "$work/loop_check.py" "$work/loop_events.json" "$work/loop/truth_loop.json"))" \
+  $py "$work/loop_check.py" "$work/loop_events.json" "$work/loop/truth_loop.json"
+
 head -1 "$work/ins/imu.csv" > "$work/empty.csv"
 grep -v '^[0-9.]*,3,' "$work/ins/imu.csv" > "$work/no_sensor_3.csv"
 sed '5s/^\([0-9.]*\),\([0-9]*\),[^,]*,/\1,\2,nan,/' "$work/ins/imu.csv" > "$work/nan.csv"

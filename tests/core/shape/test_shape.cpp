@@ -7,9 +7,12 @@
 
 #include "core/common/units.h"
 #include "core/shape/cradle_reference.h"
+#include "core/shape/forming_loop.h"
+#include "core/shape/lumen_atlas.h"
 #include "core/shape/look_ahead_tracker.h"
 #include "core/shape/loop_detection.h"
 #include "core/shape/path_memory.h"
+#include "core/shape/path_slip.h"
 #include "core/shape/shape_pipeline.h"
 #include "core/shape/shape_reconstructor.h"
 #include "tests/error_text.h"
@@ -178,6 +181,81 @@ std::vector<Eigen::Vector3d> drawnShaft(double turn_deg, double loop_mm) {
     p.push_back(p.back() + 5.0 * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0.05 * std::sin(6.0 * into_loop)));
   }
   return p;
+}
+
+// A lumen bending in one plane at 1/60 mm: its tangent at path arc s.
+Eigen::Vector3d bentLumenTangent(double s) { return {std::cos(s / 60.0), std::sin(s / 60.0), 0.0}; }
+
+TEST(LumenAtlas, KeepsWhatTheFirstPassFoundAndInterpolates) {
+  LumenAtlas atlas;
+  const Eigen::Vector3d east(1, 0, 0), north(0, 1, 0);
+  atlas.observe(0.0, {100.0, 105.0}, {east, north});
+  atlas.observe(0.5, {100.0}, {east});   // within its first second: averaged in
+  atlas.observe(5.0, {100.0}, {north});  // a later pass: not
+  EXPECT_LT((atlas.at(100.0) - east).norm(), 1e-12);
+  EXPECT_LT((atlas.at(102.5) - Eigen::Vector3d(1, 1, 0).normalized()).norm(), 1e-12);
+  EXPECT_TRUE(atlas.at(107.0).isZero());  // the cell after 105 holds nothing
+  EXPECT_TRUE(atlas.at(1e300).isZero());
+}
+
+TEST(PathSlip, FindsHowFarASensorSlippedBackAlongABentLumen) {
+  LumenAtlas atlas;
+  for (double s = 0.0; s <= 400.0; s += 1.0) atlas.observe(0.0, {s}, {bentLumenTangent(s)});
+  // Sensors at shaft arcs 0, 50, 380 and 430 with the shaft 80 mm short of the entry: the first two
+  // are outside; the others, placed at path arcs 300 and 350, sit 12 mm behind that.
+  const std::vector<double> arcs{0.0, 50.0, 380.0, 430.0};
+  const double depth = -80.0;
+  const std::vector<Eigen::Vector3d> tangents{Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitX(),
+                                              bentLumenTangent(300.0 - 12.0), bentLumenTangent(350.0 - 12.0)};
+  PathSlip slip;
+  std::vector<double> slips;
+  for (int n = 0; n < 400; ++n) slips = slip.update(atlas, depth, arcs, tangents);
+  EXPECT_EQ(slips[0], 0.0);  // outside the patient
+  EXPECT_NEAR(slips[2], 12.0, 0.5);
+  EXPECT_NEAR(slips[3], 12.0, 0.5);
+  // In a straight lumen nothing tells: the slip stays.
+  LumenAtlas straight;
+  for (double s = 0.0; s <= 400.0; s += 1.0) straight.observe(0.0, {s}, {Eigen::Vector3d::UnitX()});
+  PathSlip still;
+  for (int n = 0; n < 100; ++n) slips = still.update(straight, 100.0, arcs, std::vector<Eigen::Vector3d>(4, Eigen::Vector3d::UnitX()));
+  for (double s : slips) EXPECT_EQ(s, 0.0);
+}
+
+TEST(FormingLoop, ReportsTheTipsLagWhereTheSlipsRiseAndEndsWhenReduced) {
+  const std::vector<double> arcs{0, 100, 200, 300, 400, 500};
+  FormingLoopDetector detector;
+  std::optional<FormingLoop> seen;
+  double reported = -1.0, ended = -1.0;
+  for (int k = 0; k <= 600; ++k) {
+    const double t = 0.1 * k;
+    // A loop between shaft arcs 200 and 300 grows 40 mm from 20 to 30 s and is reduced from 40 to 45 s;
+    // the slips jitter by up to 1 mm.
+    const double grown = 40.0 * std::clamp((t - 20.0) / 10.0, 0.0, 1.0) * (1.0 - std::clamp((t - 40.0) / 5.0, 0.0, 1.0));
+    std::vector<double> slips;
+    for (size_t i = 0; i < arcs.size(); ++i)
+      slips.push_back((i >= 3 ? grown : i == 2 ? 0.5 * grown : 0.0) + std::sin(7.0 * t + i));
+    const auto loop = detector.update(t, 10.0 * t, arcs, slips);
+    if (loop && reported < 0.0) reported = t;
+    if (!loop && reported > 0.0 && ended < 0.0) ended = t;
+    if (loop && std::abs(t - 30.0) < 1e-9) seen = loop;
+  }
+  ASSERT_TRUE(seen);
+  EXPECT_GT(reported, 21.0);   // 6 mm and held for 1 s: by 22.5 s
+  EXPECT_LT(reported, 23.0);
+  EXPECT_NEAR(seen->began_s, 20.0, 1.0);
+  EXPECT_NEAR(seen->tip_lag_mm, 40.0, 2.5);
+  EXPECT_NEAR(seen->inserted_mm, 100.0, 10.0);
+  EXPECT_EQ(seen->arc_from_mm, 100.0);  // the last still below 10 % of the rise
+  EXPECT_EQ(seen->arc_to_mm, 300.0);    // the first beyond 90 %
+  EXPECT_GT(ended, 42.0);
+  EXPECT_LT(ended, 45.0);
+  // Jitter alone is no loop.
+  FormingLoopDetector quiet;
+  for (int k = 0; k <= 600; ++k) {
+    std::vector<double> slips;
+    for (size_t i = 0; i < arcs.size(); ++i) slips.push_back(2.0 * std::sin(3.0 * 0.1 * k + i));
+    EXPECT_FALSE(quiet.update(0.1 * k, k, arcs, slips));
+  }
 }
 
 TEST(LoopDetection, FindsADrawnAlphaLoopWithItsArcRange) {

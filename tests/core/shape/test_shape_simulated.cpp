@@ -113,22 +113,41 @@ TEST(ShapeOnTheSimulator, ThePathMemoryForgetsWhereThePathBendsFurther) {
   EXPECT_LT(remembered.rms_mm, instant.rms_mm / 2.0);
 }
 
-TEST(ShapeOnTheSimulator, ALoopFormingPushesTheColonAndTheTipLags) {
-  // Between 12 and 18 s the path from 200 to 420 mm bulges 34 mm sideways (44 mm longer) and
-  // relaxes to half by 28 s: the shaft's tip, beyond it, lags the handle. Today's path memory
-  // takes the path for still (issue: the shape while a loop forms); these bounds hold what it
-  // does now, so that a change for the better shows and one for the worse fails.
-  const LoopFormation loop{200.0, 420.0, 34.0, 12.0, 18.0, 28.0, 0.5};
-  const testing::ShapeScenario s = testing::makeLoopScenario(32, 40.0, 11, loop);
-  EXPECT_NEAR(s.loop->extraLength_mm(18.0), 44.2, 0.5);
-  EXPECT_GT(s.loop->tipLag_mm(18.0), 40.0);
+TEST(ShapeOnTheSimulator, ALoopFormingIsReportedWithTheTipsLag) {
+  // Between 20 and 29 s the path from 200 to 420 mm bulges 34 mm sideways (44 mm longer) and
+  // relaxes to half by 45 s: the shaft's tip, beyond it, lags the handle. The sensors' slips
+  // show the lag; the shape itself still takes the lumen for still (issue: the shape while a loop
+  // forms), so its bounds hold what it does now: a change for the better shows, one for the
+  // worse fails.
+  const LoopFormation loop{200.0, 420.0, 34.0, 20.0, 29.0, 45.0, 0.5};
+  const testing::ShapeScenario s = testing::makeLoopScenario(32, 60.0, 11, loop);
+  EXPECT_NEAR(s.loop->extraLength_mm(29.0), 44.2, 0.5);
+  EXPECT_GT(s.loop->tipLag_mm(29.0), 40.0);
+  ShapePipelineSettings live;
+  live.every_s = 0.5;
+  const std::vector<TimedShape> shapes = reconstructShapes(s.instrument, s.calibrated, s.tracked_base, live);
+  const testing::LoopEventCheck events = testing::checkLoopEvents(shapes, s.instrument, s.loop.get());
+  std::printf("loop: reported at %.1f s, began %.1f s, tip lag error rms %.1f max %.1f mm\n", events.reported_s, events.began_s,
+              events.lag_rms_mm, events.lag_max_mm);
+  EXPECT_EQ(events.events, 1);
+  EXPECT_NEAR(events.began_s, 20.0, 1.5);
+  EXPECT_LT(events.reported_s, 26.0);
+  EXPECT_LT(events.lag_max_mm, 5.0);
   const auto [now, later] = liveAndReplayErrors(s);
-  EXPECT_EQ(now.frames, 75);
-  EXPECT_LT(now.rms_mm, 4.5);
-  EXPECT_LT(now.max_mm, 40.0);
-  EXPECT_LT(later.tip_rms_mm, 8.0);
+  EXPECT_EQ(now.frames, 115);
+  EXPECT_LT(now.rms_mm, 3.5);
+  EXPECT_LT(now.max_mm, 35.0);
+  EXPECT_LT(later.tip_rms_mm, 8.5);
   std::printf("loop: live rms %.2f tip %.2f max %.1f; replay rms %.2f tip %.2f max %.1f\n", now.rms_mm, now.tip_rms_mm,
               now.max_mm, later.rms_mm, later.tip_rms_mm, later.max_mm);
+}
+
+TEST(ShapeOnTheSimulator, NoLoopIsReportedWhereNoneForms) {
+  const testing::ShapeScenario& s = scenario();
+  ShapePipelineSettings live;
+  live.every_s = 0.5;
+  const std::vector<TimedShape> shapes = reconstructShapes(s.instrument, s.calibrated, s.tracked_base, live);
+  EXPECT_EQ(testing::checkLoopEvents(shapes, s.instrument, nullptr).events, 0);
 }
 
 TEST(ShapeOnTheSimulator, ThePathMemoryStaysOutOfTheWayWhenTheShaftBendsInPlace) {
