@@ -1,8 +1,9 @@
 #pragma once
 // The instrument's shape kept up to date one instant at a time, for recordings and live streams:
 // every sensor's orientation (core/orientation/chain_orientation.h), the cradle reference taken when the still
-// start ends (core/shape/cradle_reference.h), the path memory (core/shape/path_memory.h), and one shape every
-// `every_s` (core/shape/shape_reconstructor.h).
+// start ends (core/shape/cradle_reference.h), the path memory (core/shape/path_memory.h), the sensors'
+// slips along the lumen (core/shape/path_slip.h), and one shape every `every_s`
+// (core/shape/shape_reconstructor.h).
 #include <optional>
 #include <vector>
 
