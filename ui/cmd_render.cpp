@@ -15,6 +15,7 @@
 #include "core/calibration/sensor_calibration.h"
 #include "core/geometry/plan_progress.h"
 #include "core/shape/look_ahead_tracker.h"
+#include "core/shape/forming_loop.h"
 #include "core/shape/loop_detection.h"
 #include "core/shape/shape_error.h"
 #include "core/shape/shape_pipeline.h"
@@ -53,6 +54,7 @@ struct RenderInput {
   std::optional<Eigen::Matrix4d> instrument_to_model;
   std::vector<TruthCentreline> truth;
   bool tracked_base = false;  // the insertion depth means something
+  std::vector<double> sensor_arcs_mm;  // of the instrument, for the loops forming
 };
 
 std::pair<int, int> parseSize(const std::string& text) {
@@ -69,7 +71,7 @@ CameraMode cameraMode(const std::string& name) {
 
 // The shape moved into the model's frame (InstrumentToModel), with its caption.
 SceneFrame sceneFrame(const TimedShape& shape, const Eigen::Isometry3d& to_model, const Polyline& plan,
-                      const TruthCentreline* truth, bool tracked_base) {
+                      const TruthCentreline* truth, bool tracked_base, const std::optional<FormingLoop>& forming) {
   SceneFrame frame;
   for (const auto& p : shape.shape.centreline) frame.centreline_mm.push_back(to_model * p.position_mm);
   for (const auto& p : shape.shape.sensor_positions_mm) frame.sensors_mm.push_back(to_model * p);
@@ -85,6 +87,8 @@ SceneFrame sceneFrame(const TimedShape& shape, const Eigen::Isometry3d& to_model
                                tip.tip_plan_arc_mm, tip.remaining_mm);
   }
   if (!detectLoops(shape.shape.centreline).empty()) frame.caption += "   LOOP";
+  if (forming)
+    frame.caption += formatted("\nLOOP FORMING since %.1f s: tip lags %.0f mm", forming->began_s, forming->tip_lag_mm);
   return frame;
 }
 
@@ -107,7 +111,7 @@ RenderInput recordingInput(const RenderOptions& o) {
   RecordingShapeOptions shape_options{o.instrument, o.calibration, shapeSettings(o)};
   RecordingShapes recorded = shapesOfRecording(o.recording, shape_options);
   if (recorded.shapes.empty()) throw std::runtime_error(o.recording + ": no shape could be made (it ends in the cradle time)");
-  return {std::move(recorded.shapes), recorded.instrument_to_model, {}, false};
+  return {std::move(recorded.shapes), recorded.instrument_to_model, {}, false, recorded.sensor_arcs_mm};
 }
 
 // An IMU chain CSV's shapes as `flexnav shape` makes them (with its look-ahead: a replay).
@@ -119,7 +123,7 @@ RenderInput imuInput(const RenderOptions& o) {
   auto samples = readImuChain(CsvTable::read(o.imu));
   if (!o.calibration.empty()) samples = applyCalibration(readChainCalibration(o.calibration), std::move(samples));
   RenderInput input{reconstructShapes(instrument, samples, base, settings, terminalProgress("shape")), std::nullopt, {},
-                    !o.base.empty()};
+                    !o.base.empty(), instrument.sensorArcs_mm()};
   if (input.shapes.empty()) throw std::runtime_error(o.imu + ": no shape could be made (it ends in the cradle time)");
   if (!o.truth.empty()) input.truth = readCentrelinesCsv(o.truth);
   return input;
@@ -163,10 +167,12 @@ void runRender(const RenderOptions& o) {
   const auto progress = terminalProgress("render");
   int frames = 0;
   std::string last_caption;
+  FormingLoopDetector forming;
   for (const TimedShape& shape : input.shapes) {
     if (shape.t_s > end_s + 1e-9) break;
     const std::string png = (std::filesystem::path(o.out) / formatted("frame_%05d.png", frames++)).string();
-    const SceneFrame frame = sceneFrame(shape, to_model, plan, truthAt(input.truth, shape.t_s), input.tracked_base);
+    const std::optional<FormingLoop> loop = forming.update(shape.t_s, shape.depth_mm, input.sensor_arcs_mm, shape.slips_mm);
+    const SceneFrame frame = sceneFrame(shape, to_model, plan, truthAt(input.truth, shape.t_s), input.tracked_base, loop);
     renderer.render(frame, png);
     last_caption = frame.caption;
     if (progress) progress(static_cast<double>(frames) / static_cast<double>(input.shapes.size()));

@@ -62,6 +62,16 @@ check "imu: the last frame looks as the baseline does" compare "$images/render_i
 differs() { ! compare "$@"; }
 check "imu: the frame 3 s earlier does not (the comparison can fail)" differs "$images/render_insertion_20s.png" "$work/imu/frame_00014.png"
 
+# A loop forming (simulate --loop-bulge-mm, from 20 s): the caption says so while it is held.
+"$flexnav" simulate --seconds 60 --noise none --twist none --seed 3 --loop-bulge-mm 34 --loop-times-s 20 29 45 \
+  --out "$work/loop" > /dev/null
+env -u DISPLAY "$flexnav" render --imu "$work/loop/imu.csv" --instrument "$work/loop/instrument.json" --base "$work/loop/base.csv" \
+  --mesh "$colon" --fps 1 --size 320x240 --seconds 25 --look-ahead-s 0 --out "$work/loop_frames" > "$work/loop.log" 2>&1
+lag=$(sed -n 's/^last frame:.*LOOP FORMING since \([0-9.]*\) s: tip lags \([0-9]*\) mm.*/\1 \2/p' "$work/loop.log")
+truth_lag=$($py -c "import json; print([s['tip_lag_mm'] for s in json.load(open('$work/loop/truth_loop.json'))['samples'] if abs(s['t'] - 28) < 1e-6][0])")
+check "loop: the last frame (28 s) says a loop is forming since about 20 s, the tip lagging as the truth's $truth_lag mm (was: $lag)" \
+  $py -c "import sys; b, l = map(float, '$lag'.split()); sys.exit(0 if abs(b - 20) < 2 and abs(l - $truth_lag) < 5 else 1)"
+
 expect_error "a recording and --imu" "give a recording REC or --imu CSV, not both" render "$rec" "${imu_args[@]}" --out "$work/never"
 expect_error "neither" "give a recording REC or --imu CSV, not both" render --out "$work/never"
 expect_error "--imu without an instrument" "--imu needs --instrument" render --imu "$work/ins/imu.csv" --out "$work/never"
