@@ -36,15 +36,21 @@ std::optional<FormingLoop> FormingLoopDetector::update(double t_s, double depth_
   history_.push_back({t_s, depth_mm, slips_mm});
   if (!held_) return begin(arcs_mm);
   history_.erase(history_.begin() + 1, history_.end() - 1);  // the start and now are all it needs
-  const Instant& start = history_.front();
-  const double lag = tipSlip(slips_mm) - tipSlip(start.slips_mm);
-  if (lag < 0.5 * settings_.report_mm) {  // reduced: look for the next one from here
+  const FormingLoop loop = sinceStart(arcs_mm);
+  if (loop.tip_lag_mm < 0.5 * settings_.report_mm) {  // reduced: look for the next one from here
     held_ = false;
     history_.pop_front();
     return std::nullopt;
   }
-  const auto [from, to] = risingStretch(arcs_mm, slips_mm, start.slips_mm, lag);
-  return FormingLoop{start.t_s, from, to, lag, depth_mm - start.depth_mm};
+  return loop;
+}
+
+FormingLoop FormingLoopDetector::sinceStart(const std::vector<double>& arcs_mm) const {
+  const Instant& start = history_.front();
+  const Instant& now = history_.back();
+  const double lag = tipSlip(now.slips_mm) - tipSlip(start.slips_mm);
+  const auto [from, to] = risingStretch(arcs_mm, now.slips_mm, start.slips_mm, lag);
+  return FormingLoop{start.t_s, from, to, lag, now.depth_mm - start.depth_mm};
 }
 
 std::optional<FormingLoop> FormingLoopDetector::begin(const std::vector<double>& arcs_mm) {
@@ -69,11 +75,7 @@ std::optional<FormingLoop> FormingLoopDetector::begin(const std::vector<double>&
   rising_since_s_ = -1.0;
   history_.erase(history_.begin(), began.base() - 1);
   held_ = true;
-  const Instant& start = history_.front();
-  const Instant& now = history_.back();
-  const double lag = tipSlip(now.slips_mm) - tipSlip(start.slips_mm);
-  const auto [from, to] = risingStretch(arcs_mm, now.slips_mm, start.slips_mm, lag);
-  return FormingLoop{start.t_s, from, to, lag, now.depth_mm - start.depth_mm};
+  return sinceStart(arcs_mm);
 }
 
 }  // namespace flexnav

@@ -45,6 +45,8 @@ class FormingLoopDetector {
     std::vector<double> slips_mm;
   };
   std::optional<FormingLoop> begin(const std::vector<double>& arcs_mm);
+  /// The loop from the history's first instant (where it began) to its last (now).
+  FormingLoop sinceStart(const std::vector<double>& arcs_mm) const;
 
   FormingLoopSettings settings_;
   std::deque<Instant> history_;  // the last window_s; while a loop is held, from where it began

@@ -70,13 +70,16 @@ LoopFormingInsertionMotion::CurrentPath LoopFormingInsertionMotion::currentPath(
   const double h = width / (nodes - 1);
   path.arc_mm.assign(nodes, 0.0);
   path.speed.resize(nodes);
+  path.tangents.resize(nodes);
   path.frames.resize(nodes);
   Eigen::Vector3d previous = tangentAt(loop_.from_mm, path.bulge_mm);
+  path.tangents[0] = previous;
   path.speed[0] = previous.norm();
   path.frames[0] = path_.frameAt(loop_.from_mm).orientation;
   for (size_t k = 1; k < nodes; ++k) {
     const double s = loop_.from_mm + k * h;
     const Eigen::Vector3d tangent = tangentAt(s, path.bulge_mm);
+    path.tangents[k] = tangent;
     path.speed[k] = tangent.norm();
     const double middle = tangentAt(s - 0.5 * h, path.bulge_mm).norm();
     path.arc_mm[k] = path.arc_mm[k - 1] + h / 6.0 * (path.speed[k - 1] + 4.0 * middle + path.speed[k]);  // Simpson
@@ -115,12 +118,10 @@ Pose LoopFormingInsertionMotion::frameAt(const CurrentPath& path, double current
   size_t node = 0;
   const double s = originalArc(path, current_arc_mm - loop_.from_mm, node);
   const double width = loop_.to_mm - loop_.from_mm;
-  const double h = width / (path.arc_mm.size() - 1);
-  const Eigen::Vector3d node_tangent = tangentAt(loop_.from_mm + node * h, path.bulge_mm);
   const Eigen::Vector3d tangent = tangentAt(s, path.bulge_mm);
   Pose frame = path_.frameAt(s);
   frame.position_mm += path.bulge_mm * bump((s - loop_.from_mm) / width) * sideways_;
-  frame.orientation = (Eigen::Quaterniond::FromTwoVectors(node_tangent, tangent) * path.frames[node]).normalized();
+  frame.orientation = (Eigen::Quaterniond::FromTwoVectors(path.tangents[node], tangent) * path.frames[node]).normalized();
   return frame;
 }
 
@@ -133,9 +134,7 @@ std::vector<Pose> LoopFormingInsertionMotion::segmentFrames(double t_s, const st
   return frames;
 }
 
-double LoopFormingInsertionMotion::extraLength_mm(double t_s) const {
-  return currentPath(t_s).arc_mm.back() - (loop_.to_mm - loop_.from_mm);
-}
+double LoopFormingInsertionMotion::extraLength_mm(double t_s) const { return extraLength_mm(currentPath(t_s)); }
 
 std::vector<double> LoopFormingInsertionMotion::pathArcsBefore_mm(double t_s, const std::vector<double>& current_arcs_mm) const {
   const CurrentPath path = currentPath(t_s);
@@ -144,7 +143,7 @@ std::vector<double> LoopFormingInsertionMotion::pathArcsBefore_mm(double t_s, co
     const double into = current - loop_.from_mm;
     size_t node = 0;
     if (into <= 0.0) before.push_back(current);
-    else if (into >= path.arc_mm.back()) before.push_back(current - (path.arc_mm.back() - (loop_.to_mm - loop_.from_mm)));
+    else if (into >= path.arc_mm.back()) before.push_back(current - extraLength_mm(path));
     else before.push_back(originalArc(path, into, node));
   }
   return before;

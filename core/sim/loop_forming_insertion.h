@@ -57,10 +57,12 @@ class LoopFormingInsertionMotion : public InstrumentMotion {
     double bulge_mm = 0.0;
     std::vector<double> arc_mm;                // current arc from the stretch's start at each node
     std::vector<double> speed;                 // d(current arc) / d(arc before) at each node
+    std::vector<Eigen::Vector3d> tangents;     // unnormalised tangents at the nodes
     std::vector<Eigen::Quaterniond> frames;    // transported frames at the nodes
     Eigen::Quaterniond distal_roll;            // what the transport turned frames beyond the stretch by
   };
   CurrentPath currentPath(double t_s) const;
+  double extraLength_mm(const CurrentPath& path) const { return path.arc_mm.back() - (loop_.to_mm - loop_.from_mm); }
   double originalArc(const CurrentPath& path, double stretch_arc_mm, size_t& node) const;
   Eigen::Vector3d tangentAt(double original_mm, double bulge_mm) const;
   Pose frameAt(const CurrentPath& path, double current_arc_mm) const;
