@@ -41,8 +41,14 @@ void ShapeTracker::takeReference(const Pose& base, bool left_cradle) {
     if (!left_cradle && !orientation_.atRest())
       throw std::invalid_argument("the instrument did not rest in its cradle for the first " +
                                   std::to_string(settings_.cradle_s) + " s (a cradle time of 0 goes without it)");
-    for (size_t i = 0; i < corrections_.size(); ++i)
-      corrections_[i] = cradleCorrection(orientation_.orientation(i), cradleSensorToWorld(base, instrument_.sensors[i]));
+    std::vector<Eigen::Quaterniond> measured, expected;
+    for (size_t i = 0; i < corrections_.size(); ++i) {
+      measured.push_back(orientation_.orientation(i));
+      expected.push_back(cradleSensorToWorld(base, instrument_.sensors[i]));
+    }
+    // The base's frame (an optical tracker's, say) need not have z up: its up is found here.
+    const Eigen::Vector3d up = cradleUp(measured, expected);
+    for (size_t i = 0; i < corrections_.size(); ++i) corrections_[i] = cradleCorrection(measured[i], expected[i], up);
   }
   referenced_ = true;
 }

@@ -98,6 +98,35 @@ TEST(ShapeOnTheSimulator, AHandleTwistedSlowlyAndFastLeavesTheShapeAsItWas) {
   EXPECT_LT(later.tip_rms_mm, now.tip_rms_mm);
 }
 
+TEST(ShapeOnTheSimulator, ATrackerFrameWithItsOwnUpGivesTheSameShapeInIt) {
+  // An optical tracker's frame is never the AHRS's east-north-up: here it is turned 35 deg about
+  // up and tilted 25 deg, 1 m away. With only a heading taken out at the cradle, the twisted
+  // insertion's shape was 64 mm rms off in it; the cradle now finds the tracker's up.
+  const testing::ShapeScenario s = testing::makeShapeScenario(32, 40.0, 11, true, {}, true);
+  const Eigen::Isometry3d to_tracker = Eigen::Translation3d(120.0, -300.0, 900.0) *
+                                       Eigen::AngleAxisd(35.0 * kDegToRad, Eigen::Vector3d::UnitZ()) *
+                                       Eigen::AngleAxisd(-25.0 * kDegToRad, Eigen::Vector3d::UnitX());
+  std::vector<std::pair<double, Pose>> base;
+  for (const auto& [t, pose] : s.truth.base_poses)
+    base.emplace_back(t, Pose{to_tracker * pose.position_mm, Eigen::Quaterniond(to_tracker.linear()) * pose.orientation});
+  std::vector<TruthCentreline> truth = s.truth.centrelines;
+  for (TruthCentreline& c : truth)
+    for (CentrelinePoint& p : c.points) p.position_mm = to_tracker * p.position_mm;
+  ShapePipelineSettings live;
+  live.every_s = 0.5;
+  const ShapeError in_world = compareWithTruth(
+      reconstructShapes(s.instrument, s.calibrated, PoseTrack(s.truth.base_poses), live), s.truth.centrelines);
+  const ShapeError in_tracker =
+      compareWithTruth(reconstructShapes(s.instrument, s.calibrated, PoseTrack(base), live), truth);
+  EXPECT_EQ(in_tracker.frames, 75);
+  EXPECT_LT(in_tracker.rms_mm, 3.0);
+  // The same poses in another frame: 0.05 mm rms apart measured (rounding, as the frame is far off).
+  EXPECT_NEAR(in_tracker.rms_mm, in_world.rms_mm, 0.15);
+  EXPECT_NEAR(in_tracker.tip_rms_mm, in_world.tip_rms_mm, 0.3);
+  std::printf("tracker frame: rms %.2f tip %.2f mm; world: rms %.2f tip %.2f mm\n", in_tracker.rms_mm, in_tracker.tip_rms_mm,
+              in_world.rms_mm, in_world.tip_rms_mm);
+}
+
 TEST(ShapeOnTheSimulator, ThePathMemoryForgetsWhereThePathBendsFurther) {
   // Between 15 s and 25 s the path from 150 to 550 mm bends up to 30 % more: where the shaft
   // has been is no longer where the path is.
