@@ -33,6 +33,7 @@ add_library(flexnav_io STATIC
   transport/pseudo_terminal.cpp
   recording/live_recording.cpp
   recording/recording.cpp
+  recording/recording_samples.cpp
   recording/replay_source.cpp
   live/base_feed.cpp
   live/chain_shape_setup.cpp

@@ -10,6 +10,7 @@
 #include "io/files/atomic_file.h"
 #include "io/files/calibration_json.h"
 #include "io/files/imu_csv.h"
+#include "io/recording/recording_samples.h"
 #include "ui/calibration_report.h"
 #include "ui/commands.h"
 #ifdef FLEXNAV_WITH_VTK
@@ -88,13 +89,9 @@ void runGyro(const CalibrateOptions& o) {
 }
 
 void runChain(const CalibrateOptions& o) {
-  const auto chain = readImuChain(CsvTable::read(o.input));
+  const auto chain = isRecordingPath(o.input) ? samplesOfRecording(o.input) : readImuChain(CsvTable::read(o.input));
   if (chain.empty()) throw std::invalid_argument(o.input + ": no samples");
-  std::vector<SensorCalibrationReport> reports;
-  for (const auto& [id, samples] : chain) {
-    reports.push_back(calibrateSensor(samples, o.gravity, o.still_window));
-    reports.back().sensor = id;
-  }
+  const std::vector<SensorCalibrationReport> reports = calibrateChainReports(chain, o.gravity, o.still_window);
   const nlohmann::json j = chainCalibrationJson(reports, o.input, o.gravity);
   writeFileAtomically(o.out, j.dump(2) + "\n");
   printChainSummary(std::cout, reports);
@@ -110,7 +107,7 @@ void addCalibrateCommand(CLI::App& app) {
       "Calibrate sensors (paper eq. 1, Levenberg-Marquardt): one 3-axis sensor, calibrated =\n"
       "matrix * (raw - offset); --gyro: gyroscope bias from still periods; --chain: every sensor\n"
       "of an IMU chain recording (accelerometer, gyroscope, magnetometer)");
-  c->add_option("--input", o->input, "CSV with a header line ('#' comments allowed)")->required()->check(CLI::ExistingFile);
+  c->add_option("--input", o->input, "CSV with a header line ('#' comments allowed); with --chain also a recording (.fnrec, from flexnav record with --instrument)")->required()->check(CLI::ExistingFile);
   c->add_option("--out", o->out, "calibration JSON to write")->required();
   c->add_option("--columns", o->columns, "three column names (default ax,ay,az; gx,gy,gz with --gyro)");
   c->add_option("--model", o->model, "paper: per-axis offset and gain; full: offset and symmetric 3x3 matrix")

@@ -1,7 +1,10 @@
-// flexnav demo: the main job on the embedded default. Simulates the demo colonoscope entering
-// the CT-derived colon, streams it through the live path with its tracked base (ui/demo_device_run.h),
-// replays the recording and renders it inside the translucent colon (97k triangles) and the body
-// outline, with the colon midline as the plan, off-screen, to PNGs; report.json holds the figures.
+// flexnav demo: the main job on the embedded default, the whole system end to end. A simulated
+// calibration session streamed through the device, recorded and calibrated (ui/demo_calibration_step.h);
+// the registration of cradle and patient in the stereo camera's frame (ui/demo_registration_step.h);
+// the procedure streamed through the live path with its tracked base (ui/demo_device_run.h);
+// the live and replayed shapes judged against the truth; the replay rendered inside the
+// translucent colon (97k triangles) and the body outline with the colon midline as the plan, to
+// key frames and a video; report.json and summary.txt hold the figures.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,24 +15,27 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/percentile.h"
-#include "core/common/units.h"
+#include "core/geometry/plan_progress.h"
+#include "core/shape/forming_loop.h"
 #include "core/shape/look_ahead_tracker.h"
-#include "core/shape/loop_detection.h"
 #include "core/shape/shape_error.h"
-#include "core/sim/simulated_calibration.h"
-#include "io/files/calibration_json.h"
 #include "io/files/atomic_file.h"
 #include "io/files/path_json.h"
 #include "io/files/shape_csv.h"
 #include "io/files/simulation_files.h"
 #include "io/files/text_format.h"
+#include "io/files/transform_json.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/recording_shapes.h"
 #include "ui/commands.h"
+#include "ui/demo_calibration_step.h"
 #include "ui/demo_device_run.h"
+#include "ui/demo_registration_step.h"
+#include "ui/demo_report.h"
 #include "ui/display_check.h"
 #include "ui/progress.h"
 #include "ui/resource_paths.h"
+#include "ui/scene_frame.h"
 #include "ui/scene_renderer.h"
 #include "ui/simulation_setup.h"
 
@@ -37,41 +43,20 @@ namespace flexnav {
 
 namespace {
 
+constexpr double kCalibrationSpeed = 10.0;  // the calibration session needs no real time: 60 s in 6
+constexpr double kVideoFps = 8.0;           // of shapes 0.5 s apart: 4x real time
+const std::string kAnatomy = "anatomy/EdinGCA_3D_00090/";
+
 struct DemoOptions {
   std::string out = "out/demo";
   double speed = 1.0;
   int frames = 6;
   int width = 1280;
   int height = 960;
+  bool video = true;
 };
 
-// The reconstructed shape as the tube with its sensors, the truth as a thin line beside it.
-SceneFrame shapeFrame(const TimedShape& shape, const TruthCentreline& truth) {
-  const ShapeError error = compareWithTruth({shape}, {truth});
-  SceneFrame frame;
-  for (const auto& p : shape.shape.centreline) frame.centreline_mm.push_back(p.position_mm);
-  frame.sensors_mm = shape.shape.sensor_positions_mm;
-  for (const auto& p : truth.points) frame.reference_mm.push_back(p.position_mm);
-  const size_t loops = detectLoops(shape.shape.centreline).size();
-  frame.caption = formatted("FlexNav  t = %5.1f s   shape from %zu IMUs   white: truth (%.1f mm rms)%s", shape.t_s,
-                            frame.sensors_mm.size(), error.rms_mm, loops ? "   LOOP" : "");
-  return frame;
-}
-
-// The chain calibrated the way `flexnav calibrate --chain` does, from a simulated calibration
-// session of the same sensors (same seed); none without sensor errors.
-std::string writeCalibration(const PreparedSimulation& sim, const SimulationOptions& options, const std::filesystem::path& out) {
-  if (options.noise == "none") return "";
-  const std::string path = (out / "calibration.json").string();
-  const auto reports = simulatedTumbleReports(sim.instrument, sim.settings);
-  writeFileAtomically(path, chainCalibrationJson(reports, "a simulated calibration session", kStandardGravity_mps2).dump(2) + "\n");
-  std::cout << "calibration: " << path << " (" << reports.size() << " sensors, from a 60 s simulated calibration session)\n";
-  return path;
-}
-
-nlohmann::json errorJson(const ShapeError& e) {
-  return {{"rms_mm", e.rms_mm}, {"tip_rms_mm", e.tip_rms_mm}, {"max_mm", e.max_mm}, {"tip_max_mm", e.tip_max_mm}, {"times", e.frames}};
-}
+void step(int number, const std::string& what) { std::cout << formatted("[%d/6] ", number) << what << std::endl; }
 
 // The replay: the recording's shapes with the look-ahead, as `flexnav shape` makes them.
 RecordingShapes replayShapes(const std::string& recording, double every_s) {
@@ -81,106 +66,187 @@ RecordingShapes replayShapes(const std::string& recording, double every_s) {
   return shapesOfRecording(recording, options);
 }
 
-const TimedShape* shapeAt(const std::vector<TimedShape>& shapes, double t_s) {
-  for (const TimedShape& s : shapes)
-    if (std::abs(s.t_s - t_s) < 1e-6) return &s;
+std::vector<TruthCentreline> moved(std::vector<TruthCentreline> truth, const Eigen::Isometry3d& t) {
+  for (TruthCentreline& c : truth)
+    for (CentrelinePoint& p : c.points) p.position_mm = t * p.position_mm;
+  return truth;
+}
+
+std::vector<TimedShape> moved(std::vector<TimedShape> shapes, const Eigen::Isometry3d& t) {
+  for (TimedShape& s : shapes) {
+    for (CentrelineSample& p : s.shape.centreline) {
+      p.position_mm = t * p.position_mm;
+      p.frame = t.linear() * p.frame;
+    }
+    for (Eigen::Vector3d& p : s.shape.sensor_positions_mm) p = t * p;
+  }
+  return shapes;
+}
+
+const TruthCentreline* truthAt(const std::vector<TruthCentreline>& truth, double t_s) {
+  for (const TruthCentreline& c : truth)
+    if (std::abs(c.t_s - t_s) < 1e-6) return &c;
   return nullptr;
 }
 
-// Indices of `count` centrelines spread evenly over the procedure, the last one included.
-std::vector<size_t> evenlySpread(size_t available, int count) {
-  std::vector<size_t> picks;
-  for (int k = 1; k <= count; ++k)
-    picks.push_back(std::min(available - 1, static_cast<size_t>(std::lround(
-                                                 static_cast<double>(k) * (available - 1) / count))));
-  return picks;
+// The tip against the plan over the replay, in the model: where the registered shape puts it and
+// where it truly is.
+PlanFigures planFigures(const std::vector<TimedShape>& in_model, const std::vector<TruthCentreline>& truth, const Polyline& plan) {
+  PlanFigures f;
+  double sum = 0.0, true_sum = 0.0;
+  for (const TimedShape& s : in_model) {
+    const TruthCentreline* t = truthAt(truth, s.t_s);
+    if (!t) continue;
+    const double d = planProgress(plan, {s.shape.centreline.back().position_mm}).tip_distance_mm;
+    const double true_d = planProgress(plan, {t->points.back().position_mm}).tip_distance_mm;
+    sum += d * d;
+    true_sum += true_d * true_d;
+    f.tip_max_mm = std::max(f.tip_max_mm, d);
+    ++f.times;
+  }
+  if (f.times == 0) return f;
+  f.tip_rms_mm = std::sqrt(sum / f.times);
+  f.true_tip_rms_mm = std::sqrt(true_sum / f.times);
+  const PlanProgress last = planProgress(plan, {in_model.back().shape.centreline.back().position_mm});
+  f.last_tip_mm = last.tip_distance_mm;
+  f.last_along_mm = last.tip_plan_arc_mm;
+  return f;
+}
+
+// Loops forming as the replay reports them (its shapes' slips along the lumen).
+std::vector<FormingLoop> loopsFormed(const std::vector<TimedShape>& shapes, const std::vector<double>& arcs_mm) {
+  std::vector<FormingLoop> events;
+  FormingLoopDetector detector;
+  for (const TimedShape& s : shapes) {
+    const std::optional<FormingLoop> loop = detector.update(s.t_s, s.depth_mm, arcs_mm, s.slips_mm);
+    if (loop && (events.empty() || events.back().began_s != loop->began_s)) events.push_back(*loop);
+  }
+  return events;
+}
+
+// Key frames evenly over the replay (the last one included) and, when asked, every shape into the video.
+std::vector<std::string> renderReplay(const std::vector<TimedShape>& shapes, const std::vector<TruthCentreline>& truth_in_tracker,
+                                      const Eigen::Isometry3d& tracker_to_model, const std::vector<double>& arcs_mm,
+                                      const DemoOptions& demo, double tube_radius_mm, std::string& video) {
+  const Polyline plan = readPlannedPath(resourcePath(kAnatomy + "large_intestine_path.json"));
+  SceneRenderer renderer(SceneSettings{{resourcePath(kAnatomy + "large_intestine_100k.stl")}, plan, demo.width, demo.height,
+                                       tube_radius_mm, CameraMode::kFixed, {resourcePath(kAnatomy + "body.stl")}});
+  const std::filesystem::path out = demo.out;
+  if (demo.video) {
+    video = (out / "replay.ogv").string();
+    renderer.startVideo(video, kVideoFps);
+  }
+  std::vector<size_t> keys;
+  for (int k = 1; k <= demo.frames; ++k) keys.push_back(static_cast<size_t>(std::lround(static_cast<double>(k) * (shapes.size() - 1) / demo.frames)));
+  std::vector<std::string> pictures;
+  FormingLoopDetector forming;
+  const auto progress = terminalProgress("render");
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    const TimedShape& s = shapes[i];
+    const std::optional<FormingLoop> loop = forming.update(s.t_s, s.depth_mm, arcs_mm, s.slips_mm);
+    const bool key = std::find(keys.begin(), keys.end(), i) != keys.end();
+    if (!key && !demo.video) continue;
+    const std::string png = key ? (out / formatted("frame_%03d.png", static_cast<int>(pictures.size()))).string() : "";
+    renderer.render(sceneFrame(s, tracker_to_model, plan, truthAt(truth_in_tracker, s.t_s), true, loop), png);
+    if (key) pictures.push_back(png);
+    if (progress) progress(static_cast<double>(i + 1) / static_cast<double>(shapes.size()));
+  }
+  renderer.finish();
+  return pictures;
 }
 
 void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   // The demo draws the colon mesh, which the path would leave.
   if (!std::isnan(sim_options.entry_pitch_deg))
     throw std::invalid_argument("--entry-pitch-deg turns the path but not the colon it draws: use it with simulate");
+  if (sim_options.scenario != "insertion") throw std::invalid_argument("the demo is an insertion: --scenario goes with simulate");
   ensureDisplay();
   const PreparedSimulation sim = prepareSimulation(sim_options);
   prepareOutputFolder(demo.out);
+  const std::filesystem::path out = demo.out;
+  DemoReport report;
+  report.out = demo.out;
+
   std::cout << sim.description << "\n";
   const SimulationResult result = runWithProgress(sim);
-  const std::filesystem::path out = demo.out;
   writeSimulation((out / "sim").string(), result, sim.instrument, sim.settings);
-  std::cout << "simulation: " << (out / "sim").string() << " (" << result.sample_times
-            << " samples x " << sim.instrument.sensors.size() << " sensors)\n";
+  report.simulation = {(out / "sim").string(), result.sample_times, static_cast<int>(sim.instrument.sensors.size())};
 
-  const std::string calibration = writeCalibration(sim, sim_options, out);
-  ChainShapeSetup setup = readChainShapeSetup((out / "sim" / "instrument.json").string(), calibration);
-  const std::string recording = (out / "procedure.fnrec").string();
-  std::cout << formatted("device: streaming the procedure at %gx real time (virtual microcontroller on a pty, base from the "
-                         "simulated tracker over OpenIGTLink)\n", demo.speed);
-  const DeviceRunResult run = runThroughDevice(result, sim.settings, std::move(setup), demo.speed, recording);
-  const DecoderStats& got = run.received.stats;
-  std::cout << formatted("device: %llu frames sent, %llu received, %llu lost, %llu CRC errors, %llu base poses; live latency "
-                         "p50 %.2f ms, p99 %.2f ms; recorded to %s\n",
-                         static_cast<unsigned long long>(run.sent.frames_sent), static_cast<unsigned long long>(got.frames),
-                         static_cast<unsigned long long>(got.dropped_frames), static_cast<unsigned long long>(got.crc_errors),
-                         static_cast<unsigned long long>(run.received.base_poses), percentile(run.latencies_ms, 0.5),
-                         percentile(run.latencies_ms, 0.99), recording.c_str());
-  const ShapeError live = compareWithTruth(run.live, result.centrelines);
-  std::cout << formatted("live: %.1f mm rms from the truth, tip %.1f mm rms, max %.1f mm (%d times)\n", live.rms_mm,
-                         live.tip_rms_mm, live.max_mm, live.frames);
-  const RecordingShapes replay = replayShapes(recording, sim.settings.centreline_every_s);
-  const std::vector<TimedShape>& shapes = replay.shapes;
-  const ShapeError error = compareWithTruth(shapes, result.centrelines);
-  writeShapeCsv((out / "shape.csv").string(), shapes);
-  std::cout << formatted("shape: %s (%zu shapes replayed from the recording, %g s look-ahead), %.1f mm rms from the truth, "
-                         "tip %.1f mm rms\n", (out / "shape.csv").string().c_str(), shapes.size(), kReplayLookAhead_s,
-                         error.rms_mm, error.tip_rms_mm);
-  nlohmann::json report = {
-      {"calibration", calibration},
-      {"device", {{"frames_sent", run.sent.frames_sent}, {"frames_received", got.frames}, {"frames_lost", got.dropped_frames},
-                  {"crc_errors", got.crc_errors}, {"base_poses", run.received.base_poses}, {"speed", demo.speed},
-                  {"latency_p50_ms", percentile(run.latencies_ms, 0.5)}, {"latency_p99_ms", percentile(run.latencies_ms, 0.99)}}},
-      {"shape_live", errorJson(live)}, {"shape_replay", errorJson(error)},
-      {"files", {{"recording", recording}, {"shapes", (out / "shape.csv").string()}, {"simulation", (out / "sim").string()}}}};
-  const std::string anatomy = "anatomy/EdinGCA_3D_00090/";
-  SceneRenderer renderer(SceneSettings{{resourcePath(anatomy + "large_intestine_100k.stl")},
-                                       readPlannedPath(resourcePath(anatomy + "large_intestine_path.json")), demo.width,
-                                       demo.height, 0.5 * sim.instrument.diameter_mm, CameraMode::kFixed,
-                                       {resourcePath(anatomy + "body.stl")}});
-  int index = 0;
-  for (size_t pick : evenlySpread(result.centrelines.size(), demo.frames)) {
-    const TruthCentreline& truth = result.centrelines[pick];
-    const TimedShape* shape = shapeAt(shapes, truth.t_s);
-    if (!shape) continue;  // still in the cradle: no shape yet
-    const std::string png = (out / formatted("frame_%03d.png", index++)).string();
-    renderer.render(shapeFrame(*shape, truth), png);
-    std::cout << "picture: " << png << "\n";
-    report["files"]["pictures"].push_back(png);
-  }
-  renderer.finish();
-  writeFileAtomically((out / "report.json").string(), report.dump(2) + "\n");
-  std::cout << "report: " << (out / "report.json").string() << "\n";
+  step(1, formatted("calibration: a %g s session of every sensor, streamed at %gx through the pty, recorded, calibrated",
+                    60.0, kCalibrationSpeed));
+  if (sim_options.noise != "none") report.calibration = calibrateThroughDevice(sim, kCalibrationSpeed, out);
+  printCalibration(std::cout, report);
+
+  step(2, "registration: the cradle's markers in the stereo camera, the skin fiducials with the tracked stylus");
+  const Pose& start = result.base_poses.front().second;
+  const Eigen::Isometry3d base_to_model = Eigen::Translation3d(start.position_mm) * start.orientation;
+  const Polyline plan = readPlannedPath(resourcePath(kAnatomy + "large_intestine_path.json"));
+  report.registration = registerThroughTracker(sim.instrument, base_to_model, resourcePath(kAnatomy + "body.stl"), plan,
+                                               sim.settings.seed, out / "registration");
+  printRegistration(std::cout, report);
+  Eigen::Isometry3d tracker_to_model;
+  tracker_to_model.matrix() = report.registration.frames.get("TrackerToModel");
+
+  step(3, formatted("procedure: %g s streamed at %gx real time through the pty, the handle's pose from the optical tracker "
+                    "over OpenIGTLink, recorded together", result.base_poses.back().first, demo.speed));
+  report.recording = (out / "procedure.fnrec").string();
+  const ChainShapeSetup setup = readChainShapeSetup((out / "sim" / "instrument.json").string(), report.calibration.calibration);
+  const DeviceRunSettings run_settings{demo.speed, report.recording, report.registration.true_model_to_tracker,
+                                       transformJsonText("TrackerToModel", tracker_to_model.matrix())};
+  report.device = runThroughDevice(result, sim.settings, setup, run_settings);
+  printDevice(std::cout, report);
+
+  step(4, "shape: live (as the device source made it) and replayed from the recording with the look-ahead");
+  const std::vector<TruthCentreline> truth_in_tracker = moved(result.centrelines, report.registration.true_model_to_tracker);
+  report.shape_live = compareWithTruth(report.device.live, truth_in_tracker);
+  report.shape_live_in_model = compareWithTruth(moved(report.device.live, tracker_to_model), result.centrelines);
+  const RecordingShapes replay = replayShapes(report.recording, sim.settings.centreline_every_s);
+  report.shape_replay = compareWithTruth(replay.shapes, truth_in_tracker);
+  const std::vector<TimedShape> replay_in_model = moved(replay.shapes, tracker_to_model);
+  report.shape_replay_in_model = compareWithTruth(replay_in_model, result.centrelines);
+  report.plan = planFigures(replay_in_model, result.centrelines, plan);
+  report.loops = loopsFormed(replay.shapes, sim.instrument.sensorArcs_mm());
+  report.shapes_csv = (out / "shape.csv").string();
+  writeShapeCsv(report.shapes_csv, replay_in_model);
+  printShape(std::cout, report);
+
+  step(5, formatted("pictures: %d key frames%s of the replay inside the colon", demo.frames, demo.video ? " and the video" : ""));
+  // The truth drawn where it is in the model, so the white line shows the whole error, registration included.
+  const std::vector<TruthCentreline> truth_drawn = moved(result.centrelines, tracker_to_model.inverse());
+  report.pictures = renderReplay(replay.shapes, truth_drawn, tracker_to_model, sim.instrument.sensorArcs_mm(), demo,
+                                 0.5 * sim.instrument.diameter_mm, report.video);
+  for (const std::string& p : report.pictures) std::cout << "picture: " << p << "\n";
+  if (!report.video.empty()) std::cout << "video: " << report.video << "\n";
+
+  step(6, "report");
+  writeReport(report);
+  std::cout << "report: " << (out / "report.json").string() << "\nsummary: " << (out / "summary.txt").string() << "\n";
 }
 
 }  // namespace
 
 void addDemoCommand(CLI::App& app) {
   auto sim_options = std::make_shared<SimulationOptions>();
+  sim_options->seconds = 120.0;
   auto demo = std::make_shared<DemoOptions>();
   CLI::App* c = app.add_subcommand(
-      "demo", "The main job on the embedded default: simulate the demo colonoscope (1.6 m, 32 IMUs)\n"
-      "entering the CT-derived colon, calibrate its sensors from a simulated calibration session,\n"
-      "stream the procedure through the live path (the virtual microcontroller on a pseudo-terminal,\n"
-      "the handle's pose from the simulated optical tracker over OpenIGTLink, recorded together),\n"
-      "judge the live shape and the replayed one against the truth, and render the replay (the true\n"
-      "shape as a white line) inside the translucent colon to PNGs; writes the simulation, the\n"
-      "recording, calibration.json, shape.csv, report.json and the pictures");
+      "demo", "The main job on the embedded default, the whole system end to end: simulate the demo colonoscope\n"
+      "(1.6 m, 32 IMUs) entering the CT-derived colon; calibrate its sensors from a simulated calibration\n"
+      "session streamed through the device and recorded; register the cradle (ArUco markers in the stereo\n"
+      "camera) and the patient (skin fiducials from the tracked stylus over a pty) in the tracker's frame;\n"
+      "stream the procedure through the live path (the virtual microcontroller on a pseudo-terminal, the\n"
+      "handle's pose from the simulated optical tracker over OpenIGTLink, recorded together); judge the\n"
+      "live shape and the replayed one against the truth; render the replay inside the translucent colon\n"
+      "to key frames and a video. Writes report.json and summary.txt with every figure, and where each file is");
   addSimulationOptions(*c, *sim_options);
   c->add_option("--out", demo->out, "output folder")->capture_default_str();
   c->add_option("--speed", demo->speed, "the procedure streams through the device this many times faster than real time")
       ->check(CLI::Range(0.1, 50.0))->capture_default_str();
-  c->add_option("--frames", demo->frames, "pictures to render, evenly over the procedure")
+  c->add_option("--frames", demo->frames, "key frames to render, evenly over the procedure")
       ->check(CLI::Range(1, 1000))->capture_default_str();
   c->add_option("--width", demo->width, "picture width (px)")->check(CLI::Range(64, 8192))->capture_default_str();
   c->add_option("--height", demo->height, "picture height (px)")->check(CLI::Range(64, 8192))->capture_default_str();
+  c->add_flag("!--no-video", demo->video, "no replay video (replay.ogv, every shape at 8 fps: 4x real time)");
   c->callback([sim_options, demo] { runDemo(*sim_options, *demo); });
 }
 

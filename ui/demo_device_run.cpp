@@ -33,22 +33,29 @@ std::optional<TimedShape> liveAtTruth(const LiveState& state, const std::vector<
 
 }  // namespace
 
+std::string demoDeviceLink(const std::string& what) {
+  return (std::filesystem::temp_directory_path() / ("flexnav_demo_" + what + "_" + std::to_string(::getpid()) + ".tty")).string();
+}
+
+void waitForDevice(const std::string& link) {
+  for (int i = 0; i < 500 && !std::filesystem::exists(link); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+}
+
 DeviceRunResult runThroughDevice(const SimulationResult& result, const SimulationSettings& settings, ChainShapeSetup setup,
-                                 double speed, const std::string& record_path) {
+                                 const DeviceRunSettings& run_settings) {
   IgtlServerSettings tracker_settings;
   tracker_settings.port = 0;
   tracker_settings.max_rate_hz = 0.0;
   IgtlServer tracker(tracker_settings);
-  const std::string link =
-      (std::filesystem::temp_directory_path() / ("flexnav_demo_" + std::to_string(::getpid()) + ".tty")).string();
+  const std::string link = demoDeviceLink("procedure");
   // When each frame went out, by sequence number (the lag stays far below 65536 frames): noted
   // just before its bytes are written, since the reader may take them before the writer returns.
   std::vector<std::atomic<std::int64_t>> written(65536);
   VirtualDeviceSettings device;
   streamSimulation(device, result, setup.instrument.sensors.size(), settings);
-  device.speed = speed;
+  device.speed = run_settings.speed;
   device.link_path = link;
-  const auto send_base = simulatedTracker(tracker, result, settings.rate_hz, kTrackerRate_hz);
+  const auto send_base = simulatedTracker(tracker, result, settings.rate_hz, kTrackerRate_hz, run_settings.model_to_tracker);
   device.on_frame_due = [&](std::uint64_t index) {
     send_base(index);
     written[index % written.size()] = Clock::now().time_since_epoch().count();
@@ -58,13 +65,14 @@ DeviceRunResult runThroughDevice(const SimulationResult& result, const Simulatio
     std::ostringstream path_line;
     run.sent = runVirtualDevice(device, path_line);
   });
-  for (int i = 0; i < 500 && !std::filesystem::exists(link); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  waitForDevice(link);
   StreamProcessorSettings live;
   live.device = link;
   live.setup = std::move(setup);
   live.setup.settings.every_s = 0.0;  // the live view: every frame
   live.reconnect = false;
-  live.record_path = record_path;
+  live.record_path = run_settings.record_path;
+  live.record_transform_json = run_settings.record_transform_json;
   live.base_address = "127.0.0.1:" + std::to_string(tracker.port()) + ":BaseToTracker";
   StreamProcessor processor(live);
   const double half_period_s = 0.5 / settings.rate_hz;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "core/shape/shape_tracker.h"
 #include "core/sim/chain_simulator.h"
 #include "io/devices/virtual_device.h"
@@ -22,9 +24,22 @@ struct DeviceRunResult {
   std::vector<double> latencies_ms; // from a frame's last byte written to its live shape taken
 };
 
-/// Streams `result` (`settings` its simulation's) at `speed` times real time, recorded to
-/// `record_path`. Throws std::runtime_error when the live path fails.
+/// A pty symlink for the demo's virtual microcontroller, unique to this process.
+std::string demoDeviceLink(const std::string& what);
+
+/// Waits (up to 5 s) for the virtual microcontroller's link to appear.
+void waitForDevice(const std::string& link);
+
+struct DeviceRunSettings {
+  double speed = 1.0;       // times real time
+  std::string record_path;  // where the stream processor records
+  Eigen::Isometry3d model_to_tracker = Eigen::Isometry3d::Identity();  // the tracker sends the base in its own frame
+  std::string record_transform_json;  // stored in the recording: its shapes into the model
+};
+
+/// Streams `result` (`settings` its simulation's) through the live path. Throws
+/// std::runtime_error when the live path fails.
 DeviceRunResult runThroughDevice(const SimulationResult& result, const SimulationSettings& settings, ChainShapeSetup setup,
-                                 double speed, const std::string& record_path);
+                                 const DeviceRunSettings& run);
 
 }  // namespace flexnav

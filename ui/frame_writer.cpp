@@ -129,6 +129,7 @@ void FrameWriter::write(const Job& job) {
     }
     video_->Write();
   }
+  if (job.png_path.empty()) return;  // a video frame only
   const WindowPng png = imagePng(job.image, background_);
   if (png.lit < kFewestLitPixels) throw std::runtime_error(job.png_path + ": the rendered picture is blank");
   writeFileAtomically(job.png_path, png.bytes);

@@ -7,13 +7,21 @@
 
 namespace flexnav {
 
+std::vector<SensorCalibrationReport> calibrateChainReports(const std::map<int, std::vector<ImuSample>>& samples,
+                                                          double gravity_mps2, int still_window) {
+  std::vector<SensorCalibrationReport> reports;
+  for (const auto& [id, list] : samples) {
+    reports.push_back(calibrateSensor(list, gravity_mps2, still_window));
+    reports.back().sensor = id;
+  }
+  return reports;
+}
+
 std::map<int, SensorCalibration> calibrateChain(const std::map<int, std::vector<ImuSample>>& samples,
                                                 double gravity_mps2, int still_window) {
   std::map<int, SensorCalibration> chain;
-  for (const auto& [id, list] : samples) {
-    const SensorCalibrationReport r = calibrateSensor(list, gravity_mps2, still_window);
-    chain[id] = {r.accel.calibration, r.mag.calibration, r.gyro.bias_radps};
-  }
+  for (const SensorCalibrationReport& r : calibrateChainReports(samples, gravity_mps2, still_window))
+    chain[r.sensor] = {r.accel.calibration, r.mag.calibration, r.gyro.bias_radps};
   return chain;
 }
 

@@ -39,6 +39,10 @@ struct SensorCalibrationReport {
 SensorCalibrationReport calibrateSensor(const std::vector<ImuSample>& samples, double gravity_mps2,
                                         int still_window);
 
+/// Every sensor of a chain recording calibrated (calibrateSensor), as `calibrate --chain` reports it.
+std::vector<SensorCalibrationReport> calibrateChainReports(const std::map<int, std::vector<ImuSample>>& samples,
+                                                          double gravity_mps2, int still_window);
+
 /// Every sensor of a chain recording calibrated (calibrateSensor) into what the pipeline applies.
 std::map<int, SensorCalibration> calibrateChain(const std::map<int, std::vector<ImuSample>>& samples,
                                                 double gravity_mps2, int still_window);

@@ -1,5 +1,6 @@
 # The simulator: synthetic motion, IMU signals and calibration sessions with ground truth.
 add_library(flexnav_sim STATIC
+  calibration_truth.cpp
   calibration_tumble.cpp
   chain_simulator.cpp
   cradle_bending.cpp

@@ -18,12 +18,7 @@ SimulationResult simulatedTumble(const InstrumentConfig& instrument, const Simul
 
 std::vector<SensorCalibrationReport> simulatedTumbleReports(const InstrumentConfig& instrument,
                                                             const SimulationSettings& settings, double seconds) {
-  std::vector<SensorCalibrationReport> reports;
-  for (const auto& [id, samples] : bySensor(simulatedTumble(instrument, settings, seconds).imu)) {
-    reports.push_back(calibrateSensor(samples, kStandardGravity_mps2, kStillWindow));
-    reports.back().sensor = id;
-  }
-  return reports;
+  return calibrateChainReports(bySensor(simulatedTumble(instrument, settings, seconds).imu), kStandardGravity_mps2, kStillWindow);
 }
 
 std::map<int, SensorCalibration> calibrateFromSimulatedTumble(const InstrumentConfig& instrument,

@@ -28,14 +28,13 @@ void streamSimulation(VirtualDeviceSettings& device, const SimulationResult& res
 }
 
 std::function<void(std::uint64_t)> simulatedTracker(IgtlServer& tracker, const SimulationResult& result, double rate_hz,
-                                                     double base_rate_hz) {
+                                                     double base_rate_hz, const Eigen::Isometry3d& world_to_tracker) {
   const auto every = static_cast<std::uint64_t>(std::max(1.0, std::round(rate_hz / base_rate_hz)));
-  return [&tracker, &result, every](std::uint64_t index) {
+  return [&tracker, &result, every, world_to_tracker](std::uint64_t index) {
     if (index % every != 0 || index >= result.base_poses.size()) return;
     const Pose& base = result.base_poses[index].second;
-    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-    m.block<3, 3>(0, 0) = base.orientation.toRotationMatrix();
-    m.block<3, 1>(0, 3) = base.position_mm;
+    const Eigen::Isometry3d base_to_world = Eigen::Translation3d(base.position_mm) * base.orientation;
+    const Eigen::Matrix4d m = (world_to_tracker * base_to_world).matrix();
     auto state = std::make_shared<IgtlState>();
     appendTransform(state->stream, "BaseToTracker", m, unixNow_us());
     state->received = std::chrono::steady_clock::now();

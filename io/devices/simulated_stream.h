@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <functional>
 
+#include <Eigen/Geometry>
+
 #include "core/sim/chain_simulator.h"
 #include "io/devices/virtual_device.h"
 #include "io/igtl/igtl_server.h"
@@ -17,9 +19,10 @@ void streamSimulation(VirtualDeviceSettings& device, const SimulationResult& res
                       const SimulationSettings& settings);
 
 /// A per-frame hook for VirtualDeviceSettings::on_frame_due: every frame at `base_rate_hz`, the
-/// base's pose at that instant published on `tracker`, stamped when it goes out. The result and
-/// the server must outlive the stream.
+/// base's pose at that instant, in the tracker's frame (`world_to_tracker` from the simulation's),
+/// published on `tracker`, stamped when it goes out. The result and the server must outlive the stream.
 std::function<void(std::uint64_t)> simulatedTracker(IgtlServer& tracker, const SimulationResult& result, double rate_hz,
-                                                     double base_rate_hz);
+                                                     double base_rate_hz,
+                                                     const Eigen::Isometry3d& world_to_tracker = Eigen::Isometry3d::Identity());
 
 }  // namespace flexnav

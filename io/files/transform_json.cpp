@@ -32,10 +32,14 @@ Eigen::Matrix4d parseTransformJson(const std::string& text, const std::string& p
   }
 }
 
-void writeTransformJson(const std::string& path, const std::string& name, const Eigen::Matrix4d& t) {
+std::string transformJsonText(const std::string& name, const Eigen::Matrix4d& t) {
   nlohmann::json rows = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) rows.push_back({t(r, 0), t(r, 1), t(r, 2), t(r, 3)});
-  writeFileAtomically(path, nlohmann::json({{"name", name}, {"matrix", rows}}).dump(2) + "\n");
+  return nlohmann::json({{"name", name}, {"matrix", rows}}).dump(2) + "\n";
+}
+
+void writeTransformJson(const std::string& path, const std::string& name, const Eigen::Matrix4d& t) {
+  writeFileAtomically(path, transformJsonText(name, t));
 }
 
 }  // namespace flexnav

@@ -29,6 +29,7 @@ struct StreamProcessorSettings {
   bool reconnect = true;     // reopen a device that went away, with back-off
   std::size_t queue_capacity = 4;
   std::string record_path;   // also record what arrives here; empty: no recording
+  std::string record_transform_json;  // stored in the recording: the registration placing its shapes in the model
   // The tracked base over OpenIGTLink, HOST:PORT:NAME (io/live/base_feed.h); empty: a replay:FILE
   // device's recorded base (io/live/replayed_base.h), else fixed at the instrument's base pose.
   std::string base_address;

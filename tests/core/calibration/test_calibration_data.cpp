@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "core/calibration/chain_calibration.h"
+#include "core/sim/calibration_truth.h"
 #include "core/sim/chain_simulator.h"
 #include "core/sim/scenarios.h"
 #include "io/files/atomic_file.h"
@@ -87,6 +88,28 @@ TEST(ChainCalibration, SimulatedChainRecoversEverySensorsErrors) {
     EXPECT_NEAR(r.field_uT, 50.0, 2.5);  // normalised: the raw ellipsoid's mean radius
     EXPECT_LT(r.accel.rms_norm_error_rel, 0.005);
   }
+}
+
+TEST(ChainCalibration, TheCalibratedMagnitudesAgainstTheTruthAreFarCloser) {
+  const InstrumentConfig scope = makeUniformChain("chain", 600.0, 10.0, 4, 100.0, 50.0);
+  SimulationSettings settings;
+  settings.seed = 5;
+  const SimulationResult sim = simulateChain(*makeCalibrationScenario(scope, 60.0, 5), scope, settings);
+  const auto errors = calibrationErrorsAgainstTruth(calibrateChainReports(bySensor(sim.imu), kStandardGravity_mps2, 25),
+                                                    sim.sensor_errors, kStandardGravity_mps2, 50.0);
+  ASSERT_EQ(errors.size(), 4u);
+  for (const SensorCalibrationError& e : errors) {
+    EXPECT_GT(e.raw_accel_norm_rel, 0.01);  // ICM-20948 class: offsets of 0.1-0.5 m/s^2, gains of 1-3 %
+    EXPECT_LT(e.accel_norm_rel, 0.002);
+    EXPECT_LT(e.accel_norm_rel, e.raw_accel_norm_rel / 10.0);
+    EXPECT_GT(e.raw_mag_norm_rel, 0.1);     // hard iron of tens of uT in a 50 uT field
+    EXPECT_LT(e.mag_norm_rel, 0.01);
+    EXPECT_LT(e.gyro_bias_dps, 0.05);
+    EXPECT_LT(e.gyro_bias_dps, e.raw_gyro_bias_dps / 10.0);
+  }
+  std::vector<SensorCalibrationReport> stranger(1);
+  stranger[0].sensor = 99;
+  EXPECT_THROW(calibrationErrorsAgainstTruth(stranger, sim.sensor_errors, kStandardGravity_mps2, 50.0), std::invalid_argument);
 }
 
 TEST(CalibrationFiles, TriadAndChainFilesReadBack) {

@@ -1,0 +1,46 @@
+#pragma once
+// The demo's registration, as the paper's section 4 does it before a procedure, in a tracker
+// frame of its own (the stereo camera's left camera, 2 m from the cradle, looking down on it):
+//  - the cradle's fiducials (ArUco markers along the 1.6 m cradle, known in the instrument frame)
+//    seen by the simulated stereo camera, detected in its rendered images and triangulated:
+//    InstrumentToTracker;
+//  - skin fiducials on the CT body surface touched with a tracked stylus, sent over a pseudo-
+//    terminal by the simulated digitizer as `label,x,y,z` lines: ModelToTracker;
+//  - the frame graph composes TrackerToModel (where the tracked shapes go) and InstrumentToModel.
+// Each with its FRE, its predicted TRE (the FLE estimated from the FRE) and the true TRE.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/common/instrument.h"
+#include "core/registration/frame_graph.h"
+#include "core/registration/registration.h"
+
+namespace flexnav {
+
+struct RegistrationFigures {
+  int fiducials = 0;
+  double fre_rms_mm = 0.0;
+  double predicted_tre_rms_mm = 0.0;  // over the targets
+  double true_tre_rms_mm = 0.0;       // over the same targets, against the true transform
+  double true_tre_max_mm = 0.0;
+  std::string targets;                // what the targets are
+};
+
+struct DemoRegistration {
+  Eigen::Isometry3d true_model_to_tracker = Eigen::Isometry3d::Identity();
+  FrameGraph frames;  // InstrumentToTracker and ModelToTracker as registered
+  RegistrationFigures cradle, skin, instrument_in_model;
+  double base_vs_cradle_mm = 0.0;     // the tracked base's first pose against the cradle's registration
+  std::vector<std::string> files;     // images, fiducials and transforms written
+};
+
+/// `base_to_model` is the instrument frame (the base in its cradle) in the model; `body_mesh` the
+/// CT body surface; `plan` the colon midline (the skin registration's targets). Writes into `out`.
+DemoRegistration registerThroughTracker(const InstrumentConfig& instrument, const Eigen::Isometry3d& base_to_model,
+                                        const std::string& body_mesh, const std::vector<Eigen::Vector3d>& plan,
+                                        std::uint64_t seed, const std::filesystem::path& out);
+
+}  // namespace flexnav

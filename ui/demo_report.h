@@ -1,0 +1,49 @@
+#pragma once
+// The demo's figures, every one computed in the run against the simulator's truth: the progress
+// lines of each step, report.json and summary.txt.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "core/shape/forming_loop.h"
+#include "core/shape/shape_error.h"
+#include "ui/demo_calibration_step.h"
+#include "ui/demo_device_run.h"
+#include "ui/demo_registration_step.h"
+
+namespace flexnav {
+
+struct PlanFigures {
+  int times = 0;
+  double tip_rms_mm = 0.0, tip_max_mm = 0.0;  // the registered tip's distance to the plan
+  double true_tip_rms_mm = 0.0;               // the true tip's
+  double last_tip_mm = 0.0, last_along_mm = 0.0;  // at the end: off the plan, how far along it
+};
+
+struct DemoReport {
+  std::string out;
+  struct {
+    std::string folder;
+    int sample_times = 0, sensors = 0;
+  } simulation;
+  DemoCalibration calibration;  // empty without sensor errors
+  DemoRegistration registration;
+  std::string recording;
+  DeviceRunResult device;
+  ShapeError shape_live, shape_replay;                    // in the tracker's frame: the shape alone
+  ShapeError shape_live_in_model, shape_replay_in_model;  // in the model, through the registration
+  PlanFigures plan;
+  std::vector<FormingLoop> loops;
+  std::string shapes_csv, video;
+  std::vector<std::string> pictures;
+};
+
+void printCalibration(std::ostream& out, const DemoReport& report);
+void printRegistration(std::ostream& out, const DemoReport& report);
+void printDevice(std::ostream& out, const DemoReport& report);
+void printShape(std::ostream& out, const DemoReport& report);
+
+/// report.json and summary.txt in report.out, together (both or neither).
+void writeReport(const DemoReport& report);
+
+}  // namespace flexnav
