@@ -31,9 +31,10 @@ if (FLEXNAV_WITH_VTK)
   # The rendering modules, from ParaView's own VTK (never the system's): this also finds their
   # third-party targets (X11, GLEW, Freetype).
   find_package(VTK REQUIRED PATHS "${ParaView_DIR}/vtk" NO_DEFAULT_PATH COMPONENTS
-    CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonTransforms FiltersCore
+    ChartsCore CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonTransforms FiltersCore
     FiltersGeneral FiltersSources
-    IOGeometry IOImage IOMovie IOOggTheora InteractionStyle RenderingAnnotation RenderingCore RenderingFreeType RenderingOpenGL2)
+    IOGeometry IOImage IOMovie IOOggTheora InteractionStyle RenderingAnnotation RenderingContext2D RenderingContextOpenGL2
+    RenderingCore RenderingFreeType RenderingOpenGL2 ViewsContext2D)
 endif ()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)

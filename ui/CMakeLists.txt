@@ -23,7 +23,7 @@ set(flexnav_sources
 if (FLEXNAV_WITH_VTK)
   find_package(X11 REQUIRED)
   list(APPEND flexnav_sources calibration_plot.cpp cmd_demo.cpp cmd_render.cpp demo_calibration_step.cpp demo_device_run.cpp
-       demo_registration_step.cpp demo_report.cpp display_check.cpp scene_frame.cpp)
+       demo_registration_step.cpp demo_report.cpp display_check.cpp scene_frame.cpp signals_plot.cpp)
   # The off-screen scene and its frame writer: the program's, the render benchmark's and tests'.
   find_library(FLEXNAV_AVUTIL avutil REQUIRED)  # to quiet FFmpeg's per-frame log lines
   add_library(flexnav_render STATIC frame_writer.cpp scene_renderer.cpp window_capture.cpp)
@@ -40,7 +40,8 @@ if (FLEXNAV_WITH_VTK)
   target_compile_definitions(flexnav PRIVATE FLEXNAV_WITH_VTK)
   target_link_libraries(flexnav PRIVATE flexnav_render FlexNav::VTK X11::X11
     VTK::FiltersGeneral VTK::FiltersSources VTK::IOImage VTK::RenderingAnnotation VTK::RenderingCore
-    VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+    VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::ChartsCore VTK::RenderingContext2D
+    VTK::RenderingContextOpenGL2 VTK::ViewsContext2D)
   vtk_module_autoinit(TARGETS flexnav MODULES
-    VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+    VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingContextOpenGL2)
 endif ()

@@ -10,16 +10,18 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
-#include "core/common/percentile.h"
+#include "core/calibration/sensor_calibration.h"
 #include "core/geometry/plan_progress.h"
 #include "core/shape/forming_loop.h"
 #include "core/shape/look_ahead_tracker.h"
 #include "core/shape/shape_error.h"
 #include "io/files/atomic_file.h"
+#include "io/files/calibration_json.h"
 #include "io/files/path_json.h"
 #include "io/files/shape_csv.h"
 #include "io/files/simulation_files.h"
@@ -27,6 +29,7 @@
 #include "io/files/transform_json.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/recording_shapes.h"
+#include "io/recording/recording_samples.h"
 #include "ui/commands.h"
 #include "ui/demo_calibration_step.h"
 #include "ui/demo_device_run.h"
@@ -37,6 +40,7 @@
 #include "ui/resource_paths.h"
 #include "ui/scene_frame.h"
 #include "ui/scene_renderer.h"
+#include "ui/signals_plot.h"
 #include "ui/simulation_setup.h"
 
 namespace flexnav {
@@ -124,6 +128,27 @@ std::vector<FormingLoop> loopsFormed(const std::vector<TimedShape>& shapes, cons
   return events;
 }
 
+// The paper's Fig. 3 for the tip's sensor: its recorded signals, calibrated, and its trajectory in
+// the model as the replay has it, against the truth.
+std::string figure3(const DemoReport& report, const std::vector<TimedShape>& replay_in_model, const SimulationResult& result,
+                    const SimulationSettings& settings, int sensors) {
+  const int tip = sensors - 1;
+  std::map<int, std::vector<ImuSample>> recorded = {{tip, samplesOfRecording(report.recording).at(tip)}};
+  if (!report.calibration.calibration.empty())
+    recorded = applyCalibration(readChainCalibration(report.calibration.calibration), std::move(recorded));
+  SignalsPlotData data{formatted("sensor %d (the tip's)", tip), recorded.at(tip), {}, {}, {}};
+  for (const TimedShape& s : replay_in_model) {
+    const auto n = static_cast<size_t>(std::lround(s.t_s * settings.rate_hz)) * sensors + tip;
+    if (n >= result.poses.size()) break;
+    data.trajectory_t_s.push_back(s.t_s);
+    data.trajectory_mm.push_back(s.shape.sensor_positions_mm.back());
+    data.true_trajectory_mm.push_back(result.poses[n].sensor_to_world.position_mm);
+  }
+  const std::string path = (std::filesystem::path(report.out) / "fig3_signals.png").string();
+  writeFileAtomically(path, signalsPlotPng(data));
+  return path;
+}
+
 // Key frames evenly over the replay (the last one included) and, when asked, every shape into the video.
 std::vector<std::string> renderReplay(const std::vector<TimedShape>& shapes, const std::vector<TruthCentreline>& truth_in_tracker,
                                       const Eigen::Isometry3d& tracker_to_model, const std::vector<double>& arcs_mm,
@@ -166,6 +191,7 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   const std::filesystem::path out = demo.out;
   DemoReport report;
   report.out = demo.out;
+  report.speed = demo.speed;
 
   std::cout << sim.description << "\n";
   const SimulationResult result = runWithProgress(sim);
@@ -215,7 +241,9 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   const std::vector<TruthCentreline> truth_drawn = moved(result.centrelines, tracker_to_model.inverse());
   report.pictures = renderReplay(replay.shapes, truth_drawn, tracker_to_model, sim.instrument.sensorArcs_mm(), demo,
                                  0.5 * sim.instrument.diameter_mm, report.video);
+  report.fig3 = figure3(report, replay_in_model, result, sim.settings, static_cast<int>(sim.instrument.sensors.size()));
   for (const std::string& p : report.pictures) std::cout << "picture: " << p << "\n";
+  std::cout << "figures: " << report.calibration.plot << (report.calibration.plot.empty() ? "" : ", ") << report.fig3 << "\n";
   if (!report.video.empty()) std::cout << "video: " << report.video << "\n";
 
   step(6, "report");

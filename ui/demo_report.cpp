@@ -52,7 +52,8 @@ nlohmann::json registrationJson(const RegistrationFigures& f) {
 }
 
 nlohmann::json errorJson(const ShapeError& e) {
-  return {{"rms_mm", e.rms_mm}, {"tip_rms_mm", e.tip_rms_mm}, {"max_mm", e.max_mm}, {"tip_max_mm", e.tip_max_mm}, {"times", e.frames}};
+  return {{"rms_mm", e.rms_mm}, {"tip_rms_mm", e.tip_rms_mm}, {"max_mm", e.max_mm}, {"tip_max_mm", e.tip_max_mm},
+          {"tangent_rms_deg", e.tangent_rms_deg}, {"tangent_max_deg", e.tangent_max_deg}, {"times", e.frames}};
 }
 
 nlohmann::json loopsJson(const std::vector<FormingLoop>& loops) {
@@ -67,6 +68,7 @@ nlohmann::json reportJson(const DemoReport& r) {
   const DeviceRunResult& d = r.device;
   nlohmann::json files = {{"simulation", r.simulation.folder}, {"calibration_recording", r.calibration.recording},
                           {"calibration", r.calibration.calibration}, {"fig2_calibration", r.calibration.plot},
+                          {"fig3_signals", r.fig3},
                           {"registration", r.registration.files}, {"recording", r.recording}, {"shapes", r.shapes_csv},
                           {"pictures", r.pictures}, {"video", r.video}};
   return {{"calibration", calibrationJson(r.calibration)},
@@ -76,7 +78,7 @@ nlohmann::json reportJson(const DemoReport& r) {
           {"device", {{"frames_sent", d.sent.frames_sent}, {"frames_received", d.received.stats.frames},
                       {"frames_lost", d.received.stats.dropped_frames}, {"crc_errors", d.received.stats.crc_errors},
                       {"base_poses", d.received.base_poses}, {"latency_p50_ms", percentile(d.latencies_ms, 0.5)},
-                      {"latency_p99_ms", percentile(d.latencies_ms, 0.99)}}},
+                      {"latency_p99_ms", percentile(d.latencies_ms, 0.99)}, {"speed", r.speed}}},
           {"shape_live", errorJson(r.shape_live)}, {"shape_replay", errorJson(r.shape_replay)},
           {"shape_live_in_model", errorJson(r.shape_live_in_model)}, {"shape_replay_in_model", errorJson(r.shape_replay_in_model)},
           {"plan", {{"tip_distance_rms_mm", r.plan.tip_rms_mm}, {"tip_distance_max_mm", r.plan.tip_max_mm},
@@ -133,9 +135,9 @@ void printDevice(std::ostream& out, const DemoReport& report) {
 void printShape(std::ostream& out, const DemoReport& report) {
   for (const auto& [name, e, m] : {std::make_tuple("live", &report.shape_live, &report.shape_live_in_model),
                                    std::make_tuple("replay", &report.shape_replay, &report.shape_replay_in_model)})
-    out << formatted("%s: %.1f mm rms from the truth, tip %.1f mm rms, max %.1f mm (%d times); in the model through the "
-                     "registration %.1f mm rms, tip %.1f mm rms\n",
-                     name, e->rms_mm, e->tip_rms_mm, e->max_mm, e->frames, m->rms_mm, m->tip_rms_mm);
+    out << formatted("%s: %.1f mm rms from the truth, tip %.1f mm rms, max %.1f mm, direction %.2f deg rms (%d times); in the "
+                     "model through the registration %.1f mm rms, tip %.1f mm rms\n",
+                     name, e->rms_mm, e->tip_rms_mm, e->max_mm, e->tangent_rms_deg, e->frames, m->rms_mm, m->tip_rms_mm);
   out << formatted("plan: the tip %.1f mm rms from the colon midline (truly %.1f mm), %.1f mm at the end, %.0f mm along it; "
                    "%zu loops forming reported; shapes in %s\n",
                    report.plan.tip_rms_mm, report.plan.true_tip_rms_mm, report.plan.last_tip_mm, report.plan.last_along_mm,

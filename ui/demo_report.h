@@ -29,12 +29,13 @@ struct DemoReport {
   DemoCalibration calibration;  // empty without sensor errors
   DemoRegistration registration;
   std::string recording;
+  double speed = 1.0;  // of the procedure's stream
   DeviceRunResult device;
   ShapeError shape_live, shape_replay;                    // in the tracker's frame: the shape alone
   ShapeError shape_live_in_model, shape_replay_in_model;  // in the model, through the registration
   PlanFigures plan;
   std::vector<FormingLoop> loops;
-  std::string shapes_csv, video;
+  std::string shapes_csv, video, fig3;
   std::vector<std::string> pictures;
 };
 

@@ -13,6 +13,8 @@ struct ShapeError {
   double max_mm = 0.0;
   double tip_rms_mm = 0.0;   // at the distal end, over the compared times
   double tip_max_mm = 0.0;
+  double tangent_rms_deg = 0.0;  // the shape's direction against the truth's, at the same points
+  double tangent_max_deg = 0.0;
   int frames = 0;            // times present in both
   int points = 0;
 };

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # flexnav demo as the README runs it: with no DISPLAY it must re-run itself under xvfb-run,
-# simulate, stream the procedure through the device with its tracked base, and write the
-# report and non-trivial pictures of the requested size.
+# simulate, calibrate from a session streamed through the device, register cradle and patient in
+# the tracker's frame, stream the procedure through the device with its tracked base, and write
+# the report, the summary, the figures, the video and non-trivial pictures of the requested size.
 set -uo pipefail
 flexnav="$1"
 source "$(dirname "$0")/check_lib.sh"
@@ -21,7 +22,7 @@ done
 check "the instrument moved between frames" test "$(md5sum < "$work/demo/frame_000.png")" != "$(md5sum < "$work/demo/frame_001.png")"
 check "the simulation is there too" test -s "$work/demo/sim/imu.csv"
 check "the reconstructed shape is there" test -s "$work/demo/shape.csv"
-rms=$(sed -n 's/^shape: .*, \([0-9.]*\) mm rms from the truth.*/\1/p' "$work/log.txt")
+rms=$(sed -n 's/^replay: \([0-9.]*\) mm rms from the truth.*/\1/p' "$work/log.txt")
 check "the shape is within 15 mm rms of the truth (was $rms)" $py -c "import sys; sys.exit(0 if float('$rms') < 15 else 1)"
 check "the procedure went through the device: every frame received, none lost, the base tracked" \
   json_ok "$work/demo/report.json" "j['device']['frames_received'] == j['device']['frames_sent'] == 6001 and
@@ -30,4 +31,30 @@ check "report.json: the live and replayed shapes against the truth (replay rms <
   json_ok "$work/demo/report.json" "j['shape_replay']['rms_mm'] < 3 and j['shape_live']['rms_mm'] < 5 and
   j['shape_replay']['times'] > 100 and len(j['files']['pictures']) == 2"
 check "the recording is there" test -s "$work/demo/procedure.fnrec"
+check "the calibration went through the device and undoes the sensors' errors (worst sensor, against the truth)" \
+  json_ok "$work/demo/report.json" "(c := j['calibration'])['frames_recorded'] == c['frames_sent'] == 6001 and c['sensors'] == 32 and
+  c['accel_magnitude_error_pct']['max'] < 0.2 and c['accel_magnitude_error_uncalibrated_pct']['max'] > 1 and
+  c['mag_magnitude_error_pct']['max'] < 0.5 and c['mag_magnitude_error_uncalibrated_pct']['max'] > 20 and
+  c['gyro_bias_error_dps']['max'] < 0.05 and c['gyro_bias_uncalibrated_dps']['max'] > 1"
+check "the registrations: 6 cradle markers seen, 6 skin fiducials; true TREs within 2 mm, the composed one within 3 mm" \
+  json_ok "$work/demo/report.json" "(r := j['registration'])['cradle_to_tracker']['fiducials'] == 6 and
+  r['model_to_tracker']['fiducials'] == 6 and r['cradle_to_tracker']['true_tre_rms_mm'] < 2 and
+  r['model_to_tracker']['true_tre_rms_mm'] < 2 and r['instrument_to_model']['true_tre_max_mm'] < 3 and
+  0 < r['model_to_tracker']['fre_rms_mm'] < 1"
+check "the shape in the model through the registration is within 2 mm rms of the shape alone" \
+  json_ok "$work/demo/report.json" "j['shape_replay_in_model']['rms_mm'] < j['shape_replay']['rms_mm'] + 2 and
+  j['shape_replay']['tangent_rms_deg'] < 3 and j['plan']['times'] > 100"
+for f in fig2_calibration fig3_signals; do
+  check "$f.png is a non-trivial PNG" test "$(stat -c %s "$work/demo/$f.png")" -gt 30000
+done
+check "the replay video is an Ogg file of some size" test "$(head -c 4 "$work/demo/replay.ogv")" = "OggS" -a "$(stat -c %s "$work/demo/replay.ogv")" -gt 100000
+for f in InstrumentToTracker ModelToTracker TrackerToModel InstrumentToModel; do
+  check "registration/$f.json is there" test -s "$work/demo/registration/$f.json"
+done
+check "the summary has every step's figures" grep -q "registration patient (stylus): 6 fiducials" "$work/demo/summary.txt"
+check "the stereo images give the same cradle points again through flexnav triangulate" \
+  "$flexnav" triangulate --stereo "$work/demo/registration/stereo.json" --left "$work/demo/registration/stereo_left.png" \
+    --right "$work/demo/registration/stereo_right.png" --markers aruco --out "$work/seen.csv"
+check "and flexnav register gives the cradle's registration from them" \
+  "$flexnav" register --fixed "$work/seen.csv" --moving "$work/demo/registration/cradle_fiducials_instrument.csv" --out "$work/T.json"
 finish demo
