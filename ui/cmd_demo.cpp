@@ -117,13 +117,20 @@ PlanFigures planFigures(const std::vector<TimedShape>& in_model, const std::vect
   return f;
 }
 
-// Loops forming as the replay reports them (its shapes' slips along the lumen).
-std::vector<FormingLoop> loopsFormed(const std::vector<TimedShape>& shapes, const std::vector<double>& arcs_mm) {
-  std::vector<FormingLoop> events;
+// Loops forming as the replay reports them (its shapes' slips along the lumen), each when first
+// reported, with the simulator's truth when it formed one.
+std::vector<DemoLoopEvent> loopsFormed(const std::vector<TimedShape>& shapes, const std::vector<double>& arcs_mm,
+                                       const LoopFormingInsertionMotion* truth) {
+  std::vector<DemoLoopEvent> events;
   FormingLoopDetector detector;
   for (const TimedShape& s : shapes) {
     const std::optional<FormingLoop> loop = detector.update(s.t_s, s.depth_mm, arcs_mm, s.slips_mm);
-    if (loop && (events.empty() || events.back().began_s != loop->began_s)) events.push_back(*loop);
+    if (!loop || (!events.empty() && events.back().loop.began_s == loop->began_s)) continue;
+    events.push_back({s.t_s, *loop, std::nullopt, std::nullopt});
+    if (truth) {
+      events.back().true_start_s = truth->loop().start_s;
+      events.back().true_tip_lag_mm = truth->tipLag_mm(s.t_s);
+    }
   }
   return events;
 }
@@ -231,7 +238,7 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   const std::vector<TimedShape> replay_in_model = moved(replay.shapes, tracker_to_model);
   report.shape_replay_in_model = compareWithTruth(replay_in_model, result.centrelines);
   report.plan = planFigures(replay_in_model, result.centrelines, plan);
-  report.loops = loopsFormed(replay.shapes, sim.instrument.sensorArcs_mm());
+  report.loops = loopsFormed(replay.shapes, sim.instrument.sensorArcs_mm(), sim.loop);
   report.shapes_csv = (out / "shape.csv").string();
   writeShapeCsv(report.shapes_csv, replay_in_model);
   printShape(std::cout, report);

@@ -56,11 +56,15 @@ nlohmann::json errorJson(const ShapeError& e) {
           {"tangent_rms_deg", e.tangent_rms_deg}, {"tangent_max_deg", e.tangent_max_deg}, {"times", e.frames}};
 }
 
-nlohmann::json loopsJson(const std::vector<FormingLoop>& loops) {
+nlohmann::json loopsJson(const std::vector<DemoLoopEvent>& loops) {
   nlohmann::json list = nlohmann::json::array();
-  for (const FormingLoop& l : loops)
-    list.push_back({{"began_s", l.began_s}, {"arc_from_mm", l.arc_from_mm}, {"arc_to_mm", l.arc_to_mm},
-                    {"tip_lag_mm", l.tip_lag_mm}, {"inserted_mm", l.inserted_mm}});
+  for (const DemoLoopEvent& e : loops) {
+    const FormingLoop& l = e.loop;
+    list.push_back({{"reported_s", e.reported_s}, {"began_s", l.began_s}, {"arc_from_mm", l.arc_from_mm},
+                    {"arc_to_mm", l.arc_to_mm}, {"tip_lag_mm", l.tip_lag_mm}, {"inserted_mm", l.inserted_mm}});
+    if (e.true_start_s) list.back()["true_start_s"] = *e.true_start_s;
+    if (e.true_tip_lag_mm) list.back()["true_tip_lag_mm"] = *e.true_tip_lag_mm;
+  }
   return list;
 }
 
@@ -139,9 +143,16 @@ void printShape(std::ostream& out, const DemoReport& report) {
                      "model through the registration %.1f mm rms, tip %.1f mm rms\n",
                      name, e->rms_mm, e->tip_rms_mm, e->max_mm, e->tangent_rms_deg, e->frames, m->rms_mm, m->tip_rms_mm);
   out << formatted("plan: the tip %.1f mm rms from the colon midline (truly %.1f mm), %.1f mm at the end, %.0f mm along it; "
-                   "%zu loops forming reported; shapes in %s\n",
+                   "shapes in %s\n",
                    report.plan.tip_rms_mm, report.plan.true_tip_rms_mm, report.plan.last_tip_mm, report.plan.last_along_mm,
-                   report.loops.size(), report.shapes_csv.c_str());
+                   report.shapes_csv.c_str());
+  out << formatted("loops forming: %zu reported\n", report.loops.size());
+  for (const DemoLoopEvent& e : report.loops) {
+    out << formatted("  at %.1f s: began %.1f s, the tip lagging %.0f mm", e.reported_s, e.loop.began_s, e.loop.tip_lag_mm);
+    if (e.true_start_s && e.true_tip_lag_mm)
+      out << formatted(" (truly began %.1f s, lagging %.0f mm)", *e.true_start_s, *e.true_tip_lag_mm);
+    out << "\n";
+  }
 }
 
 void writeReport(const DemoReport& report) {

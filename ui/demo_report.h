@@ -2,6 +2,7 @@
 // The demo's figures, every one computed in the run against the simulator's truth: the progress
 // lines of each step, report.json and summary.txt.
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,12 @@ struct PlanFigures {
   double last_tip_mm = 0.0, last_along_mm = 0.0;  // at the end: off the plan, how far along it
 };
 
+struct DemoLoopEvent {
+  double reported_s = 0.0;  // when the replay first reported it
+  FormingLoop loop;         // as reported then
+  std::optional<double> true_start_s, true_tip_lag_mm;  // the simulator's, when a loop was simulated
+};
+
 struct DemoReport {
   std::string out;
   struct {
@@ -34,7 +41,7 @@ struct DemoReport {
   ShapeError shape_live, shape_replay;                    // in the tracker's frame: the shape alone
   ShapeError shape_live_in_model, shape_replay_in_model;  // in the model, through the registration
   PlanFigures plan;
-  std::vector<FormingLoop> loops;
+  std::vector<DemoLoopEvent> loops;
   std::string shapes_csv, video, fig3;
   std::vector<std::string> pictures;
 };
