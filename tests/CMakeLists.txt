@@ -45,6 +45,7 @@ add_executable(flexnav_io_tests
   io/protocol/test_frame_decoder.cpp
   io/protocol/test_text_line_decoder.cpp
   io/recording/test_recording.cpp
+  io/recording/test_recording_samples.cpp
   io/recording/test_replay_source.cpp
   io/transport/test_device_registry.cpp)
 target_link_libraries(flexnav_io_tests PRIVATE flexnav_io_sim flexnav_io flexnav_core FlexNav::OpenIGTLink nlohmann_json::nlohmann_json GTest::gtest_main util pthread)

@@ -27,6 +27,25 @@ check "chain calibration exits 0" test $? -eq 0
 check "chain has 32 sensors with accel, gyro, mag" json_ok "$work/chain.json" \
   "len(j['sensors']) == 32 and all(set(['accel','gyro','mag']) <= set(s) for s in j['sensors'])"
 check "chain: dip within 1 deg of 65" json_ok "$work/chain.json" "all(abs(s['mag']['dip_deg'] - 65) < 1 for s in j['sensors'])"
+# The same session through the virtual microcontroller and `record`, calibrated from the recording.
+stream_and_record() {  # stream_and_record OUT.fnrec [record options...]
+  local rec="$1"; shift
+  "$flexnav" simulate --scenario calibration --seconds 45 --rate 100 --stream pty --motion scenario --speed 20 \
+    --out "$work/sim_pty" > "$work/pty.txt" 2> /dev/null &
+  local pid=$! dev="" i
+  for i in $(seq 50); do dev=$(head -1 "$work/pty.txt" 2> /dev/null); [ -n "$dev" ] && break; sleep 0.1; done
+  "$flexnav" record --device "$dev" --out "$rec" "$@" > /dev/null 2>&1
+  wait $pid
+}
+stream_and_record "$work/cal.fnrec" --instrument "$work/sim/instrument.json"
+"$flexnav" calibrate --chain --input "$work/cal.fnrec" --out "$work/chain_rec.json" > /dev/null
+check "chain calibration from the recording: 32 sensors, dip within 1 deg of 65" json_ok "$work/chain_rec.json" \
+  "len(j['sensors']) == 32 and all(abs(s['mag']['dip_deg'] - 65) < 1 for s in j['sensors'])"
+check "the recording's calibration matches the CSV's (accelerometer offsets within 0.01 m/s^2)" $py -c "
+import json; a = json.load(open('$work/chain.json'))['sensors']; b = json.load(open('$work/chain_rec.json'))['sensors']
+import sys; sys.exit(0 if all(max(abs(x - y) for x, y in zip(p['accel']['offset'], q['accel']['offset'])) < 0.01 for p, q in zip(a, b)) else 1)"
+stream_and_record "$work/bare.fnrec"
+expect_error "a recording without its instrument" "has no instrument" calibrate --chain --input "$work/bare.fnrec" --out "$work/never.json"
 awk -F, 'NR == 1 || $2 == 0' "$work/sim/imu.csv" > "$work/sensor0.csv"
 "$flexnav" calibrate --input "$work/sensor0.csv" --columns ax,ay,az --reference-norm 9.80665 --out "$work/acc0.json" > /dev/null
 "$flexnav" calibrate --input "$work/sensor0.csv" --columns mx,my,mz --accel-calibration "$work/acc0.json" --out "$work/mag0.json" > /dev/null
