@@ -23,7 +23,7 @@ set(flexnav_sources
 if (FLEXNAV_WITH_VTK)
   find_package(X11 REQUIRED)
   list(APPEND flexnav_sources calibration_plot.cpp cmd_demo.cpp cmd_render.cpp demo_calibration_step.cpp demo_device_run.cpp
-       demo_registration_step.cpp demo_report.cpp display_check.cpp scene_frame.cpp signals_plot.cpp)
+       demo_registration_step.cpp demo_report.cpp display_check.cpp paraview_state.cpp scene_frame.cpp signals_plot.cpp)
   # The off-screen scene and its frame writer: the program's, the render benchmark's and tests'.
   find_library(FLEXNAV_AVUTIL avutil REQUIRED)  # to quiet FFmpeg's per-frame log lines
   add_library(flexnav_render STATIC frame_writer.cpp scene_renderer.cpp window_capture.cpp)

@@ -36,6 +36,7 @@
 #include "ui/demo_registration_step.h"
 #include "ui/demo_report.h"
 #include "ui/display_check.h"
+#include "ui/paraview_state.h"
 #include "ui/progress.h"
 #include "ui/resource_paths.h"
 #include "ui/scene_frame.h"
@@ -156,6 +157,23 @@ std::string figure3(const DemoReport& report, const std::vector<TimedShape>& rep
   return path;
 }
 
+// The same scene as a ParaView state, at the replay's last instant.
+std::string paraviewState(const DemoReport& report, double t_s) {
+  const std::filesystem::path out = report.out;
+  // No transform: the recording carries its TrackerToModel, which the reader applies.
+  ParaViewScene scene{report.recording, "",
+                      resourcePath(kAnatomy + "large_intestine_path.json"), {resourcePath(kAnatomy + "large_intestine_100k.stl")},
+                      {resourcePath(kAnatomy + "body.stl")}, t_s, (out / "scene.pvsm").string(),
+                      (out / "paraview.png").string(), (out / "paraview.log").string()};
+  const std::string why_not = writeParaViewState(scene);
+  if (!why_not.empty()) {
+    std::cout << "paraview: no state written: " << why_not << "\n";
+    return "";
+  }
+  std::cout << "paraview: " << scene.state << " (File > Load State, the FlexNav plugin loaded), its picture " << scene.screenshot << "\n";
+  return scene.state;
+}
+
 // Key frames evenly over the replay (the last one included) and, when asked, every shape into the video.
 std::vector<std::string> renderReplay(const std::vector<TimedShape>& shapes, const std::vector<TruthCentreline>& truth_in_tracker,
                                       const Eigen::Isometry3d& tracker_to_model, const std::vector<double>& arcs_mm,
@@ -252,6 +270,8 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   for (const std::string& p : report.pictures) std::cout << "picture: " << p << "\n";
   std::cout << "figures: " << report.calibration.plot << (report.calibration.plot.empty() ? "" : ", ") << report.fig3 << "\n";
   if (!report.video.empty()) std::cout << "video: " << report.video << "\n";
+
+  report.paraview = paraviewState(report, replay.shapes.back().t_s);
 
   step(6, "report");
   writeReport(report);

@@ -72,7 +72,7 @@ nlohmann::json reportJson(const DemoReport& r) {
   const DeviceRunResult& d = r.device;
   nlohmann::json files = {{"simulation", r.simulation.folder}, {"calibration_recording", r.calibration.recording},
                           {"calibration", r.calibration.calibration}, {"fig2_calibration", r.calibration.plot},
-                          {"fig3_signals", r.fig3},
+                          {"fig3_signals", r.fig3}, {"paraview_state", r.paraview},
                           {"registration", r.registration.files}, {"recording", r.recording}, {"shapes", r.shapes_csv},
                           {"pictures", r.pictures}, {"video", r.video}};
   return {{"calibration", calibrationJson(r.calibration)},

@@ -42,7 +42,7 @@ struct DemoReport {
   ShapeError shape_live_in_model, shape_replay_in_model;  // in the model, through the registration
   PlanFigures plan;
   std::vector<DemoLoopEvent> loops;
-  std::string shapes_csv, video, fig3;
+  std::string shapes_csv, video, fig3, paraview;  // paraview: the state, empty when none was written
   std::vector<std::string> pictures;
 };
 
