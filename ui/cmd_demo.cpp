@@ -174,21 +174,25 @@ std::string paraviewState(const DemoReport& report, double t_s) {
   return scene.state;
 }
 
-// Key frames evenly over the replay (the last one included) and, when asked, every shape into the video.
-std::vector<std::string> renderReplay(const std::vector<TimedShape>& shapes, const std::vector<TruthCentreline>& truth_in_tracker,
-                                      const Eigen::Isometry3d& tracker_to_model, const std::vector<double>& arcs_mm,
-                                      const DemoOptions& demo, double tube_radius_mm, std::string& video) {
+// Key frames evenly over the replay (the last one included), each also from the tip's own camera,
+// and when asked every shape into the video.
+ReplayPictures renderReplay(const std::vector<TimedShape>& shapes, const std::vector<TruthCentreline>& truth_in_tracker,
+                            const Eigen::Isometry3d& tracker_to_model, const std::vector<double>& arcs_mm,
+                            const DemoOptions& demo, double tube_radius_mm) {
   const Polyline plan = readPlannedPath(resourcePath(kAnatomy + "large_intestine_path.json"));
-  SceneRenderer renderer(SceneSettings{{resourcePath(kAnatomy + "large_intestine_100k.stl")}, plan, demo.width, demo.height,
-                                       tube_radius_mm, CameraMode::kFixed, {resourcePath(kAnatomy + "body.stl")}});
+  SceneSettings settings{{resourcePath(kAnatomy + "large_intestine_100k.stl")}, plan, demo.width, demo.height,
+                         tube_radius_mm, CameraMode::kFixed, {resourcePath(kAnatomy + "body.stl")}};
+  SceneRenderer renderer(settings);
+  settings.camera = CameraMode::kTip;
+  SceneRenderer tip_view(settings);
   const std::filesystem::path out = demo.out;
+  ReplayPictures pictures;
   if (demo.video) {
-    video = (out / "replay.ogv").string();
-    renderer.startVideo(video, kVideoFps);
+    pictures.video = (out / "replay.ogv").string();
+    renderer.startVideo(pictures.video, kVideoFps);
   }
   std::vector<size_t> keys;
   for (int k = 1; k <= demo.frames; ++k) keys.push_back(static_cast<size_t>(std::lround(static_cast<double>(k) * (shapes.size() - 1) / demo.frames)));
-  std::vector<std::string> pictures;
   FormingLoopDetector forming;
   const auto progress = terminalProgress("render");
   for (size_t i = 0; i < shapes.size(); ++i) {
@@ -196,12 +200,19 @@ std::vector<std::string> renderReplay(const std::vector<TimedShape>& shapes, con
     const std::optional<FormingLoop> loop = forming.update(s.t_s, s.depth_mm, arcs_mm, s.slips_mm);
     const bool key = std::find(keys.begin(), keys.end(), i) != keys.end();
     if (!key && !demo.video) continue;
-    const std::string png = key ? (out / formatted("frame_%03d.png", static_cast<int>(pictures.size()))).string() : "";
-    renderer.render(sceneFrame(s, tracker_to_model, plan, truthAt(truth_in_tracker, s.t_s), true, loop), png);
-    if (key) pictures.push_back(png);
+    const int k = static_cast<int>(pictures.frames.size());
+    const std::string png = key ? (out / formatted("frame_%03d.png", k)).string() : "";
+    const SceneFrame frame = sceneFrame(s, tracker_to_model, plan, truthAt(truth_in_tracker, s.t_s), true, loop);
+    renderer.render(frame, png);
+    if (key) {
+      pictures.frames.push_back(png);
+      pictures.tip_views.push_back((out / formatted("tip_view_%03d.png", k)).string());
+      tip_view.render(frame, pictures.tip_views.back());
+    }
     if (progress) progress(static_cast<double>(i + 1) / static_cast<double>(shapes.size()));
   }
   renderer.finish();
+  tip_view.finish();
   return pictures;
 }
 
@@ -265,11 +276,12 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   // The truth drawn where it is in the model, so the white line shows the whole error, registration included.
   const std::vector<TruthCentreline> truth_drawn = moved(result.centrelines, tracker_to_model.inverse());
   report.pictures = renderReplay(replay.shapes, truth_drawn, tracker_to_model, sim.instrument.sensorArcs_mm(), demo,
-                                 0.5 * sim.instrument.diameter_mm, report.video);
+                                 0.5 * sim.instrument.diameter_mm);
   report.fig3 = figure3(report, replay_in_model, result, sim.settings, static_cast<int>(sim.instrument.sensors.size()));
-  for (const std::string& p : report.pictures) std::cout << "picture: " << p << "\n";
+  for (const std::string& p : report.pictures.frames) std::cout << "picture: " << p << "\n";
+  for (const std::string& p : report.pictures.tip_views) std::cout << "the tip's view: " << p << "\n";
   std::cout << "figures: " << report.calibration.plot << (report.calibration.plot.empty() ? "" : ", ") << report.fig3 << "\n";
-  if (!report.video.empty()) std::cout << "video: " << report.video << "\n";
+  if (!report.pictures.video.empty()) std::cout << "video: " << report.pictures.video << "\n";
 
   report.paraview = paraviewState(report, replay.shapes.back().t_s);
 

@@ -74,7 +74,7 @@ nlohmann::json reportJson(const DemoReport& r) {
                           {"calibration", r.calibration.calibration}, {"fig2_calibration", r.calibration.plot},
                           {"fig3_signals", r.fig3}, {"paraview_state", r.paraview},
                           {"registration", r.registration.files}, {"recording", r.recording}, {"shapes", r.shapes_csv},
-                          {"pictures", r.pictures}, {"video", r.video}};
+                          {"pictures", r.pictures.frames}, {"tip_views", r.pictures.tip_views}, {"video", r.pictures.video}};
   return {{"calibration", calibrationJson(r.calibration)},
           {"registration", {{"cradle_to_tracker", registrationJson(r.registration.cradle)},
                             {"model_to_tracker", registrationJson(r.registration.skin)},
@@ -162,8 +162,8 @@ void writeReport(const DemoReport& report) {
   printRegistration(summary, report);
   printDevice(summary, report);
   printShape(summary, report);
-  summary << "pictures: " << report.pictures.size() << " key frames in " << report.out
-          << (report.video.empty() ? "" : ", the video " + report.video) << "\n";
+  summary << "pictures: " << report.pictures.frames.size() << " key frames and the tip's view of each in " << report.out
+          << (report.pictures.video.empty() ? "" : ", the video " + report.pictures.video) << "\n";
   const std::filesystem::path out = report.out;
   OutputFiles files;
   files.add((out / "report.json").string()).stream() << reportJson(report).dump(2) << "\n";

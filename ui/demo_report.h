@@ -27,6 +27,11 @@ struct DemoLoopEvent {
   std::optional<double> true_start_s, true_tip_lag_mm;  // the simulator's, when a loop was simulated
 };
 
+struct ReplayPictures {
+  std::vector<std::string> frames, tip_views;  // key frames: the scene, and the tip's own view
+  std::string video;                           // empty: none
+};
+
 struct DemoReport {
   std::string out;
   struct {
@@ -42,8 +47,8 @@ struct DemoReport {
   ShapeError shape_live_in_model, shape_replay_in_model;  // in the model, through the registration
   PlanFigures plan;
   std::vector<DemoLoopEvent> loops;
-  std::string shapes_csv, video, fig3, paraview;  // paraview: the state, empty when none was written
-  std::vector<std::string> pictures;
+  std::string shapes_csv, fig3, paraview;  // paraview: the state, empty when none was written
+  ReplayPictures pictures;
 };
 
 void printCalibration(std::ostream& out, const DemoReport& report);

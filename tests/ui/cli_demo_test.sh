@@ -51,6 +51,7 @@ check "the replay video is an Ogg file of some size" test "$(head -c 4 "$work/de
 for f in InstrumentToTracker ModelToTracker TrackerToModel InstrumentToModel; do
   check "registration/$f.json is there" test -s "$work/demo/registration/$f.json"
 done
+check "the tip's view of each key frame" test "$(stat -c %s "$work/demo/tip_view_001.png")" -gt 20000
 check "the ParaView state opens the recording with the plugin's reader" grep -q "FlexNavRecordingReader" "$work/demo/scene.pvsm"
 check "and its picture is there" test "$(stat -c %s "$work/demo/paraview.png")" -gt 20000
 check "the summary has every step's figures" grep -q "registration patient (stylus): 6 fiducials" "$work/demo/summary.txt"
