@@ -33,7 +33,6 @@ struct DemoRegistration {
   Eigen::Isometry3d true_model_to_tracker = Eigen::Isometry3d::Identity();
   FrameGraph frames;  // InstrumentToTracker and ModelToTracker as registered
   RegistrationFigures cradle, skin, instrument_in_model;
-  double base_vs_cradle_mm = 0.0;     // the tracked base's first pose against the cradle's registration
   std::vector<std::string> files;     // images, fiducials and transforms written
 };
 

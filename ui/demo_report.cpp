@@ -47,8 +47,13 @@ nlohmann::json calibrationJson(const DemoCalibration& c) {
 }
 
 nlohmann::json registrationJson(const RegistrationFigures& f) {
-  return {{"fiducials", f.fiducials}, {"fre_rms_mm", f.fre_rms_mm}, {"predicted_tre_rms_mm", f.predicted_tre_rms_mm},
-          {"true_tre_rms_mm", f.true_tre_rms_mm}, {"true_tre_max_mm", f.true_tre_max_mm}, {"targets", f.targets}};
+  nlohmann::json j = {{"predicted_tre_rms_mm", f.predicted_tre_rms_mm}, {"true_tre_rms_mm", f.true_tre_rms_mm},
+                      {"true_tre_max_mm", f.true_tre_max_mm}, {"targets", f.targets}};
+  if (f.fiducials > 0) {  // a registration of its own, not one composed of others
+    j["fiducials"] = f.fiducials;
+    j["fre_rms_mm"] = f.fre_rms_mm;
+  }
+  return j;
 }
 
 nlohmann::json errorJson(const ShapeError& e) {
@@ -164,6 +169,7 @@ void writeReport(const DemoReport& report) {
   printShape(summary, report);
   summary << "pictures: " << report.pictures.frames.size() << " key frames and the tip's view of each in " << report.out
           << (report.pictures.video.empty() ? "" : ", the video " + report.pictures.video) << "\n";
+  summary << "paraview: " << (report.paraview.empty() ? "no state (the plugin is not built)" : report.paraview) << "\n";
   const std::filesystem::path out = report.out;
   OutputFiles files;
   files.add((out / "report.json").string()).stream() << reportJson(report).dump(2) << "\n";
