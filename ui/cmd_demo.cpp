@@ -12,6 +12,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -263,6 +264,7 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   report.shape_live = compareWithTruth(report.device.live, truth_in_tracker);
   report.shape_live_in_model = compareWithTruth(moved(report.device.live, tracker_to_model), result.centrelines);
   const RecordingShapes replay = replayShapes(report.recording, sim.settings.centreline_every_s);
+  if (replay.shapes.empty()) throw std::runtime_error(report.recording + ": no shape could be made (it ends in the cradle time)");
   report.shape_replay = compareWithTruth(replay.shapes, truth_in_tracker);
   const std::vector<TimedShape> replay_in_model = moved(replay.shapes, tracker_to_model);
   report.shape_replay_in_model = compareWithTruth(replay_in_model, result.centrelines);
