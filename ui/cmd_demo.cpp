@@ -89,12 +89,6 @@ std::vector<TimedShape> moved(std::vector<TimedShape> shapes, const Eigen::Isome
   return shapes;
 }
 
-const TruthCentreline* truthAt(const std::vector<TruthCentreline>& truth, double t_s) {
-  for (const TruthCentreline& c : truth)
-    if (std::abs(c.t_s - t_s) < 1e-6) return &c;
-  return nullptr;
-}
-
 // The tip against the plan over the replay, in the model: where the registered shape puts it and
 // where it truly is.
 PlanFigures planFigures(const std::vector<TimedShape>& in_model, const std::vector<TruthCentreline>& truth, const Polyline& plan) {

@@ -119,12 +119,6 @@ void checkInputChoice(const RenderOptions& o) {
     throw std::invalid_argument("--base and --truth go with --imu (a recording carries its own base)");
 }
 
-const TruthCentreline* truthAt(const std::vector<TruthCentreline>& truth, double t_s) {
-  for (const TruthCentreline& c : truth)
-    if (std::abs(c.t_s - t_s) < 1e-6) return &c;
-  return nullptr;
-}
-
 void runRender(const RenderOptions& o) {
   checkInputChoice(o);
   checkVideoName(o.video);

@@ -8,6 +8,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/common/units.h"
 #include "io/devices/digitizer.h"
 #include "io/files/atomic_file.h"
 #include "io/files/fiducials.h"
@@ -27,13 +28,13 @@ constexpr double kMarkerSide_mm = 80.0;      // ArUco markers on the cradle, see
 constexpr double kStylusFle_mm = 0.3;        // the tracked stylus, per axis (1 sigma)
 constexpr double kDigitizerTimeout_s = 5.0;
 
-// The left camera 2 m from the cradle's middle, looking down on the cradle's plane 20 deg off its
+// The left camera 2 m from the cradle's middle, looking at the cradle's plane 20 deg off its
 // normal, the image's x along the cradle (OpenCV's camera axes: x right, y down, z forward).
 Eigen::Isometry3d cameraToModel(const InstrumentConfig& instrument, const Eigen::Isometry3d& base_to_model) {
   const Eigen::Vector3d middle = base_to_model * Eigen::Vector3d(0.5 * instrument.length_mm, 0.0, 0.0);
   const Eigen::Matrix3d cradle = base_to_model.linear();
   const Eigen::Vector3d x = cradle.col(0);
-  const Eigen::Vector3d z = Eigen::AngleAxisd(20.0 * M_PI / 180.0, x) * -cradle.col(2);
+  const Eigen::Vector3d z = Eigen::AngleAxisd(20.0 * kDegToRad, x) * -cradle.col(2);
   Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();
   camera.linear() << x, z.cross(x), z;
   camera.translation() = middle - 2000.0 * z;

@@ -5,15 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/common/units.h"
+
 namespace flexnav {
 
 namespace {
-
-const TruthCentreline* truthAt(const std::vector<TruthCentreline>& truth, double t_s) {
-  const auto found = std::lower_bound(truth.begin(), truth.end(), t_s - 1e-6,
-                                      [](const TruthCentreline& c, double t) { return c.t_s < t; });
-  return found != truth.end() && std::abs(found->t_s - t_s) < 1e-6 ? &*found : nullptr;
-}
 
 Eigen::Vector3d truthPointAt(const TruthCentreline& truth, double arc_mm) {
   const auto found = std::lower_bound(truth.points.begin(), truth.points.end(), arc_mm - 1e-6,
@@ -35,10 +31,16 @@ Eigen::Vector3d truthTangentAt(const TruthCentreline& truth, double arc_mm) {
 }
 
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * kRadToDeg;
 }
 
 }  // namespace
+
+const TruthCentreline* truthAt(const std::vector<TruthCentreline>& truth, double t_s) {
+  const auto found = std::lower_bound(truth.begin(), truth.end(), t_s - 1e-6,
+                                      [](const TruthCentreline& c, double t) { return c.t_s < t; });
+  return found != truth.end() && std::abs(found->t_s - t_s) < 1e-6 ? &*found : nullptr;
+}
 
 ShapeError compareWithTruth(const std::vector<TimedShape>& shapes, const std::vector<TruthCentreline>& truth) {
   ShapeError e;

@@ -19,6 +19,9 @@ struct ShapeError {
   int points = 0;
 };
 
+/// The truth at time t (within 1 us; `truth` in time order), or none.
+const TruthCentreline* truthAt(const std::vector<TruthCentreline>& truth, double t_s);
+
 /// Compares each shape with the truth at the same time (within 1 us); truth points must be
 /// sampled at a step that divides the shape's arcs (the simulator's 1 mm does), else throws
 /// std::invalid_argument.
