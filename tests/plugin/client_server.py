@@ -39,6 +39,7 @@ check("the shape at 1.0 s reaches the client: 161 centreline points + 32 sensors
       shape.GetNumberOfPoints() == 161 + 32)
 check("the tube is made on the server (got %d points)" % sm.Fetch(tube).GetNumberOfPoints(),
       sm.Fetch(tube).GetNumberOfPoints() > 1000)
-Disconnect()
+print("checks done: %d failed" % len(failures))  # told before Disconnect, which can stall on a loaded machine
 sys.stdout.flush()
+Disconnect()
 sys.exit(1 if failures else 0)
