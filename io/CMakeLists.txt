@@ -37,6 +37,7 @@ add_library(flexnav_io STATIC
   recording/replay_source.cpp
   live/base_feed.cpp
   live/chain_shape_setup.cpp
+  live/device_clock.cpp
   live/device_stream.cpp
   live/frame_shape_tracker.cpp
   live/live_base_track.cpp

@@ -41,6 +41,7 @@ add_executable(flexnav_io_tests
   io/files/test_simulation_files.cpp
   io/igtl/test_base_feed.cpp
   io/igtl/test_igtl_server.cpp
+  io/live/test_device_clock.cpp
   io/live/test_stream_processor.cpp
   io/protocol/test_frame_decoder.cpp
   io/protocol/test_text_line_decoder.cpp

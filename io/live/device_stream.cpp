@@ -56,7 +56,7 @@ bool DeviceStream::reopen(const std::function<double()>& seconds_left) {
     ++reconnects_;
     earlier_openings_ = stats();
     decoder_ = WireDecoder(format_);  // a device reopened may speak the other format: found out again
-    first_frame_.reset();             // and its clock starts afresh
+    clock_.reset();                   // and its clock starts afresh
     return true;
   }
   return false;
@@ -67,16 +67,7 @@ std::uint64_t ReceivedFrames::frameUnix_us(std::size_t k) const {
   const std::uint64_t newest = frames.back().timestamp_us, own = frames[k].timestamp_us;
   if (own > newest || newest - own > kMaxBacklog_us) return received_unix_us;
   const auto before_us = static_cast<std::uint64_t>(static_cast<double>(newest - own) * host_per_device);
-  return before_us < received_unix_us ? received_unix_us - before_us : received_unix_us;
-}
-
-void DeviceStream::measureClocks(std::uint64_t newest_stamp_us, std::uint64_t arrival_unix_us) {
-  constexpr std::uint64_t kSpanNeeded_us = 1'000'000;  // the reads' latency jitter is then a per mille
-  if (!first_frame_) first_frame_.emplace(newest_stamp_us, arrival_unix_us);
-  const auto [stamp0, arrival0] = *first_frame_;
-  if (newest_stamp_us < stamp0 + kSpanNeeded_us || arrival_unix_us <= arrival0) return;
-  const double ratio = static_cast<double>(arrival_unix_us - arrival0) / static_cast<double>(newest_stamp_us - stamp0);
-  host_per_device_ = std::clamp(ratio, 1e-3, 1e3);
+  return before_us < newest_unix_us ? newest_unix_us - before_us : newest_unix_us;
 }
 
 ReceivedFrames DeviceStream::read(double timeout_s, const std::function<double()>& seconds_left) {
@@ -95,9 +86,10 @@ ReceivedFrames DeviceStream::read(double timeout_s, const std::function<double()
   out.frames = decoder_.push(chunk_.data(), got.bytes);
   if (!out.frames.empty()) {
     backoff_s_ = kFirstBackoff_s;
-    measureClocks(out.frames.back().timestamp_us, out.received_unix_us);
+    clock_.addRead(out.frames.back().timestamp_us, out.received_unix_us);
+    out.newest_unix_us = std::min(out.received_unix_us, clock_.hostTime_us(out.frames.back().timestamp_us));
   }
-  out.host_per_device = host_per_device_;
+  out.host_per_device = clock_.hostPerDevice();
   if (got.ended) {
     source_.reset();
     out.ended = !reconnect_;

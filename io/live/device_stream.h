@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/live/device_clock.h"
 #include "io/protocol/wire_decoder.h"
 #include "io/transport/device_registry.h"
 
@@ -28,14 +29,16 @@ struct ReceivedFrames {
   bool restarted = false;  // the device was opened again just before: these frames begin a new segment
   bool ended = false;      // the device ended and will not be reopened
 
-  // Host microseconds per device microsecond, as measured over the opening so far (1 until a
-  // second of stream: a device clock ticks like the host's; a replayed or sped-up stream not).
+  // Host microseconds per device microsecond, as measured over the opening so far (io/live/device_clock.h).
   double host_per_device = 1.0;
+  // The host time of the newest frame: the arrival less the delay the reads of the last seconds
+  // show it has at least (io/live/device_clock.h); never after the arrival.
+  std::uint64_t newest_unix_us = 0;
 
   /// The host time of frame `k`: a read brings the frames that waited in the port's buffers since
-  /// the last one, so each is placed before the read's arrival by its device-clock distance to
-  /// the newest; the arrival itself where the stamps do not increase or lie over a second apart.
-  /// What the tracked base is looked up at.
+  /// the last one, so each is placed before the newest by its device-clock distance to it; the
+  /// arrival itself where the stamps do not increase or lie over a second apart. What the
+  /// tracked base is looked up at.
   std::uint64_t frameUnix_us(std::size_t k) const;
 };
 
@@ -57,7 +60,6 @@ class DeviceStream {
 
  private:
   bool reopen(const std::function<double()>& seconds_left);
-  void measureClocks(std::uint64_t newest_stamp_us, std::uint64_t arrival_unix_us);
 
   std::string address_;
   bool reconnect_;
@@ -70,9 +72,7 @@ class DeviceStream {
   // not reopened ten times a second; back to the first step once frames arrive.
   double backoff_s_;
   std::vector<std::uint8_t> chunk_;
-  // The opening's first frame: its stamp and its read's arrival, to measure the clocks' ratio.
-  std::optional<std::pair<std::uint64_t, std::uint64_t>> first_frame_;
-  double host_per_device_ = 1.0;
+  DeviceClock clock_;  // of this opening
 };
 
 }  // namespace flexnav

@@ -148,3 +148,59 @@ TEST(BaseFeed, TheLiveShapeFollowsTheTrackedBaseAndTheRecordingAndItsReplayHoldI
   EXPECT_NEAR(replay.shapes.back().depth_mm, states.back().depth_mm, 1.0);
   std::filesystem::remove(stem + ".fnrec");
 }
+
+// The link stalls for 400 ms (the device's frames wait, then come in a burst): each frame is still
+// placed on the host's clock where it was sampled, not when it arrived late, and so matched with
+// the base where it was then, live and in the recording.
+TEST(BaseFeed, FramesThatArriveLateAreMatchedWithTheBaseWhenTheyWereSampled) {
+  ChainShapeSetup setup = readChainShapeSetup(demoInstrumentPath(), "");
+  setup.settings.cradle_s = 0.0;
+  setup.settings.every_s = 0.0;
+  const Pose rest = setup.instrument.base;
+  IgtlPoseSender sender("BaseToTracker", [&](double t) { return movingBase(rest, t); });
+  const std::string stem = (std::filesystem::temp_directory_path() / ("flexnav_stall_" + std::to_string(::getpid()))).string();
+  std::thread device([&] {
+    VirtualDeviceSettings s;
+    s.seconds = 2.0;
+    s.rate_hz = 200.0;
+    s.link_path = stem + ".tty";
+    s.mems = MemsSpec::idealQuantised();
+    s.on_frame_due = [](std::uint64_t index) {
+      if (index == 200) std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    };
+    std::ostringstream line;
+    runVirtualDevice(s, line);
+  });
+  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(stem + ".tty"); }, 5.0));
+  StreamProcessorSettings settings;
+  settings.device = stem + ".tty";
+  settings.setup = setup;
+  settings.reconnect = false;
+  settings.record_path = stem + ".fnrec";
+  settings.base_address = "127.0.0.1:" + std::to_string(sender.port()) + ":BaseToTracker";
+  StreamProcessor processor(settings);
+  std::vector<LiveState> states;
+  while (processor.counts().running || processor.hasNewState())
+    if (auto state = processor.takeNewest(0.05)) states.push_back(std::move(*state));
+  device.join();
+  ASSERT_EQ(processor.counts().error, "");
+
+  // Every frame's host time less its stamp: one offset, the late frames' too (400 ms before).
+  RecordingReader reader(stem + ".fnrec");
+  DecodedFrame frame;
+  std::uint64_t host_us = 0;
+  std::vector<double> offsets_us;
+  while (reader.nextFrame(frame, &host_us)) offsets_us.push_back(static_cast<double>(host_us) - static_cast<double>(frame.timestamp_us));
+  std::filesystem::remove(stem + ".fnrec");
+  ASSERT_GE(offsets_us.size(), 390u);
+  std::vector<double> sorted = offsets_us;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  EXPECT_LT(sorted.back() - median, 25000.0);  // a loaded host's jitter; arrival times were 400 ms late
+  EXPECT_GT(sorted.front() - median, -25000.0);
+  // And the shapes' depths there: the base where it was when the frame was sampled.
+  for (const LiveState& s : states) {
+    const auto sampled_us = static_cast<std::uint64_t>(static_cast<double>(s.timestamp_us) + median);
+    if (s.sequence >= 200 && s.sequence <= 300) EXPECT_NEAR(s.depth_mm, depthAt(sampled_us) - depthAt(states.front().received_unix_us), 2.0);
+  }
+}
