@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <csignal>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -55,6 +56,53 @@ struct IgnoreSigpipe {
   IgnoreSigpipe() { std::signal(SIGPIPE, SIG_IGN); }  // the test server writes to clients that left
 } ignore_sigpipe;
 
+struct TrackedRun {
+  ChainShapeSetup setup;
+  std::string base_address, recording;
+  std::vector<LiveState> states;
+  std::string error;
+};
+
+// The demo instrument streamed by the virtual device over a pty for `seconds` at 200 Hz, its base
+// pushed along its axis (movingBase) and sent over OpenIGTLink, all through the stream processor
+// and recorded. The first frames may come before the first pose (the fixed base then).
+TrackedRun runWithTrackedBase(const std::string& name, double seconds, std::function<void(std::uint64_t)> on_frame_due = {}) {
+  TrackedRun run;
+  run.setup = readChainShapeSetup(demoInstrumentPath(), "");
+  run.setup.settings.cradle_s = 0.0;  // the virtual device rocks from its first sample
+  run.setup.settings.every_s = 0.0;
+  const Pose rest = run.setup.instrument.base;
+  IgtlPoseSender sender("BaseToTracker", [&](double t) { return movingBase(rest, t); });
+  const std::string stem = (std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()))).string();
+  std::thread device([&] {
+    VirtualDeviceSettings s;
+    s.seconds = seconds;
+    s.rate_hz = 200.0;
+    s.link_path = stem + ".tty";
+    s.mems = MemsSpec::idealQuantised();
+    s.on_frame_due = std::move(on_frame_due);
+    std::ostringstream line;
+    runVirtualDevice(s, line);
+  });
+  if (!waitFor([&] { return std::filesystem::exists(stem + ".tty"); }, 5.0)) {
+    device.join();
+    run.error = "no device";
+    return run;
+  }
+  StreamProcessorSettings settings;
+  settings.device = stem + ".tty";
+  settings.setup = run.setup;
+  settings.reconnect = false;
+  settings.record_path = run.recording = stem + ".fnrec";
+  settings.base_address = run.base_address = "127.0.0.1:" + std::to_string(sender.port()) + ":BaseToTracker";
+  StreamProcessor processor(settings);
+  while (processor.counts().running || processor.hasNewState())
+    if (auto state = processor.takeNewest(0.05)) run.states.push_back(std::move(*state));
+  device.join();
+  run.error = processor.counts().error;
+  return run;
+}
+
 }  // namespace
 
 TEST(BaseFeed, ReadsTheNamedToolAtAnyTimeAndReconnectsAfterADrop) {
@@ -88,35 +136,10 @@ TEST(BaseFeed, RefusesMalformedAddresses) {
 }
 
 TEST(BaseFeed, TheLiveShapeFollowsTheTrackedBaseAndTheRecordingAndItsReplayHoldIt) {
-  ChainShapeSetup setup = readChainShapeSetup(demoInstrumentPath(), "");
-  setup.settings.cradle_s = 0.0;  // the virtual device rocks from its first sample
-  setup.settings.every_s = 0.0;
-  const Pose rest = setup.instrument.base;
-  IgtlPoseSender sender("BaseToTracker", [&](double t) { return movingBase(rest, t); });
-  const std::string stem = (std::filesystem::temp_directory_path() / ("flexnav_base_" + std::to_string(::getpid()))).string();
-  std::thread device([&] {
-    VirtualDeviceSettings s;
-    s.seconds = 1.5;
-    s.rate_hz = 200.0;
-    s.link_path = stem + ".tty";
-    s.mems = MemsSpec::idealQuantised();
-    std::ostringstream line;
-    runVirtualDevice(s, line);
-  });
-  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(stem + ".tty"); }, 5.0));
-  StreamProcessorSettings settings;
-  settings.device = stem + ".tty";
-  settings.setup = setup;
-  settings.reconnect = false;
-  settings.record_path = stem + ".fnrec";
-  settings.base_address = "127.0.0.1:" + std::to_string(sender.port()) + ":BaseToTracker";
-  StreamProcessor processor(settings);
-  // The first frames may come before the first pose (the fixed base then); the start is taken from the first frame.
-  std::vector<LiveState> states;
-  while (processor.counts().running || processor.hasNewState())
-    if (auto state = processor.takeNewest(0.05)) states.push_back(std::move(*state));
-  device.join();
-  ASSERT_EQ(processor.counts().error, "");
+  const TrackedRun run = runWithTrackedBase("flexnav_base_", 1.5);
+  ASSERT_EQ(run.error, "");
+  const std::vector<LiveState>& states = run.states;
+  const Pose rest = run.setup.instrument.base;
   ASSERT_GT(states.size(), 50u);
   // A frame newer than the newest pose holds that pose: the depth lags the base by the sender's
   // delay, which on a loaded machine reaches tens of ms (the first frame's too). Mostly on it.
@@ -133,65 +156,38 @@ TEST(BaseFeed, TheLiveShapeFollowsTheTrackedBaseAndTheRecordingAndItsReplayHoldI
   const LiveState& last = states.back();
   EXPECT_NEAR((last.shape.centreline.front().position_mm - movingBase(rest, last.received_unix_us * 1e-6).position_mm).norm(), 0.0, lag_mm);
 
-  RecordingReader reader(stem + ".fnrec");
-  EXPECT_EQ(reader.header().base_source, settings.base_address);
+  RecordingReader reader(run.recording);
+  EXPECT_EQ(reader.header().base_source, run.base_address);
   DecodedFrame frame;
   while (reader.nextFrame(frame)) {
   }
   EXPECT_GE(reader.basePoses().size(), 200u);  // 1.5 s at 200 Hz, less a start
   EXPECT_EQ(reader.damage().spans, 0);
   RecordingShapeOptions options;
-  options.settings = setup.settings;
-  options.settings.every_s = 0.0;
-  const RecordingShapes replay = shapesOfRecording(stem + ".fnrec", options);
+  options.settings = run.setup.settings;
+  const RecordingShapes replay = shapesOfRecording(run.recording, options);
   ASSERT_GE(replay.shapes.size(), 10u);
   EXPECT_NEAR(replay.shapes.back().depth_mm, states.back().depth_mm, 1.0);
-  std::filesystem::remove(stem + ".fnrec");
+  std::filesystem::remove(run.recording);
 }
 
 // The link stalls for 400 ms (the device's frames wait, then come in a burst): each frame is still
 // placed on the host's clock where it was sampled, not when it arrived late, and so matched with
 // the base where it was then, live and in the recording.
 TEST(BaseFeed, FramesThatArriveLateAreMatchedWithTheBaseWhenTheyWereSampled) {
-  ChainShapeSetup setup = readChainShapeSetup(demoInstrumentPath(), "");
-  setup.settings.cradle_s = 0.0;
-  setup.settings.every_s = 0.0;
-  const Pose rest = setup.instrument.base;
-  IgtlPoseSender sender("BaseToTracker", [&](double t) { return movingBase(rest, t); });
-  const std::string stem = (std::filesystem::temp_directory_path() / ("flexnav_stall_" + std::to_string(::getpid()))).string();
-  std::thread device([&] {
-    VirtualDeviceSettings s;
-    s.seconds = 2.0;
-    s.rate_hz = 200.0;
-    s.link_path = stem + ".tty";
-    s.mems = MemsSpec::idealQuantised();
-    s.on_frame_due = [](std::uint64_t index) {
-      if (index == 200) std::this_thread::sleep_for(std::chrono::milliseconds(400));
-    };
-    std::ostringstream line;
-    runVirtualDevice(s, line);
+  const TrackedRun run = runWithTrackedBase("flexnav_stall_", 2.0, [](std::uint64_t index) {
+    if (index == 200) std::this_thread::sleep_for(std::chrono::milliseconds(400));
   });
-  ASSERT_TRUE(waitFor([&] { return std::filesystem::exists(stem + ".tty"); }, 5.0));
-  StreamProcessorSettings settings;
-  settings.device = stem + ".tty";
-  settings.setup = setup;
-  settings.reconnect = false;
-  settings.record_path = stem + ".fnrec";
-  settings.base_address = "127.0.0.1:" + std::to_string(sender.port()) + ":BaseToTracker";
-  StreamProcessor processor(settings);
-  std::vector<LiveState> states;
-  while (processor.counts().running || processor.hasNewState())
-    if (auto state = processor.takeNewest(0.05)) states.push_back(std::move(*state));
-  device.join();
-  ASSERT_EQ(processor.counts().error, "");
+  ASSERT_EQ(run.error, "");
+  const std::vector<LiveState>& states = run.states;
 
   // Every frame's host time less its stamp: one offset, the late frames' too (400 ms before).
-  RecordingReader reader(stem + ".fnrec");
+  RecordingReader reader(run.recording);
   DecodedFrame frame;
   std::uint64_t host_us = 0;
   std::vector<double> offsets_us;
   while (reader.nextFrame(frame, &host_us)) offsets_us.push_back(static_cast<double>(host_us) - static_cast<double>(frame.timestamp_us));
-  std::filesystem::remove(stem + ".fnrec");
+  std::filesystem::remove(run.recording);
   ASSERT_GE(offsets_us.size(), 390u);
   std::vector<double> sorted = offsets_us;
   std::sort(sorted.begin(), sorted.end());
@@ -200,7 +196,8 @@ TEST(BaseFeed, FramesThatArriveLateAreMatchedWithTheBaseWhenTheyWereSampled) {
   EXPECT_GT(sorted.front() - median, -25000.0);
   // And the shapes' depths there: the base where it was when the frame was sampled.
   for (const LiveState& s : states) {
+    if (s.sequence < 200 || s.sequence > 300) continue;
     const auto sampled_us = static_cast<std::uint64_t>(static_cast<double>(s.timestamp_us) + median);
-    if (s.sequence >= 200 && s.sequence <= 300) EXPECT_NEAR(s.depth_mm, depthAt(sampled_us) - depthAt(states.front().received_unix_us), 2.0);
+    EXPECT_NEAR(s.depth_mm, depthAt(sampled_us) - depthAt(states.front().received_unix_us), 2.0);
   }
 }
