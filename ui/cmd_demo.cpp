@@ -3,8 +3,9 @@
 // the registration of cradle and patient in the stereo camera's frame (ui/demo_registration_step.h);
 // the procedure streamed through the live path with its tracked base (ui/demo_device_run.h);
 // the live and replayed shapes judged against the truth; the replay rendered inside the
-// translucent colon (97k triangles) and the body outline with the colon midline as the plan, to
-// key frames and a video; report.json and summary.txt hold the figures.
+// translucent colon (97k triangles, moved where the simulated loop pushes it) and the body outline
+// with the colon midline as the plan, to key frames and a video; report.json and summary.txt hold
+// the figures.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -21,6 +23,7 @@
 #include "core/shape/forming_loop.h"
 #include "core/shape/look_ahead_tracker.h"
 #include "core/shape/shape_error.h"
+#include "core/sim/moving_lumen.h"
 #include "io/files/atomic_file.h"
 #include "io/files/calibration_json.h"
 #include "io/files/path_json.h"
@@ -28,6 +31,7 @@
 #include "io/files/simulation_files.h"
 #include "io/files/text_format.h"
 #include "io/files/transform_json.h"
+#include "io/files/triangle_mesh.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/recording_shapes.h"
 #include "io/recording/recording_samples.h"
@@ -51,6 +55,7 @@ namespace {
 
 constexpr double kCalibrationSpeed = 10.0;  // the calibration session needs no real time: 60 s in 6
 constexpr double kVideoFps = 8.0;           // of shapes 0.5 s apart: 4x real time
+constexpr double kDemoLoopBulge_mm = 34.0;  // the sigmoid pushed sideways as a loop forms, the tip lagging ~17 mm
 const std::string kAnatomy = "anatomy/EdinGCA_3D_00090/";
 
 struct DemoOptions {
@@ -173,10 +178,14 @@ std::string paraviewState(const DemoReport& report, double t_s) {
 // and when asked every shape into the video.
 ReplayPictures renderReplay(const std::vector<TimedShape>& shapes, const std::vector<TruthCentreline>& truth_in_tracker,
                             const Eigen::Isometry3d& tracker_to_model, const std::vector<double>& arcs_mm,
-                            const DemoOptions& demo, double tube_radius_mm) {
+                            const DemoOptions& demo, double tube_radius_mm, const LoopFormingInsertionMotion* loop_truth) {
   const Polyline plan = readPlannedPath(resourcePath(kAnatomy + "large_intestine_path.json"));
-  SceneSettings settings{{resourcePath(kAnatomy + "large_intestine_100k.stl")}, plan, demo.width, demo.height,
-                         tube_radius_mm, CameraMode::kFixed, {resourcePath(kAnatomy + "body.stl")}};
+  const std::string colon = resourcePath(kAnatomy + "large_intestine_100k.stl");
+  SceneSettings settings{{colon}, plan, demo.width, demo.height, tube_radius_mm, CameraMode::kFixed,
+                         {resourcePath(kAnatomy + "body.stl")}};
+  // The colon drawn where the loop pushed it: the scope stays inside it.
+  const std::optional<MovingLumen> lumen = loop_truth ? std::make_optional<MovingLumen>(*loop_truth, readTriangleMesh(colon).points)
+                                                      : std::nullopt;
   SceneRenderer renderer(settings);
   settings.camera = CameraMode::kTip;
   SceneRenderer tip_view(settings);
@@ -198,10 +207,13 @@ ReplayPictures renderReplay(const std::vector<TimedShape>& shapes, const std::ve
     const int k = static_cast<int>(pictures.frames.size());
     const std::string png = key ? (out / formatted("frame_%03d.png", k)).string() : "";
     const SceneFrame frame = sceneFrame(s, tracker_to_model, plan, truthAt(truth_in_tracker, s.t_s), true, loop);
+    const std::vector<Eigen::Vector3f> colon_now = lumen ? lumen->pointsAt(s.t_s) : std::vector<Eigen::Vector3f>();
+    if (lumen) renderer.moveOrgan(0, colon_now);
     renderer.render(frame, png);
     if (key) {
       pictures.frames.push_back(png);
       pictures.tip_views.push_back((out / formatted("tip_view_%03d.png", k)).string());
+      if (lumen) tip_view.moveOrgan(0, colon_now);
       tip_view.render(frame, pictures.tip_views.back());
     }
     if (progress) progress(static_cast<double>(i + 1) / static_cast<double>(shapes.size()));
@@ -215,6 +227,8 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   // The demo draws the colon mesh, which the path would leave.
   if (!std::isnan(sim_options.entry_pitch_deg))
     throw std::invalid_argument("--entry-pitch-deg turns the path but not the colon it draws: use it with simulate");
+  if (sim_options.bend_further != 0.0)
+    throw std::invalid_argument("--bend-further bends the path but not the colon it draws: use it with simulate (the demo's loop moves both)");
   if (sim_options.scenario != "insertion") throw std::invalid_argument("the demo is an insertion: --scenario goes with simulate");
   ensureDisplay();
   const PreparedSimulation sim = prepareSimulation(sim_options);
@@ -272,7 +286,7 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   // The truth drawn where it is in the model, so the white line shows the whole error, registration included.
   const std::vector<TruthCentreline> truth_drawn = moved(result.centrelines, tracker_to_model.inverse());
   report.pictures = renderReplay(replay.shapes, truth_drawn, tracker_to_model, sim.instrument.sensorArcs_mm(), demo,
-                                 0.5 * sim.instrument.diameter_mm);
+                                 0.5 * sim.instrument.diameter_mm, sim.loop);
   report.fig3 = figure3(report, replay_in_model, result, sim.settings, static_cast<int>(sim.instrument.sensors.size()));
   for (const std::string& p : report.pictures.frames) std::cout << "picture: " << p << "\n";
   for (const std::string& p : report.pictures.tip_views) std::cout << "the tip's view: " << p << "\n";
@@ -291,11 +305,13 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
 void addDemoCommand(CLI::App& app) {
   auto sim_options = std::make_shared<SimulationOptions>();
   sim_options->seconds = 120.0;
+  sim_options->loop_bulge_mm = kDemoLoopBulge_mm;
   auto demo = std::make_shared<DemoOptions>();
   CLI::App* c = app.add_subcommand(
       "demo", "The main job on the embedded default, the whole system end to end: simulate the demo colonoscope\n"
-      "(1.6 m, 32 IMUs) entering the CT-derived colon; calibrate its sensors from a simulated calibration\n"
-      "session streamed through the device and recorded; register the cradle (ArUco markers in the stereo\n"
+      "(1.6 m, 32 IMUs) entering the CT-derived colon, its handle twisted, a loop forming in the sigmoid and\n"
+      "relaxing (--loop-bulge-mm 0: none; the colon is drawn where the loop pushes it); calibrate its\n"
+      "sensors from a simulated calibration session streamed through the device and recorded; register the cradle (ArUco markers in the stereo\n"
       "camera) and the patient (skin fiducials from the tracked stylus over a pty) in the tracker's frame;\n"
       "stream the procedure through the live path (the virtual microcontroller on a pseudo-terminal, the\n"
       "handle's pose from the simulated optical tracker over OpenIGTLink, recorded together); judge the\n"

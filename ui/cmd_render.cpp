@@ -163,8 +163,9 @@ void addRenderCommand(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* c = app.add_subcommand(
       "render", "Replay a recording off-screen: the instrument's shape, as the live pipeline makes it, inside\n"
-      "the organ meshes (translucent) and the body outline, with the plan (a green line) and a caption (time,\n"
-      "the tip's distance to the plan and how far along it, loops), one PNG per frame: DIR/frame_NNNNN.png.\n"
+      "the organ meshes (translucent) and the body outline, with the plan (coloured ahead of the tip by the\n"
+      "distance to go, grey behind) and a caption (time, the tip's distance to the plan and how far along it,\n"
+      "loops), one PNG per frame: DIR/frame_NNNNN.png.\n"
       "Or the same from an IMU chain CSV (--imu, --instrument, --base) as flexnav shape makes it, with the\n"
       "true shape (--truth) as a white line");
   c->add_option("REC", o->recording, "recording from flexnav record")->check(CLI::ExistingFile);

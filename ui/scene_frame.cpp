@@ -20,6 +20,7 @@ SceneFrame sceneFrame(const TimedShape& shape, const Eigen::Isometry3d& to_model
   }
   if (plan.size() >= 2) {
     const PlanProgress tip = planProgress(plan, {frame.centreline_mm.back()});
+    frame.tip_plan_arc_mm = tip.tip_plan_arc_mm;
     frame.caption += formatted("\ntip %.1f mm off the plan, %.0f mm along, %.0f mm to go", tip.tip_distance_mm,
                                tip.tip_plan_arc_mm, tip.remaining_mm);
   }

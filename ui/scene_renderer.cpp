@@ -7,6 +7,7 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkGlyph3D.h>
 #include <vtkImageData.h>
 #include <vtkLookupTable.h>
@@ -29,6 +30,8 @@
 #include <cstdio>
 
 #include "FlexNavMeshPolyData.h"
+#include "core/geometry/polyline.h"
+#include "io/files/text_format.h"
 #include "io/files/triangle_mesh.h"
 #include "ui/frame_writer.h"
 #include "vtkFlexNavCenterlineTube.h"
@@ -68,11 +71,15 @@ struct MeshLook {
 constexpr MeshLook kOrgan{{0.93, 0.62, 0.55}, 0.22};
 constexpr MeshLook kBody{{0.75, 0.78, 0.85}, 0.07};  // seen through, so the organs stay in view
 
-vtkNew<vtkActor> meshActor(const std::string& path, const MeshLook& look) {
+vtkSmartPointer<vtkPolyData> meshOf(const std::string& path) {
   const TriangleMesh mesh = readTriangleMesh(path);  // a bad file: one line, not VTK's error log
   if (mesh.triangles.empty()) throw std::runtime_error(path + ": no triangles to render");
+  return MeshPolyData(mesh);
+}
+
+vtkNew<vtkActor> meshActor(vtkPolyData* mesh, const MeshLook& look) {
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(MeshPolyData(mesh));
+  mapper->SetInputData(mesh);
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(look.colour[0], look.colour[1], look.colour[2]);
@@ -119,6 +126,29 @@ void follow(vtkCamera* camera, const Eigen::Vector3d& tip) {
   camera->SetPosition(tip.x() + position[0] - focal[0], tip.y() + position[1] - focal[1], tip.z() + position[2] - focal[2]);
 }
 
+// The plan coloured by the distance still to go along it, grey behind the tip.
+vtkNew<vtkLookupTable> toGoColours() {
+  vtkNew<vtkLookupTable> lut;
+  lut->SetHueRange(0.33, 0.72);  // green close ahead, through cyan to blue far
+  lut->SetValueRange(1.0, 0.9);
+  lut->SetBelowRangeColor(0.45, 0.45, 0.45, 1.0);
+  lut->UseBelowRangeColorOn();
+  lut->Build();
+  return lut;
+}
+
+vtkNew<vtkScalarBarActor> legend(vtkLookupTable* lut, const char* title, double x, double y) {
+  vtkNew<vtkScalarBarActor> bar;
+  bar->SetLookupTable(lut);
+  bar->SetTitle(title);
+  bar->SetNumberOfLabels(5);
+  bar->SetLabelFormat("%.0f");  // 0 .. 1600 mm, not 0.0e+00 .. 1.6e+03
+  bar->SetWidth(0.08);
+  bar->SetHeight(0.4);
+  bar->SetPosition(x, y);
+  return bar;
+}
+
 }  // namespace
 
 struct SceneRenderer::Pipeline {
@@ -130,6 +160,11 @@ struct SceneRenderer::Pipeline {
   vtkNew<vtkTextActor> caption;
   vtkNew<vtkPolyDataMapper> reference_mapper;
   vtkNew<vtkActor> reference;
+  std::vector<vtkSmartPointer<vtkPolyData>> organs;
+  vtkNew<vtkPolyData> plan;
+  vtkNew<vtkDoubleArray> plan_to_go;  // per plan point: its arc less the tip's (mm)
+  std::vector<double> plan_arcs_mm;
+  vtkNew<vtkPolyDataMapper> plan_mapper;
   CameraMode camera = CameraMode::kFixed;
   vtkNew<vtkWindowToImageFilter> grab;
   FrameWriter frames{kBackground};
@@ -140,17 +175,12 @@ SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::mak
   Pipeline& p = *pipeline_;
   p.camera = settings.camera;
   const double tube_radius_mm = settings.tube_radius_mm;
-  for (const std::string& mesh : settings.body_meshes) p.renderer->AddActor(meshActor(mesh, kBody));
-  for (const std::string& mesh : settings.meshes) p.renderer->AddActor(meshActor(mesh, kOrgan));
-  if (settings.plan_mm.size() >= 2) {
-    vtkNew<vtkPolyDataMapper> plan_mapper;
-    plan_mapper->SetInputData(polylineOf(settings.plan_mm));
-    vtkNew<vtkActor> plan;
-    plan->SetMapper(plan_mapper);
-    plan->GetProperty()->SetColor(0.35, 0.9, 0.45);
-    plan->GetProperty()->SetLineWidth(2.0);
-    p.renderer->AddActor(plan);
+  for (const std::string& mesh : settings.body_meshes) p.renderer->AddActor(meshActor(meshOf(mesh), kBody));
+  for (const std::string& mesh : settings.meshes) {
+    p.organs.push_back(meshOf(mesh));
+    p.renderer->AddActor(meshActor(p.organs.back(), kOrgan));
   }
+  if (settings.plan_mm.size() >= 2) addPlan(settings.plan_mm);
   if (!settings.meshes.empty() || !settings.body_meshes.empty()) {  // before the instrument's actors, which have no data yet
     aimCamera(p.renderer, p.renderer->ComputeVisiblePropBounds());
     p.aimed = true;
@@ -180,13 +210,6 @@ SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::mak
   bead_actor->SetMapper(bead_mapper);
   bead_actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
 
-  vtkNew<vtkScalarBarActor> bar;
-  bar->SetLookupTable(lut);
-  bar->SetTitle("arc (mm)");
-  bar->SetNumberOfLabels(5);
-  bar->SetLabelFormat("%.0f");  // 0 .. 1600 mm, not 0.0e+00 .. 1.6e+03
-  bar->SetWidth(0.08);
-  bar->SetHeight(0.4);
 
   p.caption->GetTextProperty()->SetFontSize(std::max(12, settings.width / 58));
   p.caption->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
@@ -198,7 +221,7 @@ SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::mak
   p.reference->GetProperty()->SetColor(1.0, 1.0, 1.0);
   p.reference->GetProperty()->SetLineWidth(2.0);
   p.renderer->AddActor(p.reference);
-  p.renderer->AddViewProp(bar);
+  p.renderer->AddViewProp(legend(lut, "arc (mm)", 0.82, 0.1));
   p.renderer->AddViewProp(p.caption);
   p.renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
   // No depth peeling: each mesh is one colour and opacity, and blending layers of one colour does not
@@ -217,6 +240,44 @@ SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::mak
 
 SceneRenderer::~SceneRenderer() = default;
 
+void SceneRenderer::addPlan(const std::vector<Eigen::Vector3d>& plan_mm) {
+  Pipeline& p = *pipeline_;
+  p.plan->DeepCopy(polylineOf(plan_mm));
+  p.plan_arcs_mm = cumulativeArcLength(plan_mm);
+  p.plan_to_go->SetName("ToGo");
+  p.plan_to_go->SetNumberOfValues(static_cast<vtkIdType>(plan_mm.size()));
+  p.plan_to_go->Fill(-1.0);  // no tip yet: all grey
+  p.plan->GetPointData()->SetScalars(p.plan_to_go);
+  vtkNew<vtkLookupTable> lut = toGoColours();
+  p.plan_mapper->SetInputData(p.plan);
+  p.plan_mapper->SetLookupTable(lut);
+  p.plan_mapper->SetScalarRange(0.0, p.plan_arcs_mm.back());
+  vtkNew<vtkActor> plan;
+  plan->SetMapper(p.plan_mapper);
+  plan->GetProperty()->SetLineWidth(3.0);
+  p.renderer->AddActor(plan);
+  p.renderer->AddViewProp(legend(lut, "to go (mm)", 0.02, 0.55));  // above the caption
+}
+
+void SceneRenderer::showPlanAhead(double tip_plan_arc_mm) {
+  Pipeline& p = *pipeline_;
+  if (p.plan_arcs_mm.empty()) return;
+  for (size_t i = 0; i < p.plan_arcs_mm.size(); ++i)
+    p.plan_to_go->SetValue(static_cast<vtkIdType>(i), std::isnan(tip_plan_arc_mm) ? -1.0 : p.plan_arcs_mm[i] - tip_plan_arc_mm);
+  p.plan_to_go->Modified();
+}
+
+void SceneRenderer::moveOrgan(size_t organ, const std::vector<Eigen::Vector3f>& points_mm) {
+  Pipeline& p = *pipeline_;
+  if (organ >= p.organs.size()) throw std::invalid_argument(formatted("no organ mesh %zu of %zu", organ, p.organs.size()));
+  vtkPoints* points = p.organs[organ]->GetPoints();
+  if (static_cast<vtkIdType>(points_mm.size()) != points->GetNumberOfPoints())
+    throw std::invalid_argument(formatted("organ mesh %zu has %lld points, not %zu", organ,
+                                          static_cast<long long>(points->GetNumberOfPoints()), points_mm.size()));
+  for (size_t i = 0; i < points_mm.size(); ++i) points->SetPoint(static_cast<vtkIdType>(i), points_mm[i].data());
+  points->Modified();
+}
+
 void SceneRenderer::draw(const SceneFrame& frame) {
   Pipeline& p = *pipeline_;
   if (frame.centreline_mm.size() < 2) throw std::invalid_argument("a centreline needs >= 2 points");
@@ -229,6 +290,7 @@ void SceneRenderer::draw(const SceneFrame& frame) {
   if (arc_range[0] != shown[0] || arc_range[1] != shown[1]) p.tube_mapper->SetScalarRange(arc_range[0], arc_range[1]);
   p.beads->SetInputData(pointsOf(frame.sensors_mm));
   p.caption->SetInput(frame.caption.c_str());
+  showPlanAhead(frame.tip_plan_arc_mm);
   p.reference->SetVisibility(frame.reference_mm.size() >= 2);
   if (frame.reference_mm.size() >= 2) p.reference_mapper->SetInputData(polylineOf(frame.reference_mm));
   if (!p.aimed) {

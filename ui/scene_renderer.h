@@ -1,7 +1,9 @@
 #pragma once
 // Off-screen pictures of the instrument inside the patient's organ model (VTK pipeline: the
-// organ meshes translucent inside a faint body outline, the plan as a line, the instrument as a tube coloured by arc length,
-// the sensors as beads), from a fixed, following or the tip's own camera.
+// organ meshes translucent inside a faint body outline, the plan as a line coloured ahead of the
+// tip by the distance to go, the instrument as a tube coloured by arc length, the sensors as
+// beads), from a fixed, following or the tip's own camera.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@ struct SceneFrame {
   std::vector<Eigen::Vector3d> sensors_mm;
   std::vector<Eigen::Vector3d> reference_mm;  // optional: a thin white line (the true shape)
   std::string caption;
+  double tip_plan_arc_mm = NAN;  // the tip's place along the plan: the plan ahead coloured by the distance to go
 };
 
 enum class CameraMode {
@@ -25,7 +28,7 @@ enum class CameraMode {
 
 struct SceneSettings {
   std::vector<std::string> meshes;        // organ and body meshes, read with assimp, translucent
-  std::vector<Eigen::Vector3d> plan_mm;   // optional: the planned path, a thin green line
+  std::vector<Eigen::Vector3d> plan_mm;   // optional: the planned path, a line (grey behind the tip)
   int width = 1280, height = 960;
   double tube_radius_mm = 6.5;
   CameraMode camera = CameraMode::kFixed;
@@ -45,6 +48,10 @@ class SceneRenderer {
   /// video's frame only.
   void render(const SceneFrame& frame, const std::string& png_path);
 
+  /// Moves the points of organ mesh `organ` (the order of SceneSettings::meshes and of the file's
+  /// points): a moving lumen. Throws std::invalid_argument for another count of points.
+  void moveOrgan(size_t organ, const std::vector<Eigen::Vector3f>& points_mm);
+
   /// Also encodes every rendered frame into a video: .avi (Motion JPEG) or .ogv (Ogg Theora),
   /// written beside `path` and put in its place by finish() (a failed run leaves no half video).
   void startVideo(const std::string& path, double fps);
@@ -52,6 +59,9 @@ class SceneRenderer {
   void finish();
 
  private:
+  void addPlan(const std::vector<Eigen::Vector3d>& plan_mm);
+  void showPlanAhead(double tip_plan_arc_mm);
+
   struct Pipeline;
   std::unique_ptr<Pipeline> pipeline_;
 };

@@ -10,6 +10,7 @@ add_library(flexnav_sim STATIC
   imu_kinematics.cpp
   loop_forming_insertion.cpp
   mems_error_model.cpp
+  moving_lumen.cpp
   motion_profile.cpp
   raw_chain_generator.cpp
   scenarios.cpp

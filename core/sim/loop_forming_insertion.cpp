@@ -51,6 +51,15 @@ double LoopFormingInsertionMotion::bulge_mm(double t_s) const {
   return l.bulge_mm * (1.0 - (1.0 - l.relaxed_fraction) * minimumJerk((t_s - l.peak_s) / (l.relaxed_s - l.peak_s)));
 }
 
+Eigen::Isometry3d LoopFormingInsertionMotion::lumenMotion(double t_s, double original_arc_mm) const {
+  const double u = (original_arc_mm - loop_.from_mm) / (loop_.to_mm - loop_.from_mm);
+  const double bulge = bulge_mm(t_s);
+  if (u <= 0.0 || u >= 1.0 || bulge == 0.0) return Eigen::Isometry3d::Identity();
+  const Pose before = path_.frameAt(original_arc_mm);
+  const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(tangentOf(before), tangentAt(original_arc_mm, bulge));
+  return Eigen::Translation3d(before.position_mm + bulge * bump(u) * sideways_) * turn * Eigen::Translation3d(-before.position_mm);
+}
+
 bool LoopFormingInsertionMotion::isStill(double t_s) const {
   return shaft_depth_.isStill(t_s) && bulge_mm(t_s) == bulge_mm(t_s - 0.01);
 }

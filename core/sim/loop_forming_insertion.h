@@ -7,6 +7,8 @@
 // frame is carried along the current path from the entry without twist (a torsion-free shaft).
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "core/geometry/curvature_curve.h"
 #include "core/sim/instrument_motion.h"
 #include "core/sim/motion_profile.h"
@@ -33,6 +35,11 @@ class LoopFormingInsertionMotion : public InstrumentMotion {
   bool isStill(double t_s) const override;
 
   const LoopFormation& loop() const { return loop_; }
+  /// The path as it lay before the loop (the anatomy's midline).
+  const CurvatureCurve& path() const { return path_; }
+  /// How the lumen's cross-section at `original_arc_mm` along the path as it lay first has moved by
+  /// time t: pushed sideways with the path and turned as its tangent turned (identity outside the stretch).
+  Eigen::Isometry3d lumenMotion(double t_s, double original_arc_mm) const;
   /// The bulge's sideways displacement at time t (mm).
   double bulge_mm(double t_s) const;
   /// How much longer the path is at time t than before the loop: beyond the loop, the tip is that

@@ -44,6 +44,9 @@ check "the registrations: 6 cradle markers seen, 6 skin fiducials; true TREs wit
 check "the shape in the model through the registration is within 2 mm rms of the shape alone" \
   json_ok "$work/demo/report.json" "j['shape_replay_in_model']['rms_mm'] < j['shape_replay']['rms_mm'] + 2 and
   j['shape_replay']['tangent_rms_deg'] < 3 and j['plan']['times'] > 100"
+check "the loop that forms (the default: from 20 s of 60) is reported once, within 6 s of its start, the tip's lag within 5 mm" \
+  json_ok "$work/demo/report.json" "len(j['loops_forming']) == 1 and (l := j['loops_forming'][0])['true_start_s'] == 20 and
+  0 < l['reported_s'] - l['true_start_s'] < 6 and abs(l['tip_lag_mm'] - l['true_tip_lag_mm']) < 5"
 for f in fig2_calibration fig3_signals; do
   check "$f.png is a non-trivial PNG" test "$(stat -c %s "$work/demo/$f.png")" -gt 30000
 done

@@ -4,10 +4,13 @@
 // length the path gained.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "core/common/units.h"
 #include "core/geometry/polyline.h"
 #include "core/sim/chain_simulator.h"
+#include "core/sim/moving_lumen.h"
 #include "core/sim/scenarios.h"
 #include "tests/core/sim/simulator_checks.h"
 
@@ -81,6 +84,52 @@ TEST(LoopFormingInsertion, TheColonBeyondTheLoopStaysWhereItWasAndTheTipLags) {
     EXPECT_LT(l.motion->tipPathArc_mm(t + 0.1), l.motion->tipPathArc_mm(t) - 0.1) << "t = " << t;
   }
   EXPECT_GT(held, 5);
+}
+
+namespace {
+
+constexpr double kWallRadius_mm = 12.0;
+
+// A colon's wall: a tube around the path, a ring of 16 points every 2 mm.
+std::vector<Eigen::Vector3f> tubeAround(const CurvatureCurve& path) {
+  std::vector<Eigen::Vector3f> wall;
+  for (double arc = 0.0; arc <= path.length_mm(); arc += 2.0) {
+    const Pose frame = path.frameAt(arc);
+    for (int k = 0; k < 16; ++k) {
+      const double angle = 2.0 * kPi * k / 16.0;
+      const Eigen::Vector3d across(0.0, kWallRadius_mm * std::cos(angle), kWallRadius_mm * std::sin(angle));
+      wall.push_back((frame.position_mm + frame.orientation * across).cast<float>());
+    }
+  }
+  return wall;
+}
+
+double nearestWall_mm(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3f>& wall) {
+  double nearest = INFINITY;
+  for (const Eigen::Vector3f& w : wall) nearest = std::min(nearest, (w.cast<double>() - p).norm());
+  return nearest;
+}
+
+}  // namespace
+
+TEST(LoopFormingInsertion, TheDrawnColonMovesWithTheLoopAndTheShaftStaysInItsMiddle) {
+  LoopInsertion l;
+  const std::vector<Eigen::Vector3f> wall = tubeAround(l.insertion.path.curve);
+  const MovingLumen lumen(*l.motion, wall);
+  EXPECT_NEAR(static_cast<double>(lumen.movingPoints()), 16.0 * (200.0 - 40.0) / 2.0, 3.0 * 16.0);  // the rings along the stretch
+  EXPECT_EQ(lumen.pointsAt(l.loop.start_s), wall);
+  for (double t : {l.loop.peak_s, l.loop.relaxed_s}) {
+    const std::vector<Eigen::Vector3f> moved = lumen.pointsAt(t);
+    const double depth = l.motion->shaftDepth_mm(t);
+    double worst_moved = 0.0, worst_rest = 0.0;
+    for (double arc = 600.0 - depth + 2.0; arc <= 600.0; arc += 5.0) {
+      const Eigen::Vector3d shaft = l.motion->segmentFrames(t, {arc}).front().position_mm;
+      worst_moved = std::max(worst_moved, std::abs(nearestWall_mm(shaft, moved) - kWallRadius_mm));
+      worst_rest = std::max(worst_rest, std::abs(nearestWall_mm(shaft, wall) - kWallRadius_mm));
+    }
+    EXPECT_LT(worst_moved, 0.5) << "t = " << t;  // in the lumen's middle all along
+    EXPECT_GT(worst_rest, 3.0) << "t = " << t;  // the colon as imaged: off its middle, or left
+  }
 }
 
 TEST(LoopFormingInsertion, RefusesALoopItCannotForm) {
