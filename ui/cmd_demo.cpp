@@ -55,7 +55,7 @@ namespace {
 
 constexpr double kCalibrationSpeed = 10.0;  // the calibration session needs no real time: 60 s in 6
 constexpr double kVideoFps = 8.0;           // of shapes 0.5 s apart: 4x real time
-constexpr double kDemoLoopBulge_mm = 34.0;  // the sigmoid pushed sideways as a loop forms, the tip lagging ~17 mm
+constexpr double kDemoLoopBulge_mm = 34.0;  // the sigmoid pushed sideways: the path 44 mm longer at the peak
 const std::string kAnatomy = "anatomy/EdinGCA_3D_00090/";
 
 struct DemoOptions {
@@ -119,19 +119,36 @@ PlanFigures planFigures(const std::vector<TimedShape>& in_model, const std::vect
 }
 
 // Loops forming as the replay reports them (its shapes' slips along the lumen), each when first
-// reported, with the simulator's truth when it formed one.
+// reported and followed while held, against the simulator's truth when it formed one.
 std::vector<DemoLoopEvent> loopsFormed(const std::vector<TimedShape>& shapes, const std::vector<double>& arcs_mm,
                                        const LoopFormingInsertionMotion* truth) {
   std::vector<DemoLoopEvent> events;
   FormingLoopDetector detector;
+  double squares = 0.0;
+  int held = 0;
   for (const TimedShape& s : shapes) {
     const std::optional<FormingLoop> loop = detector.update(s.t_s, s.depth_mm, arcs_mm, s.slips_mm);
-    if (!loop || (!events.empty() && events.back().loop.began_s == loop->began_s)) continue;
-    events.push_back({s.t_s, *loop, std::nullopt, std::nullopt});
-    if (truth) {
-      events.back().true_start_s = truth->loop().start_s;
-      events.back().true_tip_lag_mm = truth->tipLag_mm(s.t_s);
+    if (!loop) continue;
+    if (events.empty() || events.back().loop.began_s != loop->began_s) {
+      events.emplace_back();
+      events.back().reported_s = s.t_s;
+      events.back().loop = *loop;
+      squares = 0.0;
+      held = 0;
+      if (truth) {
+        events.back().true_start_s = truth->loop().start_s;
+        events.back().true_tip_lag_mm = truth->tipLag_mm(s.t_s);
+      }
     }
+    DemoLoopEvent& e = events.back();
+    e.held_until_s = s.t_s;
+    e.largest_lag_mm = std::max(e.largest_lag_mm, loop->tip_lag_mm);
+    if (!truth) continue;
+    const double true_lag = truth->tipLag_mm(s.t_s), error = std::abs(loop->tip_lag_mm - true_lag);
+    e.true_largest_lag_mm = std::max(e.true_largest_lag_mm.value_or(0.0), true_lag);
+    e.lag_error_max_mm = std::max(e.lag_error_max_mm.value_or(0.0), error);
+    squares += error * error;
+    e.lag_error_rms_mm = std::sqrt(squares / ++held);
   }
   return events;
 }

@@ -69,6 +69,11 @@ nlohmann::json loopsJson(const std::vector<DemoLoopEvent>& loops) {
                     {"arc_to_mm", l.arc_to_mm}, {"tip_lag_mm", l.tip_lag_mm}, {"inserted_mm", l.inserted_mm}});
     if (e.true_start_s) list.back()["true_start_s"] = *e.true_start_s;
     if (e.true_tip_lag_mm) list.back()["true_tip_lag_mm"] = *e.true_tip_lag_mm;
+    list.back()["held_until_s"] = e.held_until_s;
+    list.back()["largest_lag_mm"] = e.largest_lag_mm;
+    if (e.true_largest_lag_mm) list.back()["true_largest_lag_mm"] = *e.true_largest_lag_mm;
+    if (e.lag_error_rms_mm) list.back()["lag_error_rms_mm"] = *e.lag_error_rms_mm;
+    if (e.lag_error_max_mm) list.back()["lag_error_max_mm"] = *e.lag_error_max_mm;
   }
   return list;
 }
@@ -156,6 +161,10 @@ void printShape(std::ostream& out, const DemoReport& report) {
     out << formatted("  at %.1f s: began %.1f s, the tip lagging %.0f mm", e.reported_s, e.loop.began_s, e.loop.tip_lag_mm);
     if (e.true_start_s && e.true_tip_lag_mm)
       out << formatted(" (truly began %.1f s, lagging %.0f mm)", *e.true_start_s, *e.true_tip_lag_mm);
+    out << formatted("; held until %.1f s, the largest lag %.0f mm", e.held_until_s, e.largest_lag_mm);
+    if (e.true_largest_lag_mm && e.lag_error_rms_mm && e.lag_error_max_mm)
+      out << formatted(" (truly %.0f mm; the lag's error %.1f mm rms, max %.1f mm)", *e.true_largest_lag_mm,
+                       *e.lag_error_rms_mm, *e.lag_error_max_mm);
     out << "\n";
   }
 }

@@ -25,6 +25,9 @@ struct DemoLoopEvent {
   double reported_s = 0.0;  // when the replay first reported it
   FormingLoop loop;         // as reported then
   std::optional<double> true_start_s, true_tip_lag_mm;  // the simulator's, when a loop was simulated
+  // While it was held: until when, the largest lag, and the lag's error against the truth's.
+  double held_until_s = 0.0, largest_lag_mm = 0.0;
+  std::optional<double> true_largest_lag_mm, lag_error_rms_mm, lag_error_max_mm;
 };
 
 struct ReplayPictures {
