@@ -290,7 +290,10 @@ def commands():
         "triangulate": dict(args=["triangulate", "--stereo", "IN:json:" + good("stereo.json"), "--left", "IN:png:" + good("blobs/left_00.png"),
                                   "--right", good("blobs/right_00.png"), "--markers", "blobs", "--out", "OUT:csv"]),
         "simulate-stereo": dict(args=["simulate-stereo", "--scene", "blobs", "--out", "OUT:dir"], numbers=["--pairs", "--seed"]),
-        "demo": dict(args=["demo", "--out", "OUT:dir", "--frames", "2"], numbers=["--frames", "--width", "--height"]),
+        "demo": dict(args=["demo", "--out", "OUT:dir", "--frames", "2"], numbers=["--frames", "--width", "--height"],
+                     bad={"bends the path, not the colon": ["--bend-further", "0.3"],
+                          "turns the path, not the colon": ["--entry-pitch-deg", "-60"],
+                          "not an insertion": ["--scenario", "cradle"]}),
     }
 
 
