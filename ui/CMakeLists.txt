@@ -23,7 +23,8 @@ set(flexnav_sources
 if (FLEXNAV_WITH_VTK)
   find_package(X11 REQUIRED)
   list(APPEND flexnav_sources calibration_plot.cpp cmd_demo.cpp cmd_render.cpp demo_calibration_step.cpp demo_device_run.cpp
-       demo_registration_step.cpp demo_report.cpp display_check.cpp paraview_state.cpp scene_frame.cpp signals_plot.cpp)
+       demo_registration_step.cpp demo_report.cpp display_check.cpp paraview_state.cpp scene_frame.cpp signals_plot.cpp
+       stl_writer.cpp)
   # The off-screen scene and its frame writer: the program's, the render benchmark's and tests'.
   find_library(FLEXNAV_AVUTIL avutil REQUIRED)  # to quiet FFmpeg's per-frame log lines
   add_library(flexnav_render STATIC frame_writer.cpp scene_renderer.cpp window_capture.cpp)
@@ -39,7 +40,7 @@ target_link_libraries(flexnav PRIVATE flexnav_vision flexnav_io_sim flexnav_io f
 if (FLEXNAV_WITH_VTK)
   target_compile_definitions(flexnav PRIVATE FLEXNAV_WITH_VTK)
   target_link_libraries(flexnav PRIVATE flexnav_render FlexNav::VTK X11::X11
-    VTK::FiltersGeneral VTK::FiltersSources VTK::IOImage VTK::RenderingAnnotation VTK::RenderingCore
+    VTK::FiltersGeneral VTK::FiltersSources VTK::IOGeometry VTK::IOImage VTK::RenderingAnnotation VTK::RenderingCore
     VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::ChartsCore VTK::RenderingContext2D
     VTK::RenderingContextOpenGL2 VTK::ViewsContext2D)
   vtk_module_autoinit(TARGETS flexnav MODULES

@@ -48,6 +48,7 @@
 #include "ui/scene_renderer.h"
 #include "ui/signals_plot.h"
 #include "ui/simulation_setup.h"
+#include "ui/stl_writer.h"
 
 namespace flexnav {
 
@@ -174,12 +175,22 @@ std::string figure3(const DemoReport& report, const std::vector<TimedShape>& rep
   return path;
 }
 
-// The same scene as a ParaView state, at the replay's last instant.
-std::string paraviewState(const DemoReport& report, double t_s) {
+// The colon as the simulated loop has left it at time t, written beside the report.
+std::string movedColon(const LoopFormingInsertionMotion& loop, double t_s, const std::filesystem::path& out) {
+  TriangleMesh colon = readTriangleMesh(resourcePath(kAnatomy + "large_intestine_100k.stl"));
+  colon.points = MovingLumen(loop, colon.points).pointsAt(t_s);
+  const std::string path = (out / "colon_at_end.stl").string();
+  writeStl(path, colon);
+  return path;
+}
+
+// The same scene as a ParaView state, at the replay's last instant (the colon where the loop left it).
+std::string paraviewState(const DemoReport& report, double t_s, const LoopFormingInsertionMotion* loop) {
   const std::filesystem::path out = report.out;
+  const std::string colon = loop ? movedColon(*loop, t_s, out) : resourcePath(kAnatomy + "large_intestine_100k.stl");
   // No transform: the recording carries its TrackerToModel, which the reader applies.
   ParaViewScene scene{report.recording, "",
-                      resourcePath(kAnatomy + "large_intestine_path.json"), {resourcePath(kAnatomy + "large_intestine_100k.stl")},
+                      resourcePath(kAnatomy + "large_intestine_path.json"), {colon},
                       {resourcePath(kAnatomy + "body.stl")}, t_s, (out / "scene.pvsm").string(),
                       (out / "paraview.png").string(), (out / "paraview.log").string()};
   const std::string why_not = writeParaViewState(scene);
@@ -310,7 +321,7 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   std::cout << "figures: " << report.calibration.plot << (report.calibration.plot.empty() ? "" : ", ") << report.fig3 << "\n";
   if (!report.pictures.video.empty()) std::cout << "video: " << report.pictures.video << "\n";
 
-  report.paraview = paraviewState(report, replay.shapes.back().t_s);
+  report.paraview = paraviewState(report, replay.shapes.back().t_s, sim.loop);
 
   step(6, "report");
   writeReport(report);

@@ -52,7 +52,11 @@ def build_scene(args):
         colour_by = "DistanceToPlan"
     tube = Show(FlexNavCenterlineTube(Input=instrument), view)  # noqa: F821 (the sensors are beads on it)
     ColorBy(tube, ("POINTS", colour_by))
-    legend = GetScalarBar(GetColorTransferFunction(colour_by), view)
+    colours = GetColorTransferFunction(colour_by)
+    if colour_by == "DistanceToPlan":  # a fixed 0-30 mm: a scope inside the lumen is a few mm off, a loop tens
+        colours.AutomaticRescaleRangeMode = "Never"
+        colours.RescaleTransferFunction(0.0, 30.0)
+    legend = GetScalarBar(colours, view)
     legend.Title = "distance to plan (mm)" if colour_by == "DistanceToPlan" else "arc (mm)"
     legend.ComponentTitle = ""
     legend.RangeLabelFormat = "%.0f"

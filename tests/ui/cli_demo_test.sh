@@ -60,6 +60,8 @@ done
 check "the tip's view of each key frame" test "$(stat -c %s "$work/demo/tip_view_001.png")" -gt 20000
 check "the ParaView state opens the recording with the plugin's reader" grep -q "FlexNavRecordingReader" "$work/demo/scene.pvsm"
 check "and its picture is there" test "$(stat -c %s "$work/demo/paraview.png")" -gt 20000
+check "the state draws the colon as the loop left it (colon_at_end.stl)" \
+  grep -q "colon_at_end.stl" "$work/demo/scene.pvsm"
 check "the summary has every step's figures" grep -q "registration patient (stylus): 6 fiducials" "$work/demo/summary.txt"
 check "the stereo images give the same cradle points again through flexnav triangulate" \
   "$flexnav" triangulate --stereo "$work/demo/registration/stereo.json" --left "$work/demo/registration/stereo_left.png" \
