@@ -175,19 +175,27 @@ std::string figure3(const DemoReport& report, const std::vector<TimedShape>& rep
   return path;
 }
 
+std::string colonPath() { return resourcePath(kAnatomy + "large_intestine_100k.stl"); }
+
+// The colon that moves with the simulated loop, if one forms: its mesh and how its points move.
+struct DemoColon {
+  TriangleMesh mesh;
+  std::optional<MovingLumen> lumen;
+};
+
 // The colon as the simulated loop has left it at time t, written beside the report.
-std::string movedColon(const LoopFormingInsertionMotion& loop, double t_s, const std::filesystem::path& out) {
-  TriangleMesh colon = readTriangleMesh(resourcePath(kAnatomy + "large_intestine_100k.stl"));
-  colon.points = MovingLumen(loop, colon.points).pointsAt(t_s);
+std::string movedColon(const DemoColon& colon, double t_s, const std::filesystem::path& out) {
+  TriangleMesh moved = colon.mesh;
+  moved.points = colon.lumen->pointsAt(t_s);
   const std::string path = (out / "colon_at_end.stl").string();
-  writeStl(path, colon);
+  writeStl(path, moved);
   return path;
 }
 
 // The same scene as a ParaView state, at the replay's last instant (the colon where the loop left it).
-std::string paraviewState(const DemoReport& report, double t_s, const LoopFormingInsertionMotion* loop) {
+std::string paraviewState(const DemoReport& report, double t_s, const DemoColon& moving_colon) {
   const std::filesystem::path out = report.out;
-  const std::string colon = loop ? movedColon(*loop, t_s, out) : resourcePath(kAnatomy + "large_intestine_100k.stl");
+  const std::string colon = moving_colon.lumen ? movedColon(moving_colon, t_s, out) : colonPath();
   // No transform: the recording carries its TrackerToModel, which the reader applies.
   ParaViewScene scene{report.recording, "",
                       resourcePath(kAnatomy + "large_intestine_path.json"), {colon},
@@ -206,14 +214,12 @@ std::string paraviewState(const DemoReport& report, double t_s, const LoopFormin
 // and when asked every shape into the video.
 ReplayPictures renderReplay(const std::vector<TimedShape>& shapes, const std::vector<TruthCentreline>& truth_in_tracker,
                             const Eigen::Isometry3d& tracker_to_model, const std::vector<double>& arcs_mm,
-                            const DemoOptions& demo, double tube_radius_mm, const LoopFormingInsertionMotion* loop_truth) {
+                            const DemoOptions& demo, double tube_radius_mm, const DemoColon& colon) {
   const Polyline plan = readPlannedPath(resourcePath(kAnatomy + "large_intestine_path.json"));
-  const std::string colon = resourcePath(kAnatomy + "large_intestine_100k.stl");
-  SceneSettings settings{{colon}, plan, demo.width, demo.height, tube_radius_mm, CameraMode::kFixed,
+  SceneSettings settings{{colonPath()}, plan, demo.width, demo.height, tube_radius_mm, CameraMode::kFixed,
                          {resourcePath(kAnatomy + "body.stl")}};
   // The colon drawn where the loop pushed it: the scope stays inside it.
-  const std::optional<MovingLumen> lumen = loop_truth ? std::make_optional<MovingLumen>(*loop_truth, readTriangleMesh(colon).points)
-                                                      : std::nullopt;
+  const std::optional<MovingLumen>& lumen = colon.lumen;
   SceneRenderer renderer(settings);
   settings.camera = CameraMode::kTip;
   SceneRenderer tip_view(settings);
@@ -313,15 +319,17 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   step(5, formatted("pictures: %d key frames%s of the replay inside the colon", demo.frames, demo.video ? " and the video" : ""));
   // The truth drawn where it is in the model, so the white line shows the whole error, registration included.
   const std::vector<TruthCentreline> truth_drawn = moved(result.centrelines, tracker_to_model.inverse());
+  DemoColon colon{sim.loop ? readTriangleMesh(colonPath()) : TriangleMesh(), std::nullopt};
+  if (sim.loop) colon.lumen.emplace(*sim.loop, colon.mesh.points);
   report.pictures = renderReplay(replay.shapes, truth_drawn, tracker_to_model, sim.instrument.sensorArcs_mm(), demo,
-                                 0.5 * sim.instrument.diameter_mm, sim.loop);
+                                 0.5 * sim.instrument.diameter_mm, colon);
   report.fig3 = figure3(report, replay_in_model, result, sim.settings, static_cast<int>(sim.instrument.sensors.size()));
   for (const std::string& p : report.pictures.frames) std::cout << "picture: " << p << "\n";
   for (const std::string& p : report.pictures.tip_views) std::cout << "the tip's view: " << p << "\n";
   std::cout << "figures: " << report.calibration.plot << (report.calibration.plot.empty() ? "" : ", ") << report.fig3 << "\n";
   if (!report.pictures.video.empty()) std::cout << "video: " << report.pictures.video << "\n";
 
-  report.paraview = paraviewState(report, replay.shapes.back().t_s, sim.loop);
+  report.paraview = paraviewState(report, replay.shapes.back().t_s, colon);
 
   step(6, "report");
   writeReport(report);

@@ -1,6 +1,5 @@
 #include "ui/stl_writer.h"
 
-#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
