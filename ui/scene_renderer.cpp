@@ -210,7 +210,6 @@ SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::mak
   bead_actor->SetMapper(bead_mapper);
   bead_actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
 
-
   p.caption->GetTextProperty()->SetFontSize(std::max(12, settings.width / 58));
   p.caption->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
   p.caption->SetDisplayPosition(16, 16);
