@@ -195,6 +195,19 @@ def start_virtual_device():
     return started
 
 
+def first_point_within(source, seconds):
+    """The source's first point once it has one (a loaded machine may take a while to stream), else None."""
+    deadline = time.time() + seconds
+    while True:
+        source.UpdatePipeline()
+        data = sm.Fetch(source)
+        if data.GetNumberOfPoints() > 0:
+            return data.GetPoint(0)
+        if time.time() > deadline:
+            return None
+        time.sleep(0.05)
+
+
 device = start_virtual_device()
 live = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
                            CradleSeconds=0, Reconnect=0)
@@ -228,14 +241,13 @@ port = int(tracker.stdout.readline().decode().split()[1])
 device = start_virtual_device()
 tracked = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
                               CradleSeconds=0, Reconnect=0, BaseAddress="127.0.0.1:%d:BaseToTracker" % port)
-bases = []
-for _ in range(2):
-    time.sleep(1.0)
-    tracked.UpdatePipeline()
-    bases.append(sm.Fetch(tracked).GetPoint(0))
-moved = bases[1][0] - bases[0][0]
+
+bases = [first_point_within(tracked, 5.0)]
+time.sleep(1.0)
+bases.append(first_point_within(tracked, 1.0) if bases[0] else None)
+moved = bases[1][0] - bases[0][0] if bases[1] else float("nan")
 check("device source with BaseAddress: the base follows the tracker, 20 mm in 1 s (moved %.1f mm, at %s)" % (moved, bases[1]),
-      15 < moved < 25 and abs(bases[1][1]) < 1e-3 and abs(bases[1][2]) < 1e-3)
+      bases[1] is not None and 15 < moved < 25 and abs(bases[1][1]) < 1e-3 and abs(bases[1][2]) < 1e-3)
 device.wait()
 tracker.wait()
 Delete(tracked)
