@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/common/samples.h"
 #include "core/shape/shape_error.h"
 #include "core/shape/shape_tracker.h"
 #include "tests/shape_scenario.h"
@@ -65,8 +66,7 @@ std::vector<TimedShape> liveShapes(const testing::ShapeScenario& s, Oracle oracl
   std::vector<TimedShape> shapes;
   for (size_t n = 0; n < times.size(); ++n) {
     for (size_t i = 0; i < chain.size(); ++i) row[i] = (*chain[i])[n];
-    const double period = n > 0 ? times[n].t_s - times[n - 1].t_s : times[1].t_s - times[0].t_s;
-    const auto instant = tracker.advance(row, s.tracked_base.at(times[n].t_s), period, n + 1 == times.size());
+    const auto instant = tracker.advance(row, s.tracked_base.at(times[n].t_s), samplePeriod_s(times, n), n + 1 == times.size());
     if (!instant || !tracker.due(instant->t_s)) continue;
     shapes.push_back(tracker.shapeAt(*instant, handed(s, oracle, instant->t_s, tracker.remembered(*instant))));
   }

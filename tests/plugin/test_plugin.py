@@ -242,9 +242,9 @@ device = start_virtual_device()
 tracked = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
                               CradleSeconds=0, Reconnect=0, BaseAddress="127.0.0.1:%d:BaseToTracker" % port)
 # Once the first shape is out, half a second for the tracker's first pose, then two readings 1 s apart.
-bases = [first_point_within(tracked, 5.0)]
+shaped = first_point_within(tracked, 5.0) is not None
 time.sleep(0.5)
-bases = [first_point_within(tracked, 1.0) if bases[0] else None]
+bases = [first_point_within(tracked, 1.0) if shaped else None]
 time.sleep(1.0)
 bases.append(first_point_within(tracked, 1.0) if bases[0] else None)
 moved = bases[1][0] - bases[0][0] if bases[1] else float("nan")
