@@ -13,6 +13,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 
@@ -80,22 +82,7 @@ std::vector<TimedShape> within(const std::vector<TimedShape>& shapes, double fro
   return kept;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  double seconds = 120.0;
-  std::vector<std::uint64_t> seeds{3, 7, 11, 19};
-  for (int i = 1; i < argc; ++i) {
-    if (std::strncmp(argv[i], "--seconds=", 10) == 0) seconds = std::atof(argv[i] + 10);
-    else if (std::strncmp(argv[i], "--seeds=", 8) == 0) {
-      seeds.clear();
-      std::stringstream list(argv[i] + 8);
-      for (std::string seed; std::getline(list, seed, ',');) seeds.push_back(std::stoull(seed));
-    } else {
-      std::fprintf(stderr, "usage: flexnav_bench_loop_ceiling [--seconds=S] [--seeds=A,B,...]\n");
-      return 2;
-    }
-  }
+void printCeilings(double seconds, const std::vector<std::uint64_t>& seeds) {
   const LoopFormation loop{200.0, 420.0, 34.0, seconds / 3.0, 0.48 * seconds, 0.75 * seconds, 0.5};
   std::printf("live shapes while a loop forms (32 sensors, the path from %.0f to %.0f mm bulging %.0f mm between %.0f and "
               "%.0f s), the truth's tangents handed in place of the memory's; whole run, and while the loop lasts "
@@ -113,5 +100,35 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
-  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    double seconds = 120.0;
+    std::vector<std::uint64_t> seeds{3, 7, 11, 19};
+    for (int i = 1; i < argc; ++i) {
+      if (std::strncmp(argv[i], "--seconds=", 10) == 0) {
+        seconds = std::strtod(argv[i] + 10, nullptr);
+        if (!(seconds > 0.0)) throw std::invalid_argument(std::string("--seconds: not a positive number: ") + (argv[i] + 10));
+      } else if (std::strncmp(argv[i], "--seeds=", 8) == 0) {
+        seeds.clear();
+        std::stringstream list(argv[i] + 8);
+        for (std::string seed; std::getline(list, seed, ',');) {
+          if (seed.empty() || seed.find_first_not_of("0123456789") != std::string::npos)
+            throw std::invalid_argument("--seeds: not a whole number: '" + seed + "'");
+          seeds.push_back(std::stoull(seed));
+        }
+      } else {
+        std::fprintf(stderr, "usage: flexnav_bench_loop_ceiling [--seconds=S] [--seeds=A,B,...]\n");
+        return 2;
+      }
+    }
+    printCeilings(seconds, seeds);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "flexnav_bench_loop_ceiling: error: %s\n", e.what());
+    return 1;
+  }
 }
