@@ -8,6 +8,7 @@ add_library(flexnav_core STATIC
   geometry/polyline.cpp
   calibration/chain_calibration.cpp
   calibration/ellipsoid_model.cpp
+  calibration/gyro_alignment.cpp
   calibration/gyro_bias.cpp
   calibration/mag_alignment.cpp
   calibration/sensor_calibration.cpp

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(flexnav_core_tests
   core/calibration/test_calibration.cpp
   core/calibration/test_calibration_data.cpp
+  core/calibration/test_gyro_alignment.cpp
   core/common/test_instrument.cpp
   core/geometry/test_curvature_curve.cpp
   core/geometry/test_path_fit.cpp

@@ -23,12 +23,17 @@ void printGyroSummary(std::ostream& out, const GyroBiasEstimate& b) {
 }
 
 void printChainSummary(std::ostream& out, const std::vector<SensorCalibrationReport>& reports) {
-  out << "sensor  accel spread %   mag spread %   field uT   dip deg (std)    mag-accel deg   gyro bias deg/s   warnings\n";
-  for (const auto& r : reports)
-    out << formatted("%6d  %6.3f -> %5.3f   %5.2f -> %5.3f   %8.2f   %7.2f (%4.2f)   %13.2f   %15.3f   %zu\n", r.sensor,
+  out << "sensor  accel spread %   mag spread %   field uT   dip deg (std)    mag-accel deg   gyro bias deg/s   "
+         "gyro turns: misfit deg   warnings\n";
+  for (const auto& r : reports) {
+    const GyroAlignment& g = r.gyro_alignment;
+    const std::string turns = g.fitted ? formatted("%3d: %5.2f -> %4.2f", g.turns, g.misfit_before_deg, g.misfit_after_deg)
+                                       : formatted("%3d: not fitted", g.turns);
+    out << formatted("%6d  %6.3f -> %5.3f   %5.2f -> %5.3f   %8.2f   %7.2f (%4.2f)   %13.2f   %15.3f   %22s   %zu\n", r.sensor,
                 100 * r.accel.rms_norm_error_rel_raw, 100 * r.accel.rms_norm_error_rel, 100 * r.mag.rms_norm_error_rel_raw,
                 100 * r.mag.rms_norm_error_rel, r.field_uT, r.dip_deg, r.dip_std_deg, r.mag_alignment_deg,
-                r.gyro.bias_radps.norm() * kRadToDeg, r.accel.warnings.size() + r.mag.warnings.size());
+                r.gyro.bias_radps.norm() * kRadToDeg, turns.c_str(), r.accel.warnings.size() + r.mag.warnings.size());
+  }
 }
 
 }  // namespace flexnav

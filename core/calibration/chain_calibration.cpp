@@ -21,7 +21,7 @@ std::map<int, SensorCalibration> calibrateChain(const std::map<int, std::vector<
                                                 double gravity_mps2, int still_window) {
   std::map<int, SensorCalibration> chain;
   for (const SensorCalibrationReport& r : calibrateChainReports(samples, gravity_mps2, still_window))
-    chain[r.sensor] = {r.accel.calibration, r.mag.calibration, r.gyro.bias_radps};
+    chain[r.sensor] = {r.accel.calibration, r.mag.calibration, r.gyro.bias_radps, r.gyro_alignment.matrix};
   return chain;
 }
 
@@ -39,12 +39,30 @@ StillFieldPairs stillFieldPairs(const std::vector<Eigen::Vector3d>& raw_accel, c
   return pairs;
 }
 
+namespace {
+
+GyroAlignment alignGyroscopeToRecording(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& raw_gyro,
+                                        const std::vector<Eigen::Vector3d>& raw_accel, const std::vector<Eigen::Vector3d>& raw_mag,
+                                        const SensorCalibrationReport& r, int still_window) {
+  std::vector<Eigen::Vector3d> rates, accel, mag;
+  for (size_t i = 0; i < raw_gyro.size(); ++i) {
+    rates.push_back(raw_gyro[i] - r.gyro.bias_radps);
+    accel.push_back(r.accel.calibration.apply(raw_accel[i]));
+    mag.push_back(r.mag.calibration.apply(raw_mag[i]));
+  }
+  return alignGyroscope(t_s, rates, accel, mag, detectStill(raw_accel, {still_window, 4.0}));
+}
+
+}  // namespace
+
 SensorCalibrationReport calibrateSensor(const std::vector<ImuSample>& samples, double gravity_mps2,
                                         int still_window) {
   SensorCalibrationReport r;
   r.sensor = samples.empty() ? 0 : samples.front().sensor;
   std::vector<Eigen::Vector3d> accel, gyro, mag;
+  std::vector<double> t_s;
   for (const auto& s : samples) {
+    t_s.push_back(s.t_s);
     accel.push_back(s.accel_mps2);
     gyro.push_back(s.gyro_radps);
     mag.push_back(s.mag_uT);
@@ -74,6 +92,7 @@ SensorCalibrationReport calibrateSensor(const std::vector<ImuSample>& samples, d
   r.mag_alignment_deg = alignment.rotation_deg;
   r.dip_deg = alignment.dip_deg;
   r.dip_std_deg = alignment.dip_std_deg;
+  r.gyro_alignment = alignGyroscopeToRecording(t_s, gyro, accel, mag, r, still_window);
   return r;
 }
 

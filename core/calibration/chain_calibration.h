@@ -2,10 +2,12 @@
 // Every sensor of a chain from one calibration recording (the chain turned through many
 // orientations with still holds): accelerometer (full model, still samples, local g),
 // gyroscope bias (still periods), magnetometer (full model, normalised: the fitted field
-// magnitude is reported) and, with both calibrated, the field's dip angle.
+// magnitude is reported), with both calibrated the field's dip angle, and the gyroscope's
+// matrix from the turns between holds.
 #include <map>
 #include <vector>
 
+#include "core/calibration/gyro_alignment.h"
 #include "core/calibration/gyro_bias.h"
 #include "core/calibration/mag_alignment.h"
 #include "core/calibration/sensor_calibration.h"
@@ -32,6 +34,7 @@ struct SensorCalibrationReport {
   double dip_deg = 0.0;       // mean over still samples, + = field below the horizon
   double dip_std_deg = 0.0;
   double mag_alignment_deg = 0.0;  // the magnetometer's rotation into the accelerometer's axes (core/calibration/mag_alignment.h)
+  GyroAlignment gyro_alignment;    // core/calibration/gyro_alignment.h
 };
 
 /// Throws std::invalid_argument "sensor N: reason" for the first sensor whose data cannot be

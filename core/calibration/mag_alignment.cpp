@@ -8,6 +8,7 @@
 #include <ceres/rotation.h>
 
 #include "core/calibration/calibration_residuals.h"
+#include "core/calibration/small_solve.h"
 #include "core/common/units.h"
 
 namespace flexnav {
@@ -46,14 +47,9 @@ MagAlignment alignMagnetometer(const std::vector<Eigen::Vector3d>& accel, const 
   ceres::HuberLoss loss(0.02);  // about 1 deg of dip
   for (size_t k = 0; k < n; ++k)
     problem.AddResidualBlock(DipResidual::create(accel[k].normalized(), mag[k].normalized()), &loss, angle_axis, &dip);
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.logging_type = ceres::SILENT;
-  options.max_num_iterations = 50;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
+  const bool converged = solvedSmallProblem(problem);
   const double angle_deg = Eigen::Vector3d(angle_axis[0], angle_axis[1], angle_axis[2]).norm() * kRadToDeg;
-  if (summary.termination_type != ceres::CONVERGENCE || angle_deg > kPlausible_deg) return a;
+  if (!converged || angle_deg > kPlausible_deg) return a;
   double r[9];
   ceres::AngleAxisToRotationMatrix(angle_axis, r);  // column-major
   a.rotation = Eigen::Map<const Eigen::Matrix3d>(r);

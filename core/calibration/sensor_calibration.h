@@ -1,6 +1,7 @@
 #pragma once
 // One sensor's calibration as the pipeline applies it: accelerometer and magnetometer
-// ellipsoid models (calibrated = matrix * (raw - offset)) and the gyroscope's bias.
+// ellipsoid models (calibrated = matrix * (raw - offset)) and the gyroscope's bias and matrix
+// (calibrated = matrix * (raw - bias): core/calibration/gyro_alignment.h).
 #include <map>
 #include <vector>
 
@@ -13,11 +14,12 @@ struct SensorCalibration {
   EllipsoidCalibration accel;  // raw m/s^2 -> m/s^2
   EllipsoidCalibration mag;    // raw uT -> uT
   Eigen::Vector3d gyro_bias_radps = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d gyro_matrix = Eigen::Matrix3d::Identity();
 
   ImuSample apply(ImuSample raw) const {
     raw.accel_mps2 = accel.apply(raw.accel_mps2);
     raw.mag_uT = mag.apply(raw.mag_uT);
-    raw.gyro_radps -= gyro_bias_radps;
+    raw.gyro_radps = gyro_matrix * (raw.gyro_radps - gyro_bias_radps);
     return raw;
   }
 };

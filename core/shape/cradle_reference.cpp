@@ -5,6 +5,14 @@
 
 namespace flexnav {
 
+namespace {
+
+// A tilt of the base frame's z this many standard errors of the sensors' mean up or less is
+// taken for none (see cradleUp).
+constexpr double kLevelStandardErrors = 3.0;
+
+}  // namespace
+
 double OrientationCorrection::headingOffset_rad() const {
   const Eigen::Quaterniond heading = tilt.conjugate() * world_side;
   return 2.0 * std::atan2(heading.z(), heading.w());
@@ -27,9 +35,18 @@ OrientationCorrection cradleCorrection(const Eigen::Quaterniond& measured, const
 Eigen::Vector3d cradleUp(const std::vector<Eigen::Quaterniond>& measured, const std::vector<Eigen::Quaterniond>& expected) {
   if (measured.empty() || measured.size() != expected.size())
     throw std::invalid_argument("the cradle's up needs one measured and one expected orientation per sensor");
+  std::vector<Eigen::Vector3d> ups;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (size_t i = 0; i < measured.size(); ++i) sum += expected[i] * (measured[i].conjugate() * Eigen::Vector3d::UnitZ());
-  return sum.normalized();
+  for (size_t i = 0; i < measured.size(); ++i) {
+    ups.push_back(expected[i] * (measured[i].conjugate() * Eigen::Vector3d::UnitZ()));
+    sum += ups.back();
+  }
+  const Eigen::Vector3d up = sum.normalized();
+  double scatter_sq = 0.0;
+  for (const Eigen::Vector3d& u : ups) scatter_sq += u.cross(up).squaredNorm();
+  const double standard_error = std::sqrt(scatter_sq / ups.size() / ups.size());
+  const double tilt = up.cross(Eigen::Vector3d::UnitZ()).norm();
+  return up.z() > 0.0 && tilt < kLevelStandardErrors * standard_error ? Eigen::Vector3d::UnitZ() : up;
 }
 
 }  // namespace flexnav

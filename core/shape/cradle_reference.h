@@ -31,7 +31,12 @@ OrientationCorrection cradleCorrection(const Eigen::Quaterniond& measured_sensor
 
 /// The base frame's up as the cradle shows it: the AHRS's up (0, 0, 1) carried through each
 /// sensor's known orientation there, averaged over the sensors (their tilt comes from gravity,
-/// which every accelerometer sees the same).
+/// which every accelerometer sees the same). Each sensor's up is off by its accelerometer's axes'
+/// own rotation (about half a degree), which the sensor-side correction takes out and which turns
+/// with the sensor; their mean (0.1 to 0.2 deg over 32 sensors) put on the world side turns the
+/// whole shaft wrongly once it has turned (a twisted insertion: 1.85 -> 2.40 mm rms). So a frame
+/// whose z is up within 3 standard errors of that mean (the AHRS's own, the simulator's, a fixed
+/// base's, a levelled tracker's) keeps z.
 Eigen::Vector3d cradleUp(const std::vector<Eigen::Quaterniond>& measured_sensor_to_world,
                          const std::vector<Eigen::Quaterniond>& expected_sensor_to_world);
 

@@ -29,6 +29,15 @@ EllipsoidCalibration triadFrom(const json& j) {
   return c;
 }
 
+// Older calibrations have none: the identity.
+Eigen::Matrix3d gyroMatrixFrom(const json& m) {
+  if (!m.is_array() || m.size() != 3) throw std::invalid_argument("'gyro' 'matrix' must be 3 rows of 3");
+  Eigen::Matrix3d g;
+  for (int r = 0; r < 3; ++r) g.row(r) = vectorFromJson(m[r], "matrix").transpose();
+  if (!g.allFinite() || std::abs(g.determinant()) < 1e-300) throw std::invalid_argument("'gyro' 'matrix' is not usable (non-finite or singular)");
+  return g;
+}
+
 json readJsonFile(const std::string& path) {
   std::ifstream in = openInput(path);
   return parseJson(in);
@@ -91,6 +100,7 @@ std::map<int, SensorCalibration> chainCalibrationFrom(const json& j) {
     c.accel = triadFrom(s.at("accel"));
     c.mag = triadFrom(s.at("mag"));
     c.gyro_bias_radps = vectorFromJson(s.at("gyro").at("bias"), "bias");
+    if (s.at("gyro").contains("matrix")) c.gyro_matrix = gyroMatrixFrom(s.at("gyro").at("matrix"));
     chain[s.at("id").get<int>()] = c;
   }
   if (chain.empty()) throw std::invalid_argument("no sensors");
@@ -126,7 +136,15 @@ nlohmann::json chainCalibrationJson(const std::vector<SensorCalibrationReport>& 
     mag["dip_deg"] = r.dip_deg;
     mag["dip_std_deg"] = r.dip_std_deg;
     mag["alignment_to_accel_deg"] = r.mag_alignment_deg;
-    sensors.push_back({{"id", r.sensor}, {"accel", triadCalibrationJson(r.accel)}, {"gyro", gyroBiasJson(r.gyro)}, {"mag", mag}});
+    nlohmann::json gyro = gyroBiasJson(r.gyro);
+    gyro["matrix"] = matrixJson(r.gyro_alignment.matrix);
+    gyro["alignment"] = {{"fitted", r.gyro_alignment.fitted},
+                         {"turns", r.gyro_alignment.turns},
+                         {"rotation_deg", r.gyro_alignment.rotation_deg},
+                         {"max_scale_error", r.gyro_alignment.max_scale_error},
+                         {"turn_misfit_before_deg", r.gyro_alignment.misfit_before_deg},
+                         {"turn_misfit_after_deg", r.gyro_alignment.misfit_after_deg}};
+    sensors.push_back({{"id", r.sensor}, {"accel", triadCalibrationJson(r.accel)}, {"gyro", gyro}, {"mag", mag}});
   }
   return {{"input", input}, {"date", utcNow()}, {"gravity_mps2", gravity_mps2}, {"sensors", sensors}};
 }

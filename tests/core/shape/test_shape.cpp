@@ -114,6 +114,37 @@ TEST(CradleReference, RemovesHeadingOnTheWorldSideAndTheRestOnTheSensorSide) {
   EXPECT_NEAR(c.headingOffset_rad(), -0.3, 0.03);  // the tilt leaks a little into heading
 }
 
+namespace {
+
+// 32 sensors in a straight cradle along the base frame's x, each AHRS off by its own small
+// rotation on the sensor side (an accelerometer's axes, 0.5 deg or so), the base frame tilted
+// against the AHRS's east-north-up by `frame_tilt`.
+Eigen::Vector3d cradleUpOf(const Eigen::Quaterniond& frame_tilt) {
+  std::vector<Eigen::Quaterniond> measured, expected;
+  for (int i = 0; i < 32; ++i) {
+    const Eigen::Quaterniond truth(Eigen::AngleAxisd(0.4 * i, Eigen::Vector3d::UnitX()));  // each sensor mounted at its own roll
+    const Eigen::Vector3d axis(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1.0));
+    const Eigen::Quaterniond own(Eigen::AngleAxisd(0.5 * kDegToRad, axis.normalized()));
+    expected.push_back(truth);
+    measured.push_back(frame_tilt.conjugate() * truth * own);
+  }
+  return cradleUp(measured, expected);
+}
+
+}  // namespace
+
+TEST(CradleReference, AFrameLevelWithinWhatTheSensorsCanTellKeepsZUp) {
+  // The sensors' own rotations average to a tilt of a tenth of a degree or so: not the frame's.
+  EXPECT_EQ(cradleUpOf(Eigen::Quaterniond::Identity()), Eigen::Vector3d::UnitZ());
+  EXPECT_EQ(cradleUpOf(Eigen::Quaterniond(Eigen::AngleAxisd(0.05 * kDegToRad, Eigen::Vector3d::UnitY()))), Eigen::Vector3d::UnitZ());
+  // A tracker's frame tilted 1 deg or 25 deg is found to a few hundredths of a degree.
+  for (double tilt_deg : {1.0, 25.0}) {
+    const Eigen::Quaterniond tilt(Eigen::AngleAxisd(tilt_deg * kDegToRad, Eigen::Vector3d(1, 2, 0).normalized()));
+    const Eigen::Vector3d up = cradleUpOf(tilt);
+    EXPECT_LT(std::acos(std::min(1.0, up.dot(tilt * Eigen::Vector3d::UnitZ()))) * kRadToDeg, 0.15) << tilt_deg;
+  }
+}
+
 TEST(PathMemory, HoldsWhatTheSensorsSawWhereTheShaftIsNow) {
   PathMemory memory;
   const Eigen::Vector3d east(1, 0, 0), north(0, 1, 0);

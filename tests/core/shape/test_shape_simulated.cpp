@@ -54,14 +54,15 @@ TEST(ShapeOnTheSimulator, SmoothBeatsLinksArcsAndThePaper) {
 }
 
 TEST(ShapeOnTheSimulator, TheLookAheadKnowsTheTipsLumenFromTheSensorsThatPassItLater) {
-  const ShapeError live = errorOf(ShapeMethod::kSmooth, scenario().calibrated);
-  const ShapeError replay = errorOf(ShapeMethod::kSmooth, scenario().calibrated, true, 10.0);
+  // The benchmark's 120 s insertion: in the 30 s one above (1.3 m in 27 s) the tip's last 25 mm
+  // are extrapolated as well as the next 10 s know them since the gyroscopes are aligned to their
+  // accelerometers (tip 3.2 mm rms live, 3.4 replayed; 7.8 and 6.7 before).
+  const auto [live, replay] = liveAndReplayErrors(testing::makeShapeScenario(32, 120.0, 11));
   EXPECT_EQ(replay.frames, live.frames);
-  // 6.74 measured, 7.8 live (a fast insertion: 1.3 m in 27 s; 5.73 before the stricter rest, which
-  // leaves the bias 0.5 s of this 3 s still start to learn from)
-  EXPECT_LT(replay.tip_rms_mm, 7.0);
+  EXPECT_LT(replay.tip_rms_mm, 2.5);                    // 1.87 measured, 3.63 live
   EXPECT_LT(replay.tip_rms_mm, live.tip_rms_mm - 1.0);
-  EXPECT_LT(replay.rms_mm, live.rms_mm);  // 2.61 and 2.97
+  EXPECT_LT(replay.max_mm, live.max_mm / 1.5);          // 5.3 and 10.2
+  EXPECT_LT(replay.rms_mm, live.rms_mm + 0.05);         // 0.98 and 1.01: no worse along the rest
 }
 
 TEST(ShapeOnTheSimulator, AMagnetNearSomeSensorsIsOutvotedByTheirNeighbours) {

@@ -1,0 +1,144 @@
+#include "core/calibration/gyro_alignment.h"
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
+
+#include "core/calibration/small_solve.h"
+#include "core/common/units.h"
+
+namespace flexnav {
+
+namespace {
+
+constexpr size_t kMinimumHold = 20;    // samples: a hold's directions are averaged over it
+constexpr int kMinimumTurns = 6;       // each turn gives 4 independent equations for 9 unknowns
+constexpr double kMaximumTurn_s = 10;  // longer, the bias's error and the noise add up
+constexpr double kPlausible = 0.1;     // a matrix further than this from the identity is a broken recording
+constexpr double kHoldRate_radps = 0.02;  // about 1 deg/s: a slow steady turn is quiet too, but no hold
+
+struct Hold {
+  size_t first = 0, last = 0;
+  Eigen::Vector3d up, field;
+};
+
+std::vector<Hold> holdsOf(const std::vector<Eigen::Vector3d>& rates, const std::vector<Eigen::Vector3d>& accel,
+                          const std::vector<Eigen::Vector3d>& mag, const std::vector<bool>& still) {
+  auto held = [&](size_t i) { return still[i] && rates[i].norm() < kHoldRate_radps; };
+  std::vector<Hold> holds;
+  for (size_t i = 0; i < still.size();) {
+    if (!held(i)) { ++i; continue; }
+    Hold h{i, i, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    for (; i < still.size() && held(i); ++i) {
+      h.last = i;
+      h.up += accel[i].normalized();
+      h.field += mag[i].normalized();
+    }
+    if (h.last - h.first + 1 < kMinimumHold) continue;
+    h.up.normalize();
+    h.field.normalize();
+    holds.push_back(h);
+  }
+  return holds;
+}
+
+// The directions held before a turn, turned by the integrated rates, against those held after.
+struct TurnResidual {
+  std::vector<Eigen::Vector3d> rates;
+  std::vector<double> periods_s;
+  Eigen::Vector3d up_before, field_before, up_after, field_after;
+
+  template <typename T>
+  bool operator()(const T* g, T* residual) const {
+    T q[4] = {T(1), T(0), T(0), T(0)};  // body at the turn's start <- body now
+    for (size_t j = 0; j < rates.size(); ++j) {
+      T step[3], dq[4], next[4];
+      for (int r = 0; r < 3; ++r)
+        step[r] = (g[3 * r] * rates[j].x() + g[3 * r + 1] * rates[j].y() + g[3 * r + 2] * rates[j].z()) * periods_s[j];
+      ceres::AngleAxisToQuaternion(step, dq);
+      ceres::QuaternionProduct(q, dq, next);
+      for (int k = 0; k < 4; ++k) q[k] = next[k];
+    }
+    const T inverse[4] = {q[0], -q[1], -q[2], -q[3]};
+    predict(inverse, up_before, up_after, residual);
+    predict(inverse, field_before, field_after, residual + 3);
+    return true;
+  }
+
+  template <typename T>
+  static void predict(const T* inverse, const Eigen::Vector3d& before, const Eigen::Vector3d& after, T* residual) {
+    const T v[3] = {T(before.x()), T(before.y()), T(before.z())};
+    T turned[3];
+    ceres::UnitQuaternionRotatePoint(inverse, v, turned);
+    for (int r = 0; r < 3; ++r) residual[r] = turned[r] - after[r];
+  }
+};
+
+std::vector<TurnResidual> turnsBetween(const std::vector<Hold>& holds, const std::vector<double>& t_s,
+                                       const std::vector<Eigen::Vector3d>& rates) {
+  std::vector<TurnResidual> turns;
+  for (size_t k = 0; k + 1 < holds.size(); ++k) {
+    const size_t from = holds[k].last, to = holds[k + 1].first;
+    if (t_s[to] - t_s[from] > kMaximumTurn_s) continue;
+    TurnResidual turn{{}, {}, holds[k].up, holds[k].field, holds[k + 1].up, holds[k + 1].field};
+    for (size_t j = from; j < to; ++j) {
+      turn.rates.push_back(0.5 * (rates[j] + rates[j + 1]));
+      turn.periods_s.push_back(t_s[j + 1] - t_s[j]);
+    }
+    turns.push_back(std::move(turn));
+  }
+  return turns;
+}
+
+double misfit_deg(const std::vector<TurnResidual>& turns, const Eigen::Matrix3d& g) {
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> row_major = g;
+  double sum = 0.0;
+  for (const TurnResidual& turn : turns) {
+    double r[6];
+    turn(row_major.data(), r);
+    for (double x : r) sum += x * x;
+  }
+  return turns.empty() ? 0.0 : std::sqrt(sum / (2.0 * turns.size())) * kRadToDeg;
+}
+
+}  // namespace
+
+GyroAlignment alignGyroscope(const std::vector<double>& t_s, const std::vector<Eigen::Vector3d>& rates_radps,
+                             const std::vector<Eigen::Vector3d>& accel, const std::vector<Eigen::Vector3d>& mag,
+                             const std::vector<bool>& still) {
+  const size_t n = t_s.size();
+  if (rates_radps.size() != n || accel.size() != n || mag.size() != n || still.size() != n)
+    throw std::invalid_argument("the gyroscope's alignment needs one time, rate, accelerometer and magnetometer reading and still flag per sample");
+  GyroAlignment a;
+  const std::vector<TurnResidual> turns = turnsBetween(holdsOf(rates_radps, accel, mag, still), t_s, rates_radps);
+  a.turns = static_cast<int>(turns.size());
+  a.misfit_before_deg = a.misfit_after_deg = misfit_deg(turns, Eigen::Matrix3d::Identity());
+  if (a.turns < kMinimumTurns) return a;
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> g = Eigen::Matrix3d::Identity();
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  ceres::HuberLoss loss(0.02);  // about 1 deg: a turn with a bump in a hold counts less
+  for (const TurnResidual& turn : turns)
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TurnResidual, 6, 9>(new TurnResidual(turn)), &loss, g.data());
+  const bool converged = solvedSmallProblem(problem);
+  const Eigen::Matrix3d fitted = g;
+  if (!converged || !fitted.allFinite() ||
+      (fitted - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > kPlausible)
+    return a;
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(fitted, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::AngleAxisd rotation(Eigen::Matrix3d(svd.matrixU() * svd.matrixV().transpose()));
+  a.matrix = fitted;
+  a.rotation_deg = std::abs(rotation.angle()) * kRadToDeg;
+  a.max_scale_error = (svd.singularValues().array() - 1.0).abs().maxCoeff();
+  a.misfit_after_deg = misfit_deg(turns, fitted);
+  a.fitted = true;
+  return a;
+}
+
+}  // namespace flexnav
