@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -17,7 +18,8 @@ namespace flexnav {
 namespace {
 
 constexpr size_t kMinimumHold = 20;    // samples: a hold's directions are averaged over it
-constexpr int kMinimumTurns = 6;       // each turn gives 4 independent equations for 9 unknowns
+constexpr size_t kMinimumTurns = 6;    // each turn gives 4 independent equations for 9 unknowns
+constexpr double kOutlier_deg = 1.0;   // a fitted turn's misfit is 0.05 to 0.2 deg
 constexpr double kMaximumTurn_s = 10;  // longer, the bias's error and the noise add up
 constexpr double kPlausible = 0.1;     // a matrix further than this from the identity is a broken recording
 constexpr double kHoldRate_radps = 0.02;  // about 1 deg/s: a slow steady turn is quiet too, but no hold
@@ -95,15 +97,39 @@ std::vector<TurnResidual> turnsBetween(const std::vector<Hold>& holds, const std
   return turns;
 }
 
+// The rms over a turn's two directions of their error (deg).
+double turnMisfit_deg(const TurnResidual& turn, const Eigen::Matrix3d& g) {
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> row_major = g;
+  double r[6], sum = 0.0;
+  turn(row_major.data(), r);
+  for (double x : r) sum += x * x;
+  return std::sqrt(sum / 2.0) * kRadToDeg;
+}
+
 double misfit_deg(const std::vector<TurnResidual>& turns, const Eigen::Matrix3d& g) {
-  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> row_major = g;
   double sum = 0.0;
-  for (const TurnResidual& turn : turns) {
-    double r[6];
-    turn(row_major.data(), r);
-    for (double x : r) sum += x * x;
-  }
-  return turns.empty() ? 0.0 : std::sqrt(sum / (2.0 * turns.size())) * kRadToDeg;
+  for (const TurnResidual& turn : turns) sum += std::pow(turnMisfit_deg(turn, g), 2);
+  return turns.empty() ? 0.0 : std::sqrt(sum / turns.size());
+}
+
+// The matrix fitted to `turns` from the identity; nullopt when Ceres does not converge.
+std::optional<Eigen::Matrix3d> fittedMatrix(const std::vector<TurnResidual>& turns) {
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> g = Eigen::Matrix3d::Identity();
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  ceres::HuberLoss loss(0.02);  // about 1 deg
+  for (const TurnResidual& turn : turns)
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TurnResidual, 6, 9>(new TurnResidual(turn)), &loss, g.data());
+  if (!solvedSmallProblem(problem) || !g.allFinite()) return std::nullopt;
+  return Eigen::Matrix3d(g);
+}
+
+std::vector<TurnResidual> fittingTurns(const std::vector<TurnResidual>& turns, const Eigen::Matrix3d& g) {
+  std::vector<TurnResidual> kept;
+  for (const TurnResidual& turn : turns)
+    if (turnMisfit_deg(turn, g) < kOutlier_deg) kept.push_back(turn);
+  return kept;
 }
 
 }  // namespace
@@ -118,25 +144,21 @@ GyroAlignment alignGyroscope(const std::vector<double>& t_s, const std::vector<E
   const std::vector<TurnResidual> turns = turnsBetween(holdsOf(rates_radps, accel, mag, still), t_s, rates_radps);
   a.turns = static_cast<int>(turns.size());
   a.misfit_before_deg = a.misfit_after_deg = misfit_deg(turns, Eigen::Matrix3d::Identity());
-  if (a.turns < kMinimumTurns) return a;
-  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> g = Eigen::Matrix3d::Identity();
-  ceres::Problem::Options problem_options;
-  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-  ceres::Problem problem(problem_options);
-  ceres::HuberLoss loss(0.02);  // about 1 deg: a turn with a bump in a hold counts less
-  for (const TurnResidual& turn : turns)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<TurnResidual, 6, 9>(new TurnResidual(turn)), &loss, g.data());
-  const bool converged = solvedSmallProblem(problem);
-  const Eigen::Matrix3d fitted = g;
-  if (!converged || !fitted.allFinite() ||
-      (fitted - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > kPlausible)
-    return a;
+  if (turns.size() < kMinimumTurns) return a;
+  // Fitted to every turn, then again to those it fits (a field disturbed in a hold, a clipped rate).
+  const std::optional<Eigen::Matrix3d> first = fittedMatrix(turns);
+  if (!first) return a;
+  const std::vector<TurnResidual> kept = fittingTurns(turns, *first);
+  const std::optional<Eigen::Matrix3d> refitted = kept.size() >= kMinimumTurns ? fittedMatrix(kept) : std::nullopt;
+  if (!refitted || ((*refitted) - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > kPlausible) return a;
+  const Eigen::Matrix3d fitted = *refitted;
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(fitted, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::AngleAxisd rotation(Eigen::Matrix3d(svd.matrixU() * svd.matrixV().transpose()));
   a.matrix = fitted;
   a.rotation_deg = std::abs(rotation.angle()) * kRadToDeg;
   a.max_scale_error = (svd.singularValues().array() - 1.0).abs().maxCoeff();
-  a.misfit_after_deg = misfit_deg(turns, fitted);
+  a.misfit_after_deg = misfit_deg(kept, fitted);
+  a.turns_dropped = a.turns - static_cast<int>(kept.size());
   a.fitted = true;
   return a;
 }

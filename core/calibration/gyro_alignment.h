@@ -8,7 +8,8 @@
 // calibration recording holds still between turns, so the turn between two holds is known from
 // the gravity and field directions at either end; the matrix G that makes the integrated rates
 // (G * (rate - bias)) turn the first hold's directions into the second's is fitted by Ceres to
-// every turn (Tedaldi et al., ICRA 2014, with the field as a second direction).
+// every turn (Tedaldi et al., ICRA 2014, with the field as a second direction), then again to
+// the turns that first fit leaves within 1 deg (a field disturbed in a hold, a clipped rate).
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,9 +21,10 @@ struct GyroAlignment {
   double rotation_deg = 0.0;     // the rotation part of the matrix
   double max_scale_error = 0.0;  // the largest |singular value - 1|
   double misfit_before_deg = 0.0;  // rms over the turns of the held directions' error, with the identity
-  double misfit_after_deg = 0.0;   // the same with the matrix
+  double misfit_after_deg = 0.0;   // the same with the matrix, over the turns it was fitted to
   int turns = 0;
-  bool fitted = false;  // false: too few turns, no convergence, or an implausible matrix: the identity is returned
+  int turns_dropped = 0;  // misfit over 1 deg after a first fit to all: left out of the second
+  bool fitted = false;  // false: too few (fitting) turns, no convergence, or an implausible matrix: the identity is returned
 };
 
 /// One sensor's calibration recording: sample times, bias-free gyroscope rates, calibrated

@@ -140,6 +140,7 @@ nlohmann::json chainCalibrationJson(const std::vector<SensorCalibrationReport>& 
     gyro["matrix"] = matrixJson(r.gyro_alignment.matrix);
     gyro["alignment"] = {{"fitted", r.gyro_alignment.fitted},
                          {"turns", r.gyro_alignment.turns},
+                         {"turns_dropped", r.gyro_alignment.turns_dropped},
                          {"rotation_deg", r.gyro_alignment.rotation_deg},
                          {"max_scale_error", r.gyro_alignment.max_scale_error},
                          {"turn_misfit_before_deg", r.gyro_alignment.misfit_before_deg},

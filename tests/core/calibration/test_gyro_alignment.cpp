@@ -49,7 +49,52 @@ GyroAlignment alignFrom(const std::vector<ImuSample>& samples, const Eigen::Vect
   return alignGyroscope(t, rates, accel, mag, detectStill(accel));
 }
 
+// The alignment from a calibrated recording whose rate or field each sample may be spoilt by `spoil`.
+template <typename Spoil>
+GyroAlignment alignSpoilt(const std::vector<ImuSample>& samples, const SensorCalibrationReport& r, Spoil spoil) {
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> rates, accel, mag, raw_accel;
+  for (const ImuSample& s : samples) {
+    Eigen::Vector3d rate = s.gyro_radps - r.gyro.bias_radps, field = r.mag.calibration.apply(s.mag_uT);
+    spoil(s.t_s, rate, field);
+    t.push_back(s.t_s);
+    rates.push_back(rate);
+    accel.push_back(r.accel.calibration.apply(s.accel_mps2));
+    mag.push_back(field);
+    raw_accel.push_back(s.accel_mps2);
+  }
+  return alignGyroscope(t, rates, accel, mag, detectStill(raw_accel));
+}
+
 }  // namespace
+
+TEST(GyroAlignment, AFieldTurnedDuringSomeHoldsLeavesTheirTurnsOut) {
+  const Tumble tumble = simulatedTumble(60.0, 21);
+  const SensorErrorTruth& truth = tumble.sim.sensor_errors.front();
+  const std::vector<ImuSample>& samples = tumble.per_sensor.at(truth.sensor);
+  const SensorCalibrationReport r = calibrateSensor(samples, kStandardGravity_mps2, 25);
+  const Eigen::AngleAxisd magnet(40.0 * kDegToRad, Eigen::Vector3d(0.3, 0.5, 0.8).normalized());
+  const GyroAlignment a = alignSpoilt(samples, r, [&](double t, Eigen::Vector3d&, Eigen::Vector3d& field) {
+    if (t > 10.0 && t < 20.0) field = magnet * field;  // a magnet beside the fixture for 10 s
+  });
+  ASSERT_TRUE(a.fitted);
+  EXPECT_GT(a.misfit_before_deg, 10.0);
+  EXPECT_GE(a.turns_dropped, 2);  // the turns into and out of the disturbed holds, and those within
+  EXPECT_LE(a.turns_dropped, 5);
+  EXPECT_LT(a.misfit_after_deg, 0.2);
+  EXPECT_LT((a.matrix - trueGyroMatrix(r, truth)).norm(), 0.003);  // 0.012 before the turns were dropped
+}
+
+TEST(GyroAlignment, RatesClippedInEveryTurnKeepTheIdentity) {
+  const Tumble tumble = simulatedTumble(60.0, 21);
+  const std::vector<ImuSample>& samples = tumble.per_sensor.begin()->second;
+  const SensorCalibrationReport r = calibrateSensor(samples, kStandardGravity_mps2, 25);
+  const GyroAlignment a = alignSpoilt(samples, r, [](double, Eigen::Vector3d& rate, Eigen::Vector3d&) {
+    rate = rate.cwiseMax(-1.0).cwiseMin(1.0);  // a range of 57 deg/s: every turn is faster
+  });
+  EXPECT_FALSE(a.fitted);
+  EXPECT_EQ(a.matrix, Eigen::Matrix3d::Identity());
+}
 
 TEST(GyroAlignment, SimulatedTumbleFindsEachGyroscopeInItsAccelerometersAxes) {
   const Tumble tumble = simulatedTumble(120.0, 21);
