@@ -1,11 +1,16 @@
 // Calibration speed: the geometric LM fits (full, paper) against the algebraic seed alone, on
-// 10,000 samples of an ICM-20948-class accelerometer. One core (Ceres num_threads = 1).
+// 10,000 samples of an ICM-20948-class accelerometer; one sensor's whole calibration from a
+// simulated 60 s tumble, and its gyroscope alignment alone. One core (Ceres num_threads = 1).
 #include <benchmark/benchmark.h>
 
 #include <random>
 
+#include "core/calibration/chain_calibration.h"
+#include "core/calibration/still_detector.h"
 #include "core/calibration/triad_calibration.h"
 #include "core/common/units.h"
+#include "core/sim/chain_simulator.h"
+#include "core/sim/scenarios.h"
 
 namespace {
 
@@ -43,6 +48,40 @@ void BM_AlgebraicFullSeed(benchmark::State& state) {
 
 }  // namespace
 
+const std::vector<flexnav::ImuSample>& tumbleOfOneSensor() {
+  static const std::vector<flexnav::ImuSample> samples = [] {
+    const flexnav::InstrumentConfig scope = flexnav::makeUniformChain("chain", 600.0, 10.0, 1, 100.0, 50.0);
+    flexnav::SimulationSettings settings;
+    settings.seed = 21;
+    return flexnav::simulateChain(*flexnav::makeCalibrationScenario(scope, 60.0, 21), scope, settings).imu;
+  }();
+  return samples;
+}
+
+void BM_SensorCalibration60s(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(flexnav::calibrateSensor(tumbleOfOneSensor(), flexnav::kStandardGravity_mps2, 25));
+  state.SetItemsProcessed(state.iterations() * tumbleOfOneSensor().size());
+}
+
+void BM_GyroAlignment60s(benchmark::State& state) {
+  const auto& samples = tumbleOfOneSensor();
+  const flexnav::SensorCalibrationReport r = flexnav::calibrateSensor(samples, flexnav::kStandardGravity_mps2, 25);
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> rates, accel, mag, raw_accel;
+  for (const flexnav::ImuSample& s : samples) {
+    t.push_back(s.t_s);
+    rates.push_back(s.gyro_radps - r.gyro.bias_radps);
+    accel.push_back(r.accel.calibration.apply(s.accel_mps2));
+    mag.push_back(r.mag.calibration.apply(s.mag_uT));
+    raw_accel.push_back(s.accel_mps2);
+  }
+  const std::vector<bool> still = flexnav::detectStill(raw_accel);
+  for (auto _ : state) benchmark::DoNotOptimize(flexnav::alignGyroscope(t, rates, accel, mag, still));
+  state.SetItemsProcessed(state.iterations() * samples.size());
+}
+
+BENCHMARK(BM_SensorCalibration60s)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GyroAlignment60s)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullFit)->Arg(10000)->Arg(51000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperFit)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AlgebraicFullSeed)->Arg(10000)->Unit(benchmark::kMillisecond);
