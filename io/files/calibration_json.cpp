@@ -20,20 +20,16 @@ EllipsoidCalibration triadFrom(const json& j) {
   EllipsoidCalibration c;
   c.model = ellipsoidModelFromString(j.at("model").get<std::string>());
   c.offset = vectorFromJson(j.at("offset"), "offset");
-  const json& m = j.at("matrix");
-  if (!m.is_array() || m.size() != 3) throw std::invalid_argument("'matrix' must be 3 rows of 3");
-  for (int r = 0; r < 3; ++r) c.matrix.row(r) = vectorFromJson(m[r], "matrix").transpose();
+  c.matrix = matrixFromJson(j.at("matrix"), "matrix");
   c.reference_norm = j.at("reference_norm").get<double>();
   if (!c.offset.allFinite() || !c.matrix.allFinite() || std::abs(c.matrix.determinant()) < 1e-300)
     throw std::invalid_argument("offset or matrix is not usable (non-finite or singular)");
   return c;
 }
 
-// Older calibrations have none: the identity.
+// A chain file's gyroscope matrix (older files have none: the identity stays).
 Eigen::Matrix3d gyroMatrixFrom(const json& m) {
-  if (!m.is_array() || m.size() != 3) throw std::invalid_argument("'gyro' 'matrix' must be 3 rows of 3");
-  Eigen::Matrix3d g;
-  for (int r = 0; r < 3; ++r) g.row(r) = vectorFromJson(m[r], "matrix").transpose();
+  const Eigen::Matrix3d g = matrixFromJson(m, "gyro matrix");
   if (!g.allFinite() || std::abs(g.determinant()) < 1e-300) throw std::invalid_argument("'gyro' 'matrix' is not usable (non-finite or singular)");
   return g;
 }

@@ -17,4 +17,11 @@ Eigen::Vector3d vectorFromJson(const nlohmann::json& j, const std::string& what)
   return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
 }
 
+Eigen::Matrix3d matrixFromJson(const nlohmann::json& j, const std::string& what) {
+  if (!j.is_array() || j.size() != 3) throw std::invalid_argument("'" + what + "' must be 3 rows of 3");
+  Eigen::Matrix3d m;
+  for (int r = 0; r < 3; ++r) m.row(r) = vectorFromJson(j[r], what).transpose();
+  return m;
+}
+
 }  // namespace flexnav

@@ -37,33 +37,30 @@ Eigen::Matrix3d trueGyroMatrix(const SensorCalibrationReport& r, const SensorErr
   return r.accel.calibration.matrix * truth.accel_matrix * truth.gyro_matrix.inverse();
 }
 
-GyroAlignment alignFrom(const std::vector<ImuSample>& samples, const Eigen::Vector3d& bias, double rate_scale = 1.0) {
-  std::vector<double> t;
-  std::vector<Eigen::Vector3d> rates, accel, mag;
-  for (const ImuSample& s : samples) {
-    t.push_back(s.t_s);
-    rates.push_back(rate_scale * (s.gyro_radps - bias));
-    accel.push_back(s.accel_mps2);
-    mag.push_back(s.mag_uT);
-  }
-  return alignGyroscope(t, rates, accel, mag, detectStill(accel));
-}
+// The alignment from a recording calibrated by `c` (its gyroscope matrix left out), each sample's
+// rate or field spoilt by `spoil` first.
+auto unspoilt = [](double, Eigen::Vector3d&, Eigen::Vector3d&) {};
 
-// The alignment from a calibrated recording whose rate or field each sample may be spoilt by `spoil`.
-template <typename Spoil>
-GyroAlignment alignSpoilt(const std::vector<ImuSample>& samples, const SensorCalibrationReport& r, Spoil spoil) {
+template <typename Spoil = decltype(unspoilt)>
+GyroAlignment alignWith(const std::vector<ImuSample>& samples, const SensorCalibration& c, Spoil spoil = unspoilt) {
   std::vector<double> t;
   std::vector<Eigen::Vector3d> rates, accel, mag, raw_accel;
   for (const ImuSample& s : samples) {
-    Eigen::Vector3d rate = s.gyro_radps - r.gyro.bias_radps, field = r.mag.calibration.apply(s.mag_uT);
+    Eigen::Vector3d rate = s.gyro_radps - c.gyro_bias_radps, field = c.mag.apply(s.mag_uT);
     spoil(s.t_s, rate, field);
     t.push_back(s.t_s);
     rates.push_back(rate);
-    accel.push_back(r.accel.calibration.apply(s.accel_mps2));
+    accel.push_back(c.accel.apply(s.accel_mps2));
     mag.push_back(field);
     raw_accel.push_back(s.accel_mps2);
   }
   return alignGyroscope(t, rates, accel, mag, detectStill(raw_accel));
+}
+
+SensorCalibration biasOnly(const Eigen::Vector3d& bias) { return {{}, {}, bias}; }
+
+SensorCalibration withoutGyroMatrix(const SensorCalibrationReport& r) {
+  return {r.accel.calibration, r.mag.calibration, r.gyro.bias_radps};
 }
 
 }  // namespace
@@ -74,7 +71,7 @@ TEST(GyroAlignment, AFieldTurnedDuringSomeHoldsLeavesTheirTurnsOut) {
   const std::vector<ImuSample>& samples = tumble.per_sensor.at(truth.sensor);
   const SensorCalibrationReport r = calibrateSensor(samples, kStandardGravity_mps2, 25);
   const Eigen::AngleAxisd magnet(40.0 * kDegToRad, Eigen::Vector3d(0.3, 0.5, 0.8).normalized());
-  const GyroAlignment a = alignSpoilt(samples, r, [&](double t, Eigen::Vector3d&, Eigen::Vector3d& field) {
+  const GyroAlignment a = alignWith(samples, withoutGyroMatrix(r), [&](double t, Eigen::Vector3d&, Eigen::Vector3d& field) {
     if (t > 10.0 && t < 20.0) field = magnet * field;  // a magnet beside the fixture for 10 s
   });
   ASSERT_TRUE(a.fitted);
@@ -89,7 +86,7 @@ TEST(GyroAlignment, RatesClippedInEveryTurnKeepTheIdentity) {
   const Tumble tumble = simulatedTumble(60.0, 21);
   const std::vector<ImuSample>& samples = tumble.per_sensor.begin()->second;
   const SensorCalibrationReport r = calibrateSensor(samples, kStandardGravity_mps2, 25);
-  const GyroAlignment a = alignSpoilt(samples, r, [](double, Eigen::Vector3d& rate, Eigen::Vector3d&) {
+  const GyroAlignment a = alignWith(samples, withoutGyroMatrix(r), [](double, Eigen::Vector3d& rate, Eigen::Vector3d&) {
     rate = rate.cwiseMax(-1.0).cwiseMin(1.0);  // a range of 57 deg/s: every turn is faster
   });
   EXPECT_FALSE(a.fitted);
@@ -126,7 +123,7 @@ TEST(GyroAlignment, TooFewTurnsKeepTheIdentity) {
   std::vector<ImuSample> samples;  // its first 12 s: a 3 s still start, then only 2 or 3 turns
   for (const ImuSample& s : tumble.per_sensor.begin()->second)
     if (s.t_s < 12.0) samples.push_back(s);
-  const GyroAlignment a = alignFrom(samples, tumble.sim.sensor_errors.front().gyro_bias_radps);
+  const GyroAlignment a = alignWith(samples, biasOnly(tumble.sim.sensor_errors.front().gyro_bias_radps));
   EXPECT_FALSE(a.fitted);
   EXPECT_LT(a.turns, 6);
   EXPECT_EQ(a.matrix, Eigen::Matrix3d::Identity());
@@ -135,7 +132,8 @@ TEST(GyroAlignment, TooFewTurnsKeepTheIdentity) {
 TEST(GyroAlignment, RatesInTheWrongUnitsKeepTheIdentity) {
   const Tumble tumble = simulatedTumble(60.0, 5);
   const std::vector<ImuSample>& samples = tumble.per_sensor.begin()->second;
-  const GyroAlignment wrong = alignFrom(samples, tumble.sim.sensor_errors.front().gyro_bias_radps, 1.3);  // a wrong full scale
+  const GyroAlignment wrong = alignWith(samples, biasOnly(tumble.sim.sensor_errors.front().gyro_bias_radps),
+                                       [](double, Eigen::Vector3d& rate, Eigen::Vector3d&) { rate *= 1.3; });  // a wrong full scale
   EXPECT_FALSE(wrong.fitted);
   EXPECT_GT(wrong.misfit_before_deg, 5.0);
   EXPECT_EQ(wrong.matrix, Eigen::Matrix3d::Identity());
@@ -150,7 +148,7 @@ TEST(GyroAlignment, RealDataThatHoldsStillOnlyAtItsEndsIsNotFitted) {
   ASSERT_GT(samples.size(), 5000u);
   Eigen::Vector3d bias = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < 500; ++i) bias += samples[i].gyro_radps / 500.0;
-  const GyroAlignment a = alignFrom(samples, bias);
+  const GyroAlignment a = alignWith(samples, biasOnly(bias));
   EXPECT_FALSE(a.fitted);
   EXPECT_LE(a.turns, 2);
   EXPECT_EQ(a.matrix, Eigen::Matrix3d::Identity());
