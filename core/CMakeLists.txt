@@ -33,6 +33,8 @@ add_library(flexnav_core STATIC
   shape/shape_error.cpp
   shape/shape_paper.cpp
   shape/shape_pipeline.cpp
+  shape/shape_quality.cpp
+  shape/shape_trust_report.cpp
   shape/shape_reconstructor.cpp
   shape/shape_tracker.cpp
   shape/tangent_smoother.cpp

@@ -17,6 +17,7 @@ add_executable(flexnav_core_tests
   core/orientation/test_trajectory.cpp
   core/registration/test_registration.cpp
   core/shape/test_shape.cpp
+  core/shape/test_shape_quality.cpp
   core/shape/test_shape_simulated.cpp
   core/sim/test_demo_scenario.cpp
   core/sim/test_loop_forming.cpp

@@ -27,6 +27,7 @@
 #include "io/files/instrument_json.h"
 #include "io/files/path_json.h"
 #include "io/files/pose_csv.h"
+#include "io/files/raw_scale_json.h"
 #include "io/files/shape_csv.h"
 #include "io/files/text_format.h"
 #include "io/files/transform_json.h"
@@ -99,6 +100,7 @@ RenderInput imuInput(const RenderOptions& o) {
   settings.look_ahead_s = o.look_ahead_s;
   const PoseTrack base = o.base.empty() ? PoseTrack() : readPoseTrackCsv(o.base);
   auto samples = readImuChain(CsvTable::read(o.imu));
+  markClipped(samples, rawScaleOfInstrumentFile(o.instrument));
   if (!o.calibration.empty()) samples = applyCalibration(readChainCalibration(o.calibration), std::move(samples));
   RenderInput input{reconstructShapes(instrument, samples, base, settings, terminalProgress("shape")), std::nullopt, {},
                     !o.base.empty(), instrument.sensorArcs_mm()};

@@ -10,6 +10,7 @@
 #include "core/shape/loop_detection.h"
 #include "core/shape/shape_error.h"
 #include "core/shape/shape_pipeline.h"
+#include "core/shape/shape_trust_report.h"
 #include "io/files/atomic_file.h"
 #include "io/files/input_paths.h"
 #include "io/files/calibration_json.h"
@@ -17,6 +18,7 @@
 #include "io/files/imu_csv.h"
 #include "io/files/instrument_json.h"
 #include "io/files/pose_csv.h"
+#include "io/files/raw_scale_json.h"
 #include "io/files/shape_csv.h"
 #include "io/files/text_format.h"
 #include "ui/commands.h"
@@ -27,7 +29,7 @@ namespace flexnav {
 namespace {
 
 struct ShapeOptions {
-  std::string instrument, imu, base, out, calibration, sensors_out, loops_out, truth;
+  std::string instrument, imu, base, out, calibration, sensors_out, loops_out, quality_out, truth;
   std::string method = "smooth";
   double every_ms = 100.0, step_mm = 10.0, cradle_s = 3.0, look_ahead_s = kReplayLookAhead_s;
   bool no_memory = false, look_ahead_given = false;
@@ -84,12 +86,14 @@ void runShape(const ShapeOptions& o) {
   settings.look_ahead_s = remembers ? o.look_ahead_s : 0.0;
   const PoseTrack base = o.base.empty() ? PoseTrack() : readPoseTrackCsv(o.base);
   auto samples = readImuChain(CsvTable::read(o.imu));
+  markClipped(samples, rawScaleOfInstrumentFile(o.instrument));
   if (!o.calibration.empty()) samples = applyCalibration(readChainCalibration(o.calibration), std::move(samples));
   const std::vector<TruthCentreline> truth = o.truth.empty() ? std::vector<TruthCentreline>() : readCentrelinesCsv(o.truth);
   OutputFiles outputs;  // opened before the long part, placed together after it
   AtomicFile& shape_file = outputs.add(o.out);
   AtomicFile* sensors_file = o.sensors_out.empty() ? nullptr : &outputs.add(o.sensors_out);
   AtomicFile* loops_file = o.loops_out.empty() ? nullptr : &outputs.add(o.loops_out);
+  AtomicFile* quality_file = o.quality_out.empty() ? nullptr : &outputs.add(o.quality_out);
 
   const std::vector<TimedShape> shapes = reconstructShapes(instrument, samples, base, settings, terminalProgress("shape"));
   const nlohmann::json loops = loopsJson(shapes, instrument);
@@ -99,6 +103,7 @@ void runShape(const ShapeOptions& o) {
   shape_file.stream() << shapeCsv(shapes);
   if (sensors_file) sensors_file->stream() << sensorPositionsCsv(shapes, instrument);
   if (loops_file) loops_file->stream() << loops.dump(2) << "\n";
+  if (quality_file) quality_file->stream() << shapeQualityCsv(shapes);
   outputs.commitAll();
 
   std::cout << formatted("%zu shapes (%s%s, every %g ms, %g mm steps) from t = %.2f to %.2f s; %zu loop events\n",
@@ -106,6 +111,7 @@ void runShape(const ShapeOptions& o) {
                          settings.look_ahead_s > 0.0 ? formatted(", %g s look-ahead", settings.look_ahead_s).c_str() : "",
                          o.every_ms, o.step_mm, shapes.front().t_s, shapes.back().t_s, loops.size());
   std::cout << formingLoopsSummary(loops);
+  std::cerr << untrustedShapesWarning(shapes);
   if (!truth.empty())
     std::cout << formatted("against the truth at %d times: rms %.2f mm (max %.1f), tip rms %.2f mm (max %.1f)\n",
                            error.frames, error.rms_mm, error.max_mm, error.tip_rms_mm, error.tip_max_mm);
@@ -148,6 +154,8 @@ void addShapeCommand(CLI::App& app) {
   c->add_option("--loops-out", o->loops_out, "also write the loop events as JSON, per shape: kind coil (the shaft "
                 "looping in view: t, arc range, turning, view) or forming (the tip lagging the handle as a loop forms: t, "
                 "began_s, arc range, tip_lag_mm, inserted_mm)");
+  c->add_option("--quality-out", o->quality_out, "also write each shape's quality: t,trusted (0: the shape is "
+                "doubted), tip_sigma_mm (the estimated error at the tip), doubts (why)");
   c->add_option("--truth", o->truth, "true centrelines t,arc_mm,x_mm,y_mm,z_mm (the simulator's "
                 "truth_centreline.csv): print the error at equal arc")->check(CLI::ExistingFile);
   c->callback([o] { runShape(*o); });

@@ -27,7 +27,7 @@ constexpr double kTrackerRate_hz = 50.0;  // as optical trackers deliver through
 std::optional<TimedShape> liveAtTruth(const LiveState& state, const std::vector<TruthCentreline>& truth,
                                       double half_period_s) {
   for (const TruthCentreline& t : truth)
-    if (std::abs(t.t_s - state.t_s) < half_period_s) return TimedShape{t.t_s, state.shape, state.depth_mm, {}};
+    if (std::abs(t.t_s - state.t_s) < half_period_s) return TimedShape{t.t_s, state.shape, state.depth_mm, {}, state.quality};
   return std::nullopt;
 }
 

@@ -27,6 +27,17 @@ struct RawScale {
   static RawScale icm20948() { return {kIcm20948AccelLsb_mps2, kIcm20948GyroLsb_radps, kIcm20948MagLsb_uT}; }
 };
 
+// A count this close to the int16 ends is a clipped reading: real parts hold at 32767, the
+// simulator's ICM-20948 at its 500 dps and 2 g full scales (32750 and 32767 counts).
+inline constexpr int kClippedCounts = 32700;
+
+/// Whether the accelerometer or gyroscope of `sample` (physical units, uncalibrated) reads at its range's end.
+inline bool readsClipped(const ImuSample& sample, const RawScale& scale) {
+  const double limit_accel = kClippedCounts * scale.accel_mps2_per_count;
+  const double limit_gyro = kClippedCounts * scale.gyro_radps_per_count;
+  return sample.accel_mps2.cwiseAbs().maxCoeff() >= limit_accel || sample.gyro_radps.cwiseAbs().maxCoeff() >= limit_gyro;
+}
+
 inline ImuSample physicalSample(const RawCounts& c, const RawScale& scale, double t_s, int sensor) {
   ImuSample s;
   s.t_s = t_s;
@@ -34,6 +45,7 @@ inline ImuSample physicalSample(const RawCounts& c, const RawScale& scale, doubl
   s.accel_mps2 = scale.accel_mps2_per_count * Eigen::Vector3d(c[0], c[1], c[2]);
   s.gyro_radps = scale.gyro_radps_per_count * Eigen::Vector3d(c[3], c[4], c[5]);
   s.mag_uT = scale.mag_uT_per_count * Eigen::Vector3d(c[6], c[7], c[8]);
+  s.clipped = readsClipped(s, scale);
   return s;
 }
 

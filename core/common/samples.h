@@ -15,6 +15,7 @@ struct ImuSample {
   Eigen::Vector3d accel_mps2{0, 0, 0};  // specific force, sensor frame
   Eigen::Vector3d gyro_radps{0, 0, 0};  // angular rate, sensor frame
   Eigen::Vector3d mag_uT{0, 0, 0};      // magnetic field, sensor frame
+  bool clipped = false;  // an accelerometer or gyroscope axis held at its range's end (core/common/raw_counts.h)
 };
 
 /// Samples of several sensors (time-major, as the simulator and the chain CSV give them) split

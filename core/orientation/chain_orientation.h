@@ -28,6 +28,8 @@ class ChainOrientation {
   Eigen::Quaterniond orientation(size_t sensor) const { return filters_[sensor].orientation(); }
   bool atRest() const;  // every sensor
   bool fieldRejected(size_t sensor) const { return rejected_[sensor]; }
+  /// The sensor's heading goes without its field now: rejected by the chain or disturbed for its own AHRS.
+  bool fieldUnused(size_t sensor) const { return rejected_[sensor] || filters_[sensor].magneticDisturbance(); }
 
  private:
   std::vector<bool> disagreeingSensors(const std::vector<const ImuSample*>& samples) const;

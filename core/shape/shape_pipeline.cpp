@@ -97,7 +97,7 @@ std::vector<TimedShape> paperShapes(const InstrumentConfig& instrument, const Ch
   OutputSchedule schedule(times.front().t_s, settings.every_s);
   for (size_t n = 0; n < times.size(); ++n) {
     if (!schedule.due(times[n].t_s)) continue;
-    TimedShape timed{times[n].t_s, {}, 0.0, {}};
+    TimedShape timed{times[n].t_s, {}, 0.0, {}, unassessedQuality()};
     for (size_t i = 0; i < chain.size(); ++i)
       timed.shape.sensor_positions_mm.push_back(start_mm[i] + start_orientation[i] * trajectories[i][n].position_mm);
     const Pose b = baseAt(base, instrument, timed.t_s);

@@ -77,6 +77,12 @@ InstrumentShape ShapeReconstructor::reconstruct(const Pose& base, const std::vec
 
 std::vector<double> shapeUncertainty_mm(const std::vector<double>& sensor_arcs_mm, const std::vector<double>& at_arcs_mm,
                                         double tangent_sigma_rad, double base_sigma_mm) {
+  return shapeUncertainty_mm(sensor_arcs_mm, at_arcs_mm, std::vector<double>(sensor_arcs_mm.size(), tangent_sigma_rad),
+                             base_sigma_mm);
+}
+
+std::vector<double> shapeUncertainty_mm(const std::vector<double>& sensor_arcs_mm, const std::vector<double>& at_arcs_mm,
+                                        const std::vector<double>& tangent_sigmas_rad, double base_sigma_mm) {
   std::vector<double> sigma;
   for (double s : at_arcs_mm) {
     double variance = base_sigma_mm * base_sigma_mm;
@@ -86,7 +92,7 @@ std::vector<double> shapeUncertainty_mm(const std::vector<double>& sensor_arcs_m
       const double from = i == 0 ? 0.0 : 0.5 * (sensor_arcs_mm[i - 1] + sensor_arcs_mm[i]);
       const double to = i + 1 == sensor_arcs_mm.size() ? 1e300 : 0.5 * (sensor_arcs_mm[i] + sensor_arcs_mm[i + 1]);
       const double lever = std::max(0.0, std::min(s, to) - from);
-      variance += std::pow(lever * tangent_sigma_rad, 2);
+      variance += std::pow(lever * tangent_sigmas_rad[i], 2);
     }
     sigma.push_back(std::sqrt(variance));
   }

@@ -64,5 +64,8 @@ class ShapeReconstructor {
 /// tangent error acting, independently, over the stretch of shaft it steers (a random walk).
 std::vector<double> shapeUncertainty_mm(const std::vector<double>& sensor_arcs_mm, const std::vector<double>& at_arcs_mm,
                                         double tangent_sigma_rad, double base_sigma_mm);
+/// The same with each sensor's own tangent error (rad).
+std::vector<double> shapeUncertainty_mm(const std::vector<double>& sensor_arcs_mm, const std::vector<double>& at_arcs_mm,
+                                        const std::vector<double>& tangent_sigmas_rad, double base_sigma_mm);
 
 }  // namespace flexnav

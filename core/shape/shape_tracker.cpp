@@ -31,12 +31,14 @@ ShapeTracker::ShapeTracker(const InstrumentConfig& instrument, const ShapePipeli
     : instrument_(instrument), settings_(settings), arcs_mm_(instrument.sensorArcs_mm()),
       reconstructor_(instrument, settings.method, settings.shape),
       orientation_(instrument.sensors.size(), settings.orientation), corrections_(instrument.sensors.size()),
-      memory_(settings.memory), slip_(settings.slip), remember_(settings.path_memory && settings.method == ShapeMethod::kSmooth) {
+      memory_(settings.memory), slip_(settings.slip),
+      health_(instrument.sensors.size(), settings.health), remember_(settings.path_memory && settings.method == ShapeMethod::kSmooth) {
   if (!(settings.every_s >= 0.0)) throw std::invalid_argument("the shape interval must not be negative");
 }
 
 void ShapeTracker::takeReference(const Pose& base, bool left_cradle) {
   start_base_ = base;
+  health_.startFrom(!cradle_dropped_, settings_.cradle_s > 0.0);
   if (settings_.cradle_s > 0.0) {
     if (!left_cradle && !orientation_.atRest())
       throw std::invalid_argument("the instrument did not rest in its cradle for the first " +
@@ -67,14 +69,16 @@ std::optional<ShapeInstant> ShapeTracker::advance(const std::vector<ImuSample>& 
   std::vector<const ImuSample*> row;
   for (const ImuSample& s : samples) row.push_back(&s);
   orientation_.update(row, period_s);
+  checkHealth(row, period_s);
   const double t = samples.front().t_s;
   if (!started_) start_s_ = t;
   started_ = true;
   // The instrument may leave its cradle before the cradle time: the reference is taken then.
   const bool left_cradle = !referenced_ && settings_.cradle_s > 0.0 && cradle_start_.moved(row, t);
-  if (left_cradle && t - start_s_ < kMinimumCradle_s && settings_.cradle_if_rested)
+  if (left_cradle && t - start_s_ < kMinimumCradle_s && settings_.cradle_if_rested) {
     settings_.cradle_s = 0.0;  // moving from the start: no cradle reference
-  else if (left_cradle && t - start_s_ < kMinimumCradle_s)
+    cradle_dropped_ = true;
+  } else if (left_cradle && t - start_s_ < kMinimumCradle_s)
     throw std::invalid_argument("the instrument rested only " + formatSeconds(t - start_s_) +
                                 " s in its cradle before moving (at least 1 s is needed; a cradle time of 0 goes without it)");
   if (!referenced_ && (settings_.cradle_s <= 0.0 || last || left_cradle || t - start_s_ >= settings_.cradle_s - 1e-9)) {
@@ -83,13 +87,25 @@ std::optional<ShapeInstant> ShapeTracker::advance(const std::vector<ImuSample>& 
   }
   if (!referenced_) return std::nullopt;
 
-  ShapeInstant instant{t, base, insertionDepth_mm(start_base_, base), std::vector<Eigen::Quaterniond>(corrections_.size()), {}, {}};
+  ShapeInstant instant{t, base, insertionDepth_mm(start_base_, base), std::vector<Eigen::Quaterniond>(corrections_.size()), {}, {}, {}, 0u};
   for (size_t i = 0; i < corrections_.size(); ++i)
     instant.sensor_to_world[i] = corrections_[i].apply(orientation_.orientation(i));
   instant.tangents = reconstructor_.tangents(instant.sensor_to_world);
+  instant.tangent_sigmas_rad = health_.sensorSigmas_rad(settings_.shape.tangent_sigma_rad);
+  instant.doubts = health_.doubts();
   if (remember_ && settings_.track_slip) followSlip(instant);
   if (remember_) memory_.observe(t, instant.depth_mm, arcs_mm_, instant.tangents);
   return instant;
+}
+
+void ShapeTracker::checkHealth(const std::vector<const ImuSample*>& row, double period_s) {
+  std::vector<Eigen::Quaterniond> sensor_to_enu(row.size());
+  std::vector<bool> rejected(row.size());
+  for (size_t i = 0; i < row.size(); ++i) {
+    sensor_to_enu[i] = orientation_.orientation(i);
+    rejected[i] = orientation_.fieldUnused(i);
+  }
+  health_.update(row, sensor_to_enu, rejected, period_s);
 }
 
 void ShapeTracker::followSlip(ShapeInstant& instant) {
@@ -105,8 +121,15 @@ std::vector<WeightedTangent> ShapeTracker::remembered(const ShapeInstant& instan
 }
 
 TimedShape ShapeTracker::shapeAt(const ShapeInstant& instant, const std::vector<WeightedTangent>& more) const {
-  return TimedShape{instant.t_s, reconstructor_.reconstruct(instant.base, instant.sensor_to_world, more), instant.depth_mm,
-                    instant.slips_mm};
+  TimedShape shape{instant.t_s, reconstructor_.reconstruct(instant.base, instant.sensor_to_world, more), instant.depth_mm,
+                   instant.slips_mm, {}};
+  std::vector<double> arcs;
+  for (const CentrelineSample& p : shape.shape.centreline) arcs.push_back(p.arc_mm);
+  const std::vector<double> sigma_mm =
+      shapeUncertainty_mm(arcs_mm_, arcs, instant.tangent_sigmas_rad, settings_.shape.base_sigma_mm);
+  for (size_t j = 0; j < sigma_mm.size(); ++j) shape.shape.centreline[j].uncertainty_mm = sigma_mm[j];
+  shape.quality = assessShape(health_.settings(), instant.doubts, sigma_mm.empty() ? 0.0 : sigma_mm.back());
+  return shape;
 }
 
 std::optional<TimedShape> ShapeTracker::push(const std::vector<ImuSample>& samples, const Pose& base, double period_s,

@@ -13,6 +13,7 @@
 #include "core/shape/lumen_atlas.h"
 #include "core/shape/path_memory.h"
 #include "core/shape/path_slip.h"
+#include "core/shape/shape_quality.h"
 #include "core/shape/shape_reconstructor.h"
 
 namespace flexnav {
@@ -40,6 +41,7 @@ struct ShapePipelineSettings {
   // `smooth` with the path memory, recordings: also remember where the shaft goes in the next
   // look_ahead_s (core/shape/look_ahead_tracker.h). Each shape then waits that long for its data.
   double look_ahead_s = 0.0;
+  ChainHealthSettings health;  // how each shape's quality is judged
 };
 
 struct TimedShape {
@@ -47,6 +49,7 @@ struct TimedShape {
   InstrumentShape shape;
   double depth_mm = 0.0;  // insertion depth of the base (insertionDepth_mm; 0 with a fixed base)
   std::vector<double> slips_mm;  // each sensor's slip back along the lumen (empty without the path memory)
+  ShapeQuality quality;          // how far it can be trusted (core/shape/shape_quality.h)
 };
 
 /// One instant of the chain once the cradle reference is taken: what a shape is made from.
@@ -57,6 +60,8 @@ struct ShapeInstant {
   std::vector<Eigen::Quaterniond> sensor_to_world;  // cradle-corrected, instrument order
   std::vector<Eigen::Vector3d> tangents;            // each sensor's shaft tangent, world
   std::vector<double> slips_mm;                     // each sensor's slip back along the lumen (core/shape/path_slip.h)
+  std::vector<double> tangent_sigmas_rad;           // each sensor's tangent error then (core/shape/shape_quality.h)
+  unsigned doubts = 0;                              // ShapeDoubt bits then
 };
 
 /// Output times every `every_s` from `start`, each taken at the first sample at or after it;
@@ -109,6 +114,7 @@ class ShapeTracker {
   /// `left_cradle`: the instrument started to move before the cradle time (CradleStart).
   void takeReference(const Pose& base, bool left_cradle);
   void followSlip(ShapeInstant& instant);
+  void checkHealth(const std::vector<const ImuSample*>& row, double period_s);
 
   InstrumentConfig instrument_;
   ShapePipelineSettings settings_;
@@ -119,8 +125,10 @@ class ShapeTracker {
   PathMemory memory_;
   LumenAtlas atlas_;
   PathSlip slip_;
+  ChainHealth health_;
   bool remember_;
   bool started_ = false, referenced_ = false;
+  bool cradle_dropped_ = false;  // a cradle time was given, but the instrument moved from the start
   double start_s_ = 0.0;
   OutputSchedule schedule_{0.0, 0.0};
   Pose start_base_;

@@ -65,6 +65,7 @@ SimulationResult simulateChain(const InstrumentMotion& motion, const InstrumentC
       sample.gyro_radps = errors[i].gyro.measure(ideal[i].gyro_radps, settings.rate_hz, rng, &saturated);
       sample.mag_uT = errors[i].mag.measure(ideal[i].mag_uT, settings.rate_hz, rng, &saturated);
       result.saturated_samples += saturated ? 1 : 0;
+      sample.clipped = saturated;
       result.imu.push_back(sample);
       result.poses.push_back({t, sample.sensor, ideal[i].sensor_to_world});
     }

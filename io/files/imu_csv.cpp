@@ -44,4 +44,9 @@ std::map<int, std::vector<ImuSample>> readImuChain(const CsvTable& table) {
   return chain;
 }
 
+void markClipped(std::map<int, std::vector<ImuSample>>& chain, const RawScale& scale) {
+  for (auto& [id, samples] : chain)
+    for (ImuSample& s : samples) s.clipped = readsClipped(s, scale);
+}
+
 }  // namespace flexnav

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/raw_counts.h"
 #include "core/common/samples.h"
 #include "io/files/csv_table.h"
 
@@ -15,5 +16,8 @@ std::vector<Eigen::Vector3d> readTriads(const CsvTable& table, const std::vector
 
 /// The chain's samples per sensor id, in file order; throws on missing columns.
 std::map<int, std::vector<ImuSample>> readImuChain(const CsvTable& table);
+
+/// Marks the samples (raw, physical units) read at their range's end for the sensors' `scale`.
+void markClipped(std::map<int, std::vector<ImuSample>>& chain, const RawScale& scale);
 
 }  // namespace flexnav

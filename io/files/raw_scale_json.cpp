@@ -1,5 +1,7 @@
 #include "io/files/raw_scale_json.h"
 
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -24,6 +26,14 @@ InstrumentRawScale rawScaleOfInstrument(const std::string& instrument_json, cons
     throw std::runtime_error(source + ": instrument raw_scale factors must be positive");
   result.from_config = true;
   return result;
+}
+
+RawScale rawScaleOfInstrumentFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw std::runtime_error(path + ": cannot read the instrument config");
+  return rawScaleOfInstrument(text.str(), path).scale;
 }
 
 }  // namespace flexnav

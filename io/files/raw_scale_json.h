@@ -15,5 +15,7 @@ struct InstrumentRawScale {
 
 /// Throws std::runtime_error "SOURCE: reason" on a raw_scale that is not three positive numbers.
 InstrumentRawScale rawScaleOfInstrument(const std::string& instrument_json, const std::string& source);
+/// The same from the instrument config's file (already read and checked by readInstrumentJson).
+RawScale rawScaleOfInstrumentFile(const std::string& path);
 
 }  // namespace flexnav

@@ -47,6 +47,15 @@ std::string shapeCsv(const std::vector<TimedShape>& shapes) {
   return rows.str();
 }
 
+std::string shapeQualityCsv(const std::vector<TimedShape>& shapes) {
+  CsvRows rows("t,trusted,tip_sigma_mm,doubts");
+  for (const TimedShape& shape : shapes) {
+    rows.fixed(shape.t_s, 6).integer(shape.quality.trusted ? 1 : 0).fixed(shape.quality.tip_error_mm, 3);
+    rows.text(describeDoubts(shape.quality.doubts, "; ")).endRow();
+  }
+  return rows.str();
+}
+
 void writeShapeCsv(const std::string& path, const std::vector<TimedShape>& shapes) {
   writeFileAtomically(path, shapeCsv(shapes));
 }

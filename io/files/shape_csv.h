@@ -18,6 +18,8 @@ std::vector<TruthCentreline> readCentrelinesCsv(const std::string& path);
 
 std::string shapeCsv(const std::vector<TimedShape>& shapes);
 std::string sensorPositionsCsv(const std::vector<TimedShape>& shapes, const InstrumentConfig& instrument);
+/// One row per shape: t,trusted,tip_sigma_mm,doubts (core/shape/shape_quality.h; doubts as words).
+std::string shapeQualityCsv(const std::vector<TimedShape>& shapes);
 void writeShapeCsv(const std::string& path, const std::vector<TimedShape>& shapes);
 
 }  // namespace flexnav

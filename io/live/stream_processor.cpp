@@ -107,6 +107,7 @@ void StreamProcessor::publish(const TimedShape& shape, const DecodedFrame& frame
   state.received = received;
   state.shape = shape.shape;
   state.depth_mm = shape.depth_mm;
+  state.quality = shape.quality;
   state.stats = stream_->stats();
   state.reconnects = stream_->reconnects();
   state.states_dropped = queue_.dropped();

@@ -13,6 +13,7 @@
 #include <string>
 #include <thread>
 
+#include "core/shape/shape_quality.h"
 #include "core/shape/shape_reconstructor.h"
 #include "io/live/base_feed.h"
 #include "io/live/bounded_queue.h"
@@ -44,6 +45,7 @@ struct LiveState {
   std::chrono::steady_clock::time_point received;  // when the read that brought it arrived, for latencies
   InstrumentShape shape;              // centreline (arc, position) and sensor positions, mm
   double depth_mm = 0.0;              // insertion depth of the tracked base (0 with a fixed base)
+  ShapeQuality quality;               // how far the shape can be trusted (core/shape/shape_quality.h)
   DecoderStats stats;                 // the decoder's counts after the read that brought the frame, every opening summed
   int reconnects = 0;
   std::uint64_t states_dropped = 0;   // states no consumer took before this one

@@ -30,7 +30,7 @@ ShapeError floorWithTrueOrientations(const testing::ShapeScenario& s, ShapeMetho
     const size_t n = static_cast<size_t>(std::lround(c.t_s * 100.0));
     std::vector<Eigen::Quaterniond> q;
     for (size_t i = 0; i < sensors; ++i) q.push_back(s.truth.poses[n * sensors + i].sensor_to_world.orientation);
-    shapes.push_back({c.t_s, reconstructor.reconstruct(s.truth.base_poses[n].second, q), 0.0, {}});
+    shapes.push_back({c.t_s, reconstructor.reconstruct(s.truth.base_poses[n].second, q), 0.0, {}, {}});
   }
   return compareWithTruth(shapes, s.truth.centrelines);
 }
