@@ -46,7 +46,11 @@ add_library(flexnav_io STATIC
   live/stream_processor.cpp
   live/stream_recorder.cpp
   devices/digitizer.cpp
+  igtl/igtl_drops_json.cpp
+  igtl/igtl_header.cpp
+  igtl/igtl_message_reader.cpp
   igtl/igtl_messages.cpp
+  igtl/igtl_peer.cpp
   igtl/igtl_pose_receiver.cpp
   igtl/igtl_server.cpp
   igtl/igtl_shape_state.cpp

@@ -41,6 +41,8 @@ add_executable(flexnav_io_tests
   io/files/test_path_and_mesh.cpp
   io/files/test_simulation_files.cpp
   io/igtl/test_base_feed.cpp
+  io/igtl/test_igtl_message_reader.cpp
+  io/igtl/test_igtl_pose_receiver.cpp
   io/igtl/test_igtl_server.cpp
   io/live/test_device_clock.cpp
   io/live/test_stream_processor.cpp
@@ -124,7 +126,8 @@ endif ()
 # The libFuzzer targets (cmake -DFLEXNAV_FUZZ=ON with clang): one per tests/fuzz/fuzz_NAME.cpp,
 # seeded from tests/fuzz/corpus_NAME.
 if (FLEXNAV_FUZZ)
-  foreach (name frame_decoder text_line_decoder recording_reader csv_table json_files fiducials binary_stl plus_sequence)
+  foreach (name frame_decoder text_line_decoder recording_reader csv_table json_files fiducials binary_stl plus_sequence
+                igtl_pose_stream igtl_requests)
     add_executable(fuzz_${name} fuzz/fuzz_${name}.cpp)
     target_link_libraries(fuzz_${name} PRIVATE flexnav_io)
     target_include_directories(fuzz_${name} PRIVATE "${PROJECT_SOURCE_DIR}")

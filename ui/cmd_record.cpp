@@ -11,6 +11,7 @@
 #include "io/files/input_paths.h"
 #include "io/files/instrument_json.h"
 #include "io/files/transform_json.h"
+#include "io/igtl/igtl_drops_json.h"
 #include "io/igtl/igtl_pose_receiver.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/stream_recorder.h"
@@ -100,7 +101,8 @@ void addRecordCommand(CLI::App& app) {
                                    {"unsupported", s.unsupported}, {"long_lines", s.long_lines},
                                    {"malformed_lines", s.malformed_lines}, {"format", wireFormatName(summary.format)},
                                    {"reconnects", summary.reconnects}, {"device_ended", summary.device_ended},
-                                   {"elapsed_s", summary.elapsed_s}, {"base_poses", summary.base_poses}};
+                                   {"elapsed_s", summary.elapsed_s}, {"base_poses", summary.base_poses},
+                                   {"base_drops", igtlDropsJson(summary.base_drops)}};
     std::cout << report.dump() << std::endl;
   });
 }

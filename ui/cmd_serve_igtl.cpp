@@ -15,6 +15,7 @@
 #include "core/common/percentile.h"
 #include "io/files/text_format.h"
 #include "io/files/transform_json.h"
+#include "io/igtl/igtl_drops_json.h"
 #include "io/igtl/igtl_pose_receiver.h"
 #include "io/igtl/igtl_server.h"
 #include "io/igtl/igtl_shape_state.h"
@@ -133,7 +134,9 @@ void serve(const ServeOptions& o) {
   const IgtlServerCounts c = server.counts();
   const nlohmann::json report = {{"port", server.port()}, {"frames", counts.stats.frames}, {"shapes", shapes},
                                  {"crc_errors", counts.stats.crc_errors}, {"dropped_frames", counts.stats.dropped_frames},
-                                 {"clients_accepted", c.clients_accepted}, {"states_sent", c.states_sent},
+                                 {"clients_accepted", c.clients_accepted}, {"clients_refused", c.clients_refused},
+                                 {"clients_timed_out", c.clients_timed_out}, {"clients_lost", c.clients_lost},
+                                 {"client_drops", igtlDropsJson(c.drops)}, {"states_sent", c.states_sent},
                                  {"states_superseded", c.states_superseded},
                                  {"latency_p50_us", percentile(latencies, 0.5)}, {"latency_p99_us", percentile(latencies, 0.99)}};
   std::cout << report.dump() << std::endl;

@@ -13,10 +13,6 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <igtlMessageHeader.h>
-#include <igtlTransformMessage.h>
-#include <igtl_header.h>
-
 #include "io/transport/host_clock.h"
 
 namespace flexnav {
@@ -24,21 +20,42 @@ namespace flexnav {
 namespace {
 
 constexpr int kPoll_ms = 100;  // how late a stop may be noticed
-constexpr std::size_t kMaxMessageBytes = 64u << 20;  // an image stream on the same server is passed over, not refused
+constexpr std::uint64_t kMaxOtherMessageBytes = 64u << 20;  // an image stream on the same server is passed over, not refused
 
-Pose poseOf(igtl::TransformMessage* message) {
-  igtl::Matrix4x4 m;
-  message->GetMatrix(m);
-  Eigen::Matrix3d rotation;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) rotation(r, c) = m[r][c];
-  Pose pose;
-  pose.position_mm = {m[0][3], m[1][3], m[2][3]};
-  pose.orientation = Eigen::Quaterniond(rotation).normalized();  // float matrices are orthonormal to 1e-7
-  return pose;
+float bigEndianFloat(const std::uint8_t* bytes) {
+  const auto bits = static_cast<std::uint32_t>(igtlBigEndian(bytes, 4));
+  float value;
+  std::memcpy(&value, &bits, sizeof value);
+  return value;
 }
 
 }  // namespace
+
+IgtlReadRules poseReadRules(const std::string& name) {
+  IgtlReadRules rules;
+  rules.keep = [name](const IgtlHeader& header) { return header.type == "TRANSFORM" && header.name == name; };
+  rules.other_max_bytes = kMaxOtherMessageBytes;
+  return rules;
+}
+
+// The content: the rotation's columns, then the translation (R11 R21 R31 R12 .. TX TY TZ), float32.
+std::optional<TrackedPose> trackedPoseOf(const IgtlPeerMessage& transform, std::uint64_t received_unix_us) {
+  if (transform.content.size() != 48) return std::nullopt;
+  float m[12];
+  for (int i = 0; i < 12; ++i) m[i] = bigEndianFloat(transform.content.data() + 4 * i);
+  Eigen::Matrix3d rotation;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) rotation(r, c) = m[3 * c + r];
+  TrackedPose pose;
+  pose.received_unix_us = received_unix_us;
+  const double stamped_s = igtlTimestamp_s(transform.header.timestamp);
+  pose.unix_us = stamped_s > 0.0 ? static_cast<std::uint64_t>(stamped_s * 1e6 + 0.5) : received_unix_us;
+  pose.pose.position_mm = {m[9], m[10], m[11]};
+  if (!rotation.allFinite() || !pose.pose.position_mm.allFinite()) return std::nullopt;
+  pose.pose.orientation = Eigen::Quaterniond(rotation).normalized();  // float matrices are orthonormal to 1e-7
+  if (!pose.pose.orientation.coeffs().allFinite()) return std::nullopt;
+  return pose;
+}
 
 IgtlAddress parseIgtlAddress(const std::string& text) {
   const std::size_t last = text.rfind(':');
@@ -57,8 +74,8 @@ IgtlAddress parseIgtlAddress(const std::string& text) {
   return address;
 }
 
-IgtlPoseReceiver::IgtlPoseReceiver(IgtlAddress address, std::function<void(const TrackedPose&)> on_pose)
-    : address_(std::move(address)), on_pose_(std::move(on_pose)) {
+IgtlPoseReceiver::IgtlPoseReceiver(IgtlAddress address, std::function<void(const TrackedPose&)> on_pose, IgtlLog log)
+    : address_(std::move(address)), on_pose_(std::move(on_pose)), log_(std::move(log)) {
   thread_ = std::thread([this] { run(); });
 }
 
@@ -82,8 +99,7 @@ void IgtlPoseReceiver::run() {
         ++counts_.connects;
         counts_.connected = true;
       }
-      backoff_s = 0.1;
-      receive(fd);
+      if (receive(fd)) backoff_s = 0.1;  // a server that sends no pose is not retried at once
       ::close(fd);
       std::lock_guard<std::mutex> lock(mutex_);
       counts_.connected = false;
@@ -120,57 +136,47 @@ int IgtlPoseReceiver::connectOnce() const {
   return fd;
 }
 
-void IgtlPoseReceiver::receive(int fd) {
-  std::vector<std::uint8_t> in;
+// Until the server goes, drops it or the receiver stops; true when a pose arrived.
+bool IgtlPoseReceiver::receive(int fd) {
+  const std::string peer = "OpenIGTLink server " + peerOf(fd);
+  logIgtl(log_, peer + ": connected");
+  IgtlMessageReader reader(poseReadRules(address_.name));
+  std::vector<IgtlPeerMessage> transforms;
   std::uint8_t buffer[65536];
+  const std::uint64_t poses_before = counts().poses;
+  const IgtlDropCounts before = counts().drops;
   while (!stop_) {
     pollfd p{fd, POLLIN, 0};
     if (::poll(&p, 1, kPoll_ms) <= 0) continue;
     const ssize_t got = ::recv(fd, buffer, sizeof buffer, 0);
-    if (got == 0 || (got < 0 && errno != EAGAIN && errno != EINTR)) return;  // the server went away
-    if (got > 0) in.insert(in.end(), buffer, buffer + got);
-    std::size_t used = 0;
-    while (in.size() - used >= static_cast<std::size_t>(IGTL_HEADER_SIZE)) {
-      igtl::MessageHeader::Pointer header = igtl::MessageHeader::New();
-      header->InitPack();
-      std::memcpy(header->GetPackPointer(), in.data() + used, IGTL_HEADER_SIZE);
-      header->Unpack();
-      const std::size_t whole = IGTL_HEADER_SIZE + static_cast<std::size_t>(header->GetBodySizeToRead());
-      if (whole > kMaxMessageBytes) return;  // not OpenIGTLink: reconnect and resynchronise
-      if (in.size() - used < whole) break;
-      if (!handle(in.data() + used, whole)) return;
-      used += whole;
+    if (got < 0 && (errno == EAGAIN || errno == EINTR)) continue;
+    if (got <= 0) {
+      logIgtl(log_, peer + (got == 0 ? ": closed the connection" : ": connection lost: " + std::string(std::strerror(errno))));
+      break;
     }
-    in.erase(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(used));
+    transforms.clear();
+    reader.feed(buffer, static_cast<std::size_t>(got), transforms);
+    for (const IgtlPeerMessage& transform : transforms) handle(transform);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      counts_.drops = before + reader.drops();
+    }
+    if (reader.failed()) {
+      logIgtl(log_, peer + ": dropped: " + reader.error());
+      break;
+    }
   }
+  return counts().poses > poses_before;
 }
 
-// One whole message; false when it is not OpenIGTLink at all.
-bool IgtlPoseReceiver::handle(const std::uint8_t* message, std::size_t size) {
-  igtl::MessageHeader::Pointer header = igtl::MessageHeader::New();
-  header->InitPack();
-  std::memcpy(header->GetPackPointer(), message, IGTL_HEADER_SIZE);
-  if (!(header->Unpack() & igtl::MessageHeader::UNPACK_HEADER)) return false;
-  if (std::string(header->GetDeviceType()) != "TRANSFORM" || address_.name != header->GetDeviceName()) return true;
-  igtl::TransformMessage::Pointer transform = igtl::TransformMessage::New();
-  transform->SetMessageHeader(header);
-  transform->AllocatePack();
-  std::memcpy(transform->GetPackBodyPointer(), message + IGTL_HEADER_SIZE, size - IGTL_HEADER_SIZE);
-  if (!(transform->Unpack(1) & igtl::MessageHeader::UNPACK_BODY)) return true;  // a failed CRC: this pose only
-  igtl::TimeStamp::Pointer stamp = igtl::TimeStamp::New();
-  transform->GetTimeStamp(stamp);
-  TrackedPose pose;
-  pose.received_unix_us = unixNow_us();
-  const double stamped_s = stamp->GetTimeStamp();
-  pose.unix_us = stamped_s > 0.0 ? static_cast<std::uint64_t>(stamped_s * 1e6 + 0.5) : pose.received_unix_us;
-  pose.pose = poseOf(transform);
-  if (!pose.pose.position_mm.allFinite() || !pose.pose.orientation.coeffs().allFinite()) return true;
+void IgtlPoseReceiver::handle(const IgtlPeerMessage& transform) {
+  const std::optional<TrackedPose> pose = trackedPoseOf(transform, unixNow_us());
+  if (!pose) return;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++counts_.poses;
   }
-  on_pose_(pose);
-  return true;
+  on_pose_(*pose);
 }
 
 }  // namespace flexnav

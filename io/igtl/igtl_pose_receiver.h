@@ -2,15 +2,20 @@
 // An OpenIGTLink client that receives one tool's pose from a tracker's server (PlusServer fed by
 // an optical tracker, `BaseToTracker`): connects to HOST:PORT, reconnects with back-off (0.1 s
 // doubling to 2 s, never a tight loop), and hands every TRANSFORM of that name to a callback on
-// its own thread. Other messages are passed over.
+// its own thread. Other messages are passed over. Every message is checked before its body is
+// read (io/igtl/igtl_message_reader.h): a malformed one drops the connection with one log line
+// naming the server and why; one with a bad CRC is dropped alone. Both are counted.
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
 #include "core/common/pose_track.h"
+#include "io/igtl/igtl_message_reader.h"
+#include "io/igtl/igtl_peer.h"
 
 namespace flexnav {
 
@@ -23,15 +28,25 @@ struct IgtlAddress {
 /// "HOST:PORT:NAME"; throws std::invalid_argument with what is wrong.
 IgtlAddress parseIgtlAddress(const std::string& text);
 
+/// How the receiver reads a tracker's server: TRANSFORMs named `name` kept, all else passed over
+/// unread (an image stream on the same server, up to 64 MiB a message).
+IgtlReadRules poseReadRules(const std::string& name);
+
+/// The pose a kept TRANSFORM carries (its 48-byte content, as poseReadRules leaves it), stamped
+/// with the header's time (`received_unix_us` when it has none); none when it is not finite.
+std::optional<TrackedPose> trackedPoseOf(const IgtlPeerMessage& transform, std::uint64_t received_unix_us);
+
 struct IgtlPoseReceiverCounts {
   std::uint64_t poses = 0;
   std::uint64_t connects = 0;
   bool connected = false;
+  IgtlDropCounts drops;  // the server's bad messages, summed over connections
 };
 
 class IgtlPoseReceiver {
  public:
-  IgtlPoseReceiver(IgtlAddress address, std::function<void(const TrackedPose&)> on_pose);
+  /// `log`: a line per connection made, ended or dropped (empty: stderr).
+  IgtlPoseReceiver(IgtlAddress address, std::function<void(const TrackedPose&)> on_pose, IgtlLog log = {});
   ~IgtlPoseReceiver();  // stops within 0.1 s
   IgtlPoseReceiver(const IgtlPoseReceiver&) = delete;
   IgtlPoseReceiver& operator=(const IgtlPoseReceiver&) = delete;
@@ -42,11 +57,12 @@ class IgtlPoseReceiver {
  private:
   void run();
   int connectOnce() const;
-  void receive(int fd);
-  bool handle(const std::uint8_t* message, std::size_t size);
+  bool receive(int fd);
+  void handle(const IgtlPeerMessage& transform);
 
   IgtlAddress address_;
   std::function<void(const TrackedPose&)> on_pose_;
+  IgtlLog log_;
   mutable std::mutex mutex_;
   IgtlPoseReceiverCounts counts_;
   std::atomic<bool> stop_{false};

@@ -13,8 +13,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <igtlMessageHeader.h>
-#include <igtl_header.h>
+#include "io/files/text_format.h"
 
 namespace flexnav {
 
@@ -23,7 +22,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr std::size_t kMaxClients = 16;
-constexpr std::size_t kMaxRequestBytes = 1 << 16;  // clients send requests only: more is not a client of ours
+constexpr std::uint64_t kMaxOtherRequestBytes = 1 << 16;  // clients send requests only: more is not a client of ours
+constexpr std::size_t kMaxReadPerTurn = 1 << 16;           // a client that floods requests leaves time to the others
 constexpr auto kHeldEvery = std::chrono::seconds(1);
 
 int listeningSocket(const std::string& address, int port, int& bound_port) {
@@ -49,8 +49,22 @@ int listeningSocket(const std::string& address, int port, int& bound_port) {
 
 }  // namespace
 
+IgtlReadRules igtlRequestRules() {
+  IgtlReadRules rules;
+  rules.keep = [](const IgtlHeader& header) {
+    return header.type == "STT_TDATA" || header.type == "STP_TDATA" || header.type == "GET_STATUS";
+  };
+  rules.other_max_bytes = kMaxOtherRequestBytes;
+  return rules;
+}
+
 struct IgtlServer::Client {
   int fd = -1;
+  std::string peer;  // "OpenIGTLink client IP:PORT", for the log
+  IgtlMessageReader requests{igtlRequestRules()};
+  Clock::time_point last_progress;  // when a byte last came from it or went to it
+  bool served = true;               // false: ended, closed by the server thread
+  std::string end_reason;           // why the server ended it, for the log; empty when the client left
   IgtlBytes out;  // the messages being sent now
   std::size_t sent = 0;
   bool out_is_state = false;
@@ -60,8 +74,6 @@ struct IgtlServer::Client {
   Clock::time_point held_due{};
   std::uint64_t held_serial = 0;
   bool tdata = false;
-  bool failed = false;  // a send failed: closed by the server thread
-  IgtlBytes in;  // request bytes not yet a whole message
   ~Client() {
     if (fd >= 0) ::close(fd);
   }
@@ -101,8 +113,8 @@ void IgtlServer::publish(std::shared_ptr<const IgtlState> state) {
     // Sent from here to clients that are free: no hand-over to the server thread, whose turn on
     // a busy CPU may come milliseconds later. What a full socket leaves is the server thread's.
     for (const auto& client : clients_) {
-      if (!client->failed && !writePending(*client)) client->failed = true;
-      wake = wake || client->failed || client->sending() || client->state_serial < newest_serial_;
+      if (client->served) writePending(*client);
+      wake = wake || !client->served || client->sending() || client->state_serial < newest_serial_;
     }
   }
   // The server thread is woken only for what is left to it (a full socket, a failed client, a
@@ -152,12 +164,18 @@ void IgtlServer::run() {
     const std::size_t polled = fds.size() - 2;  // clients are added and removed only here
     if (fds[0].revents & POLLIN) acceptClients();  // served at once: the newest state and the held ones
     std::vector<std::unique_ptr<Client>> kept;
+    const Clock::time_point now = Clock::now();
     for (std::size_t i = 0; i < clients_.size(); ++i) {
       const short events = i < polled ? fds[i + 2].revents : 0;
-      if (serviceClient(*clients_[i], events & (POLLIN | POLLHUP | POLLERR))) kept.push_back(std::move(clients_[i]));
+      if (serviceClient(*clients_[i], events & (POLLIN | POLLHUP | POLLERR), now))
+        kept.push_back(std::move(clients_[i]));
+      else
+        endClient(*clients_[i]);
     }
     clients_.swap(kept);
     counts_.clients_now = clients_.size();
+    counts_.drops = gone_drops_;
+    for (const auto& client : clients_) counts_.drops = counts_.drops + client->requests.drops();
     counts_.tdata_clients = std::count_if(clients_.begin(), clients_.end(), [](const auto& c) { return c->tdata; });
   }
 }
@@ -166,7 +184,10 @@ void IgtlServer::acceptClients() {
   for (;;) {
     const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd < 0) return;
+    const std::string peer = "OpenIGTLink client " + peerOf(fd);
     if (clients_.size() >= kMaxClients) {
+      ++counts_.clients_refused;
+      logIgtl(settings_.log, formatted("%s: refused (%zu clients already)", peer.c_str(), kMaxClients));
       ::close(fd);
       continue;
     }
@@ -175,45 +196,66 @@ void IgtlServer::acceptClients() {
     ::setsockopt(fd, SOL_SOCKET, SO_KEEPALIVE, &yes, sizeof yes);  // notice clients that vanished
     auto client = std::make_unique<Client>();
     client->fd = fd;
+    client->peer = peer;
+    client->last_progress = Clock::now();
     client->state_serial = newest_serial_ > 0 ? newest_serial_ - 1 : 0;  // the newest state at once
     ++counts_.clients_accepted;
     clients_.push_back(std::move(client));
+    logIgtl(settings_.log, formatted("%s: accepted (%zu of %zu clients)", peer.c_str(), clients_.size(), kMaxClients));
   }
 }
 
-bool IgtlServer::serviceClient(Client& client, bool readable) {
-  if (client.failed || (readable && !readRequests(client))) return false;
-  return writePending(client);
+bool IgtlServer::serviceClient(Client& client, bool readable, Clock::time_point now) {
+  if (client.served && readable) readRequests(client);
+  if (client.served) writePending(client);
+  const auto idle = std::chrono::duration<double>(settings_.idle_timeout_s);
+  if (client.served && settings_.idle_timeout_s > 0.0 && now - client.last_progress > idle) {
+    ++counts_.clients_timed_out;
+    end(client, formatted("dropped: idle for %.1f s (nothing read from it or sent to it)", settings_.idle_timeout_s));
+  }
+  return client.served;
 }
 
+void IgtlServer::endClient(Client& client) {
+  if (!client.end_reason.empty()) logIgtl(settings_.log, client.peer + ": " + client.end_reason);
+  gone_drops_ = gone_drops_ + client.requests.drops();
+}
+
+// What the client sent, at most kMaxReadPerTurn bytes of it; false when it is to be ended.
 bool IgtlServer::readRequests(Client& client) {
   std::uint8_t buffer[4096];
-  for (;;) {
+  std::vector<IgtlPeerMessage> requests;
+  for (std::size_t taken = 0; taken < kMaxReadPerTurn;) {
     const ssize_t got = ::recv(client.fd, buffer, sizeof buffer, 0);
-    if (got == 0) return false;  // the client closed
+    if (got == 0) return end(client, "");  // it left: not worth a line
     if (got < 0) {
       if (errno == EAGAIN || errno == EWOULDBLOCK) break;
       if (errno == EINTR) continue;
-      return false;
+      return lost(client);
     }
-    client.in.insert(client.in.end(), buffer, buffer + got);
-    if (client.in.size() > kMaxRequestBytes) return false;
+    client.last_progress = Clock::now();
+    taken += static_cast<std::size_t>(got);
+    client.requests.feed(buffer, static_cast<std::size_t>(got), requests);
+    if (client.requests.failed()) return end(client, "dropped: " + client.requests.error());
   }
-  igtl::MessageHeader::Pointer header = igtl::MessageHeader::New();
-  while (client.in.size() >= static_cast<std::size_t>(IGTL_HEADER_SIZE)) {
-    header->InitPack();
-    std::memcpy(header->GetPackPointer(), client.in.data(), IGTL_HEADER_SIZE);
-    header->Unpack();
-    const std::size_t whole = IGTL_HEADER_SIZE + static_cast<std::size_t>(header->GetBodySizeToRead());
-    if (whole > kMaxRequestBytes) return false;
-    if (client.in.size() < whole) break;
-    const std::string type = header->GetDeviceType();
+  for (const IgtlPeerMessage& request : requests) {
+    const std::string& type = request.header.type;
     if (type == "STT_TDATA") client.tdata = true;
     if (type == "STP_TDATA") client.tdata = false;
     if (type == "GET_STATUS") client.held_due = {};
-    client.in.erase(client.in.begin(), client.in.begin() + static_cast<std::ptrdiff_t>(whole));
   }
   return true;
+}
+
+bool IgtlServer::lost(Client& client) {
+  ++counts_.clients_lost;
+  return end(client, "connection lost: " + std::string(std::strerror(errno)));
+}
+
+bool IgtlServer::end(Client& client, std::string reason) {
+  client.served = false;
+  client.end_reason = std::move(reason);
+  return false;
 }
 
 bool IgtlServer::writePending(Client& client) {
@@ -224,9 +266,10 @@ bool IgtlServer::writePending(Client& client) {
     if (sent < 0) {
       if (errno == EAGAIN || errno == EWOULDBLOCK) return true;
       if (errno == EINTR) continue;
-      return false;
+      return lost(client);
     }
     client.sent += static_cast<std::size_t>(sent);
+    if (sent > 0) client.last_progress = Clock::now();
     if (!client.sending() && client.out_is_state) {
       ++counts_.states_sent;
       latencies_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - client.out_received).count());
@@ -261,6 +304,9 @@ void IgtlServer::startNext(Client& client, Clock::time_point now) {
 int IgtlServer::pollTimeout_ms(Clock::time_point now) const {
   Clock::time_point wake = now + kHeldEvery;
   for (const auto& client : clients_) {
+    if (settings_.idle_timeout_s > 0.0)
+      wake = std::min(wake, client->last_progress + std::chrono::duration_cast<Clock::duration>(
+                                                        std::chrono::duration<double>(settings_.idle_timeout_s)));
     if (client->sending()) continue;  // POLLOUT wakes it
     if (held_) wake = std::min(wake, client->held_due);
     if (newest_ && newest_serial_ > client->state_serial && settings_.max_rate_hz > 0.0)

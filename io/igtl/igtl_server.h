@@ -5,6 +5,10 @@
 // it is never queued a backlog, so per client the server holds at most the state being sent and
 // the next. Clients may ask for TDATA (STT_TDATA / STP_TDATA) and STATUS (GET_STATUS). The held
 // messages (fixed transforms) and the status go to every new client and again every second.
+// A client's requests are checked before they are read (io/igtl/igtl_message_reader.h): a
+// malformed one drops that client, one with a bad CRC is passed over. At most 16 clients; one
+// that neither sends nor takes a byte for `idle_timeout_s` is dropped. Each accept, refusal and
+// drop is one log line naming the client (IP:PORT) and why (a client that leaves is not).
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -14,7 +18,9 @@
 #include <thread>
 #include <vector>
 
+#include "io/igtl/igtl_message_reader.h"
 #include "io/igtl/igtl_messages.h"
+#include "io/igtl/igtl_peer.h"
 
 namespace flexnav {
 
@@ -22,7 +28,15 @@ struct IgtlServerSettings {
   std::string bind_address = "127.0.0.1";  // an IPv4 address; 0.0.0.0: every interface
   int port = 18944;                        // 0: a free one (port() tells which)
   double max_rate_hz = 60.0;               // per client; 0: every published state
+  // Ten of the held messages' 1 s periods: a client that reads gets bytes every second, one that
+  // neither reads nor sends stops taking them once its socket's buffers are full.
+  double idle_timeout_s = 10.0;  // 0: never
+  IgtlLog log;  // a line per accept, refusal and drop (empty: stderr); called with the server's lock held
 };
+
+/// What the server reads from a client: STT_TDATA, STP_TDATA and GET_STATUS kept, other requests
+/// of at most 64 KiB passed over.
+IgtlReadRules igtlRequestRules();
 
 /// One state as sent: the stream every client gets, and the TDATA for those that asked.
 struct IgtlState {
@@ -34,6 +48,10 @@ struct IgtlState {
 struct IgtlServerCounts {
   std::uint64_t clients_accepted = 0;
   std::uint64_t clients_now = 0;
+  std::uint64_t clients_refused = 0;    // with 16 clients already
+  std::uint64_t clients_timed_out = 0;  // idle for idle_timeout_s
+  std::uint64_t clients_lost = 0;       // a socket error (reset) on reading or sending
+  IgtlDropCounts drops;                 // clients' bad requests (a bad header or size drops that client)
   std::uint64_t states_published = 0;
   std::uint64_t states_sent = 0;        // summed over clients: states whose last byte went out
   std::uint64_t states_superseded = 0;  // summed over clients: replaced by a newer one before sending began
@@ -63,9 +81,12 @@ class IgtlServer {
   // All but run() with mutex_ held.
   void run();
   void acceptClients();
-  bool serviceClient(Client& client, bool readable);
+  bool serviceClient(Client& client, bool readable, std::chrono::steady_clock::time_point now);
+  void endClient(Client& client);
   bool readRequests(Client& client);
   bool writePending(Client& client);
+  bool lost(Client& client);
+  bool end(Client& client, std::string reason);
   void startNext(Client& client, std::chrono::steady_clock::time_point now);
   int pollTimeout_ms(std::chrono::steady_clock::time_point now) const;
 
@@ -79,6 +100,7 @@ class IgtlServer {
   std::shared_ptr<const IgtlBytes> held_;
   std::uint64_t held_serial_ = 0;
   IgtlServerCounts counts_;
+  IgtlDropCounts gone_drops_;  // of the clients already ended
   std::vector<double> latencies_us_;
   std::atomic<bool> stop_{false};
   std::thread thread_;

@@ -45,6 +45,7 @@ class Recorder {
     if (base) recording.storeBase(base->takeNew());
     recording.finish(stream.stats());
     if (base) summary.base_poses = base->counts().poses;
+    if (base) summary.base_drops = base->counts().drops;
     summary.stats = stream.stats();
     summary.reconnects = stream.reconnects();
     summary.elapsed_s = elapsed();

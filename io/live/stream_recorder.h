@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "io/igtl/igtl_message_reader.h"
 #include "io/protocol/wire_decoder.h"
 #include "io/recording/recording.h"
 
@@ -31,6 +32,7 @@ struct StreamRecordingSummary {
   double elapsed_s = 0.0;
   bool device_ended = false;  // stopped because the device ended, not on time or `stop`
   std::uint64_t base_poses = 0;  // of the tracked base, received
+  IgtlDropCounts base_drops;     // the tracker server's bad messages
 };
 
 /// Opens the device first (a bad address throws std::runtime_error and writes nothing), then

@@ -4,6 +4,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <igtlClientSocket.h>
 #include <igtlMessageHeader.h>
@@ -66,6 +67,8 @@ class IgtlTestClient {
     message->Pack();
     socket_->Send(message->GetPackPointer(), message->GetPackSize());
   }
+  /// Bytes as they are (a message altered after packing).
+  void sendBytes(const std::vector<std::uint8_t>& bytes) { socket_->Send(bytes.data(), bytes.size()); }
 
  private:
   igtl::MessageBase::Pointer bodyFor(IgtlMessage& m) {

@@ -21,10 +21,12 @@
 #include "io/transport/host_clock.h"
 #include "tests/error_text.h"
 #include "tests/io/igtl/igtl_test_server.h"
+#include "tests/io/igtl/wait_for.h"
 
 using namespace flexnav;
 using flexnav::testing::errorOf;
 using flexnav::testing::IgtlPoseSender;
+using flexnav::testing::waitFor;
 
 namespace {
 
@@ -42,15 +44,6 @@ Pose movingBase(const Pose& rest, double unix_s) {
 }
 
 double depthAt(std::uint64_t unix_us) { return kSpeed_mmps * (unix_us * 1e-6 - kStart_s); }
-
-bool waitFor(const std::function<bool()>& done, double seconds) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
-}
 
 struct IgnoreSigpipe {
   IgnoreSigpipe() { std::signal(SIGPIPE, SIG_IGN); }  // the test server writes to clients that left

@@ -1,7 +1,10 @@
 // The OpenIGTLink server against a client made with the OpenIGTLink library: TRANSFORM, POLYDATA,
 // TDATA on request and STATUS arrive and match the state to float precision; 20 clients come
 // and go while states stream; a client that stops reading costs the server at most two states;
-// bad addresses, a port in use and long names are refused.
+// bad addresses, a port in use and long names are refused. Hostile clients (plain sockets): a
+// forged request size drops that client alone, with one log line, while the others keep getting
+// states and the server still stops promptly; 17 idle clients: one refused, the 16 timed out,
+// then a real client is served; a request with a bad CRC is counted and not acted on.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -13,12 +16,15 @@
 #include "io/igtl/igtl_server.h"
 #include "io/igtl/igtl_shape_state.h"
 #include "tests/error_text.h"
+#include "tests/io/igtl/igtl_raw_peer.h"
 #include "tests/io/igtl/igtl_test_client.h"
+#include "tests/io/igtl/wait_for.h"
 
 using namespace flexnav;
 using flexnav::testing::errorOf;
 using flexnav::testing::IgtlMessage;
 using flexnav::testing::IgtlTestClient;
+using flexnav::testing::waitFor;
 
 namespace {
 
@@ -73,15 +79,6 @@ Eigen::Matrix4d matrixOf(igtl::TransformMessage::Pointer& message) {
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) out(r, c) = m[r][c];
   return out;
-}
-
-bool waitFor(const std::function<bool()>& done, double seconds = 5.0) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return true;
 }
 
 }  // namespace
@@ -238,4 +235,103 @@ TEST(IgtlServer, RefusesBadAddressesAPortInUseAndLongNames) {
   EXPECT_EQ(errorOf<std::invalid_argument>([] { checkIgtlName("InstrumentToTrackerXYZ", "--set"); }),
             "--set 'InstrumentToTrackerXYZ': an OpenIGTLink name has 1 to 20 characters");
   EXPECT_NO_THROW(checkIgtlName("InstrumentToTracker", "--set"));
+}
+
+namespace {
+
+using flexnav::testing::forgedHeader;
+using flexnav::testing::LogLines;
+using flexnav::testing::RawClient;
+
+double secondsToDestroy(std::unique_ptr<IgtlServer>& server) {
+  const auto start = std::chrono::steady_clock::now();
+  server.reset();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+TEST(IgtlServer, AForgedRequestSizeDropsThatClientAloneWhileTheOthersKeepGettingStates) {
+  LogLines log;
+  IgtlServerSettings settings = anyPort();
+  settings.log = log.sink();
+  auto server = std::make_unique<IgtlServer>(settings);
+  std::atomic<bool> stop{false};
+  std::atomic<std::uint64_t> published{0};
+  std::thread publisher([&] {
+    while (!stop) {
+      server->publish(stateAt(0.0, kUnix_us + published++));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  });
+  IgtlTestClient client(server->port());
+  EXPECT_EQ(client.nextOf("POLYDATA").name, "Centreline");
+  RawClient hostile(server->port());
+  hostile.send(forgedHeader("GET_STATUS", "", 0xFFFFFFC6ULL));
+  ASSERT_TRUE(waitFor([&] { return server->counts().drops.bad_body_size == 1; }));
+  // The client gets states published after the drop.
+  const std::uint64_t after_us = kUnix_us + published;
+  while (std::llround(client.nextOf("POLYDATA").time_s * 1e6) < static_cast<long long>(after_us)) {
+  }
+  EXPECT_EQ(log.count("OpenIGTLink client " + hostile.address() +
+                      ": dropped: a GET_STATUS body of 4294967238 bytes (header version 1 allows 0 to 0)"), 1);
+  EXPECT_EQ(log.count(": accepted (1 of 16 clients)"), 1);
+  EXPECT_EQ(log.count(": accepted (2 of 16 clients)"), 1);
+  // A client stalled in the middle of a header is still connected: the server stops promptly.
+  RawClient stalled(server->port());
+  const std::vector<std::uint8_t> header = forgedHeader("GET_STATUS", "", 0);
+  stalled.send(std::vector<std::uint8_t>(header.begin(), header.begin() + 30));
+  ASSERT_TRUE(waitFor([&] { return server->counts().clients_now == 2; }));
+  const IgtlServerCounts counts = server->counts();
+  EXPECT_EQ(counts.clients_accepted, 3u);
+  EXPECT_EQ(counts.drops.bad_header + counts.drops.bad_body + counts.drops.crc_errors, 0u);
+  stop = true;
+  publisher.join();
+  EXPECT_LT(secondsToDestroy(server), 1.0);  // 0.1 s on an idle machine
+}
+
+TEST(IgtlServer, IdleClientsAreTimedOutAndARealClientIsThenServed) {
+  LogLines log;
+  IgtlServerSettings settings = anyPort();
+  settings.idle_timeout_s = 0.5;
+  settings.log = log.sink();
+  IgtlServer server(settings);
+  server.publish(stateAt(0.2));  // each idle client takes one state into its socket's buffers, then nothing
+  std::vector<std::unique_ptr<RawClient>> idle;
+  for (std::uint64_t i = 1; i <= 17; ++i) {  // one by one: the listen queue holds 8
+    idle.push_back(std::make_unique<RawClient>(server.port()));
+    ASSERT_TRUE(waitFor([&] { return server.counts().clients_accepted + server.counts().clients_refused == i; }));
+  }
+  ASSERT_TRUE(waitFor([&] { return server.counts().clients_timed_out == 16 && server.counts().clients_now == 0; }))
+      << server.counts().clients_timed_out << " timed out, " << server.counts().clients_now << " now";
+  IgtlServerCounts counts = server.counts();
+  EXPECT_EQ(counts.clients_accepted, 16u);
+  EXPECT_EQ(counts.clients_refused, 1u);
+  EXPECT_EQ(log.count(": refused (16 clients already)"), 1);
+  EXPECT_EQ(log.count(": dropped: idle for 0.5 s (nothing read from it or sent to it)"), 16);
+  EXPECT_EQ(log.count("OpenIGTLink client " + idle[0]->address() + ": accepted (1 of 16 clients)"), 1);
+  IgtlTestClient client(server.port());
+  EXPECT_EQ(client.nextOf("POLYDATA").name, "Centreline");
+  EXPECT_EQ(server.counts().clients_accepted, 17u);
+}
+
+TEST(IgtlServer, ARequestWithABadCrcIsCountedAndNotActedOn) {
+  IgtlServerSettings settings = anyPort();
+  LogLines log;
+  settings.log = log.sink();
+  IgtlServer server(settings);
+  IgtlTestClient client(server.port());
+  igtl::StartTrackingDataMessage::Pointer start = igtl::StartTrackingDataMessage::New();
+  start->SetDeviceName("Client");
+  start->Pack();
+  const auto* packed = static_cast<const std::uint8_t*>(start->GetPackPointer());
+  std::vector<std::uint8_t> corrupt(packed, packed + start->GetPackSize());
+  corrupt.back() ^= 0x01;
+  client.sendBytes(corrupt);
+  ASSERT_TRUE(waitFor([&] { return server.counts().drops.crc_errors == 1; }));
+  EXPECT_EQ(server.counts().tdata_clients, 0u);
+  client.send(start);
+  ASSERT_TRUE(waitFor([&] { return server.counts().tdata_clients == 1; }));
+  EXPECT_EQ(server.counts().clients_now, 1u);
+  EXPECT_EQ(log.count("dropped"), 0);
 }
