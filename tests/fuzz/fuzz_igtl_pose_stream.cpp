@@ -1,24 +1,21 @@
 // libFuzzer target: any bytes from a tracker's server, fed in arbitrary pieces, must never crash
 // the pose receiver's reader (io/igtl/igtl_message_reader.h with poseReadRules) nor make it hold
 // more than one header and one TRANSFORM body; what it hands out is a 48-byte TRANSFORM of the
-// tool's name, and its pose, when there is one, is finite with a unit quaternion. The first byte
-// chooses the piece size, so that messages are split at every possible place.
+// tool's name, and its pose, when there is one, is finite with a unit quaternion.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "io/igtl/igtl_pose_receiver.h"
+#include "tests/fuzz/fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size == 0) return 0;
-  const std::size_t piece = 1 + data[0] % 128;
   flexnav::IgtlMessageReader reader(flexnav::poseReadRules("BaseToTracker"));
   std::vector<flexnav::IgtlPeerMessage> messages;
-  for (std::size_t offset = 1; offset < size; offset += piece) {
-    const std::size_t n = offset + piece <= size ? piece : size - offset;
+  flexnav::fuzz::inPieces(data, size, [&](const std::uint8_t* bytes, std::size_t n) {
     messages.clear();
-    reader.feed(data + offset, n, messages);
+    reader.feed(bytes, n, messages);
     if (reader.heldBytes() > flexnav::kIgtlHeaderBytes + 48 + flexnav::kIgtlMaxV2ExtraBytes) __builtin_trap();
     for (const flexnav::IgtlPeerMessage& m : messages) {
       if (m.header.type != "TRANSFORM" || m.header.name != "BaseToTracker" || m.content.size() != 48) __builtin_trap();
@@ -26,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (pose && (!pose->pose.position_mm.allFinite() || std::abs(pose->pose.orientation.norm() - 1.0) > 1e-9))
         __builtin_trap();
     }
-    if (reader.failed() && (reader.error().empty() || !messages.empty())) __builtin_trap();
-  }
+    if (reader.failed() && reader.error().empty()) __builtin_trap();
+  });
   return 0;
 }

@@ -33,6 +33,15 @@ void expectCleanOutcome(const std::uint8_t* data, std::size_t size, Parse&& pars
   }
 }
 
+// Stream parsers: the first byte chooses the piece size (1 to 128), so that the rest is split at
+// every possible place; `take(bytes, n)` gets each piece in turn.
+template <typename Take>
+void inPieces(const std::uint8_t* data, std::size_t size, Take&& take) {
+  if (size == 0) return;
+  const std::size_t piece = 1 + data[0] % 128;
+  for (std::size_t offset = 1; offset < size; offset += piece) take(data + offset, std::min(piece, size - offset));
+}
+
 // The readers take paths: the input is written to a scratch file of the given extension.
 inline std::string scratchFile(const std::uint8_t* data, std::size_t size, const std::string& extension) {
   const std::string path = "/tmp/flexnav_fuzz_" + std::to_string(::getpid()) + extension;

@@ -87,6 +87,52 @@ stream_rms=$(shape_rms "$work/proc.csv" "$work/proc_base.csv")
 echo "shape rms: from the files $files_rms mm, from the streamed recording and its tracked base $stream_rms mm"
 check "streamed procedure: its shape within 0.5 mm rms of the files' and under 2 mm" \
   $py -c "import sys; f, s = $files_rms, $stream_rms; sys.exit(0 if s < 2.0 and s - f < 0.5 else 1)"
+# Hostile peers (issue 29): a tracker whose every connection gets a TRANSFORM header announcing a
+# 0xFFFFFFFF-byte body and is then held open; a client that sends a 0xFFFFFFC6-byte GET_STATUS.
+hostile_peer() {  # hostile_peer server|client [PORT]: prints the port it listens on (server)
+  $py -c "
+import socket, struct, sys, time
+def header(kind, name, size):
+    return struct.pack('>H12s20sQQQ', 1, kind, name, 0, size, 0)
+if sys.argv[1] == 'client':
+    c = socket.create_connection(('127.0.0.1', int(sys.argv[2]))); c.sendall(header(b'GET_STATUS', b'', 0xFFFFFFC6)); time.sleep(3)
+    sys.exit(0)
+s = socket.socket(); s.bind(('127.0.0.1', 0)); s.listen(8); s.settimeout(0.1)
+print(s.getsockname()[1], flush=True)
+held, end = [], time.time() + 8
+while time.time() < end:
+    try: c, _ = s.accept()
+    except socket.timeout: continue
+    c.sendall(header(b'TRANSFORM', b'BaseToTracker', 0xFFFFFFFF)); held.append(c)
+" "$@"
+}
+hostile_peer server > "$work/hostile.out" &
+hostile_pid=$!
+for _ in $(seq 100); do [ -s "$work/hostile.out" ] && break; sleep 0.05; done
+"$flexnav" simulate --stream pty --noise none --sensors 8 --rate 200 --seconds 2 > "$work/hdev.out" 2> "$work/hdev.err" &
+for _ in $(seq 200); do [ -s "$work/hdev.out" ] && break; sleep 0.05; done
+timeout -s KILL 20 "$flexnav" record --device "$(head -1 "$work/hdev.out")" --out "$work/h.fnrec" --instrument "$instrument"   --base-igtl "127.0.0.1:$(cat "$work/hostile.out"):BaseToTracker" > "$work/h.json" 2> "$work/h.err"
+check "record against a hostile tracker: exits 0 at the device's end" test $? -eq 0
+check "record against a hostile tracker: 400 frames, each connection dropped and counted" json_ok "$work/h.json" \
+  "j['frames'] == 400 and j['base_poses'] == 0 and j['base_drops']['bad_body_size'] >= 2"
+check "record against a hostile tracker: one line per drop, naming the server and why" \
+  grep -q "^OpenIGTLink server 127.0.0.1:[0-9]*: dropped: a TRANSFORM body of 4294967295 bytes (header version 1 allows 48 to 48)$" "$work/h.err"
+kill "$hostile_pid" 2> /dev/null; wait "$hostile_pid" 2> /dev/null
+"$flexnav" serve-igtl --recording "$work/r.fnrec" --port 0 > "$work/hserve.json" 2> "$work/hserve.err" &
+serve_pid=$!
+for _ in $(seq 100); do grep -q "listening on" "$work/hserve.err" 2>/dev/null && break; sleep 0.05; done
+serve_port=$(sed -n 's/.*listening on 127.0.0.1:\([0-9]*\).*/\1/p' "$work/hserve.err" | head -1)
+hostile_peer client "$serve_port" &
+"$probe" "$serve_port" 2.0 > "$work/hprobe.json"
+wait "$serve_pid"
+check "serve-igtl with a hostile client: exits at the recording's end" test $? -eq 0
+check "serve-igtl with a hostile client: the probe still gets the shapes" json_ok "$work/hprobe.json" "j['counts']['POLYDATA'] > 20"
+check "serve-igtl with a hostile client: dropped and counted" json_ok "$work/hserve.json" \
+  "j['client_drops']['bad_body_size'] == 1 and j['clients_accepted'] == 2"
+check "serve-igtl with a hostile client: one line naming it and why" \
+  grep -q "^OpenIGTLink client 127.0.0.1:[0-9]*: dropped: a GET_STATUS body of 4294967238 bytes (header version 1 allows 0 to 0)$" "$work/hserve.err"
+wait
+
 expect_error "simulate: --serve-base without the scenario" "--serve-base needs --motion scenario" \
   simulate --stream pty --serve-base 0 --seconds 1
 

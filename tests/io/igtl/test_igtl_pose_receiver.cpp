@@ -4,7 +4,6 @@
 // bad CRC drops that pose alone; the receiver stops promptly with a server still connected.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <memory>
 
 #include "io/igtl/igtl_pose_receiver.h"
@@ -18,6 +17,7 @@ using flexnav::testing::Bytes;
 using flexnav::testing::forgedHeader;
 using flexnav::testing::LogLines;
 using flexnav::testing::RawScriptServer;
+using flexnav::testing::secondsToDestroy;
 using flexnav::testing::transformBytes;
 using flexnav::testing::waitFor;
 
@@ -42,12 +42,6 @@ struct Received {
 };
 
 IgtlAddress baseAt(int port) { return {"127.0.0.1", port, "BaseToTracker"}; }
-
-double secondsToDestroy(std::unique_ptr<IgtlPoseReceiver>& receiver) {
-  const auto start = std::chrono::steady_clock::now();
-  receiver.reset();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 }  // namespace
 

@@ -237,19 +237,10 @@ TEST(IgtlServer, RefusesBadAddressesAPortInUseAndLongNames) {
   EXPECT_NO_THROW(checkIgtlName("InstrumentToTracker", "--set"));
 }
 
-namespace {
-
 using flexnav::testing::forgedHeader;
 using flexnav::testing::LogLines;
 using flexnav::testing::RawClient;
-
-double secondsToDestroy(std::unique_ptr<IgtlServer>& server) {
-  const auto start = std::chrono::steady_clock::now();
-  server.reset();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
+using flexnav::testing::secondsToDestroy;
 
 TEST(IgtlServer, AForgedRequestSizeDropsThatClientAloneWhileTheOthersKeepGettingStates) {
   LogLines log;
