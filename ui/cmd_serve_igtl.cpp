@@ -136,7 +136,8 @@ void serve(const ServeOptions& o) {
                                  {"crc_errors", counts.stats.crc_errors}, {"dropped_frames", counts.stats.dropped_frames},
                                  {"clients_accepted", c.clients_accepted}, {"clients_refused", c.clients_refused},
                                  {"clients_timed_out", c.clients_timed_out}, {"clients_lost", c.clients_lost},
-                                 {"client_drops", igtlDropsJson(c.drops)}, {"states_sent", c.states_sent},
+                                 {"client_drops", igtlDropsJson(c.drops)}, {"base_drops", igtlDropsJson(counts.base_drops)},
+                                 {"states_sent", c.states_sent},
                                  {"states_superseded", c.states_superseded},
                                  {"latency_p50_us", percentile(latencies, 0.5)}, {"latency_p99_us", percentile(latencies, 0.99)}};
   std::cout << report.dump() << std::endl;

@@ -39,6 +39,7 @@ StreamProcessorCounts StreamProcessor::counts() const {
   if (base_) {
     counts.base_poses = base_->counts().poses;
     counts.base_connected = base_->counts().connected;
+    counts.base_drops = base_->counts().drops;
   }
   return counts;
 }

@@ -58,6 +58,7 @@ struct StreamProcessorCounts {
   std::uint64_t states_dropped = 0;     // shapes no consumer took before a newer one
   std::uint64_t base_poses = 0;         // of the tracked base, received
   bool base_connected = false;
+  IgtlDropCounts base_drops;            // the tracker server's bad messages
   bool running = false;
   std::string error;  // why the thread stopped early; empty otherwise
 };
