@@ -35,7 +35,9 @@ add_library(flexnav_io STATIC
   recording/recording.cpp
   recording/recording_samples.cpp
   recording/replay_source.cpp
+  recording/timed_frames.cpp
   live/base_feed.cpp
+  live/base_feed_report.cpp
   live/chain_shape_setup.cpp
   live/device_clock.cpp
   live/device_stream.cpp
@@ -43,8 +45,10 @@ add_library(flexnav_io STATIC
   live/live_base_track.cpp
   live/recording_shapes.cpp
   live/replayed_base.cpp
+  live/stream_health.cpp
   live/stream_processor.cpp
   live/stream_recorder.cpp
+  live/tracker_pose_gate.cpp
   devices/digitizer.cpp
   igtl/igtl_messages.cpp
   igtl/igtl_pose_receiver.cpp

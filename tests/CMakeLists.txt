@@ -44,6 +44,7 @@ add_executable(flexnav_io_tests
   io/igtl/test_igtl_server.cpp
   io/live/test_device_clock.cpp
   io/live/test_stream_processor.cpp
+  io/live/test_tracker_pose_gate.cpp
   io/protocol/test_frame_decoder.cpp
   io/protocol/test_text_line_decoder.cpp
   io/recording/test_recording.cpp

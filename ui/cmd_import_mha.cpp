@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "core/common/pose_check.h"
 #include "io/files/atomic_file.h"
 #include "io/files/plus_sequence.h"
 #include "io/files/pose_csv.h"
@@ -41,16 +42,16 @@ std::string namesOf(const PlusSequence& s) {
   return names + " (" + std::to_string(s.transforms.size()) + " transforms; import-mha FILE lists them)";
 }
 
-// The frames whose status is OK, as rigid poses (the rotation's nearest orthonormal part).
+// The frames whose status is OK, each a rigid pose (core/common/pose_check.h).
 std::vector<std::pair<double, Pose>> posesOf(const PlusSequence& s, const std::string& name) {
   std::vector<std::pair<double, Pose>> poses;
   const auto& track = s.transforms.at(name);
   for (size_t n = 0; n < track.size(); ++n) {
     if (!track[n]) continue;
-    const Eigen::Matrix3d r = track[n]->block<3, 3>(0, 0);
-    if (std::abs(r.determinant() - 1.0) > 1e-3 || !(r.transpose() * r).isIdentity(1e-3))
-      throw std::invalid_argument(name + "Transform, frame " + std::to_string(n) + ": not a rigid transform");
-    poses.emplace_back(s.timestamps_s[n], Pose{track[n]->block<3, 1>(0, 3), Eigen::Quaterniond(r).normalized()});
+    const PoseFault fault = transformFault(*track[n]);
+    if (fault != PoseFault::kNone)
+      throw std::invalid_argument(name + "Transform, frame " + std::to_string(n) + ": " + poseFaultText(fault));
+    poses.emplace_back(s.timestamps_s[n], poseOfTransform(*track[n]));
   }
   return poses;
 }

@@ -33,7 +33,7 @@ struct ClockSpan {
     last_us = frame.timestamp_us;
   }
   void close() {
-    if (segment >= 0) seconds += static_cast<double>(last_us - first_us) * 1e-6;
+    if (segment >= 0 && last_us > first_us) seconds += static_cast<double>(last_us - first_us) * 1e-6;
     segment = -1;
   }
 };
@@ -57,7 +57,10 @@ nlohmann::json recordingInfo(const std::string& path) {
           {"dropped_frames", stored.dropped_frames}, {"resyncs", live.resyncs},
           {"out_of_order", stored.out_of_order}, {"bytes_skipped", live.bytes_skipped},
           {"unsupported_frames", live.unsupported}, {"long_lines", live.long_lines},
-          {"malformed_lines", live.malformed_lines}, {"wire_format", h.wire_format}, {"has_instrument", !h.instrument_json.empty()},
+          {"malformed_lines", live.malformed_lines}, {"wrong_sensors", live.wrong_sensors + stored.wrong_sensors},
+          {"time_backwards", live.time_backwards + stored.time_backwards},
+          {"time_leaps", live.time_leaps + stored.time_leaps}, {"sequence_jumps", stored.sequence_jumps},
+          {"clock_restarts", live.clock_restarts}, {"wire_format", h.wire_format}, {"has_instrument", !h.instrument_json.empty()},
           {"has_calibration", !h.calibration_json.empty()}, {"has_instrument_to_model", !h.instrument_to_model_json.empty()},
           {"base_source", h.base_source}, {"base_poses", reader.basePoses().size()}, {"segments", reader.segment() + 1},
           {"truncated_tail", reader.tail() != RecordingTail::kComplete}, {"tail", tailName(reader.tail())},
@@ -74,7 +77,9 @@ void addInfoCommand(CLI::App& app) {
       "crc_errors and resyncs (the live decoder's), dropped_frames (sequence gaps, so corrupted\n"
       "frames count there too), truncated_tail / tail (complete, truncated by a crash, damaged)\n"
       "and tail_bytes_ignored, damaged_spans / damaged_bytes (bad records passed over: the sound\n"
-      "records after them are read). A cut or damaged recording is reported, not an error.");
+      "records after them are read), frames refused for lying (wrong_sensors, time_backwards,\n"
+      "time_leaps), sequence_jumps and clock_restarts (kept). A cut or damaged recording is reported,\n"
+      "not an error.");
   c->add_option("REC", *path, "recording from flexnav record")->required();
   c->callback([path] { std::cout << recordingInfo(*path).dump(2) << "\n"; });
 }

@@ -12,6 +12,7 @@
 #include "io/files/instrument_json.h"
 #include "io/files/transform_json.h"
 #include "io/igtl/igtl_pose_receiver.h"
+#include "io/live/base_feed_report.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/stream_recorder.h"
 #include "ui/commands.h"
@@ -24,11 +25,12 @@ std::atomic<bool> stop_requested{false};
 
 extern "C" void requestStop(int) { stop_requested = true; }
 
-// Checked now so that a bad file fails before recording, not when the recording is read.
-std::string instrumentText(const std::string& path) {
+// Checked now so that a bad file fails before recording, not when the recording is read. Its
+// sensor count is the one every frame must have.
+std::string instrumentText(const std::string& path, std::size_t& sensors) {
   if (path.empty()) return "";
   const std::string text = fileText(path, "instrument config");
-  parseInstrumentJson(text, path);
+  sensors = parseInstrumentJson(text, path).sensors.size();
   return text;
 }
 
@@ -85,7 +87,7 @@ void addRecordCommand(CLI::App& app) {
       throw std::invalid_argument(options->out_path + " exists: give --replace to write over it");
     options->format = parseWireFormat(*format);
     if (options->reconnect && options->seconds <= 0.0) throw std::invalid_argument("--reconnect needs --seconds");
-    options->instrument_json = instrumentText(*instrument);
+    options->instrument_json = instrumentText(*instrument, options->sensors);
     options->calibration_json = calibrationText(*calibration);
     options->instrument_to_model_json = transformText(*transform);
     if (!options->base_address.empty()) parseIgtlAddress(options->base_address);  // before anything is opened
@@ -98,9 +100,13 @@ void addRecordCommand(CLI::App& app) {
                                    {"dropped_frames", s.dropped_frames}, {"out_of_order", s.out_of_order},
                                    {"resyncs", s.resyncs}, {"bytes_skipped", s.bytes_skipped},
                                    {"unsupported", s.unsupported}, {"long_lines", s.long_lines},
-                                   {"malformed_lines", s.malformed_lines}, {"format", wireFormatName(summary.format)},
+                                   {"malformed_lines", s.malformed_lines}, {"wrong_sensors", s.wrong_sensors},
+                                   {"time_backwards", s.time_backwards}, {"time_leaps", s.time_leaps},
+                                   {"sequence_jumps", s.sequence_jumps}, {"clock_restarts", s.clock_restarts},
+                                   {"format", wireFormatName(summary.format)},
                                    {"reconnects", summary.reconnects}, {"device_ended", summary.device_ended},
-                                   {"elapsed_s", summary.elapsed_s}, {"base_poses", summary.base_poses}};
+                                   {"elapsed_s", summary.elapsed_s}, {"base_poses", summary.base.poses},
+                                   {"base", baseFeedJson(summary.base)}};
     std::cout << report.dump() << std::endl;
   });
 }

@@ -12,8 +12,8 @@
 #include "io/files/shape_plus_sequence.h"
 #include "io/files/text_format.h"
 #include "io/live/recording_shapes.h"
-#include "io/protocol/stream_clock.h"
 #include "io/recording/recording.h"
+#include "io/recording/timed_frames.h"
 #include "ui/commands.h"
 
 namespace flexnav {
@@ -84,12 +84,10 @@ std::uint64_t exportCsv(const ReplayOptions& o) {
   AtomicFile file(csv_path);
   CsvRows out(unitsComment(rec, header, raw.get()) + damageComment(damage) + "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz");
   DecodedFrame frame;
-  std::uint64_t rows = 0, received_us = 0;
-  StreamClock clock;
-  int segment = 0;
-  while (reader.nextFrame(frame, &received_us)) {
-    const double t_s = clock.seconds(frame, received_us, reader.segment() != segment);
-    segment = reader.segment();
+  std::uint64_t rows = 0;
+  double t_s = 0.0;
+  TimedFrames frames(reader);  // late frames passed over: the CSV's times increase
+  while (frames.next(frame, t_s)) {
     for (std::size_t i = 0; i < frame.sensors.size(); ++i, ++rows) {
       const RawCounts& c = frame.sensors[i];
       out.fixed(t_s, 6).integer(static_cast<long long>(i));

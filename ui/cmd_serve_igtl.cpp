@@ -5,6 +5,7 @@
 #include <csignal>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <utility>
@@ -18,8 +19,10 @@
 #include "io/igtl/igtl_pose_receiver.h"
 #include "io/igtl/igtl_server.h"
 #include "io/igtl/igtl_shape_state.h"
+#include "io/live/base_feed_report.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/recording_shapes.h"
+#include "io/live/stream_health.h"
 #include "io/live/stream_processor.h"
 #include "io/recording/recording.h"
 #include "io/transport/host_clock.h"
@@ -76,17 +79,11 @@ StreamProcessorSettings processorSettings(const ServeOptions& o) {
   return settings;
 }
 
-IgtlBytes heldMessages(const HeldTransforms& held, const StreamProcessorCounts& counts) {
+IgtlBytes heldMessages(const HeldTransforms& held, const StreamHealth& health) {
   IgtlBytes bytes;
   const std::uint64_t now = unixNow_us();
   for (const auto& [name, matrix] : held) appendTransform(bytes, name, matrix, now);
-  const DecoderStats& s = counts.stats;
-  const std::string text = formatted("frames %llu, lost %llu, crc errors %llu, reconnects %d",
-                                     static_cast<unsigned long long>(s.frames),
-                                     static_cast<unsigned long long>(s.dropped_frames),
-                                     static_cast<unsigned long long>(s.crc_errors), counts.reconnects);
-  appendStatus(bytes, "FlexNav", counts.running ? IgtlStatusCode::kOk : IgtlStatusCode::kNotReady,
-               counts.running ? text : "stream ended; " + text, now);
+  appendStatus(bytes, "FlexNav", health.ready() ? IgtlStatusCode::kOk : IgtlStatusCode::kNotReady, health.text, now);
   return bytes;
 }
 
@@ -102,6 +99,8 @@ void serve(const ServeOptions& o) {
   std::vector<double> latencies;
   std::int64_t unix_origin_us = 0;  // the device clock as Unix time: the first frame's arrival less its stream time
   std::uint64_t shapes = 0;
+  std::optional<StreamCondition> told;  // the condition the held STATUS tells
+  BaseFeedWatch base_watch(o.base_address);
   for (;;) {
     const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (stop_requested || (o.seconds > 0.0 && elapsed_s >= o.seconds)) break;
@@ -113,8 +112,13 @@ void serve(const ServeOptions& o) {
     }
     const StreamProcessorCounts counts = processor.counts();
     if (!counts.error.empty()) throw std::runtime_error(processor.counts().error);
+    if (!o.base_address.empty())
+      if (auto line = base_watch.check(counts.base, elapsed_s)) std::cerr << "serve-igtl: " << *line << std::endl;
+    const StreamHealth health = streamHealth(counts, std::chrono::steady_clock::now());
+    if (health.condition != told) server.setHeld(heldMessages(held, health));  // at once, not at the next second
+    told = health.condition;
     if (std::chrono::steady_clock::now() >= next_held || !counts.running) {
-      server.setHeld(heldMessages(held, counts));
+      server.setHeld(heldMessages(held, health));
       next_held += std::chrono::seconds(1);
       const std::vector<double> taken = server.takeLatencies_us();
       latencies.insert(latencies.end(), taken.begin(), taken.end());
@@ -133,9 +137,12 @@ void serve(const ServeOptions& o) {
   const IgtlServerCounts c = server.counts();
   const nlohmann::json report = {{"port", server.port()}, {"frames", counts.stats.frames}, {"shapes", shapes},
                                  {"crc_errors", counts.stats.crc_errors}, {"dropped_frames", counts.stats.dropped_frames},
+                                 {"wrong_sensors", counts.stats.wrong_sensors}, {"time_backwards", counts.stats.time_backwards},
+                                 {"time_leaps", counts.stats.time_leaps}, {"sequence_jumps", counts.stats.sequence_jumps},
                                  {"clients_accepted", c.clients_accepted}, {"states_sent", c.states_sent},
                                  {"states_superseded", c.states_superseded},
-                                 {"latency_p50_us", percentile(latencies, 0.5)}, {"latency_p99_us", percentile(latencies, 0.99)}};
+                                 {"latency_p50_us", percentile(latencies, 0.5)}, {"latency_p99_us", percentile(latencies, 0.99)},
+                                 {"base", baseFeedJson(counts.base)}};
   std::cout << report.dump() << std::endl;
 }
 

@@ -91,7 +91,7 @@ nlohmann::json reportJson(const DemoReport& r) {
                             {"instrument_to_model", registrationJson(r.registration.instrument_in_model)}}},
           {"device", {{"frames_sent", d.sent.frames_sent}, {"frames_received", d.received.stats.frames},
                       {"frames_lost", d.received.stats.dropped_frames}, {"crc_errors", d.received.stats.crc_errors},
-                      {"base_poses", d.received.base_poses}, {"latency_p50_ms", percentile(d.latencies_ms, 0.5)},
+                      {"base_poses", d.received.base.poses}, {"latency_p50_ms", percentile(d.latencies_ms, 0.5)},
                       {"latency_p99_ms", percentile(d.latencies_ms, 0.99)}, {"speed", r.speed}}},
           {"shape_live", errorJson(r.shape_live)}, {"shape_replay", errorJson(r.shape_replay)},
           {"shape_live_in_model", errorJson(r.shape_live_in_model)}, {"shape_replay_in_model", errorJson(r.shape_replay_in_model)},
@@ -142,7 +142,7 @@ void printDevice(std::ostream& out, const DemoReport& report) {
                    static_cast<unsigned long long>(d.sent.frames_sent), static_cast<unsigned long long>(d.received.stats.frames),
                    static_cast<unsigned long long>(d.received.stats.dropped_frames),
                    static_cast<unsigned long long>(d.received.stats.crc_errors),
-                   static_cast<unsigned long long>(d.received.base_poses), percentile(d.latencies_ms, 0.5),
+                   static_cast<unsigned long long>(d.received.base.poses), percentile(d.latencies_ms, 0.5),
                    percentile(d.latencies_ms, 0.99), report.recording.c_str());
 }
 

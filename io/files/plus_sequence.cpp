@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/common/pose_check.h"
 #include "io/files/input_paths.h"
 #include "io/files/text_format.h"
 
@@ -12,7 +13,6 @@ namespace flexnav {
 
 namespace {
 
-constexpr double kMaxTranslation_mm = 1e6;
 constexpr size_t kMaxFrames = 10'000'000;
 constexpr std::string_view kFramePrefix = "Seq_Frame";
 
@@ -40,8 +40,10 @@ Eigen::Matrix4d transformOf(std::string_view text) {
   if (v.size() != 16) throw std::invalid_argument("a transform needs 16 numbers, not " + std::to_string(v.size()));
   Eigen::Matrix4d m;
   for (int k = 0; k < 16; ++k) m(k / 4, k % 4) = v[static_cast<size_t>(k)];
-  if (!m.allFinite()) throw std::invalid_argument("a transform value is not finite");
-  if (m.block<3, 1>(0, 3).norm() > kMaxTranslation_mm) throw std::invalid_argument("a translation is more than 1 km (mm expected)");
+  // Its rigidity is judged where it is used, in the frames whose status is OK (import-mha).
+  const PoseFault fault = transformFault(m);
+  if (fault == PoseFault::kNotFinite || fault == PoseFault::kTooFar)
+    throw std::invalid_argument(std::string("a transform: ") + poseFaultText(fault));
   if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9) throw std::invalid_argument("a transform's last row is not 0 0 0 1");
   return m;
 }

@@ -3,14 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/common/pose_check.h"
 #include "io/files/csv_rows.h"
 #include "io/files/csv_table.h"
 
 namespace flexnav {
-
-namespace {
-constexpr double kMaxPosition_mm = 1e6;  // a tracker's frame spans a room, not a kilometre
-}  // namespace
 
 PoseTrack readPoseTrackCsv(const std::string& path) {
   const CsvTable table = CsvTable::read(path);
@@ -21,12 +18,12 @@ PoseTrack readPoseTrackCsv(const std::string& path) {
     for (size_t r = 0; r < table.rows(); ++r) {
       Eigen::Matrix<double, 8, 1> v;
       for (int k = 0; k < 8; ++k) v[k] = table.value(r, c[k]);
-      if (!v.allFinite()) throw std::invalid_argument("row " + std::to_string(r + 1) + ": a value is not finite");
-      if (v.segment<3>(1).norm() > kMaxPosition_mm)
-        throw std::invalid_argument("row " + std::to_string(r + 1) + ": the position is more than 1 km from the origin (mm expected)");
       const Eigen::Quaterniond q(v[4], v[5], v[6], v[7]);
-      if (std::abs(q.norm() - 1.0) > 1e-3)
+      if (!std::isfinite(v[0])) throw std::invalid_argument("row " + std::to_string(r + 1) + ": a value is not finite");
+      const PoseFault fault = poseFault(v.segment<3>(1), q);
+      if (fault == PoseFault::kNotRigid)
         throw std::invalid_argument("row " + std::to_string(r + 1) + ": the quaternion is not of unit length");
+      if (fault != PoseFault::kNone) throw std::invalid_argument("row " + std::to_string(r + 1) + ": " + poseFaultText(fault));
       poses.emplace_back(v[0], Pose{v.segment<3>(1), q.normalized()});
     }
     return PoseTrack(std::move(poses));

@@ -26,16 +26,13 @@ namespace {
 constexpr int kPoll_ms = 100;  // how late a stop may be noticed
 constexpr std::size_t kMaxMessageBytes = 64u << 20;  // an image stream on the same server is passed over, not refused
 
-Pose poseOf(igtl::TransformMessage* message) {
+Eigen::Matrix4d matrixOf(igtl::TransformMessage* message) {
   igtl::Matrix4x4 m;
   message->GetMatrix(m);
-  Eigen::Matrix3d rotation;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) rotation(r, c) = m[r][c];
-  Pose pose;
-  pose.position_mm = {m[0][3], m[1][3], m[2][3]};
-  pose.orientation = Eigen::Quaterniond(rotation).normalized();  // float matrices are orthonormal to 1e-7
-  return pose;
+  Eigen::Matrix4d matrix;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) matrix(r, c) = m[r][c];
+  return matrix;
 }
 
 }  // namespace
@@ -57,7 +54,7 @@ IgtlAddress parseIgtlAddress(const std::string& text) {
   return address;
 }
 
-IgtlPoseReceiver::IgtlPoseReceiver(IgtlAddress address, std::function<void(const TrackedPose&)> on_pose)
+IgtlPoseReceiver::IgtlPoseReceiver(IgtlAddress address, std::function<void(const TrackerTransform&)> on_pose)
     : address_(std::move(address)), on_pose_(std::move(on_pose)) {
   thread_ = std::thread([this] { run(); });
 }
@@ -159,12 +156,11 @@ bool IgtlPoseReceiver::handle(const std::uint8_t* message, std::size_t size) {
   if (!(transform->Unpack(1) & igtl::MessageHeader::UNPACK_BODY)) return true;  // a failed CRC: this pose only
   igtl::TimeStamp::Pointer stamp = igtl::TimeStamp::New();
   transform->GetTimeStamp(stamp);
-  TrackedPose pose;
+  TrackerTransform pose;
   pose.received_unix_us = unixNow_us();
   const double stamped_s = stamp->GetTimeStamp();
-  pose.unix_us = stamped_s > 0.0 ? static_cast<std::uint64_t>(stamped_s * 1e6 + 0.5) : pose.received_unix_us;
-  pose.pose = poseOf(transform);
-  if (!pose.pose.position_mm.allFinite() || !pose.pose.orientation.coeffs().allFinite()) return true;
+  pose.stamp_unix_us = stamped_s > 0.0 ? static_cast<std::uint64_t>(stamped_s * 1e6 + 0.5) : pose.received_unix_us;
+  pose.matrix = matrixOf(transform);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++counts_.poses;

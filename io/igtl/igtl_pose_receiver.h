@@ -2,7 +2,8 @@
 // An OpenIGTLink client that receives one tool's pose from a tracker's server (PlusServer fed by
 // an optical tracker, `BaseToTracker`): connects to HOST:PORT, reconnects with back-off (0.1 s
 // doubling to 2 s, never a tight loop), and hands every TRANSFORM of that name to a callback on
-// its own thread. Other messages are passed over.
+// its own thread, its matrix as sent: whether it is a pose to use is judged by the caller
+// (io/live/tracker_pose_gate.h). Other messages are passed over.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -10,7 +11,7 @@
 #include <string>
 #include <thread>
 
-#include "core/common/pose_track.h"
+#include <Eigen/Core>
 
 namespace flexnav {
 
@@ -23,15 +24,22 @@ struct IgtlAddress {
 /// "HOST:PORT:NAME"; throws std::invalid_argument with what is wrong.
 IgtlAddress parseIgtlAddress(const std::string& text);
 
+/// One TRANSFORM of the tool, unchecked.
+struct TrackerTransform {
+  std::uint64_t stamp_unix_us = 0;     // the sender's stamp; its arrival when the sender stamps none
+  std::uint64_t received_unix_us = 0;
+  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();  // mm
+};
+
 struct IgtlPoseReceiverCounts {
-  std::uint64_t poses = 0;
+  std::uint64_t poses = 0;  // TRANSFORMs of the tool received, before any check of their values
   std::uint64_t connects = 0;
   bool connected = false;
 };
 
 class IgtlPoseReceiver {
  public:
-  IgtlPoseReceiver(IgtlAddress address, std::function<void(const TrackedPose&)> on_pose);
+  IgtlPoseReceiver(IgtlAddress address, std::function<void(const TrackerTransform&)> on_pose);
   ~IgtlPoseReceiver();  // stops within 0.1 s
   IgtlPoseReceiver(const IgtlPoseReceiver&) = delete;
   IgtlPoseReceiver& operator=(const IgtlPoseReceiver&) = delete;
@@ -46,7 +54,7 @@ class IgtlPoseReceiver {
   bool handle(const std::uint8_t* message, std::size_t size);
 
   IgtlAddress address_;
-  std::function<void(const TrackedPose&)> on_pose_;
+  std::function<void(const TrackerTransform&)> on_pose_;
   mutable std::mutex mutex_;
   IgtlPoseReceiverCounts counts_;
   std::atomic<bool> stop_{false};

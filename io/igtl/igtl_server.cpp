@@ -114,9 +114,13 @@ void IgtlServer::publish(std::shared_ptr<const IgtlState> state) {
 }
 
 void IgtlServer::setHeld(IgtlBytes held) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  held_ = std::make_shared<const IgtlBytes>(std::move(held));
-  ++held_serial_;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    held_ = std::make_shared<const IgtlBytes>(std::move(held));
+    ++held_serial_;
+  }
+  const char byte = 0;  // sent now, not at the next second: a status that changed is news
+  [[maybe_unused]] const auto ignored = ::write(wake_write_, &byte, 1);
 }
 
 IgtlServerCounts IgtlServer::counts() const {

@@ -1,7 +1,8 @@
 #pragma once
 // The tracked base from an external tracker, for the live pipeline and the recorder: receives the
-// tool's pose over OpenIGTLink (io/igtl/igtl_pose_receiver.h), answers "where was the base when
-// this frame arrived" (io/live/live_base_track.h) and keeps the poses not yet recorded.
+// tool's pose over OpenIGTLink (io/igtl/igtl_pose_receiver.h), lets through only the poses that
+// are poses (io/live/tracker_pose_gate.h), answers "where was the base when this frame arrived"
+// (io/live/live_base_track.h) and keeps the poses not yet recorded.
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -11,8 +12,18 @@
 
 #include "io/igtl/igtl_pose_receiver.h"
 #include "io/live/live_base_track.h"
+#include "io/live/tracker_pose_gate.h"
 
 namespace flexnav {
+
+struct BaseFeedCounts {
+  std::uint64_t received = 0;     // TRANSFORMs of the tool, before their values were judged
+  std::uint64_t poses = 0;        // admitted: used and recorded
+  TrackerPoseRefusals refused;
+  std::uint64_t stamps_back = 0;  // admitted poses stamped before the one before them
+  std::uint64_t connects = 0;
+  bool connected = false;
+};
 
 class BaseFeed {
  public:
@@ -24,13 +35,14 @@ class BaseFeed {
   std::optional<Pose> at(std::uint64_t unix_us) const { return track_.at(unix_us); }
   /// The poses that arrived since the last call, for a recording.
   std::vector<TrackedPose> takeNew();
-  IgtlPoseReceiverCounts counts() const { return receiver_->counts(); }
+  BaseFeedCounts counts() const;
   const std::string& address() const { return address_; }
 
  private:
   std::string address_;
   LiveBaseTrack track_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
+  TrackerPoseGate gate_;
   std::vector<TrackedPose> new_;
   std::unique_ptr<IgtlPoseReceiver> receiver_;  // last: its thread uses the members above
 };

@@ -39,8 +39,9 @@ const DeviceRegistry& streamDevices() {
   return registry;
 }
 
-DeviceStream::DeviceStream(const std::string& address, bool reconnect, WireFormat format)
-    : address_(address), reconnect_(reconnect), source_(streamDevices().open(address)), format_(format), decoder_(format),
+DeviceStream::DeviceStream(const std::string& address, bool reconnect, WireFormat format, std::size_t sensors)
+    : address_(address), reconnect_(reconnect), source_(streamDevices().open(address)), format_(format), sensors_(sensors),
+      decoder_(format, sensors),
       backoff_s_(kFirstBackoff_s), chunk_(kChunkBytes) {}
 
 DecoderStats DeviceStream::stats() const { return sumOf(earlier_openings_, decoder_.stats()); }
@@ -55,7 +56,7 @@ bool DeviceStream::reopen(const std::function<double()>& seconds_left) {
     }
     ++reconnects_;
     earlier_openings_ = stats();
-    decoder_ = WireDecoder(format_);  // a device reopened may speak the other format: found out again
+    decoder_ = WireDecoder(format_, sensors_);  // a device reopened may speak the other format: found out again
     clock_.reset();                   // and its clock starts afresh
     return true;
   }
@@ -86,6 +87,8 @@ ReceivedFrames DeviceStream::read(double timeout_s, const std::function<double()
   out.frames = decoder_.push(chunk_.data(), got.bytes);
   if (!out.frames.empty()) {
     backoff_s_ = kFirstBackoff_s;
+    for (const DecodedFrame& frame : out.frames)
+      if (frame.clock_restarted) clock_.reset();  // the device's clock started afresh within the opening
     clock_.addRead(out.frames.back().timestamp_us, out.received_unix_us);
     out.newest_unix_us = std::min(out.received_unix_us, clock_.hostTime_us(out.frames.back().timestamp_us));
   }

@@ -42,8 +42,9 @@ struct ReceivedFrames {
 
 class DeviceStream {
  public:
-  /// Opens `address` (streamDevices()); a bad address throws std::runtime_error.
-  DeviceStream(const std::string& address, bool reconnect, WireFormat format = WireFormat::kAuto);
+  /// Opens `address` (streamDevices()); a bad address throws std::runtime_error. `sensors`: the
+  /// count every frame must have (the instrument's), 0: the first frame's; others are refused.
+  DeviceStream(const std::string& address, bool reconnect, WireFormat format = WireFormat::kAuto, std::size_t sensors = 0);
 
   /// Waits at most `timeout_s` for bytes and decodes them. A device that went away is reopened
   /// first (with reconnect), trying while `seconds_left()` is positive.
@@ -52,6 +53,8 @@ class DeviceStream {
   /// The decoders' counts, summed over every opening.
   DecoderStats stats() const;
   int reconnects() const { return reconnects_; }
+  /// False once the device hung up, until it is opened again.
+  bool open() const { return source_ != nullptr; }
   /// Binary or text as the device's stream settled it (kAuto before its first intact frame).
   WireFormat format() const { return decoder_.format(); }
   const std::string& address() const { return address_; }
@@ -63,6 +66,7 @@ class DeviceStream {
   bool reconnect_;
   std::unique_ptr<ByteSource> source_;
   WireFormat format_;
+  std::size_t sensors_;
   WireDecoder decoder_;           // of the device as opened last
   DecoderStats earlier_openings_;
   int reconnects_ = 0;

@@ -11,17 +11,37 @@ namespace {
 
 constexpr double kReadTimeout_s = 0.05;  // how late a stop may be noticed
 constexpr double kForever_s = 1e9;
+constexpr std::uint64_t kWrongDevice = 100;  // frames in a row of another sensor count: not this instrument
+
+// Throws once `kWrongDevice` frames in a row were refused for their sensor count: a device that
+// is another chain, not a frame that lied.
+class WrongDeviceCheck {
+ public:
+  void check(const DecoderStats& before, const DecoderStats& after, const ChainShapeSetup& setup) {
+    if (after.frames != before.frames) in_a_row_ = 0;
+    in_a_row_ += after.wrong_sensors - before.wrong_sensors;
+    if (in_a_row_ >= kWrongDevice)
+      throw std::runtime_error("the device's frames do not have the instrument's " +
+                               std::to_string(setup.instrument.sensors.size()) + " sensors (" + std::to_string(in_a_row_) +
+                               " in a row refused; instrument: " + setup.instrument.name + ")");
+  }
+
+ private:
+  std::uint64_t in_a_row_ = 0;
+};
 
 }  // namespace
 
 StreamProcessor::StreamProcessor(StreamProcessorSettings settings)
     : settings_(std::move(settings)),
-      stream_(std::make_unique<DeviceStream>(settings_.device, settings_.reconnect)),
+      stream_(std::make_unique<DeviceStream>(settings_.device, settings_.reconnect, WireFormat::kAuto,
+                                             settings_.setup.instrument.sensors.size())),
       queue_(settings_.queue_capacity) {
   FrameShapeTracker check(settings_.setup);  // bad shape settings fail here, not in the thread
   if (!settings_.base_address.empty()) base_ = std::make_unique<BaseFeed>(settings_.base_address);
   else replayed_base_ = ReplayedBase::of(settings_.device);
   counts_.running = true;
+  counts_.device_open = true;  // opened above
   thread_ = std::thread([this] { run(); });
 }
 
@@ -36,10 +56,7 @@ StreamProcessorCounts StreamProcessor::counts() const {
   std::lock_guard<std::mutex> lock(counts_mutex_);
   StreamProcessorCounts counts = counts_;
   counts.states_dropped = queue_.dropped();
-  if (base_) {
-    counts.base_poses = base_->counts().poses;
-    counts.base_connected = base_->counts().connected;
-  }
+  if (base_) counts.base = base_->counts();
   return counts;
 }
 
@@ -64,8 +81,11 @@ void StreamProcessor::process() {
         settings_.record_transform_json, settings_.base_address});
   const auto seconds_left = [this] { return stop_ ? 0.0 : kForever_s; };
   bool ended = false;
+  WrongDeviceCheck wrong_device;
   while (!stop_ && !ended) {
+    const DecoderStats before = stream_->stats();
     const ReceivedFrames got = stream_->read(kReadTimeout_s, seconds_left);
+    wrong_device.check(before, stream_->stats(), settings_.setup);
     ended = got.ended;
     if (recording) {
       if (got.restarted) recording->restart();
@@ -79,12 +99,17 @@ void StreamProcessor::process() {
       const DecodedFrame& frame = got.frames[k];
       const std::uint64_t frame_unix_us = got.frameUnix_us(k);
       const bool newest = k + 1 == got.frames.size();
+      new_segment = new_segment || frame.clock_restarted;
       if (auto shape = tracker.push(frame, frame_unix_us, new_segment, false, newest, baseOf(frame, frame_unix_us)))
         publish(*shape, frame, frame_unix_us, got.received);
       new_segment = false;
     }
     std::lock_guard<std::mutex> lock(counts_mutex_);
-    if (!got.frames.empty()) counts_.frames_superseded += got.frames.size() - 1;
+    if (!got.frames.empty()) {
+      counts_.frames_superseded += got.frames.size() - 1;
+      counts_.last_frame = got.received;
+    }
+    counts_.device_open = stream_->open();
     counts_.stats = stream_->stats();
     counts_.reconnects = stream_->reconnects();
   }

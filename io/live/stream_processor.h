@@ -56,8 +56,9 @@ struct StreamProcessorCounts {
   std::uint64_t shapes = 0;
   std::uint64_t frames_superseded = 0;  // arrived with a newer frame in the same read: no shape made
   std::uint64_t states_dropped = 0;     // shapes no consumer took before a newer one
-  std::uint64_t base_poses = 0;         // of the tracked base, received
-  bool base_connected = false;
+  BaseFeedCounts base;                  // of the tracked base (--base-igtl); zero without one
+  bool device_open = false;             // false between a hang-up and the device's reopening
+  std::optional<std::chrono::steady_clock::time_point> last_frame;  // when the newest intact frame arrived
   bool running = false;
   std::string error;  // why the thread stopped early; empty otherwise
 };

@@ -5,7 +5,9 @@
 #include <memory>
 #include <stdexcept>
 
-#include "io/live/base_feed.h"
+#include <iostream>
+
+#include "io/live/base_feed_report.h"
 #include "io/live/device_stream.h"
 #include "io/recording/live_recording.h"
 
@@ -23,17 +25,21 @@ class Recorder {
       : options_(options), stop_(stop), start_(Clock::now()) {}
 
   StreamRecordingSummary run() {
-    DeviceStream stream(options_.device, options_.reconnect, options_.format);  // throws before anything is written
+    DeviceStream stream(options_.device, options_.reconnect, options_.format, options_.sensors);  // throws before anything is written
     LiveRecording recording({options_.out_path, options_.device, options_.instrument_json, options_.calibration_json,
                              options_.instrument_to_model_json, options_.base_address});
     std::unique_ptr<BaseFeed> base;
     if (!options_.base_address.empty()) base = std::make_unique<BaseFeed>(options_.base_address);
+    BaseFeedWatch watch(options_.base_address);
     StreamRecordingSummary summary;
     const auto seconds_left = [this] { return stop_ ? 0.0 : secondsLeft(); };
     while (seconds_left() > 0.0) {
       const ReceivedFrames got = stream.read(std::min(kReadTimeout_s, secondsLeft()), seconds_left);
       if (got.restarted) recording.restart();
-      if (base) recording.storeBase(base->takeNew());
+      if (base) {
+        recording.storeBase(base->takeNew());
+        if (auto line = watch.check(base->counts(), elapsed())) std::cerr << "record: " << *line << std::endl;
+      }
       recording.store(got, stream.stats(), stream.format());
       if (summary.format == WireFormat::kAuto) summary.format = stream.format();
       if (got.ended) {
@@ -41,10 +47,14 @@ class Recorder {
         break;
       }
     }
+    if (!recording.created() && stream.stats().wrong_sensors > 0)
+      throw std::runtime_error(options_.device + ": no frame with the instrument's " + std::to_string(options_.sensors) +
+                               " sensors arrived (" + std::to_string(stream.stats().wrong_sensors) +
+                               " of another count refused), nothing recorded");
     if (!recording.created()) throw std::runtime_error(options_.device + ": no intact frame arrived, nothing recorded");
     if (base) recording.storeBase(base->takeNew());
     recording.finish(stream.stats());
-    if (base) summary.base_poses = base->counts().poses;
+    if (base) summary.base = base->counts();
     summary.stats = stream.stats();
     summary.reconnects = stream.reconnects();
     summary.elapsed_s = elapsed();

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 
+#include "io/live/base_feed.h"
 #include "io/protocol/wire_decoder.h"
 #include "io/recording/recording.h"
 
@@ -19,6 +20,7 @@ struct StreamRecordingOptions {
   double seconds = 0.0;          // 0: until the device ends (or `stop`)
   bool reconnect = false;        // reopen the device when it ends or fails, until `seconds`
   std::string instrument_json;   // stored in the header; may be empty
+  std::size_t sensors = 0;       // the instrument's, which every frame must have; 0: the first frame's
   std::string calibration_json;  // idem
   std::string instrument_to_model_json;  // idem: the registration (flexnav register / frames)
   std::string base_address;      // the tracked base over OpenIGTLink, HOST:PORT:NAME; empty: none
@@ -30,7 +32,7 @@ struct StreamRecordingSummary {
   int reconnects = 0;       // times the device was opened again
   double elapsed_s = 0.0;
   bool device_ended = false;  // stopped because the device ended, not on time or `stop`
-  std::uint64_t base_poses = 0;  // of the tracked base, received
+  BaseFeedCounts base;      // of the tracked base; zero without one
 };
 
 /// Opens the device first (a bad address throws std::runtime_error and writes nothing), then

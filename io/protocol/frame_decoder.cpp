@@ -57,16 +57,16 @@ bool FrameDecoder::decodeOne(DecodedFrame& frame) {
       skip(1);  // the next sync word may sit inside this broken frame
       continue;
     }
-    frame = parse(sensors);
+    const bool kept = parse(sensors, frame);
     buffer_.erase(buffer_.begin(), buffer_.begin() + static_cast<std::ptrdiff_t>(length));
     skipping_ = false;
-    return true;
+    if (kept) return true;
   }
 }
 
-DecodedFrame FrameDecoder::parse(std::size_t sensors) {
+bool FrameDecoder::parse(std::size_t sensors, DecodedFrame& f) {
   const std::uint8_t* p = buffer_.data();
-  DecodedFrame f;
+  f = DecodedFrame();
   f.sequence = get16(p + 4);
   const std::uint32_t t = get32(p + 6);
   for (std::size_t s = 0; s < sensors; ++s) {
@@ -75,8 +75,7 @@ DecodedFrame FrameDecoder::parse(std::size_t sensors) {
       axes[a] = static_cast<std::int16_t>(get16(p + FLEXNAV_HEADER_BYTES + 2 * (9 * s + a)));
     f.sensors.push_back(axes);
   }
-  continuity_.accept(f, t, stats_);
-  return f;
+  return continuity_.accept(f, t, stats_);
 }
 
 }  // namespace flexnav

@@ -109,8 +109,7 @@ void TextLineDecoder::endLine(std::vector<DecodedFrame>& frames) {
     return;
   }
   skipping_ = false;
-  continuity_.accept(frame, timestamp_us, stats_);
-  frames.push_back(std::move(frame));
+  if (continuity_.accept(frame, timestamp_us, stats_)) frames.push_back(std::move(frame));
 }
 
 bool TextLineDecoder::parseFields(const char* p, const char* end, DecodedFrame& frame, std::uint32_t& timestamp_us) const {

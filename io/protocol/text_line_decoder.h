@@ -15,6 +15,9 @@ namespace flexnav {
 
 class TextLineDecoder {
  public:
+  /// `sensors`: the count every frame must have (io/protocol/frame_continuity.h); 0: the first frame's.
+  explicit TextLineDecoder(std::size_t sensors = 0) : continuity_(sensors) {}
+
   /// Feeds bytes; returns the frames they complete, in stream order.
   std::vector<DecodedFrame> push(const std::uint8_t* data, std::size_t length);
   const DecoderStats& stats() const { return stats_; }

@@ -21,7 +21,9 @@ const char* wireFormatName(WireFormat format);
 /// that decoder's, from the first byte.
 class WireDecoder {
  public:
-  explicit WireDecoder(WireFormat format = WireFormat::kAuto) : format_(format) {}
+  /// `sensors`: the count every frame must have (io/protocol/frame_continuity.h); 0: the first frame's.
+  explicit WireDecoder(WireFormat format = WireFormat::kAuto, std::size_t sensors = 0)
+      : format_(format), binary_(sensors), text_(sensors) {}
 
   /// Feeds bytes; returns the frames they complete, in stream order.
   std::vector<DecodedFrame> push(const std::uint8_t* data, std::size_t length);

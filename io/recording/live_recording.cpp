@@ -12,7 +12,8 @@ constexpr double kSyncEvery_s = 1.0;   // a power cut loses at most about this m
 
 bool errorCountsDiffer(const DecoderStats& a, const DecoderStats& b) {
   return a.crc_errors != b.crc_errors || a.resyncs != b.resyncs || a.bytes_skipped != b.bytes_skipped ||
-         a.unsupported != b.unsupported || a.long_lines != b.long_lines || a.malformed_lines != b.malformed_lines;
+         a.unsupported != b.unsupported || a.long_lines != b.long_lines || a.malformed_lines != b.malformed_lines ||
+         a.refused() != b.refused() || a.clock_restarts != b.clock_restarts;
 }
 
 }  // namespace
@@ -55,7 +56,11 @@ void LiveRecording::storeBase(const std::vector<TrackedPose>& poses) {
 void LiveRecording::store(const ReceivedFrames& got, const DecoderStats& live, WireFormat format) {
   if (!got.frames.empty() && !writer_) create(got.frames.front(), format);
   if (!writer_) return;
-  for (std::size_t k = 0; k < got.frames.size(); ++k) writer_->addFrame(got.frames[k], got.frameUnix_us(k));
+  for (std::size_t k = 0; k < got.frames.size(); ++k) {
+    if (got.frames[k].clock_restarted && frames_stored_ > 0) writer_->addRestart();  // a reader's decoder starts afresh there too
+    writer_->addFrame(got.frames[k], got.frameUnix_us(k));
+    ++frames_stored_;
+  }
   const double now = elapsed_s();
   if (errorCountsDiffer(live, stats_written_) && now - last_stats_s_ >= kStatsEvery_s) {
     writer_->addStats(live);

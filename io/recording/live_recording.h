@@ -3,7 +3,7 @@
 // frame (its sensor count goes in the header), every batch of frames handed to the kernel at
 // once so a killed process loses none it had decoded, the live decoder's error counts every
 // 0.1 s when they changed, fdatasync every second, a restart marker when the device was opened
-// again.
+// again or its stream started afresh (io/protocol/frame_continuity.h).
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -51,6 +51,7 @@ class LiveRecording {
   std::chrono::steady_clock::time_point start_;
   std::unique_ptr<RecordingWriter> writer_;
   std::vector<TrackedPose> base_waiting_;
+  std::uint64_t frames_stored_ = 0;
   DecoderStats stats_written_;
   double last_stats_s_ = -1e9;
   double last_sync_s_ = 0.0;

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/pose_check.h"
 #include "flexnav_frame.h"
 #include "io/files/bounded_json.h"
 #include "io/files/input_paths.h"
@@ -71,7 +72,7 @@ std::optional<TrackedPose> basePoseOf(const std::vector<std::uint8_t>& payload) 
   for (int i = 0; i < 7; ++i) v[i] = getDouble(payload.data() + 16 + 8 * i);
   pose.pose.position_mm = {v[0], v[1], v[2]};
   const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
-  if (!pose.pose.position_mm.allFinite() || !q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 1e-3) return std::nullopt;
+  if (poseFault(pose.pose.position_mm, q) != PoseFault::kNone) return std::nullopt;
   pose.pose.orientation = q.normalized();
   return pose;
 }
@@ -118,7 +119,9 @@ std::vector<std::uint8_t> wireFrame(const DecodedFrame& frame) {
 json statsJson(const DecoderStats& s) {
   return {{"frames", s.frames}, {"crc_errors", s.crc_errors}, {"dropped_frames", s.dropped_frames},
           {"out_of_order", s.out_of_order}, {"resyncs", s.resyncs}, {"bytes_skipped", s.bytes_skipped},
-          {"unsupported", s.unsupported}, {"long_lines", s.long_lines}, {"malformed_lines", s.malformed_lines}};
+          {"unsupported", s.unsupported}, {"long_lines", s.long_lines}, {"malformed_lines", s.malformed_lines},
+          {"wrong_sensors", s.wrong_sensors}, {"time_backwards", s.time_backwards}, {"time_leaps", s.time_leaps},
+          {"sequence_jumps", s.sequence_jumps}, {"clock_restarts", s.clock_restarts}};
 }
 
 DecoderStats statsFrom(const json& j) {
@@ -132,6 +135,11 @@ DecoderStats statsFrom(const json& j) {
   s.unsupported = j.value("unsupported", 0ull);
   s.long_lines = j.value("long_lines", 0ull);
   s.malformed_lines = j.value("malformed_lines", 0ull);
+  s.wrong_sensors = j.value("wrong_sensors", 0ull);
+  s.time_backwards = j.value("time_backwards", 0ull);
+  s.time_leaps = j.value("time_leaps", 0ull);
+  s.sequence_jumps = j.value("sequence_jumps", 0ull);
+  s.clock_restarts = j.value("clock_restarts", 0ull);
   return s;
 }
 
@@ -289,6 +297,7 @@ RecordingReader::RecordingReader(const std::string& path)
     throw std::runtime_error(path + ": damaged recording header (" + jsonReason(e) + ")");
   }
   tail_offset_ = kHeaderFixedBytes + json_length + kCrcBytes;
+  decoder_ = FrameDecoder(static_cast<std::size_t>(std::max(header_.sensors, 0)));
 }
 
 // One record at tail_offset_ (the stream is there). kCut: the file ends inside it; kBad: its head
@@ -390,17 +399,22 @@ bool RecordingReader::nextFrame(DecodedFrame& frame, std::uint64_t* received_uni
     }
     if (type == RecordType::kRestart) {
       earlier_segments_ = storedStats();
-      decoder_ = FrameDecoder();
+      decoder_ = FrameDecoder(static_cast<std::size_t>(std::max(header_.sensors, 0)));
       ++segment_;
       tail_offset_ += record_bytes_;
       continue;
     }
     // A frame record holds exactly one wire frame, after the 8-byte receive time.
     std::vector<DecodedFrame> decoded;
+    const std::uint64_t refused = decoder_.stats().refused();
     if (payload.size() > 8) decoded = decoder_.push(payload.data() + 8, payload.size() - 8);
+    if (decoded.empty() && decoder_.stats().refused() == refused + 1) {  // sound, but it lies (an older recorder kept it)
+      tail_offset_ += record_bytes_;
+      continue;
+    }
     if (decoded.size() != 1) {
       earlier_segments_ = storedStats();  // the decoder may hold a part of it: start it afresh
-      decoder_ = FrameDecoder();
+      decoder_ = FrameDecoder(static_cast<std::size_t>(std::max(header_.sensors, 0)));
       skipRecord();
       continue;
     }

@@ -98,8 +98,9 @@ class RecordingReader {
   /// The live decoder's counts at the last stats record read so far: CRC errors, resyncs,
   /// skipped bytes (what the stored frames alone cannot tell).
   const DecoderStats& liveStats() const { return live_stats_; }
-  /// Counts from decoding the stored frames again: frames, dropped_frames, out_of_order. Exact
-  /// even after a crash.
+  /// Counts from decoding the stored frames again: frames, dropped_frames, out_of_order,
+  /// sequence_jumps, and the stored frames refused (io/protocol/frame_continuity.h: written by a
+  /// recorder before it refused them). Exact even after a crash.
   DecoderStats storedStats() const { return sumOf(earlier_segments_, decoder_.stats()); }
   /// The tracked base's poses read so far, in file order.
   const std::vector<TrackedPose>& basePoses() const { return base_poses_; }

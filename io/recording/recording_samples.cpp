@@ -5,8 +5,8 @@
 
 #include "core/common/raw_counts.h"
 #include "io/files/raw_scale_json.h"
-#include "io/protocol/stream_clock.h"
 #include "io/recording/recording.h"
+#include "io/recording/timed_frames.h"
 
 namespace flexnav {
 
@@ -19,12 +19,9 @@ std::map<int, std::vector<ImuSample>> samplesOfRecording(const std::string& path
   const RawScale scale = rawScaleOfInstrument(reader.header().instrument_json, path).scale;
   std::map<int, std::vector<ImuSample>> samples;
   DecodedFrame frame;
-  std::uint64_t received_us = 0;
-  StreamClock clock;
-  int segment = 0;
-  while (reader.nextFrame(frame, &received_us)) {
-    const double t_s = clock.seconds(frame, received_us, reader.segment() != segment);
-    segment = reader.segment();
+  double t_s = 0.0;
+  TimedFrames frames(reader);
+  while (frames.next(frame, t_s)) {
     for (std::size_t i = 0; i < frame.sensors.size(); ++i)
       samples[static_cast<int>(i)].push_back(physicalSample(frame.sensors[i], scale, t_s, static_cast<int>(i)));
   }

@@ -1,7 +1,9 @@
 // An OpenIGTLink client for the command-line tests (tests/io/igtl/igtl_test_client.h): connects to
 // 127.0.0.1:PORT, asks for TDATA, reads until the server closes or SECONDS pass, and prints what
-// came as JSON: counts by type, the distinct names, the last status, the last centreline's size
-// and how far BaseToTracker moved along x.
+// came as JSON: counts by type, the distinct names, the last status, each change of the status's
+// code or of what it says is wrong (when it came, Unix s, and its text), the last centreline's size and how far BaseToTracker
+// moved along x.
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -22,6 +24,8 @@ int main(int argc, char** argv) {
   std::map<std::string, int> counts;
   std::set<std::string> names;
   std::string status;
+  nlohmann::json status_changes = nlohmann::json::array();
+  std::string status_kind = "none";
   int centreline_points = 0;
   double base_first_x = 0.0, base_last_x = 0.0;
   int bases = 0;
@@ -36,6 +40,13 @@ int main(int argc, char** argv) {
       ++counts[m.type];
       names.insert(m.name);
       if (m.status) status = m.status->GetStatusString();
+      // A change of code, or of what the text says is wrong (its words before a number or ';').
+      const std::string kind = m.status ? std::to_string(m.status->GetCode()) + " " + status.substr(0, status.find_first_of("0123456789;")) : "";
+      if (m.status && kind != status_kind) {
+        status_kind = kind;
+        const double now_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+        status_changes.push_back({{"unix_s", now_s}, {"code", m.status->GetCode()}, {"text", status}});
+      }
       if (m.polydata) centreline_points = m.polydata->GetPoints()->GetNumberOfPoints();
       if (m.transform && m.name == "BaseToTracker") {
         igtl::Matrix4x4 matrix;
@@ -49,7 +60,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  std::cout << nlohmann::json{{"counts", counts}, {"names", names}, {"status", status},
+  std::cout << nlohmann::json{{"counts", counts}, {"names", names}, {"status", status}, {"status_changes", status_changes},
                               {"centreline_points", centreline_points},
                               {"base_moved_mm", bases > 1 ? base_last_x - base_first_x : 0.0}}.dump() << std::endl;
   return 0;

@@ -90,6 +90,56 @@ check "streamed procedure: its shape within 0.5 mm rms of the files' and under 2
 expect_error "simulate: --serve-base without the scenario" "--serve-base needs --motion scenario" \
   simulate --stream pty --serve-base 0 --seconds 1
 
+# A tracker whose every 4th pose lies (a zero matrix, scaled 1000x, 3.4e38 mm, NaN, stamped 3 years
+# ahead) and that stops after 2 s of the device's 4: record keeps only the poses, counts each lie,
+# warns on stderr when the poses stop; the PLUS export of the recording reads back.
+"$flexnav" simulate --stream pty --noise none --sensors 32 --rate 200 --seconds 5 > "$work/dev2.out" 2> "$work/dev2.err" &
+for _ in $(seq 200); do [ -s "$work/dev2.out" ] && break; sleep 0.05; done
+"$sender" --speed 20 --seconds 2 --lie-every 4 > "$work/liar_sender.out" &
+sender_pid=$!
+for _ in $(seq 100); do [ -s "$work/liar_sender.out" ] && break; sleep 0.05; done
+port=$(awk '/^port/ {print $2}' "$work/liar_sender.out")
+"$flexnav" record --device "$(head -1 "$work/dev2.out")" --out "$work/liar.fnrec" --instrument "$instrument" \
+  --base-igtl "127.0.0.1:$port:BaseToTracker" > "$work/liar_record.json" 2> "$work/liar_record.err"
+wait "$sender_pid"
+echo "record: $(cat "$work/liar_record.json")"
+check "record: the lying tracker's poses refused by reason, the rest kept" json_ok "$work/liar_record.json" \
+  "[r := j['base']['refused'], b := j['base']] and r['not_rigid'] >= 20 and r['beyond_1km'] >= 10 and r['not_finite'] >= 10 and
+   r['stamp_off_clock'] >= 10 and j['base_poses'] == b['poses'] and 3 * b['received'] // 4 - 2 <= b['poses'] <= b['received'] - 40"
+check "record: one warning when the poses stopped" grep -qx "record: base 127.0.0.1:$port:BaseToTracker: no pose for 2 s (not connected; [0-9]* used, .* refused)" "$work/liar_record.err"
+"$flexnav" replay "$work/liar.fnrec" --export-mha "$work/liar.seq.mha" --every-ms 250 > /dev/null
+check "replay: the PLUS export of the lying tracker's recording reads back (every pose rigid, within 1 km)" \
+  "$flexnav" import-mha "$work/liar.seq.mha" --transform BaseToTracker --out "$work/liar_base.csv"
+
+# A device whose frames lie (64, 1 and 33 sensors among 32, jumps, a stamp back: tests/ui/lying_device.py),
+# then goes silent for 2 s, then hangs up: serve-igtl goes on, counts the lies, and its STATUS turns
+# NOT_READY within 1 s of the silence and of the hang-up, saying why.
+$py "$(dirname "$0")/lying_device.py" --lies --seconds 2 --silent 2 > "$work/liar_device.out" &
+liar_pid=$!
+for _ in $(seq 100); do [ -s "$work/liar_device.out" ] && break; sleep 0.05; done
+"$flexnav" serve-igtl --device "tcp://127.0.0.1:$(awk '/^port/ {print $2}' "$work/liar_device.out")" --instrument "$instrument" \
+  --port 0 --seconds 6.5 > "$work/liar_serve.json" 2> "$work/liar_serve.err" &
+serve_pid=$!
+for _ in $(seq 100); do grep -q "listening on" "$work/liar_serve.err" 2>/dev/null && break; sleep 0.05; done
+serve_port=$(sed -n 's/.*listening on 127.0.0.1:\([0-9]*\).*/\1/p' "$work/liar_serve.err" | head -1)
+"$probe" "$serve_port" 6 > "$work/liar_probe.json"
+wait "$serve_pid"
+check "serve-igtl: a 33-sensor frame does not end it (exit 0 at --seconds)" test $? -eq 0
+wait "$liar_pid"
+echo "serve-igtl: $(cat "$work/liar_serve.json")"
+check "serve-igtl: the lies counted" json_ok "$work/liar_serve.json" \
+  "j['frames'] == 396 and j['wrong_sensors'] == 3 and j['time_backwards'] == 1 and j['sequence_jumps'] == 11"
+check "probe: STATUS OK while frames come, NOT_READY within 1 s of the silence and of the hang-up, saying why" $py -c "
+import json, sys
+changes = json.load(open('$work/liar_probe.json'))['status_changes']
+times = {l.split()[0]: float(l.split()[-1]) for l in open('$work/liar_device.out') if not l.startswith('port')}
+print(changes, times)
+silent = [c for c in changes if c['code'] == 11 and c['text'].startswith('no frame for')]
+gone = [c for c in changes if c['code'] == 11 and c['text'].startswith('the device hung up')]
+ok = any(c['code'] == 1 and c['text'].startswith('frames ') for c in changes)
+sys.exit(0 if ok and silent and gone and 0 < silent[0]['unix_s'] - times['silent'] < 1.0 and
+         0 < gone[0]['unix_s'] - times['hung'] < 1.0 else 1)"
+
 expect_error "serve-igtl without a source" "give --device DEV or --recording REC" serve-igtl
 expect_error "serve-igtl --device without an instrument" "--device needs --instrument" serve-igtl --device /dev/null
 expect_error "serve-igtl: a bad bind address" "not an IPv4 address" serve-igtl --recording "$work/r.fnrec" --bind localhost

@@ -3,7 +3,7 @@
 # (simulate --stream pty), record, info, replay --export-csv; injected CRC failures and lost
 # frames counted exactly; the text line mode (--text) the same way, recorded as the same frames;
 # a recorder killed with -9 leaves a recording that still opens; a reconnect across a device
-# restart; a recording replayed as a device (replay:) and copied; bad inputs (one stderr line, non-zero exit, nothing written).
+# restart; a recording replayed as a device (replay:) and copied; a device whose frames lie; bad inputs (one stderr line, non-zero exit, nothing written).
 set -uo pipefail
 flexnav="$1"
 source_dir="$2"
@@ -206,6 +206,29 @@ check "replay copy: speed 0 well under the recording's 1.5 s" json_ok "$work/cop
 "$flexnav" record --device "replay:$sample" --out "$work/copy1.fnrec" > "$work/copy1.record.json" 2> /dev/null
 check "replay copy: speed 1 takes about the recording's 1.49 s" json_ok "$work/copy1.record.json" \
   "j['frames'] == 150 and j['elapsed_s'] >= 0.9 * 1.49"
+
+# A device whose frames lie (tests/ui/lying_device.py): 64, 1 and 33 sensors among 32, a sequence
+# that jumps 11 times, a frame stamped a second back. The recording refuses the first four and
+# counts every lie; info's duration stays the 2 s it streamed; the CSV's times increase.
+$py "$(dirname "$0")/lying_device.py" --lies --seconds 2 > "$work/liar.out" &
+liar_pid=$!
+for _ in $(seq 100); do [ -s "$work/liar.out" ] && break; sleep 0.05; done
+"$flexnav" record --device "tcp://127.0.0.1:$(awk '/^port/ {print $2}' "$work/liar.out")" --out "$work/liar.fnrec" \
+  --instrument "$source_dir/resources/instruments/demo_colonoscope.json" > "$work/liar.record.json"
+wait "$liar_pid"
+echo "record: $(cat "$work/liar.record.json")"
+check "lying device: record refuses 3 frames of another sensor count and 1 stamped back, counts 11 sequence jumps" \
+  json_ok "$work/liar.record.json" "j['frames'] == 396 and j['wrong_sensors'] == 3 and j['time_backwards'] == 1 and
+  j['sequence_jumps'] == 11 and j['dropped_frames'] == 4 and j['time_leaps'] == 0"
+"$flexnav" info "$work/liar.fnrec" > "$work/liar.json"
+check "lying device: info says 2 s at 200 Hz, 32 sensors, and every lie" json_ok "$work/liar.json" \
+  "j['frames'] == 396 and j['sensors'] == 32 and abs(j['duration_s'] - 2.0) < 1e-6 and abs(j['rate_hz'] - 200) < 1e-6 and
+  j['wrong_sensors'] == 3 and j['time_backwards'] == 1 and j['sequence_jumps'] == 11 and j['segments'] == 1"
+"$flexnav" replay "$work/liar.fnrec" --export-csv "$work/liar.csv" > /dev/null
+check "lying device: the CSV's 396 frames, their times increasing" $py -c "
+import sys
+t = [float(l.split(',')[0]) for l in open('$work/liar.csv') if l[0].isdigit() and l.split(',')[1] == '0']
+sys.exit(0 if len(t) == 396 and all(b > a for a, b in zip(t, t[1:])) else 1)"
 
 # Bad inputs: one line, non-zero, nothing written.
 printf 'not a recording, just text\n' > "$work/text.rec"

@@ -91,7 +91,7 @@ TEST(PlusSequence, MalformedFilesAreRefusedInOneLine) {
   expectRefused(replaced(good, "DimSize = 0 0 3", "DimSize = 0 0 4"), "DimSize says 4 frames, the file has 3");
   expectRefused(replaced(good, "0 1 0 5 0 0 1 -3 0 0 0 1\nSeq_Frame0001", "0 1 0 5 0 0 1 -3 0 0 1\nSeq_Frame0001"),
                 "a transform needs 16 numbers, not 15");
-  expectRefused(replaced(good, "1 0 0 0 0 1 0 5", "1 0 0 nan 0 1 0 5"), "a transform value is not finite");
+  expectRefused(replaced(good, "1 0 0 0 0 1 0 5", "1 0 0 nan 0 1 0 5"), "a transform: a value is not finite");
   expectRefused(replaced(good, "1 0 0 0 0 1 0 5", "1 0 0 1e7 0 1 0 5"), "more than 1 km");
   expectRefused(replaced(good, "0 0 1 -3 0 0 0 1", "0 0 1 -3 0 0 1 1"), "last row is not 0 0 0 1");
   expectRefused(replaced(good, "1 0 0 0 0 1 0 5", "1 0 0 x 0 1 0 5"), "line 12: 'x' is not a number");

@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "core/common/pose_check.h"
 #include "io/devices/virtual_device.h"
 #include "io/live/base_feed.h"
 #include "io/live/recording_shapes.h"
@@ -200,4 +201,32 @@ TEST(BaseFeed, FramesThatArriveLateAreMatchedWithTheBaseWhenTheyWereSampled) {
     const auto sampled_us = static_cast<std::uint64_t>(static_cast<double>(s.timestamp_us) + median);
     EXPECT_NEAR(s.depth_mm, depthAt(sampled_us) - depthAt(states.front().received_unix_us), 2.0);
   }
+}
+
+// A tracker whose every 4th TRANSFORM lies (a zero matrix, one scaled 1000x, 3.4e38 mm, NaN, a
+// stamp 3 years ahead): the feed uses none of them and counts each by its reason; every pose it
+// keeps is the tool where it was sent, and the base moves on with the tracker after the stamp
+// ahead (it held that pose before).
+TEST(BaseFeed, ATrackerThatLiesIsRefusedPoseByPoseAndTheBaseMovesOn) {
+  const Pose rest;
+  IgtlPoseSender sender("BaseToTracker", [&](double t) { return movingBase(rest, t); }, 5, flexnav::testing::cyclingLies(4));
+  BaseFeed feed("127.0.0.1:" + std::to_string(sender.port()) + ":BaseToTracker");
+  ASSERT_TRUE(waitFor([&] { return feed.counts().received >= 100; }, 10.0));
+  const BaseFeedCounts c = feed.counts();
+  EXPECT_GE(c.refused.not_rigid, 8u);  // of the first 100: 5 zero and 5 scaled
+  EXPECT_GE(c.refused.beyond_1km, 5u);
+  EXPECT_GE(c.refused.not_finite, 4u);
+  EXPECT_GE(c.refused.stamp_off_clock, 4u);
+  EXPECT_EQ(c.refused.stamp_repeated, 0u);
+  EXPECT_GE(c.poses, 3 * c.received / 4 - 2);
+  EXPECT_LE(c.poses + c.refused.total(), c.received);
+  const std::vector<TrackedPose> taken = feed.takeNew();
+  ASSERT_GE(taken.size(), 70u);
+  for (const TrackedPose& p : taken) {
+    ASSERT_EQ(poseFault(p.pose.position_mm, p.pose.orientation), PoseFault::kNone);
+    EXPECT_NEAR(p.pose.position_mm.x(), depthAt(p.unix_us), 1e-3);
+    EXPECT_NEAR(p.pose.orientation.angularDistance(Eigen::Quaterniond::Identity()), 0.0, 1e-6);
+  }
+  const std::uint64_t now = unixNow_us() - 20000;
+  EXPECT_NEAR(feed.at(now)->position_mm.x(), depthAt(now), 0.01);
 }

@@ -267,7 +267,8 @@ TEST(StreamProcessor, FramesThatDoNotFitTheInstrumentStopTheThreadWithAClearErro
   StreamProcessor processor(settings);
   device.join();
   for (int i = 0; i < 300 && processor.counts().running; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  EXPECT_NE(processor.counts().error.find("sends 8 sensors"), std::string::npos) << processor.counts().error;
+  EXPECT_NE(processor.counts().error.find("the device's frames do not have the instrument's 32 sensors ("),
+            std::string::npos) << processor.counts().error;
 }
 
 // The device goes away and comes back under its --link name 20 times while the processor

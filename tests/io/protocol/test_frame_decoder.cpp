@@ -127,3 +127,97 @@ TEST(WireProtocol, RandomBytesNeverCrashOrDecode) {
   ASSERT_FALSE(after.empty());
   EXPECT_EQ(after.back().sequence, 10);
 }
+
+namespace {
+
+struct Sent {
+  std::uint16_t sequence;
+  std::uint32_t t_us;
+  int sensors;
+};
+
+std::vector<DecodedFrame> decodeSent(FrameDecoder& d, const std::vector<Sent>& sent) {
+  std::vector<std::uint8_t> bytes;
+  for (const Sent& s : sent) {
+    const auto f = frame(s.sequence, s.t_us, s.sensors);
+    bytes.insert(bytes.end(), f.begin(), f.end());
+  }
+  return decodeAll(d, bytes);
+}
+
+}  // namespace
+
+// Intact frames that lie: a sensor count not the stream's (64, 1, 33 among 32) and clocks that go
+// back or leap are refused and counted; the frames around them come through untouched.
+TEST(WireProtocol, FramesOfAnotherSensorCountOrAClockThatGoesBackAreRefusedAndCounted) {
+  std::vector<Sent> sent;
+  for (int k = 0; k < 100; ++k) sent.push_back({static_cast<std::uint16_t>(k), 5000u * k, 32});
+  sent[20].sensors = 64;
+  sent[21].sensors = 1;
+  sent[40].sensors = 33;
+  sent[60].t_us = 5000u * 30;       // back 150 ms
+  sent[70].t_us = 5000u * 70 - 1'000'000'000u;  // back 1000 s: no wrap of the 32-bit clock
+  sent[80].t_us = 5000u * 80 + 2'000'000'000u;  // 2000 s on
+  FrameDecoder d;
+  const auto frames = decodeSent(d, sent);
+  ASSERT_EQ(frames.size(), 94u);
+  const DecoderStats& s = d.stats();
+  EXPECT_EQ(s.wrong_sensors, 3u);
+  EXPECT_EQ(s.time_backwards, 2u);
+  EXPECT_EQ(s.time_leaps, 1u);
+  EXPECT_EQ(s.refused(), 6u);
+  EXPECT_EQ(s.frames, 94u);
+  EXPECT_EQ(s.dropped_frames, 6u);  // each refused frame leaves a gap in the sequence
+  EXPECT_EQ(s.sequence_jumps + s.clock_restarts + s.out_of_order, 0u);
+  for (std::size_t k = 1; k < frames.size(); ++k) EXPECT_GT(frames[k].timestamp_us, frames[k - 1].timestamp_us);
+  EXPECT_EQ(frames.back().timestamp_us, 5000u * 99);
+}
+
+// The instrument's count is the stream's from its first frame: a first frame of 33 among 32
+// refuses only itself.
+TEST(WireProtocol, TheInstrumentsSensorCountHoldsFromTheFirstFrame) {
+  std::vector<Sent> sent = {{0, 0, 33}, {1, 5000, 32}, {2, 10000, 32}, {3, 15000, 8}, {4, 20000, 8}, {5, 25000, 8}};
+  FrameDecoder given(32);
+  EXPECT_EQ(decodeSent(given, sent).size(), 2u);
+  EXPECT_EQ(given.stats().wrong_sensors, 4u);
+  EXPECT_EQ(given.stats().clock_restarts, 0u);
+  FrameDecoder first;  // no instrument: the first frame's count, until two frames in a row agree on another
+  const auto frames = decodeSent(first, sent);
+  ASSERT_EQ(frames.size(), 4u);  // 0 kept; 1 refused, 2 starts afresh with 32; 3 refused, 4 afresh with 8; 5
+  EXPECT_EQ(first.stats().clock_restarts, 2u);
+  EXPECT_TRUE(frames[1].clock_restarted);
+}
+
+// A sequence that jumps on every frame while the clock steps 5 ms: counted as jumps, never as
+// thousands of lost frames, and the frames kept. Lost frames (the clock moved with them) stay lost.
+TEST(WireProtocol, ASequenceThatJumpsIsNoLostFrames) {
+  std::vector<Sent> sent;
+  std::mt19937 rng(4);
+  for (int k = 0; k < 10; ++k) sent.push_back({static_cast<std::uint16_t>(k), 5000u * k, 4});
+  for (int k = 10; k < 60; ++k) sent.push_back({static_cast<std::uint16_t>(rng()), 5000u * k, 4});
+  FrameDecoder d;
+  const auto frames = decodeSent(d, sent);
+  EXPECT_EQ(frames.size(), 60u);
+  EXPECT_GE(d.stats().sequence_jumps, 45u);  // a random step of 1 or a late-looking one is no jump
+  EXPECT_LT(d.stats().dropped_frames, 10u);
+  FrameDecoder lost;
+  decodeSent(lost, {{0, 0, 4}, {1, 5000, 4}, {2, 10000, 4}, {300, 1500000, 4}, {301, 1505000, 4}});
+  EXPECT_EQ(lost.stats().dropped_frames, 297u);
+  EXPECT_EQ(lost.stats().sequence_jumps, 0u);
+}
+
+// A device restarted behind a port that stayed open: its sequence and clock start at 0 again. The
+// first frame is refused, the second agrees with it and starts the stream afresh.
+TEST(WireProtocol, ADeviceRestartedBehindAnOpenPortStartsAfresh) {
+  std::vector<Sent> sent;
+  for (int k = 0; k < 50; ++k) sent.push_back({static_cast<std::uint16_t>(1000 + k), 9'000'000u + 5000u * k, 4});
+  for (int k = 0; k < 50; ++k) sent.push_back({static_cast<std::uint16_t>(k), 5000u * k, 4});
+  FrameDecoder d;
+  const auto frames = decodeSent(d, sent);
+  ASSERT_EQ(frames.size(), 99u);
+  EXPECT_EQ(d.stats().time_backwards, 1u);
+  EXPECT_EQ(d.stats().clock_restarts, 1u);
+  EXPECT_TRUE(frames[50].clock_restarted);
+  EXPECT_EQ(frames[50].sequence, 1);
+  EXPECT_EQ(d.stats().dropped_frames, 0u);
+}

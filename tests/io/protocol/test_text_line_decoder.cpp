@@ -211,11 +211,16 @@ TEST(TextLine, AnOverLongLineIsDiscardedAndCounted) {
   EXPECT_EQ(d.stats().crc_errors, 0u);
   EXPECT_EQ(d.stats().resyncs, 1u);
   EXPECT_EQ(d.stats().bytes_skipped, 13u + 10000 + 5);
-  // A line of exactly the maximum length is still read.
+  // A line of exactly the maximum length is still read (a stream of 64 sensors: in this one of 2
+  // it would be refused for its count).
   std::vector<std::int16_t> widest(9 * 64, -32768);
   std::string longest(FLEXNAV_TEXT_LINE_MAX_BYTES + 1, '\0');
   longest.resize(flexnav_encode_text_line(longest.data(), longest.size(), 3, 4294967295u, 64, widest.data()));
-  EXPECT_EQ(decodeAll(d, longest).size(), 1u);
+  TextLineDecoder wide;
+  EXPECT_EQ(decodeAll(wide, longest).size(), 1u);
+  EXPECT_EQ(wide.stats().long_lines, 0u);
+  EXPECT_EQ(decodeAll(d, longest).size(), 0u);
+  EXPECT_EQ(d.stats().wrong_sensors, 1u);
   EXPECT_EQ(d.stats().long_lines, 1u);
 }
 
