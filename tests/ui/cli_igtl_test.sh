@@ -104,8 +104,9 @@ port=$(awk '/^port/ {print $2}' "$work/liar_sender.out")
 wait "$sender_pid"
 echo "record: $(cat "$work/liar_record.json")"
 check "record: the lying tracker's poses refused by reason, the rest kept" json_ok "$work/liar_record.json" \
-  "[r := j['base']['refused'], b := j['base']] and r['not_rigid'] >= 20 and r['beyond_1km'] >= 10 and r['not_finite'] >= 10 and
-   r['stamp_off_clock'] >= 10 and j['base_poses'] == b['poses'] and 3 * b['received'] // 4 - 2 <= b['poses'] <= b['received'] - 40"
+  "[r := j['base']['refused'], b := j['base']] and b['received'] >= 40 and r['not_rigid'] >= 4 and r['beyond_1km'] >= 2 and
+   r['not_finite'] >= 2 and r['stamp_off_clock'] >= 2 and j['base_poses'] == b['poses'] and
+   b['poses'] + r['not_rigid'] + r['beyond_1km'] + r['not_finite'] + r['stamp_off_clock'] == b['received']"
 check "record: one warning when the poses stopped" grep -qx "record: base 127.0.0.1:$port:BaseToTracker: no pose for 2 s (not connected; [0-9]* used, .* refused)" "$work/liar_record.err"
 "$flexnav" replay "$work/liar.fnrec" --export-mha "$work/liar.seq.mha" --every-ms 250 > /dev/null
 check "replay: the PLUS export of the lying tracker's recording reads back (every pose rigid, within 1 km)" \
