@@ -251,6 +251,10 @@ expect_error "rates above 1" "must not exceed 1" simulate --stream pty --corrupt
 start_device mismatch --text --sensors 4 --rate 100 --seconds 0.5
 expect_error "binary reader on a text device" "no intact frame" record --device "$device" --format binary --out "$work/bad9.rec"
 wait "$device_pid"
+start_device other --sensors 8 --rate 100 --seconds 0.5
+expect_error "record: a device of another chain than --instrument's" "no frame with the instrument's 32 sensors arrived" \
+  record --device "$device" --instrument "$source_dir/resources/instruments/demo_colonoscope.json" --out "$work/bad16.rec"
+wait "$device_pid"
 expect_error "replay of a missing recording" "cannot open recording" record --device "replay:$work/none.fnrec" --out "$work/bad11.rec"
 expect_error "replay of a file that is not a recording" "not a FlexNav recording" record --device "replay:$work/text.rec?speed=0" --out "$work/bad12.rec"
 expect_error "replay at a bad speed" "bad speed" record --device "replay:$sample?speed=-2" --out "$work/bad13.rec"

@@ -17,6 +17,7 @@
 #include "io/live/bounded_queue.h"
 #include "io/live/frame_shape_tracker.h"
 #include "io/live/recording_shapes.h"
+#include "io/live/stream_health.h"
 #include "io/live/stream_processor.h"
 #include "io/recording/recording.h"
 #include "tests/error_text.h"
@@ -215,6 +216,27 @@ TEST(RecordingShapes, BadInputsSayWhatIsWrong) {
   std::filesystem::remove(empty);
   std::filesystem::remove(bare);
   std::filesystem::remove(text);
+}
+
+// serve-igtl's STATUS from the processor's counts: ready while frames come, and why not otherwise.
+TEST(StreamHealth, NotReadyFromHalfASecondWithoutAFrameOrWhenTheDeviceHungUpSayingWhy) {
+  const auto now = std::chrono::steady_clock::now();
+  StreamProcessorCounts c;
+  c.running = c.device_open = true;
+  c.stats.frames = 300;
+  EXPECT_EQ(streamHealth(c, now).text, "waiting for the device's first frame; frames 300, lost 0, crc errors 0, reconnects 0");
+  c.last_frame = now - std::chrono::milliseconds(400);
+  EXPECT_TRUE(streamHealth(c, now).ready());
+  EXPECT_EQ(streamHealth(c, now).text, "frames 300, lost 0, crc errors 0, reconnects 0");
+  c.last_frame = now - std::chrono::milliseconds(600);
+  EXPECT_FALSE(streamHealth(c, now).ready());
+  EXPECT_EQ(streamHealth(c, now).text, "no frame for 0.6 s; frames 300, lost 0, crc errors 0, reconnects 0");
+  c.device_open = false;
+  c.stats.wrong_sensors = 2;
+  EXPECT_EQ(streamHealth(c, now).condition, StreamCondition::kDeviceGone);
+  EXPECT_EQ(streamHealth(c, now).text, "the device hung up, reopening it; frames 300, lost 0, crc errors 0, reconnects 0, refused 2");
+  c.running = false;
+  EXPECT_EQ(streamHealth(c, now).condition, StreamCondition::kEnded);
 }
 
 TEST(StreamProcessor, ABadDeviceAddressFailsAtOnce) {

@@ -200,6 +200,30 @@ TEST(Recording, GarbageBetweenAndAfterRecordsIsReportedAsDamage) {
   std::filesystem::remove(path);
 }
 
+// A recording an older recorder made of a device that lied: the reader refuses the stored frames
+// of another sensor count or stamped back, counts them, and calls none of it damage.
+TEST(Recording, StoredFramesThatLieAreRefusedAndCountedNotDamage) {
+  const std::string path = tempPath("lies.fnrec");
+  {
+    RecordingWriter writer(path, makeHeader(4));
+    for (int k = 0; k < 20; ++k) {
+      DecodedFrame f = makeFrame(static_cast<std::uint16_t>(k), k == 5 ? 33 : 4);
+      if (k == 9) f.timestamp_us = 0;  // stamped back to the start
+      writer.addFrame(f, 1'700'000'000'000'000ull + 5000ull * k);
+    }
+    writer.flush();
+  }
+  RecordingReader reader(path);
+  const std::vector<DecodedFrame> frames = readAll(reader);
+  EXPECT_EQ(frames.size(), 18u);
+  for (const DecodedFrame& f : frames) EXPECT_EQ(f.sensors.size(), 4u);
+  EXPECT_EQ(reader.storedStats().wrong_sensors, 1u);
+  EXPECT_EQ(reader.storedStats().time_backwards, 1u);
+  EXPECT_EQ(reader.damage().spans, 0);
+  EXPECT_EQ(reader.tail(), RecordingTail::kComplete);
+  std::filesystem::remove(path);
+}
+
 TEST(Recording, AnExistingFileIsReplacedOnlyOnceTheNewRecordingHoldsAFrame) {
   // `record` on a full disk once truncated a good recording at its first frame.
   const std::string path = tempPath("keep.rec");
