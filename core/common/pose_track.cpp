@@ -23,8 +23,10 @@ Pose PoseTrack::at(double t_s) const {
 
 PoseTrack trackOfStamps(const std::vector<TrackedPose>& tracked) {
   std::vector<std::pair<double, Pose>> poses;
-  for (const TrackedPose& p : tracked)
-    if (poses.empty() || p.unix_us * 1e-6 > poses.back().first) poses.emplace_back(p.unix_us * 1e-6, p.pose);
+  for (const TrackedPose& p : tracked) {
+    while (!poses.empty() && poses.back().first >= p.unix_us * 1e-6) poses.pop_back();  // stamped ahead of this one
+    poses.emplace_back(p.unix_us * 1e-6, p.pose);
+  }
   return poses.empty() ? PoseTrack() : PoseTrack(std::move(poses));
 }
 

@@ -34,7 +34,9 @@ class PoseTrack {
   std::vector<std::pair<double, Pose>> poses_;
 };
 
-/// Tracked poses as a track over their stamps (Unix s); a stamp not after the last is passed over.
+/// Tracked poses as a track over their stamps (Unix s); a stamp not after the last replaces the
+/// poses stamped at or after it (they were stamped ahead, or the tracker's clock went back), as
+/// the live track does (io/live/live_base_track.h).
 /// Empty for no poses.
 PoseTrack trackOfStamps(const std::vector<TrackedPose>& poses);
 

@@ -14,7 +14,7 @@ constexpr std::uint64_t kKept_us = 10'000'000;
 
 void LiveBaseTrack::add(std::uint64_t unix_us, const Pose& pose) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!poses_.empty() && unix_us <= poses_.back().first) poses_.clear();
+  while (!poses_.empty() && poses_.back().first >= unix_us) poses_.pop_back();
   poses_.emplace_back(unix_us, pose);
   while (poses_.front().first + kKept_us < unix_us) poses_.pop_front();
 }

@@ -4,7 +4,7 @@
 // finite, within 1 km, rigid) and its stamp lies within 10 s of the host clock at its arrival
 // (a stamp years ahead would otherwise hold the live base where it was), and it is not the last
 // one's again. Every refusal is counted by its reason; stamps that go back are counted too (the
-// live track starts afresh there: io/live/live_base_track.h).
+// track drops the poses stamped after it: io/live/live_base_track.h).
 #include <cstdint>
 #include <optional>
 

@@ -1,7 +1,8 @@
 // Tracker poses that lie, judged where they enter the live path: the one pose check every source
 // shares (a zero matrix, one scaled 1000x, 3.4e38 mm, NaN), the gate's counts by reason, stamps
-// off the host clock, repeated or going back; the live base track that starts afresh when stamps go
-// back (a pose stamped ahead never holds it); the warning lines when poses stop or are all refused.
+// off the host clock, repeated or going back; the base track whose newest stamp wins when stamps
+// go back (a pose stamped ahead never holds it, live or in a replay); the warning lines when poses
+// stop or are all refused.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -102,9 +103,22 @@ TEST(LiveBaseTrack, AStampAheadNeverHoldsTheBase) {
   track.add(kNow_us + 15000, at);
   at.position_mm.x() = 4.0;
   track.add(kNow_us + 20000, at);
-  EXPECT_EQ(track.size(), 2u);
+  EXPECT_EQ(track.size(), 5u);  // the one stamped ahead replaced
   EXPECT_NEAR(track.at(kNow_us + 30000)->position_mm.x(), 4.0, 1e-12);
   EXPECT_NEAR(track.at(kNow_us + 17500)->position_mm.x(), 3.5, 1e-12);
+}
+
+// The recorded base the same way: replays follow the tracker after a pose stamped ahead.
+TEST(LiveBaseTrack, ARecordingsBaseStampedAheadIsReplacedAsLive) {
+  std::vector<TrackedPose> poses;
+  for (int k = 0; k < 3; ++k) poses.push_back({kNow_us + k * 5000, kNow_us, Pose{{double(k), 0, 0}, {}}});
+  poses.push_back({kNow_us + 5'000'000, kNow_us, Pose{{100, 0, 0}, {}}});
+  poses.push_back({kNow_us + 15000, kNow_us, Pose{{3, 0, 0}, {}}});
+  poses.push_back({kNow_us + 20000, kNow_us, Pose{{4, 0, 0}, {}}});
+  const PoseTrack track = trackOfStamps(poses);
+  EXPECT_NEAR(track.lastTime_s(), (kNow_us + 20000) * 1e-6, 1e-6);
+  EXPECT_NEAR(track.at((kNow_us + 17500) * 1e-6).position_mm.x(), 3.5, 1e-3);
+  EXPECT_NEAR(track.at((kNow_us + 30000) * 1e-6).position_mm.x(), 4.0, 1e-12);
 }
 
 TEST(BaseFeedWatch, WarnsOnceWhenPosesStopOrAreAllRefusedAndWhenTheyComeAgain) {
