@@ -39,22 +39,19 @@ IgtlReadRules poseReadRules(const std::string& name) {
 }
 
 // The content: the rotation's columns, then the translation (R11 R21 R31 R12 .. TX TY TZ), float32.
-std::optional<TrackedPose> trackedPoseOf(const IgtlPeerMessage& transform, std::uint64_t received_unix_us) {
+std::optional<TrackerTransform> trackerTransformOf(const IgtlPeerMessage& transform, std::uint64_t received_unix_us) {
   if (transform.content.size() != 48) return std::nullopt;
   float m[12];
   for (int i = 0; i < 12; ++i) m[i] = bigEndianFloat(transform.content.data() + 4 * i);
-  Eigen::Matrix3d rotation;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) rotation(r, c) = m[3 * c + r];
-  TrackedPose pose;
-  pose.received_unix_us = received_unix_us;
+  TrackerTransform t;
+  t.received_unix_us = received_unix_us;
   const double stamped_s = igtlTimestamp_s(transform.header.timestamp);
-  pose.unix_us = stamped_s > 0.0 ? static_cast<std::uint64_t>(stamped_s * 1e6 + 0.5) : received_unix_us;
-  pose.pose.position_mm = {m[9], m[10], m[11]};
-  if (!rotation.allFinite() || !pose.pose.position_mm.allFinite()) return std::nullopt;
-  pose.pose.orientation = Eigen::Quaterniond(rotation).normalized();  // float matrices are orthonormal to 1e-7
-  if (!pose.pose.orientation.coeffs().allFinite()) return std::nullopt;
-  return pose;
+  t.stamp_unix_us = stamped_s > 0.0 ? static_cast<std::uint64_t>(stamped_s * 1e6 + 0.5) : received_unix_us;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) t.matrix(r, c) = m[3 * c + r];
+    t.matrix(r, 3) = m[9 + r];
+  }
+  return t;
 }
 
 IgtlAddress parseIgtlAddress(const std::string& text) {
@@ -74,7 +71,7 @@ IgtlAddress parseIgtlAddress(const std::string& text) {
   return address;
 }
 
-IgtlPoseReceiver::IgtlPoseReceiver(IgtlAddress address, std::function<void(const TrackedPose&)> on_pose, IgtlLog log)
+IgtlPoseReceiver::IgtlPoseReceiver(IgtlAddress address, std::function<void(const TrackerTransform&)> on_pose, IgtlLog log)
     : address_(std::move(address)), on_pose_(std::move(on_pose)), log_(std::move(log)) {
   thread_ = std::thread([this] { run(); });
 }
@@ -170,7 +167,7 @@ bool IgtlPoseReceiver::receive(int fd) {
 }
 
 void IgtlPoseReceiver::handle(const IgtlPeerMessage& transform) {
-  const std::optional<TrackedPose> pose = trackedPoseOf(transform, unixNow_us());
+  const std::optional<TrackerTransform> pose = trackerTransformOf(transform, unixNow_us());
   if (!pose) return;
   {
     std::lock_guard<std::mutex> lock(mutex_);

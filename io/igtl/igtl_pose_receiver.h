@@ -2,9 +2,10 @@
 // An OpenIGTLink client that receives one tool's pose from a tracker's server (PlusServer fed by
 // an optical tracker, `BaseToTracker`): connects to HOST:PORT, reconnects with back-off (0.1 s
 // doubling to 2 s, never a tight loop), and hands every TRANSFORM of that name to a callback on
-// its own thread. Other messages are passed over. Every message is checked before its body is
-// read (io/igtl/igtl_message_reader.h): a malformed one drops the connection with one log line
-// naming the server and why; one with a bad CRC is dropped alone. Both are counted.
+// its own thread, its matrix as sent: whether it is a pose to use is judged by the caller
+// (io/live/tracker_pose_gate.h). Other messages are passed over. Every message is checked before
+// its body is read (io/igtl/igtl_message_reader.h): a malformed one drops the connection with one
+// log line naming the server and why; one with a bad CRC is dropped alone. Both are counted.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -13,7 +14,8 @@
 #include <string>
 #include <thread>
 
-#include "core/common/pose_track.h"
+#include <Eigen/Core>
+
 #include "io/igtl/igtl_message_reader.h"
 #include "io/igtl/igtl_peer.h"
 
@@ -32,12 +34,19 @@ IgtlAddress parseIgtlAddress(const std::string& text);
 /// unread (an image stream on the same server, up to 64 MiB a message).
 IgtlReadRules poseReadRules(const std::string& name);
 
-/// The pose a kept TRANSFORM carries (its 48-byte content, as poseReadRules leaves it), stamped
-/// with the header's time (`received_unix_us` when it has none); none when it is not finite.
-std::optional<TrackedPose> trackedPoseOf(const IgtlPeerMessage& transform, std::uint64_t received_unix_us);
+/// One TRANSFORM of the tool, unchecked.
+struct TrackerTransform {
+  std::uint64_t stamp_unix_us = 0;     // the sender's stamp; its arrival when the sender stamps none
+  std::uint64_t received_unix_us = 0;
+  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();  // mm
+};
+
+/// The matrix a kept TRANSFORM carries (its 48-byte content, as poseReadRules leaves it), stamped
+/// with the header's time (`received_unix_us` when it has none); none for another content size.
+std::optional<TrackerTransform> trackerTransformOf(const IgtlPeerMessage& transform, std::uint64_t received_unix_us);
 
 struct IgtlPoseReceiverCounts {
-  std::uint64_t poses = 0;
+  std::uint64_t poses = 0;  // TRANSFORMs of the tool received, before any check of their values
   std::uint64_t connects = 0;
   bool connected = false;
   IgtlDropCounts drops;  // the server's bad messages, summed over connections
@@ -46,7 +55,7 @@ struct IgtlPoseReceiverCounts {
 class IgtlPoseReceiver {
  public:
   /// `log`: a line per connection made, ended or dropped (empty: stderr).
-  IgtlPoseReceiver(IgtlAddress address, std::function<void(const TrackedPose&)> on_pose, IgtlLog log = {});
+  IgtlPoseReceiver(IgtlAddress address, std::function<void(const TrackerTransform&)> on_pose, IgtlLog log = {});
   ~IgtlPoseReceiver();  // stops within 0.1 s
   IgtlPoseReceiver(const IgtlPoseReceiver&) = delete;
   IgtlPoseReceiver& operator=(const IgtlPoseReceiver&) = delete;
@@ -61,7 +70,7 @@ class IgtlPoseReceiver {
   void handle(const IgtlPeerMessage& transform);
 
   IgtlAddress address_;
-  std::function<void(const TrackedPose&)> on_pose_;
+  std::function<void(const TrackerTransform&)> on_pose_;
   IgtlLog log_;
   mutable std::mutex mutex_;
   IgtlPoseReceiverCounts counts_;

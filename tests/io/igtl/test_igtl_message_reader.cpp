@@ -33,7 +33,7 @@ std::vector<IgtlPeerMessage> readAll(IgtlMessageReader& reader, const Bytes& str
   return messages;
 }
 
-double xOf(const IgtlPeerMessage& transform) { return trackedPoseOf(transform, 0)->pose.position_mm.x(); }
+double xOf(const IgtlPeerMessage& transform) { return trackerTransformOf(transform, 0)->matrix(0, 3); }
 
 // The TRANSFORM of `v1` as header version 2: extended header, content, metadata header, metadata.
 Bytes asVersion2(const Bytes& v1, std::uint16_t extended_bytes = 12) {
@@ -117,7 +117,7 @@ TEST(IgtlMessageReader, SplitsAStreamCutAnywhereAndPassesOverWhatItDoesNotKeep) 
     ASSERT_EQ(messages.size(), 2u) << "pieces of " << piece;
     EXPECT_EQ(xOf(messages[0]), 1.0);
     EXPECT_EQ(xOf(messages[1]), 2.0);
-    EXPECT_EQ(trackedPoseOf(messages[1], 0)->unix_us, kUnix_us + 5000);
+    EXPECT_EQ(trackerTransformOf(messages[1], 0)->stamp_unix_us, kUnix_us + 5000);
     EXPECT_EQ(reader.passedOver(), 2u);
     EXPECT_FALSE(reader.failed());
     EXPECT_EQ(reader.heldBytes(), 0u);

@@ -33,10 +33,10 @@ Bytes goodPoses(int count) {
 struct Received {
   std::mutex mutex;
   std::vector<double> x_mm;
-  std::function<void(const TrackedPose&)> sink() {
-    return [this](const TrackedPose& pose) {
+  std::function<void(const TrackerTransform&)> sink() {
+    return [this](const TrackerTransform& transform) {
       std::lock_guard<std::mutex> lock(mutex);
-      x_mm.push_back(pose.pose.position_mm.x());
+      x_mm.push_back(transform.matrix(0, 3));
     };
   }
 };

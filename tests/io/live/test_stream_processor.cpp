@@ -17,6 +17,7 @@
 #include "io/live/bounded_queue.h"
 #include "io/live/frame_shape_tracker.h"
 #include "io/live/recording_shapes.h"
+#include "io/live/stream_health.h"
 #include "io/live/stream_processor.h"
 #include "io/recording/recording.h"
 #include "tests/error_text.h"
@@ -217,6 +218,27 @@ TEST(RecordingShapes, BadInputsSayWhatIsWrong) {
   std::filesystem::remove(text);
 }
 
+// serve-igtl's STATUS from the processor's counts: ready while frames come, and why not otherwise.
+TEST(StreamHealth, NotReadyFromHalfASecondWithoutAFrameOrWhenTheDeviceHungUpSayingWhy) {
+  const auto now = std::chrono::steady_clock::now();
+  StreamProcessorCounts c;
+  c.running = c.device_open = true;
+  c.stats.frames = 300;
+  EXPECT_EQ(streamHealth(c, now).text, "waiting for the device's first frame; frames 300, lost 0, crc errors 0, reconnects 0");
+  c.last_frame = now - std::chrono::milliseconds(400);
+  EXPECT_TRUE(streamHealth(c, now).ready());
+  EXPECT_EQ(streamHealth(c, now).text, "frames 300, lost 0, crc errors 0, reconnects 0");
+  c.last_frame = now - std::chrono::milliseconds(600);
+  EXPECT_FALSE(streamHealth(c, now).ready());
+  EXPECT_EQ(streamHealth(c, now).text, "no frame for 0.6 s; frames 300, lost 0, crc errors 0, reconnects 0");
+  c.device_open = false;
+  c.stats.wrong_sensors = 2;
+  EXPECT_EQ(streamHealth(c, now).condition, StreamCondition::kDeviceGone);
+  EXPECT_EQ(streamHealth(c, now).text, "the device hung up, reopening it; frames 300, lost 0, crc errors 0, reconnects 0, refused 2");
+  c.running = false;
+  EXPECT_EQ(streamHealth(c, now).condition, StreamCondition::kEnded);
+}
+
 TEST(StreamProcessor, ABadDeviceAddressFailsAtOnce) {
   StreamProcessorSettings settings = liveSettings(tempPath("no-such-tty"));
   const std::string error = errorOf<std::runtime_error>([&] { StreamProcessor processor(settings); });
@@ -267,7 +289,8 @@ TEST(StreamProcessor, FramesThatDoNotFitTheInstrumentStopTheThreadWithAClearErro
   StreamProcessor processor(settings);
   device.join();
   for (int i = 0; i < 300 && processor.counts().running; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  EXPECT_NE(processor.counts().error.find("sends 8 sensors"), std::string::npos) << processor.counts().error;
+  EXPECT_NE(processor.counts().error.find("the device's frames do not have the instrument's 32 sensors ("),
+            std::string::npos) << processor.counts().error;
 }
 
 // The device goes away and comes back under its --link name 20 times while the processor
