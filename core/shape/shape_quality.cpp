@@ -26,6 +26,7 @@ std::string describeDoubts(unsigned doubts, const std::string& separator) {
       {kDoubtNoCradle, "no cradle reference (the instrument moved from the start)"},
       {kDoubtUncalibrated, "the accelerometers do not read g at rest (calibration missing or wrong)"},
       {kDoubtNotAssessed, "the method has no estimate of its own error"},
+      {kDoubtLoopForming, "a loop forming (the live tip's lumen is moving)"},
   };
   std::string text;
   for (const auto& [bit, phrase] : kPhrases)

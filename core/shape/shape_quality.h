@@ -4,6 +4,8 @@
 //  - each sensor's innovation: the gravity its accelerometer sees and the field its magnetometer
 //    sees, turned to ENU by its own orientation, against up and against north; a correct
 //    orientation leaves only the accelerations of motion and noise there, a wrong one its error;
+//  - live, a loop forming (core/shape/forming_loop.h): the lumen ahead of it moves, and the
+//    path memory still holds it where it was;
 //  - the start: no cradle reference where one was planned, or a cradle whose accelerometers do
 //    not read g (the calibration is missing or wrong).
 // Each sensor's tangent error is taken as the innovation beyond what motion explains; the
@@ -24,6 +26,7 @@ enum ShapeDoubt : unsigned {
   kDoubtNoCradle = 1u << 2,  // a cradle was planned, but the instrument moved from the start
   kDoubtUncalibrated = 1u << 3,
   kDoubtNotAssessed = 1u << 4,  // a method without an error estimate of its own (the paper's)
+  kDoubtLoopForming = 1u << 5,  // live: a loop forming moves the lumen the path memory holds
 };
 
 /// One phrase per doubt, joined by `separator` ("" for none).

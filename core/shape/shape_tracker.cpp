@@ -10,6 +10,9 @@ namespace flexnav {
 namespace {
 
 constexpr double kMinimumCradle_s = 1.0;  // the still start the reference needs at least
+constexpr double kLoopCheckEvery_s = 0.1;
+constexpr double kLagWindow_s = 2.0;
+constexpr double kLagMoving_mm = 2.0;  // the tip lag's change over kLagWindow_s that says the loop grows or relaxes
 
 std::string formatSeconds(double s) {
   char text[32];
@@ -94,6 +97,7 @@ std::optional<ShapeInstant> ShapeTracker::advance(const std::vector<ImuSample>& 
   instant.tangent_sigmas_rad = health_.sensorSigmas_rad(settings_.shape.tangent_sigma_rad);
   instant.doubts = health_.doubts();
   if (remember_ && settings_.track_slip) followSlip(instant);
+  if (loopForming(instant)) instant.doubts |= kDoubtLoopForming;
   if (remember_) memory_.observe(t, instant.depth_mm, arcs_mm_, instant.tangents);
   return instant;
 }
@@ -106,6 +110,22 @@ void ShapeTracker::checkHealth(const std::vector<const ImuSample*>& row, double 
     rejected[i] = orientation_.fieldUnused(i);
   }
   health_.update(row, sensor_to_enu, rejected, period_s);
+}
+
+// The detector's times are seconds: fed ten times a second, it costs the live path nothing.
+bool ShapeTracker::loopForming(const ShapeInstant& instant) {
+  if (settings_.look_ahead_s > 0.0 || instant.slips_mm.empty()) return false;  // a replay's look-ahead sees the loop
+  if (instant.t_s < loops_next_s_) return loop_moving_;
+  loops_next_s_ = instant.t_s + kLoopCheckEvery_s;
+  const std::optional<FormingLoop> loop = loops_.update(instant.t_s, instant.depth_mm, arcs_mm_, instant.slips_mm);
+  if (!loop) {
+    lags_.clear();
+    return loop_moving_ = false;
+  }
+  lags_.emplace_back(instant.t_s, loop->tip_lag_mm);
+  while (lags_.front().first < instant.t_s - kLagWindow_s) lags_.pop_front();
+  loop_moving_ = std::abs(lags_.back().second - lags_.front().second) > kLagMoving_mm;
+  return loop_moving_;
 }
 
 void ShapeTracker::followSlip(ShapeInstant& instant) {

@@ -4,12 +4,15 @@
 // start ends (core/shape/cradle_reference.h), the path memory (core/shape/path_memory.h), the sensors'
 // slips along the lumen (core/shape/path_slip.h), and one shape every `every_s`
 // (core/shape/shape_reconstructor.h).
+#include <deque>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/orientation/chain_orientation.h"
 #include "core/shape/cradle_reference.h"
 #include "core/shape/cradle_start.h"
+#include "core/shape/forming_loop.h"
 #include "core/shape/lumen_atlas.h"
 #include "core/shape/path_memory.h"
 #include "core/shape/path_slip.h"
@@ -115,6 +118,7 @@ class ShapeTracker {
   void takeReference(const Pose& base, bool left_cradle);
   void followSlip(ShapeInstant& instant);
   void checkHealth(const std::vector<const ImuSample*>& row, double period_s);
+  bool loopForming(const ShapeInstant& instant);
 
   InstrumentConfig instrument_;
   ShapePipelineSettings settings_;
@@ -126,6 +130,10 @@ class ShapeTracker {
   LumenAtlas atlas_;
   PathSlip slip_;
   ChainHealth health_;
+  FormingLoopDetector loops_;  // live shapes only: a forming loop moves the lumen the memory holds
+  double loops_next_s_ = 0.0;
+  bool loop_moving_ = false;
+  std::deque<std::pair<double, double>> lags_;  // (t, tip lag) of the loop held, over the last kLagWindow_s
   bool remember_;
   bool started_ = false, referenced_ = false;
   bool cradle_dropped_ = false;  // a cradle time was given, but the instrument moved from the start

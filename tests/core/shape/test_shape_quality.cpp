@@ -162,5 +162,25 @@ TEST(ShapeQualityOnTheSimulator, AnInsertionAtAScopesPaceIsTrusted) {
   EXPECT_LE(c.right_flagged, c.right / 20);  // at most 5 %
 }
 
+TEST(ShapeQualityOnTheSimulator, ALoopGrowingDoubtsTheLiveShapesButNotTheReplayedOnes) {
+  // The shape test's loop: a 220 mm stretch pushed 34 mm sideways from 20 s to 29 s.
+  const LoopFormation loop{200.0, 420.0, 34.0, 20.0, 29.0, 45.0, 0.5};
+  const testing::ShapeScenario s = testing::makeLoopScenario(32, 60.0, 11, loop);
+  ShapePipelineSettings live, replay;
+  live.every_s = replay.every_s = 0.5;
+  replay.look_ahead_s = 10.0;
+  int live_doubted = 0, live_doubted_before = 0, replay_doubted = 0;
+  for (const TimedShape& shape : reconstructShapes(s.instrument, s.calibrated, s.tracked_base, live)) {
+    const bool doubted = shape.quality.doubts & kDoubtLoopForming;
+    live_doubted += doubted ? 1 : 0;
+    live_doubted_before += doubted && shape.t_s < loop.start_s ? 1 : 0;
+  }
+  for (const TimedShape& shape : reconstructShapes(s.instrument, s.calibrated, s.tracked_base, replay))
+    replay_doubted += (shape.quality.doubts & kDoubtLoopForming) ? 1 : 0;
+  EXPECT_GE(live_doubted, 4);  // the loop is seen a few seconds after it starts to grow
+  EXPECT_EQ(live_doubted_before, 0);
+  EXPECT_EQ(replay_doubted, 0);
+}
+
 }  // namespace
 }  // namespace flexnav
