@@ -1,6 +1,7 @@
 # The estimators (no simulation code: core/sim is its own library, linked by what simulates).
 add_library(flexnav_core STATIC
   common/instrument.cpp
+  common/memory_bound.cpp
   common/pose_track.cpp
   geometry/curvature_curve.cpp
   geometry/path_smoothing.cpp

@@ -7,6 +7,7 @@ add_executable(flexnav_core_tests
   core/calibration/test_calibration_data.cpp
   core/calibration/test_gyro_alignment.cpp
   core/common/test_instrument.cpp
+  core/common/test_memory_bound.cpp
   core/geometry/test_curvature_curve.cpp
   core/geometry/test_path_fit.cpp
   core/geometry/test_plan_progress.cpp

@@ -84,6 +84,7 @@ PreparedSimulation prepareSimulation(const SimulationOptions& o) {
   sim.settings = o.settings;
   sim.settings.mems = o.noise == "none" ? MemsSpec::ideal() : MemsSpec::icm20948();
   sim.settings.centreline_every_s = o.truth_every_ms / 1000.0;
+  checkSimulationBound(o.seconds, sim.instrument, sim.settings);  // before the scenario is fitted to the instrument
   std::ostringstream text;
   text.precision(4);
   if (o.scenario == "insertion") {

@@ -1,9 +1,12 @@
 #include "core/shape/shape_pipeline.h"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "core/common/memory_bound.h"
 #include "core/orientation/trajectory.h"
 #include "core/shape/look_ahead_tracker.h"
 #include "core/shape/shape_paper.h"
@@ -56,7 +59,8 @@ std::vector<TimedShape> trackShapes(Tracker& tracker, Push push, const Instrumen
   for (size_t n = 0; n < times.size(); ++n) {
     for (size_t i = 0; i < chain.size(); ++i) row[i] = (*chain[i])[n];
     push(tracker, row, baseAt(base, instrument, times[n].t_s), samplePeriod_s(times, n), n + 1 == times.size(), shapes);
-    if (progress && n % 1000 == 0) progress(static_cast<double>(n) / times.size());
+    // Often: a shape can take milliseconds, and a stop is noticed here (ui/progress.h).
+    if (progress && n % 10 == 0) progress(static_cast<double>(n) / times.size());
   }
   return shapes;
 }
@@ -110,6 +114,17 @@ std::vector<TimedShape> paperShapes(const InstrumentConfig& instrument, const Ch
   return shapes;
 }
 
+// All the shapes of a run are kept (to write, render or compare them): one a sample at most.
+void checkShapesBound(const InstrumentConfig& instrument, const Chain& chain, const ShapePipelineSettings& settings) {
+  const std::vector<ImuSample>& times = *chain.front();
+  const double span_s = times.back().t_s - times.front().t_s;
+  const double shapes = std::min(static_cast<double>(times.size()), std::floor(span_s / settings.every_s) + 1.0);
+  std::ostringstream what;
+  what.precision(4);
+  what << "keeping " << shapes << " shapes (" << span_s << " s every " << 1000.0 * settings.every_s << " ms)";
+  checkMemoryBound(what.str(), shapes * shapeBytes(instrument, settings.shape));
+}
+
 }  // namespace
 
 std::vector<TimedShape> reconstructShapes(const InstrumentConfig& instrument,
@@ -121,6 +136,8 @@ std::vector<TimedShape> reconstructShapes(const InstrumentConfig& instrument,
   const Chain chain = chainInSensorOrder(instrument, samples);
   if (!base.empty() && (base.lastTime_s() < chain.front()->front().t_s || base.firstTime_s() > chain.front()->back().t_s))
     throw std::invalid_argument("the base poses' times do not overlap the samples' (another clock?)");
+  checkShapeBound(instrument, settings.shape);
+  checkShapesBound(instrument, chain, settings);
   std::vector<TimedShape> shapes = settings.method == ShapeMethod::kPaper
                                        ? paperShapes(instrument, chain, base, settings)
                                        : trackShapes(instrument, chain, base, settings, progress);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 namespace flexnav {
@@ -24,10 +25,36 @@ std::string shapeMethodName(ShapeMethod method) {
   return "?";
 }
 
+namespace {
+
+constexpr double kKnotBytes = 256.0;  // a knot's row of the smoother's banded normal matrix, its factor and solution
+
+double centrelinePoints(const InstrumentConfig& instrument, const ShapeSettings& settings) {
+  return std::floor(instrument.length_mm / settings.step_mm) + 2.0;
+}
+
+}  // namespace
+
+double shapeBytes(const InstrumentConfig& instrument, const ShapeSettings& settings) {
+  const double knots = std::floor(instrument.length_mm / settings.smoother.knot_spacing_mm) + 2.0;
+  const double per_sensor = sizeof(SensorMount) + sizeof(Eigen::Vector3d) + 2.0 * sizeof(Eigen::Quaterniond);
+  return centrelinePoints(instrument, settings) * (sizeof(CentrelineSample) + 2.0 * sizeof(double)) +
+         knots * kKnotBytes + static_cast<double>(instrument.sensors.size()) * per_sensor;
+}
+
+void checkShapeBound(const InstrumentConfig& instrument, const ShapeSettings& settings) {
+  std::ostringstream what;
+  what.precision(4);
+  what << "a shape of this instrument (" << instrument.length_mm << " mm at " << settings.step_mm << " mm steps: "
+       << centrelinePoints(instrument, settings) << " points, " << instrument.sensors.size() << " sensors)";
+  checkMemoryBound(what.str(), shapeBytes(instrument, settings), kShapeLimit_bytes);
+}
+
 ShapeReconstructor::ShapeReconstructor(const InstrumentConfig& instrument, ShapeMethod method,
                                        const ShapeSettings& settings)
     : instrument_(instrument), method_(method), settings_(settings), arcs_mm_(instrument.sensorArcs_mm()) {
   validateInstrument(instrument_);
+  checkShapeBound(instrument_, settings_);
   if (method == ShapeMethod::kPaper)
     throw std::invalid_argument("the paper's shape comes from sensor trajectories, not one instant's orientations");
   if (method == ShapeMethod::kSmooth)

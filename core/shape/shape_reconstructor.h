@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/common/instrument.h"
+#include "core/common/memory_bound.h"
 #include "core/shape/shape_curve.h"
 #include "core/shape/tangent_smoother.h"
 
@@ -34,9 +35,23 @@ struct InstrumentShape {
   std::vector<Eigen::Vector3d> sensor_positions_mm;
 };
 
+// A run holds its shapes or sends them by the thousand (a second of live view at 100 Hz, a minute
+// of replay at 10 Hz), so one shape gets a thousandth of the run's memory: 4 MB, some 30,000
+// centreline points, 200 times a 1.7 m colonoscope's at 10 mm steps.
+constexpr double kShapeLimit_bytes = kMemoryLimit_bytes / 1000.0;
+
+/// One shape's memory, from the instrument alone: its centreline points (every step over the
+/// length, with the arcs and uncertainties kept for them), the smooth method's knots, its sensors.
+double shapeBytes(const InstrumentConfig& instrument, const ShapeSettings& settings);
+
+/// Throws std::invalid_argument "a shape of this instrument (L mm at S mm steps: N points) needs
+/// X, over the 4 MB limit" when shapeBytes() is over kShapeLimit_bytes.
+void checkShapeBound(const InstrumentConfig& instrument, const ShapeSettings& settings);
+
 class ShapeReconstructor {
  public:
-  /// Orientation-based methods only (links, arcs, smooth); throws std::invalid_argument otherwise.
+  /// Orientation-based methods only (links, arcs, smooth); throws std::invalid_argument otherwise,
+  /// and when one shape would be over its memory bound (checkShapeBound).
   ShapeReconstructor(const InstrumentConfig& instrument, ShapeMethod method, const ShapeSettings& settings = {});
 
   /// `sensor_to_world[i]` belongs to instrument.sensors[i]; `base` is arc 0's pose (x = tangent).

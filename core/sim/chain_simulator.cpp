@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
+#include "core/common/memory_bound.h"
 #include "core/shape/shape_curve.h"
 
 namespace flexnav {
@@ -23,7 +25,39 @@ std::vector<SensorErrorState> drawSensorErrors(const InstrumentConfig& instrumen
   return errors;
 }
 
+// Measured: `flexnav simulate --seconds 20` and `--seconds 120` (100 Hz, 32 sensors) peak at 155
+// and 275 MB, 385 bytes a sample: the sample and its true pose hold 168, the text of imu.csv as it
+// is written (reserved at 144 bytes a row) the rest. The truth centreline's text: 60 bytes a point.
+constexpr double kImuCsvRowBytes = 220.0;
+constexpr double kCentrelineCsvPointBytes = 60.0;
+
+int sampleTimes(double duration_s, const SimulationSettings& settings) {
+  return static_cast<int>(std::floor(duration_s * settings.rate_hz + 1e-9)) + 1;
+}
+
+int centrelineEvery(const SimulationSettings& settings) {
+  return std::max(1, static_cast<int>(std::lround(settings.centreline_every_s * settings.rate_hz)));
+}
+
 }  // namespace
+
+double simulationBytes(double duration_s, const InstrumentConfig& instrument, const SimulationSettings& settings) {
+  const double times = std::floor(duration_s * settings.rate_hz) + 1.0;  // as a double: no overflow
+  const double samples = times * static_cast<double>(instrument.sensors.size());
+  const double centrelines = std::floor(times / centrelineEvery(settings)) + 1.0;
+  const double points = std::floor(instrument.length_mm / settings.centreline_step_mm) + 2.0;
+  return samples * (sizeof(ImuSample) + sizeof(TruthPose) + kImuCsvRowBytes) +
+         times * sizeof(std::pair<double, Pose>) +
+         centrelines * points * (sizeof(CentrelinePoint) + kCentrelineCsvPointBytes);
+}
+
+void checkSimulationBound(double duration_s, const InstrumentConfig& instrument, const SimulationSettings& settings) {
+  std::ostringstream what;
+  what.precision(4);
+  what << "simulating " << settings.rate_hz << " Hz x " << duration_s << " s x " << instrument.sensors.size()
+       << " sensors (a " << instrument.length_mm << " mm truth centreline every " << settings.centreline_every_s << " s)";
+  checkMemoryBound(what.str(), simulationBytes(duration_s, instrument, settings));
+}
 
 std::vector<CentrelinePoint> sampleCentreline(const InstrumentMotion& motion, double length_mm,
                                               double t_s, double step_mm) {
@@ -38,6 +72,7 @@ SimulationResult simulateChain(const InstrumentMotion& motion, const InstrumentC
                                const SimulationSettings& settings,
                                const std::function<void(double)>& progress) {
   validateInstrument(instrument);
+  checkSimulationBound(motion.duration_s(), instrument, settings);
   std::mt19937_64 rng(settings.seed);
   std::vector<SensorErrorState> errors = drawSensorErrors(instrument, settings.mems, rng);
   SimulationResult result;
@@ -47,9 +82,8 @@ SimulationResult simulateChain(const InstrumentMotion& motion, const InstrumentC
                                     errors[i].accel.initialBias(), errors[i].gyro.initialBias(),
                                     errors[i].mag.initialBias()});
 
-  const int count = static_cast<int>(std::floor(motion.duration_s() * settings.rate_hz + 1e-9)) + 1;
-  const int centreline_every =
-      std::max(1, static_cast<int>(std::lround(settings.centreline_every_s * settings.rate_hz)));
+  const int count = sampleTimes(motion.duration_s(), settings);
+  const int centreline_every = centrelineEvery(settings);
   result.sample_times = count;
   result.imu.reserve(count * instrument.sensors.size());
   result.poses.reserve(count * instrument.sensors.size());

@@ -44,7 +44,16 @@ struct SimulationResult {
   int sample_times = 0;
 };
 
-/// Runs the simulation over the motion's duration. `progress(fraction)` is called now and then.
+/// The memory a simulation of `duration_s` takes at its peak, from its size alone: its samples and
+/// their true poses, the truth centrelines, and the text of imu.csv, which its writer holds whole.
+double simulationBytes(double duration_s, const InstrumentConfig& instrument, const SimulationSettings& settings);
+
+/// Throws std::invalid_argument "simulating 4000 Hz x 3600 s x 32 sensors (...) needs 212 GB, over
+/// the 4 GB limit" when simulationBytes() is over kMemoryLimit_bytes (core/common/memory_bound.h).
+void checkSimulationBound(double duration_s, const InstrumentConfig& instrument, const SimulationSettings& settings);
+
+/// Runs the simulation over the motion's duration, once checkSimulationBound() passed.
+/// `progress(fraction)` is called now and then.
 SimulationResult simulateChain(const InstrumentMotion& motion, const InstrumentConfig& instrument,
                                const SimulationSettings& settings,
                                const std::function<void(double)>& progress = {});
