@@ -1,6 +1,7 @@
 find_package(Threads REQUIRED)
 add_library(flexnav_io STATIC
   files/atomic_file.cpp
+  files/output_lock.cpp
   files/binary_stl.cpp
   files/bounded_json.cpp
   files/calibration_json.cpp
@@ -23,6 +24,7 @@ add_library(flexnav_io STATIC
   files/text_format.cpp
   files/transform_json.cpp
   files/triangle_mesh.cpp
+  process/stop_request.cpp
   protocol/frame_continuity.cpp
   protocol/frame_decoder.cpp
   protocol/text_line_decoder.cpp

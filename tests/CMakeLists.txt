@@ -38,6 +38,7 @@ add_executable(flexnav_io_tests
   io/files/test_csv_table.cpp
   io/files/test_fiducials.cpp
   io/files/test_instrument_json.cpp
+  io/files/test_output_lock.cpp
   io/files/test_plus_sequence.cpp
   io/files/test_path_and_mesh.cpp
   io/files/test_simulation_files.cpp
@@ -70,8 +71,8 @@ add_test(NAME cli_stereo COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_stereo
 set_tests_properties(cli_stereo PROPERTIES TIMEOUT 300)
 
 if (FLEXNAV_WITH_VTK)
-  # Rendering and the plugin need an X server: the demo starts its own xvfb-run when there is
-  # no display (the test checks that), the plugin test runs under one.
+  # Rendering and the plugin need an X server: the demo starts its own Xvfb when there is no
+  # display (the test checks that), the plugin test runs under one.
   add_test(NAME cli_demo_renders COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_demo_test.sh"
            "$<TARGET_FILE:flexnav>")
   add_test(NAME plugin_loads_in_pvpython COMMAND xvfb-run -a -s "-screen 0 1920x1080x24 -noreset"
@@ -84,6 +85,9 @@ if (FLEXNAV_WITH_VTK)
            "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
   add_test(NAME cli_render COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_render_test.sh"
            "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}/resources")
+  # SIGTERM/SIGINT mid-run (render among them, under its own X server), one writer per recording.
+  add_test(NAME cli_stop COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_stop_test.sh"
+           "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}/resources")
   add_test(NAME paraview_scene_script COMMAND xvfb-run -a -s "-screen 0 1920x1080x24 -noreset"
            bash "${CMAKE_CURRENT_SOURCE_DIR}/plugin/scene_script_test.sh"
            "$<TARGET_FILE:flexnav>" "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}")
@@ -93,7 +97,7 @@ if (FLEXNAV_WITH_VTK)
   # `xvfb-run -a` picks a free display racily: never two X servers starting at once. And every
   # server runs with -noreset: by default Xvfb resets when its last client leaves, dropping a
   # client that connects meanwhile ("bad X server connection"; a pvpython run after another).
-  set_tests_properties(cli_demo_renders plugin_loads_in_pvpython cli_calibrate cli_render paraview_scene_script
+  set_tests_properties(cli_demo_renders plugin_loads_in_pvpython cli_calibrate cli_render cli_stop paraview_scene_script
                        paraview_client_server PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 endif ()
 

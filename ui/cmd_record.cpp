@@ -1,34 +1,37 @@
 // flexnav record: a device's frame stream (pty, serial port, TCP or a recording replayed) into a crash-safe recording.
-#include <atomic>
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
+#include "core/shape/shape_reconstructor.h"
 #include "io/files/calibration_json.h"
 #include "io/files/input_paths.h"
 #include "io/files/instrument_json.h"
+#include "io/files/output_lock.h"
 #include "io/files/transform_json.h"
 #include "io/igtl/igtl_pose_receiver.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/stream_recorder.h"
+#include "io/process/stop_request.h"
 #include "ui/commands.h"
 
 namespace flexnav {
 
 namespace {
 
-std::atomic<bool> stop_requested{false};
-
-extern "C" void requestStop(int) { stop_requested = true; }
-
-// Checked now so that a bad file fails before recording, not when the recording is read.
+// Checked now so that a bad file fails before recording, not when the recording is read (its
+// shapes within their memory bound too).
 std::string instrumentText(const std::string& path) {
   if (path.empty()) return "";
   const std::string text = fileText(path, "instrument config");
-  parseInstrumentJson(text, path);
+  const InstrumentConfig instrument = parseInstrumentJson(text, path);
+  try {
+    checkShapeBound(instrument, ShapeSettings{});
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
   return text;
 }
 
@@ -60,7 +63,8 @@ void addRecordCommand(CLI::App& app) {
       "encode). Stops at the device's end (EOF, hang-up), after --seconds, or on SIGINT/SIGTERM;\n"
       "then prints the decoder's counts and the format as JSON. The recording is created at the\n"
       "first intact frame; a run with none writes nothing. An existing --out is replaced only with\n"
-      "--replace, and only once the new recording holds its first frame.");
+      "--replace, and only once the new recording holds its first frame. One run at a time writes an\n"
+      "--out: a second refuses at once (an advisory lock, OUT.lock, while the first runs).");
   c->add_option("--device", options->device, "a pty or serial port PATH[?baud=N] (raw 8N1, default 115200), tcp://HOST:PORT, or replay:FILE[?speed=S]: "
                 "a recording played back as a device (S = 1 as recorded, the default; 2 twice as fast; 0 as fast as "
                 "possible), its first segment, then its end")->required();
@@ -81,6 +85,7 @@ void addRecordCommand(CLI::App& app) {
   c->add_option("--base-igtl", options->base_address, "HOST:PORT:NAME: the instrument's base tracked by an OpenIGTLink "
                 "server (PlusServer's BaseToTracker, say), recorded with the frames; replays place the shape with it");
   c->callback([options, instrument, calibration, transform, format, replace] {
+    const OutputLock lock(options->out_path);  // a second run on this --out refuses here
     if (!*replace && std::filesystem::exists(options->out_path))
       throw std::invalid_argument(options->out_path + " exists: give --replace to write over it");
     options->format = parseWireFormat(*format);
@@ -89,10 +94,7 @@ void addRecordCommand(CLI::App& app) {
     options->calibration_json = calibrationText(*calibration);
     options->instrument_to_model_json = transformText(*transform);
     if (!options->base_address.empty()) parseIgtlAddress(options->base_address);  // before anything is opened
-    stop_requested = false;
-    std::signal(SIGINT, requestStop);
-    std::signal(SIGTERM, requestStop);
-    const StreamRecordingSummary summary = recordStream(*options, stop_requested);
+    const StreamRecordingSummary summary = recordStream(*options, stopFlag());
     const DecoderStats& s = summary.stats;
     const nlohmann::json report = {{"out", options->out_path}, {"frames", s.frames}, {"crc_errors", s.crc_errors},
                                    {"dropped_frames", s.dropped_frames}, {"out_of_order", s.out_of_order},

@@ -12,6 +12,7 @@
 #include "io/files/shape_plus_sequence.h"
 #include "io/files/text_format.h"
 #include "io/live/recording_shapes.h"
+#include "io/process/stop_request.h"
 #include "io/protocol/stream_clock.h"
 #include "io/recording/recording.h"
 #include "ui/commands.h"
@@ -21,6 +22,7 @@ namespace flexnav {
 namespace {
 
 constexpr std::size_t kFlushBytes = 1 << 20;
+constexpr std::uint64_t kFramesBetweenStopChecks = 4096;  // a few ms of reading
 
 std::string unitsComment(const std::string& rec, const RecordingHeader& header, const InstrumentRawScale* raw) {
   const std::string about = "# flexnav replay of " + rec + " (device " + header.device + ", started " + header.started_utc + ")\n";
@@ -35,8 +37,8 @@ std::string unitsComment(const std::string& rec, const RecordingHeader& header, 
 RecordingDamage damageOf(const std::string& rec) {
   RecordingReader reader(rec);
   DecodedFrame frame;
-  while (reader.nextFrame(frame)) {
-  }
+  for (std::uint64_t n = 0; reader.nextFrame(frame); ++n)
+    if (n % kFramesBetweenStopChecks == 0) throwIfStopRequested();
   return reader.damage();
 }
 
@@ -102,7 +104,10 @@ std::uint64_t exportCsv(const ReplayOptions& o) {
       }
       out.endRow();
     }
-    if (out.str().size() > kFlushBytes) out.moveTo(file.stream());
+    if (out.str().size() > kFlushBytes) {
+      out.moveTo(file.stream());
+      throwIfStopRequested();
+    }
   }
   out.moveTo(file.stream());
   file.commit();

@@ -1,8 +1,6 @@
 // flexnav serve-igtl: the live shape (a device or a recording played back) to 3D Slicer and other
 // OpenIGTLink clients (io/igtl/igtl_server.h).
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -21,6 +19,7 @@
 #include "io/live/chain_shape_setup.h"
 #include "io/live/recording_shapes.h"
 #include "io/live/stream_processor.h"
+#include "io/process/stop_request.h"
 #include "io/recording/recording.h"
 #include "io/transport/host_clock.h"
 #include "ui/commands.h"
@@ -28,10 +27,6 @@
 namespace flexnav {
 
 namespace {
-
-std::atomic<bool> stop_requested{false};
-
-extern "C" void requestServeStop(int) { stop_requested = true; }
 
 struct ServeOptions {
   std::string device, recording, instrument, calibration, base_address;
@@ -104,7 +99,7 @@ void serve(const ServeOptions& o) {
   std::uint64_t shapes = 0;
   for (;;) {
     const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (stop_requested || (o.seconds > 0.0 && elapsed_s >= o.seconds)) break;
+    if (stopFlag() || (o.seconds > 0.0 && elapsed_s >= o.seconds)) break;
     if (auto state = processor.takeNewest(0.05)) {
       if (shapes++ == 0) unix_origin_us = static_cast<std::int64_t>(state->received_unix_us) - static_cast<std::int64_t>(state->t_s * 1e6);
       const auto unix_us = static_cast<std::uint64_t>(unix_origin_us + static_cast<std::int64_t>(state->t_s * 1e6));
@@ -172,9 +167,6 @@ void addServeIgtlCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 600.0))->capture_default_str();
   c->callback([o] {
     if (o->device.empty() && o->recording.empty()) throw std::invalid_argument("give --device DEV or --recording REC");
-    stop_requested = false;
-    std::signal(SIGINT, requestServeStop);
-    std::signal(SIGTERM, requestServeStop);
     serve(*o);
   });
 }

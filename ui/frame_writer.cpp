@@ -66,6 +66,7 @@ void FrameWriter::startVideo(const std::string& path, double fps) {
   video_ = movieWriter(avi, fps);
   video_path_ = path;
   video_temp_ = path + ".tmp." + std::to_string(::getpid()) + (avi ? ".avi" : ".ogv");
+  video_cleanup_ = std::make_unique<StopCleanup>(video_temp_);
   video_->SetFileName(video_temp_.c_str());
 }
 
@@ -90,6 +91,7 @@ void FrameWriter::finish() {
     std::remove(video_temp_.c_str());
     throw std::runtime_error("failed writing " + video_path_);
   }
+  video_cleanup_.reset();
   video_path_.clear();
 }
 

@@ -6,12 +6,15 @@
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 
 #include <vtkImageData.h>
 #include <vtkSmartPointer.h>
+
+#include "io/process/stop_request.h"
 
 class vtkGenericMovieWriter;
 
@@ -44,6 +47,7 @@ class FrameWriter {
   double background_[3];
   vtkSmartPointer<vtkGenericMovieWriter> video_;
   std::string video_path_, video_temp_;
+  std::unique_ptr<StopCleanup> video_cleanup_;  // the video's temporary, for a stop
   bool video_started_ = false;
   std::mutex mutex_;
   std::condition_variable changed_;

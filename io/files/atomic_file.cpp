@@ -10,7 +10,7 @@
 namespace flexnav {
 
 AtomicFile::AtomicFile(std::string path)
-    : path_(std::move(path)), temp_path_(path_ + ".tmp." + std::to_string(::getpid())) {
+    : path_(std::move(path)), temp_path_(path_ + ".tmp." + std::to_string(::getpid())), cleanup_(temp_path_) {
   refuseOutputOverInput(path_);
   std::error_code error;
   if (std::filesystem::is_directory(path_, error)) throw std::runtime_error(path_ + ": is a folder; give a file name");
@@ -36,6 +36,7 @@ void AtomicFile::finish() {
 void AtomicFile::place() {
   if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) throw std::runtime_error("failed writing " + path_);
   committed_ = true;
+  cleanup_.release();
 }
 
 AtomicFile& OutputFiles::add(const std::string& path) {

@@ -1,10 +1,13 @@
 #pragma once
 // Writes a file so that readers see either the old file or the whole new one, never a partial
 // one: the content goes to a temporary file beside the target and is renamed over it on commit().
+// The temporary is registered with the stop backstop (io/process/stop_request.h) while it exists.
 #include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "io/process/stop_request.h"
 
 namespace flexnav {
 
@@ -29,6 +32,7 @@ class AtomicFile {
  private:
   std::string path_;
   std::string temp_path_;
+  StopCleanup cleanup_;
   std::ofstream out_;
   bool committed_ = false;
 };

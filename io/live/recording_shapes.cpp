@@ -8,6 +8,7 @@
 #include "io/files/input_paths.h"
 #include "io/files/transform_json.h"
 #include "io/live/frame_shape_tracker.h"
+#include "io/process/stop_request.h"
 
 namespace flexnav {
 
@@ -81,7 +82,7 @@ RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeO
       sequences.erase(sequences.begin(), at == sequences.end() ? at : std::next(at));
       result.shapes.push_back(std::move(shape));
     }
-    ++result.frames;
+    if (++result.frames % 1024 == 0) throwIfStopRequested();  // a few ms of shapes
     current = std::move(next);
   }
   if (result.frames == 0) throw std::runtime_error(path + ": the recording holds no frame");

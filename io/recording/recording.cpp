@@ -172,12 +172,18 @@ std::string damageSummary(const RecordingDamage& damage) {
 // ---- writer
 
 RecordingWriter::RecordingWriter(const std::string& path, const RecordingHeader& header)
-    : path_(path), temp_path_(path + ".tmp." + std::to_string(::getpid())) {
+    : path_(path), temp_path_(path + ".tmp." + std::to_string(::getpid())), cleanup_(temp_path_) {
   const std::vector<std::uint8_t> head = headerBytes(header);  // bad JSON throws before the file exists
   refuseOutputOverInput(path);
   fd_ = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-  writeAll(head);
+  try {
+    writeAll(head);
+  } catch (const std::exception&) {  // a full disk: no destructor runs, so no empty temporary is left here
+    ::close(fd_);
+    ::unlink(temp_path_.c_str());
+    throw;
+  }
 }
 
 RecordingWriter::~RecordingWriter() {
@@ -199,6 +205,7 @@ void RecordingWriter::placeFile() {
   if (::rename(temp_path_.c_str(), path_.c_str()) != 0)
     throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
   placed_ = true;
+  cleanup_.release();
 }
 
 void RecordingWriter::addFrame(const DecodedFrame& frame, std::uint64_t received_unix_us) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/common/pose_track.h"
+#include "io/process/stop_request.h"
 #include "io/protocol/frame_decoder.h"
 
 namespace flexnav {
@@ -64,6 +65,7 @@ class RecordingWriter {
   void writeAll(const std::vector<std::uint8_t>& bytes);
   void placeFile();
   std::string path_, temp_path_;
+  StopCleanup cleanup_;  // the temporary, until it is placed
   int fd_ = -1;
   std::vector<std::uint8_t> pending_;
   bool has_frame_ = false, placed_ = false, failed_ = false;

@@ -192,6 +192,14 @@ def set_up_bad_inputs():
     kinds["fid"]["fid_fcsv_short"] = write(os.path.join(BAD, "fid_short.fcsv"), "# Markups fiducial file version = 4.11\n1,2,3\n")
     kinds["fid"]["fid_unknown_extension"] = write(os.path.join(BAD, "points.txt"), "label,x,y,z\nA,1,2,3\n")
     kinds["rec"]["rec_is_a_csv"] = good("triads.csv")
+    # Instruments whose shapes or simulation are over the memory bound (core/common/memory_bound.h).
+    instrument = json.load(open(good("ins/instrument.json")))
+    kinds["instrument"] = dict(kinds["json"])
+    kinds["instrument"]["instrument_1e9_mm"] = write(os.path.join(BAD, "instrument_1e9_mm.json"),
+                                                     json.dumps({**instrument, "length_mm": 1e9}))
+    many = [{"id": i, "arc_mm": 0.01 * i} for i in range(100000)]
+    kinds["instrument"]["instrument_100k_sensors"] = write(os.path.join(BAD, "instrument_100k_sensors.json"),
+                                                           json.dumps({**instrument, "length_mm": 1500, "sensors": many}))
     kinds["png"]["png_is_a_recording"] = good("rec.fnrec")
     return kinds
 
@@ -225,7 +233,8 @@ def commands():
         "simulate": dict(args=["simulate", "--seconds", "12", "--seed", "1", "--rate", "50", "--out", "OUT:dir"],
                          numbers=["--seconds", "--rate", "--seed", "--min-bend-radius-mm", "--field-uT", "--dip-deg",
                                   "--truth-every-ms", "--bend-further", "--entry-pitch-deg", "--sensors"],
-                         inputs={"--instrument": "json", "--path": "json"}),
+                         inputs={"--instrument": "instrument", "--path": "json"},
+                         bad={"4 kHz for an hour (over the memory bound)": ["--rate", "4000", "--seconds", "3600"]}),
         "simulate_loop": dict(args=["simulate", "--seconds", "12", "--seed", "1", "--rate", "50", "--twist", "none",
                                     "--loop-bulge-mm", "30", "--out", "OUT:dir"],
                               numbers=["--loop-bulge-mm"],
@@ -255,7 +264,7 @@ def commands():
                            numbers=["--still-s"]),
         "eval-orientation": dict(args=["eval-orientation", "--estimate", "IN:csv:" + good("broad.csv"),
                                        "--reference", "IN:csv:" + good("broad.csv")]),
-        "shape": dict(args=["shape", "--instrument", "IN:json:" + good("ins/instrument.json"), "--imu", "IN:csv:" + good("ins/imu.csv"),
+        "shape": dict(args=["shape", "--instrument", "IN:instrument:" + good("ins/instrument.json"), "--imu", "IN:csv:" + good("ins/imu.csv"),
                             "--base", "IN:csv:" + good("ins/base.csv"), "--calibration", "IN:json:" + good("chain.json"),
                             "--every-ms", "1000", "--out", "OUT:csv", "--sensors-out", "OUT:csv", "--loops-out", "OUT:json"],
                       numbers=["--every-ms", "--step-mm", "--cradle-s", "--look-ahead-s"],
@@ -268,7 +277,7 @@ def commands():
         # No tracker listens at --base-igtl: the base is tried for in the background, the recording made.
         "record": dict(args=["record", "--device", "replay:" + good("rec.fnrec") + "?speed=0", "--seconds", "5", "--out", "OUT:fnrec",
                              "--base-igtl", "127.0.0.1:9:BaseToTracker"],
-                       numbers=["--seconds"], inputs={"--instrument": "json", "--calibration": "json"}),
+                       numbers=["--seconds"], inputs={"--instrument": "instrument", "--calibration": "json"}),
         "record_device": dict(args=["record", "--device", "IN:rec:" + good("rec.fnrec"), "--seconds", "2", "--out", "OUT:fnrec"]),
         "info": dict(args=["info", "IN:rec:" + good("rec.fnrec")]),
         "replay": dict(args=["replay", "IN:rec:" + good("rec.fnrec"), "--export-csv", "OUT:csv"]),
@@ -279,7 +288,8 @@ def commands():
                                  "--out", "OUT:csv"]),
         "serve-igtl": dict(args=["serve-igtl", "--recording", "IN:rec:" + good("rec.fnrec"), "--speed", "100", "--port", "0",
                                  "--bind", "127.0.0.1"],
-                           numbers=["--speed", "--port", "--max-rate-hz", "--cradle-s"], inputs={"--calibration": "json"}),
+                           numbers=["--speed", "--port", "--max-rate-hz", "--cradle-s"],
+                           inputs={"--calibration": "json", "--instrument": "instrument"}),
         "mesh-info": dict(args=["mesh-info", "IN:mesh:" + good("mesh.stl")]),
         "digitize": dict(args=["digitize", "--device", "IN:any:" + good("stylus.txt"), "--out", "OUT:csv"],
                          numbers=["--count", "--timeout-s"]),

@@ -18,7 +18,7 @@ check "full model: spread <= 0.395 %" json_ok "$work/full.json" "j['rms_norm_err
 check "paper model: spread <= 0.40 %, diagonal matrix" json_ok "$work/paper.json" "j['rms_norm_error_rel'] <= 0.0040 and j['matrix'][0][1] == 0 and j['model'] == 'paper'"
 
 env -u DISPLAY "$flexnav" calibrate --input "$ck" --out "$work/still.json" --plot "$work/fig2.png" > /dev/null 2>&1
-check "plot written (re-running under xvfb-run)" test -s "$work/fig2.png"
+check "plot written (under an X server of its own)" test -s "$work/fig2.png"
 check "plot is 1400x600" test "$(od -An -tu1 -j16 -N8 "$work/fig2.png" | awk '{print $3*256+$4 "x" $7*256+$8}')" = "1400x600"
 
 "$flexnav" simulate --scenario calibration --seconds 45 --rate 100 --out "$work/sim" > /dev/null 2>&1

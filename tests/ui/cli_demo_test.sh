@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# flexnav demo as the README runs it: with no DISPLAY it must re-run itself under xvfb-run,
+# flexnav demo as the README runs it: with no DISPLAY it must start an X server of its own,
 # simulate, calibrate from a session streamed through the device, register cradle and patient in
 # the tracker's frame, stream the procedure through the device with its tracked base, and write
 # the report, the summary, the figures, the video and non-trivial pictures of the requested size.

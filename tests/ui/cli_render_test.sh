@@ -13,7 +13,7 @@ $py "$(dirname "$0")/entry_transform.py" "$plan" "$work/InstrumentToModel.json"
 check "render --help" "$flexnav" render --help > /dev/null
 env -u DISPLAY "$flexnav" render "$rec" --mesh "$colon" --plan "$plan" --transform "$work/InstrumentToModel.json" \
   --size 640x360 --fps 5 --out "$work/fixed" > "$work/fixed.log" 2>&1
-check "render exits 0 (with no display: under xvfb-run)" test $? -eq 0
+check "render exits 0 (with no display: under its own Xvfb)" test $? -eq 0
 # The sample moves from its first frame: shapes from 0.5 s, when it is seen to move, to 1.4 s.
 check "5 frames at 5 fps from 0.5 to 1.3 s" test "$(ls "$work/fixed" | grep -c '^frame_[0-9]\{5\}\.png$')" -eq 5
 check "the log says so" grep -q "rendered 5 frames" "$work/fixed.log"

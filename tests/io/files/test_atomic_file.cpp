@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -7,6 +8,7 @@
 #include "io/files/atomic_file.h"
 #include "io/files/csv_table.h"
 #include "io/files/input_paths.h"
+#include "io/process/stop_request.h"
 
 using namespace flexnav;
 namespace fs = std::filesystem;
@@ -65,4 +67,63 @@ TEST(InputGuard, AnOutputNeverReplacesAnInputOfTheSameRun) {
   EXPECT_NO_THROW(writeFileAtomically((input.parent_path() / "other.csv").string(), "x\n"));
   guardInputs(false);  // off again: the other tests here rewrite what they read
   EXPECT_NO_THROW(writeFileAtomically(input.string(), "a,b\n3,4\n"));
+}
+
+// A stop (SIGTERM), in a child process each: the handlers end the process.
+namespace {
+int debris(const fs::path& beside) {
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(beside.parent_path()))
+    entries += e.path().filename().string().find(".tmp.") != std::string::npos ? 1 : 0;
+  return entries;
+}
+}  // namespace
+
+TEST(AtomicFileStop, AStopUnwindsAndTheDestructorRemovesTheTemporary) {
+  const fs::path path = scratch("unwound.csv");
+  EXPECT_EXIT(
+      {
+        installStopHandlers();
+        int signal = 0;
+        try {
+          AtomicFile file(path.string());
+          file.stream() << "half of it";
+          std::raise(SIGTERM);
+          throwIfStopRequested();
+        } catch (const StopRequested& e) {
+          signal = e.signal();
+        }
+        cancelStopBackstop();
+        std::exit(signal == SIGTERM && debris(path) == 0 && !fs::exists(path) ? 42 : 1);
+      },
+      ::testing::ExitedWithCode(42), "");
+}
+
+TEST(AtomicFileStop, ASecondSignalRemovesTheTemporaryAtOnce) {
+  const fs::path path = scratch("second.csv");
+  EXPECT_EXIT(
+      {
+        installStopHandlers();
+        AtomicFile file(path.string());
+        file.stream() << "half of it" << std::flush;
+        std::raise(SIGTERM);
+        std::raise(SIGTERM);  // the backstop: no destructor runs
+        std::exit(1);
+      },
+      ::testing::ExitedWithCode(128 + SIGTERM), "^flexnav: error: stopped by SIGTERM\n$");
+  EXPECT_EQ(debris(path), 0);
+  EXPECT_FALSE(fs::exists(path));
+}
+
+TEST(AtomicFileStop, TheBackstopEndsALoopThatNeverLooks) {
+  const fs::path path = scratch("stuck.csv");
+  EXPECT_EXIT(
+      {
+        installStopHandlers();
+        AtomicFile file(path.string());
+        std::raise(SIGINT);
+        for (;;) ::pause();  // until the backstop's alarm, a second later
+      },
+      ::testing::ExitedWithCode(128 + SIGINT), "^flexnav: error: stopped by SIGINT\n$");
+  EXPECT_EQ(debris(path), 0);
 }

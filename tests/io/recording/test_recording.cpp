@@ -2,9 +2,11 @@
 // and the recorder end to end over TCP on loopback and over a pseudo-terminal.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -219,6 +221,34 @@ TEST(Recording, AnExistingFileIsReplacedOnlyOnceTheNewRecordingHoldsAFrame) {
   while (reader.nextFrame(frame)) ++frames;
   EXPECT_EQ(frames, 1);
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp." + std::to_string(::getpid())));
+}
+
+// Every write that grows a file fails with EFBIG from here on (SIGXFSZ ignored), as on a full disk.
+static void noFileGrowth() {
+  std::signal(SIGXFSZ, SIG_IGN);
+  rlimit none{};
+  ::setrlimit(RLIMIT_FSIZE, &none);
+}
+
+TEST(Recording, AFullDiskAtTheHeaderLeavesNoEmptyTemporary) {
+  // `record --replace` on a full disk once left a 0-byte NAME.tmp.PID beside the old recording.
+  // A file size limit of 0 makes the header's write fail as a full disk does (EFBIG for ENOSPC).
+  const std::string path = tempPath("full.rec");
+  writeFrames(path, 10, 2);
+  const std::vector<char> good = fileBytes(path);
+  EXPECT_EXIT(
+      {
+        noFileGrowth();
+        try {
+          RecordingWriter writer(path, makeHeader(2));
+        } catch (const std::runtime_error&) {
+          std::exit(std::filesystem::exists(path + ".tmp." + std::to_string(::getpid())) ? 1 : 42);
+        }
+        std::exit(2);
+      },
+      ::testing::ExitedWithCode(42), "");
+  EXPECT_EQ(fileBytes(path), good);
+  std::filesystem::remove(path);
 }
 
 TEST(Recording, BadHeadersFailWithOneClearError) {
