@@ -4,6 +4,8 @@
 #include <csignal>
 #include <cstring>
 
+#include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 namespace flexnav {
@@ -12,6 +14,7 @@ namespace {
 
 constexpr int kBackstop_s = 1;  // the longest a stop may take
 constexpr int kSlots = 64;      // temporaries open at once: a run has a few
+constexpr int kChildEndPolls = 40;  // 5 ms each
 
 enum SlotState : int { kFree, kWriting, kReady };
 
@@ -33,7 +36,13 @@ const char* stopLine(int signal) {
 [[noreturn]] void backstop(int signal) {
   for (CleanupSlot& slot : g_slots)
     if (slot.state.load() == kReady) ::unlink(slot.path);
-  if (const pid_t child = g_child.load(); child > 0) ::kill(child, SIGTERM);
+  if (const pid_t child = g_child.load(); child > 0) {
+    ::kill(child, SIGTERM);
+    for (int i = 0; i < kChildEndPolls && ::waitpid(child, nullptr, WNOHANG) == 0; ++i) {
+      const timespec poll{0, 5'000'000};  // it ends in a few ms: gone before we are
+      ::nanosleep(&poll, nullptr);
+    }
+  }
   const char* line = stopLine(signal);
   [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, line, std::strlen(line));
   ::_exit(128 + signal);

@@ -59,6 +59,10 @@ stop "render" SIGTERM 143 'test -e "$work/frames/frame_00001.png"' render --imu 
   --out "$work/frames" --video "$work/render.ogv"
 check "render: ran under an X server of its own" test -n "$xvfb"
 check "render: no video placed" test ! -e "$work/render.ogv"
+# demo, once its X server is up (stopped later, in its device run, the backstop ends it: 1.06 s).
+stop "demo" SIGTERM 143 'pgrep -P "$pid" -x Xvfb > /dev/null' demo --seconds 60 --frames 2 --width 320 --height 240 \
+  --out "$work/demo"
+check "demo: ran under an X server of its own" test -n "$xvfb"
 
 # record and serve-igtl end on a signal: the recording whole, the counts printed, exit 0.
 stop "record" SIGINT 0 'test -s "$work/slow.rec"' record --device "replay:$rec?speed=0.1" --out "$work/slow.rec"
