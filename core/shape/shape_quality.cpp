@@ -73,11 +73,13 @@ void ChainHealth::startFrom(bool as_planned, bool rested) {
     start_doubts_ |= kDoubtUncalibrated;
 }
 
+double ChainHealth::tilt_deg(size_t sensor) const {
+  return std::acos(std::clamp(sensors_[sensor].up_lp.z(), -1.0, 1.0)) * kRadToDeg;
+}
+
 double ChainHealth::innovation_deg(size_t sensor) const {
-  const Sensor& s = sensors_[sensor];
-  const double tilt = std::acos(std::clamp(s.up_lp.z(), -1.0, 1.0));
-  const double heading = std::abs(std::atan2(s.north_lp.x(), s.north_lp.y()));
-  return std::hypot(tilt, heading) * kRadToDeg;
+  const Eigen::Vector2d& north = sensors_[sensor].north_lp;
+  return std::hypot(tilt_deg(sensor), std::abs(std::atan2(north.x(), north.y())) * kRadToDeg);
 }
 
 std::vector<double> ChainHealth::sensorSigmas_rad(double floor_rad) const {
@@ -91,7 +93,7 @@ unsigned ChainHealth::doubts() const {
   unsigned doubts = start_doubts_;
   for (size_t i = 0; i < sensors_.size(); ++i) {
     if (sensors_[i].since_clip_s < settings_.clip_hold_s) doubts |= kDoubtGyroClipped;
-    if (innovation_deg(i) > settings_.doubt_deg) doubts |= kDoubtOrientationOff;
+    if (tilt_deg(i) > settings_.doubt_deg) doubts |= kDoubtOrientationOff;
   }
   return doubts;
 }

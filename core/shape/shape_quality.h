@@ -46,7 +46,9 @@ struct ChainHealthSettings {
   // What a right orientation shows: a scope's sustained accelerations stay under 0.17 m/s^2
   // (1 deg of tilt) in the simulator's insertions and in colonoscopy (tip speeds of 10-50 mm/s).
   double allowance_deg = 1.0;
-  double doubt_deg = 3.0;       // a sensor this far off marks the shape as doubted
+  // A sensor tilted this far off its gravity marks the shape as doubted. Its heading's innovation
+  // only adds to its sigma: a field bent by steel nearby looks the same as a heading error.
+  double doubt_deg = 3.0;
   double clip_hold_s = 2.0;     // a clipped gyro is doubted this long after its last clip, at least
   // A calibrated accelerometer at rest reads g to 0.1 % (docs/calibration.md); an uncalibrated
   // ICM-20948 is off by up to 0.5 % in sensitivity and 25 mg in offset.
@@ -70,7 +72,8 @@ class ChainHealth {
   /// Each sensor's tangent error (rad, 1-sigma): `floor_rad` plus its innovation beyond the allowance.
   std::vector<double> sensorSigmas_rad(double floor_rad) const;
   unsigned doubts() const;
-  double innovation_deg(size_t sensor) const;
+  double innovation_deg(size_t sensor) const;  // tilt and heading
+  double tilt_deg(size_t sensor) const;
 
   const ChainHealthSettings& settings() const { return settings_; }
 

@@ -54,7 +54,7 @@ TEST(ChainHealth, AnOrientationTiltedOffItsGravityIsDoubtedBeyondWhatMotionExpla
   EXPECT_NEAR(health.sensorSigmas_rad(0.01)[0], std::hypot(0.01, 9.0 * kDegToRad), 0.005);
 }
 
-TEST(ChainHealth, AHeadingOffNorthIsDoubtedUnlessTheFieldIsNotUsed) {
+TEST(ChainHealth, AHeadingOffNorthRaisesTheSigmaUnlessTheFieldIsNotUsed) {
   const Eigen::Quaterniond turned(Eigen::AngleAxisd(20.0 * kDegToRad, Eigen::Vector3d::UnitZ()));
   ChainHealth used(1), unused(1);
   feed(used, stillSample(), turned, 5.0, 1);
@@ -62,6 +62,9 @@ TEST(ChainHealth, AHeadingOffNorthIsDoubtedUnlessTheFieldIsNotUsed) {
   for (double t = 0.0; t < 5.0; t += kPeriod_s)
     unused.update({&still}, {turned}, {true}, kPeriod_s);  // a magnet near: the chain rejects its field
   EXPECT_NEAR(used.innovation_deg(0), 20.0, 0.3);
+  EXPECT_LT(used.tilt_deg(0), 0.01);
+  EXPECT_EQ(used.doubts(), 0u);  // steel near bends the field as a heading error would: the sigma tells
+  EXPECT_NEAR(used.sensorSigmas_rad(0.01)[0], std::hypot(0.01, 19.0 * kDegToRad), 0.01);
   EXPECT_LT(unused.innovation_deg(0), 0.01);
 }
 
