@@ -314,7 +314,10 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   report.loops = loopsFormed(replay.shapes, sim.instrument.sensorArcs_mm(), sim.loop);
   report.shapes_csv = (out / "shape.csv").string();
   writeShapeCsv(report.shapes_csv, replay_in_model);
+  report.trust_live = summarizeTrust(report.device.live);
+  report.trust_replay = summarizeTrust(replay.shapes);
   printShape(std::cout, report);
+  warnUntrusted(std::cerr, report.device.live, replay.shapes);
 
   step(5, formatted("pictures: %d key frames%s of the replay inside the colon", demo.frames, demo.video ? " and the video" : ""));
   // The truth drawn where it is in the model, so the white line shows the whole error, registration included.

@@ -19,6 +19,7 @@
 #include "core/shape/loop_detection.h"
 #include "core/shape/shape_error.h"
 #include "core/shape/shape_pipeline.h"
+#include "core/shape/shape_trust_report.h"
 #include "io/files/atomic_file.h"
 #include "io/files/calibration_json.h"
 #include "io/files/csv_table.h"
@@ -157,6 +158,7 @@ void runRender(const RenderOptions& o) {
                          frames / o.fps, o.fps, o.camera.c_str(), o.out.c_str());
   std::replace(last_caption.begin(), last_caption.end(), '\n', ' ');
   std::cout << "last frame: " << last_caption << "\n";
+  std::cerr << untrustedShapesWarning({input.shapes.begin(), input.shapes.begin() + frames});
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/common/raw_counts.h"
+#include "core/shape/shape_trust_report.h"
 #include "io/files/atomic_file.h"
 #include "io/files/csv_rows.h"
 #include "io/files/plus_sequence.h"
@@ -69,6 +70,7 @@ std::size_t exportMha(const ReplayOptions& o) {
   AtomicFile file(o.mha);
   file.stream() << plusSequenceText(plusSequenceOfShapes(recorded.shapes, recorded.sensor_arcs_mm));
   file.commit();
+  std::cerr << untrustedShapesWarning(recorded.shapes);  // their sensors' poses are written INVALID
   return recorded.shapes.size();
 }
 

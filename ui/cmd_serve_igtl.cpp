@@ -109,7 +109,8 @@ void serve(const ServeOptions& o) {
       if (shapes++ == 0) unix_origin_us = static_cast<std::int64_t>(state->received_unix_us) - static_cast<std::int64_t>(state->t_s * 1e6);
       const auto unix_us = static_cast<std::uint64_t>(unix_origin_us + static_cast<std::int64_t>(state->t_s * 1e6));
       const bool tdata = server.counts().tdata_clients > 0;
-      server.publish(std::make_shared<const IgtlState>(igtlStateOfShape(state->shape, arcs, unix_us, state->received, tdata)));
+      server.publish(std::make_shared<const IgtlState>(
+          igtlStateOfShape(state->shape, state->quality, arcs, unix_us, state->received, tdata)));
     }
     const StreamProcessorCounts counts = processor.counts();
     if (!counts.error.empty()) throw std::runtime_error(processor.counts().error);

@@ -15,6 +15,17 @@ namespace flexnav {
 
 namespace {
 
+nlohmann::json trustJson(const ShapeTrustSummary& t) {
+  return {{"shapes", t.shapes}, {"untrusted", t.untrusted}, {"first_untrusted_s", t.first_untrusted_s},
+          {"worst_tip_sigma_mm", t.worst_tip_sigma_mm}, {"doubts", describeDoubts(t.doubts)}};
+}
+
+std::string trustLine(const char* name, const ShapeTrustSummary& t) {
+  if (t.untrusted == 0) return formatted("%s: all %zu shapes trusted by their own estimate\n", name, t.shapes);
+  return formatted("%s: %zu of %zu shapes NOT TO BE TRUSTED (from %.1f s, the tip up to %.0f mm off by their own estimate): %s\n",
+                   name, t.untrusted, t.shapes, t.first_untrusted_s, t.worst_tip_sigma_mm, describeDoubts(t.doubts).c_str());
+}
+
 struct Spread {
   double max = 0.0, rms = 0.0;
 };
@@ -95,6 +106,7 @@ nlohmann::json reportJson(const DemoReport& r) {
                       {"latency_p99_ms", percentile(d.latencies_ms, 0.99)}, {"speed", r.speed}}},
           {"shape_live", errorJson(r.shape_live)}, {"shape_replay", errorJson(r.shape_replay)},
           {"shape_live_in_model", errorJson(r.shape_live_in_model)}, {"shape_replay_in_model", errorJson(r.shape_replay_in_model)},
+          {"trust_live", trustJson(r.trust_live)}, {"trust_replay", trustJson(r.trust_replay)},
           {"plan", {{"tip_distance_rms_mm", r.plan.tip_rms_mm}, {"tip_distance_max_mm", r.plan.tip_max_mm},
                     {"true_tip_distance_rms_mm", r.plan.true_tip_rms_mm}, {"last_tip_distance_mm", r.plan.last_tip_mm},
                     {"last_along_plan_mm", r.plan.last_along_mm}, {"times", r.plan.times}}},
@@ -152,6 +164,7 @@ void printShape(std::ostream& out, const DemoReport& report) {
     out << formatted("%s: %.1f mm rms from the truth, tip %.1f mm rms, max %.1f mm, direction %.2f deg rms (%d times); in the "
                      "model through the registration %.1f mm rms, tip %.1f mm rms\n",
                      name, e->rms_mm, e->tip_rms_mm, e->max_mm, e->tangent_rms_deg, e->frames, m->rms_mm, m->tip_rms_mm);
+  out << trustLine("live", report.trust_live) << trustLine("replay", report.trust_replay);
   out << formatted("plan: the tip %.1f mm rms from the colon midline (truly %.1f mm), %.1f mm at the end, %.0f mm along it; "
                    "shapes in %s\n",
                    report.plan.tip_rms_mm, report.plan.true_tip_rms_mm, report.plan.last_tip_mm, report.plan.last_along_mm,
@@ -184,6 +197,13 @@ void writeReport(const DemoReport& report) {
   files.add((out / "report.json").string()).stream() << reportJson(report).dump(2) << "\n";
   files.add((out / "summary.txt").string()).stream() << summary.str();
   files.commitAll();
+}
+
+void warnUntrusted(std::ostream& out, const std::vector<TimedShape>& live, const std::vector<TimedShape>& replay) {
+  for (const auto& [name, shapes] : {std::make_pair("LIVE", &live), std::make_pair("REPLAYED", &replay)}) {
+    const std::string warning = untrustedShapesWarning(*shapes);
+    if (!warning.empty()) out << "demo: THE " << name << " SHAPES ARE NOT TO BE TRUSTED; " << warning;
+  }
 }
 
 }  // namespace flexnav

@@ -8,6 +8,7 @@
 
 #include "core/shape/forming_loop.h"
 #include "core/shape/shape_error.h"
+#include "core/shape/shape_trust_report.h"
 #include "ui/demo_calibration_step.h"
 #include "ui/demo_device_run.h"
 #include "ui/demo_registration_step.h"
@@ -48,6 +49,7 @@ struct DemoReport {
   DeviceRunResult device;
   ShapeError shape_live, shape_replay;                    // in the tracker's frame: the shape alone
   ShapeError shape_live_in_model, shape_replay_in_model;  // in the model, through the registration
+  ShapeTrustSummary trust_live, trust_replay;             // how many shapes are not to be trusted, by their own estimate
   PlanFigures plan;
   std::vector<DemoLoopEvent> loops;
   std::string shapes_csv, fig3, paraview;  // paraview: the state, empty when none was written
@@ -58,6 +60,8 @@ void printCalibration(std::ostream& out, const DemoReport& report);
 void printRegistration(std::ostream& out, const DemoReport& report);
 void printDevice(std::ostream& out, const DemoReport& report);
 void printShape(std::ostream& out, const DemoReport& report);
+/// One loud line per shape set (live, replay) with shapes not to be trusted; nothing when all are.
+void warnUntrusted(std::ostream& out, const std::vector<TimedShape>& live, const std::vector<TimedShape>& replay);
 
 /// report.json and summary.txt in report.out, together (both or neither).
 void writeReport(const DemoReport& report);

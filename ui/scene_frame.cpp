@@ -3,6 +3,7 @@
 #include "core/geometry/plan_progress.h"
 #include "core/shape/loop_detection.h"
 #include "core/shape/shape_error.h"
+#include "core/shape/shape_trust_report.h"
 #include "io/files/text_format.h"
 
 namespace flexnav {
@@ -27,6 +28,10 @@ SceneFrame sceneFrame(const TimedShape& shape, const Eigen::Isometry3d& to_model
   if (!detectLoops(shape.shape.centreline).empty()) frame.caption += "   LOOP";
   if (forming)
     frame.caption += formatted("\nLOOP FORMING since %.1f s: tip lags %.0f mm", forming->began_s, forming->tip_lag_mm);
+  if (!shape.quality.trusted) {  // last, so that it is the line nearest the picture's edge and never missed
+    frame.caption += "\n" + describeQuality(shape.quality);
+    frame.warning = true;
+  }
   return frame;
 }
 

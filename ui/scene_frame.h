@@ -1,7 +1,7 @@
 #pragma once
 // What one replayed instant shows: the shape moved into the model's frame, the truth where known,
 // and the caption (time, insertion depth, the truth's distance, the tip against the plan, loops
-// and a loop forming): `flexnav render`'s and the demo's.
+// and a loop forming, a shape not to be trusted and why): `flexnav render`'s and the demo's.
 #include <optional>
 
 #include <Eigen/Geometry>

@@ -41,6 +41,8 @@ namespace flexnav {
 namespace {
 
 constexpr double kBackground[3] = {0.09, 0.10, 0.13};
+constexpr double kCaptionColour[3] = {0.95, 0.95, 0.95};
+constexpr double kWarningColour[3] = {1.0, 0.7, 0.1};  // amber: a shape not to be trusted
 
 vtkNew<vtkPolyData> polylineOf(const std::vector<Eigen::Vector3d>& points) {
   vtkNew<vtkPoints> vtk_points;
@@ -211,7 +213,7 @@ SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::mak
   bead_actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
 
   p.caption->GetTextProperty()->SetFontSize(std::max(12, settings.width / 58));
-  p.caption->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
+  p.caption->GetTextProperty()->SetColor(kCaptionColour);
   p.caption->SetDisplayPosition(16, 16);
 
   p.renderer->AddActor(tube_actor);
@@ -289,6 +291,7 @@ void SceneRenderer::draw(const SceneFrame& frame) {
   if (arc_range[0] != shown[0] || arc_range[1] != shown[1]) p.tube_mapper->SetScalarRange(arc_range[0], arc_range[1]);
   p.beads->SetInputData(pointsOf(frame.sensors_mm));
   p.caption->SetInput(frame.caption.c_str());
+  p.caption->GetTextProperty()->SetColor(frame.warning ? kWarningColour : kCaptionColour);
   showPlanAhead(frame.tip_plan_arc_mm);
   p.reference->SetVisibility(frame.reference_mm.size() >= 2);
   if (frame.reference_mm.size() >= 2) p.reference_mapper->SetInputData(polylineOf(frame.reference_mm));

@@ -17,6 +17,7 @@ struct SceneFrame {
   std::vector<Eigen::Vector3d> sensors_mm;
   std::vector<Eigen::Vector3d> reference_mm;  // optional: a thin white line (the true shape)
   std::string caption;
+  bool warning = false;  // the caption in amber: the shape is not to be trusted
   double tip_plan_arc_mm = NAN;  // the tip's place along the plan: the plan ahead coloured by the distance to go
 };
 

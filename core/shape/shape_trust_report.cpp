@@ -1,6 +1,7 @@
 #include "core/shape/shape_trust_report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace flexnav {
@@ -27,6 +28,17 @@ std::string untrustedShapesWarning(const std::vector<TimedShape>& shapes) {
                 s.untrusted, s.shapes, s.first_untrusted_s, s.worst_tip_sigma_mm);
   const std::string why = describeDoubts(s.doubts);
   return std::string(text) + (why.empty() ? "" : ": " + why) + "\n";
+}
+
+std::string describeQuality(const ShapeQuality& quality) {
+  char sigma[64];
+  if (std::isfinite(quality.tip_error_mm))
+    std::snprintf(sigma, sizeof sigma, "tip sigma %.*f mm", quality.tip_error_mm < 10.0 ? 1 : 0, quality.tip_error_mm);
+  else
+    std::snprintf(sigma, sizeof sigma, "tip sigma unknown");
+  if (quality.trusted) return sigma;
+  const std::string why = describeDoubts(quality.doubts);
+  return "NOT TRUSTED: " + std::string(sigma) + (why.empty() ? "" : ": " + why);
 }
 
 }  // namespace flexnav

@@ -21,4 +21,9 @@ ShapeTrustSummary summarizeTrust(const std::vector<TimedShape>& shapes);
 /// own estimate): a gyroscope at its range's end\n", or "" when all are trusted.
 std::string untrustedShapesWarning(const std::vector<TimedShape>& shapes);
 
+/// One shape's quality in a line, as OpenIGTLink's STATUS and the rendered caption tell it:
+/// "tip sigma 3.1 mm", or "NOT TRUSTED: tip sigma 80 mm: a gyroscope at its range's end"
+/// ("tip sigma unknown" where the method has no estimate).
+std::string describeQuality(const ShapeQuality& quality);
+
 }  // namespace flexnav

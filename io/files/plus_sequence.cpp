@@ -102,6 +102,12 @@ PlusSequence assemble(std::map<size_t, FrameFields>& frames, const std::string& 
   return s;
 }
 
+const char* statusOf(const PlusSequence& s, const std::string& name, size_t frame) {
+  if (!s.transforms.at(name).at(frame)) return "MISSING";
+  const auto invalid = s.invalid.find(name);
+  return invalid != s.invalid.end() && frame < invalid->second.size() && invalid->second[frame] ? "INVALID" : "OK";
+}
+
 }  // namespace
 
 std::string plusSequenceText(const PlusSequence& s) {
@@ -119,7 +125,7 @@ std::string plusSequenceText(const PlusSequence& s) {
       const Eigen::Matrix4d m = track.at(n).value_or(Eigen::Matrix4d::Identity());
       out << frame << name << "Transform =";
       for (int k = 0; k < 16; ++k) out << " " << m(k / 4, k % 4);
-      out << "\n" << frame << name << "TransformStatus = " << (track[n] ? "OK" : "MISSING") << "\n";
+      out << "\n" << frame << name << "TransformStatus = " << statusOf(s, name, n) << "\n";
     }
     out << frame << "Timestamp = " << formatted("%.6f", s.timestamps_s[n]) << "\n";
   }

@@ -19,6 +19,9 @@ struct PlusSequence {
   /// Per transform name ("BaseToTracker", "Sensor07ToTracker"), one entry per frame: the matrix,
   /// or nothing where its status is not OK (MISSING, INVALID, ...) or it is absent.
   std::map<std::string, std::vector<std::optional<Eigen::Matrix4d>>> transforms;
+  /// Writing only: per transform name, the frames (true) whose matrix is written with status
+  /// INVALID, known but not to be used (a shape not to be trusted); absent names or frames: OK.
+  std::map<std::string, std::vector<bool>> invalid;
 };
 
 /// The file's text; every transform must have one entry per timestamp.

@@ -91,10 +91,11 @@ void appendCentreline(IgtlBytes& out, const std::string& name, const std::vector
 }
 
 void appendStatus(IgtlBytes& out, const std::string& name, IgtlStatusCode code, const std::string& text,
-                  std::uint64_t unix_us) {
+                  std::uint64_t unix_us, std::int64_t subcode) {
   igtl::StatusMessage::Pointer message = igtl::StatusMessage::New();
   stamp(message, name, unix_us);
   message->SetCode(static_cast<int>(code));
+  message->SetSubCode(subcode);
   message->SetStatusString(text.c_str());
   appendPacked(out, message);
 }

@@ -29,10 +29,11 @@ void appendTrackingData(IgtlBytes& out, const std::string& name,
 void appendCentreline(IgtlBytes& out, const std::string& name, const std::vector<CentrelineSample>& centreline,
                       std::uint64_t unix_us);
 
-/// STATUS codes as OpenIGTLink numbers them.
-enum class IgtlStatusCode { kOk = 1, kNotReady = 11 };
+/// STATUS codes as OpenIGTLink numbers them (igtlStatusMessage.h): OK; a generic error, for data
+/// sent but not to be trusted (the text says why); a device not ready (no data coming).
+enum class IgtlStatusCode { kOk = 1, kError = 2, kNotReady = 13 };
 void appendStatus(IgtlBytes& out, const std::string& name, IgtlStatusCode code, const std::string& text,
-                  std::uint64_t unix_us);
+                  std::uint64_t unix_us, std::int64_t subcode = 0);
 
 /// The name a sensor's pose goes by: Sensor07ToTracker ("Tracker" is the frame the shapes are in).
 std::string sensorTransformName(std::size_t index);

@@ -4,10 +4,21 @@
 #include <utility>
 
 #include "core/shape/centreline_poses.h"
+#include "core/shape/shape_trust_report.h"
 
 namespace flexnav {
 
-IgtlState igtlStateOfShape(const InstrumentShape& shape, const std::vector<double>& sensor_arcs_mm,
+namespace {
+
+// A shape not to be trusted is still sent (a client may show it, marked); its STATUS says so.
+void appendShapeQuality(IgtlBytes& out, const ShapeQuality& quality, std::uint64_t unix_us) {
+  appendStatus(out, "ShapeQuality", quality.trusted ? IgtlStatusCode::kOk : IgtlStatusCode::kError, describeQuality(quality),
+               unix_us, quality.doubts);
+}
+
+}  // namespace
+
+IgtlState igtlStateOfShape(const InstrumentShape& shape, const ShapeQuality& quality, const std::vector<double>& sensor_arcs_mm,
                            std::uint64_t unix_us, std::chrono::steady_clock::time_point received,
                            bool with_tdata) {
   IgtlState state;
@@ -20,6 +31,7 @@ IgtlState igtlStateOfShape(const InstrumentShape& shape, const std::vector<doubl
   }
   appendTransform(state.stream, "BaseToTracker", basePose(shape), unix_us);
   appendCentreline(state.stream, "Centreline", shape.centreline, unix_us);
+  appendShapeQuality(state.stream, quality, unix_us);
   if (with_tdata) appendTrackingData(state.tdata, "FlexNav", elements, unix_us);
   return state;
 }

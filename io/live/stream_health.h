@@ -1,7 +1,8 @@
 #pragma once
 // The live stream's health as a client should see it (serve-igtl's STATUS): ready while intact
 // frames keep coming; not ready, and why, from 0.5 s without one (a device that hung up, one that
-// went silent with its port still open, one not yet heard from) or once the stream ended.
+// went silent with its port still open, one not yet heard from) or once the stream ended. While
+// streaming, a newest shape not to be trusted leads the text (the stream itself is ready).
 #include <chrono>
 #include <string>
 

@@ -139,6 +139,7 @@ void StreamProcessor::publish(const TimedShape& shape, const DecodedFrame& frame
   queue_.push(std::move(state));
   std::lock_guard<std::mutex> lock(counts_mutex_);
   ++counts_.shapes;
+  counts_.newest_quality = shape.quality;
 }
 
 }  // namespace flexnav

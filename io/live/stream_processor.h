@@ -61,6 +61,7 @@ struct StreamProcessorCounts {
   BaseFeedCounts base;                  // of the tracked base (--base-igtl); zero without one
   bool device_open = false;             // false between a hang-up and the device's reopening
   std::optional<std::chrono::steady_clock::time_point> last_frame;  // when the newest intact frame arrived
+  std::optional<ShapeQuality> newest_quality;  // of the newest shape made; none before the first
   bool running = false;
   std::string error;  // why the thread stopped early; empty otherwise
 };

@@ -1,12 +1,16 @@
 #include "FlexNavShapePolyData.h"
 
+#include <algorithm>
+
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
 namespace flexnav
@@ -20,6 +24,26 @@ void AddCount(vtkFieldData* fields, const char* name, double value)
   array->SetNumberOfTuples(1);
   array->SetValue(0, value);
   fields->AddArray(array);
+}
+
+// The centreline's position error at `arc_mm`, linearly between its samples.
+double SigmaAtArc(const std::vector<CentrelineSample>& centreline, double arc_mm)
+{
+  if (centreline.empty())
+  {
+    return 0.0;
+  }
+  for (std::size_t i = 1; i < centreline.size(); ++i)
+  {
+    const CentrelineSample& a = centreline[i - 1];
+    const CentrelineSample& b = centreline[i];
+    if (arc_mm <= b.arc_mm && b.arc_mm > a.arc_mm)
+    {
+      const double f = std::max(0.0, (arc_mm - a.arc_mm) / (b.arc_mm - a.arc_mm));
+      return a.uncertainty_mm + f * (b.uncertainty_mm - a.uncertainty_mm);
+    }
+  }
+  return centreline.back().uncertainty_mm;
 }
 }
 
@@ -35,6 +59,9 @@ void ShapeToPolyData(const InstrumentShape& shape, const std::vector<double>& se
   vtkNew<vtkUnsignedCharArray> isSensor;
   isSensor->SetName("IsSensor");
   isSensor->SetNumberOfTuples(centreline + sensors);
+  vtkNew<vtkDoubleArray> sigma;
+  sigma->SetName("Sigma_mm");
+  sigma->SetNumberOfTuples(centreline + sensors);
   vtkNew<vtkCellArray> line;
   line->InsertNextCell(centreline);
   for (vtkIdType i = 0; i < centreline; ++i)
@@ -42,6 +69,7 @@ void ShapeToPolyData(const InstrumentShape& shape, const std::vector<double>& se
     points->SetPoint(i, shape.centreline[i].position_mm.data());
     arc->SetValue(i, shape.centreline[i].arc_mm);
     isSensor->SetValue(i, 0);
+    sigma->SetValue(i, shape.centreline[i].uncertainty_mm);
     line->InsertCellPoint(i);
   }
   vtkNew<vtkCellArray> vertices;
@@ -49,8 +77,10 @@ void ShapeToPolyData(const InstrumentShape& shape, const std::vector<double>& se
   {
     const vtkIdType id = centreline + s;
     points->SetPoint(id, shape.sensor_positions_mm[s].data());
-    arc->SetValue(id, s < static_cast<vtkIdType>(sensor_arcs_mm.size()) ? sensor_arcs_mm[s] : 0.0);
+    const double sensorArc = s < static_cast<vtkIdType>(sensor_arcs_mm.size()) ? sensor_arcs_mm[s] : 0.0;
+    arc->SetValue(id, sensorArc);
     isSensor->SetValue(id, 1);
+    sigma->SetValue(id, SigmaAtArc(shape.centreline, sensorArc));
     vertices->InsertNextCell(1, &id);
   }
   output->SetPoints(points);
@@ -58,6 +88,7 @@ void ShapeToPolyData(const InstrumentShape& shape, const std::vector<double>& se
   output->SetVerts(vertices);
   output->GetPointData()->AddArray(arc);
   output->GetPointData()->AddArray(isSensor);
+  output->GetPointData()->AddArray(sigma);
   output->GetPointData()->SetActiveScalars("ArcLength");
 }
 
@@ -73,5 +104,21 @@ void AddShapeCounts(const ShapeCounts& counts, vtkPolyData* output)
   AddCount(fields, "Reconnects", counts.reconnects);
   AddCount(fields, "Sequence", counts.sequence);
   AddCount(fields, "TimeSeconds", counts.time_s);
+}
+
+void AddShapeQuality(const ShapeQuality& quality, vtkPolyData* output)
+{
+  vtkFieldData* fields = output->GetFieldData();
+  vtkNew<vtkIntArray> trusted;
+  trusted->SetName("ShapeTrusted");
+  trusted->SetNumberOfTuples(1);
+  trusted->SetValue(0, quality.trusted ? 1 : 0);
+  fields->AddArray(trusted);
+  AddCount(fields, "ShapeTipSigma_mm", quality.tip_error_mm);
+  vtkNew<vtkStringArray> doubts;
+  doubts->SetName("ShapeDoubts");
+  doubts->SetNumberOfValues(1);
+  doubts->SetValue(0, describeDoubts(quality.doubts));
+  fields->AddArray(doubts);
 }
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/shape/shape_quality.h"
 #include "core/shape/shape_reconstructor.h"
 #include "io/protocol/frame_decoder.h"
 
@@ -14,7 +15,8 @@ class vtkPolyData;
 namespace flexnav
 {
 /// The centreline as one polyline (points 0 .. n-1, proximal to distal) followed by the sensors
-/// as vertices; point array "ArcLength" (mm) on both, "IsSensor" (0/1) to tell them apart.
+/// as vertices; point arrays "ArcLength" (mm) on both, "IsSensor" (0/1) to tell them apart and
+/// "Sigma_mm" (the estimated 1-sigma position error there; at a sensor, the centreline's at its arc).
 void ShapeToPolyData(const InstrumentShape& shape, const std::vector<double>& sensor_arcs_mm, vtkPolyData* output);
 
 /// What a consumer wants beside the shape, as field data (one tuple each): "Frames",
@@ -28,6 +30,11 @@ struct ShapeCounts
   double time_s = 0.0;   // stream time of that frame
 };
 void AddShapeCounts(const ShapeCounts& counts, vtkPolyData* output);
+
+/// The shape's quality (core/shape/shape_quality.h) as field data: "ShapeTrusted" (int 0/1),
+/// "ShapeTipSigma_mm" (double; NaN where the method has no estimate), "ShapeDoubts" (string,
+/// "" when none).
+void AddShapeQuality(const ShapeQuality& quality, vtkPolyData* output);
 }
 
 #endif

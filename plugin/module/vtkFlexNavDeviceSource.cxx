@@ -161,6 +161,7 @@ int vtkFlexNavDeviceSource::RequestData(vtkInformation*, vtkInformationVector**,
     flexnav::ShapeToPolyData(last->shape, this->Internals->SensorArcs, output);
     shown.sequence = last->sequence;
     shown.time_s = last->t_s;
+    flexnav::AddShapeQuality(last->quality, output);
   }
   flexnav::AddShapeCounts(shown, output);
   return 1;

@@ -162,6 +162,7 @@ int vtkFlexNavRecordingReader::RequestData(vtkInformation*, vtkInformationVector
   }
   flexnav::ShapeCounts counts{ in.Shapes->stats, 0, 0, in.Shapes->sequences[index], shape.t_s };
   flexnav::AddShapeCounts(counts, output);
+  flexnav::AddShapeQuality(shape.quality, output);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), shape.t_s);
   return 1;
 }

@@ -102,8 +102,8 @@ Run runOnce(const Options& o) {
     auto state = processor.takeNewest(0.05);
     if (!state) continue;
     const Clock::time_point taken = Clock::now();
-    auto packed = std::make_shared<const flexnav::IgtlState>(flexnav::igtlStateOfShape(state->shape, arcs, state->received_unix_us, state->received,
-                                                                                           server.counts().tdata_clients > 0));
+    auto packed = std::make_shared<const flexnav::IgtlState>(flexnav::igtlStateOfShape(
+        state->shape, state->quality, arcs, state->received_unix_us, state->received, server.counts().tdata_clients > 0));
     const Clock::time_point published = Clock::now();
     server.publish(packed);
     ++run.published;

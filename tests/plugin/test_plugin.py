@@ -77,6 +77,28 @@ check("recording reader: ArcLength 0 .. 1600 mm (got %g .. %g)" % arc, abs(arc[0
 frames = shape.GetFieldData().GetArray("Frames").GetValue(0)
 check("recording reader: 150 frames counted (got %g)" % frames, frames == 150)
 
+
+def check_quality(source, data):
+    """The shape's quality as field data, consistent with its per-point Sigma_mm (the tip's is the shape's)."""
+    fields = data.GetFieldData()
+    trusted, tip, doubts = (fields.GetAbstractArray(n) for n in ("ShapeTrusted", "ShapeTipSigma_mm", "ShapeDoubts"))
+    sigma = data.GetPointData().GetArray("Sigma_mm")
+    check("%s: ShapeTrusted, ShapeTipSigma_mm, ShapeDoubts and Sigma_mm are there" % source,
+          None not in (trusted, tip, doubts, sigma) and doubts.GetClassName() == "vtkStringArray")
+    if sigma is None or tip is None or trusted is None:
+        return
+    line = [sigma.GetValue(i) for i in range(161)]
+    check("%s: Sigma_mm grows from the base (%g) to the tip (%g), the shape's tip sigma (%g)"
+          % (source, line[0], line[-1], tip.GetValue(0)),
+          0 <= line[0] <= line[-1] and all(b >= a - 1e-9 for a, b in zip(line, line[1:])) and line[-1] == tip.GetValue(0))
+    why = doubts.GetValue(0)
+    check("%s: trusted (%d) exactly when nothing is doubted ('%s') and the tip is within 5 mm (%g)"
+          % (source, trusted.GetValue(0), why, tip.GetValue(0)),
+          trusted.GetValue(0) == (1 if why == "" and tip.GetValue(0) <= 5.0 else 0))
+
+
+check_quality("recording reader", shape)
+
 broken = FlexNavRecordingReader(FileName=os.path.join(resources, "instruments/demo_colonoscope.json"))  # noqa: F821
 broken.UpdatePipeline()
 check("recording reader: a file that is no recording gives an empty output",
@@ -221,6 +243,7 @@ check("device source: the live shape has 161 + 32 points (got %d)" % data.GetNum
       data.GetNumberOfPoints() == 161 + 32)
 check("device source: newer frames on every update (sequences %s)" % sequences[:4],
       all(b > a for a, b in zip(sequences, sequences[1:])) and sequences[-1] > 0)
+check_quality("device source", data)
 device.wait()
 sent = json.loads(device.stderr.read().decode().strip().splitlines()[-1])["frames_sent"]
 for _ in range(20):  # the last frames, once the device has ended

@@ -1,8 +1,8 @@
 // An OpenIGTLink client for the command-line tests (tests/io/igtl/igtl_test_client.h): connects to
 // 127.0.0.1:PORT, asks for TDATA, reads until the server closes or SECONDS pass, and prints what
-// came as JSON: counts by type, the distinct names, the last status, each change of the status's
+// came as JSON: counts by type, the distinct names, the last `FlexNav` status, each change of its
 // code or of what it says is wrong (when it came, Unix s, and its text), the last centreline's size and how far BaseToTracker
-// moved along x.
+// moved along x; the last `ShapeQuality` status's text and how many came with each code.
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
   const double seconds = std::atof(argv[2]);
   std::map<std::string, int> counts;
   std::set<std::string> names;
-  std::string status;
+  std::string status, quality;
+  std::map<std::string, int> quality_codes;  // the ShapeQuality STATUS's codes, counted
   nlohmann::json status_changes = nlohmann::json::array();
   std::string status_kind = "none";
   int centreline_points = 0;
@@ -39,6 +40,11 @@ int main(int argc, char** argv) {
       const flexnav::testing::IgtlMessage m = client.next();
       ++counts[m.type];
       names.insert(m.name);
+      if (m.status && m.name == "ShapeQuality") {
+        ++quality_codes[std::to_string(m.status->GetCode())];
+        quality = m.status->GetStatusString();
+        continue;
+      }
       if (m.status) status = m.status->GetStatusString();
       // A change of code, or of what the text says is wrong (its words before a number or ';').
       const std::string kind = m.status ? std::to_string(m.status->GetCode()) + " " + status.substr(0, status.find_first_of("0123456789;")) : "";
@@ -61,6 +67,7 @@ int main(int argc, char** argv) {
     }
   }
   std::cout << nlohmann::json{{"counts", counts}, {"names", names}, {"status", status}, {"status_changes", status_changes},
+                              {"quality", quality}, {"quality_codes", quality_codes},
                               {"centreline_points", centreline_points},
                               {"base_moved_mm", bases > 1 ? base_last_x - base_first_x : 0.0}}.dump() << std::endl;
   return 0;

@@ -3,7 +3,8 @@
 # server sends a moving BaseToTracker while `record --base-igtl` records the virtual device; the
 # recording holds the base and its PLUS export follows it; `serve-igtl` plays the recording (its
 # base moving as recorded) to a client that gets every sensor, the base, the centreline, TDATA and
-# the status; the simulated procedure streamed with its base from the simulated tracker; bad inputs.
+# the status; the simulated procedure streamed with its base from the simulated tracker; each
+# shape's quality (exported, served); bad inputs.
 set -uo pipefail
 flexnav="$1" sender="$2" probe="$3" resources="$4"
 source "$(dirname "$0")/check_lib.sh"
@@ -47,7 +48,7 @@ wait "$serve_pid"
 check "serve-igtl: exits 0 at the recording's end" test $? -eq 0
 check "probe: 32 sensors, the base, the centreline (161 points), TDATA and an OK status" json_ok "$work/probe.json" \
   "all('Sensor%02dToTracker' % i in j['names'] for i in range(32)) and 'BaseToTracker' in j['names'] and
-   j['centreline_points'] == 161 and j['counts'].get('TDATA', 0) > 20 and j['status'].startswith('frames ')"
+   j['centreline_points'] == 161 and j['counts'].get('TDATA', 0) > 20 and 'frames ' in j['status']"
 check "probe: the --set transform too" json_ok "$work/probe.json" "'ModelToTracker' in j['names']"
 check "probe: the recorded base moves as the tracker sent it (20 mm/s)" json_ok "$work/probe.json" \
   "print('base moved %.1f mm' % j['base_moved_mm']) or 30 < j['base_moved_mm'] < 55"
@@ -87,6 +88,45 @@ stream_rms=$(shape_rms "$work/proc.csv" "$work/proc_base.csv")
 echo "shape rms: from the files $files_rms mm, from the streamed recording and its tracked base $stream_rms mm"
 check "streamed procedure: its shape within 0.5 mm rms of the files' and under 2 mm" \
   $py -c "import sys; f, s = $files_rms, $stream_rms; sys.exit(0 if s < 2.0 and s - f < 0.5 else 1)"
+# Each shape's quality (issue 29). The 60 s procedure's shapes are trusted: their sensors exported OK,
+# served with STATUS ShapeQuality OK. A 20 s insertion pushes the distal gyroscopes past 500 dps
+# from about 4 s: its sensors' poses are exported INVALID (import-mha takes them as not usable),
+# replay warns, serve-igtl's ShapeQuality turns to code 2 saying why and its FlexNav STATUS says so.
+"$flexnav" import-mha "$work/proc.seq.mha" > "$work/proc_list.json"
+check "streamed procedure: every sensor's pose of every shape exported OK (trusted)" json_ok "$work/proc_list.json" \
+  "all(t['ok'] == t['frames'] == j['frames'] for t in j['transforms'].values())"
+"$flexnav" simulate --stream pty --motion scenario --seconds 20 --seed 1 --rate 100 --noise none --speed 5 \
+  --out "$work/fast_sim" --link "$work/ttyFAST" > /dev/null 2>&1 &
+fast_pid=$!
+for _ in $(seq 300); do [ -e "$work/ttyFAST" ] && break; sleep 0.1; done
+"$flexnav" record --device "$work/ttyFAST" --out "$work/fast.fnrec" --instrument "$work/fast_sim/instrument.json" > /dev/null
+wait "$fast_pid"
+"$flexnav" replay "$work/fast.fnrec" --export-mha "$work/fast.seq.mha" > /dev/null 2> "$work/fast_export.err"
+check "fast insertion: replay warns that most of its 171 shapes are not to be trusted, and why" \
+  grep -q "^warning: 1[0-9][0-9] of 171 shapes are not to be trusted (from [0-9.]* s; .*): a gyroscope at its range's end" "$work/fast_export.err"
+"$flexnav" import-mha "$work/fast.seq.mha" > "$work/fast_list.json"
+check "fast insertion: the sensors' poses of the untrusted shapes INVALID, the tracked base's OK" json_ok "$work/fast_list.json" \
+  "[t := j['transforms']] and t['BaseToTrackerTransform']['ok'] == 171 and
+   all(t['Sensor%02dToTrackerTransform' % i]['ok'] < 20 for i in range(32))"
+check "fast insertion: the file says INVALID, not MISSING" \
+  test "$(grep -c '_Sensor31ToTrackerTransformStatus = INVALID$' "$work/fast.seq.mha")" -gt 150
+serve_probe() {  # serve_probe REC SPEED SECONDS OUT: serve-igtl plays REC, the probe's JSON to OUT
+  "$flexnav" serve-igtl --recording "$1" --port 0 --speed "$2" > /dev/null 2> "$4.err" &
+  local pid=$!
+  for _ in $(seq 100); do grep -q "listening on" "$4.err" 2>/dev/null && break; sleep 0.05; done
+  "$probe" "$(sed -n 's/.*listening on 127.0.0.1:\([0-9]*\).*/\1/p' "$4.err" | head -1)" "$3" > "$4"
+  wait "$pid"
+}
+serve_probe "$work/proc.fnrec" 4 4 "$work/proc_probe.json"
+check "streamed procedure served: every ShapeQuality STATUS OK, 'tip sigma N mm'" json_ok "$work/proc_probe.json" \
+  "print(j['quality'], j['quality_codes']) or (list(j['quality_codes']) == ['1'] and j['quality_codes']['1'] > 20 and
+   j['quality'].startswith('tip sigma ') and not any('NOT TRUSTED' in c['text'] for c in j['status_changes']))"
+serve_probe "$work/fast.fnrec" 1 5 "$work/fast_probe.json"
+check "fast insertion served: ShapeQuality code 2 (error) 'NOT TRUSTED: tip sigma N mm: why', FlexNav's STATUS says so" \
+  json_ok "$work/fast_probe.json" \
+  "print(j['quality'], j['quality_codes']) or (j['quality_codes'].get('2', 0) > 5 * j['quality_codes'].get('1', 0) and
+   j['quality'].startswith('NOT TRUSTED: tip sigma ') and
+   any(c['code'] == 1 and c['text'].startswith('newest shape NOT TRUSTED: tip sigma ') for c in j['status_changes']))"
 # Hostile peers (issue 29): a tracker whose every connection gets a TRANSFORM header announcing a
 # 0xFFFFFFFF-byte body and is then held open; a client that sends a 0xFFFFFFC6-byte GET_STATUS.
 hostile_peer() {  # hostile_peer server|client [PORT]: prints the port it listens on (server)
@@ -181,9 +221,9 @@ import json, sys
 changes = json.load(open('$work/liar_probe.json'))['status_changes']
 times = {l.split()[0]: float(l.split()[-1]) for l in open('$work/liar_device.out') if not l.startswith('port')}
 print(changes, times)
-silent = [c for c in changes if c['code'] == 11 and c['text'].startswith('no frame for')]
-gone = [c for c in changes if c['code'] == 11 and c['text'].startswith('the device hung up')]
-ok = any(c['code'] == 1 and c['text'].startswith('frames ') for c in changes)
+silent = [c for c in changes if c['code'] == 13 and c['text'].startswith('no frame for')]
+gone = [c for c in changes if c['code'] == 13 and c['text'].startswith('the device hung up')]
+ok = any(c['code'] == 1 and 'frames ' in c['text'] for c in changes)
 sys.exit(0 if ok and silent and gone and 0 < silent[0]['unix_s'] - times['silent'] < 1.0 and
          0 < gone[0]['unix_s'] - times['hung'] < 1.0 else 1)"
 

@@ -62,6 +62,19 @@ check "imu: the last frame looks as the baseline does" compare "$images/render_i
 differs() { ! compare "$@"; }
 check "imu: the frame 3 s earlier does not (the comparison can fail)" differs "$images/render_insertion_20s.png" "$work/imu/frame_00014.png"
 
+check "imu: the last frame's shape (20 s) is trusted: its caption has no warning" \
+  sh -c "grep '^last frame:' '$work/imu.log' | grep -qv 'NOT TRUSTED'"
+
+# A shape not to be trusted (issue 29): the 20 s insertion of seed 1 pushes the distal gyroscopes
+# past their 500 dps from 4 s. The caption says so and why (in amber), render warns once on stderr.
+"$flexnav" simulate --seconds 20 --noise none --seed 1 --out "$work/fast" > /dev/null
+env -u DISPLAY "$flexnav" render --imu "$work/fast/imu.csv" --instrument "$work/fast/instrument.json" --base "$work/fast/base.csv" \
+  --mesh "$colon" --fps 1 --seconds 2 --size 320x240 --out "$work/fast_frames" > "$work/fast.log" 2> "$work/fast.err"
+check "untrusted: the last caption (5 s) says NOT TRUSTED, the tip's sigma and why" \
+  grep -q "^last frame: FlexNav  t =   5.00 s.* NOT TRUSTED: tip sigma [0-9.]* mm: a gyroscope at its range's end" "$work/fast.log"
+check "untrusted: one warning line on stderr, 2 of the 3 shapes from 4 s" \
+  grep -qx "warning: 2 of 3 shapes are not to be trusted (from 4.0 s; the tip up to [0-9]* mm off by their own estimate): a gyroscope at its range's end.*" "$work/fast.err"
+
 # A loop forming (simulate --loop-bulge-mm, from 20 s): the caption says so while it is held.
 "$flexnav" simulate --seconds 60 --noise none --twist none --seed 3 --loop-bulge-mm 34 --loop-times-s 20 29 45 \
   --out "$work/loop" > /dev/null

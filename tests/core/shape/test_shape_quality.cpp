@@ -141,6 +141,15 @@ FlagCounts flagsAgainstTruth(const testing::ShapeScenario& s) {
   return c;
 }
 
+TEST(ShapeQualityText, SaysTheTipSigmaAndWhyAShapeIsNotTrusted) {
+  EXPECT_EQ(describeQuality({true, 3.14, 0}), "tip sigma 3.1 mm");
+  EXPECT_EQ(describeQuality({false, 80.4, kDoubtGyroClipped | kDoubtNoCradle}),
+            "NOT TRUSTED: tip sigma 80 mm: a gyroscope at its range's end, no cradle reference (the instrument moved "
+            "from the start)");
+  EXPECT_EQ(describeQuality(unassessedQuality()),
+            "NOT TRUSTED: tip sigma unknown: the method has no estimate of its own error");
+}
+
 TEST(ShapeQualityOnTheSimulator, AnInsertionTooFastForTheGyroscopesSaysItsShapesAreWrong) {
   // 1.3 m in 17 s: the distal gyroscopes pass 500 dps in the bends (89 mm rms from the truth).
   const testing::ShapeScenario fast = testing::makeShapeScenario(32, 20.0, 1);

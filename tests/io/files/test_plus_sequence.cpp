@@ -2,6 +2,7 @@
 // (extra fields, a tool MISSING in some frames); every malformed file refused in one line.
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -55,6 +56,26 @@ TEST(PlusSequence, WhatFlexNavWritesReadsBackToTheSameMatrices) {
         EXPECT_LT((*read.transforms.at(name)[n] - *track[n]).cwiseAbs().maxCoeff(), 1e-4) << name << " " << n;
       }
     }
+}
+
+TEST(PlusSequence, AnInvalidPoseIsWrittenWithItsMatrixAndReadBackAsNotUsable) {
+  PlusSequence written;
+  written.timestamps_s = {0.5, 0.6};
+  written.transforms["Sensor07ToTracker"] = {pose(0.1, {1, 2, 3}), pose(0.2, {4, 5, 6})};
+  written.invalid["Sensor07ToTracker"] = {false, true};
+  const std::string text = plusSequenceText(written);
+  EXPECT_NE(text.find("Seq_Frame0000_Sensor07ToTrackerTransformStatus = OK\n"), std::string::npos);
+  EXPECT_NE(text.find("Seq_Frame0001_Sensor07ToTrackerTransformStatus = INVALID\n"), std::string::npos);
+  // Its matrix kept, not the identity a MISSING one gets: the 4th number is x = 4 mm.
+  const size_t line = text.find("Seq_Frame0001_Sensor07ToTrackerTransform = ");
+  ASSERT_NE(line, std::string::npos);
+  std::istringstream numbers(text.substr(line + 43, text.find('\n', line) - line - 43));
+  double m[4] = {};
+  for (double& v : m) numbers >> v;
+  EXPECT_NEAR(m[3], 4.0, 1e-9);
+  const PlusSequence read = parsePlusSequence(text, "written.seq.mha");
+  EXPECT_TRUE(read.transforms.at("Sensor07ToTracker")[0].has_value());
+  EXPECT_FALSE(read.transforms.at("Sensor07ToTracker")[1].has_value());
 }
 
 TEST(PlusSequence, APlusServerFileGivesEachToolsTrackWithoutItsMissingFrames) {

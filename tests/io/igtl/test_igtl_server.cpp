@@ -1,5 +1,5 @@
 // The OpenIGTLink server against a client made with the OpenIGTLink library: TRANSFORM, POLYDATA,
-// TDATA on request and STATUS arrive and match the state to float precision; 20 clients come
+// TDATA on request, STATUS and each shape's quality arrive and match the state to float precision; 20 clients come
 // and go while states stream; a client that stops reading costs the server at most two states;
 // bad addresses, a port in use and long names are refused. Hostile clients (plain sockets): a
 // forged request size drops that client alone, with one log line, while the others keep getting
@@ -61,8 +61,9 @@ InstrumentShape arcShape(double phase) {
 
 constexpr std::uint64_t kUnix_us = 1765900000123456ULL;
 
-std::shared_ptr<const IgtlState> stateAt(double phase, std::uint64_t unix_us = kUnix_us) {
-  return std::make_shared<const IgtlState>(igtlStateOfShape(arcShape(phase), sensorArcs(), unix_us, std::chrono::steady_clock::now()));
+std::shared_ptr<const IgtlState> stateAt(double phase, std::uint64_t unix_us = kUnix_us, const ShapeQuality& quality = {}) {
+  return std::make_shared<const IgtlState>(
+      igtlStateOfShape(arcShape(phase), quality, sensorArcs(), unix_us, std::chrono::steady_clock::now()));
 }
 
 IgtlServerSettings anyPort(double max_rate_hz = 0.0) {
@@ -114,6 +115,25 @@ TEST(IgtlServer, SendsEverySensorTheBaseAndTheCentrelineToFloatPrecision) {
   std::vector<float> arcs(arc->GetSize());
   arc->GetData(arcs.data());
   EXPECT_FLOAT_EQ(arcs.back(), static_cast<float>(shape.centreline.back().arc_mm));
+}
+
+TEST(IgtlServer, EachStateEndsWithItsShapesQualityAsStatus) {
+  IgtlServer server(anyPort());
+  IgtlTestClient client(server.port());
+  ASSERT_TRUE(waitFor([&] { return server.counts().clients_now == 1; }));
+  server.publish(stateAt(0.1, kUnix_us, ShapeQuality{true, 3.14, 0}));
+  IgtlMessage trusted = client.nextOf("STATUS");
+  EXPECT_EQ(trusted.name, "ShapeQuality");
+  EXPECT_EQ(trusted.status->GetCode(), 1);
+  EXPECT_EQ(trusted.status->GetSubCode(), 0);
+  EXPECT_STREQ(trusted.status->GetStatusString(), "tip sigma 3.1 mm");
+  server.publish(stateAt(0.2, kUnix_us + 1, ShapeQuality{false, 80.0, kDoubtGyroClipped}));
+  IgtlMessage doubted = client.nextOf("STATUS");
+  EXPECT_EQ(doubted.name, "ShapeQuality");
+  EXPECT_EQ(doubted.status->GetCode(), 2);  // STATUS_UNKNOWN_ERROR: sent, but wrong beyond its tolerance
+  EXPECT_EQ(doubted.status->GetSubCode(), static_cast<igtlInt64>(kDoubtGyroClipped));
+  EXPECT_STREQ(doubted.status->GetStatusString(), "NOT TRUSTED: tip sigma 80 mm: a gyroscope at its range's end");
+  EXPECT_NEAR(doubted.time_s, (kUnix_us + 1) * 1e-6, 1e-6);
 }
 
 TEST(IgtlServer, SendsTrackingDataOnlyBetweenStartAndStopRequests) {
@@ -198,7 +218,7 @@ TEST(IgtlServer, AClientThatStopsReadingCostsAtMostOneStateAndThenGetsTheNewest)
   for (;; ++messages) {
     const IgtlMessage m = client.next();
     if (m.name == "Centreline" && std::llround(m.time_s * 1e6) == static_cast<long long>(kUnix_us + 1)) break;
-    ASSERT_LT(messages, states * (kSensors + 2));
+    ASSERT_LT(messages, states * (kSensors + 3));
   }
   // Every state was sent or passed over; those sent are what the kernel's buffers took.
   const IgtlServerCounts counts = server.counts();

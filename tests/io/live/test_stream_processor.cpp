@@ -239,6 +239,21 @@ TEST(StreamHealth, NotReadyFromHalfASecondWithoutAFrameOrWhenTheDeviceHungUpSayi
   EXPECT_EQ(streamHealth(c, now).condition, StreamCondition::kEnded);
 }
 
+TEST(StreamHealth, ANewestShapeNotToBeTrustedLeadsTheTextOfAReadyStream) {
+  const auto now = std::chrono::steady_clock::now();
+  StreamProcessorCounts c;
+  c.running = c.device_open = true;
+  c.stats.frames = 300;
+  c.last_frame = now;
+  c.newest_quality = ShapeQuality{true, 2.0, 0};
+  EXPECT_EQ(streamHealth(c, now).text, "frames 300, lost 0, crc errors 0, reconnects 0");
+  c.newest_quality = ShapeQuality{false, 80.0, kDoubtGyroClipped};
+  EXPECT_TRUE(streamHealth(c, now).ready());
+  EXPECT_EQ(streamHealth(c, now).text,
+            "newest shape NOT TRUSTED: tip sigma 80 mm: a gyroscope at its range's end; frames 300, lost 0, crc errors 0, "
+            "reconnects 0");
+}
+
 TEST(StreamProcessor, ABadDeviceAddressFailsAtOnce) {
   StreamProcessorSettings settings = liveSettings(tempPath("no-such-tty"));
   const std::string error = errorOf<std::runtime_error>([&] { StreamProcessor processor(settings); });
