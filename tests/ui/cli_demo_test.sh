@@ -31,7 +31,7 @@ check "report.json: the live and replayed shapes against the truth (replay rms <
   json_ok "$work/demo/report.json" "j['shape_replay']['rms_mm'] < 3 and j['shape_live']['rms_mm'] < 5 and
   j['shape_replay']['times'] > 100 and len(j['files']['pictures']) == 2"
 # At 60 s the gyroscopes stay within their range: the shapes are trusted by their own estimate
-# (`demo --seconds 20` is too fast for them and says so loudly; not run here, it takes a minute).
+# (`demo --seconds 20`, below, is too fast for them and says so loudly).
 check "report.json: how many live and replayed shapes are not to be trusted (at most 1 in 20), summary.txt too" \
   json_ok "$work/demo/report.json" "print(j['trust_live'], j['trust_replay']) or all(
   t['shapes'] > 100 and t['untrusted'] * 20 <= t['shapes'] for t in (j['trust_live'], j['trust_replay']))"
@@ -74,4 +74,15 @@ check "the stereo images give the same cradle points again through flexnav trian
     --right "$work/demo/registration/stereo_right.png" --markers aruco --out "$work/seen.csv"
 check "and flexnav register gives the cradle's registration from them" \
   "$flexnav" register --fixed "$work/seen.csv" --moving "$work/demo/registration/cradle_fiducials_instrument.csv" --out "$work/T.json"
+# The issue's case (issue 29): 20 s pushes the distal gyroscopes past their 500 dps from 4 s. The
+# demo says loudly that its shapes are not to be trusted, and counts them (26 s at --speed 5).
+env -u DISPLAY "$flexnav" demo --seconds 20 --speed 5 --frames 1 --width 320 --height 240 --no-video --out "$work/fast" \
+  > "$work/fast.log" 2> "$work/fast.err"
+check "demo --seconds 20: a loud line for the live and the replayed shapes" test "$(grep -c \
+  "^demo: THE \(LIVE\|REPLAYED\) SHAPES ARE NOT TO BE TRUSTED; warning: [0-9]* of 35 shapes are not to be trusted (from 4.0 s; .*): a gyroscope at its range's end" \
+  "$work/fast.err")" -eq 2
+check "demo --seconds 20: report.json counts most of the 35 shapes as not to be trusted, why, from 4 s" \
+  json_ok "$work/fast/report.json" "all(t['shapes'] == 35 and t['untrusted'] >= 30 and t['first_untrusted_s'] == 4.0 and
+  t['doubts'].startswith(\"a gyroscope at its range's end\") for t in (j['trust_live'], j['trust_replay']))"
+check "demo --seconds 20: summary.txt too" grep -q "^replay: [0-9]* of 35 shapes NOT TO BE TRUSTED" "$work/fast/summary.txt"
 finish demo

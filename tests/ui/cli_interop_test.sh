@@ -8,13 +8,26 @@ flexnav="$1" resources="$2"
 source "$(dirname "$0")/check_lib.sh"
 rec="$resources/recordings/virtual_colonoscope_1.5s.fnrec"
 
-"$flexnav" replay "$rec" --export-mha "$work/poses.seq.mha" > "$work/export.log" 2>&1
-check "export: 10 shapes (0.5 to 1.4 s, every 100 ms)" grep -q "wrote $work/poses.seq.mha (10 frames)" "$work/export.log"
+# With the default 3 s cradle the sample, moving from its first frame, goes without one: its shapes
+# are not to be trusted (docs/shape.md), their sensors' poses written INVALID, the base's OK.
+"$flexnav" replay "$rec" --export-mha "$work/doubted.seq.mha" > "$work/doubted.log" 2>&1
+check "export: 10 shapes (0.5 to 1.4 s, every 100 ms)" grep -q "wrote $work/doubted.seq.mha (10 frames)" "$work/doubted.log"
+check "export: a warning that the 10 are not to be trusted, and why" \
+  grep -q "^warning: 10 of 10 shapes are not to be trusted (from 0.5 s; .*): no cradle reference" "$work/doubted.log"
+"$flexnav" import-mha "$work/doubted.seq.mha" > "$work/doubted.json"
+check "list: the base OK in all 10 frames, the 32 sensors in none (INVALID)" json_ok "$work/doubted.json" \
+  "[t := j['transforms']] and len(t) == 33 and t.pop('BaseToTrackerTransform') == {'frames': 10, 'ok': 10} and
+   all(v == {'frames': 10, 'ok': 0} for v in t.values())"
+check "INVALID, not MISSING" test "$(grep -c 'TransformStatus = INVALID$' "$work/doubted.seq.mha")" -eq 320
+# No cradle planned (--cradle-s 0): every shape from the first frame, trusted.
+"$flexnav" replay "$rec" --export-mha "$work/poses.seq.mha" --cradle-s 0 > "$work/export.log" 2>&1
+check "export --cradle-s 0: 15 shapes (0.0 to 1.4 s), no warning" sh -c \
+  "grep -q 'wrote $work/poses.seq.mha (15 frames)' '$work/export.log' && ! grep -q warning '$work/export.log'"
 "$flexnav" import-mha "$work/poses.seq.mha" > "$work/list.json"
-check "list: the base and 32 sensors, each OK in all 10 frames" json_ok "$work/list.json" \
-  "j['frames'] == 10 and len(j['transforms']) == 33 and all(v == {'frames': 10, 'ok': 10} for v in j['transforms'].values())"
+check "list: the base and 32 sensors, each OK in all 15 frames" json_ok "$work/list.json" \
+  "j['frames'] == 15 and len(j['transforms']) == 33 and all(v == {'frames': 15, 'ok': 15} for v in j['transforms'].values())"
 "$flexnav" import-mha "$work/poses.seq.mha" --transform Sensor31ToTracker --out "$work/sensor31.csv" > /dev/null
-check "the last sensor's track: 10 poses" test "$(tail -n +2 "$work/sensor31.csv" | wc -l)" -eq 10
+check "the last sensor's track: 15 poses" test "$(tail -n +2 "$work/sensor31.csv" | wc -l)" -eq 15
 check "the last sensor lies 1575 mm along the straight instrument (within 10 mm)" $py -c "
 import csv, sys
 rows = list(csv.DictReader(open('$work/sensor31.csv')))
