@@ -149,7 +149,7 @@ while time.time() < end:
 hostile_peer server > "$work/hostile.out" &
 hostile_pid=$!
 for _ in $(seq 100); do [ -s "$work/hostile.out" ] && break; sleep 0.05; done
-"$flexnav" simulate --stream pty --noise none --sensors 8 --rate 200 --seconds 2 > "$work/hdev.out" 2> "$work/hdev.err" &
+"$flexnav" simulate --stream pty --noise none --sensors 32 --rate 200 --seconds 2 > "$work/hdev.out" 2> "$work/hdev.err" &
 for _ in $(seq 200); do [ -s "$work/hdev.out" ] && break; sleep 0.05; done
 timeout -s KILL 20 "$flexnav" record --device "$(head -1 "$work/hdev.out")" --out "$work/h.fnrec" --instrument "$instrument"   --base-igtl "127.0.0.1:$(cat "$work/hostile.out"):BaseToTracker" > "$work/h.json" 2> "$work/h.err"
 check "record against a hostile tracker: exits 0 at the device's end" test $? -eq 0
@@ -177,9 +177,9 @@ expect_error "simulate: --serve-base without the scenario" "--serve-base needs -
   simulate --stream pty --serve-base 0 --seconds 1
 
 # A tracker whose every 4th pose lies (a zero matrix, scaled 1000x, 3.4e38 mm, NaN, stamped 3 years
-# ahead) and that stops after 2 s of the device's 4: record keeps only the poses, counts each lie,
+# ahead) and that stops after 2 s of the device's 7 (the warning comes 2 s later): record keeps only the poses, counts each lie,
 # warns on stderr when the poses stop; the PLUS export of the recording reads back.
-"$flexnav" simulate --stream pty --noise none --sensors 32 --rate 200 --seconds 5 > "$work/dev2.out" 2> "$work/dev2.err" &
+"$flexnav" simulate --stream pty --noise none --sensors 32 --rate 200 --seconds 7 > "$work/dev2.out" 2> "$work/dev2.err" &
 for _ in $(seq 200); do [ -s "$work/dev2.out" ] && break; sleep 0.05; done
 "$sender" --speed 20 --seconds 2 --lie-every 4 > "$work/liar_sender.out" &
 sender_pid=$!
