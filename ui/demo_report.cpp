@@ -202,7 +202,12 @@ void writeReport(const DemoReport& report) {
 void warnUntrusted(std::ostream& out, const std::vector<TimedShape>& live, const std::vector<TimedShape>& replay) {
   for (const auto& [name, shapes] : {std::make_pair("LIVE", &live), std::make_pair("REPLAYED", &replay)}) {
     const std::string warning = untrustedShapesWarning(*shapes);
-    if (!warning.empty()) out << "demo: THE " << name << " SHAPES ARE NOT TO BE TRUSTED; " << warning;
+    if (warning.empty()) continue;
+    // Over a tenth of them: the run itself is wrong (too fast, uncalibrated), not a passing loop.
+    const ShapeTrustSummary t = summarizeTrust(*shapes);
+    if (t.untrusted * 10 > t.shapes) out << "demo: THE " << name << " SHAPES ARE NOT TO BE TRUSTED; ";
+    else out << "demo: " << name << " shapes: ";
+    out << warning;
   }
 }
 
