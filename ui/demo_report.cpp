@@ -203,9 +203,10 @@ void warnUntrusted(std::ostream& out, const std::vector<TimedShape>& live, const
   for (const auto& [name, shapes] : {std::make_pair("LIVE", &live), std::make_pair("REPLAYED", &replay)}) {
     const std::string warning = untrustedShapesWarning(*shapes);
     if (warning.empty()) continue;
-    // Over a tenth of them: the run itself is wrong (too fast, uncalibrated), not a passing loop.
+    // Over a tenth of them for another reason than a loop the demo forms: the run itself is wrong
+    // (too fast, uncalibrated).
     const ShapeTrustSummary t = summarizeTrust(*shapes);
-    if (t.untrusted * 10 > t.shapes) out << "demo: THE " << name << " SHAPES ARE NOT TO BE TRUSTED; ";
+    if (t.untrusted * 10 > t.shapes && (t.doubts & ~static_cast<unsigned>(kDoubtLoopForming))) out << "demo: THE " << name << " SHAPES ARE NOT TO BE TRUSTED; ";
     else out << "demo: " << name << " shapes: ";
     out << warning;
   }

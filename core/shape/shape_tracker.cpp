@@ -90,14 +90,14 @@ std::optional<ShapeInstant> ShapeTracker::advance(const std::vector<ImuSample>& 
   }
   if (!referenced_) return std::nullopt;
 
-  ShapeInstant instant{t, base, insertionDepth_mm(start_base_, base), std::vector<Eigen::Quaterniond>(corrections_.size()), {}, {}, {}, 0u};
+  ShapeInstant instant{t, base, insertionDepth_mm(start_base_, base), std::vector<Eigen::Quaterniond>(corrections_.size()), {}, {}, {}, 0u, 0.0, 0.0};
   for (size_t i = 0; i < corrections_.size(); ++i)
     instant.sensor_to_world[i] = corrections_[i].apply(orientation_.orientation(i));
   instant.tangents = reconstructor_.tangents(instant.sensor_to_world);
   instant.tangent_sigmas_rad = health_.sensorSigmas_rad(settings_.shape.tangent_sigma_rad);
   instant.doubts = health_.doubts();
   if (remember_ && settings_.track_slip) followSlip(instant);
-  if (loopForming(instant)) instant.doubts |= kDoubtLoopForming;
+  if (loopMoving(instant)) instant.doubts |= kDoubtLoopForming;
   if (remember_) memory_.observe(t, instant.depth_mm, arcs_mm_, instant.tangents);
   return instant;
 }
@@ -113,19 +113,21 @@ void ShapeTracker::checkHealth(const std::vector<const ImuSample*>& row, double 
 }
 
 // The detector's times are seconds: fed ten times a second, it costs the live path nothing.
-bool ShapeTracker::loopForming(const ShapeInstant& instant) {
+bool ShapeTracker::loopMoving(ShapeInstant& instant) {
   if (settings_.look_ahead_s > 0.0 || instant.slips_mm.empty()) return false;  // a replay's look-ahead sees the loop
-  if (instant.t_s < loops_next_s_) return loop_moving_;
-  loops_next_s_ = instant.t_s + kLoopCheckEvery_s;
-  const std::optional<FormingLoop> loop = loops_.update(instant.t_s, instant.depth_mm, arcs_mm_, instant.slips_mm);
-  if (!loop) {
-    lags_.clear();
-    return loop_moving_ = false;
+  if (instant.t_s >= loops_next_s_) {
+    loops_next_s_ = instant.t_s + kLoopCheckEvery_s;
+    const std::optional<FormingLoop> loop = loops_.update(instant.t_s, instant.depth_mm, arcs_mm_, instant.slips_mm);
+    if (!loop) lags_.clear();
+    if (loop) lags_.emplace_back(instant.t_s, loop->tip_lag_mm);
+    while (!lags_.empty() && lags_.front().first < instant.t_s - kLagWindow_s) lags_.pop_front();
+    const bool moving = loop && std::abs(lags_.back().second - lags_.front().second) > kLagMoving_mm;
+    moving_loop_ = moving ? loop : std::nullopt;
   }
-  lags_.emplace_back(instant.t_s, loop->tip_lag_mm);
-  while (lags_.front().first < instant.t_s - kLagWindow_s) lags_.pop_front();
-  loop_moving_ = std::abs(lags_.back().second - lags_.front().second) > kLagMoving_mm;
-  return loop_moving_;
+  if (!moving_loop_) return false;
+  instant.lumen_moved_mm = moving_loop_->tip_lag_mm;
+  instant.lumen_moved_from_mm = moving_loop_->arc_from_mm;
+  return true;
 }
 
 void ShapeTracker::followSlip(ShapeInstant& instant) {
@@ -145,8 +147,10 @@ TimedShape ShapeTracker::shapeAt(const ShapeInstant& instant, const std::vector<
                    instant.slips_mm, {}};
   std::vector<double> arcs;
   for (const CentrelineSample& p : shape.shape.centreline) arcs.push_back(p.arc_mm);
-  const std::vector<double> sigma_mm =
+  std::vector<double> sigma_mm =
       shapeUncertainty_mm(arcs_mm_, arcs, instant.tangent_sigmas_rad, settings_.shape.base_sigma_mm);
+  for (size_t j = 0; j < sigma_mm.size(); ++j)
+    if (arcs[j] >= instant.lumen_moved_from_mm) sigma_mm[j] = std::hypot(sigma_mm[j], instant.lumen_moved_mm);
   for (size_t j = 0; j < sigma_mm.size(); ++j) shape.shape.centreline[j].uncertainty_mm = sigma_mm[j];
   shape.quality = assessShape(health_.settings(), instant.doubts, sigma_mm.empty() ? 0.0 : sigma_mm.back());
   return shape;

@@ -65,6 +65,9 @@ struct ShapeInstant {
   std::vector<double> slips_mm;                     // each sensor's slip back along the lumen (core/shape/path_slip.h)
   std::vector<double> tangent_sigmas_rad;           // each sensor's tangent error then (core/shape/shape_quality.h)
   unsigned doubts = 0;                              // ShapeDoubt bits then
+  // Live, a loop growing or relaxing: how far the lumen beyond `lumen_moved_from_mm` may have
+  // moved (the tip's lag behind the handle), added to the sigma of the points there.
+  double lumen_moved_mm = 0.0, lumen_moved_from_mm = 0.0;
 };
 
 /// Output times every `every_s` from `start`, each taken at the first sample at or after it;
@@ -118,7 +121,7 @@ class ShapeTracker {
   void takeReference(const Pose& base, bool left_cradle);
   void followSlip(ShapeInstant& instant);
   void checkHealth(const std::vector<const ImuSample*>& row, double period_s);
-  bool loopForming(const ShapeInstant& instant);
+  bool loopMoving(ShapeInstant& instant);
 
   InstrumentConfig instrument_;
   ShapePipelineSettings settings_;
@@ -132,7 +135,7 @@ class ShapeTracker {
   ChainHealth health_;
   FormingLoopDetector loops_;  // live shapes only: a forming loop moves the lumen the memory holds
   double loops_next_s_ = 0.0;
-  bool loop_moving_ = false;
+  std::optional<FormingLoop> moving_loop_;  // the loop held while its lag changes
   std::deque<std::pair<double, double>> lags_;  // (t, tip lag) of the loop held, over the last kLagWindow_s
   bool remember_;
   bool started_ = false, referenced_ = false;
