@@ -39,8 +39,14 @@ ChainHealth::ChainHealth(size_t sensors, const ChainHealthSettings& settings) : 
 void ChainHealth::update(const std::vector<const ImuSample*>& samples, const std::vector<Eigen::Quaterniond>& sensor_to_enu,
                          const std::vector<bool>& field_rejected, double period_s) {
   const double gain = gainFor(settings_.innovation_tau_s, period_s);
+  std::vector<double> norms;
+  for (const ImuSample* s : samples) norms.push_back(s->mag_uT.norm());
+  std::nth_element(norms.begin(), norms.begin() + norms.size() / 2, norms.end());
+  const double median_uT = norms[norms.size() / 2];
   for (size_t i = 0; i < sensors_.size(); ++i) {
-    updateSensor(sensors_[i], *samples[i], sensor_to_enu[i], !field_rejected[i], gain, period_s);
+    // In the Earth's field every sensor reads the same magnitude: one that does not is near steel.
+    const bool field_uniform = std::abs(samples[i]->mag_uT.norm() / median_uT - 1.0) < settings_.field_tolerance;
+    updateSensor(sensors_[i], *samples[i], sensor_to_enu[i], !field_rejected[i] && field_uniform, gain, period_s);
     if (!started_) {
       rest_g_sum_ += samples[i]->accel_mps2.norm();
       ++rest_g_count_;

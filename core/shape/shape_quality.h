@@ -49,6 +49,9 @@ struct ChainHealthSettings {
   // A sensor tilted this far off its gravity marks the shape as doubted. Its heading's innovation
   // only adds to its sigma: a field bent by steel nearby looks the same as a heading error.
   double doubt_deg = 3.0;
+  // A sensor whose field magnitude is this far from the chain's median is near steel or a magnet:
+  // its heading's innovation is not used (calibrated magnetometers agree to 0.2 %).
+  double field_tolerance = 0.05;
   double clip_hold_s = 2.0;     // a clipped gyro is doubted this long after its last clip, at least
   // A calibrated accelerometer at rest reads g to 0.1 % (docs/calibration.md); an uncalibrated
   // ICM-20948 is off by up to 0.5 % in sensitivity and 25 mg in offset.

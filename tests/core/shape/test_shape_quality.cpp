@@ -68,6 +68,19 @@ TEST(ChainHealth, AHeadingOffNorthRaisesTheSigmaUnlessTheFieldIsNotUsed) {
   EXPECT_LT(unused.innovation_deg(0), 0.01);
 }
 
+TEST(ChainHealth, AFieldStrongerThanTheOtherSensorsIsSteelNearNotAHeadingError) {
+  // Three sensors turned 20 deg off north; the middle one reads a field 20 % too strong.
+  const Eigen::Quaterniond turned(Eigen::AngleAxisd(20.0 * kDegToRad, Eigen::Vector3d::UnitZ()));
+  ImuSample earth = stillSample(), near_steel = stillSample();
+  near_steel.mag_uT *= 1.2;
+  ChainHealth health(3);
+  const std::vector<const ImuSample*> row{&earth, &near_steel, &earth};
+  for (double t = 0.0; t < 5.0; t += kPeriod_s) health.update(row, {turned, turned, turned}, {false, false, false}, kPeriod_s);
+  EXPECT_NEAR(health.innovation_deg(0), 20.0, 0.3);
+  EXPECT_LT(health.innovation_deg(1), 0.01);
+  EXPECT_NEAR(health.innovation_deg(2), 20.0, 0.3);
+}
+
 TEST(ChainHealth, AGyroscopeAtItsRangesEndIsDoubtedForTheHoldAfterItsLastClip) {
   ChainHealth health(2);
   feed(health, stillSample(), Eigen::Quaterniond::Identity(), 3.0);
