@@ -60,14 +60,14 @@ void ChainHealth::updateSensor(Sensor& sensor, const ImuSample& sample, const Ei
   const Eigen::Vector3d up = sensor_to_enu * sample.accel_mps2;
   const Eigen::Vector3d field = sensor_to_enu * sample.mag_uT;
   const Eigen::Vector2d north = field.head<2>();
-  const bool field_ok = field_used && north.squaredNorm() > 1e-6;
+  const bool field_ok = field_used && north.allFinite() && north.squaredNorm() > 1e-6;
   if (!sensor.started) {
-    sensor.up_lp = up.normalized();
+    if (up.allFinite() && up.squaredNorm() > 0.0) sensor.up_lp = up.normalized();
     if (field_ok) sensor.north_lp = north.normalized();
     sensor.started = true;
     return;
   }
-  if (up.squaredNorm() > 0.0) sensor.up_lp = (sensor.up_lp + gain * (up.normalized() - sensor.up_lp)).normalized();
+  if (up.allFinite() && up.squaredNorm() > 0.0) sensor.up_lp = (sensor.up_lp + gain * (up.normalized() - sensor.up_lp)).normalized();
   if (field_ok) sensor.north_lp = (sensor.north_lp + gain * (north.normalized() - sensor.north_lp)).normalized();
 }
 
