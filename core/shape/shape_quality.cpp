@@ -22,7 +22,7 @@ double excess_rad(double innovation_deg, double allowance_deg) {
 std::string describeDoubts(unsigned doubts, const std::string& separator) {
   static const std::pair<unsigned, const char*> kPhrases[] = {
       {kDoubtGyroClipped, "a gyroscope at its range's end"},
-      {kDoubtOrientationOff, "a sensor's orientation off its gravity or field"},
+      {kDoubtOrientationOff, "a sensor's orientation tilted off its gravity"},
       {kDoubtNoCradle, "no cradle reference (the instrument moved from the start)"},
       {kDoubtUncalibrated, "the accelerometers do not read g at rest (calibration missing or wrong)"},
       {kDoubtNotAssessed, "the method has no estimate of its own error"},
