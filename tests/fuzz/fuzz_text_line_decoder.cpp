@@ -23,11 +23,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (frame.sensors.empty() || frame.sensors.size() > FLEXNAV_MAX_SENSORS) __builtin_trap();
     if (decoder.bufferedBytes() >= FLEXNAV_TEXT_LINE_MAX_BYTES) __builtin_trap();
   }
-  // Whatever came before, a '$' starts afresh: a sound line after it decodes.
+  // Whatever came before, a '$' starts afresh: a sound line after it decodes, or is read whole and
+  // refused by the stream's continuity (another sensor count than the frames before, a time back
+  // or a leap: io/protocol/frame_continuity.h), counted once.
   const std::int16_t samples[9] = {-32768, 32767, 0, 1, -1, 2, -2, 3, -3};
   char line[FLEXNAV_TEXT_LINE_BYTES(1) + 1];
   const std::size_t length = flexnav_encode_text_line(line, sizeof line, 7, 7000, 1, samples);
+  const flexnav::DecoderStats before = decoder.stats();
   const auto after = decoder.push(reinterpret_cast<const std::uint8_t*>(line), length);
-  if (after.size() != 1 || after[0].sensors[0][0] != -32768 || after[0].sensors[0][1] != 32767) __builtin_trap();
+  const flexnav::DecoderStats& now = decoder.stats();
+  if (after.size() + (now.refused() - before.refused()) != 1) __builtin_trap();
+  if (!after.empty() && (after[0].sensors[0][0] != -32768 || after[0].sensors[0][1] != 32767)) __builtin_trap();
   return 0;
 }
