@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/lowpass_gain.h"
 #include "core/common/units.h"
 
 namespace flexnav {
 
 namespace {
-
-double gainFor(double tau_s, double period_s) { return 1.0 - std::exp(-period_s / tau_s); }
 
 // To [-pi, pi]; the angles here are sums or differences of two such angles.
 double wrapAngle(double a) { return a > kPi ? a - 2.0 * kPi : a < -kPi ? a + 2.0 * kPi : a; }
@@ -97,7 +96,7 @@ void Ahrs::correctHeading(const Eigen::Vector3d& mag, double period_s) {
   // Converge fast at the start, then filter slowly.
   field_time_s_ += period_s;
   const double tau = field_time_s_ < 2.0 ? 0.2 : settings_.tau_mag_s;
-  heading_offset_ = wrapAngle(heading_offset_ + gainFor(tau, period_s) * wrapAngle(measured - heading_offset_));
+  heading_offset_ = wrapAngle(heading_offset_ + lowpassGain(tau, period_s) * wrapAngle(measured - heading_offset_));
 }
 
 bool Ahrs::fieldDisturbed(const Eigen::Vector3d& m, double period_s) {
@@ -117,8 +116,8 @@ bool Ahrs::fieldDisturbed(const Eigen::Vector3d& m, double period_s) {
   }
   disturbed_ = different && disturbed_time_s_ > 0.0;
   if (disturbed_) return true;
-  field_norm_ += gainFor(60.0, period_s) * (norm - field_norm_);
-  field_dip_ += gainFor(60.0, period_s) * (dip - field_dip_);
+  field_norm_ += lowpassGain(60.0, period_s) * (norm - field_norm_);
+  field_dip_ += lowpassGain(60.0, period_s) * (dip - field_dip_);
   return false;
 }
 
@@ -131,7 +130,7 @@ constexpr double kFieldNoise_s = 5.0;  // the field's noise is learnt over this 
 void Ahrs::detectRest(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, const Eigen::Vector3d& mag,
                       double period_s) {
   const bool with_field = mag.squaredNorm() > 0.0;
-  rest_lp_gain_ = gainFor(kRestLowpass_s, period_s);
+  rest_lp_gain_ = lowpassGain(kRestLowpass_s, period_s);
   gyro_lp_ += rest_lp_gain_ * (gyro - gyro_lp_);
   accel_sensor_lp_ += rest_lp_gain_ * (accel - accel_sensor_lp_);
   mag_sensor_lp_ = with_field ? Eigen::Vector3d(mag_sensor_lp_ + rest_lp_gain_ * (mag - mag_sensor_lp_)) : Eigen::Vector3d::Zero();
@@ -141,7 +140,7 @@ void Ahrs::detectRest(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel,
                       (accel - accel_sensor_lp_).norm() < settings_.rest_accel_mps2;
   if (with_field && (steady || field_noise_samples_ == 0)) {  // while steady: motion would inflate it
     // A running mean at first, so the estimate is there from the first rest on.
-    const double gain = std::max(1.0 / ++field_noise_samples_, gainFor(kFieldNoise_s, period_s));
+    const double gain = std::max(1.0 / ++field_noise_samples_, lowpassGain(kFieldNoise_s, period_s));
     field_noise_var_ += gain * ((mag - mag_sensor_lp_).squaredNorm() / 3.0 - field_noise_var_);
   }
   if (steady && rest_time_s_ > 0.0 && with_field == rest_with_field_) rest_turn_ = turnSinceRestBegan(with_field);

@@ -4,13 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "core/common/lowpass_gain.h"
 #include "core/common/units.h"
 
 namespace flexnav {
 
 namespace {
-
-double gainFor(double tau_s, double period_s) { return 1.0 - std::exp(-period_s / tau_s); }
 
 // The angle the innovation leaves beyond what motion explains (rad).
 double excess_rad(double innovation_deg, double allowance_deg) {
@@ -38,7 +37,7 @@ ChainHealth::ChainHealth(size_t sensors, const ChainHealthSettings& settings) : 
 
 void ChainHealth::update(const std::vector<const ImuSample*>& samples, const std::vector<Eigen::Quaterniond>& sensor_to_enu,
                          const std::vector<bool>& field_rejected, double period_s) {
-  const double gain = gainFor(settings_.innovation_tau_s, period_s);
+  const double gain = lowpassGain(settings_.innovation_tau_s, period_s);
   std::vector<double> norms;
   for (const ImuSample* s : samples) norms.push_back(s->mag_uT.norm());
   std::nth_element(norms.begin(), norms.begin() + norms.size() / 2, norms.end());
