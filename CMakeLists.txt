@@ -52,6 +52,7 @@ set_target_properties(FlexNav::OpenIGTLink PROPERTIES
 
 set(FLEXNAV_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
 
+add_subdirectory(resources/firmware)
 add_subdirectory(core)
 add_subdirectory(io)
 if (FLEXNAV_WITH_VTK)

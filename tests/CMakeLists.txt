@@ -43,10 +43,11 @@ add_executable(flexnav_io_tests
   io/files/test_plus_sequence.cpp
   io/files/test_path_and_mesh.cpp
   io/files/test_simulation_files.cpp
-  io/igtl/test_base_feed.cpp
+  io/files/test_stl_writer.cpp
   io/igtl/test_igtl_message_reader.cpp
   io/igtl/test_igtl_pose_receiver.cpp
   io/igtl/test_igtl_server.cpp
+  io/live/test_base_feed.cpp
   io/live/test_device_clock.cpp
   io/live/test_stream_processor.cpp
   io/live/test_tracker_pose_gate.cpp
@@ -56,7 +57,7 @@ add_executable(flexnav_io_tests
   io/recording/test_recording_samples.cpp
   io/recording/test_replay_source.cpp
   io/transport/test_device_registry.cpp)
-target_link_libraries(flexnav_io_tests PRIVATE flexnav_io_sim flexnav_io flexnav_core FlexNav::OpenIGTLink nlohmann_json::nlohmann_json GTest::gtest_main util pthread)
+target_link_libraries(flexnav_io_tests PRIVATE flexnav_io_sim flexnav_io flexnav_core FlexNav::OpenIGTLink assimp::assimp nlohmann_json::nlohmann_json GTest::gtest_main util pthread)
 target_include_directories(flexnav_io_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(flexnav_io_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(flexnav_io_tests DISCOVERY_TIMEOUT 60)
@@ -82,7 +83,7 @@ if (FLEXNAV_WITH_VTK)
   add_test(NAME plugin_loads_in_pvpython COMMAND xvfb-run -a -s "-screen 0 1920x1080x24 -noreset"
            pvpython --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/plugin/test_plugin.py"
            "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}/resources" "$<TARGET_FILE:flexnav>" "$<TARGET_FILE:igtl_pose_sender>")
-  add_executable(flexnav_vtk_tests plugin/test_vtk_landmark.cpp ui/test_frame_writer.cpp)
+  add_executable(flexnav_vtk_tests core/registration/test_vtk_landmark.cpp ui/render/test_frame_writer.cpp)
   target_link_libraries(flexnav_vtk_tests PRIVATE flexnav_render flexnav_core VTK::CommonTransforms VTK::CommonCore GTest::gtest_main)
   gtest_discover_tests(flexnav_vtk_tests DISCOVERY_TIMEOUT 60)
   add_test(NAME cli_calibrate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_calibrate_test.sh"
@@ -105,19 +106,9 @@ if (FLEXNAV_WITH_VTK)
                        paraview_client_server PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 endif ()
 
-# Benchmarks (not run by ctest): build/bin/flexnav_bench.
-find_package(benchmark REQUIRED)
-add_executable(flexnav_bench bench/bench_calibration.cpp)
-target_link_libraries(flexnav_bench PRIVATE flexnav_sim flexnav_core benchmark::benchmark)
-add_executable(flexnav_bench_csv bench/bench_csv.cpp)
-target_link_libraries(flexnav_bench_csv PRIVATE flexnav_io benchmark::benchmark)
-add_executable(flexnav_bench_orientation bench/bench_orientation.cpp)
-target_link_libraries(flexnav_bench_orientation PRIVATE flexnav_io flexnav_sim flexnav_core benchmark::benchmark)
-target_include_directories(flexnav_bench_orientation PRIVATE "${PROJECT_SOURCE_DIR}")
-target_compile_definitions(flexnav_bench_orientation PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
 add_executable(flexnav_vision_tests io/vision/test_stereo.cpp)
-target_link_libraries(flexnav_vision_tests PRIVATE flexnav_vision GTest::gtest_main)
+target_link_libraries(flexnav_vision_tests PRIVATE flexnav_io_sim flexnav_vision GTest::gtest_main)
 gtest_discover_tests(flexnav_vision_tests DISCOVERY_TIMEOUT 60)
 
 # Every parser fuzzed for a bounded time (FLEXNAV_FUZZ_SECONDS each, default 30) in a clang build
@@ -141,14 +132,6 @@ if (FLEXNAV_FUZZ)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   endforeach ()
 endif ()
-add_executable(flexnav_bench_shape bench/bench_shape.cpp)
-target_link_libraries(flexnav_bench_shape PRIVATE flexnav_io flexnav_sim flexnav_core benchmark::benchmark)
-target_include_directories(flexnav_bench_shape PRIVATE "${PROJECT_SOURCE_DIR}")
-target_compile_definitions(flexnav_bench_shape PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
-add_executable(flexnav_bench_loop_ceiling bench/bench_loop_ceiling.cpp)
-target_link_libraries(flexnav_bench_loop_ceiling PRIVATE flexnav_io flexnav_sim flexnav_core)
-target_include_directories(flexnav_bench_loop_ceiling PRIVATE "${PROJECT_SOURCE_DIR}")
-target_compile_definitions(flexnav_bench_loop_ceiling PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 add_test(NAME cli_shape COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_shape_test.sh" "$<TARGET_FILE:flexnav>")
 add_test(NAME cli_interop COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_interop_test.sh" "$<TARGET_FILE:flexnav>"
          "${PROJECT_SOURCE_DIR}/resources")
@@ -163,21 +146,13 @@ if (FLEXNAV_WITH_VTK)
 endif ()
 set_tests_properties(cli_shape PROPERTIES TIMEOUT 300)
 
-if (FLEXNAV_WITH_VTK)
-  # Mesh reading against vtkSTLReader (not run by ctest): build/bin/flexnav_bench_mesh.
-  add_executable(flexnav_bench_mesh bench/bench_mesh.cpp)
-  target_link_libraries(flexnav_bench_mesh PRIVATE flexnav_io VTK::IOGeometry VTK::CommonDataModel benchmark::benchmark)
-  target_include_directories(flexnav_bench_mesh PRIVATE "${PROJECT_SOURCE_DIR}")
-  # Live latency (not run by ctest): build/bin/flexnav_bench_live [--sensors N --rate HZ --seconds S].
-  add_executable(flexnav_bench_live bench/bench_live.cpp)
-  target_link_libraries(flexnav_bench_live PRIVATE FlexNav::VTK flexnav_io_sim flexnav_io flexnav_core VTK::CommonCore VTK::CommonDataModel)
-  target_include_directories(flexnav_bench_live PRIVATE "${PROJECT_SOURCE_DIR}")
-  # Render speed against a bare VTK render (not run by ctest): xvfb-run -a build/bin/flexnav_bench_render.
-  add_executable(flexnav_bench_render bench/bench_render.cpp)
-  target_link_libraries(flexnav_bench_render PRIVATE flexnav_render benchmark::benchmark VTK::IOGeometry)
-  target_compile_definitions(flexnav_bench_render PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
-  vtk_module_autoinit(TARGETS flexnav_bench_render MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
-endif ()
+
+add_subdirectory(bench)
+
+# The firmware encoder on the host, linked alone: what a device maker flashes.
+add_executable(flexnav_firmware_tests firmware/test_firmware.cpp)
+target_link_libraries(flexnav_firmware_tests PRIVATE flexnav_firmware GTest::gtest_main)
+gtest_discover_tests(flexnav_firmware_tests DISCOVERY_TIMEOUT 60)
 
 # OpenIGTLink peers made with the OpenIGTLink library only, for the command-line test of serve-igtl and --base-igtl.
 foreach (tool igtl_pose_sender igtl_probe)
@@ -185,11 +160,6 @@ foreach (tool igtl_pose_sender igtl_probe)
   target_link_libraries(${tool} PRIVATE FlexNav::OpenIGTLink Eigen3::Eigen nlohmann_json::nlohmann_json pthread)
   target_include_directories(${tool} PRIVATE "${PROJECT_SOURCE_DIR}")
 endforeach ()
-# OpenIGTLink throughput and latency (not run by ctest): build/bin/flexnav_bench_igtl [--sensors N --rate HZ --seconds S | --sweep].
-add_executable(flexnav_bench_igtl bench/bench_igtl.cpp)
-target_link_libraries(flexnav_bench_igtl PRIVATE flexnav_io_sim flexnav_io flexnav_core FlexNav::OpenIGTLink pthread)
-target_include_directories(flexnav_bench_igtl PRIVATE "${PROJECT_SOURCE_DIR}")
-target_compile_definitions(flexnav_bench_igtl PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 add_test(NAME cli_igtl COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_igtl_test.sh" "$<TARGET_FILE:flexnav>"
          "$<TARGET_FILE:igtl_pose_sender>" "$<TARGET_FILE:igtl_probe>" "${PROJECT_SOURCE_DIR}/resources")
 set_tests_properties(cli_igtl PROPERTIES TIMEOUT 300)

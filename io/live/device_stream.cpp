@@ -63,14 +63,6 @@ bool DeviceStream::reopen(const std::function<double()>& seconds_left) {
   return false;
 }
 
-std::uint64_t ReceivedFrames::frameUnix_us(std::size_t k) const {
-  constexpr std::uint64_t kMaxBacklog_us = 1'000'000;
-  const std::uint64_t newest = frames.back().timestamp_us, own = frames[k].timestamp_us;
-  if (own > newest || newest - own > kMaxBacklog_us) return received_unix_us;
-  const auto before_us = static_cast<std::uint64_t>(static_cast<double>(newest - own) * host_per_device);
-  return before_us < newest_unix_us ? newest_unix_us - before_us : newest_unix_us;
-}
-
 ReceivedFrames DeviceStream::read(double timeout_s, const std::function<double()>& seconds_left) {
   ReceivedFrames out;
   if (!source_) {

@@ -4,7 +4,6 @@
 // timeout so a reader stops on time, and, when asked to, reopens the device with back-off
 // (0.1 s doubling to 2 s). Each opening gets a fresh decoder: a restarted device's sequence and
 // clock need not continue the last ones.
-#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -12,6 +11,7 @@
 #include <vector>
 
 #include "io/live/device_clock.h"
+#include "io/protocol/received_frames.h"
 #include "io/protocol/wire_decoder.h"
 #include "io/transport/device_registry.h"
 
@@ -19,26 +19,6 @@ namespace flexnav {
 
 /// The devices a stream can come from: the transports and a recording (`replay:FILE[?speed=S]`).
 const DeviceRegistry& streamDevices();
-
-struct ReceivedFrames {
-  std::vector<DecodedFrame> frames;               // completed by the bytes of one read
-  std::uint64_t received_unix_us = 0;             // host time those bytes arrived
-  std::chrono::steady_clock::time_point received;  // the same instant, for latencies
-  bool restarted = false;  // the device was opened again just before: these frames begin a new segment
-  bool ended = false;      // the device ended and will not be reopened
-
-  // Host microseconds per device microsecond, as measured over the opening so far (io/live/device_clock.h).
-  double host_per_device = 1.0;
-  // The host time of the newest frame: the arrival less the delay the reads of the last seconds
-  // show it has at least (io/live/device_clock.h); never after the arrival.
-  std::uint64_t newest_unix_us = 0;
-
-  /// The host time of frame `k`: a read brings the frames that waited in the port's buffers since
-  /// the last one, so each is placed before the newest by its device-clock distance to it; the
-  /// arrival itself where the stamps do not increase or lie over a second apart. What the
-  /// tracked base is looked up at.
-  std::uint64_t frameUnix_us(std::size_t k) const;
-};
 
 class DeviceStream {
  public:

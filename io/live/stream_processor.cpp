@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "io/live/frame_shape_tracker.h"
-#include "io/recording/live_recording.h"
+#include "io/live/live_recording.h"
 
 namespace flexnav {
 

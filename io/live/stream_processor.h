@@ -1,7 +1,7 @@
 #pragma once
 // The live half of the device stream, on its own thread outside any VTK pipeline: reads the
 // device (io/live/device_stream.h, reconnecting with back-off), optionally records what it receives
-// (io/recording/live_recording.h), turns each frame into the instrument's shape (io/live/frame_shape_tracker.h)
+// (io/live/live_recording.h), turns each frame into the instrument's shape (io/live/frame_shape_tracker.h)
 // and hands the newest state to consumers through a small bounded queue that drops the oldest
 // (io/live/bounded_queue.h): a view wants the latest shape, never a backlog.
 #include <atomic>
@@ -19,7 +19,7 @@
 #include "io/live/bounded_queue.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/device_stream.h"
-#include "io/live/replayed_base.h"
+#include "io/recording/replayed_base.h"
 #include "io/protocol/frame_decoder.h"
 
 namespace flexnav {
@@ -32,7 +32,7 @@ struct StreamProcessorSettings {
   std::string record_path;   // also record what arrives here; empty: no recording
   std::string record_transform_json;  // stored in the recording: the registration placing its shapes in the model
   // The tracked base over OpenIGTLink, HOST:PORT:NAME (io/live/base_feed.h); empty: a replay:FILE
-  // device's recorded base (io/live/replayed_base.h), else fixed at the instrument's base pose.
+  // device's recorded base (io/recording/replayed_base.h), else fixed at the instrument's base pose.
   std::string base_address;
 };
 

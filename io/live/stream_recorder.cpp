@@ -9,7 +9,7 @@
 
 #include "io/live/base_feed_report.h"
 #include "io/live/device_stream.h"
-#include "io/recording/live_recording.h"
+#include "io/live/live_recording.h"
 
 namespace flexnav {
 

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
+#include <zlib.h>
 
 #include "core/common/pose_check.h"
 #include "flexnav_frame.h"
@@ -148,18 +149,12 @@ std::string jsonText(const json& j) { return j.is_null() ? std::string() : j.dum
 }  // namespace
 
 std::uint32_t crc32(const std::uint8_t* data, std::size_t length, std::uint32_t crc) {
-  static const std::array<std::uint32_t, 256> table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t i = 0; i < 256; ++i) {
-      std::uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[i] = c;
-    }
-    return t;
-  }();
-  crc = ~crc;
-  for (std::size_t i = 0; i < length; ++i) crc = table[(crc ^ data[i]) & 0xFFu] ^ (crc >> 8);
-  return ~crc;
+  // zlib's takes a 32-bit length: fed in pieces so that any length is whole.
+  constexpr std::size_t kPiece = 1u << 30;
+  uLong value = crc;
+  for (std::size_t done = 0; done < length; done += kPiece)
+    value = ::crc32(value, data + done, static_cast<uInt>(std::min(kPiece, length - done)));
+  return static_cast<std::uint32_t>(value);
 }
 
 const char* tailName(RecordingTail tail) {

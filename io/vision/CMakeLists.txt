@@ -4,8 +4,6 @@ add_library(flexnav_vision STATIC
   image_file.cpp
   stereo_calibration.cpp
   stereo_rig.cpp
-  stereo_triangulation.cpp
-  synthetic_stereo.cpp)
+  stereo_triangulation.cpp)
 target_include_directories(flexnav_vision PUBLIC ${OpenCV_INCLUDE_DIRS})
-find_package(ZLIB REQUIRED)
 target_link_libraries(flexnav_vision PUBLIC flexnav_io ${OpenCV_LIBS} Ceres::ceres PRIVATE ZLIB::ZLIB)

@@ -9,7 +9,7 @@
 
 #include "FlexNavMatrix.h"
 #include "FlexNavShapePolyData.h"
-#include "io/live/recording_shapes.h"
+#include "io/offline/recording_shapes.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
  *          ParaView's time controls scrub through it.
  *
  * RequestInformation runs the live pipeline over the whole recording once
- * (io/live/recording_shapes.h) and reports the shapes' times as TIME_STEPS and TIME_RANGE (s from
+ * (io/offline/recording_shapes.h) and reports the shapes' times as TIME_STEPS and TIME_RANGE (s from
  * the first frame); RequestData outputs the shape nearest the requested UPDATE_TIME_STEP, in the
  * same form as vtkFlexNavDeviceSource (centreline polyline, sensor vertices, "ArcLength",
  * "IsSensor", the counts as field data). The instrument and calibration come from the files

@@ -22,7 +22,7 @@
 
 #include "core/common/instrument.h"
 #include "core/common/percentile.h"
-#include "io/devices/virtual_device.h"
+#include "io/sim/virtual_device.h"
 #include "io/igtl/igtl_server.h"
 #include "io/igtl/igtl_shape_state.h"
 #include "io/live/chain_shape_setup.h"

@@ -1,5 +1,5 @@
 // Latency of the live view: a virtual microcontroller thread in this process writes frames to a
-// real pseudo-terminal (the firmware encoder, io/devices/virtual_device.h) and notes when each frame's
+// real pseudo-terminal (the firmware encoder, io/sim/virtual_device.h) and notes when each frame's
 // last byte went out; the consumer drives a vtkFlexNavDeviceSource and notes when the
 // vtkPolyData of each frame's sequence number exists. Prints p50, p99 and max latency, the
 // frames lost on the way, the states a newer one superseded, and the resident memory's growth.
@@ -25,7 +25,7 @@
 #include "vtkPolyData.h"
 
 #include "core/common/instrument.h"
-#include "io/devices/virtual_device.h"
+#include "io/sim/virtual_device.h"
 #include "io/files/instrument_json.h"
 #include "vtkFlexNavDeviceSource.h"
 

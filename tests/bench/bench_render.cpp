@@ -22,7 +22,7 @@
 
 #include "core/geometry/polyline.h"
 #include "io/files/path_json.h"
-#include "ui/scene_renderer.h"
+#include "ui/render/scene_renderer.h"
 #include "vtkFlexNavMeshReader.h"
 
 namespace {

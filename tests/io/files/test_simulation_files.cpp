@@ -9,7 +9,7 @@
 #include "core/sim/scenarios.h"
 #include "io/files/csv_table.h"
 #include "io/files/instrument_json.h"
-#include "io/files/simulation_files.h"
+#include "io/sim/simulation_files.h"
 
 using namespace flexnav;
 namespace fs = std::filesystem;

@@ -11,12 +11,12 @@
 #include <thread>
 
 #include "core/sim/raw_chain_generator.h"
-#include "io/devices/virtual_device.h"
+#include "io/sim/virtual_device.h"
 #include "io/files/input_paths.h"
 #include "io/files/instrument_json.h"
 #include "io/live/bounded_queue.h"
 #include "io/live/frame_shape_tracker.h"
-#include "io/live/recording_shapes.h"
+#include "io/offline/recording_shapes.h"
 #include "io/live/stream_health.h"
 #include "io/live/stream_processor.h"
 #include "io/recording/recording.h"

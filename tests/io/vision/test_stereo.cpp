@@ -9,7 +9,7 @@
 #include "io/vision/image_file.h"
 #include "io/vision/stereo_calibration.h"
 #include "io/vision/stereo_triangulation.h"
-#include "io/vision/synthetic_stereo.h"
+#include "io/sim/synthetic_stereo.h"
 
 using namespace flexnav;
 

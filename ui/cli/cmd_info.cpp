@@ -1,0 +1,87 @@
+// flexnav info: what a recording holds, as JSON: frames, sensors, rate, duration, the decoder's
+// error counts, and whether its tail was cut short by a crash.
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "io/recording/recording.h"
+#include "ui/cli/commands.h"
+
+namespace flexnav {
+
+namespace {
+
+double rounded(double value, double per_unit) { return std::round(value * per_unit) / per_unit; }
+
+// The device-clock span of the frames, segment by segment (a reconnect starts a new clock).
+struct ClockSpan {
+  double seconds = 0.0;
+  int segments = 0;  // with frames
+  int segment = -1;
+  std::uint64_t first_us = 0, last_us = 0;
+
+  void add(const DecodedFrame& frame, int in_segment) {
+    if (frame.out_of_order) return;  // late frames do not stretch the span
+    if (in_segment != segment) {
+      close();
+      segment = in_segment;
+      first_us = frame.timestamp_us;
+      ++segments;
+    }
+    last_us = frame.timestamp_us;
+  }
+  void close() {
+    if (segment >= 0 && last_us > first_us) seconds += static_cast<double>(last_us - first_us) * 1e-6;
+    segment = -1;
+  }
+};
+
+nlohmann::json recordingInfo(const std::string& path) {
+  RecordingReader reader(path);
+  DecodedFrame frame;
+  ClockSpan span;
+  while (reader.nextFrame(frame)) span.add(frame, reader.segment());
+  span.close();
+  const DecoderStats stored = reader.storedStats();
+  const DecoderStats& live = reader.liveStats();
+  // Sample intervals within the segments: every frame the device sent counts, the lost ones too.
+  const double intervals = static_cast<double>(stored.frames - stored.out_of_order + stored.dropped_frames) - span.segments;
+  const double rate_hz = span.seconds > 0.0 ? intervals / span.seconds : 0.0;
+  const double duration_s = rate_hz > 0.0 ? span.seconds + span.segments / rate_hz : 0.0;
+  const RecordingHeader& h = reader.header();
+  return {{"file", path}, {"format_version", reader.formatVersion()}, {"device", h.device},
+          {"started_utc", h.started_utc}, {"sensors", h.sensors}, {"frames", stored.frames},
+          {"rate_hz", rounded(rate_hz, 1e3)}, {"duration_s", rounded(duration_s, 1e6)}, {"crc_errors", live.crc_errors},
+          {"dropped_frames", stored.dropped_frames}, {"resyncs", live.resyncs},
+          {"out_of_order", stored.out_of_order}, {"bytes_skipped", live.bytes_skipped},
+          {"unsupported_frames", live.unsupported}, {"long_lines", live.long_lines},
+          {"malformed_lines", live.malformed_lines}, {"wrong_sensors", live.wrong_sensors + stored.wrong_sensors},
+          {"time_backwards", live.time_backwards + stored.time_backwards},
+          {"time_leaps", live.time_leaps + stored.time_leaps}, {"sequence_jumps", stored.sequence_jumps},
+          {"clock_restarts", live.clock_restarts}, {"wire_format", h.wire_format}, {"has_instrument", !h.instrument_json.empty()},
+          {"has_calibration", !h.calibration_json.empty()}, {"has_instrument_to_model", !h.instrument_to_model_json.empty()},
+          {"base_source", h.base_source}, {"base_poses", reader.basePoses().size()}, {"segments", reader.segment() + 1},
+          {"truncated_tail", reader.tail() != RecordingTail::kComplete}, {"tail", tailName(reader.tail())},
+          {"tail_bytes_ignored", reader.fileBytes() - reader.tailOffset()},
+          {"damaged_spans", reader.damage().spans}, {"damaged_bytes", reader.damage().bytes}};
+}
+
+}  // namespace
+
+void addInfoCommand(CLI::App& app) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* c = app.add_subcommand(
+      "info", "Describe a recording as JSON: frames, sensors, rate_hz and duration_s (device clock),\n"
+      "crc_errors and resyncs (the live decoder's), dropped_frames (sequence gaps, so corrupted\n"
+      "frames count there too), truncated_tail / tail (complete, truncated by a crash, damaged)\n"
+      "and tail_bytes_ignored, damaged_spans / damaged_bytes (bad records passed over: the sound\n"
+      "records after them are read), frames refused for lying (wrong_sensors, time_backwards,\n"
+      "time_leaps), sequence_jumps and clock_restarts (kept). A cut or damaged recording is reported,\n"
+      "not an error.");
+  c->add_option("REC", *path, "recording from flexnav record")->required();
+  c->callback([path] { std::cout << recordingInfo(*path).dump(2) << "\n"; });
+}
+
+}  // namespace flexnav

@@ -1,0 +1,130 @@
+// flexnav orient and eval-orientation: each sensor's orientation (paper section 3 as the
+// baseline "paper", FlexNav's AHRS as "ahrs") and the BROAD benchmark's error measures.
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <iostream>
+#include <memory>
+
+#include "core/orientation/ahrs.h"
+#include "core/orientation/orientation_error.h"
+#include "core/orientation/orientation_paper.h"
+#include "core/orientation/trajectory.h"
+#include "io/files/atomic_file.h"
+#include "io/files/orientation_csv.h"
+#include "io/files/text_format.h"
+#include "ui/cli/commands.h"
+
+namespace flexnav {
+
+namespace {
+
+constexpr double kStillStart_s = 1.0;  // the paper's initial still period (eq. 2)
+
+std::vector<Eigen::Quaterniond> orient(const std::vector<ImuSample>& samples, const std::string& method) {
+  if (method == "paper") {
+    return paperOrientation(samples, samplesWithin(samples, kStillStart_s));
+  }
+  Ahrs ahrs;
+  std::vector<Eigen::Quaterniond> out;
+  out.reserve(samples.size());
+  for (size_t i = 0; i < samples.size(); ++i) {
+    ahrs.update(samples[i].gyro_radps, samples[i].accel_mps2, samples[i].mag_uT, samplePeriod_s(samples, i));
+    out.push_back(ahrs.orientation());
+  }
+  return out;
+}
+
+std::string errorLine(const std::string& name, const OrientationErrorRms& e) {
+  return formatted("%-36s %8.2f %8.2f %8.2f %8d\n", name.c_str(), e.total_deg, e.heading_deg, e.inclination_deg, e.samples);
+}
+
+const char* kHeader = "trial                                   total  heading  inclin.  samples (RMS, deg)\n";
+
+void runBatch(const std::string& folder, const std::string& method) {
+  std::vector<std::filesystem::path> trials;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.path().extension() == ".csv") trials.push_back(entry.path());
+  std::sort(trials.begin(), trials.end());
+  if (trials.empty()) throw std::invalid_argument(folder + ": no .csv trials");
+  std::cout << "method " << method << "\n" << kHeader;
+  OrientationErrorRms mean;
+  for (const auto& path : trials) {
+    const CsvTable table = CsvTable::read(path.string());
+    const OrientationReference ref = readOrientationReference(table);
+    const OrientationErrorRms e = orientationErrorRms(orient(readNineAxis(table), method), ref.orientation, ref.counts);
+    std::cout << errorLine(path.stem().string(), e) << std::flush;
+    mean.total_deg += e.total_deg / trials.size();
+    mean.heading_deg += e.heading_deg / trials.size();
+    mean.inclination_deg += e.inclination_deg / trials.size();
+    mean.samples += e.samples;
+  }
+  std::cout << errorLine("mean over " + std::to_string(trials.size()) + " trials", mean);
+}
+
+}  // namespace
+
+void runTrajectory(const std::string& input, const std::string& method, double still_s, const std::string& out) {
+  const std::vector<ImuSample> samples = readNineAxis(CsvTable::read(input));
+  const int still = samplesWithin(samples, still_s);
+  const TrajectoryMethod m = method == "paper" ? TrajectoryMethod::kPaper
+                             : method == "gyro" ? TrajectoryMethod::kExactGyro : TrajectoryMethod::kZeroVelocityUpdates;
+  const std::vector<TrajectoryPoint> points = integrateTrajectory(samples, m, still);
+  AtomicFile file(out);
+  file.stream() << "t,x_mm,y_mm,z_mm,at_rest\n";
+  for (const auto& p : points)
+    file.stream() << formatted("%.6f,%.3f,%.3f,%.3f,%d\n", p.t_s, p.position_mm.x(), p.position_mm.y(), p.position_mm.z(), p.at_rest ? 1 : 0);
+  file.commit();
+  const double distance = points.back().position_mm.norm();
+  std::cout << formatted("%zu positions (%s); %.1f mm from the start at the end: double integration drifts, "
+                         "see README\nwrote %s\n", points.size(), method.c_str(), distance, out.c_str());
+}
+
+void addOrientCommands(CLI::App& app) {
+  auto o = std::make_shared<std::map<std::string, std::string>>();
+  (*o)["method"] = "ahrs";
+  CLI::App* c = app.add_subcommand("orient", "Orientation of one sensor (sensor to ENU) from 9-axis samples:\n"
+                                   "ahrs (FlexNav's fusion) or paper (eqs. 3-4: gyro only, no drift correction)");
+  c->add_option("--input", (*o)["input"], "CSV t,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z (s, rad/s, m/s^2, uT)")
+      ->required()->check(CLI::ExistingFile);
+  c->add_option("--method", (*o)["method"], "ahrs or paper")->check(CLI::IsMember({"ahrs", "paper"}))->capture_default_str();
+  c->add_option("--out", (*o)["out"], "CSV t,qw,qx,qy,qz, one row per input row")->required();
+  c->callback([o] {
+    const std::vector<ImuSample> samples = readNineAxis(CsvTable::read((*o)["input"]));
+    writeQuaternionCsv((*o)["out"], samples, orient(samples, (*o)["method"]));
+    std::cout << samples.size() << " orientations (" << (*o)["method"] << ")\nwrote " << (*o)["out"] << "\n";
+  });
+
+  auto tr = std::make_shared<std::map<std::string, std::string>>();
+  auto still_s = std::make_shared<double>(1.0);
+  (*tr)["method"] = "zupt";
+  CLI::App* t = app.add_subcommand("trajectory", "Position of one sensor by double integration (paper eqs. 2, 5-9), in the\n"
+                                   "sensor's start frame: paper (eq. 3-4 orientation), gyro (exact integration) or zupt (AHRS,\n"
+                                   "velocity zeroed at rest). Drifts by metres within seconds with MEMS sensors");
+  t->add_option("--input", (*tr)["input"], "CSV in the orient layout")->required()->check(CLI::ExistingFile);
+  t->add_option("--method", (*tr)["method"], "paper, gyro or zupt")->check(CLI::IsMember({"paper", "gyro", "zupt"}))->capture_default_str();
+  t->add_option("--still-s", *still_s, "length of the still start that gives gravity (eq. 2)")->check(CLI::Range(0.01, 3600.0))->capture_default_str();
+  t->add_option("--out", (*tr)["out"], "CSV t,x_mm,y_mm,z_mm,at_rest")->required();
+  t->callback([tr, still_s] { runTrajectory((*tr)["input"], (*tr)["method"], *still_s, (*tr)["out"]); });
+
+  auto e = std::make_shared<std::map<std::string, std::string>>();
+  (*e)["method"] = "ahrs";
+  CLI::App* ev = app.add_subcommand("eval-orientation", "The BROAD benchmark's errors (total, heading, inclination RMS in\n"
+                                    "degrees over movement samples) of an estimate against a trial's reference; --batch: run\n"
+                                    "`orient` on every trial of a folder and print a table with the mean");
+  ev->add_option("--estimate", (*e)["estimate"], "CSV t,qw,qx,qy,qz from orient")->check(CLI::ExistingFile);
+  ev->add_option("--reference", (*e)["reference"], "the trial CSV (opt_qw..opt_qz, movement)")->check(CLI::ExistingFile);
+  ev->add_option("--batch", (*e)["batch"], "folder of BROAD trial CSVs")->check(CLI::ExistingDirectory);
+  ev->add_option("--method", (*e)["method"], "with --batch: ahrs or paper")->check(CLI::IsMember({"ahrs", "paper"}))->capture_default_str();
+  ev->callback([e] {
+    if (!(*e)["batch"].empty()) return runBatch((*e)["batch"], (*e)["method"]);
+    if ((*e)["estimate"].empty() || (*e)["reference"].empty())
+      throw std::invalid_argument("give --estimate and --reference, or --batch FOLDER");
+    const OrientationReference ref = readOrientationReference(CsvTable::read((*e)["reference"]));
+    const auto estimate = readQuaternions(CsvTable::read((*e)["estimate"]));
+    std::cout << kHeader << errorLine(std::filesystem::path((*e)["reference"]).stem().string(),
+                                      orientationErrorRms(estimate, ref.orientation, ref.counts));
+  });
+}
+
+}  // namespace flexnav

@@ -1,0 +1,117 @@
+// flexnav record: a device's frame stream (pty, serial port, TCP or a recording replayed) into a crash-safe recording.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "core/shape/shape_reconstructor.h"
+#include "io/files/calibration_json.h"
+#include "io/files/input_paths.h"
+#include "io/files/instrument_json.h"
+#include "io/files/output_lock.h"
+#include "io/files/transform_json.h"
+#include "io/igtl/igtl_drops_json.h"
+#include "io/igtl/igtl_pose_receiver.h"
+#include "io/live/base_feed_report.h"
+#include "io/live/chain_shape_setup.h"
+#include "io/live/stream_recorder.h"
+#include "io/process/stop_request.h"
+#include "ui/cli/commands.h"
+
+namespace flexnav {
+
+namespace {
+
+// Checked now so that a bad file fails before recording, not when the recording is read (its
+// shapes within their memory bound too). Its sensor count is the one every frame must have.
+std::string instrumentText(const std::string& path, std::size_t& sensors) {
+  if (path.empty()) return "";
+  const std::string text = fileText(path, "instrument config");
+  const InstrumentConfig instrument = parseInstrumentJson(text, path);
+  sensors = instrument.sensors.size();
+  try {
+    checkShapeBound(instrument, ShapeSettings{});
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  return text;
+}
+
+std::string calibrationText(const std::string& path) {
+  if (path.empty()) return "";
+  const std::string text = fileText(path, "calibration");
+  parseChainCalibration(text, path + ": not a chain calibration (flexnav calibrate --chain)");
+  return text;
+}
+
+std::string transformText(const std::string& path) {
+  if (path.empty()) return "";
+  const std::string text = fileText(path, "transform");
+  parseTransformJson(text, path);
+  return text;
+}
+
+}  // namespace
+
+void addRecordCommand(CLI::App& app) {
+  auto options = std::make_shared<StreamRecordingOptions>();
+  auto instrument = std::make_shared<std::string>();
+  auto calibration = std::make_shared<std::string>();
+  auto transform = std::make_shared<std::string>();
+  auto format = std::make_shared<std::string>("auto");
+  CLI::App* c = app.add_subcommand(
+      "record", "Record a device's frame stream (wire protocol v1, binary frames or text lines) to a\n"
+      "crash-safe recording (docs/recording.md; text lines are stored as the binary frames they\n"
+      "encode). Stops at the device's end (EOF, hang-up), after --seconds, or on SIGINT/SIGTERM;\n"
+      "then prints the decoder's counts and the format as JSON. The recording is created at the\n"
+      "first intact frame; a run with none writes nothing. An existing --out is replaced only with\n"
+      "--replace, and only once the new recording holds its first frame. One run at a time writes an\n"
+      "--out: a second refuses at once (an advisory lock, OUT.lock, while the first runs).");
+  c->add_option("--device", options->device, "a pty or serial port PATH[?baud=N] (raw 8N1, default 115200), tcp://HOST:PORT, or replay:FILE[?speed=S]: "
+                "a recording played back as a device (S = 1 as recorded, the default; 2 twice as fast; 0 as fast as "
+                "possible), its first segment, then its end")->required();
+  c->add_option("--out", options->out_path, "recording to write")->required();
+  auto replace = std::make_shared<bool>(false);
+  c->add_flag("--replace", *replace, "write over an existing --out (once the new recording holds a frame)");
+  c->add_option("--format", *format, "what the device sends (docs/protocol.md): binary frames, text lines, or auto: the "
+                "first intact frame or line settles it, at every opening of the device")
+      ->check(CLI::IsMember({"binary", "text", "auto"}))->capture_default_str();
+  c->add_option("--seconds", options->seconds, "stop after this long (0: at the device's end)")
+      ->check(CLI::Range(0.0, 1e7))->capture_default_str();
+  c->add_flag("--reconnect", options->reconnect, "when the device goes away, reopen it with back-off (0.1 s doubling to 2 s) "
+              "until --seconds ends; needs --seconds");
+  c->add_option("--instrument", *instrument, "instrument config JSON to store in the recording")->check(CLI::ExistingFile);
+  c->add_option("--calibration", *calibration, "chain calibration JSON to store in the recording")->check(CLI::ExistingFile);
+  c->add_option("--transform", *transform, "InstrumentToModel JSON (flexnav register / frames) to store in the recording: "
+                "its readers place the instrument in the model with it")->check(CLI::ExistingFile);
+  c->add_option("--base-igtl", options->base_address, "HOST:PORT:NAME: the instrument's base tracked by an OpenIGTLink "
+                "server (PlusServer's BaseToTracker, say), recorded with the frames; replays place the shape with it");
+  c->callback([options, instrument, calibration, transform, format, replace] {
+    const OutputLock lock(options->out_path);  // a second run on this --out refuses here
+    if (!*replace && std::filesystem::exists(options->out_path))
+      throw std::invalid_argument(options->out_path + " exists: give --replace to write over it");
+    options->format = parseWireFormat(*format);
+    if (options->reconnect && options->seconds <= 0.0) throw std::invalid_argument("--reconnect needs --seconds");
+    options->instrument_json = instrumentText(*instrument, options->sensors);
+    options->calibration_json = calibrationText(*calibration);
+    options->instrument_to_model_json = transformText(*transform);
+    if (!options->base_address.empty()) parseIgtlAddress(options->base_address);  // before anything is opened
+    const StreamRecordingSummary summary = recordStream(*options, stopFlag());
+    const DecoderStats& s = summary.stats;
+    const nlohmann::json report = {{"out", options->out_path}, {"frames", s.frames}, {"crc_errors", s.crc_errors},
+                                   {"dropped_frames", s.dropped_frames}, {"out_of_order", s.out_of_order},
+                                   {"resyncs", s.resyncs}, {"bytes_skipped", s.bytes_skipped},
+                                   {"unsupported", s.unsupported}, {"long_lines", s.long_lines},
+                                   {"malformed_lines", s.malformed_lines}, {"wrong_sensors", s.wrong_sensors},
+                                   {"time_backwards", s.time_backwards}, {"time_leaps", s.time_leaps},
+                                   {"sequence_jumps", s.sequence_jumps}, {"clock_restarts", s.clock_restarts},
+                                   {"format", wireFormatName(summary.format)},
+                                   {"reconnects", summary.reconnects}, {"device_ended", summary.device_ended},
+                                   {"elapsed_s", summary.elapsed_s}, {"base_poses", summary.base.poses},
+                                   {"base_drops", igtlDropsJson(summary.base.drops)}, {"base", baseFeedJson(summary.base)}};
+    std::cout << report.dump() << std::endl;
+  });
+}
+
+}  // namespace flexnav

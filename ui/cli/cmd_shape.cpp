@@ -1,0 +1,164 @@
+// flexnav shape: the instrument's whole shape over time from its IMU chain (DESIGN.md contract),
+// with loop events, and its error when the simulator's truth is given.
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "core/shape/look_ahead_tracker.h"
+#include "core/shape/forming_loop.h"
+#include "core/shape/loop_detection.h"
+#include "core/shape/shape_error.h"
+#include "core/shape/shape_pipeline.h"
+#include "core/shape/shape_trust_report.h"
+#include "io/files/atomic_file.h"
+#include "io/files/input_paths.h"
+#include "io/files/calibration_json.h"
+#include "io/files/csv_table.h"
+#include "io/files/imu_csv.h"
+#include "io/files/instrument_json.h"
+#include "io/files/pose_csv.h"
+#include "io/files/raw_scale_json.h"
+#include "io/files/shape_csv.h"
+#include "io/files/text_format.h"
+#include "ui/cli/commands.h"
+#include "ui/common/progress.h"
+
+namespace flexnav {
+
+namespace {
+
+struct ShapeOptions {
+  std::string instrument, imu, base, out, calibration, sensors_out, loops_out, quality_out, truth;
+  std::string method = "smooth";
+  double every_ms = 100.0, step_mm = 10.0, cradle_s = 3.0, look_ahead_s = kReplayLookAhead_s;
+  bool no_memory = false, look_ahead_given = false;
+};
+
+// Per shape: the shaft's loops in view ("kind": "coil") and a loop forming or held ("forming":
+// the tip lagging the handle, core/shape/forming_loop.h).
+nlohmann::json loopsJson(const std::vector<TimedShape>& shapes, const InstrumentConfig& instrument) {
+  nlohmann::json events = nlohmann::json::array();
+  FormingLoopDetector forming;
+  for (const TimedShape& shape : shapes) {
+    for (const LoopEvent& e : detectLoops(shape.shape.centreline))
+      events.push_back({{"t", shape.t_s}, {"kind", "coil"}, {"arc_from_mm", e.arc_from_mm}, {"arc_to_mm", e.arc_to_mm},
+                        {"turning_deg", e.turning_deg}, {"crossing", e.crossing}, {"view", e.view}});
+    if (const auto loop = forming.update(shape.t_s, shape.depth_mm, instrument.sensorArcs_mm(), shape.slips_mm))
+      events.push_back({{"t", shape.t_s}, {"kind", "forming"}, {"began_s", loop->began_s}, {"arc_from_mm", loop->arc_from_mm},
+                        {"arc_to_mm", loop->arc_to_mm}, {"tip_lag_mm", loop->tip_lag_mm}, {"inserted_mm", loop->inserted_mm}});
+  }
+  return events;
+}
+
+// One line per forming loop: when it began and was first seen, the largest lag, where.
+std::string formingLoopsSummary(const nlohmann::json& events) {
+  std::string text;
+  double began = -1.0, seen = 0.0, lag = 0.0, from = 0.0, to = 0.0;
+  auto flush = [&] {
+    if (began >= 0.0)
+      text += formatted("loop forming from %.1f s (seen at %.1f s): the tip lagged the handle by up to %.1f mm, "
+                        "the shaft from %.0f to %.0f mm\n", began, seen, lag, from, to);
+  };
+  for (const auto& e : events) {
+    if (e["kind"] != "forming") continue;
+    if (e["began_s"].get<double>() != began) {
+      flush();
+      began = e["began_s"], seen = e["t"], lag = 0.0;
+    }
+    if (e["tip_lag_mm"].get<double>() > lag) lag = e["tip_lag_mm"], from = e["arc_from_mm"], to = e["arc_to_mm"];
+  }
+  flush();
+  return text;
+}
+
+void runShape(const ShapeOptions& o) {
+  const InstrumentConfig instrument = readInstrumentJson(o.instrument);
+  ShapePipelineSettings settings;
+  settings.method = parseShapeMethod(o.method);
+  settings.every_s = o.every_ms / 1000.0;
+  settings.shape.step_mm = o.step_mm;
+  settings.cradle_s = o.cradle_s;
+  settings.path_memory = !o.no_memory;
+  const bool remembers = settings.method == ShapeMethod::kSmooth && settings.path_memory;
+  if (o.look_ahead_given && o.look_ahead_s > 0.0 && !remembers)
+    throw std::invalid_argument("--look-ahead-s needs the smooth method with the path memory");
+  settings.look_ahead_s = remembers ? o.look_ahead_s : 0.0;
+  const PoseTrack base = o.base.empty() ? PoseTrack() : readPoseTrackCsv(o.base);
+  auto samples = readImuChain(CsvTable::read(o.imu));
+  markClipped(samples, rawScaleOfInstrumentFile(o.instrument));
+  if (!o.calibration.empty()) samples = applyCalibration(readChainCalibration(o.calibration), std::move(samples));
+  const std::vector<TruthCentreline> truth = o.truth.empty() ? std::vector<TruthCentreline>() : readCentrelinesCsv(o.truth);
+  OutputFiles outputs;  // opened before the long part, placed together after it
+  AtomicFile& shape_file = outputs.add(o.out);
+  AtomicFile* sensors_file = o.sensors_out.empty() ? nullptr : &outputs.add(o.sensors_out);
+  AtomicFile* loops_file = o.loops_out.empty() ? nullptr : &outputs.add(o.loops_out);
+  AtomicFile* quality_file = o.quality_out.empty() ? nullptr : &outputs.add(o.quality_out);
+
+  const std::vector<TimedShape> shapes = reconstructShapes(instrument, samples, base, settings, terminalProgress("shape"));
+  const nlohmann::json loops = loopsJson(shapes, instrument);
+  const ShapeError error = truth.empty() ? ShapeError() : compareWithTruth(shapes, truth);
+  if (!truth.empty() && error.frames == 0)
+    throw std::invalid_argument(o.truth + ": no shape time matches a time of the truth");
+  shape_file.stream() << shapeCsv(shapes);
+  if (sensors_file) sensors_file->stream() << sensorPositionsCsv(shapes, instrument);
+  if (loops_file) loops_file->stream() << loops.dump(2) << "\n";
+  if (quality_file) quality_file->stream() << shapeQualityCsv(shapes);
+  outputs.commitAll();
+
+  std::cout << formatted("%zu shapes (%s%s, every %g ms, %g mm steps) from t = %.2f to %.2f s; %zu loop events\n",
+                         shapes.size(), o.method.c_str(),
+                         settings.look_ahead_s > 0.0 ? formatted(", %g s look-ahead", settings.look_ahead_s).c_str() : "",
+                         o.every_ms, o.step_mm, shapes.front().t_s, shapes.back().t_s, loops.size());
+  std::cout << formingLoopsSummary(loops);
+  std::cerr << untrustedShapesWarning(shapes);
+  if (!truth.empty())
+    std::cout << formatted("against the truth at %d times: rms %.2f mm (max %.1f), tip rms %.2f mm (max %.1f)\n",
+                           error.frames, error.rms_mm, error.max_mm, error.tip_rms_mm, error.tip_max_mm);
+  std::cout << "wrote " << o.out << "\n";
+}
+
+}  // namespace
+
+void addShapeCommand(CLI::App& app) {
+  auto o = std::make_shared<ShapeOptions>();
+  CLI::App* c = app.add_subcommand(
+      "shape", "The instrument's shape over time from its IMU chain: each sensor's orientation (AHRS), the\n"
+      "cradle reference from the still start, and the centreline from the sensors' tangents and spacing,\n"
+      "anchored at the base (fixed at the instrument's base pose, or tracked with --base).\n"
+      "Writes t,arc_mm,x_mm,y_mm,z_mm (then tangent tx,ty,tz, normal nx,ny,nz, 1-sigma sigma_mm).");
+  c->add_option("--instrument", o->instrument, "instrument config JSON")->required()->check(CLI::ExistingFile);
+  c->add_option("--imu", o->imu, "IMU chain CSV t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz (m/s^2, rad/s, uT)")
+      ->required()->check(CLI::ExistingFile);
+  c->add_option("--base", o->base, "tracked base pose CSV t,x,y,z,qw,qx,qy,qz (mm)")->check(CLI::ExistingFile);
+  c->add_option("--out", o->out, "shape CSV")->required();
+  c->add_option("--method", o->method, "smooth (one tangent field fitted to all sensors), arcs (constant "
+                "curvature between sensors), links (straight links), paper (double-integrated sensor "
+                "trajectories, eqs. 2-9, joined by a spline)")
+      ->check(CLI::IsMember({"smooth", "arcs", "links", "paper"}))->capture_default_str();
+  c->add_option("--every-ms", o->every_ms, "one shape every this many ms")->check(CLI::Range(0.1, 60000.0))->capture_default_str();
+  c->add_option("--step-mm", o->step_mm, "centreline point spacing along the arc")->check(CLI::Range(0.1, 1000.0))->capture_default_str();
+  c->add_option("--calibration", o->calibration, "chain calibration JSON (flexnav calibrate --chain) applied first")
+      ->check(CLI::ExistingFile);
+  c->add_option("--cradle-s", o->cradle_s, "the instrument rests straight in its cradle (at the base pose) for "
+                "this long at the start: every sensor's heading and mounting offset is taken out there; 0: none")
+      ->check(CLI::Range(0.0, 3600.0))->capture_default_str();
+  c->add_flag("--no-memory", o->no_memory, "smooth: use only this instant's sensors, not the path memory (where the "
+              "shaft has been, by the insertion depth from the tracked base: it fills the gaps between sensors)");
+  c->add_option("--look-ahead-s", o->look_ahead_s, "smooth with the path memory: also use what the sensors see "
+                "in the next this many s of the recording (the distal sensors pass where the tip was: its lumen is "
+                "then known, not extrapolated); 0: the past only, as a live view gets it")
+      ->check(CLI::Range(0.0, 600.0))->capture_default_str()
+      ->each([o](const std::string&) { o->look_ahead_given = true; });
+  c->add_option("--sensors-out", o->sensors_out, "also write the sensors' positions: t,sensor,arc_mm,x_mm,y_mm,z_mm");
+  c->add_option("--loops-out", o->loops_out, "also write the loop events as JSON, per shape: kind coil (the shaft "
+                "looping in view: t, arc range, turning, view) or forming (the tip lagging the handle as a loop forms: t, "
+                "began_s, arc range, tip_lag_mm, inserted_mm)");
+  c->add_option("--quality-out", o->quality_out, "also write each shape's quality: t,trusted (0: the shape is "
+                "doubted), tip_sigma_mm (the estimated error at the tip), doubts (why)");
+  c->add_option("--truth", o->truth, "true centrelines t,arc_mm,x_mm,y_mm,z_mm (the simulator's "
+                "truth_centreline.csv): print the error at equal arc")->check(CLI::ExistingFile);
+  c->callback([o] { runShape(*o); });
+}
+
+}  // namespace flexnav

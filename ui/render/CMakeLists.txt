@@ -1,0 +1,19 @@
+# The off-screen scene (organ meshes, the tube, the plan, captions), its frame and video writer,
+# the window capture, the paper's plots and the ParaView state: the program's, the render
+# benchmark's and tests'.
+find_package(X11 REQUIRED)
+find_library(FLEXNAV_AVUTIL avutil REQUIRED)  # to quiet FFmpeg's per-frame log lines
+add_library(flexnav_render STATIC
+  calibration_plot.cpp
+  display_check.cpp
+  frame_writer.cpp
+  paraview_state.cpp
+  scene_frame.cpp
+  scene_renderer.cpp
+  signals_plot.cpp
+  window_capture.cpp)
+target_include_directories(flexnav_render PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(flexnav_render PUBLIC flexnav_ui_common flexnav_io flexnav_core FlexNav::VTK X11::X11 ${FLEXNAV_AVUTIL}
+  VTK::FiltersGeneral VTK::FiltersSources VTK::IOGeometry VTK::IOImage VTK::IOMovie VTK::IOFFMPEG VTK::IOOggTheora
+  VTK::RenderingAnnotation VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::ChartsCore
+  VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::ViewsContext2D)

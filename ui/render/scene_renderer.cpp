@@ -1,0 +1,321 @@
+#include "ui/render/scene_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkGlyph3D.h>
+#include <vtkImageData.h>
+#include <vtkLookupTable.h>
+#include <vtkSmartPointer.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyLine.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <cstdio>
+
+#include "FlexNavMeshPolyData.h"
+#include "core/geometry/polyline.h"
+#include "io/files/text_format.h"
+#include "io/files/triangle_mesh.h"
+#include "ui/render/frame_writer.h"
+#include "vtkFlexNavCenterlineTube.h"
+
+namespace flexnav {
+
+namespace {
+
+constexpr double kBackground[3] = {0.09, 0.10, 0.13};
+constexpr double kCaptionColour[3] = {0.95, 0.95, 0.95};
+constexpr double kWarningColour[3] = {1.0, 0.7, 0.1};  // amber: a shape not to be trusted
+
+vtkNew<vtkPolyData> polylineOf(const std::vector<Eigen::Vector3d>& points) {
+  vtkNew<vtkPoints> vtk_points;
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(static_cast<vtkIdType>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i) {
+    vtk_points->InsertNextPoint(points[i].data());
+    lines->InsertCellPoint(static_cast<vtkIdType>(i));
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(vtk_points);
+  poly->SetLines(lines);
+  return poly;
+}
+
+vtkNew<vtkPolyData> pointsOf(const std::vector<Eigen::Vector3d>& points) {
+  vtkNew<vtkPoints> vtk_points;
+  for (const auto& p : points) vtk_points->InsertNextPoint(p.data());
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(vtk_points);
+  return poly;
+}
+
+struct MeshLook {
+  double colour[3];
+  double opacity;
+};
+constexpr MeshLook kOrgan{{0.93, 0.62, 0.55}, 0.22};
+constexpr MeshLook kBody{{0.75, 0.78, 0.85}, 0.07};  // seen through, so the organs stay in view
+
+vtkSmartPointer<vtkPolyData> meshOf(const std::string& path) {
+  const TriangleMesh mesh = readTriangleMesh(path);  // a bad file: one line, not VTK's error log
+  if (mesh.triangles.empty()) throw std::runtime_error(path + ": no triangles to render");
+  return MeshPolyData(mesh);
+}
+
+vtkNew<vtkActor> meshActor(vtkPolyData* mesh, const MeshLook& look) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(mesh);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(look.colour[0], look.colour[1], look.colour[2]);
+  actor->GetProperty()->SetOpacity(look.opacity);
+  return actor;
+}
+
+// Look across the organ's thinnest extent: for a colon that is the coronal view.
+void aimCamera(vtkRenderer* renderer, const double bounds[6]) {
+  int thinnest = 0;
+  for (int axis = 1; axis < 3; ++axis)
+    if (bounds[2 * axis + 1] - bounds[2 * axis] < bounds[2 * thinnest + 1] - bounds[2 * thinnest]) thinnest = axis;
+  double centre[3], position[3], up[3] = {0, 0, 0};
+  for (int i = 0; i < 3; ++i) centre[i] = position[i] = 0.5 * (bounds[2 * i] + bounds[2 * i + 1]);
+  position[thinnest] -= 1000.0;
+  up[thinnest == 2 ? 1 : 2] = 1.0;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(position);
+  camera->SetViewUp(up);
+  renderer->ResetCamera(bounds);
+  camera->Zoom(1.25);
+}
+
+// The endoscope's view: from the tip along its last segment, the world's z (or y) kept up.
+void aimFromTip(vtkCamera* camera, const std::vector<Eigen::Vector3d>& centreline) {
+  const Eigen::Vector3d tip = centreline.back();
+  const Eigen::Vector3d along = (tip - centreline[centreline.size() - 2]).normalized();
+  const Eigen::Vector3d up = std::abs(along.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d focal = tip + 50.0 * along;
+  camera->SetPosition(tip.data());
+  camera->SetFocalPoint(focal.data());
+  camera->SetViewUp(up.data());
+  camera->SetViewAngle(70.0);
+  camera->SetClippingRange(1.0, 2000.0);
+}
+
+// The fixed view's direction and distance, centred on the tip.
+void follow(vtkCamera* camera, const Eigen::Vector3d& tip) {
+  double position[3], focal[3];
+  camera->GetPosition(position);
+  camera->GetFocalPoint(focal);
+  camera->SetFocalPoint(tip.data());
+  camera->SetPosition(tip.x() + position[0] - focal[0], tip.y() + position[1] - focal[1], tip.z() + position[2] - focal[2]);
+}
+
+// The plan coloured by the distance still to go along it, grey behind the tip.
+vtkNew<vtkLookupTable> toGoColours() {
+  vtkNew<vtkLookupTable> lut;
+  lut->SetHueRange(0.33, 0.72);  // green close ahead, through cyan to blue far
+  lut->SetValueRange(1.0, 0.9);
+  lut->SetBelowRangeColor(0.45, 0.45, 0.45, 1.0);
+  lut->UseBelowRangeColorOn();
+  lut->Build();
+  return lut;
+}
+
+vtkNew<vtkScalarBarActor> legend(vtkLookupTable* lut, const char* title, double x, double y) {
+  vtkNew<vtkScalarBarActor> bar;
+  bar->SetLookupTable(lut);
+  bar->SetTitle(title);
+  bar->SetNumberOfLabels(5);
+  bar->SetLabelFormat("%.0f");  // 0 .. 1600 mm, not 0.0e+00 .. 1.6e+03
+  bar->SetWidth(0.08);
+  bar->SetHeight(0.4);
+  bar->SetPosition(x, y);
+  return bar;
+}
+
+}  // namespace
+
+struct SceneRenderer::Pipeline {
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkFlexNavCenterlineTube> tube;
+  vtkNew<vtkPolyDataMapper> tube_mapper;
+  vtkNew<vtkGlyph3D> beads;
+  vtkNew<vtkTextActor> caption;
+  vtkNew<vtkPolyDataMapper> reference_mapper;
+  vtkNew<vtkActor> reference;
+  std::vector<vtkSmartPointer<vtkPolyData>> organs;
+  vtkNew<vtkPolyData> plan;
+  vtkNew<vtkDoubleArray> plan_to_go;  // per plan point: its arc less the tip's (mm)
+  std::vector<double> plan_arcs_mm;
+  vtkNew<vtkPolyDataMapper> plan_mapper;
+  CameraMode camera = CameraMode::kFixed;
+  vtkNew<vtkWindowToImageFilter> grab;
+  FrameWriter frames{kBackground};
+  bool aimed = false;  // the fixed view is set from the meshes, or else from the first frame
+};
+
+SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::make_unique<Pipeline>()) {
+  Pipeline& p = *pipeline_;
+  p.camera = settings.camera;
+  const double tube_radius_mm = settings.tube_radius_mm;
+  for (const std::string& mesh : settings.body_meshes) p.renderer->AddActor(meshActor(meshOf(mesh), kBody));
+  for (const std::string& mesh : settings.meshes) {
+    p.organs.push_back(meshOf(mesh));
+    p.renderer->AddActor(meshActor(p.organs.back(), kOrgan));
+  }
+  if (settings.plan_mm.size() >= 2) addPlan(settings.plan_mm);
+  if (!settings.meshes.empty() || !settings.body_meshes.empty()) {  // before the instrument's actors, which have no data yet
+    aimCamera(p.renderer, p.renderer->ComputeVisiblePropBounds());
+    p.aimed = true;
+  }
+
+  p.tube->SetRadius(tube_radius_mm);
+  p.tube_mapper->SetInputConnection(p.tube->GetOutputPort());
+  vtkNew<vtkLookupTable> lut;
+  lut->SetHueRange(0.66, 0.0);
+  lut->Build();
+  p.tube_mapper->SetLookupTable(lut);
+  p.tube_mapper->SetScalarModeToUsePointFieldData();
+  p.tube_mapper->SelectColorArray("ArcLength");
+  vtkNew<vtkActor> tube_actor;
+  tube_actor->SetMapper(p.tube_mapper);
+
+  vtkNew<vtkSphereSource> bead;
+  bead->SetRadius(tube_radius_mm * 1.35);
+  bead->SetThetaResolution(16);
+  bead->SetPhiResolution(12);
+  p.beads->SetSourceConnection(bead->GetOutputPort());
+  p.beads->SetScaleModeToDataScalingOff();
+  vtkNew<vtkPolyDataMapper> bead_mapper;
+  bead_mapper->SetInputConnection(p.beads->GetOutputPort());
+  bead_mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> bead_actor;
+  bead_actor->SetMapper(bead_mapper);
+  bead_actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
+
+  p.caption->GetTextProperty()->SetFontSize(std::max(12, settings.width / 58));
+  p.caption->GetTextProperty()->SetColor(kCaptionColour);
+  p.caption->SetDisplayPosition(16, 16);
+
+  p.renderer->AddActor(tube_actor);
+  p.renderer->AddActor(bead_actor);
+  p.reference->SetMapper(p.reference_mapper);
+  p.reference->GetProperty()->SetColor(1.0, 1.0, 1.0);
+  p.reference->GetProperty()->SetLineWidth(2.0);
+  p.renderer->AddActor(p.reference);
+  p.renderer->AddViewProp(legend(lut, "arc (mm)", 0.82, 0.1));
+  p.renderer->AddViewProp(p.caption);
+  p.renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
+  // No depth peeling: each mesh is one colour and opacity, and blending layers of one colour does not
+  // depend on their order, so the picture is the same (0.2 of 255 mean difference with 8 peels) at a
+  // tenth of the time on a software renderer.
+  p.renderer->SetUseDepthPeeling(0);
+  p.window->SetOffScreenRendering(1);
+  p.window->SetAlphaBitPlanes(1);
+  p.window->SetMultiSamples(0);
+  p.window->SetSize(settings.width, settings.height);
+  p.grab->SetInput(p.window);
+  p.grab->ReadFrontBufferOff();
+  p.grab->ShouldRerenderOff();  // draw() has just rendered: reading is enough
+  p.window->AddRenderer(p.renderer);
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+void SceneRenderer::addPlan(const std::vector<Eigen::Vector3d>& plan_mm) {
+  Pipeline& p = *pipeline_;
+  p.plan->DeepCopy(polylineOf(plan_mm));
+  p.plan_arcs_mm = cumulativeArcLength(plan_mm);
+  p.plan_to_go->SetName("ToGo");
+  p.plan_to_go->SetNumberOfValues(static_cast<vtkIdType>(plan_mm.size()));
+  p.plan_to_go->Fill(-1.0);  // no tip yet: all grey
+  p.plan->GetPointData()->SetScalars(p.plan_to_go);
+  vtkNew<vtkLookupTable> lut = toGoColours();
+  p.plan_mapper->SetInputData(p.plan);
+  p.plan_mapper->SetLookupTable(lut);
+  p.plan_mapper->SetScalarRange(0.0, p.plan_arcs_mm.back());
+  vtkNew<vtkActor> plan;
+  plan->SetMapper(p.plan_mapper);
+  plan->GetProperty()->SetLineWidth(3.0);
+  p.renderer->AddActor(plan);
+  p.renderer->AddViewProp(legend(lut, "to go (mm)", 0.02, 0.55));  // above the caption
+}
+
+void SceneRenderer::showPlanAhead(double tip_plan_arc_mm) {
+  Pipeline& p = *pipeline_;
+  if (p.plan_arcs_mm.empty()) return;
+  for (size_t i = 0; i < p.plan_arcs_mm.size(); ++i)
+    p.plan_to_go->SetValue(static_cast<vtkIdType>(i), std::isnan(tip_plan_arc_mm) ? -1.0 : p.plan_arcs_mm[i] - tip_plan_arc_mm);
+  p.plan_to_go->Modified();
+}
+
+void SceneRenderer::moveOrgan(size_t organ, const std::vector<Eigen::Vector3f>& points_mm) {
+  Pipeline& p = *pipeline_;
+  if (organ >= p.organs.size()) throw std::invalid_argument(formatted("no organ mesh %zu of %zu", organ, p.organs.size()));
+  vtkPoints* points = p.organs[organ]->GetPoints();
+  if (static_cast<vtkIdType>(points_mm.size()) != points->GetNumberOfPoints())
+    throw std::invalid_argument(formatted("organ mesh %zu has %lld points, not %zu", organ,
+                                          static_cast<long long>(points->GetNumberOfPoints()), points_mm.size()));
+  for (size_t i = 0; i < points_mm.size(); ++i) points->SetPoint(static_cast<vtkIdType>(i), points_mm[i].data());
+  points->Modified();
+}
+
+void SceneRenderer::draw(const SceneFrame& frame) {
+  Pipeline& p = *pipeline_;
+  if (frame.centreline_mm.size() < 2) throw std::invalid_argument("a centreline needs >= 2 points");
+  p.tube->SetInputData(polylineOf(frame.centreline_mm));
+  p.tube->Update();
+  // The legend's range changes only when the instrument does: rebuilding it every frame cost a
+  // sixth of the frame.
+  const double* arc_range = p.tube->GetOutput()->GetPointData()->GetArray("ArcLength")->GetRange();
+  const double* shown = p.tube_mapper->GetScalarRange();
+  if (arc_range[0] != shown[0] || arc_range[1] != shown[1]) p.tube_mapper->SetScalarRange(arc_range[0], arc_range[1]);
+  p.beads->SetInputData(pointsOf(frame.sensors_mm));
+  p.caption->SetInput(frame.caption.c_str());
+  p.caption->GetTextProperty()->SetColor(frame.warning ? kWarningColour : kCaptionColour);
+  showPlanAhead(frame.tip_plan_arc_mm);
+  p.reference->SetVisibility(frame.reference_mm.size() >= 2);
+  if (frame.reference_mm.size() >= 2) p.reference_mapper->SetInputData(polylineOf(frame.reference_mm));
+  if (!p.aimed) {
+    aimCamera(p.renderer, p.tube->GetOutput()->GetBounds());
+    p.aimed = true;
+  }
+  if (p.camera == CameraMode::kFollow) follow(p.renderer->GetActiveCamera(), frame.centreline_mm.back());
+  if (p.camera == CameraMode::kTip) aimFromTip(p.renderer->GetActiveCamera(), frame.centreline_mm);
+  p.window->Render();
+}
+
+void SceneRenderer::render(const SceneFrame& frame, const std::string& png_path) {
+  Pipeline& p = *pipeline_;
+  draw(frame);
+  p.grab->Modified();  // one read of the window for the picture and the video
+  p.grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(p.grab->GetOutput());  // the writer's own: the next frame reuses the grab's
+  p.frames.submit(image, png_path);
+}
+
+void SceneRenderer::startVideo(const std::string& path, double fps) { pipeline_->frames.startVideo(path, fps); }
+
+void SceneRenderer::finish() { pipeline_->frames.finish(); }
+
+}  // namespace flexnav
