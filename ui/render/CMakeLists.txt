@@ -17,3 +17,7 @@ target_link_libraries(flexnav_render PUBLIC flexnav_ui_common flexnav_io flexnav
   VTK::FiltersGeneral VTK::FiltersSources VTK::IOGeometry VTK::IOImage VTK::IOMovie VTK::IOFFMPEG VTK::IOOggTheora
   VTK::RenderingAnnotation VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::ChartsCore
   VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::ViewsContext2D)
+# VTK's object factories (the OpenGL window, FreeType text, the charts' context) register in the
+# translation units compiled with these definitions: the ones that make the windows.
+vtk_module_autoinit(TARGETS flexnav_render MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle VTK::RenderingContextOpenGL2)
