@@ -25,7 +25,7 @@ if (FLEXNAV_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif ()
 
-# ParaView first: its bundled VTK 9.2 is the only VTK FlexNav links (see DESIGN.md).
+# ParaView first: its bundled VTK 9.2 is the only VTK FlexNav links (see docs/architecture.md).
 if (FLEXNAV_WITH_VTK)
   find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager)
   # The rendering modules, from ParaView's own VTK (never the system's): this also finds their

@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-# DESIGN.md's list, plus the -dev packages that ParaView 5.11's CMake config looks for.
+# docs/architecture.md's libraries, plus the -dev packages that ParaView 5.11's CMake config wants.
 PACKAGES=(
   cmake g++ make
   paraview paraview-dev python3-paraview

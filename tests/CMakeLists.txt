@@ -163,3 +163,8 @@ endforeach ()
 add_test(NAME cli_igtl COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_igtl_test.sh" "$<TARGET_FILE:flexnav>"
          "$<TARGET_FILE:igtl_pose_sender>" "$<TARGET_FILE:igtl_probe>" "${PROJECT_SOURCE_DIR}/resources")
 set_tests_properties(cli_igtl PROPERTIES TIMEOUT 300)
+
+# The folder layering (docs/architecture.md): no include from a lower folder into a higher one;
+# its self-test proves a bad include is caught.
+add_test(NAME layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layers_self_test COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers.py --self-test ${PROJECT_SOURCE_DIR})

@@ -59,7 +59,7 @@ std::vector<TimedShape> trackShapes(Tracker& tracker, Push push, const Instrumen
   for (size_t n = 0; n < times.size(); ++n) {
     for (size_t i = 0; i < chain.size(); ++i) row[i] = (*chain[i])[n];
     push(tracker, row, baseAt(base, instrument, times[n].t_s), samplePeriod_s(times, n), n + 1 == times.size(), shapes);
-    // Often: a shape can take milliseconds, and a stop is noticed here (ui/progress.h).
+    // Often: a shape can take milliseconds, and a stop is noticed here (ui/common/progress.h).
     if (progress && n % 10 == 0) progress(static_cast<double>(n) / times.size());
   }
   return shapes;

@@ -1,7 +1,7 @@
 #pragma once
 // Calibration files: one sensor triad (`flexnav calibrate`), a gyroscope bias
 // (`calibrate --gyro`), or a whole chain (`calibrate --chain`), which the rest of the pipeline
-// loads. Field names follow DESIGN.md's command-line contract.
+// loads. Field names as docs/architecture.md ("Files") and docs/calibration.md give them.
 #include <map>
 #include <string>
 #include <vector>

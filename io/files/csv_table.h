@@ -1,5 +1,5 @@
 #pragma once
-// Numeric CSV tables as DESIGN.md specifies them: optional leading '#' comment lines, one header
+// Numeric CSV tables (docs/command_line.md): optional leading '#' comment lines, one header
 // line, columns found by header name, extra columns ignored.
 #include <string>
 #include <string_view>

@@ -1,5 +1,5 @@
 #pragma once
-// Instrument config files (DESIGN.md): name, length_mm, diameter_mm, sensors [{id, arc_mm,
+// Instrument config files (docs/architecture.md): name, length_mm, diameter_mm, sensors [{id, arc_mm,
 // sensor_to_segment}], base {position_mm, orientation_wxyz}.
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Shapes over time as CSV (DESIGN.md's `shape` contract, then extra columns):
+// Shapes over time as CSV (docs/shape.md: `shape`'s columns, then extra ones):
 //   centreline: t,arc_mm,x_mm,y_mm,z_mm,tx,ty,tz,nx,ny,nz,sigma_mm  (tangent, normal, 1-sigma)
 //   sensors:    t,sensor,arc_mm,x_mm,y_mm,z_mm
 // Both written atomically.

@@ -1,6 +1,6 @@
 #pragma once
 // A calibrated stereo camera pair (OpenCV's model: pinhole + Brown-Conrady distortion), the
-// left camera's frame being the tracker frame, in mm. Read and written as DESIGN.md's
+// left camera's frame being the tracker frame, in mm. Read and written as docs/architecture.md's
 // stereo.json: rms_px, image_size, K_left, D_left, K_right, D_right, R, T, pairs_used.
 #include <string>
 

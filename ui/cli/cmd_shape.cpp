@@ -1,4 +1,4 @@
-// flexnav shape: the instrument's whole shape over time from its IMU chain (DESIGN.md contract),
+// flexnav shape: the instrument's whole shape over time from its IMU chain (docs/shape.md),
 // with loop events, and its error when the simulator's truth is given.
 #include <iostream>
 #include <memory>

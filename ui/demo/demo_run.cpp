@@ -1,7 +1,7 @@
 // The demo: the main job on the embedded default, the whole system end to end. A simulated
-// calibration session streamed through the device, recorded and calibrated (ui/demo_calibration_step.h);
-// the registration of cradle and patient in the stereo camera's frame (ui/demo_registration_step.h);
-// the procedure streamed through the live path with its tracked base (ui/demo_device_run.h);
+// calibration session streamed through the device, recorded and calibrated (ui/demo/demo_calibration_step.h);
+// the registration of cradle and patient in the stereo camera's frame (ui/demo/demo_registration_step.h);
+// the procedure streamed through the live path with its tracked base (ui/demo/demo_device_run.h);
 // the live and replayed shapes judged against the truth; the replay rendered inside the
 // translucent colon (97k triangles, moved where the simulated loop pushes it) and the body outline
 // with the colon midline as the plan, to key frames and a video; report.json and summary.txt hold

@@ -44,7 +44,7 @@ class SceneRenderer {
   /// Renders one frame into the (off-screen) window only.
   void draw(const SceneFrame& frame);
   /// Renders one frame; it is written as PNG (atomically), and into the video if one was
-  /// started, on the writer's thread (ui/frame_writer.h) while the next frame renders. Throws
+  /// started, on the writer's thread (ui/render/frame_writer.h) while the next frame renders. Throws
   /// the error of an earlier frame (a blank picture, a failed write). An empty `png_path`: the
   /// video's frame only.
   void render(const SceneFrame& frame, const std::string& png_path);
