@@ -20,6 +20,8 @@ PACKAGES=(
   libpng-dev libjpeg-dev libxml2-dev libexpat1-dev zlib1g-dev libboost-dev
   libglew-dev libgl2ps-dev libgl-dev libx11-dev libfreetype-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+  # The firmware's Cortex-M4 build check (tests/firmware/cross_compile_cortex_m4.sh).
+  gcc-arm-none-eabi binutils-arm-none-eabi
 )
 
 install_missing() {

@@ -149,10 +149,8 @@ set_tests_properties(cli_shape PROPERTIES TIMEOUT 300)
 
 add_subdirectory(bench)
 
-# The firmware encoder on the host, linked alone: what a device maker flashes.
-add_executable(flexnav_firmware_tests firmware/test_firmware.cpp)
-target_link_libraries(flexnav_firmware_tests PRIVATE flexnav_firmware GTest::gtest_main)
-gtest_discover_tests(flexnav_firmware_tests DISCOVERY_TIMEOUT 60)
+# The firmware: its encoder alone, the example firmware on a simulated board, the Cortex-M4 build.
+add_subdirectory(firmware)
 
 # OpenIGTLink peers made with the OpenIGTLink library only, for the command-line test of serve-igtl and --base-igtl.
 foreach (tool igtl_pose_sender igtl_probe)

@@ -3,3 +3,4 @@
 add_library(flexnav_firmware STATIC flexnav_frame.c flexnav_text_line.c)
 set_target_properties(flexnav_firmware PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_include_directories(flexnav_firmware PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+add_subdirectory(example)

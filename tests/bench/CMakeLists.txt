@@ -39,3 +39,7 @@ add_executable(flexnav_bench_igtl bench_igtl.cpp)
 target_link_libraries(flexnav_bench_igtl PRIVATE flexnav_io_sim flexnav_io flexnav_core FlexNav::OpenIGTLink pthread)
 target_include_directories(flexnav_bench_igtl PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(flexnav_bench_igtl PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+
+# The firmware's encoders and the example firmware's tick on a simulated board: build/bin/flexnav_bench_firmware.
+add_executable(flexnav_bench_firmware bench_firmware.cpp)
+target_link_libraries(flexnav_bench_firmware PRIVATE flexnav_firmware_simulated_board benchmark::benchmark)
