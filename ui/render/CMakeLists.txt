@@ -15,7 +15,7 @@ add_library(flexnav_render STATIC
 target_include_directories(flexnav_render PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(flexnav_render PUBLIC flexnav_ui_common flexnav_io flexnav_core FlexNav::VTK X11::X11 ${FLEXNAV_AVUTIL}
   VTK::FiltersGeneral VTK::FiltersSources VTK::IOGeometry VTK::IOImage VTK::IOMovie VTK::IOFFMPEG VTK::IOOggTheora
-  VTK::RenderingAnnotation VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::ChartsCore
+  VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::ChartsCore
   VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::ViewsContext2D)
 # VTK's object factories (the OpenGL window, FreeType text, the charts' context) register in the
 # translation units compiled with these definitions: the ones that make the windows.
