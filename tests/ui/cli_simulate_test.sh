@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # flexnav simulate and mesh-info as a user runs them: outputs, counts, and bad inputs (each must
-# fail with one line on stderr and leave no output file behind).
+# fail with one line on stderr and leave no output file behind); every subcommand's --help.
 set -uo pipefail
 flexnav="$1"
 source_dir="$2"
@@ -9,6 +9,12 @@ source "$(dirname "$0")/check_lib.sh"
 check "--help" "$flexnav" --help > /dev/null
 check "simulate --help" "$flexnav" simulate --help > /dev/null
 check "mesh-info --help" "$flexnav" mesh-info --help > /dev/null
+# Every subcommand's help, as --help lists them: no escaped newline printed as the two characters \n.
+help_has_no_escaped_newline() { "$flexnav" "$@" --help > "$work/help.txt" && ! grep -qF '\n' "$work/help.txt"; }
+subcommands=$("$flexnav" --help | sed -n '/^Subcommands:/,$s/^  \([a-z][a-z-]*\) .*/\1/p')
+check "--help lists the 19 subcommands, 21 with VTK ($(echo $subcommands | wc -w))" test "$(echo $subcommands | wc -w)" -ge 19
+check "flexnav --help: no literal \\n" help_has_no_escaped_newline
+for sub in $subcommands; do check "$sub --help: no literal \\n" help_has_no_escaped_newline "$sub"; done
 project_version="$(sed -n 's/^project(FlexNav VERSION \([0-9.]*\).*/\1/p' "$source_dir/CMakeLists.txt")"
 check "--version is CMakeLists.txt's ($project_version)" test "$("$flexnav" --version)" = "flexnav $project_version"
 

@@ -81,9 +81,9 @@ void runImport(const ImportOptions& o) {
 void addImportMhaCommand(CLI::App& app) {
   auto o = std::make_shared<ImportOptions>();
   CLI::App* c = app.add_subcommand(
-      "import-mha", "Read a PLUS sequence file (.seq.mha / .igs.mha of tracker data, as PlusServer and 3D\\n"
-      "Slicer write): without --transform, list its transforms and how many frames each is OK in (JSON);\\n"
-      "with --transform NAME (e.g. BaseToTracker), write that tool's track as the pose CSV\\n"
+      "import-mha", "Read a PLUS sequence file (.seq.mha / .igs.mha of tracker data, as PlusServer and 3D\n"
+      "Slicer write): without --transform, list its transforms and how many frames each is OK in (JSON);\n"
+      "with --transform NAME (e.g. BaseToTracker), write that tool's track as the pose CSV\n"
       "t,x,y,z,qw,qx,qy,qz (s, mm) that shape --base and render --base read, frames not OK left out");
   c->add_option("FILE", o->input, "PLUS sequence file")->required()->check(CLI::ExistingFile);
   c->add_option("--transform", o->transform, "the transform to import, e.g. BaseToTracker");
