@@ -52,6 +52,13 @@ vtkFlexNavPlanDistance::vtkFlexNavPlanDistance()
   this->SetNumberOfInputPorts(2);
 }
 
+void vtkFlexNavPlanDistance::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  vtkAlgorithm* plan = this->GetNumberOfInputConnections(1) > 0 ? this->GetInputAlgorithm(1, 0) : nullptr;
+  os << indent << "Plan: " << (plan ? plan->GetClassName() : "(none)") << "\n";
+}
+
 int vtkFlexNavPlanDistance::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

@@ -20,6 +20,8 @@ class FLEXNAVVTK_EXPORT vtkFlexNavPlanDistance : public vtkPolyDataAlgorithm
 public:
   static vtkFlexNavPlanDistance* New();
   vtkTypeMacro(vtkFlexNavPlanDistance, vtkPolyDataAlgorithm);
+  /// Prints the plan's producer (its class), or (none) while no plan is connected.
+  void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// The plan's output port (input 1).
   void SetPlanConnection(vtkAlgorithmOutput* plan) { this->SetInputConnection(1, plan); }
