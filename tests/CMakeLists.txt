@@ -4,6 +4,7 @@ include(GoogleTest)
 # core, by concept (tests/core/<concept>), on the simulator and on the project's real data.
 add_executable(flexnav_core_tests
   core/calibration/test_calibration.cpp
+  core/calibration/test_calibration_costs.cpp
   core/calibration/test_calibration_data.cpp
   core/calibration/test_gyro_alignment.cpp
   core/common/test_instrument.cpp
@@ -109,7 +110,7 @@ if (FLEXNAV_WITH_VTK)
 endif ()
 
 
-add_executable(flexnav_vision_tests io/vision/test_stereo.cpp)
+add_executable(flexnav_vision_tests io/vision/test_stereo.cpp io/vision/test_stereo_reprojection.cpp)
 target_link_libraries(flexnav_vision_tests PRIVATE flexnav_io_sim flexnav_vision GTest::gtest_main)
 gtest_discover_tests(flexnav_vision_tests DISCOVERY_TIMEOUT 60)
 

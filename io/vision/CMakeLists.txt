@@ -3,6 +3,7 @@
 add_library(flexnav_vision STATIC
   image_file.cpp
   stereo_calibration.cpp
+  stereo_reprojection.cpp
   stereo_rig.cpp
   stereo_triangulation.cpp)
 target_include_directories(flexnav_vision PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -10,6 +10,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "io/vision/stereo_reprojection.h"
+
 namespace flexnav {
 
 namespace {
@@ -118,25 +120,6 @@ cv::Mat projection(const cv::Mat& k, const cv::Mat& r, const cv::Mat& t) {
   return k * rt;
 }
 
-// Reprojection residuals of one 3D point in both cameras, through OpenCV's own camera model.
-struct Reprojection {
-  const StereoRig* rig;
-  cv::Point2f left, right;
-  bool operator()(const double* p, double* r) const {
-    const std::vector<cv::Point3d> point = {{p[0], p[1], p[2]}};
-    std::vector<cv::Point2d> in_left, in_right;
-    cv::Mat rvec;
-    cv::Rodrigues(rig->R, rvec);
-    cv::projectPoints(point, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), rig->K_left, rig->D_left, in_left);
-    cv::projectPoints(point, rvec, rig->T, rig->K_right, rig->D_right, in_right);
-    r[0] = in_left[0].x - left.x;
-    r[1] = in_left[0].y - left.y;
-    r[2] = in_right[0].x - right.x;
-    r[3] = in_right[0].y - right.y;
-    return true;
-  }
-};
-
 }  // namespace
 
 std::pair<Eigen::Vector3d, double> triangulatePoint(const cv::Point2f& left, const cv::Point2f& right, const StereoRig& rig) {
@@ -149,9 +132,7 @@ std::pair<Eigen::Vector3d, double> triangulatePoint(const cv::Point2f& left, con
   double p[3] = {homogeneous.at<double>(0) / homogeneous.at<double>(3), homogeneous.at<double>(1) / homogeneous.at<double>(3),
                  homogeneous.at<double>(2) / homogeneous.at<double>(3)};
   ceres::Problem problem;
-  problem.AddResidualBlock(new ceres::NumericDiffCostFunction<Reprojection, ceres::CENTRAL, 4, 3>(
-                               new Reprojection{&rig, left, right}),
-                           nullptr, p);
+  problem.AddResidualBlock(new StereoReprojection(rig, left, right), nullptr, p);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.logging_type = ceres::SILENT;

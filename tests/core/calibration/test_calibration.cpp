@@ -7,13 +7,11 @@
 
 #include <Eigen/Dense>
 
-#include "core/calibration/calibration_residuals.h"
 #include "core/calibration/gyro_bias.h"
 #include "core/calibration/mag_alignment.h"
 #include "core/calibration/still_detector.h"
 #include "core/calibration/triad_calibration.h"
 #include "core/common/units.h"
-#include "tests/core/ceres_gradient_check.h"
 
 using namespace flexnav;
 using flexnav::testing::errorOf;
@@ -111,26 +109,6 @@ TEST(TriadCalibration, NormalisedWhenTheFieldIsUnknown) {
   const TriadCalibrationReport r = calibrateTriad(s.raw, settings);
   EXPECT_NEAR(r.calibration.reference_norm, 48.0 * 1.1, 0.1);  // the raw field magnitude
   EXPECT_NEAR(r.calibration.matrix.determinant(), 1.0, 1e-3);
-}
-
-TEST(TriadCalibration, CeresCostsMatchNumericDerivatives) {
-  double offset[3] = {0.1, -0.2, 0.05};
-  double matrix[6] = {1.02, 0.98, 1.01, 0.01, -0.02, 0.015};
-  double gains[3] = {1.02, 0.98, 1.01};
-  const Eigen::Vector3d raw(0.3, -9.5, 1.7);
-  std::unique_ptr<ceres::CostFunction> full(NormResidualFull::create(raw, 9.81));
-  std::unique_ptr<ceres::CostFunction> paper(NormResidualPaper::create(raw, 9.81));
-  flexnav::testing::expectJacobiansMatchNumeric(*full, {offset, matrix});
-  flexnav::testing::expectJacobiansMatchNumeric(*paper, {offset, gains});
-}
-
-TEST(MagAlignment, CeresCostMatchesNumericDerivatives) {
-  double angle_axis[3] = {0.01, -0.02, 0.015};
-  double dip = 1.13;  // 65 deg
-  const Eigen::Vector3d f = Eigen::Vector3d(0.1, -0.2, 0.97).normalized();
-  const Eigen::Vector3d m = Eigen::Vector3d(0.35, 0.2, -0.9).normalized();
-  std::unique_ptr<ceres::CostFunction> cost(DipResidual::create(f, m));
-  flexnav::testing::expectJacobiansMatchNumeric(*cost, {angle_axis, &dip});
 }
 
 TEST(TriadCalibration, RefusesDataThatCannotDetermineTheModel) {
