@@ -1,10 +1,12 @@
 # The estimators (no simulation code: core/sim is its own library, linked by what simulates).
 add_library(flexnav_core STATIC
   common/instrument.cpp
+  common/key_frames.cpp
   common/memory_bound.cpp
   common/pose_check.cpp
   common/pose_track.cpp
   geometry/curvature_curve.cpp
+  geometry/extreme_points.cpp
   geometry/path_smoothing.cpp
   geometry/plan_progress.cpp
   geometry/polyline.cpp
@@ -28,6 +30,7 @@ add_library(flexnav_core STATIC
   shape/centreline_poses.cpp
   shape/loop_detection.cpp
   shape/forming_loop.cpp
+  shape/forming_loop_events.cpp
   shape/lumen_atlas.cpp
   shape/path_memory.cpp
   shape/path_slip.cpp
@@ -40,8 +43,11 @@ add_library(flexnav_core STATIC
   shape/shape_reconstructor.cpp
   shape/shape_tracker.cpp
   shape/tangent_smoother.cpp
+  shape/tip_on_plan.cpp
+  shape/transformed_shapes.cpp
   registration/frame_graph.cpp
-  registration/registration.cpp)
+  registration/registration.cpp
+  registration/registration_accuracy.cpp)
 target_include_directories(flexnav_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(flexnav_core PUBLIC Eigen3::Eigen Ceres::ceres)
 

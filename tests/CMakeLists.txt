@@ -7,8 +7,10 @@ add_executable(flexnav_core_tests
   core/calibration/test_calibration_data.cpp
   core/calibration/test_gyro_alignment.cpp
   core/common/test_instrument.cpp
+  core/common/test_key_frames.cpp
   core/common/test_memory_bound.cpp
   core/geometry/test_curvature_curve.cpp
+  core/geometry/test_extreme_points.cpp
   core/geometry/test_path_fit.cpp
   core/geometry/test_plan_progress.cpp
   core/orientation/test_ahrs_filters.cpp
@@ -17,15 +19,20 @@ add_executable(flexnav_core_tests
   core/orientation/test_slow_rotation.cpp
   core/orientation/test_trajectory.cpp
   core/registration/test_registration.cpp
+  core/registration/test_registration_accuracy.cpp
+  core/shape/test_forming_loop_events.cpp
   core/shape/test_shape.cpp
   core/shape/test_shape_quality.cpp
   core/shape/test_shape_simulated.cpp
+  core/shape/test_tip_on_plan.cpp
+  core/shape/test_transformed_shapes.cpp
   core/sim/test_demo_scenario.cpp
   core/sim/test_loop_forming.cpp
   core/sim/test_mems_error_model.cpp
   core/sim/test_motion_profile.cpp
   core/sim/test_raw_chain_generator.cpp
-  core/sim/test_simulator.cpp)
+  core/sim/test_simulator.cpp
+  core/sim/test_truth_lookups.cpp)
 target_link_libraries(flexnav_core_tests PRIVATE flexnav_core flexnav_sim flexnav_io_sim GTest::gtest_main)
 target_include_directories(flexnav_core_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(flexnav_core_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
@@ -56,6 +63,9 @@ add_executable(flexnav_io_tests
   io/recording/test_recording.cpp
   io/recording/test_recording_samples.cpp
   io/recording/test_replay_source.cpp
+  io/sim/test_procedure_through_device.cpp
+  io/sim/test_simulated_registration_rig.cpp
+  io/sim/test_virtual_device_thread.cpp
   io/transport/test_device_registry.cpp)
 target_link_libraries(flexnav_io_tests PRIVATE flexnav_io_sim flexnav_io flexnav_core FlexNav::OpenIGTLink assimp::assimp nlohmann_json::nlohmann_json GTest::gtest_main util pthread)
 target_include_directories(flexnav_io_tests PRIVATE "${PROJECT_SOURCE_DIR}")

@@ -13,6 +13,12 @@ std::vector<double> InstrumentConfig::sensorArcs_mm() const {
   return arcs;
 }
 
+std::vector<Eigen::Vector3d> InstrumentConfig::straightSensorPositions_mm() const {
+  std::vector<Eigen::Vector3d> points;
+  for (double arc : sensorArcs_mm()) points.emplace_back(arc, 0.0, 0.0);
+  return points;
+}
+
 namespace {
 
 void fail(const std::string& what) { throw std::invalid_argument("instrument config: " + what); }

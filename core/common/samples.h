@@ -50,6 +50,8 @@ struct Pose {
   Pose compose(const Pose& child) const {
     return {transformPoint(child.position_mm), (orientation * child.orientation).normalized()};
   }
+  /// The same pose as a transform from the local frame into the parent's.
+  Eigen::Isometry3d isometry() const { return Eigen::Translation3d(position_mm) * orientation; }
 };
 
 /// One point of a sampled centreline.

@@ -48,4 +48,10 @@ Polyline resampleUniform(const Polyline& points, double spacing) {
   return out;
 }
 
+Polyline everyNthPoint(const Polyline& points, size_t n) {
+  Polyline picked;
+  for (size_t i = 0; i < points.size(); i += std::max<size_t>(1, n)) picked.push_back(points[i]);
+  return picked;
+}
+
 }  // namespace flexnav

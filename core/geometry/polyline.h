@@ -1,5 +1,5 @@
 #pragma once
-// Polyline helpers: cumulative arc length and uniform resampling.
+// Polyline helpers: cumulative arc length, uniform resampling and thinning.
 #include <cmath>
 #include <vector>
 
@@ -27,5 +27,8 @@ NearestOnPolyline nearestOnPolyline(const Eigen::Vector3d& point, const Polyline
 /// Points every `spacing` along the polyline, first and last included (the last spacing may be
 /// shorter). Throws std::invalid_argument for fewer than 2 points or zero length.
 Polyline resampleUniform(const Polyline& points, double spacing);
+
+/// Every `n`-th point from the first (n 0 taken as 1).
+Polyline everyNthPoint(const Polyline& points, size_t n);
 
 }  // namespace flexnav

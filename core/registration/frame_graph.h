@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace flexnav {
 
@@ -20,6 +21,8 @@ class FrameGraph {
   /// Composes "AToB" along the graph; throws std::invalid_argument if the frames are unknown
   /// or not connected.
   Eigen::Matrix4d get(const std::string& name) const;
+  /// get() as a rigid transform, for a graph of rigid registrations (the caller's to know).
+  Eigen::Isometry3d getIsometry(const std::string& name) const { return Eigen::Isometry3d(get(name)); }
   bool has(const std::string& name) const;
   std::vector<std::string> frames() const;
 

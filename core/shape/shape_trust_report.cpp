@@ -30,6 +30,10 @@ std::string untrustedShapesWarning(const std::vector<TimedShape>& shapes) {
   return std::string(text) + (why.empty() ? "" : ": " + why) + "\n";
 }
 
+bool untrustedBeyondLoops(const ShapeTrustSummary& summary) {
+  return summary.untrusted * 10 > summary.shapes && (summary.doubts & ~static_cast<unsigned>(kDoubtLoopForming));
+}
+
 std::string describeQuality(const ShapeQuality& quality) {
   char sigma[64];
   if (std::isfinite(quality.tip_error_mm))

@@ -21,6 +21,10 @@ ShapeTrustSummary summarizeTrust(const std::vector<TimedShape>& shapes);
 /// own estimate): a gyroscope at its range's end\n", or "" when all are trusted.
 std::string untrustedShapesWarning(const std::vector<TimedShape>& shapes);
 
+/// Over a tenth of the shapes not to be trusted, for another doubt than a loop forming (which a
+/// procedure explains): the run itself is wrong (too fast for the gyroscopes, uncalibrated).
+bool untrustedBeyondLoops(const ShapeTrustSummary& summary);
+
 /// One shape's quality in a line, as OpenIGTLink's STATUS and the rendered caption tell it:
 /// "tip sigma 3.1 mm", or "NOT TRUSTED: tip sigma 80 mm: a gyroscope at its range's end"
 /// ("tip sigma unknown" where the method has no estimate).

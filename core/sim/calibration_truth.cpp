@@ -42,6 +42,17 @@ double mean(const std::vector<double>& values) {
   return sum / static_cast<double>(values.size());
 }
 
+template <typename Value>
+ErrorSpread spreadOf(const std::vector<SensorCalibrationError>& errors, Value value) {
+  ErrorSpread s;
+  for (const SensorCalibrationError& e : errors) {
+    s.max = std::max(s.max, value(e));
+    s.rms += value(e) * value(e);
+  }
+  if (!errors.empty()) s.rms = std::sqrt(s.rms / errors.size());
+  return s;
+}
+
 }  // namespace
 
 SensorCalibrationError calibrationErrorAgainstTruth(const SensorCalibrationReport& fitted, const SensorErrorTruth& truth,
@@ -72,6 +83,16 @@ std::vector<SensorCalibrationError> calibrationErrorsAgainstTruth(const std::vec
     errors.push_back(calibrationErrorAgainstTruth(r, *t, gravity_mps2, field_uT));
   }
   return errors;
+}
+
+ChainCalibrationErrors spreadOverSensors(const std::vector<SensorCalibrationError>& errors) {
+  using E = const SensorCalibrationError&;
+  return {spreadOf(errors, [](E e) { return 100.0 * e.accel_norm_rel; }),
+          spreadOf(errors, [](E e) { return 100.0 * e.raw_accel_norm_rel; }),
+          spreadOf(errors, [](E e) { return 100.0 * e.mag_norm_rel; }),
+          spreadOf(errors, [](E e) { return 100.0 * e.raw_mag_norm_rel; }),
+          spreadOf(errors, [](E e) { return e.gyro_bias_dps; }),
+          spreadOf(errors, [](E e) { return e.raw_gyro_bias_dps; })};
 }
 
 }  // namespace flexnav

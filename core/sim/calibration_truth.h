@@ -30,4 +30,17 @@ std::vector<SensorCalibrationError> calibrationErrorsAgainstTruth(const std::vec
                                                                   const std::vector<SensorErrorTruth>& truth,
                                                                   double gravity_mps2, double field_uT);
 
+struct ErrorSpread {
+  double max = 0.0, rms = 0.0;  // over the sensors
+};
+
+/// A chain's calibration errors over its sensors: the magnitudes' in per cent, the gyroscopes'
+/// bias in deg/s, each calibrated and uncalibrated.
+struct ChainCalibrationErrors {
+  ErrorSpread accel_pct, raw_accel_pct, mag_pct, raw_mag_pct, gyro_bias_dps, raw_gyro_bias_dps;
+};
+
+/// All zero for no sensors.
+ChainCalibrationErrors spreadOverSensors(const std::vector<SensorCalibrationError>& errors);
+
 }  // namespace flexnav

@@ -41,6 +41,11 @@ int centrelineEvery(const SimulationSettings& settings) {
 
 }  // namespace
 
+const TruthPose* truePoseAt(const SimulationResult& result, double rate_hz, int sensors, int sensor, double t_s) {
+  const auto n = static_cast<size_t>(std::lround(t_s * rate_hz)) * sensors + sensor;
+  return n < result.poses.size() ? &result.poses[n] : nullptr;
+}
+
 double simulationBytes(double duration_s, const InstrumentConfig& instrument, const SimulationSettings& settings) {
   const double times = std::floor(duration_s * settings.rate_hz) + 1.0;  // as a double: no overflow
   const double samples = times * static_cast<double>(instrument.sensors.size());

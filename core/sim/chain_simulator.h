@@ -44,6 +44,10 @@ struct SimulationResult {
   int sample_times = 0;
 };
 
+/// The true pose of `sensor` (of `sensors`) at the sample nearest `t_s` of a run at `rate_hz`;
+/// null past the run's end.
+const TruthPose* truePoseAt(const SimulationResult& result, double rate_hz, int sensors, int sensor, double t_s);
+
 /// The memory a simulation of `duration_s` takes at its peak, from its size alone: its samples and
 /// their true poses, the truth centrelines, and the text of imu.csv, which its writer holds whole.
 double simulationBytes(double duration_s, const InstrumentConfig& instrument, const SimulationSettings& settings);

@@ -164,4 +164,8 @@ double LoopFormingInsertionMotion::tipLag_mm(double t_s) const {
   return (shaftDepth_mm(t_s) - shaftDepth_mm(start)) - (tipPathArc_mm(t_s) - tipPathArc_mm(start));
 }
 
+LoopTruth loopTruthOf(const LoopFormingInsertionMotion& motion) {
+  return {motion.loop().start_s, [&motion](double t_s) { return motion.tipLag_mm(t_s); }};
+}
+
 }  // namespace flexnav

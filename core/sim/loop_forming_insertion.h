@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "core/geometry/curvature_curve.h"
+#include "core/shape/forming_loop_events.h"
 #include "core/sim/instrument_motion.h"
 #include "core/sim/motion_profile.h"
 
@@ -80,5 +81,9 @@ class LoopFormingInsertionMotion : public InstrumentMotion {
   LoopFormation loop_;
   Eigen::Vector3d sideways_;  // unit direction the stretch bulges in
 };
+
+/// The loop's truth, to judge the loops a run reports (core/shape/forming_loop_events.h); `motion`
+/// must outlive it.
+LoopTruth loopTruthOf(const LoopFormingInsertionMotion& motion);
 
 }  // namespace flexnav

@@ -227,4 +227,21 @@ MatchedFiducials matchByLabel(const FiducialSet& moving, const FiducialSet& fixe
   return m;
 }
 
+FiducialSet withLabelsOf(const FiducialSet& all, const FiducialSet& seen) {
+  FiducialSet kept;
+  kept.convention = all.convention;
+  for (size_t k = 0; k < all.labels.size(); ++k)
+    if (std::find(seen.labels.begin(), seen.labels.end(), all.labels[k]) != seen.labels.end()) {
+      kept.labels.push_back(all.labels[k]);
+      kept.points_mm.push_back(all.points_mm[k]);
+    }
+  return kept;
+}
+
+FiducialSet transformedFiducials(const FiducialSet& set, const Eigen::Isometry3d& a_to_b) {
+  FiducialSet out = set;
+  for (Eigen::Vector3d& p : out.points_mm) p = a_to_b * p;
+  return out;
+}
+
 }  // namespace flexnav

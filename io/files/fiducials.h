@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace flexnav {
 
@@ -33,5 +34,11 @@ struct MatchedFiducials {
 
 /// Pairs points by label. Throws std::invalid_argument listing labels found in one set only.
 MatchedFiducials matchByLabel(const FiducialSet& moving, const FiducialSet& fixed);
+
+/// The fiducials of `all` whose labels `seen` has too, in `all`'s order (those a camera found).
+FiducialSet withLabelsOf(const FiducialSet& all, const FiducialSet& seen);
+
+/// The same fiducials in another frame: `a_to_b` takes their points from A into B.
+FiducialSet transformedFiducials(const FiducialSet& set, const Eigen::Isometry3d& a_to_b);
 
 }  // namespace flexnav

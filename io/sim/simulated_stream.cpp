@@ -33,7 +33,7 @@ std::function<void(std::uint64_t)> simulatedTracker(IgtlServer& tracker, const S
   return [&tracker, &result, every, world_to_tracker](std::uint64_t index) {
     if (index % every != 0 || index >= result.base_poses.size()) return;
     const Pose& base = result.base_poses[index].second;
-    const Eigen::Isometry3d base_to_world = Eigen::Translation3d(base.position_mm) * base.orientation;
+    const Eigen::Isometry3d base_to_world = base.isometry();
     const Eigen::Matrix4d m = (world_to_tracker * base_to_world).matrix();
     auto state = std::make_shared<IgtlState>();
     appendTransform(state->stream, "BaseToTracker", m, unixNow_us());

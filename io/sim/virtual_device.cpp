@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <optional>
 #include <ostream>
 #include <random>
@@ -156,6 +157,19 @@ VirtualDeviceCounts runVirtualDevice(const VirtualDeviceSettings& s, std::ostrea
   link.reset();  // before the hang-up, so a reconnecting reader finds no stale name
   pty.hangUp();
   return counts;
+}
+
+bool waitForDevice(const std::string& link, double timeout_s) {
+  const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!std::filesystem::exists(link)) {
+    if (Clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+std::string uniqueDeviceLink(const std::string& what) {
+  return (std::filesystem::temp_directory_path() / ("flexnav_" + what + "_" + std::to_string(::getpid()) + ".tty")).string();
 }
 
 }  // namespace flexnav

@@ -53,4 +53,11 @@ struct VirtualDeviceCounts {
 /// end of the stream).
 VirtualDeviceCounts runVirtualDevice(const VirtualDeviceSettings& settings, std::ostream& device_line);
 
+/// Waits until the device's `link` (VirtualDeviceSettings::link_path) exists, at most
+/// `timeout_s`; false if it did not appear by then.
+bool waitForDevice(const std::string& link, double timeout_s);
+
+/// A link path in the temporary folder unique to this process: flexnav_WHAT_PID.tty.
+std::string uniqueDeviceLink(const std::string& what);
+
 }  // namespace flexnav

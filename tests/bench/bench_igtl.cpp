@@ -76,7 +76,11 @@ Run runOnce(const Options& o) {
     std::ostringstream line;
     flexnav::runVirtualDevice(s, line);
   });
-  while (!std::filesystem::exists(link)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  if (!flexnav::waitForDevice(link, 5.0)) {
+    device.join();
+    std::fprintf(stderr, "flexnav_bench_igtl: the virtual device's link %s did not appear\n", link.c_str());
+    std::exit(1);
+  }
   flexnav::IgtlServerSettings server_settings;
   server_settings.port = 0;
   server_settings.max_rate_hz = 0.0;

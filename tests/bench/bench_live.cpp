@@ -109,7 +109,11 @@ int main(int argc, char** argv) {
     sent = flexnav::runVirtualDevice(device, line);
     device_done = true;
   });
-  while (!std::filesystem::exists(link)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  if (!flexnav::waitForDevice(link, 5.0)) {
+    microcontroller.join();
+    std::fprintf(stderr, "flexnav_bench_live: the virtual device's link %s did not appear\n", link.c_str());
+    return 1;
+  }
 
   vtkNew<vtkFlexNavDeviceSource> source;
   source->SetDevice(link.c_str());

@@ -1,8 +1,7 @@
-# The demo's steps: calibration, registration, the procedure through the device, the shapes
-# judged against the truth, the pictures and the report.
+# The demo's steps: calibration, registration, the procedure through the device (io/sim), the
+# shapes judged against the truth (core), the pictures and the report.
 add_library(flexnav_demo STATIC
   demo_calibration_step.cpp
-  demo_device_run.cpp
   demo_registration_step.cpp
   demo_report.cpp
   demo_run.cpp)

@@ -15,6 +15,8 @@
 
 namespace flexnav {
 
+constexpr double kDemoCalibrationSession_s = 60.0;
+
 struct DemoCalibration {
   std::string recording, calibration, plot;  // the files written
   double session_s = 0.0;
@@ -22,6 +24,7 @@ struct DemoCalibration {
   StreamRecordingSummary recorded;
   std::vector<SensorCalibrationReport> reports;
   std::vector<SensorCalibrationError> errors;  // against the simulator's truth
+  ChainCalibrationErrors spread;               // of those over the sensors
 };
 
 /// Streams at `speed` times real time; writes calibration.fnrec, calibration.json and the paper's

@@ -16,29 +16,25 @@
 
 #include "core/common/instrument.h"
 #include "core/registration/frame_graph.h"
-#include "core/registration/registration.h"
+#include "core/registration/registration_accuracy.h"
 
 namespace flexnav {
 
-struct RegistrationFigures {
-  int fiducials = 0;
-  double fre_rms_mm = 0.0;
-  double predicted_tre_rms_mm = 0.0;  // over the targets
-  double true_tre_rms_mm = 0.0;       // over the same targets, against the true transform
-  double true_tre_max_mm = 0.0;
-  std::string targets;                // what the targets are
+struct RegistrationFigures : RegistrationAccuracy {
+  std::string targets;  // what the targets are
 };
 
 struct DemoRegistration {
-  Eigen::Isometry3d true_model_to_tracker = Eigen::Isometry3d::Identity();
-  FrameGraph frames;  // InstrumentToTracker and ModelToTracker as registered
+  FrameGraph frames;       // InstrumentToTracker and ModelToTracker as registered
+  FrameGraph true_frames;  // ModelToTracker and InstrumentToModel as the simulator has them
   RegistrationFigures cradle, skin, instrument_in_model;
-  std::vector<std::string> files;     // images, fiducials and transforms written
+  std::vector<std::string> files;  // images, fiducials and transforms written
 };
 
-/// `base_to_model` is the instrument frame (the base in its cradle) in the model; `body_mesh` the
-/// CT body surface; `plan` the colon midline (the skin registration's targets). Writes into `out`.
-DemoRegistration registerThroughTracker(const InstrumentConfig& instrument, const Eigen::Isometry3d& base_to_model,
+/// `true_instrument_to_model` is the instrument frame (the base in its cradle) in the model;
+/// `body_mesh` the CT body surface; `plan` the colon midline (the skin registration's targets).
+/// Writes into `out`.
+DemoRegistration registerThroughTracker(const InstrumentConfig& instrument, const Eigen::Isometry3d& true_instrument_to_model,
                                         const std::string& body_mesh, const std::vector<Eigen::Vector3d>& plan,
                                         std::uint64_t seed, const std::filesystem::path& out);
 

@@ -26,35 +26,20 @@ std::string trustLine(const char* name, const ShapeTrustSummary& t) {
                    name, t.untrusted, t.shapes, t.first_untrusted_s, t.worst_tip_sigma_mm, describeDoubts(t.doubts).c_str());
 }
 
-struct Spread {
-  double max = 0.0, rms = 0.0;
-};
-
-template <typename F>
-Spread spreadOf(const std::vector<SensorCalibrationError>& errors, F value) {
-  Spread s;
-  for (const SensorCalibrationError& e : errors) {
-    s.max = std::max(s.max, value(e));
-    s.rms += value(e) * value(e);
-  }
-  if (!errors.empty()) s.rms = std::sqrt(s.rms / errors.size());
-  return s;
-}
-
-nlohmann::json spreadJson(const Spread& s) { return {{"max", s.max}, {"rms", s.rms}}; }
+nlohmann::json spreadJson(const ErrorSpread& s) { return {{"max", s.max}, {"rms", s.rms}}; }
 
 nlohmann::json calibrationJson(const DemoCalibration& c) {
   if (c.reports.empty()) return nullptr;
-  const auto& e = c.errors;
+  const ChainCalibrationErrors& e = c.spread;
   return {{"sensors", c.reports.size()}, {"session_s", c.session_s},
           {"frames_sent", c.sent.frames_sent}, {"frames_recorded", c.recorded.stats.frames},
           {"frames_lost", c.recorded.stats.dropped_frames}, {"crc_errors", c.recorded.stats.crc_errors},
-          {"accel_magnitude_error_pct", spreadJson(spreadOf(e, [](auto& x) { return 100.0 * x.accel_norm_rel; }))},
-          {"accel_magnitude_error_uncalibrated_pct", spreadJson(spreadOf(e, [](auto& x) { return 100.0 * x.raw_accel_norm_rel; }))},
-          {"mag_magnitude_error_pct", spreadJson(spreadOf(e, [](auto& x) { return 100.0 * x.mag_norm_rel; }))},
-          {"mag_magnitude_error_uncalibrated_pct", spreadJson(spreadOf(e, [](auto& x) { return 100.0 * x.raw_mag_norm_rel; }))},
-          {"gyro_bias_error_dps", spreadJson(spreadOf(e, [](auto& x) { return x.gyro_bias_dps; }))},
-          {"gyro_bias_uncalibrated_dps", spreadJson(spreadOf(e, [](auto& x) { return x.raw_gyro_bias_dps; }))}};
+          {"accel_magnitude_error_pct", spreadJson(e.accel_pct)},
+          {"accel_magnitude_error_uncalibrated_pct", spreadJson(e.raw_accel_pct)},
+          {"mag_magnitude_error_pct", spreadJson(e.mag_pct)},
+          {"mag_magnitude_error_uncalibrated_pct", spreadJson(e.raw_mag_pct)},
+          {"gyro_bias_error_dps", spreadJson(e.gyro_bias_dps)},
+          {"gyro_bias_uncalibrated_dps", spreadJson(e.raw_gyro_bias_dps)}};
 }
 
 nlohmann::json registrationJson(const RegistrationFigures& f) {
@@ -72,9 +57,9 @@ nlohmann::json errorJson(const ShapeError& e) {
           {"tangent_rms_deg", e.tangent_rms_deg}, {"tangent_max_deg", e.tangent_max_deg}, {"times", e.frames}};
 }
 
-nlohmann::json loopsJson(const std::vector<DemoLoopEvent>& loops) {
+nlohmann::json loopsJson(const std::vector<FormingLoopEvent>& loops) {
   nlohmann::json list = nlohmann::json::array();
-  for (const DemoLoopEvent& e : loops) {
+  for (const FormingLoopEvent& e : loops) {
     const FormingLoop& l = e.loop;
     list.push_back({{"reported_s", e.reported_s}, {"began_s", l.began_s}, {"arc_from_mm", l.arc_from_mm},
                     {"arc_to_mm", l.arc_to_mm}, {"tip_lag_mm", l.tip_lag_mm}, {"inserted_mm", l.inserted_mm}});
@@ -122,18 +107,14 @@ void printCalibration(std::ostream& out, const DemoReport& report) {
     out << "calibration: none (the sensors have no errors: --noise none)\n";
     return;
   }
-  const auto accel = spreadOf(c.errors, [](auto& x) { return 100.0 * x.accel_norm_rel; });
-  const auto raw_accel = spreadOf(c.errors, [](auto& x) { return 100.0 * x.raw_accel_norm_rel; });
-  const auto mag = spreadOf(c.errors, [](auto& x) { return 100.0 * x.mag_norm_rel; });
-  const auto raw_mag = spreadOf(c.errors, [](auto& x) { return 100.0 * x.raw_mag_norm_rel; });
-  const auto gyro = spreadOf(c.errors, [](auto& x) { return x.gyro_bias_dps; });
-  const auto raw_gyro = spreadOf(c.errors, [](auto& x) { return x.raw_gyro_bias_dps; });
+  const ChainCalibrationErrors& e = c.spread;
   out << formatted("calibration: %zu sensors, %llu frames recorded (%llu lost) to %s; against the simulator's truth, worst "
                    "sensor: accelerometer magnitude %.3f %% (uncalibrated %.2f %%), magnetometer %.3f %% (%.1f %%), gyro bias "
                    "left %.4f deg/s (%.3f); %s, %s\n",
                    c.reports.size(), static_cast<unsigned long long>(c.recorded.stats.frames),
-                   static_cast<unsigned long long>(c.recorded.stats.dropped_frames), c.recording.c_str(), accel.max, raw_accel.max,
-                   mag.max, raw_mag.max, gyro.max, raw_gyro.max, c.calibration.c_str(), c.plot.c_str());
+                   static_cast<unsigned long long>(c.recorded.stats.dropped_frames), c.recording.c_str(), e.accel_pct.max,
+                   e.raw_accel_pct.max, e.mag_pct.max, e.raw_mag_pct.max, e.gyro_bias_dps.max, e.raw_gyro_bias_dps.max,
+                   c.calibration.c_str(), c.plot.c_str());
 }
 
 void printRegistration(std::ostream& out, const DemoReport& report) {
@@ -170,7 +151,7 @@ void printShape(std::ostream& out, const DemoReport& report) {
                    report.plan.tip_rms_mm, report.plan.true_tip_rms_mm, report.plan.last_tip_mm, report.plan.last_along_mm,
                    report.shapes_csv.c_str());
   out << formatted("loops forming: %zu reported\n", report.loops.size());
-  for (const DemoLoopEvent& e : report.loops) {
+  for (const FormingLoopEvent& e : report.loops) {
     out << formatted("  at %.1f s: began %.1f s, the tip lagging %.0f mm", e.reported_s, e.loop.began_s, e.loop.tip_lag_mm);
     if (e.true_start_s && e.true_tip_lag_mm)
       out << formatted(" (truly began %.1f s, lagging %.0f mm)", *e.true_start_s, *e.true_tip_lag_mm);
@@ -203,10 +184,8 @@ void warnUntrusted(std::ostream& out, const std::vector<TimedShape>& live, const
   for (const auto& [name, shapes] : {std::make_pair("LIVE", &live), std::make_pair("REPLAYED", &replay)}) {
     const std::string warning = untrustedShapesWarning(*shapes);
     if (warning.empty()) continue;
-    // Over a tenth of them for another reason than a loop the demo forms: the run itself is wrong
-    // (too fast, uncalibrated).
-    const ShapeTrustSummary t = summarizeTrust(*shapes);
-    if (t.untrusted * 10 > t.shapes && (t.doubts & ~static_cast<unsigned>(kDoubtLoopForming))) out << "demo: THE " << name << " SHAPES ARE NOT TO BE TRUSTED; ";
+    // The demo forms a loop: only doubts beyond it say the run itself is wrong.
+    if (untrustedBeyondLoops(summarizeTrust(*shapes))) out << "demo: THE " << name << " SHAPES ARE NOT TO BE TRUSTED; ";
     else out << "demo: " << name << " shapes: ";
     out << warning;
   }

@@ -47,3 +47,19 @@ TEST(Instrument, RefusesBadConfigsWithClearErrors) {
   c.base.orientation = Eigen::Quaterniond(0, 0, 0, 0);
   EXPECT_NE(validationError(c).find("base orientation"), std::string::npos);
 }
+
+TEST(Instrument, SensorsLieAlongXInTheCradleAndTheRadiusIsHalfTheDiameter) {
+  const InstrumentConfig c = makeUniformChain("x", 1000, 10, 4, 100, 50);
+  const std::vector<Eigen::Vector3d> straight = c.straightSensorPositions_mm();
+  ASSERT_EQ(straight.size(), 4u);
+  EXPECT_EQ(straight.front(), Eigen::Vector3d(650, 0, 0));
+  EXPECT_EQ(straight.back(), Eigen::Vector3d(950, 0, 0));
+  EXPECT_DOUBLE_EQ(c.radius_mm(), 5.0);
+}
+
+TEST(Pose, AsAnIsometryItMovesPointsAsTransformPointDoes) {
+  const Pose pose{{1, 2, 3}, Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitZ()))};
+  const Eigen::Vector3d p(1, 0, 0);
+  EXPECT_LT((pose.isometry() * p - Eigen::Vector3d(1, 3, 3)).norm(), 1e-12);
+  EXPECT_LT((pose.isometry() * p - pose.transformPoint(p)).norm(), 1e-12);
+}

@@ -166,3 +166,12 @@ TEST(FrameGraph, ComposesAlongTheGraph) {
   EXPECT_THROW(graph.set("AToB", Eigen::Matrix4d::Zero()), std::invalid_argument);
   EXPECT_FALSE(graph.has("PatientToModel"));
 }
+
+TEST(FrameGraph, GivesARigidTransformAsAnIsometry) {
+  FrameGraph graph;
+  graph.set("InstrumentToTracker", knownRigid());
+  const Eigen::Vector3d p(1, 2, 3);
+  const Eigen::Vector3d in_tracker = applyTransform(knownRigid(), p);
+  EXPECT_LT((graph.getIsometry("InstrumentToTracker") * p - in_tracker).norm(), 1e-12);
+  EXPECT_LT((graph.getIsometry("TrackerToInstrument") * in_tracker - p).norm(), 1e-12);
+}

@@ -119,6 +119,18 @@ TEST(ChainHealth, DoubtsReadAsWordsAndAssessmentNeedsNoDoubtAndASmallError) {
   EXPECT_TRUE(std::isnan(unassessedQuality().tip_error_mm));
 }
 
+TEST(ShapeTrust, OverATenthUntrustedBeyondALoopFormingSaysTheRunIsWrong) {
+  ShapeTrustSummary s;
+  s.shapes = 100;
+  s.untrusted = 11;
+  s.doubts = kDoubtLoopForming;
+  EXPECT_FALSE(untrustedBeyondLoops(s));  // a loop forming explains them
+  s.doubts |= kDoubtGyroClipped;
+  EXPECT_TRUE(untrustedBeyondLoops(s));
+  s.untrusted = 10;  // a tenth, not over it
+  EXPECT_FALSE(untrustedBeyondLoops(s));
+}
+
 TEST(RawCounts, ACountAtTheInt16EndsIsAClippedReading) {
   RawCounts counts{};
   counts[2] = 16384;  // 1 g

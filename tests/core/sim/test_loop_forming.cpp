@@ -144,3 +144,11 @@ TEST(LoopFormingInsertion, RefusesALoopItCannotForm) {
   for (const LoopFormation& bad : {beyond, flat, backwards, short_stretch, half})
     EXPECT_THROW(with(bad), std::invalid_argument);
 }
+
+TEST(LoopFormingInsertion, ItsTruthForLoopEventsIsItsStartAndTipLag) {
+  LoopInsertion l;
+  const LoopTruth truth = loopTruthOf(*l.motion);
+  EXPECT_DOUBLE_EQ(truth.start_s, 10.0);
+  for (double t : {5.0, 12.0, 16.0}) EXPECT_DOUBLE_EQ(truth.tip_lag_mm(t), l.motion->tipLag_mm(t)) << t;
+  EXPECT_GT(truth.tip_lag_mm(14.0), 10.0);
+}

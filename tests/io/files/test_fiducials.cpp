@@ -114,3 +114,15 @@ TEST(Fiducials, TheWriterRefusesWhatTheReaderWouldRefuse) {
   EXPECT_EQ(error(scratch("comma.mrk.json").string(), comma), "");  // JSON keeps it
   EXPECT_EQ(readFiducials(scratch("comma.mrk.json").string()).labels[0], "left,upper");
 }
+
+TEST(Fiducials, KeepsThoseAnotherSetHasAndMovesThemIntoAnotherFrame) {
+  const FiducialSet all{{"a", "b", "c"}, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  const FiducialSet seen{{"c", "a"}, {{9, 9, 9}, {8, 8, 8}}};
+  const FiducialSet kept = withLabelsOf(all, seen);
+  EXPECT_EQ(kept.labels, (std::vector<std::string>{"a", "c"}));  // in the first set's order, its points
+  EXPECT_EQ(kept.points_mm[1], Eigen::Vector3d(0, 0, 1));
+  const Eigen::Isometry3d shift(Eigen::Translation3d(10, 0, 0));
+  const FiducialSet moved = transformedFiducials(all, shift);
+  EXPECT_EQ(moved.labels, all.labels);
+  EXPECT_EQ(moved.points_mm[1], Eigen::Vector3d(10, 1, 0));
+}

@@ -78,7 +78,7 @@ TrackedRun runWithTrackedBase(const std::string& name, double seconds, std::func
     std::ostringstream line;
     runVirtualDevice(s, line);
   });
-  if (!waitFor([&] { return std::filesystem::exists(stem + ".tty"); }, 5.0)) {
+  if (!waitForDevice(stem + ".tty", 5.0)) {
     device.join();
     run.error = "no device";
     return run;

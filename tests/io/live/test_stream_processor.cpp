@@ -74,12 +74,6 @@ void writeRecording(const std::string& path, int frames, double rate_hz, const s
   writer.flush();
 }
 
-bool waitForPath(const std::string& path, double seconds) {
-  for (int i = 0; i < seconds * 100 && !std::filesystem::exists(path); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  return std::filesystem::exists(path);
-}
-
 VirtualDeviceSettings virtualDevice(const std::string& link, double seconds, int sensors = 32) {
   VirtualDeviceSettings s;
   s.sensors = sensors;
@@ -267,7 +261,7 @@ TEST(StreamProcessor, EveryFrameOfTheVirtualDeviceBecomesAShape) {
     std::ostringstream line;
     sent = runVirtualDevice(virtualDevice(link, 1.0), line);
   });
-  ASSERT_TRUE(waitForPath(link, 5.0));
+  ASSERT_TRUE(waitForDevice(link, 5.0));
   StreamProcessorSettings settings = liveSettings(link);
   settings.reconnect = false;
   StreamProcessor processor(settings);
@@ -298,7 +292,7 @@ TEST(StreamProcessor, FramesThatDoNotFitTheInstrumentStopTheThreadWithAClearErro
     std::ostringstream line;
     runVirtualDevice(virtualDevice(link, 0.5, 8), line);
   });
-  ASSERT_TRUE(waitForPath(link, 5.0));
+  ASSERT_TRUE(waitForDevice(link, 5.0));
   StreamProcessorSettings settings = liveSettings(link);
   settings.reconnect = false;
   StreamProcessor processor(settings);
@@ -324,7 +318,7 @@ TEST(StreamProcessor, RecoversFrom20DisconnectsAndTheRecordingKeepsEveryFrame) {
       ++runs_done;
     }
   });
-  ASSERT_TRUE(waitForPath(link, 5.0));
+  ASSERT_TRUE(waitForDevice(link, 5.0));
   StreamProcessorSettings settings = liveSettings(link);
   settings.record_path = recording;
   StreamProcessor processor(settings);

@@ -1,9 +1,9 @@
 #pragma once
-// The demo's procedure through the whole live path: the virtual microcontroller streams the
-// simulated insertion over a pseudo-terminal while the simulated optical tracker sends the base
-// over OpenIGTLink (io/sim/simulated_stream.h); the stream processor, the ParaView device
-// source's engine, records both and makes the live shape of every frame. The live shapes at the
-// truth's times are kept, to judge the live view against the truth.
+// A simulated procedure through the whole live path: the virtual microcontroller streams the
+// insertion over a pseudo-terminal while the simulated optical tracker sends the base over
+// OpenIGTLink (io/sim/simulated_stream.h); the stream processor, the ParaView device source's
+// engine, records both and makes the live shape of every frame. The live shapes at the truth's
+// times are kept, to judge the live view against the truth.
 #include <string>
 #include <vector>
 
@@ -11,9 +11,9 @@
 
 #include "core/shape/shape_tracker.h"
 #include "core/sim/chain_simulator.h"
-#include "io/sim/virtual_device.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/live/stream_processor.h"
+#include "io/sim/virtual_device.h"
 
 namespace flexnav {
 
@@ -24,12 +24,6 @@ struct DeviceRunResult {
   std::vector<double> latencies_ms; // from a frame's last byte written to its live shape taken
 };
 
-/// A pty symlink for the demo's virtual microcontroller, unique to this process.
-std::string demoDeviceLink(const std::string& what);
-
-/// Waits (up to 5 s) for the virtual microcontroller's link to appear.
-void waitForDevice(const std::string& link);
-
 struct DeviceRunSettings {
   double speed = 1.0;       // times real time
   std::string record_path;  // where the stream processor records
@@ -37,8 +31,8 @@ struct DeviceRunSettings {
   std::string record_transform_json;  // stored in the recording: its shapes into the model
 };
 
-/// Streams `result` (`settings` its simulation's) through the live path. Throws
-/// std::runtime_error when the live path fails.
+/// Streams `result` (`settings` its simulation's, `setup` its instrument's) through the live
+/// path. Throws std::runtime_error when the live path fails.
 DeviceRunResult runThroughDevice(const SimulationResult& result, const SimulationSettings& settings, ChainShapeSetup setup,
                                  const DeviceRunSettings& run);
 
