@@ -40,7 +40,7 @@ add_library(flexnav_core STATIC
   shape/shape_reconstructor.cpp
   shape/shape_tracker.cpp
   shape/tangent_smoother.cpp
-  registration/frame_graph.cpp
+  registration/transform_graph.cpp
   registration/registration.cpp)
 target_include_directories(flexnav_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(flexnav_core PUBLIC Eigen3::Eigen Ceres::ceres)

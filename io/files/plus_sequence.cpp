@@ -58,13 +58,13 @@ bool frameField(std::string_view key, size_t& frame, std::string_view& field) {
   return !field.empty();
 }
 
-struct FrameFields {
+struct SampleFields {
   std::optional<double> timestamp;
   std::map<std::string, Eigen::Matrix4d> matrices;
   std::map<std::string, std::string> statuses;
 };
 
-void takeFrameField(FrameFields& f, std::string_view field, std::string_view value) {
+void takeSampleField(SampleFields& f, std::string_view field, std::string_view value) {
   const auto endsIn = [&](std::string_view suffix) {
     return field.size() > suffix.size() && field.substr(field.size() - suffix.size()) == suffix;
   };
@@ -79,7 +79,7 @@ void takeFrameField(FrameFields& f, std::string_view field, std::string_view val
   }  // FrameNumber, ImageStatus and other fields: not FlexNav's
 }
 
-PlusSequence assemble(std::map<size_t, FrameFields>& frames, const std::string& source) {
+PlusSequence assemble(std::map<size_t, SampleFields>& frames, const std::string& source) {
   PlusSequence s;
   std::map<std::string, bool> names;
   for (const auto& [n, f] : frames)
@@ -134,7 +134,7 @@ std::string plusSequenceText(const PlusSequence& s) {
 }
 
 PlusSequence parsePlusSequence(std::string_view text, const std::string& source) {
-  std::map<size_t, FrameFields> frames;
+  std::map<size_t, SampleFields> frames;
   std::optional<size_t> dim_frames;
   bool image = false, data_file = false;
   size_t line_number = 0;
@@ -161,7 +161,7 @@ PlusSequence parsePlusSequence(std::string_view text, const std::string& source)
         data_file = true;
       } else if (frameField(key, frame, field)) {
         if (frame >= kMaxFrames) throw std::invalid_argument("frame number beyond 10,000,000");
-        takeFrameField(frames[frame], field, value);
+        takeSampleField(frames[frame], field, value);
       }
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(at + e.what());

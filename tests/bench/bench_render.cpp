@@ -33,10 +33,10 @@ const std::string kColon = kAnatomy + "large_intestine_100k.stl";
 
 // 800 mm of instrument lying `advanced_mm` along the plan, a bead every 50 mm: a new shape every
 // frame, of one length (as an instrument's is).
-flexnav::SceneFrame lyingAlong(const flexnav::Polyline& plan, double advanced_mm) {
+flexnav::SceneInstant lyingAlong(const flexnav::Polyline& plan, double advanced_mm) {
   const flexnav::Polyline along = flexnav::resampleUniform(plan, 5.0);
   const size_t points = 161, first = static_cast<size_t>(advanced_mm / 5.0) % (along.size() - points);
-  flexnav::SceneFrame frame;
+  flexnav::SceneInstant frame;
   frame.centreline_mm.assign(along.begin() + static_cast<long>(first), along.begin() + static_cast<long>(first + points));
   for (size_t i = 0; i < points; i += 10) frame.sensors_mm.push_back(frame.centreline_mm[i]);
   frame.caption = "FlexNav  t = " + std::to_string(advanced_mm / 20.0) + " s";

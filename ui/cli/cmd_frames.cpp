@@ -1,9 +1,9 @@
-// flexnav frames: compose named transforms through the frame graph, e.g. InstrumentToModel from
+// flexnav frames: compose named transforms through the transform graph, e.g. InstrumentToModel from
 // InstrumentToTracker (cradle fiducials) and ModelToTracker (skin fiducials on patient and CT).
 #include <iostream>
 #include <memory>
 
-#include "core/registration/frame_graph.h"
+#include "core/registration/transform_graph.h"
 #include "io/files/text_format.h"
 #include "io/files/transform_json.h"
 #include "ui/cli/commands.h"
@@ -14,14 +14,14 @@ void addFramesCommand(CLI::App& app) {
   auto given = std::make_shared<std::vector<std::string>>();
   auto wanted = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
-  CLI::App* c = app.add_subcommand("frames", "Compose transforms named FromToTo through the frame graph (inverses included):\n"
+  CLI::App* c = app.add_subcommand("frames", "Compose transforms named FromToTo through the transform graph (inverses included):\n"
                                    "  flexnav frames --set InstrumentToTracker=T_i.json --set ModelToTracker=T_m.json\n"
                                    "                 --get InstrumentToModel --out T.json");
   c->add_option("--set", *given, "NAME=FILE: a transform file from register (repeat)")->required();
   c->add_option("--get", *wanted, "the transform wanted, e.g. InstrumentToModel")->required();
   c->add_option("--out", *out, "transform JSON to write")->required();
   c->callback([given, wanted, out] {
-    FrameGraph graph;
+    TransformGraph graph;
     for (const auto& item : *given) {
       const size_t equals = item.find('=');
       if (equals == std::string::npos) throw std::invalid_argument("--set needs NAME=FILE, got '" + item + "'");

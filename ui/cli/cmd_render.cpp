@@ -37,7 +37,7 @@
 #include "ui/cli/commands.h"
 #include "ui/render/display_check.h"
 #include "ui/common/progress.h"
-#include "ui/render/scene_frame.h"
+#include "ui/render/scene_instant.h"
 #include "ui/render/scene_renderer.h"
 
 namespace flexnav {
@@ -147,7 +147,7 @@ void runRender(const RenderOptions& o) {
     if (shape.t_s > end_s + 1e-9) break;
     const std::string png = (std::filesystem::path(o.out) / formatted("frame_%05d.png", frames++)).string();
     const std::optional<FormingLoop> loop = forming.update(shape.t_s, shape.depth_mm, input.sensor_arcs_mm, shape.slips_mm);
-    const SceneFrame frame = sceneFrame(shape, to_model, plan, truthAt(input.truth, shape.t_s), input.tracked_base, loop);
+    const SceneInstant frame = sceneInstant(shape, to_model, plan, truthAt(input.truth, shape.t_s), input.tracked_base, loop);
     renderer.render(frame, png);
     last_caption = frame.caption;
     if (progress) progress(static_cast<double>(frames) / static_cast<double>(input.shapes.size()));

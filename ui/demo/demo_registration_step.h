@@ -6,7 +6,7 @@
 //    InstrumentToTracker;
 //  - skin fiducials on the CT body surface touched with a tracked stylus, sent over a pseudo-
 //    terminal by the simulated digitizer as `label,x,y,z` lines: ModelToTracker;
-//  - the frame graph composes TrackerToModel (where the tracked shapes go) and InstrumentToModel.
+//  - the transform graph composes TrackerToModel (where the tracked shapes go) and InstrumentToModel.
 // Each with its FRE, its predicted TRE (the FLE estimated from the FRE) and the true TRE.
 #include <filesystem>
 #include <string>
@@ -15,7 +15,7 @@
 #include <Eigen/Geometry>
 
 #include "core/common/instrument.h"
-#include "core/registration/frame_graph.h"
+#include "core/registration/transform_graph.h"
 #include "core/registration/registration.h"
 
 namespace flexnav {
@@ -31,7 +31,7 @@ struct RegistrationFigures {
 
 struct DemoRegistration {
   Eigen::Isometry3d true_model_to_tracker = Eigen::Isometry3d::Identity();
-  FrameGraph frames;  // InstrumentToTracker and ModelToTracker as registered
+  TransformGraph transforms;  // InstrumentToTracker and ModelToTracker as registered
   RegistrationFigures cradle, skin, instrument_in_model;
   std::vector<std::string> files;     // images, fiducials and transforms written
 };

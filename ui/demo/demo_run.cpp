@@ -44,7 +44,7 @@
 #include "ui/render/paraview_state.h"
 #include "ui/common/progress.h"
 #include "ui/common/resource_paths.h"
-#include "ui/render/scene_frame.h"
+#include "ui/render/scene_instant.h"
 #include "ui/render/scene_renderer.h"
 #include "ui/render/signals_plot.h"
 #include "ui/common/simulation_setup.h"
@@ -230,7 +230,7 @@ ReplayPictures renderReplay(const std::vector<TimedShape>& shapes, const std::ve
     if (!key && !demo.video) continue;
     const int k = static_cast<int>(pictures.frames.size());
     const std::string png = key ? (out / formatted("frame_%03d.png", k)).string() : "";
-    const SceneFrame frame = sceneFrame(s, tracker_to_model, plan, truthAt(truth_in_tracker, s.t_s), true, loop);
+    const SceneInstant frame = sceneInstant(s, tracker_to_model, plan, truthAt(truth_in_tracker, s.t_s), true, loop);
     const std::vector<Eigen::Vector3f> colon_now = lumen ? lumen->pointsAt(s.t_s) : std::vector<Eigen::Vector3f>();
     if (lumen) renderer.moveOrgan(0, colon_now);
     renderer.render(frame, png);
@@ -282,7 +282,7 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
                                                sim.settings.seed, out / "registration");
   printRegistration(std::cout, report);
   Eigen::Isometry3d tracker_to_model;
-  tracker_to_model.matrix() = report.registration.frames.get("TrackerToModel");
+  tracker_to_model.matrix() = report.registration.transforms.get("TrackerToModel");
 
   step(3, formatted("procedure: %g s streamed at %gx real time through the pty, the handle's pose from the optical tracker "
                     "over OpenIGTLink, recorded together", result.base_poses.back().first, demo.speed));

@@ -6,9 +6,9 @@ find_library(FLEXNAV_AVUTIL avutil REQUIRED)  # to quiet FFmpeg's per-frame log 
 add_library(flexnav_render STATIC
   calibration_plot.cpp
   display_check.cpp
-  frame_writer.cpp
+  picture_writer.cpp
   paraview_state.cpp
-  scene_frame.cpp
+  scene_instant.cpp
   scene_renderer.cpp
   signals_plot.cpp
   window_capture.cpp)

@@ -33,7 +33,7 @@
 #include "core/geometry/polyline.h"
 #include "io/files/text_format.h"
 #include "io/files/triangle_mesh.h"
-#include "ui/render/frame_writer.h"
+#include "ui/render/picture_writer.h"
 #include "vtkFlexNavCenterlineTube.h"
 
 namespace flexnav {
@@ -169,7 +169,7 @@ struct SceneRenderer::Pipeline {
   vtkNew<vtkPolyDataMapper> plan_mapper;
   CameraMode camera = CameraMode::kFixed;
   vtkNew<vtkWindowToImageFilter> grab;
-  FrameWriter frames{kBackground};
+  PictureWriter frames{kBackground};
   bool aimed = false;  // the fixed view is set from the meshes, or else from the first frame
 };
 
@@ -279,7 +279,7 @@ void SceneRenderer::moveOrgan(size_t organ, const std::vector<Eigen::Vector3f>& 
   points->Modified();
 }
 
-void SceneRenderer::draw(const SceneFrame& frame) {
+void SceneRenderer::draw(const SceneInstant& frame) {
   Pipeline& p = *pipeline_;
   if (frame.centreline_mm.size() < 2) throw std::invalid_argument("a centreline needs >= 2 points");
   p.tube->SetInputData(polylineOf(frame.centreline_mm));
@@ -304,7 +304,7 @@ void SceneRenderer::draw(const SceneFrame& frame) {
   p.window->Render();
 }
 
-void SceneRenderer::render(const SceneFrame& frame, const std::string& png_path) {
+void SceneRenderer::render(const SceneInstant& frame, const std::string& png_path) {
   Pipeline& p = *pipeline_;
   draw(frame);
   p.grab->Modified();  // one read of the window for the picture and the video

@@ -12,7 +12,7 @@
 
 namespace flexnav {
 
-struct SceneFrame {
+struct SceneInstant {
   std::vector<Eigen::Vector3d> centreline_mm;  // proximal to distal
   std::vector<Eigen::Vector3d> sensors_mm;
   std::vector<Eigen::Vector3d> reference_mm;  // optional: a thin white line (the true shape)
@@ -42,12 +42,12 @@ class SceneRenderer {
   explicit SceneRenderer(const SceneSettings& settings);
   ~SceneRenderer();
   /// Renders one frame into the (off-screen) window only.
-  void draw(const SceneFrame& frame);
+  void draw(const SceneInstant& frame);
   /// Renders one frame; it is written as PNG (atomically), and into the video if one was
-  /// started, on the writer's thread (ui/frame_writer.h) while the next frame renders. Throws
+  /// started, on the writer's thread (ui/picture_writer.h) while the next frame renders. Throws
   /// the error of an earlier frame (a blank picture, a failed write). An empty `png_path`: the
   /// video's frame only.
-  void render(const SceneFrame& frame, const std::string& png_path);
+  void render(const SceneInstant& frame, const std::string& png_path);
 
   /// Moves the points of organ mesh `organ` (the order of SceneSettings::meshes and of the file's
   /// points): a moving lumen. Throws std::invalid_argument for another count of points.

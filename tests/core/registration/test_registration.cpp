@@ -8,7 +8,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
-#include "core/registration/frame_graph.h"
+#include "core/registration/transform_graph.h"
 #include "core/registration/registration.h"
 
 using namespace flexnav;
@@ -150,8 +150,8 @@ TEST(Registration, RefusesWhatCannotBeRegistered) {
   EXPECT_THROW(registrationModeFromString("projective"), std::invalid_argument);
 }
 
-TEST(FrameGraph, ComposesAlongTheGraph) {
-  FrameGraph graph;
+TEST(TransformGraph, ComposesAlongTheGraph) {
+  TransformGraph graph;
   const Eigen::Matrix4d instrument_to_tracker = knownRigid();
   Eigen::Matrix4d model_to_tracker = Eigen::Matrix4d::Identity();
   model_to_tracker.topRightCorner<3, 1>() << 10, 20, 30;
@@ -160,8 +160,8 @@ TEST(FrameGraph, ComposesAlongTheGraph) {
   const Eigen::Matrix4d instrument_to_model = graph.get("InstrumentToModel");
   EXPECT_LT((instrument_to_model - model_to_tracker.inverse() * instrument_to_tracker).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((graph.get("TrackerToInstrument") * instrument_to_tracker - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_EQ(FrameGraph::split("SensorToSegment"), std::make_pair(std::string("Sensor"), std::string("Segment")));
-  EXPECT_THROW(FrameGraph::split("calibrationMatrix"), std::invalid_argument);
+  EXPECT_EQ(TransformGraph::split("SensorToSegment"), std::make_pair(std::string("Sensor"), std::string("Segment")));
+  EXPECT_THROW(TransformGraph::split("calibrationMatrix"), std::invalid_argument);
   EXPECT_THROW(graph.get("InstrumentToWorld"), std::invalid_argument);
   EXPECT_THROW(graph.set("AToB", Eigen::Matrix4d::Zero()), std::invalid_argument);
   EXPECT_FALSE(graph.has("PatientToModel"));

@@ -1,4 +1,4 @@
-#include "core/registration/frame_graph.h"
+#include "core/registration/transform_graph.h"
 
 #include <cctype>
 #include <deque>
@@ -9,7 +9,7 @@
 
 namespace flexnav {
 
-std::pair<std::string, std::string> FrameGraph::split(const std::string& name) {
+std::pair<std::string, std::string> TransformGraph::split(const std::string& name) {
   for (size_t i = 1; i + 2 < name.size(); ++i)
     if (name.compare(i, 2, "To") == 0 && std::isupper(static_cast<unsigned char>(name[i + 2])) &&
         std::isupper(static_cast<unsigned char>(name[0])))
@@ -17,7 +17,7 @@ std::pair<std::string, std::string> FrameGraph::split(const std::string& name) {
   throw std::invalid_argument("transform name '" + name + "' is not FromToTo (e.g. InstrumentToTracker)");
 }
 
-void FrameGraph::set(const std::string& name, const Eigen::Matrix4d& a_to_b) {
+void TransformGraph::set(const std::string& name, const Eigen::Matrix4d& a_to_b) {
   const auto [a, b] = split(name);
   if (!a_to_b.allFinite() || std::abs(a_to_b.topLeftCorner<3, 3>().determinant()) < 1e-12)
     throw std::invalid_argument(name + ": the transform is not invertible");
@@ -25,7 +25,7 @@ void FrameGraph::set(const std::string& name, const Eigen::Matrix4d& a_to_b) {
   edges_[{b, a}] = a_to_b.inverse();
 }
 
-bool FrameGraph::has(const std::string& name) const {
+bool TransformGraph::has(const std::string& name) const {
   try {
     get(name);
     return true;
@@ -34,7 +34,7 @@ bool FrameGraph::has(const std::string& name) const {
   }
 }
 
-Eigen::Matrix4d FrameGraph::get(const std::string& name) const {
+Eigen::Matrix4d TransformGraph::get(const std::string& name) const {
   const auto [from, to] = split(name);
   if (from == to) return Eigen::Matrix4d::Identity();
   // Breadth-first: the shortest chain of stored transforms.
@@ -53,7 +53,7 @@ Eigen::Matrix4d FrameGraph::get(const std::string& name) const {
   throw std::invalid_argument("no chain of transforms from " + from + " to " + to);
 }
 
-std::vector<std::string> FrameGraph::frames() const {
+std::vector<std::string> TransformGraph::frames() const {
   std::set<std::string> names;
   for (const auto& [edge, transform] : edges_) names.insert(edge.first);
   return {names.begin(), names.end()};

@@ -1,4 +1,4 @@
-#include "ui/render/frame_writer.h"
+#include "ui/render/picture_writer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -44,11 +44,11 @@ vtkSmartPointer<vtkGenericMovieWriter> movieWriter(bool avi, double fps) {
 
 }  // namespace
 
-FrameWriter::FrameWriter(const double background[3]) : thread_([this] { run(); }) {
+PictureWriter::PictureWriter(const double background[3]) : thread_([this] { run(); }) {
   std::copy(background, background + 3, background_);
 }
 
-FrameWriter::~FrameWriter() {
+PictureWriter::~PictureWriter() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
@@ -61,7 +61,7 @@ FrameWriter::~FrameWriter() {
   }
 }
 
-void FrameWriter::startVideo(const std::string& path, double fps) {
+void PictureWriter::startVideo(const std::string& path, double fps) {
   const bool avi = endsWith(path, ".avi");
   video_ = movieWriter(avi, fps);
   video_path_ = path;
@@ -70,7 +70,7 @@ void FrameWriter::startVideo(const std::string& path, double fps) {
   video_->SetFileName(video_temp_.c_str());
 }
 
-void FrameWriter::submit(vtkSmartPointer<vtkImageData> image, const std::string& png_path) {
+void PictureWriter::submit(vtkSmartPointer<vtkImageData> image, const std::string& png_path) {
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [this] { return jobs_.size() < kMostWaiting || error_; });
   rethrow();
@@ -78,7 +78,7 @@ void FrameWriter::submit(vtkSmartPointer<vtkImageData> image, const std::string&
   changed_.notify_all();
 }
 
-void FrameWriter::finish() {
+void PictureWriter::finish() {
   {
     std::unique_lock<std::mutex> lock(mutex_);
     changed_.wait(lock, [this] { return (jobs_.empty() && !busy_) || error_; });
@@ -95,11 +95,11 @@ void FrameWriter::finish() {
   video_path_.clear();
 }
 
-void FrameWriter::rethrow() {
+void PictureWriter::rethrow() {
   if (error_) std::rethrow_exception(error_);
 }
 
-void FrameWriter::run() {
+void PictureWriter::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
     changed_.wait(lock, [this] { return !jobs_.empty() || stopping_; });
@@ -122,7 +122,7 @@ void FrameWriter::run() {
   }
 }
 
-void FrameWriter::write(const Job& job) {
+void PictureWriter::write(const Job& job) {
   if (video_) {
     video_->SetInputData(job.image);
     if (!video_started_) {

@@ -20,11 +20,11 @@ class vtkGenericMovieWriter;
 
 namespace flexnav {
 
-class FrameWriter {
+class PictureWriter {
  public:
-  explicit FrameWriter(const double background[3]);
+  explicit PictureWriter(const double background[3]);
   /// Stops the thread; a video not finished is removed.
-  ~FrameWriter();
+  ~PictureWriter();
 
   /// Every frame also goes into this video: .avi (Motion JPEG) or else Ogg Theora, written
   /// beside `path` and put in its place by finish().

@@ -15,7 +15,7 @@
 namespace flexnav {
 
 /// `to_model` takes the shape (and `truth`, which is in the shape's frame) into the model.
-SceneFrame sceneFrame(const TimedShape& shape, const Eigen::Isometry3d& to_model, const Polyline& plan,
-                      const TruthCentreline* truth, bool tracked_base, const std::optional<FormingLoop>& forming);
+SceneInstant sceneInstant(const TimedShape& shape, const Eigen::Isometry3d& to_model, const Polyline& plan,
+                        const TruthCentreline* truth, bool tracked_base, const std::optional<FormingLoop>& forming);
 
 }  // namespace flexnav

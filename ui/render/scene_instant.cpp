@@ -1,4 +1,4 @@
-#include "ui/render/scene_frame.h"
+#include "ui/render/scene_instant.h"
 
 #include "core/geometry/plan_progress.h"
 #include "core/shape/loop_detection.h"
@@ -8,9 +8,9 @@
 
 namespace flexnav {
 
-SceneFrame sceneFrame(const TimedShape& shape, const Eigen::Isometry3d& to_model, const Polyline& plan,
-                      const TruthCentreline* truth, bool tracked_base, const std::optional<FormingLoop>& forming) {
-  SceneFrame frame;
+SceneInstant sceneInstant(const TimedShape& shape, const Eigen::Isometry3d& to_model, const Polyline& plan,
+                        const TruthCentreline* truth, bool tracked_base, const std::optional<FormingLoop>& forming) {
+  SceneInstant frame;
   for (const auto& p : shape.shape.centreline) frame.centreline_mm.push_back(to_model * p.position_mm);
   for (const auto& p : shape.shape.sensor_positions_mm) frame.sensors_mm.push_back(to_model * p);
   frame.caption = formatted("FlexNav  t = %6.2f s", shape.t_s);

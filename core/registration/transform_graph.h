@@ -13,7 +13,7 @@
 
 namespace flexnav {
 
-class FrameGraph {
+class TransformGraph {
  public:
   /// `name` is "AToB"; the 4x4 maps A coordinates to B coordinates. Replaces an earlier A-B edge.
   void set(const std::string& name, const Eigen::Matrix4d& a_to_b);

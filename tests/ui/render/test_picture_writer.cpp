@@ -12,7 +12,7 @@
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
-#include "ui/render/frame_writer.h"
+#include "ui/render/picture_writer.h"
 
 namespace flexnav {
 namespace {
@@ -46,9 +46,9 @@ bool startsWith(const std::string& path, const std::string& bytes) {
   return head == bytes;
 }
 
-TEST(FrameWriter, EveryFrameBecomesAPngAndTheVideoIsPlacedAtTheEnd) {
+TEST(PictureWriter, EveryFrameBecomesAPngAndTheVideoIsPlacedAtTheEnd) {
   Scratch scratch;
-  FrameWriter writer(kBackground);
+  PictureWriter writer(kBackground);
   writer.startVideo(scratch / "replay.ogv", 10);
   for (int i = 0; i < 5; ++i) writer.submit(picture(40 + 10 * i), scratch / ("frame_" + std::to_string(i) + ".png"));
   writer.finish();
@@ -59,18 +59,18 @@ TEST(FrameWriter, EveryFrameBecomesAPngAndTheVideoIsPlacedAtTheEnd) {
   EXPECT_EQ(files, 6) << "no temporary video left beside it";
 }
 
-TEST(FrameWriter, AnAviIsMotionJpeg) {
+TEST(PictureWriter, AnAviIsMotionJpeg) {
   Scratch scratch;
-  FrameWriter writer(kBackground);
+  PictureWriter writer(kBackground);
   writer.startVideo(scratch / "replay.avi", 10);
   for (int i = 0; i < 3; ++i) writer.submit(picture(50), scratch / ("frame_" + std::to_string(i) + ".png"));
   writer.finish();
   EXPECT_TRUE(startsWith(scratch / "replay.avi", "RIFF"));
 }
 
-TEST(FrameWriter, ABlankPictureIsAnErrorAndLeavesNoVideo) {
+TEST(PictureWriter, ABlankPictureIsAnErrorAndLeavesNoVideo) {
   Scratch scratch;
-  FrameWriter writer(kBackground);
+  PictureWriter writer(kBackground);
   writer.startVideo(scratch / "replay.ogv", 10);
   writer.submit(picture(50), scratch / "frame_0.png");
   writer.submit(picture(20), scratch / "frame_1.png");  // 400 lit pixels: nothing drawn to speak of
@@ -84,9 +84,9 @@ TEST(FrameWriter, ABlankPictureIsAnErrorAndLeavesNoVideo) {
   EXPECT_FALSE(std::filesystem::exists(scratch / "replay.ogv"));
 }
 
-TEST(FrameWriter, AFailedWriteIsThrownOnTheNextFrame) {
+TEST(PictureWriter, AFailedWriteIsThrownOnTheNextFrame) {
   Scratch scratch;
-  FrameWriter writer(kBackground);
+  PictureWriter writer(kBackground);
   writer.submit(picture(50), scratch / "no_such_folder/frame_0.png");
   EXPECT_THROW(
       {
