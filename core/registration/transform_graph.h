@@ -2,8 +2,8 @@
 // Named transforms composed along a graph: each is named FromToTo ("InstrumentToTracker"),
 // stored once, and any other is composed along the graph (inverses included), e.g.
 // InstrumentToModel from InstrumentToTracker and ModelToTracker. `flexnav frames` composes the
-// transform files that `register` writes with it; the scene (placing the instrument in the
-// model) is to take its transform from here too, not from a loose matrix.
+// transform files that `register` writes with it. A transform travels as a NamedTransform (into
+// a recording's header, the scene, the ParaView filters), so that the code says which frame goes to which.
 #include <map>
 #include <string>
 #include <utility>
@@ -13,19 +13,31 @@
 
 namespace flexnav {
 
+/// One transform and its FromToTo name: {"InstrumentToModel", M} takes instrument coordinates
+/// (mm) into model coordinates (mm).
+struct NamedTransform {
+  std::string name;
+  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
+
+  /// "ModelToInstrument" with the inverse matrix; throws std::invalid_argument if the name is not FromToTo.
+  NamedTransform inverse() const;
+};
+
 class TransformGraph {
  public:
-  /// `name` is "AToB"; the 4x4 maps A coordinates to B coordinates. Replaces an earlier A-B edge.
-  void set(const std::string& name, const Eigen::Matrix4d& a_to_b);
+  /// `transform.name` is "AToB". Replaces an earlier A-B edge. Throws std::invalid_argument for
+  /// a name that is not FromToTo or a matrix that is not invertible.
+  void set(const NamedTransform& transform);
   /// Composes "AToB" along the graph; throws std::invalid_argument if the frames are unknown
   /// or not connected.
-  Eigen::Matrix4d get(const std::string& name) const;
+  NamedTransform get(const std::string& name) const;
   bool has(const std::string& name) const;
   std::vector<std::string> frames() const;
 
   /// Splits "InstrumentToTracker" into {"Instrument", "Tracker"}; throws if there is no "To"
   /// between two capitalised names.
   static std::pair<std::string, std::string> split(const std::string& name);
+  static bool isTransformName(const std::string& name);
 
  private:
   std::map<std::pair<std::string, std::string>, Eigen::Matrix4d> edges_;  // both directions

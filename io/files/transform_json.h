@@ -1,18 +1,25 @@
 #pragma once
-// Transform files: {"matrix": [[4 rows of 4]], ...} as `flexnav register` writes them (row-major,
-// moving to fixed).
+// Transform files: {"name": "InstrumentToModel", "matrix": [[4 rows of 4]], ...} as `flexnav
+// register` and `frames` write them (row-major, moving to fixed, From to To; register's carry
+// no name).
 #include <string>
 
 #include <Eigen/Core>
 
+#include "core/registration/transform_graph.h"
+
 namespace flexnav {
 
-/// Throws std::runtime_error "FILE: reason".
+/// The matrix alone, for a caller that names it. Throws std::runtime_error "FILE: reason".
 Eigen::Matrix4d readTransformJson(const std::string& path);
-/// The same from a file's text (a recording's header); errors name `source`.
+/// The same from a file's text; errors name `source`.
 Eigen::Matrix4d parseTransformJson(const std::string& text, const std::string& source);
-/// The file's text, as writeTransformJson writes it.
-std::string transformJsonText(const std::string& name, const Eigen::Matrix4d& t);
-void writeTransformJson(const std::string& path, const std::string& name, const Eigen::Matrix4d& t);
+/// The transform with the file's "name" where that is FromToTo, else `unnamed_as` (the part the
+/// caller's file plays, e.g. "InstrumentToModel"). Errors as parseTransformJson.
+NamedTransform parseNamedTransform(const std::string& text, const std::string& source, const std::string& unnamed_as);
+NamedTransform readNamedTransform(const std::string& path, const std::string& unnamed_as);
+/// The file's text, as writeTransformJson writes it: {"name", "matrix"}.
+std::string transformJsonText(const NamedTransform& transform);
+void writeTransformJson(const std::string& path, const NamedTransform& transform);
 
 }  // namespace flexnav

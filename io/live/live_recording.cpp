@@ -18,9 +18,9 @@ bool errorCountsDiffer(const DecoderStats& a, const DecoderStats& b) {
 
 }  // namespace
 
-LiveRecording::LiveRecording(LiveRecordingSettings settings)
-    : settings_(std::move(settings)), start_(std::chrono::steady_clock::now()) {
-  refuseOutputOverInput(settings_.path);
+LiveRecording::LiveRecording(std::string path, RecordedSession session)
+    : path_(std::move(path)), session_(std::move(session)), start_(std::chrono::steady_clock::now()) {
+  refuseOutputOverInput(path_);
 }
 
 double LiveRecording::elapsed_s() const {
@@ -28,16 +28,8 @@ double LiveRecording::elapsed_s() const {
 }
 
 void LiveRecording::create(const DecodedFrame& first, WireFormat format) {
-  RecordingHeader header;
-  header.sensors = static_cast<int>(first.sensors.size());
-  header.device = settings_.device;
-  header.started_utc = utcNow();
-  header.wire_format = wireFormatName(format);
-  header.instrument_json = settings_.instrument_json;
-  header.calibration_json = settings_.calibration_json;
-  header.instrument_to_model_json = settings_.instrument_to_model_json;
-  header.base_source = settings_.base_source;
-  writer_ = std::make_unique<RecordingWriter>(settings_.path, header);
+  const RecordingHeader header{session_, static_cast<int>(first.sensors.size()), utcNow(), wireFormatName(format)};
+  writer_ = std::make_unique<RecordingWriter>(path_, header);
   storeBase(base_waiting_);
   base_waiting_.clear();
 }

@@ -17,18 +17,10 @@
 
 namespace flexnav {
 
-struct LiveRecordingSettings {
-  std::string path;
-  std::string device;            // the address, for the header
-  std::string instrument_json;   // stored in the header; may be empty
-  std::string calibration_json;  // idem
-  std::string instrument_to_model_json;  // idem
-  std::string base_source;       // the tracked base's source (HOST:PORT:NAME); empty: none
-};
-
 class LiveRecording {
  public:
-  explicit LiveRecording(LiveRecordingSettings settings);
+  /// Writes to `path` with `session` in the header (and the first frame's sensor count, format and time).
+  LiveRecording(std::string path, RecordedSession session);
 
   /// The frames of one read (io/protocol/received_frames.h), each stored with its host time; `live` the decoder's counts after them.
   /// Throws std::runtime_error when the file cannot be created or written.
@@ -47,7 +39,8 @@ class LiveRecording {
   void create(const DecodedFrame& first, WireFormat format);
   double elapsed_s() const;
 
-  LiveRecordingSettings settings_;
+  std::string path_;
+  RecordedSession session_;
   std::chrono::steady_clock::time_point start_;
   std::unique_ptr<RecordingWriter> writer_;
   std::vector<TrackedPose> base_waiting_;

@@ -76,9 +76,9 @@ void StreamProcessor::process() {
   FrameShapeTracker tracker(settings_.setup);
   std::unique_ptr<LiveRecording> recording;
   if (!settings_.record_path.empty())
-    recording = std::make_unique<LiveRecording>(LiveRecordingSettings{
-        settings_.record_path, settings_.device, settings_.setup.instrument_json, settings_.setup.calibration_json,
-        settings_.record_transform_json, settings_.base_address});
+    recording = std::make_unique<LiveRecording>(
+        settings_.record_path, RecordedSession{settings_.device, settings_.setup.instrument_json, settings_.setup.calibration_json,
+                                               settings_.record_shapes_to_model, settings_.base_address});
   const auto seconds_left = [this] { return stop_ ? 0.0 : kForever_s; };
   bool ended = false;
   WrongDeviceCheck wrong_device;

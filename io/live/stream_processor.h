@@ -13,6 +13,7 @@
 #include <string>
 #include <thread>
 
+#include "core/registration/transform_graph.h"
 #include "core/shape/shape_quality.h"
 #include "core/shape/shape_reconstructor.h"
 #include "io/live/base_feed.h"
@@ -30,7 +31,10 @@ struct StreamProcessorSettings {
   bool reconnect = true;     // reopen a device that went away, with back-off
   std::size_t queue_capacity = 4;
   std::string record_path;   // also record what arrives here; empty: no recording
-  std::string record_transform_json;  // stored in the recording: the registration placing its shapes in the model
+  // Stored in the recording's header: the registration placing its shapes in the model
+  // (InstrumentToModel, or TrackerToModel on a tracked base); the header's device, base and
+  // texts are `device`, `base_address` and the setup's.
+  std::optional<NamedTransform> record_shapes_to_model;
   // The tracked base over OpenIGTLink, HOST:PORT:NAME (io/live/base_feed.h); empty: a replay:FILE
   // device's recorded base (io/recording/replayed_base.h), else fixed at the instrument's base pose.
   std::string base_address;

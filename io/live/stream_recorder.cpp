@@ -25,12 +25,12 @@ class Recorder {
       : options_(options), stop_(stop), start_(Clock::now()) {}
 
   StreamRecordingSummary run() {
-    DeviceStream stream(options_.device, options_.reconnect, options_.format, options_.sensors);  // throws before anything is written
-    LiveRecording recording({options_.out_path, options_.device, options_.instrument_json, options_.calibration_json,
-                             options_.instrument_to_model_json, options_.base_address});
+    const RecordedSession& session = options_.session;
+    DeviceStream stream(session.device, options_.reconnect, options_.format, options_.sensors);  // throws before anything is written
+    LiveRecording recording(options_.out_path, session);
     std::unique_ptr<BaseFeed> base;
-    if (!options_.base_address.empty()) base = std::make_unique<BaseFeed>(options_.base_address);
-    BaseFeedWatch watch(options_.base_address);
+    if (!session.base_source.empty()) base = std::make_unique<BaseFeed>(session.base_source);
+    BaseFeedWatch watch(session.base_source);
     StreamRecordingSummary summary;
     const auto seconds_left = [this] { return stop_ ? 0.0 : secondsLeft(); };
     while (seconds_left() > 0.0) {
@@ -48,10 +48,10 @@ class Recorder {
       }
     }
     if (!recording.created() && stream.stats().wrong_sensors > 0)
-      throw std::runtime_error(options_.device + ": no frame with the instrument's " + std::to_string(options_.sensors) +
+      throw std::runtime_error(session.device + ": no frame with the instrument's " + std::to_string(options_.sensors) +
                                " sensors arrived (" + std::to_string(stream.stats().wrong_sensors) +
                                " of another count refused), nothing recorded");
-    if (!recording.created()) throw std::runtime_error(options_.device + ": no intact frame arrived, nothing recorded");
+    if (!recording.created()) throw std::runtime_error(session.device + ": no intact frame arrived, nothing recorded");
     if (base) recording.storeBase(base->takeNew());
     recording.finish(stream.stats());
     if (base) summary.base = base->counts();

@@ -14,16 +14,14 @@
 namespace flexnav {
 
 struct StreamRecordingOptions {
-  std::string device;            // address for streamDevices() (io/live/device_stream.h)
+  // Stored in the header; its device is the address opened (streamDevices(), io/live/device_stream.h),
+  // its base_source the tracked base's OpenIGTLink HOST:PORT:NAME (empty: none).
+  RecordedSession session;
   WireFormat format = WireFormat::kAuto;  // of the device's stream; kAuto: found out per opening
   std::string out_path;
   double seconds = 0.0;          // 0: until the device ends (or `stop`)
   bool reconnect = false;        // reopen the device when it ends or fails, until `seconds`
-  std::string instrument_json;   // stored in the header; may be empty
   std::size_t sensors = 0;       // the instrument's, which every frame must have; 0: the first frame's
-  std::string calibration_json;  // idem
-  std::string instrument_to_model_json;  // idem: the registration (flexnav register / frames)
-  std::string base_address;      // the tracked base over OpenIGTLink, HOST:PORT:NAME; empty: none
 };
 
 struct StreamRecordingSummary {

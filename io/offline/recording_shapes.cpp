@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "io/files/input_paths.h"
-#include "io/files/transform_json.h"
 #include "io/live/frame_shape_tracker.h"
 #include "io/process/stop_request.h"
 
@@ -89,8 +88,7 @@ RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeO
   result.stats = reader.storedStats();
   result.tail = reader.tail();
   result.damage = reader.damage();
-  if (!reader.header().instrument_to_model_json.empty())
-    result.instrument_to_model = parseTransformJson(reader.header().instrument_to_model_json, path + " (its InstrumentToModel)");
+  result.shapes_to_model = reader.header().shapes_to_model;
   return result;
 }
 

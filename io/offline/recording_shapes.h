@@ -8,8 +8,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "core/registration/transform_graph.h"
 #include "core/shape/shape_tracker.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/recording/recording.h"
@@ -30,7 +29,7 @@ struct RecordingShapes {
   std::uint64_t frames = 0;
   RecordingTail tail = RecordingTail::kComplete;
   RecordingDamage damage;          // bad records passed over
-  std::optional<Eigen::Matrix4d> instrument_to_model;  // the registration stored with it, if any
+  std::optional<NamedTransform> shapes_to_model;  // the registration stored with it, if any (its header's)
 };
 
 /// What a recording's frames become shapes with: the files named (may be empty), else the texts

@@ -18,6 +18,7 @@
 #include "flexnav_frame.h"
 #include "io/files/bounded_json.h"
 #include "io/files/input_paths.h"
+#include "io/files/transform_json.h"
 
 namespace flexnav {
 
@@ -84,7 +85,8 @@ std::vector<std::uint8_t> headerBytes(const RecordingHeader& h) {
   const json j = {{"sensors", h.sensors}, {"device", h.device}, {"started_utc", h.started_utc},
                   {"wire_format", h.wire_format}, {"instrument", optionalJson(h.instrument_json)},
                   {"calibration", optionalJson(h.calibration_json)},
-                  {"instrument_to_model", optionalJson(h.instrument_to_model_json)}, {"base", h.base_source}};
+                  {"instrument_to_model", h.shapes_to_model ? parseJson(transformJsonText(*h.shapes_to_model)) : json(nullptr)},
+                  {"base", h.base_source}};
   const std::string text = j.dump();
   std::vector<std::uint8_t> out(kMagic.begin(), kMagic.end());
   put16(out, h.base_source.empty() ? 1 : kRecordingFormatVersion);
@@ -155,6 +157,10 @@ std::uint32_t crc32(const std::uint8_t* data, std::size_t length, std::uint32_t 
   for (std::size_t done = 0; done < length; done += kPiece)
     value = ::crc32(value, data + done, static_cast<uInt>(std::min(kPiece, length - done)));
   return static_cast<std::uint32_t>(value);
+}
+
+std::string shapesToModelName(const RecordedSession& session) {
+  return session.base_source.empty() ? "InstrumentToModel" : "TrackerToModel";
 }
 
 const char* tailName(RecordingTail tail) {
@@ -293,8 +299,10 @@ RecordingReader::RecordingReader(const std::string& path)
     header_.wire_format = j.value("wire_format", "binary");
     header_.instrument_json = jsonText(j.value("instrument", json(nullptr)));
     header_.calibration_json = jsonText(j.value("calibration", json(nullptr)));
-    header_.instrument_to_model_json = jsonText(j.value("instrument_to_model", json(nullptr)));
     header_.base_source = j.value("base", "");
+    const json to_model = j.value("instrument_to_model", json(nullptr));
+    if (!to_model.is_null())
+      header_.shapes_to_model = parseNamedTransform(to_model.dump(), "its instrument_to_model", shapesToModelName(header_));
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": damaged recording header (" + jsonReason(e) + ")");
   }

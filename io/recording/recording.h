@@ -7,10 +7,12 @@
 // findable) and reports what it skipped; a cut tail is reported too. Neither is an error.
 #include <cstdint>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/common/pose_track.h"
+#include "core/registration/transform_graph.h"
 #include "io/process/stop_request.h"
 #include "io/protocol/frame_decoder.h"
 
@@ -20,15 +22,26 @@ namespace flexnav {
 // which older readers still open.
 constexpr std::uint16_t kRecordingFormatVersion = 2;
 
-struct RecordingHeader {
-  int sensors = 0;               // of the first frame
-  std::string device;            // the address it was recorded from
-  std::string started_utc;       // ISO 8601
-  std::string wire_format = "binary";  // how the device sent its frames (first segment): "binary" or "text"
+/// What a session tells of itself in its recording's header, known before the first frame: the
+/// recorders and the stream processor are given it and store it as it is.
+struct RecordedSession {
+  std::string device;            // the address it is recorded from (and the recorder opens)
   std::string instrument_json;   // the session's instrument config; empty: none given
   std::string calibration_json;  // the chain calibration; empty: none given
-  std::string instrument_to_model_json;  // the registration placing the instrument in the model; empty: none
-  std::string base_source;       // where the tracked base came from (an OpenIGTLink HOST:PORT:NAME); empty: no base records
+  // The registration placing the recorded shapes in the model: InstrumentToModel, or
+  // TrackerToModel for shapes on a tracked base (the file's "instrument_to_model"); none: none given.
+  std::optional<NamedTransform> shapes_to_model;
+  std::string base_source;       // where the tracked base comes from (an OpenIGTLink HOST:PORT:NAME); empty: no base records
+};
+
+/// What the session's registration is named where its file names none: "InstrumentToModel", or
+/// "TrackerToModel" where the base is tracked (its shapes are then in the tracker's frame).
+std::string shapesToModelName(const RecordedSession& session);
+
+struct RecordingHeader : RecordedSession {
+  int sensors = 0;               // of the first frame
+  std::string started_utc;       // ISO 8601
+  std::string wire_format = "binary";  // how the device sent its frames (first segment): "binary" or "text"
 };
 
 enum class RecordType : std::uint8_t {

@@ -7,8 +7,8 @@
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
-#include "FlexNavMatrix.h"
 #include "FlexNavShapePolyData.h"
+#include "FlexNavTransform.h"
 #include "io/offline/recording_shapes.h"
 
 #include <algorithm>
@@ -154,11 +154,11 @@ int vtkFlexNavRecordingReader::RequestData(vtkInformation*, vtkInformationVector
   const std::size_t index = in.Nearest(wanted);
   const flexnav::TimedShape& shape = in.Shapes->shapes[index];
   flexnav::ShapeToPolyData(shape.shape, in.SensorArcs, output);
-  if (in.Shapes->instrument_to_model)  // recorded with its registration: drawn in the model's frame
+  if (in.Shapes->shapes_to_model)  // recorded with its registration: drawn in the model's frame
   {
     vtkNew<vtkPolyData> shape;
     shape->ShallowCopy(output);
-    flexnav::MoveByMatrix(*in.Shapes->instrument_to_model, false, shape, output);
+    flexnav::MoveByTransform(*in.Shapes->shapes_to_model, shape, output);
   }
   flexnav::ShapeCounts counts{ in.Shapes->stats, 0, 0, in.Shapes->sequences[index], shape.t_s };
   flexnav::AddShapeCounts(counts, output);

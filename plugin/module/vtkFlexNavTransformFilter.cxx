@@ -5,7 +5,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
-#include "FlexNavMatrix.h"
+#include "FlexNavTransform.h"
 #include "io/files/transform_json.h"
 
 #include <exception>
@@ -27,17 +27,17 @@ int vtkFlexNavTransformFilter::RequestData(
     vtkErrorMacro("no TransformFile given (the JSON that flexnav register or frames writes)");
     return 1;
   }
-  Eigen::Matrix4d matrix;
   try
   {
-    matrix = flexnav::readTransformJson(this->TransformFile);
+    // A file without a FromToTo name is named for what it does here: the input into the output.
+    const flexnav::NamedTransform file =
+      flexnav::readNamedTransform(this->TransformFile, this->Invert ? "OutputToInput" : "InputToOutput");
+    flexnav::MoveByTransform(this->Invert ? file.inverse() : file, input, output);
   }
   catch (const std::exception& e)
   {
     vtkErrorMacro(<< e.what());
-    return 1;
   }
-  flexnav::MoveByMatrix(matrix, this->Invert, input, output);
   return 1;
 }
 

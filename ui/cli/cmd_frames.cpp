@@ -25,10 +25,11 @@ void addFramesCommand(CLI::App& app) {
     for (const auto& item : *given) {
       const size_t equals = item.find('=');
       if (equals == std::string::npos) throw std::invalid_argument("--set needs NAME=FILE, got '" + item + "'");
-      graph.set(item.substr(0, equals), readTransformJson(item.substr(equals + 1)));
+      graph.set({item.substr(0, equals), readTransformJson(item.substr(equals + 1))});
     }
-    const Eigen::Matrix4d t = graph.get(*wanted);
-    writeTransformJson(*out, *wanted, t);
+    const NamedTransform composed = graph.get(*wanted);
+    writeTransformJson(*out, composed);
+    const Eigen::Matrix4d& t = composed.matrix;
     for (int r = 0; r < 4; ++r) std::cout << formatted("%12.6f %12.6f %12.6f %12.4f\n", t(r, 0), t(r, 1), t(r, 2), t(r, 3));
     std::cout << "wrote " << *out << "\n";
   });

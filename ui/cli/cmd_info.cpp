@@ -61,7 +61,7 @@ nlohmann::json recordingInfo(const std::string& path) {
           {"time_backwards", live.time_backwards + stored.time_backwards},
           {"time_leaps", live.time_leaps + stored.time_leaps}, {"sequence_jumps", stored.sequence_jumps},
           {"clock_restarts", live.clock_restarts}, {"wire_format", h.wire_format}, {"has_instrument", !h.instrument_json.empty()},
-          {"has_calibration", !h.calibration_json.empty()}, {"has_instrument_to_model", !h.instrument_to_model_json.empty()},
+          {"has_calibration", !h.calibration_json.empty()}, {"has_instrument_to_model", h.shapes_to_model.has_value()},
           {"base_source", h.base_source}, {"base_poses", reader.basePoses().size()}, {"segments", reader.segment() + 1},
           {"truncated_tail", reader.tail() != RecordingTail::kComplete}, {"tail", tailName(reader.tail())},
           {"tail_bytes_ignored", reader.fileBytes() - reader.tailOffset()},

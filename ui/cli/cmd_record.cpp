@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -45,11 +46,9 @@ std::string calibrationText(const std::string& path) {
   return text;
 }
 
-std::string transformText(const std::string& path) {
-  if (path.empty()) return "";
-  const std::string text = fileText(path, "transform");
-  parseTransformJson(text, path);
-  return text;
+std::optional<NamedTransform> storedTransform(const std::string& path, const RecordedSession& session) {
+  if (path.empty()) return std::nullopt;
+  return parseNamedTransform(fileText(path, "transform"), path, shapesToModelName(session));
 }
 
 }  // namespace
@@ -68,7 +67,7 @@ void addRecordCommand(CLI::App& app) {
       "first intact frame; a run with none writes nothing. An existing --out is replaced only with\n"
       "--replace, and only once the new recording holds its first frame. One run at a time writes an\n"
       "--out: a second refuses at once (an advisory lock, OUT.lock, while the first runs).");
-  c->add_option("--device", options->device, "a pty or serial port PATH[?baud=N] (raw 8N1, default 115200), tcp://HOST:PORT, or replay:FILE[?speed=S]: "
+  c->add_option("--device", options->session.device, "a pty or serial port PATH[?baud=N] (raw 8N1, default 115200), tcp://HOST:PORT, or replay:FILE[?speed=S]: "
                 "a recording played back as a device (S = 1 as recorded, the default; 2 twice as fast; 0 as fast as "
                 "possible), its first segment, then its end")->required();
   c->add_option("--out", options->out_path, "recording to write")->required();
@@ -85,7 +84,7 @@ void addRecordCommand(CLI::App& app) {
   c->add_option("--calibration", *calibration, "chain calibration JSON to store in the recording")->check(CLI::ExistingFile);
   c->add_option("--transform", *transform, "InstrumentToModel JSON (flexnav register / frames) to store in the recording: "
                 "its readers place the instrument in the model with it")->check(CLI::ExistingFile);
-  c->add_option("--base-igtl", options->base_address, "HOST:PORT:NAME: the instrument's base tracked by an OpenIGTLink "
+  c->add_option("--base-igtl", options->session.base_source, "HOST:PORT:NAME: the instrument's base tracked by an OpenIGTLink "
                 "server (PlusServer's BaseToTracker, say), recorded with the frames; replays place the shape with it");
   c->callback([options, instrument, calibration, transform, format, replace] {
     const OutputLock lock(options->out_path);  // a second run on this --out refuses here
@@ -93,10 +92,10 @@ void addRecordCommand(CLI::App& app) {
       throw std::invalid_argument(options->out_path + " exists: give --replace to write over it");
     options->format = parseWireFormat(*format);
     if (options->reconnect && options->seconds <= 0.0) throw std::invalid_argument("--reconnect needs --seconds");
-    options->instrument_json = instrumentText(*instrument, options->sensors);
-    options->calibration_json = calibrationText(*calibration);
-    options->instrument_to_model_json = transformText(*transform);
-    if (!options->base_address.empty()) parseIgtlAddress(options->base_address);  // before anything is opened
+    options->session.instrument_json = instrumentText(*instrument, options->sensors);
+    options->session.calibration_json = calibrationText(*calibration);
+    options->session.shapes_to_model = storedTransform(*transform, options->session);
+    if (!options->session.base_source.empty()) parseIgtlAddress(options->session.base_source);  // before anything is opened
     const StreamRecordingSummary summary = recordStream(*options, stopFlag());
     const DecoderStats& s = summary.stats;
     const nlohmann::json report = {{"out", options->out_path}, {"frames", s.frames}, {"crc_errors", s.crc_errors},

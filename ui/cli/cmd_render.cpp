@@ -54,7 +54,7 @@ struct RenderOptions {
 // What is drawn: the shapes over time, the registration they carry, the truth where known.
 struct RenderInput {
   std::vector<TimedShape> shapes;
-  std::optional<Eigen::Matrix4d> instrument_to_model;
+  std::optional<NamedTransform> shapes_to_model;
   std::vector<TruthCentreline> truth;
   bool tracked_base = false;  // the insertion depth means something
   std::vector<double> sensor_arcs_mm;  // of the instrument, for the loops forming
@@ -72,10 +72,8 @@ CameraMode cameraMode(const std::string& name) {
   return name == "follow" ? CameraMode::kFollow : name == "tip" ? CameraMode::kTip : CameraMode::kFixed;
 }
 
-Eigen::Isometry3d instrumentToModel(const std::string& path) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  if (!path.empty()) t.matrix() = readTransformJson(path);
-  return t;
+NamedTransform instrumentToModel(const std::string& path) {
+  return path.empty() ? NamedTransform{"InstrumentToModel", Eigen::Matrix4d::Identity()} : readNamedTransform(path, "InstrumentToModel");
 }
 
 ShapePipelineSettings shapeSettings(const RenderOptions& o) {
@@ -91,7 +89,7 @@ RenderInput recordingInput(const RenderOptions& o) {
   RecordingShapeOptions shape_options{o.instrument, o.calibration, shapeSettings(o)};
   RecordingShapes recorded = shapesOfRecording(o.recording, shape_options);
   if (recorded.shapes.empty()) throw std::runtime_error(o.recording + ": no shape could be made (it ends in the cradle time)");
-  return {std::move(recorded.shapes), recorded.instrument_to_model, {}, false, recorded.sensor_arcs_mm};
+  return {std::move(recorded.shapes), recorded.shapes_to_model, {}, false, recorded.sensor_arcs_mm};
 }
 
 // An IMU chain CSV's shapes as `flexnav shape` makes them (with its look-ahead: a replay).
@@ -126,13 +124,13 @@ void runRender(const RenderOptions& o) {
   checkInputChoice(o);
   checkVideoName(o.video);
   const auto [width, height] = parseSize(o.size);
-  Eigen::Isometry3d to_model = instrumentToModel(o.transform);  // --transform, else the recording's own
+  NamedTransform to_model = instrumentToModel(o.transform);  // --transform, else the recording's own
   const Polyline plan = o.plan.empty() ? Polyline() : readPlannedPath(o.plan);
   if (!o.recording.empty()) RecordingReader{o.recording};  // its header: a file that is no recording fails before the display
   ensureDisplay();  // after the quick checks: without a display the run starts again under xvfb-run
   SceneRenderer renderer(SceneSettings{o.meshes, plan, width, height, 6.5, cameraMode(o.camera), o.bodies});  // reads the meshes
   const RenderInput input = o.recording.empty() ? imuInput(o) : recordingInput(o);
-  if (o.transform.empty() && input.instrument_to_model) to_model.matrix() = *input.instrument_to_model;
+  if (o.transform.empty() && input.shapes_to_model) to_model = *input.shapes_to_model;
   prepareOutputFolder(o.out);
   if (!o.video.empty()) {
     refuseOutputOverInput(o.video);

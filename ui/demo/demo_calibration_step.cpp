@@ -34,9 +34,9 @@ void streamAndRecord(const SimulationResult& session, const PreparedSimulation& 
   });
   waitForDevice(device.link_path);
   StreamRecordingOptions record;
-  record.device = device.link_path;
+  record.session.device = device.link_path;
   record.out_path = recording;
-  record.instrument_json = instrumentToJson(procedure.instrument);
+  record.session.instrument_json = instrumentToJson(procedure.instrument);
   const std::atomic<bool> stop{false};
   try {
     result.recorded = recordStream(record, stop);

@@ -72,7 +72,7 @@ DeviceRunResult runThroughDevice(const SimulationResult& result, const Simulatio
   live.setup.settings.every_s = 0.0;  // the live view: every frame
   live.reconnect = false;
   live.record_path = run_settings.record_path;
-  live.record_transform_json = run_settings.record_transform_json;
+  live.record_shapes_to_model = run_settings.record_shapes_to_model;
   live.base_address = "127.0.0.1:" + std::to_string(tracker.port()) + ":BaseToTracker";
   StreamProcessor processor(live);
   const double half_period_s = 0.5 / settings.rate_hz;

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/registration/transform_graph.h"
 #include "core/shape/shape_tracker.h"
 #include "core/sim/chain_simulator.h"
 #include "io/sim/virtual_device.h"
@@ -34,7 +35,7 @@ struct DeviceRunSettings {
   double speed = 1.0;       // times real time
   std::string record_path;  // where the stream processor records
   Eigen::Isometry3d model_to_tracker = Eigen::Isometry3d::Identity();  // the tracker sends the base in its own frame
-  std::string record_transform_json;  // stored in the recording: its shapes into the model
+  NamedTransform record_shapes_to_model;  // stored in the recording: its shapes (on the tracked base) into the model
 };
 
 /// Streams `result` (`settings` its simulation's) through the live path. Throws

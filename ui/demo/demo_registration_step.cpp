@@ -216,9 +216,9 @@ DemoRegistration registerThroughTracker(const InstrumentConfig& instrument, cons
   const std::vector<Eigen::Vector3d> colon = everyTenth(plan);
   r.skin = figuresAt(model, skin_pairs, r.true_model_to_tracker, colon, "the colon midline, every 10th point");
 
-  r.transforms.set("InstrumentToTracker", to_tracker.moving_to_fixed);
-  r.transforms.set("ModelToTracker", model.moving_to_fixed);
-  const Eigen::Matrix4d instrument_to_model = r.transforms.get("InstrumentToModel");
+  r.transforms.set({"InstrumentToTracker", to_tracker.moving_to_fixed});
+  r.transforms.set({"ModelToTracker", model.moving_to_fixed});
+  const Eigen::Matrix4d instrument_to_model = r.transforms.get("InstrumentToModel").matrix;
   double error = 0.0, predicted = 0.0;
   for (const Eigen::Vector3d& p : cradleSensors(instrument)) {
     const double e = (applyTransform(instrument_to_model, p) - base_to_model * p).norm();
@@ -237,7 +237,7 @@ DemoRegistration registerThroughTracker(const InstrumentConfig& instrument, cons
   r.files.push_back(saved(out / "skin_fiducials_tracker.csv", touched));
   for (const std::string name : {"InstrumentToTracker", "ModelToTracker", "TrackerToModel", "InstrumentToModel"}) {
     const std::string path = (out / (name + ".json")).string();
-    writeTransformJson(path, name, r.transforms.get(name));
+    writeTransformJson(path, r.transforms.get(name));
     r.files.push_back(path);
   }
   return r;

@@ -30,7 +30,6 @@
 #include "io/files/shape_csv.h"
 #include "io/sim/simulation_files.h"
 #include "io/files/text_format.h"
-#include "io/files/transform_json.h"
 #include "io/files/triangle_mesh.h"
 #include "io/live/chain_shape_setup.h"
 #include "io/offline/recording_shapes.h"
@@ -203,7 +202,7 @@ std::string paraviewState(const DemoReport& report, double t_s, const DemoColon&
 // Key frames evenly over the replay (the last one included), each also from the tip's own camera,
 // and when asked every shape into the video.
 ReplayPictures renderReplay(const std::vector<TimedShape>& shapes, const std::vector<TruthCentreline>& truth_in_tracker,
-                            const Eigen::Isometry3d& tracker_to_model, const std::vector<double>& arcs_mm,
+                            const NamedTransform& tracker_to_model, const std::vector<double>& arcs_mm,
                             const DemoOptions& demo, double tube_radius_mm, const DemoColon& colon) {
   const Polyline plan = readPlannedPath(resourcePath(kAnatomy + "large_intestine_path.json"));
   SceneSettings settings{{colonPath()}, plan, demo.width, demo.height, tube_radius_mm, CameraMode::kFixed,
@@ -281,15 +280,15 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   report.registration = registerThroughTracker(sim.instrument, base_to_model, resourcePath(kAnatomy + "body.stl"), plan,
                                                sim.settings.seed, out / "registration");
   printRegistration(std::cout, report);
+  const NamedTransform shapes_to_model = report.registration.transforms.get("TrackerToModel");
   Eigen::Isometry3d tracker_to_model;
-  tracker_to_model.matrix() = report.registration.transforms.get("TrackerToModel");
+  tracker_to_model.matrix() = shapes_to_model.matrix;
 
   step(3, formatted("procedure: %g s streamed at %gx real time through the pty, the handle's pose from the optical tracker "
                     "over OpenIGTLink, recorded together", result.base_poses.back().first, demo.speed));
   report.recording = (out / "procedure.fnrec").string();
   const ChainShapeSetup setup = readChainShapeSetup((out / "sim" / "instrument.json").string(), report.calibration.calibration);
-  const DeviceRunSettings run_settings{demo.speed, report.recording, report.registration.true_model_to_tracker,
-                                       transformJsonText("TrackerToModel", tracker_to_model.matrix())};
+  const DeviceRunSettings run_settings{demo.speed, report.recording, report.registration.true_model_to_tracker, shapes_to_model};
   report.device = runThroughDevice(result, sim.settings, setup, run_settings);
   printDevice(std::cout, report);
 
@@ -316,7 +315,7 @@ void runDemo(const SimulationOptions& sim_options, const DemoOptions& demo) {
   const std::vector<TruthCentreline> truth_drawn = moved(result.centrelines, tracker_to_model.inverse());
   DemoColon colon{sim.loop ? readTriangleMesh(colonPath()) : TriangleMesh(), std::nullopt};
   if (sim.loop) colon.lumen.emplace(*sim.loop, colon.mesh.points);
-  report.pictures = renderReplay(replay.shapes, truth_drawn, tracker_to_model, sim.instrument.sensorArcs_mm(), demo,
+  report.pictures = renderReplay(replay.shapes, truth_drawn, shapes_to_model, sim.instrument.sensorArcs_mm(), demo,
                                  0.5 * sim.instrument.diameter_mm, colon);
   report.fig3 = figure3(report, replay_in_model, result, sim.settings, static_cast<int>(sim.instrument.sensors.size()));
   for (const std::string& p : report.pictures.frames) std::cout << "picture: " << p << "\n";

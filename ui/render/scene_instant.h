@@ -4,18 +4,18 @@
 // and a loop forming, a shape not to be trusted and why): `flexnav render`'s and the demo's.
 #include <optional>
 
-#include <Eigen/Geometry>
-
 #include "core/geometry/centreline.h"
 #include "core/geometry/polyline.h"
+#include "core/registration/transform_graph.h"
 #include "core/shape/forming_loop.h"
 #include "core/shape/shape_tracker.h"
 #include "ui/render/scene_renderer.h"
 
 namespace flexnav {
 
-/// `to_model` takes the shape (and `truth`, which is in the shape's frame) into the model.
-SceneInstant sceneInstant(const TimedShape& shape, const Eigen::Isometry3d& to_model, const Polyline& plan,
-                        const TruthCentreline* truth, bool tracked_base, const std::optional<FormingLoop>& forming);
+/// `shape_to_model` (InstrumentToModel, or TrackerToModel for a shape on a tracked base) takes the
+/// shape (and `truth`, which is in the shape's frame) into the model.
+SceneInstant sceneInstant(const TimedShape& shape, const NamedTransform& shape_to_model, const Polyline& plan,
+                          const TruthCentreline* truth, bool tracked_base, const std::optional<FormingLoop>& forming);
 
 }  // namespace flexnav

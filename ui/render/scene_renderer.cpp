@@ -169,7 +169,7 @@ struct SceneRenderer::Pipeline {
   vtkNew<vtkPolyDataMapper> plan_mapper;
   CameraMode camera = CameraMode::kFixed;
   vtkNew<vtkWindowToImageFilter> grab;
-  PictureWriter frames{kBackground};
+  PictureWriter pictures{kBackground};
   bool aimed = false;  // the fixed view is set from the meshes, or else from the first frame
 };
 
@@ -279,43 +279,43 @@ void SceneRenderer::moveOrgan(size_t organ, const std::vector<Eigen::Vector3f>& 
   points->Modified();
 }
 
-void SceneRenderer::draw(const SceneInstant& frame) {
+void SceneRenderer::draw(const SceneInstant& instant) {
   Pipeline& p = *pipeline_;
-  if (frame.centreline_mm.size() < 2) throw std::invalid_argument("a centreline needs >= 2 points");
-  p.tube->SetInputData(polylineOf(frame.centreline_mm));
+  if (instant.centreline_mm.size() < 2) throw std::invalid_argument("a centreline needs >= 2 points");
+  p.tube->SetInputData(polylineOf(instant.centreline_mm));
   p.tube->Update();
   // The legend's range changes only when the instrument does: rebuilding it every frame cost a
   // sixth of the frame.
   const double* arc_range = p.tube->GetOutput()->GetPointData()->GetArray("ArcLength")->GetRange();
   const double* shown = p.tube_mapper->GetScalarRange();
   if (arc_range[0] != shown[0] || arc_range[1] != shown[1]) p.tube_mapper->SetScalarRange(arc_range[0], arc_range[1]);
-  p.beads->SetInputData(pointsOf(frame.sensors_mm));
-  p.caption->SetInput(frame.caption.c_str());
-  p.caption->GetTextProperty()->SetColor(frame.warning ? kWarningColour : kCaptionColour);
-  showPlanAhead(frame.tip_plan_arc_mm);
-  p.reference->SetVisibility(frame.reference_mm.size() >= 2);
-  if (frame.reference_mm.size() >= 2) p.reference_mapper->SetInputData(polylineOf(frame.reference_mm));
+  p.beads->SetInputData(pointsOf(instant.sensors_mm));
+  p.caption->SetInput(instant.caption.c_str());
+  p.caption->GetTextProperty()->SetColor(instant.warning ? kWarningColour : kCaptionColour);
+  showPlanAhead(instant.tip_plan_arc_mm);
+  p.reference->SetVisibility(instant.reference_mm.size() >= 2);
+  if (instant.reference_mm.size() >= 2) p.reference_mapper->SetInputData(polylineOf(instant.reference_mm));
   if (!p.aimed) {
     aimCamera(p.renderer, p.tube->GetOutput()->GetBounds());
     p.aimed = true;
   }
-  if (p.camera == CameraMode::kFollow) follow(p.renderer->GetActiveCamera(), frame.centreline_mm.back());
-  if (p.camera == CameraMode::kTip) aimFromTip(p.renderer->GetActiveCamera(), frame.centreline_mm);
+  if (p.camera == CameraMode::kFollow) follow(p.renderer->GetActiveCamera(), instant.centreline_mm.back());
+  if (p.camera == CameraMode::kTip) aimFromTip(p.renderer->GetActiveCamera(), instant.centreline_mm);
   p.window->Render();
 }
 
-void SceneRenderer::render(const SceneInstant& frame, const std::string& png_path) {
+void SceneRenderer::render(const SceneInstant& instant, const std::string& png_path) {
   Pipeline& p = *pipeline_;
-  draw(frame);
+  draw(instant);
   p.grab->Modified();  // one read of the window for the picture and the video
   p.grab->Update();
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->DeepCopy(p.grab->GetOutput());  // the writer's own: the next frame reuses the grab's
-  p.frames.submit(image, png_path);
+  p.pictures.submit(image, png_path);
 }
 
-void SceneRenderer::startVideo(const std::string& path, double fps) { pipeline_->frames.startVideo(path, fps); }
+void SceneRenderer::startVideo(const std::string& path, double fps) { pipeline_->pictures.startVideo(path, fps); }
 
-void SceneRenderer::finish() { pipeline_->frames.finish(); }
+void SceneRenderer::finish() { pipeline_->pictures.finish(); }
 
 }  // namespace flexnav

@@ -41,13 +41,13 @@ class SceneRenderer {
   /// Needs a display (see display_check.h). Throws std::runtime_error for a mesh without triangles.
   explicit SceneRenderer(const SceneSettings& settings);
   ~SceneRenderer();
-  /// Renders one frame into the (off-screen) window only.
-  void draw(const SceneInstant& frame);
-  /// Renders one frame; it is written as PNG (atomically), and into the video if one was
+  /// Renders one instant into the (off-screen) window only.
+  void draw(const SceneInstant& instant);
+  /// Renders one instant; its picture is written as PNG (atomically), and into the video if one was
   /// started, on the writer's thread (ui/picture_writer.h) while the next frame renders. Throws
   /// the error of an earlier frame (a blank picture, a failed write). An empty `png_path`: the
   /// video's frame only.
-  void render(const SceneInstant& frame, const std::string& png_path);
+  void render(const SceneInstant& instant, const std::string& png_path);
 
   /// Moves the points of organ mesh `organ` (the order of SceneSettings::meshes and of the file's
   /// points): a moving lumen. Throws std::invalid_argument for another count of points.

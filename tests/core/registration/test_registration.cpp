@@ -155,14 +155,26 @@ TEST(TransformGraph, ComposesAlongTheGraph) {
   const Eigen::Matrix4d instrument_to_tracker = knownRigid();
   Eigen::Matrix4d model_to_tracker = Eigen::Matrix4d::Identity();
   model_to_tracker.topRightCorner<3, 1>() << 10, 20, 30;
-  graph.set("InstrumentToTracker", instrument_to_tracker);
-  graph.set("ModelToTracker", model_to_tracker);
-  const Eigen::Matrix4d instrument_to_model = graph.get("InstrumentToModel");
-  EXPECT_LT((instrument_to_model - model_to_tracker.inverse() * instrument_to_tracker).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_LT((graph.get("TrackerToInstrument") * instrument_to_tracker - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
+  graph.set({"InstrumentToTracker", instrument_to_tracker});
+  graph.set({"ModelToTracker", model_to_tracker});
+  const NamedTransform instrument_to_model = graph.get("InstrumentToModel");
+  EXPECT_EQ(instrument_to_model.name, "InstrumentToModel");
+  EXPECT_LT((instrument_to_model.matrix - model_to_tracker.inverse() * instrument_to_tracker).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((graph.get("TrackerToInstrument").matrix * instrument_to_tracker - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff(),
+            1e-12);
+  EXPECT_EQ(graph.get("ModelToModel").matrix, Eigen::Matrix4d::Identity());
   EXPECT_EQ(TransformGraph::split("SensorToSegment"), std::make_pair(std::string("Sensor"), std::string("Segment")));
   EXPECT_THROW(TransformGraph::split("calibrationMatrix"), std::invalid_argument);
   EXPECT_THROW(graph.get("InstrumentToWorld"), std::invalid_argument);
-  EXPECT_THROW(graph.set("AToB", Eigen::Matrix4d::Zero()), std::invalid_argument);
+  EXPECT_THROW(graph.set({"AToB", Eigen::Matrix4d::Zero()}), std::invalid_argument);
+  EXPECT_THROW(graph.set({"calibrationMatrix", model_to_tracker}), std::invalid_argument);
   EXPECT_FALSE(graph.has("PatientToModel"));
+}
+
+TEST(NamedTransform, ItsInverseGoesTheOtherWay) {
+  const Eigen::Matrix4d instrument_to_model = knownRigid();
+  const NamedTransform model_to_instrument = NamedTransform{"InstrumentToModel", instrument_to_model}.inverse();
+  EXPECT_EQ(model_to_instrument.name, "ModelToInstrument");
+  EXPECT_LT((model_to_instrument.matrix * instrument_to_model - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_THROW((NamedTransform{"registration", instrument_to_model}.inverse()), std::invalid_argument);
 }

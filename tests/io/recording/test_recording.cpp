@@ -48,7 +48,8 @@ RecordingHeader makeHeader(int sensors) {
   h.wire_format = "text";
   h.instrument_json = R"({"name":"x","length_mm":100})";
   h.calibration_json = R"({"sensors":[]})";
-  h.instrument_to_model_json = R"({"matrix":[[1,0,0,5],[0,1,0,0],[0,0,1,0],[0,0,0,1]],"name":"InstrumentToModel"})";
+  h.shapes_to_model = NamedTransform{"InstrumentToModel", Eigen::Matrix4d::Identity()};
+  h.shapes_to_model->matrix(0, 3) = 5.0;
   return h;
 }
 
@@ -66,6 +67,16 @@ std::vector<char> fileBytes(const std::string& path) {
 
 void writeBytes(const std::string& path, const std::vector<char>& bytes, std::size_t length) {
   std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(length));
+}
+
+// A recording of its header only, `json` as an earlier FlexNav (or another writer) wrote it.
+void writeHeaderOnly(const std::string& path, const std::string& json, std::uint16_t version) {
+  std::vector<std::uint8_t> bytes = {'F', 'L', 'E', 'X', 'N', 'R', 'E', 'C', static_cast<std::uint8_t>(version), 0, 0, 0};
+  for (int k = 0; k < 4; ++k) bytes.push_back(static_cast<std::uint8_t>(json.size() >> (8 * k)));
+  bytes.insert(bytes.end(), json.begin(), json.end());
+  const std::uint32_t crc = crc32(bytes.data(), bytes.size());
+  for (int k = 0; k < 4; ++k) bytes.push_back(static_cast<std::uint8_t>(crc >> (8 * k)));
+  writeBytes(path, std::vector<char>(bytes.begin(), bytes.end()), bytes.size());
 }
 
 // Writes `count` frames; returns the file size before the last frame's record.
@@ -110,9 +121,10 @@ TEST(Recording, RoundTrip) {
   EXPECT_EQ(reader.header().started_utc, "2024-01-02T03:04:05Z");
   EXPECT_EQ(reader.header().instrument_json, R"({"length_mm":100,"name":"x"})");  // stored as JSON
   EXPECT_EQ(reader.header().calibration_json, R"({"sensors":[]})");
-  EXPECT_EQ(reader.header().instrument_to_model_json, R"({"matrix":[[1,0,0,5],[0,1,0,0],[0,0,1,0],[0,0,0,1]],"name":"InstrumentToModel"})");
   EXPECT_EQ(reader.header().wire_format, "text");
-  EXPECT_EQ(reader.header().instrument_to_model_json, R"({"matrix":[[1,0,0,5],[0,1,0,0],[0,0,1,0],[0,0,0,1]],"name":"InstrumentToModel"})");
+  ASSERT_TRUE(reader.header().shapes_to_model);
+  EXPECT_EQ(reader.header().shapes_to_model->name, "InstrumentToModel");
+  EXPECT_EQ(reader.header().shapes_to_model->matrix, makeHeader(3).shapes_to_model->matrix);
   DecodedFrame f;
   std::uint64_t received = 0;
   ASSERT_TRUE(reader.nextFrame(f, &received));
@@ -275,6 +287,31 @@ TEST(Recording, AFullDiskAtTheHeaderLeavesNoEmptyTemporary) {
   std::filesystem::remove(path);
 }
 
+TEST(Recording, AStoredRegistrationWithoutANameIsNamedForItsShapes) {
+  const std::string path = tempPath("unnamed.rec");
+  // As `record --transform` stored a `register` file before: no name, the registration's figures beside the matrix.
+  const std::string registration = R"({"mode":"rigid","fre_rms_mm":0.2,"matrix":[[0,-1,0,7],[1,0,0,0],[0,0,1,0],[0,0,0,1]]})";
+  writeHeaderOnly(path, R"({"sensors":2,"device":"/dev/pts/3","instrument_to_model":)" + registration + "}", 1);
+  Eigen::Matrix4d expected = Eigen::Matrix4d::Identity();
+  expected.topRows<2>() << 0, -1, 0, 7, 1, 0, 0, 0;
+  {
+    const RecordingReader reader(path);
+    ASSERT_TRUE(reader.header().shapes_to_model);
+    EXPECT_EQ(reader.header().shapes_to_model->name, "InstrumentToModel");
+    EXPECT_EQ(reader.header().shapes_to_model->matrix, expected);
+  }
+  writeHeaderOnly(path, R"({"sensors":2,"base":"127.0.0.1:18944:BaseToTracker","instrument_to_model":)" + registration + "}", 2);
+  EXPECT_EQ(RecordingReader(path).header().shapes_to_model->name, "TrackerToModel");  // its shapes are on the tracked base
+  writeHeaderOnly(path, R"({"sensors":2,"instrument_to_model":{"name":"ModelToTracker","matrix":[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}})", 1);
+  EXPECT_EQ(RecordingReader(path).header().shapes_to_model->name, "ModelToTracker");  // a name of its own is kept
+  writeHeaderOnly(path, R"({"sensors":2,"instrument_to_model":null})", 1);
+  EXPECT_FALSE(RecordingReader(path).header().shapes_to_model);
+  writeHeaderOnly(path, R"({"sensors":2,"instrument_to_model":{"matrix":"I"}})", 1);
+  EXPECT_NE(errorOf([&] { RecordingReader r(path); }).find("damaged recording header (its instrument_to_model: 'matrix' must be 4 rows of 4)"),
+            std::string::npos);
+  std::filesystem::remove(path);
+}
+
 TEST(Recording, BadHeadersFailWithOneClearError) {
   const std::string path = tempPath("bad.rec");
   writeFrames(path, 1, 1);
@@ -320,7 +357,7 @@ TEST(StreamRecorder, OverTcpOnLoopback) {
     ::close(client);
   });
   StreamRecordingOptions options;
-  options.device = server.address();
+  options.session.device = server.address();
   options.out_path = tempPath("tcp.rec");
   options.seconds = 10.0;
   std::atomic<bool> stop{false};
@@ -355,7 +392,7 @@ TEST(StreamRecorder, TextLinesOverTcpAreStoredAsTheirFrames) {
     ::close(client);
   });
   StreamRecordingOptions options;
-  options.device = server.address();
+  options.session.device = server.address();
   options.out_path = tempPath("tcp_text.rec");
   options.seconds = 10.0;  // and --format auto
   std::atomic<bool> stop{false};
@@ -384,13 +421,13 @@ TEST(StreamRecorder, BadDevicesWriteNothing) {
   StreamRecordingOptions options;
   options.out_path = tempPath("never.rec");
   for (const std::string device : {"/dev/nonexistent-tty", "udp://127.0.0.1:9", "tcp://127.0.0.1:1", "/dev/null?baud=12"}) {
-    options.device = device;
+    options.session.device = device;
     const std::string error = errorOf([&] { recordStream(options, stop); });
     EXPECT_EQ(error.rfind(device + ": ", 0), 0u) << error;
     EXPECT_FALSE(std::filesystem::exists(options.out_path));
   }
-  EXPECT_NE(errorOf([&] { options.device = "udp://x:1"; recordStream(options, stop); }).find("unknown scheme 'udp'"), std::string::npos);
-  options.device = "/dev/null";  // opens, ends at once, no frame
+  EXPECT_NE(errorOf([&] { options.session.device = "udp://x:1"; recordStream(options, stop); }).find("unknown scheme 'udp'"), std::string::npos);
+  options.session.device = "/dev/null";  // opens, ends at once, no frame
   EXPECT_NE(errorOf([&] { recordStream(options, stop); }).find("no intact frame"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(options.out_path));
 }
@@ -399,7 +436,7 @@ TEST(PseudoTerminal, NoticesItsReaderAndHangsUp) {
   PseudoTerminal pty;
   EXPECT_FALSE(pty.waitForReader(0.05));
   StreamRecordingOptions options;
-  options.device = pty.devicePath();
+  options.session.device = pty.devicePath();
   options.out_path = tempPath("pty.rec");
   options.seconds = 10.0;
   std::atomic<bool> stop{false};

@@ -68,7 +68,7 @@ struct Copy {
 Copy copyThroughRecorder(const std::string& address, const std::string& out_path) {
   std::atomic<bool> stop{false};
   StreamRecordingOptions options;
-  options.device = address;
+  options.session.device = address;
   options.out_path = out_path;
   const auto start = std::chrono::steady_clock::now();
   Copy copy;

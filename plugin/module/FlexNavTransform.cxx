@@ -1,4 +1,4 @@
-#include "FlexNavMatrix.h"
+#include "FlexNavTransform.h"
 
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -8,22 +8,18 @@
 
 namespace flexnav
 {
-void MoveByMatrix(const Eigen::Matrix4d& matrix, bool invert, vtkPolyData* input, vtkPolyData* output)
+void MoveByTransform(const NamedTransform& from_to, vtkPolyData* input, vtkPolyData* output)
 {
   vtkNew<vtkMatrix4x4> vtk_matrix;
   for (int r = 0; r < 4; ++r)
   {
     for (int c = 0; c < 4; ++c)
     {
-      vtk_matrix->SetElement(r, c, matrix(r, c));
+      vtk_matrix->SetElement(r, c, from_to.matrix(r, c));
     }
   }
   vtkNew<vtkTransform> transform;
   transform->SetMatrix(vtk_matrix);
-  if (invert)
-  {
-    transform->Inverse();
-  }
   vtkNew<vtkTransformPolyDataFilter> apply;
   apply->SetInputData(input);
   apply->SetTransform(transform);
