@@ -45,7 +45,7 @@ add_library(flexnav_core STATIC
   shape/tangent_smoother.cpp
   shape/tip_on_plan.cpp
   shape/transformed_shapes.cpp
-  registration/frame_graph.cpp
+  registration/transform_graph.cpp
   registration/registration.cpp
   registration/registration_accuracy.cpp)
 target_include_directories(flexnav_core PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -48,7 +48,7 @@ StreamProcessorSettings liveSettings(const std::string& link, ChainShapeSetup se
   live.setup.settings.every_s = 0.0;  // the live view: every frame
   live.reconnect = false;
   live.record_path = run.record_path;
-  live.record_transform_json = run.record_transform_json;
+  live.record_shapes_to_model = run.record_shapes_to_model;
   live.base_address = "127.0.0.1:" + std::to_string(tracker_port) + ":BaseToTracker";
   return live;
 }

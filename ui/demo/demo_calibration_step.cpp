@@ -28,9 +28,9 @@ void streamAndRecord(const SimulationResult& session, const PreparedSimulation& 
   device.link_path = uniqueDeviceLink("demo_calibration");
   VirtualDeviceThread microcontroller(device, kDeviceLinkTimeout_s);
   StreamRecordingOptions record;
-  record.device = device.link_path;
+  record.session.device = device.link_path;
   record.out_path = recording;
-  record.instrument_json = instrumentToJson(procedure.instrument);
+  record.session.instrument_json = instrumentToJson(procedure.instrument);
   const std::atomic<bool> stop{false};
   result.recorded = recordStream(record, stop);
   result.sent = microcontroller.finish();

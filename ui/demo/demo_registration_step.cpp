@@ -74,7 +74,7 @@ void writeRegistration(const Registered& cradle, const Registered& skin, DemoReg
   r.files.push_back(saved(out / "skin_fiducials_tracker.csv", skin.seen));
   for (const std::string name : {"InstrumentToTracker", "ModelToTracker", "TrackerToModel", "InstrumentToModel"}) {
     const std::string path = (out / (name + ".json")).string();
-    writeTransformJson(path, name, r.frames.get(name));
+    writeTransformJson(path, r.transforms.get(name));
     r.files.push_back(path);
   }
 }
@@ -87,9 +87,9 @@ DemoRegistration registerThroughTracker(const InstrumentConfig& instrument, cons
   DemoRegistration r;
   std::filesystem::create_directories(out);
   const Eigen::Isometry3d true_model_to_tracker = cradleCameraToModel(instrument, true_instrument_to_model).inverse();
-  const Eigen::Isometry3d true_instrument_to_tracker = true_model_to_tracker * true_instrument_to_model;
-  r.true_frames.set("ModelToTracker", true_model_to_tracker.matrix());
-  r.true_frames.set("InstrumentToModel", true_instrument_to_model.matrix());
+  r.true_transforms.set({"ModelToTracker", true_model_to_tracker.matrix()});
+  r.true_transforms.set({"InstrumentToModel", true_instrument_to_model.matrix()});
+  const Eigen::Isometry3d true_instrument_to_tracker = r.true_transforms.getIsometry("InstrumentToTracker");
   const std::vector<Eigen::Vector3d> sensors = instrument.straightSensorPositions_mm();
 
   const Registered cradle = cradleInTracker(instrument, true_instrument_to_tracker, seed, out, r.files);
@@ -98,10 +98,10 @@ DemoRegistration registerThroughTracker(const InstrumentConfig& instrument, cons
   r.skin = {accuracyAtTargets(skin.result, skin.pairs.moving, true_model_to_tracker, everyNthPoint(plan, kPlanTargetEvery)),
             "the colon midline, every 10th point"};
 
-  r.frames.set("InstrumentToTracker", cradle.result.moving_to_fixed);
-  r.frames.set("ModelToTracker", skin.result.moving_to_fixed);
+  r.transforms.set({"InstrumentToTracker", cradle.result.moving_to_fixed});
+  r.transforms.set({"ModelToTracker", skin.result.moving_to_fixed});
   r.instrument_in_model = {composedAccuracyAtTargets(cradle.result, cradle.pairs.moving, skin.result, skin.pairs.moving,
-                                                     r.frames.get("InstrumentToModel"), true_instrument_to_model, sensors),
+                                                     r.transforms.get("InstrumentToModel").matrix, true_instrument_to_model, sensors),
                            "the sensors in the cradle, in the model (both registrations composed)"};
   writeRegistration(cradle, skin, r, out);
   return r;

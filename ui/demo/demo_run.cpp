@@ -46,7 +46,7 @@
 #include "ui/demo/demo_run.h"
 #include "ui/render/display_check.h"
 #include "ui/render/paraview_state.h"
-#include "ui/render/scene_frame.h"
+#include "ui/render/scene_instant.h"
 #include "ui/render/scene_renderer.h"
 #include "ui/render/signals_plot.h"
 
@@ -134,8 +134,8 @@ void procedureStep(const DemoRun& run, DemoReport& report) {
   report.recording = (run.out / "procedure.fnrec").string();
   const ChainShapeSetup setup = readChainShapeSetup((run.out / "sim" / "instrument.json").string(), report.calibration.calibration);
   const DemoRegistration& registration = report.registration;
-  const DeviceRunSettings settings{run.demo.speed, report.recording, registration.true_frames.getIsometry("ModelToTracker"),
-                                   transformJsonText("TrackerToModel", registration.frames.get("TrackerToModel"))};
+  const DeviceRunSettings settings{run.demo.speed, report.recording, registration.true_transforms.getIsometry("ModelToTracker"),
+                                   registration.transforms.get("TrackerToModel")};
   report.device = runThroughDevice(run.result, run.sim.settings, setup, settings);
   printDevice(std::cout, report);
 }
@@ -144,10 +144,10 @@ void procedureStep(const DemoRun& run, DemoReport& report) {
 // is taken by the true registration) and in the model through the registration.
 DemoReplay shapeStep(const DemoRun& run, DemoReport& report) {
   step(4, "shape: live (as the device source made it) and replayed from the recording with the look-ahead");
-  const Eigen::Isometry3d tracker_to_model = report.registration.frames.getIsometry("TrackerToModel");
+  const Eigen::Isometry3d tracker_to_model = report.registration.transforms.getIsometry("TrackerToModel");
   const std::vector<TruthCentreline>& truth_in_model = run.result.centrelines;
   const std::vector<TruthCentreline> truth_in_tracker =
-      transformedCentrelines(truth_in_model, report.registration.true_frames.getIsometry("ModelToTracker"));
+      transformedCentrelines(truth_in_model, report.registration.true_transforms.getIsometry("ModelToTracker"));
   report.shape_live = compareWithTruth(report.device.live, truth_in_tracker);
   report.shape_live_in_model = compareWithTruth(transformedShapes(report.device.live, tracker_to_model), truth_in_model);
   DemoReplay replay{replayShapes(report.recording, run.sim.settings.centreline_every_s), {}};
@@ -212,25 +212,25 @@ std::string paraviewState(const DemoReport& report, double t_s, const DemoColon&
   return scene.state;
 }
 
-// One shape's frame into the video and, at a key frame, into its picture and the tip's view; the
+// One shape's instant into the video and, at a key frame, into its picture and the tip's view; the
 // colon drawn where the loop pushed it then, so the scope stays inside it.
-void drawFrame(const SceneFrame& frame, double t_s, bool key, const DemoColon& colon, SceneRenderer& scene,
+void drawInstant(const SceneInstant& instant, double t_s, bool key, const DemoColon& colon, SceneRenderer& scene,
                SceneRenderer& tip_view, ReplayPictures& pictures, const std::filesystem::path& out) {
   const int k = static_cast<int>(pictures.frames.size());
   const std::string png = key ? (out / formatted("frame_%03d.png", k)).string() : "";
   const std::vector<Eigen::Vector3f> colon_now = colon.lumen ? colon.lumen->pointsAt(t_s) : std::vector<Eigen::Vector3f>();
   if (colon.lumen) scene.moveOrgan(0, colon_now);
-  scene.render(frame, png);
+  scene.render(instant, png);
   if (!key) return;
   pictures.frames.push_back(png);
   pictures.tip_views.push_back((out / formatted("tip_view_%03d.png", k)).string());
   if (colon.lumen) tip_view.moveOrgan(0, colon_now);
-  tip_view.render(frame, pictures.tip_views.back());
+  tip_view.render(instant, pictures.tip_views.back());
 }
 
 // Key frames evenly over the replay (the last one included), each also from the tip's own camera,
 // and when asked every shape into the video.
-ReplayPictures renderReplay(const DemoRun& run, const std::vector<TimedShape>& shapes, const FrameGraph& frames,
+ReplayPictures renderReplay(const DemoRun& run, const std::vector<TimedShape>& shapes, const TransformGraph& transforms,
                             const DemoColon& colon) {
   SceneSettings settings{{colonPath()}, run.plan, run.demo.width, run.demo.height, run.sim.instrument.radius_mm(),
                          CameraMode::kFixed, {bodyPath()}};
@@ -242,10 +242,10 @@ ReplayPictures renderReplay(const DemoRun& run, const std::vector<TimedShape>& s
     pictures.video = (run.out / "replay.ogv").string();
     scene.startVideo(pictures.video, kVideoFps);
   }
-  const Eigen::Isometry3d tracker_to_model = frames.getIsometry("TrackerToModel");
+  const NamedTransform tracker_to_model = transforms.get("TrackerToModel");
   // The truth taken to the tracker by the registration's own ModelToTracker, so that drawn in the
   // model it is where it truly is: the white line shows the whole error, registration included.
-  const std::vector<TruthCentreline> truth_drawn = transformedCentrelines(run.result.centrelines, frames.getIsometry("ModelToTracker"));
+  const std::vector<TruthCentreline> truth_drawn = transformedCentrelines(run.result.centrelines, transforms.getIsometry("ModelToTracker"));
   const std::vector<size_t> keys = keyFrameIndices(shapes.size(), run.demo.frames);
   const std::vector<double> arcs_mm = run.sim.instrument.sensorArcs_mm();
   FormingLoopDetector forming;
@@ -255,8 +255,8 @@ ReplayPictures renderReplay(const DemoRun& run, const std::vector<TimedShape>& s
     const std::optional<FormingLoop> loop = forming.update(s.t_s, s.depth_mm, arcs_mm, s.slips_mm);
     const bool key = std::find(keys.begin(), keys.end(), i) != keys.end();
     if (!key && !run.demo.video) continue;
-    const SceneFrame frame = sceneFrame(s, tracker_to_model, run.plan, truthAt(truth_drawn, s.t_s), true, loop);
-    drawFrame(frame, s.t_s, key, colon, scene, tip_view, pictures, run.out);
+    const SceneInstant instant = sceneInstant(s, tracker_to_model, run.plan, truthAt(truth_drawn, s.t_s), true, loop);
+    drawInstant(instant, s.t_s, key, colon, scene, tip_view, pictures, run.out);
     if (progress) progress(static_cast<double>(i + 1) / static_cast<double>(shapes.size()));
   }
   scene.finish();
@@ -267,7 +267,7 @@ ReplayPictures renderReplay(const DemoRun& run, const std::vector<TimedShape>& s
 void picturesStep(const DemoRun& run, const DemoReplay& replay, DemoReport& report) {
   step(5, formatted("pictures: %d key frames%s of the replay inside the colon", run.demo.frames, run.demo.video ? " and the video" : ""));
   const DemoColon colon = movingColon(run.sim);
-  report.pictures = renderReplay(run, replay.recording.shapes, report.registration.frames, colon);
+  report.pictures = renderReplay(run, replay.recording.shapes, report.registration.transforms, colon);
   report.fig3 = figure3(report, replay.in_model, run);
   for (const std::string& p : report.pictures.frames) std::cout << "picture: " << p << "\n";
   for (const std::string& p : report.pictures.tip_views) std::cout << "the tip's view: " << p << "\n";
