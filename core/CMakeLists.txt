@@ -27,6 +27,8 @@ add_library(flexnav_core STATIC
   shape/look_ahead_tracker.cpp
   shape/centreline_poses.cpp
   shape/loop_detection.cpp
+  shape/shape_loops.cpp
+  shape/shape_series.cpp
   shape/forming_loop.cpp
   shape/lumen_atlas.cpp
   shape/path_memory.cpp

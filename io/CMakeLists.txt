@@ -7,6 +7,7 @@ add_library(flexnav_io STATIC
   files/stl_writer.cpp
   files/bounded_json.cpp
   files/calibration_json.cpp
+  files/calibrated_imu_chain.cpp
   files/csv_rows.cpp
   files/csv_table.cpp
   files/eigen_json.cpp
@@ -17,6 +18,7 @@ add_library(flexnav_io STATIC
   files/orientation_csv.cpp
   files/path_json.cpp
   files/plus_sequence.cpp
+  files/plus_track.cpp
   files/shape_plus_sequence.cpp
   files/pose_csv.cpp
   files/raw_scale_json.cpp
@@ -38,6 +40,7 @@ add_library(flexnav_io STATIC
   transport/pseudo_terminal.cpp
   recording/recording.cpp
   recording/recording_samples.cpp
+  recording/recording_timing.cpp
   recording/replay_source.cpp
   recording/replayed_base.cpp
   recording/timed_frames.cpp
@@ -47,12 +50,14 @@ add_library(flexnav_io STATIC
   live/device_clock.cpp
   live/device_stream.cpp
   live/frame_shape_tracker.cpp
+  live/igtl_shape_broadcast.cpp
   live/live_base_track.cpp
   live/live_recording.cpp
   live/stream_health.cpp
   live/stream_processor.cpp
   live/stream_recorder.cpp
   live/tracker_pose_gate.cpp
+  offline/recording_imu_csv.cpp
   offline/recording_shapes.cpp
   devices/digitizer.cpp
   igtl/igtl_drops_json.cpp

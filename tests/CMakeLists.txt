@@ -36,6 +36,7 @@ add_executable(flexnav_io_tests
   io/devices/test_digitizer.cpp
   io/files/test_atomic_file.cpp
   io/files/test_bounded_json.cpp
+  io/files/test_calibrated_imu_chain.cpp
   io/files/test_csv_table.cpp
   io/files/test_fiducials.cpp
   io/files/test_instrument_json.cpp
@@ -48,9 +49,11 @@ add_executable(flexnav_io_tests
   io/igtl/test_igtl_pose_receiver.cpp
   io/igtl/test_igtl_server.cpp
   io/live/test_base_feed.cpp
+  io/live/test_igtl_shape_broadcast.cpp
   io/live/test_device_clock.cpp
   io/live/test_stream_processor.cpp
   io/live/test_tracker_pose_gate.cpp
+  io/offline/test_recording_imu_csv.cpp
   io/protocol/test_frame_decoder.cpp
   io/protocol/test_text_line_decoder.cpp
   io/recording/test_recording.cpp

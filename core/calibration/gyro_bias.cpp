@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/calibration/still_detector.h"
+#include "core/common/units.h"
 
 namespace flexnav {
 
@@ -30,5 +31,7 @@ GyroBiasEstimate estimateGyroBias(const std::vector<Eigen::Vector3d>& gyro, int 
   estimate.std_error_radps = estimate.noise_radps / std::sqrt(n);
   return estimate;
 }
+
+double biasMagnitude_degps(const GyroBiasEstimate& estimate) { return estimate.bias_radps.norm() * kRadToDeg; }
 
 }  // namespace flexnav

@@ -21,4 +21,7 @@ struct GyroBiasEstimate {
 GyroBiasEstimate estimateGyroBias(const std::vector<Eigen::Vector3d>& gyro_radps, int still_window = 25,
                                   double max_bias_radps = 0.2);
 
+/// The bias's magnitude in degrees per second, as a person reads a gyroscope's drift.
+double biasMagnitude_degps(const GyroBiasEstimate& estimate);
+
 }  // namespace flexnav

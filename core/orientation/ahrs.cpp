@@ -196,4 +196,15 @@ void Ahrs::beginRest(bool with_field) {
   rest_turn_.setZero();
 }
 
+std::vector<Eigen::Quaterniond> ahrsOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings) {
+  Ahrs ahrs(settings);
+  std::vector<Eigen::Quaterniond> out;
+  out.reserve(samples.size());
+  for (size_t i = 0; i < samples.size(); ++i) {
+    ahrs.update(samples[i].gyro_radps, samples[i].accel_mps2, samples[i].mag_uT, samplePeriod_s(samples, i));
+    out.push_back(ahrs.orientation());
+  }
+  return out;
+}
+
 }  // namespace flexnav

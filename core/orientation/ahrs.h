@@ -20,7 +20,11 @@
 //    horizontal axes only;
 //  - sensor delays: the orientation is turned on by the rate over the gyro's delay, and the field
 //    can be turned back by the rate over the magnetometer's delay (both measured on BROAD).
+#include <vector>
+
 #include <Eigen/Geometry>
+
+#include "core/common/samples.h"
 
 #include "core/orientation/butterworth_lowpass.h"
 #include "core/orientation/gyro_bias_filter.h"
@@ -112,5 +116,9 @@ class Ahrs {
   bool disturbed_ = false;
   double disturbed_time_s_ = 0.0;
 };
+
+/// One sensor's series through one AHRS: the orientation after each sample, each period from the
+/// sample times (samplePeriod_s).
+std::vector<Eigen::Quaterniond> ahrsOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings = {});
 
 }  // namespace flexnav

@@ -35,4 +35,15 @@ OrientationErrorRms orientationErrorRms(const std::vector<Eigen::Quaterniond>& e
   return r;
 }
 
+OrientationErrorRms meanOrientationError(const std::vector<OrientationErrorRms>& trials) {
+  OrientationErrorRms mean;
+  for (const OrientationErrorRms& e : trials) {
+    mean.total_deg += e.total_deg / trials.size();
+    mean.heading_deg += e.heading_deg / trials.size();
+    mean.inclination_deg += e.inclination_deg / trials.size();
+    mean.samples += e.samples;
+  }
+  return mean;
+}
+
 }  // namespace flexnav

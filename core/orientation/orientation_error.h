@@ -19,4 +19,7 @@ OrientationErrorRms orientationErrorRms(const std::vector<Eigen::Quaterniond>& e
                                         const std::vector<Eigen::Quaterniond>& reference,
                                         const std::vector<bool>& counts);
 
+/// The mean of several trials' errors (each trial weighs the same), their samples summed; zeros for none.
+OrientationErrorRms meanOrientationError(const std::vector<OrientationErrorRms>& trials);
+
 }  // namespace flexnav

@@ -48,4 +48,8 @@ std::vector<TrajectoryPoint> integrateTrajectory(const std::vector<ImuSample>& s
   return out;
 }
 
+double endDistance_mm(const std::vector<TrajectoryPoint>& points) {
+  return points.empty() ? 0.0 : (points.back().position_mm - points.front().position_mm).norm();
+}
+
 }  // namespace flexnav

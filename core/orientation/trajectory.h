@@ -27,4 +27,7 @@ struct TrajectoryPoint {
 std::vector<TrajectoryPoint> integrateTrajectory(const std::vector<ImuSample>& samples, TrajectoryMethod method,
                                                  int still_samples, const Eigen::Vector3d& start_mm = Eigen::Vector3d::Zero());
 
+/// How far the last position lies from the first (mm): the drift, for a sensor back where it began.
+double endDistance_mm(const std::vector<TrajectoryPoint>& points);
+
 }  // namespace flexnav

@@ -161,4 +161,24 @@ double predictedTre_mm(const std::vector<Eigen::Vector3d>& fiducials, const Eige
   return std::sqrt(fle_rms_mm * fle_rms_mm / n * (1.0 + sum / 3.0));
 }
 
+PredictedTre predictedTre(const std::vector<Eigen::Vector3d>& fiducials, const std::vector<Eigen::Vector3d>& targets,
+                          double fle_rms_mm) {
+  if (targets.empty()) throw std::invalid_argument("no targets for the predicted TRE");
+  PredictedTre tre;
+  double sum_squares = 0.0;
+  for (const Eigen::Vector3d& t : targets) {
+    tre.at_targets_mm.push_back(predictedTre_mm(fiducials, t, fle_rms_mm));
+    sum_squares += tre.at_targets_mm.back() * tre.at_targets_mm.back();
+  }
+  tre.rms_mm = std::sqrt(sum_squares / targets.size());
+  return tre;
+}
+
+Eigen::Vector3d centroidOf(const std::vector<Eigen::Vector3d>& points) {
+  if (points.empty()) throw std::invalid_argument("no points have no centroid");
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : points) c += p / static_cast<double>(points.size());
+  return c;
+}
+
 }  // namespace flexnav

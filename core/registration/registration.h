@@ -47,6 +47,16 @@ Eigen::Matrix4d fitTransform(const std::vector<Eigen::Vector3d>& moving,
 double predictedTre_mm(const std::vector<Eigen::Vector3d>& fiducials, const Eigen::Vector3d& target,
                        double fle_rms_mm);
 
+struct PredictedTre {
+  std::vector<double> at_targets_mm;  // predictedTre_mm at each target
+  double rms_mm = 0.0;                // over the targets
+};
+/// The predicted TRE at several targets (moving frame); throws std::invalid_argument for none.
+PredictedTre predictedTre(const std::vector<Eigen::Vector3d>& fiducials, const std::vector<Eigen::Vector3d>& targets,
+                          double fle_rms_mm);
+/// The points' centroid: the target when none is given. Throws std::invalid_argument for none.
+Eigen::Vector3d centroidOf(const std::vector<Eigen::Vector3d>& points);
+
 Eigen::Vector3d applyTransform(const Eigen::Matrix4d& t, const Eigen::Vector3d& p);
 
 }  // namespace flexnav

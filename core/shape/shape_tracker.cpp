@@ -35,7 +35,7 @@ ShapeTracker::ShapeTracker(const InstrumentConfig& instrument, const ShapePipeli
       reconstructor_(instrument, settings.method, settings.shape),
       orientation_(instrument.sensors.size(), settings.orientation), corrections_(instrument.sensors.size()),
       memory_(settings.memory), slip_(settings.slip),
-      health_(instrument.sensors.size(), settings.health), remember_(settings.path_memory && settings.method == ShapeMethod::kSmooth) {
+      health_(instrument.sensors.size(), settings.health), remember_(remembersPath(settings)) {
   if (!(settings.every_s >= 0.0)) throw std::invalid_argument("the shape interval must not be negative");
 }
 

@@ -47,6 +47,12 @@ struct ShapePipelineSettings {
   ChainHealthSettings health;  // how each shape's quality is judged
 };
 
+/// Whether the shapes remember the path (the smooth method with the path memory): what the
+/// look-ahead and the slips need.
+inline bool remembersPath(const ShapePipelineSettings& settings) {
+  return settings.path_memory && settings.method == ShapeMethod::kSmooth;
+}
+
 struct TimedShape {
   double t_s = 0.0;
   InstrumentShape shape;

@@ -6,6 +6,7 @@
 #include "io/files/atomic_file.h"
 #include "io/files/csv_rows.h"
 #include "io/files/sample_limits.h"
+#include "io/files/text_format.h"
 
 namespace flexnav {
 
@@ -51,6 +52,15 @@ void writeQuaternionCsv(const std::string& path, const std::vector<ImuSample>& s
   for (size_t i = 0; i < q.size(); ++i)
     rows.fixed(samples[i].t_s, 6).fixed(q[i].w(), 9).fixed(q[i].x(), 9).fixed(q[i].y(), 9).fixed(q[i].z(), 9).endRow();
   writeFileAtomically(path, rows.str());
+}
+
+void writeTrajectoryCsv(const std::string& path, const std::vector<TrajectoryPoint>& points) {
+  AtomicFile file(path);
+  file.stream() << "t,x_mm,y_mm,z_mm,at_rest\n";
+  for (const auto& p : points)
+    file.stream() << formatted("%.6f,%.3f,%.3f,%.3f,%d\n", p.t_s, p.position_mm.x(), p.position_mm.y(), p.position_mm.z(),
+                               p.at_rest ? 1 : 0);
+  file.commit();
 }
 
 }  // namespace flexnav

@@ -42,4 +42,10 @@ void writeTransformJson(const std::string& path, const std::string& name, const 
   writeFileAtomically(path, transformJsonText(name, t));
 }
 
+std::pair<std::string, std::string> splitNamedFile(const std::string& item, const std::string& option) {
+  const std::size_t equals = item.find('=');
+  if (equals == std::string::npos) throw std::invalid_argument(option + " needs NAME=FILE, got '" + item + "'");
+  return {item.substr(0, equals), item.substr(equals + 1)};
+}
+
 }  // namespace flexnav

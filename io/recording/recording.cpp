@@ -18,6 +18,7 @@
 #include "flexnav_frame.h"
 #include "io/files/bounded_json.h"
 #include "io/files/input_paths.h"
+#include "io/process/stop_request.h"
 
 namespace flexnav {
 
@@ -170,6 +171,15 @@ std::string damageSummary(const RecordingDamage& damage) {
   if (damage.spans == 0) return "";
   return std::to_string(damage.spans) + (damage.spans == 1 ? " damaged span (" : " damaged spans (") +
          std::to_string(damage.bytes) + " bytes from byte " + std::to_string(damage.first_offset) + ") skipped";
+}
+
+RecordingDamage scanRecordingDamage(const std::string& path) {
+  constexpr std::uint64_t kFramesBetweenStopChecks = 4096;  // a few ms of reading
+  RecordingReader reader(path);
+  DecodedFrame frame;
+  for (std::uint64_t n = 0; reader.nextFrame(frame); ++n)
+    if (n % kFramesBetweenStopChecks == 0) throwIfStopRequested();
+  return reader.damage();
 }
 
 // ---- writer

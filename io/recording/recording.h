@@ -140,6 +140,9 @@ const char* tailName(RecordingTail tail);  // "complete", "truncated", "damaged"
 
 /// "2 damaged spans (1186 bytes from byte 14000) skipped", or "" when there is no damage.
 std::string damageSummary(const RecordingDamage& damage);
+/// The recording read through once for its damage, before anything is written from it (a stop
+/// request is noticed every few thousand frames: throwIfStopRequested).
+RecordingDamage scanRecordingDamage(const std::string& path);
 
 /// CRC-32 (ISO-HDLC, as zlib: reflected polynomial 0xEDB88320, init and final XOR 0xFFFFFFFF).
 std::uint32_t crc32(const std::uint8_t* data, std::size_t length, std::uint32_t crc = 0);

@@ -1,5 +1,6 @@
 #include "io/sim/synthetic_stereo.h"
 
+#include <algorithm>
 #include <random>
 
 #include <opencv2/aruco.hpp>
@@ -152,6 +153,48 @@ RenderedPair renderBlobs(const StereoRig& rig, const std::vector<Eigen::Vector3d
                                c + Eigen::Vector3d(-r, r, 0)}});
   }
   return renderQuads(rig, quads, noise_grey, seed);
+}
+
+Eigen::Vector3d markerCentre(const SyntheticMarker& marker) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : markerCorners(marker)) c += p / 4.0;
+  return c;
+}
+
+Eigen::Isometry3d randomBoardPose(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> tilt(-0.45, 0.45), shift(-120, 120), depth(750, 1150);
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.linear() = (Eigen::AngleAxisd(0.2 * tilt(rng), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitX())).toRotationMatrix();
+  p.translation() << shift(rng) - 120, 0.6 * shift(rng) - 75, depth(rng);
+  return p;
+}
+
+std::vector<SyntheticMarker> syntheticMarkerGrid() {
+  std::vector<SyntheticMarker> markers;
+  for (int k = 0; k < 6; ++k) {
+    SyntheticMarker m{k, Eigen::Isometry3d::Identity(), 40.0};
+    m.pose.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, -0.7, 0).normalized()).toRotationMatrix();
+    m.pose.translation() << (k % 3 - 1) * 110.0 + 60, (k / 3 - 0.5) * 120.0, 1000.0 + 20.0 * k;
+    markers.push_back(m);
+  }
+  return markers;
+}
+
+std::vector<std::string> syntheticMarkerLabels(const StereoRig& rig, const std::vector<SyntheticMarker>& markers,
+                                               MarkerKind kind) {
+  std::vector<std::string> labels(markers.size());
+  if (kind == MarkerKind::kAruco) {
+    for (size_t k = 0; k < markers.size(); ++k) labels[k] = "aruco_" + std::to_string(markers[k].id);
+    return labels;
+  }
+  std::vector<int> order(markers.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return projectLeft(rig, markerCentre(markers[a])).x < projectLeft(rig, markerCentre(markers[b])).x;
+  });
+  for (size_t rank = 0; rank < order.size(); ++rank) labels[order[rank]] = "blob_" + std::to_string(rank);
+  return labels;
 }
 
 }  // namespace flexnav

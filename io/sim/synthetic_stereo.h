@@ -4,6 +4,7 @@
 // supersampled, Gaussian image noise), so detection, calibration and triangulation are checked
 // against ground truth.
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "io/vision/stereo_rig.h"
+#include "io/vision/stereo_triangulation.h"
 
 namespace flexnav {
 
@@ -40,6 +42,18 @@ RenderedPair renderArucoMarkers(const StereoRig& rig, const std::vector<Syntheti
                                 double noise_grey, std::uint64_t seed);
 /// The 4 corners of a marker in the left frame, in ArUco's order (top-left, clockwise).
 std::vector<Eigen::Vector3d> markerCorners(const SyntheticMarker& marker);
+/// The centre of its square, where triangulation puts it (its corners' mean).
+Eigen::Vector3d markerCentre(const SyntheticMarker& marker);
+
+/// A board's pose as a hand holds one before the rig (board to left camera): tilted up to
+/// 0.45 rad about x and y and 0.09 rad about z, 240 mm from side to side, 750 to 1150 mm away.
+Eigen::Isometry3d randomBoardPose(std::mt19937_64& rng);
+/// `simulate-stereo`'s six 40 mm markers (ids 0 to 5) in a 3 x 2 grid about 1 m away, tilted 0.3 rad.
+std::vector<SyntheticMarker> syntheticMarkerGrid();
+/// Their labels as triangulation gives them (io/vision/stereo_triangulation.h): aruco_ID, or,
+/// bright markers having no id, blob_N by their place N from the left in the left image.
+std::vector<std::string> syntheticMarkerLabels(const StereoRig& rig, const std::vector<SyntheticMarker>& markers,
+                                               MarkerKind kind);
 
 /// Bright discs of `radius_mm` at `centres_mm` (left frame), facing the cameras.
 RenderedPair renderBlobs(const StereoRig& rig, const std::vector<Eigen::Vector3d>& centres_mm, double radius_mm,

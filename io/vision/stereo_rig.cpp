@@ -65,4 +65,6 @@ StereoRig readStereoRig(const std::string& path) {
   }
 }
 
+double stereoBaseline_mm(const StereoRig& rig) { return cv::norm(rig.T); }
+
 }  // namespace flexnav

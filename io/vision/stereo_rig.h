@@ -16,6 +16,9 @@ struct StereoRig {
   int pairs_used = 0;
 };
 
+/// The distance between the cameras' centres (mm): |T|.
+double stereoBaseline_mm(const StereoRig& rig);
+
 void writeStereoRig(const std::string& path, const StereoRig& rig);
 /// Throws std::runtime_error "FILE: reason".
 StereoRig readStereoRig(const std::string& path);

@@ -1,6 +1,5 @@
 #include "ui/cli/calibration_report.h"
 
-#include "core/common/units.h"
 #include "io/files/text_format.h"
 
 namespace flexnav {
@@ -32,7 +31,7 @@ void printChainSummary(std::ostream& out, const std::vector<SensorCalibrationRep
     out << formatted("%6d  %6.3f -> %5.3f   %5.2f -> %5.3f   %8.2f   %7.2f (%4.2f)   %13.2f   %15.3f   %22s   %zu\n", r.sensor,
                 100 * r.accel.rms_norm_error_rel_raw, 100 * r.accel.rms_norm_error_rel, 100 * r.mag.rms_norm_error_rel_raw,
                 100 * r.mag.rms_norm_error_rel, r.field_uT, r.dip_deg, r.dip_std_deg, r.mag_alignment_deg,
-                r.gyro.bias_radps.norm() * kRadToDeg, turns.c_str(), r.accel.warnings.size() + r.mag.warnings.size());
+                biasMagnitude_degps(r.gyro), turns.c_str(), r.accel.warnings.size() + r.mag.warnings.size());
   }
 }
 

@@ -38,10 +38,8 @@ SensorKind kindFor(const CalibrateOptions& o, const std::vector<std::string>& co
   return first == 'a' ? SensorKind::kAccelerometer : first == 'm' ? SensorKind::kMagnetometer : SensorKind::kGeneric;
 }
 
-void runTriad(const CalibrateOptions& o) {
-  const std::vector<std::string> columns = splitCommaList(o.columns.empty() ? "ax,ay,az" : o.columns);
-  const CsvTable table = CsvTable::read(o.input);
-  const std::vector<Eigen::Vector3d> raw = readTriads(table, columns);
+TriadCalibrationSettings triadSettings(const CalibrateOptions& o, const std::vector<std::string>& columns,
+                                       const std::vector<Eigen::Vector3d>& raw) {
   TriadCalibrationSettings settings;
   settings.model = ellipsoidModelFromString(o.model);
   settings.kind = kindFor(o, columns);
@@ -49,19 +47,31 @@ void runTriad(const CalibrateOptions& o) {
   settings.full_scale = o.full_scale;
   settings.static_only = o.still_only || (settings.kind == SensorKind::kAccelerometer && !o.all_samples);
   settings.still_window = o.still_window;
+  return settings;
+}
+
+// The field's dip angle from the still samples, with the accelerometer's calibration (--accel-calibration).
+void addDipAngle(const CalibrateOptions& o, const CsvTable& table, const std::vector<Eigen::Vector3d>& mag,
+                 const EllipsoidCalibration& mag_calibration, nlohmann::json& j) {
+  const EllipsoidCalibration accel_cal = readTriadCalibration(o.accel_calibration);
+  const std::vector<Eigen::Vector3d> accel = readTriads(table, splitCommaList(o.accel_columns));
+  const StillFieldPairs still = stillFieldPairs(accel, accel_cal, mag, mag_calibration, o.still_window);
+  const auto [dip, dip_std] = dipAngle_deg(still.accel, still.mag);
+  j["dip_deg"] = dip;
+  j["dip_std_deg"] = dip_std;
+}
+
+void runTriad(const CalibrateOptions& o) {
+  const std::vector<std::string> columns = splitCommaList(o.columns.empty() ? "ax,ay,az" : o.columns);
+  const CsvTable table = CsvTable::read(o.input);
+  const std::vector<Eigen::Vector3d> raw = readTriads(table, columns);
+  const TriadCalibrationSettings settings = triadSettings(o, columns, raw);
   const TriadCalibrationReport report = calibrateTriad(raw, settings);
   nlohmann::json j = triadCalibrationJson(report);
   j["input"] = o.input;
   j["columns"] = columns;
   if (settings.kind == SensorKind::kMagnetometer) j["field_magnitude"] = report.calibration.reference_norm;
-  if (!o.accel_calibration.empty()) {
-    const EllipsoidCalibration accel_cal = readTriadCalibration(o.accel_calibration);
-    const std::vector<Eigen::Vector3d> accel = readTriads(table, splitCommaList(o.accel_columns));
-    const StillFieldPairs still = stillFieldPairs(accel, accel_cal, raw, report.calibration, o.still_window);
-    const auto [dip, dip_std] = dipAngle_deg(still.accel, still.mag);
-    j["dip_deg"] = dip;
-    j["dip_std_deg"] = dip_std;
-  }
+  if (!o.accel_calibration.empty()) addDipAngle(o, table, raw, report.calibration, j);
 #ifndef FLEXNAV_WITH_VTK
   if (!o.plot.empty()) throw std::invalid_argument("--plot needs FlexNav built with VTK (FLEXNAV_WITH_VTK=ON)");
 #else

@@ -23,9 +23,8 @@ void addFramesCommand(CLI::App& app) {
   c->callback([given, wanted, out] {
     FrameGraph graph;
     for (const auto& item : *given) {
-      const size_t equals = item.find('=');
-      if (equals == std::string::npos) throw std::invalid_argument("--set needs NAME=FILE, got '" + item + "'");
-      graph.set(item.substr(0, equals), readTransformJson(item.substr(equals + 1)));
+      const auto [name, path] = splitNamedFile(item, "--set");
+      graph.set(name, readTransformJson(path));
     }
     const Eigen::Matrix4d t = graph.get(*wanted);
     writeTransformJson(*out, *wanted, t);

@@ -1,15 +1,13 @@
 // flexnav import-mha: a PLUS sequence file's tool track (a tracked base, say, as PlusServer
 // records an optical tracker) as FlexNav's pose CSV, which shape --base and render --base read.
-#include <cmath>
 #include <iostream>
 #include <memory>
 
-#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
-#include "core/common/pose_check.h"
 #include "io/files/atomic_file.h"
 #include "io/files/plus_sequence.h"
+#include "io/files/plus_track.h"
 #include "io/files/pose_csv.h"
 #include "io/files/text_format.h"
 #include "ui/cli/commands.h"
@@ -24,11 +22,7 @@ struct ImportOptions {
 
 nlohmann::json transformsFound(const PlusSequence& s) {
   nlohmann::json found = nlohmann::json::object();
-  for (const auto& [name, track] : s.transforms) {
-    size_t ok = 0;
-    for (const auto& m : track) ok += m.has_value();
-    found[name + "Transform"] = {{"frames", track.size()}, {"ok", ok}};
-  }
+  for (const auto& [name, track] : s.transforms) found[name + "Transform"] = {{"frames", track.size()}, {"ok", plusFramesOk(s, name)}};
   return found;
 }
 
@@ -42,20 +36,6 @@ std::string namesOf(const PlusSequence& s) {
   return names + " (" + std::to_string(s.transforms.size()) + " transforms; import-mha FILE lists them)";
 }
 
-// The frames whose status is OK, each a rigid pose (core/common/pose_check.h).
-std::vector<std::pair<double, Pose>> posesOf(const PlusSequence& s, const std::string& name) {
-  std::vector<std::pair<double, Pose>> poses;
-  const auto& track = s.transforms.at(name);
-  for (size_t n = 0; n < track.size(); ++n) {
-    if (!track[n]) continue;
-    const PoseFault fault = transformFault(*track[n]);
-    if (fault != PoseFault::kNone)
-      throw std::invalid_argument(name + "Transform, frame " + std::to_string(n) + ": " + poseFaultText(fault));
-    poses.emplace_back(s.timestamps_s[n], poseOfTransform(*track[n]));
-  }
-  return poses;
-}
-
 void runImport(const ImportOptions& o) {
   if (!o.transform.empty() && o.out.empty()) throw std::invalid_argument("--out CSV is needed with --transform");
   const PlusSequence sequence = readPlusSequence(o.input);
@@ -63,16 +43,15 @@ void runImport(const ImportOptions& o) {
     std::cout << nlohmann::json{{"frames", sequence.timestamps_s.size()}, {"transforms", transformsFound(sequence)}}.dump(2) << "\n";
     return;
   }
-  std::string name = o.transform;
-  if (name.size() > 9 && endsWith(name, "Transform")) name.resize(name.size() - 9);  // the field name given whole
+  const std::string name = plusTransformName(o.transform);  // the field name may be given whole
   if (!sequence.transforms.count(name)) throw std::invalid_argument(o.input + ": no " + name + "Transform; it has " + namesOf(sequence));
-  const std::vector<std::pair<double, Pose>> poses = posesOf(sequence, name);
-  if (poses.empty()) throw std::invalid_argument(o.input + ": " + name + "Transform is OK in no frame");
+  const PlusTrackPoses track = plusTrackPoses(sequence, name);
+  if (track.poses.empty()) throw std::invalid_argument(o.input + ": " + name + "Transform is OK in no frame");
   AtomicFile file(o.out);
-  file.stream() << poseTrackCsv(poses);
+  file.stream() << poseTrackCsv(track.poses);
   file.commit();
-  const size_t left_out = sequence.timestamps_s.size() - poses.size();
-  std::cout << "wrote " << o.out << " (" << poses.size() << " poses"
+  const size_t left_out = track.frames_left_out;
+  std::cout << "wrote " << o.out << " (" << track.poses.size() << " poses"
             << (left_out ? "; " + std::to_string(left_out) + " frames left out, their status not OK" : std::string()) << ")\n";
 }
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/recording/recording.h"
+#include "io/recording/recording_timing.h"
 #include "ui/cli/commands.h"
 
 namespace flexnav {
@@ -15,45 +16,15 @@ namespace {
 
 double rounded(double value, double per_unit) { return std::round(value * per_unit) / per_unit; }
 
-// The device-clock span of the frames, segment by segment (a reconnect starts a new clock).
-struct ClockSpan {
-  double seconds = 0.0;
-  int segments = 0;  // with frames
-  int segment = -1;
-  std::uint64_t first_us = 0, last_us = 0;
-
-  void add(const DecodedFrame& frame, int in_segment) {
-    if (frame.out_of_order) return;  // late frames do not stretch the span
-    if (in_segment != segment) {
-      close();
-      segment = in_segment;
-      first_us = frame.timestamp_us;
-      ++segments;
-    }
-    last_us = frame.timestamp_us;
-  }
-  void close() {
-    if (segment >= 0 && last_us > first_us) seconds += static_cast<double>(last_us - first_us) * 1e-6;
-    segment = -1;
-  }
-};
-
 nlohmann::json recordingInfo(const std::string& path) {
   RecordingReader reader(path);
-  DecodedFrame frame;
-  ClockSpan span;
-  while (reader.nextFrame(frame)) span.add(frame, reader.segment());
-  span.close();
+  const RecordingTiming timing = readRecordingTiming(reader);
   const DecoderStats stored = reader.storedStats();
   const DecoderStats& live = reader.liveStats();
-  // Sample intervals within the segments: every frame the device sent counts, the lost ones too.
-  const double intervals = static_cast<double>(stored.frames - stored.out_of_order + stored.dropped_frames) - span.segments;
-  const double rate_hz = span.seconds > 0.0 ? intervals / span.seconds : 0.0;
-  const double duration_s = rate_hz > 0.0 ? span.seconds + span.segments / rate_hz : 0.0;
   const RecordingHeader& h = reader.header();
   return {{"file", path}, {"format_version", reader.formatVersion()}, {"device", h.device},
           {"started_utc", h.started_utc}, {"sensors", h.sensors}, {"frames", stored.frames},
-          {"rate_hz", rounded(rate_hz, 1e3)}, {"duration_s", rounded(duration_s, 1e6)}, {"crc_errors", live.crc_errors},
+          {"rate_hz", rounded(timing.rate_hz, 1e3)}, {"duration_s", rounded(timing.duration_s, 1e6)}, {"crc_errors", live.crc_errors},
           {"dropped_frames", stored.dropped_frames}, {"resyncs", live.resyncs},
           {"out_of_order", stored.out_of_order}, {"bytes_skipped", live.bytes_skipped},
           {"unsupported_frames", live.unsupported}, {"long_lines", live.long_lines},

@@ -10,7 +10,6 @@
 #include "core/orientation/orientation_error.h"
 #include "core/orientation/orientation_paper.h"
 #include "core/orientation/trajectory.h"
-#include "io/files/atomic_file.h"
 #include "io/files/orientation_csv.h"
 #include "io/files/text_format.h"
 #include "ui/cli/commands.h"
@@ -22,17 +21,8 @@ namespace {
 constexpr double kStillStart_s = 1.0;  // the paper's initial still period (eq. 2)
 
 std::vector<Eigen::Quaterniond> orient(const std::vector<ImuSample>& samples, const std::string& method) {
-  if (method == "paper") {
-    return paperOrientation(samples, samplesWithin(samples, kStillStart_s));
-  }
-  Ahrs ahrs;
-  std::vector<Eigen::Quaterniond> out;
-  out.reserve(samples.size());
-  for (size_t i = 0; i < samples.size(); ++i) {
-    ahrs.update(samples[i].gyro_radps, samples[i].accel_mps2, samples[i].mag_uT, samplePeriod_s(samples, i));
-    out.push_back(ahrs.orientation());
-  }
-  return out;
+  if (method == "paper") return paperOrientation(samples, samplesWithin(samples, kStillStart_s));
+  return ahrsOrientations(samples);
 }
 
 std::string errorLine(const std::string& name, const OrientationErrorRms& e) {
@@ -48,21 +38,22 @@ void runBatch(const std::string& folder, const std::string& method) {
   std::sort(trials.begin(), trials.end());
   if (trials.empty()) throw std::invalid_argument(folder + ": no .csv trials");
   std::cout << "method " << method << "\n" << kHeader;
-  OrientationErrorRms mean;
+  std::vector<OrientationErrorRms> errors;
   for (const auto& path : trials) {
     const CsvTable table = CsvTable::read(path.string());
     const OrientationReference ref = readOrientationReference(table);
-    const OrientationErrorRms e = orientationErrorRms(orient(readNineAxis(table), method), ref.orientation, ref.counts);
-    std::cout << errorLine(path.stem().string(), e) << std::flush;
-    mean.total_deg += e.total_deg / trials.size();
-    mean.heading_deg += e.heading_deg / trials.size();
-    mean.inclination_deg += e.inclination_deg / trials.size();
-    mean.samples += e.samples;
+    errors.push_back(orientationErrorRms(orient(readNineAxis(table), method), ref.orientation, ref.counts));
+    std::cout << errorLine(path.stem().string(), errors.back()) << std::flush;
   }
-  std::cout << errorLine("mean over " + std::to_string(trials.size()) + " trials", mean);
+  std::cout << errorLine("mean over " + std::to_string(trials.size()) + " trials", meanOrientationError(errors));
 }
 
-}  // namespace
+void runEvaluation(const std::string& estimate_csv, const std::string& reference_csv) {
+  const OrientationReference ref = readOrientationReference(CsvTable::read(reference_csv));
+  const auto estimate = readQuaternions(CsvTable::read(estimate_csv));
+  std::cout << kHeader << errorLine(std::filesystem::path(reference_csv).stem().string(),
+                                    orientationErrorRms(estimate, ref.orientation, ref.counts));
+}
 
 void runTrajectory(const std::string& input, const std::string& method, double still_s, const std::string& out) {
   const std::vector<ImuSample> samples = readNineAxis(CsvTable::read(input));
@@ -70,18 +61,15 @@ void runTrajectory(const std::string& input, const std::string& method, double s
   const TrajectoryMethod m = method == "paper" ? TrajectoryMethod::kPaper
                              : method == "gyro" ? TrajectoryMethod::kExactGyro : TrajectoryMethod::kZeroVelocityUpdates;
   const std::vector<TrajectoryPoint> points = integrateTrajectory(samples, m, still);
-  AtomicFile file(out);
-  file.stream() << "t,x_mm,y_mm,z_mm,at_rest\n";
-  for (const auto& p : points)
-    file.stream() << formatted("%.6f,%.3f,%.3f,%.3f,%d\n", p.t_s, p.position_mm.x(), p.position_mm.y(), p.position_mm.z(), p.at_rest ? 1 : 0);
-  file.commit();
-  const double distance = points.back().position_mm.norm();
+  writeTrajectoryCsv(out, points);
   std::cout << formatted("%zu positions (%s); %.1f mm from the start at the end: double integration drifts, "
-                         "see README\nwrote %s\n", points.size(), method.c_str(), distance, out.c_str());
+                         "see README\nwrote %s\n", points.size(), method.c_str(), endDistance_mm(points), out.c_str());
 }
 
-void addOrientCommands(CLI::App& app) {
-  auto o = std::make_shared<std::map<std::string, std::string>>();
+using Options = std::map<std::string, std::string>;
+
+void addOrientCommand(CLI::App& app) {
+  auto o = std::make_shared<Options>();
   (*o)["method"] = "ahrs";
   CLI::App* c = app.add_subcommand("orient", "Orientation of one sensor (sensor to ENU) from 9-axis samples:\n"
                                    "ahrs (FlexNav's fusion) or paper (eqs. 3-4: gyro only, no drift correction)");
@@ -94,8 +82,10 @@ void addOrientCommands(CLI::App& app) {
     writeQuaternionCsv((*o)["out"], samples, orient(samples, (*o)["method"]));
     std::cout << samples.size() << " orientations (" << (*o)["method"] << ")\nwrote " << (*o)["out"] << "\n";
   });
+}
 
-  auto tr = std::make_shared<std::map<std::string, std::string>>();
+void addTrajectoryCommand(CLI::App& app) {
+  auto tr = std::make_shared<Options>();
   auto still_s = std::make_shared<double>(1.0);
   (*tr)["method"] = "zupt";
   CLI::App* t = app.add_subcommand("trajectory", "Position of one sensor by double integration (paper eqs. 2, 5-9), in the\n"
@@ -106,8 +96,10 @@ void addOrientCommands(CLI::App& app) {
   t->add_option("--still-s", *still_s, "length of the still start that gives gravity (eq. 2)")->check(CLI::Range(0.01, 3600.0))->capture_default_str();
   t->add_option("--out", (*tr)["out"], "CSV t,x_mm,y_mm,z_mm,at_rest")->required();
   t->callback([tr, still_s] { runTrajectory((*tr)["input"], (*tr)["method"], *still_s, (*tr)["out"]); });
+}
 
-  auto e = std::make_shared<std::map<std::string, std::string>>();
+void addEvalOrientationCommand(CLI::App& app) {
+  auto e = std::make_shared<Options>();
   (*e)["method"] = "ahrs";
   CLI::App* ev = app.add_subcommand("eval-orientation", "The BROAD benchmark's errors (total, heading, inclination RMS in\n"
                                     "degrees over movement samples) of an estimate against a trial's reference; --batch: run\n"
@@ -120,11 +112,16 @@ void addOrientCommands(CLI::App& app) {
     if (!(*e)["batch"].empty()) return runBatch((*e)["batch"], (*e)["method"]);
     if ((*e)["estimate"].empty() || (*e)["reference"].empty())
       throw std::invalid_argument("give --estimate and --reference, or --batch FOLDER");
-    const OrientationReference ref = readOrientationReference(CsvTable::read((*e)["reference"]));
-    const auto estimate = readQuaternions(CsvTable::read((*e)["estimate"]));
-    std::cout << kHeader << errorLine(std::filesystem::path((*e)["reference"]).stem().string(),
-                                      orientationErrorRms(estimate, ref.orientation, ref.counts));
+    runEvaluation((*e)["estimate"], (*e)["reference"]);
   });
+}
+
+}  // namespace
+
+void addOrientCommands(CLI::App& app) {
+  addOrientCommand(app);
+  addTrajectoryCommand(app);
+  addEvalOrientationCommand(app);
 }
 
 }  // namespace flexnav

@@ -52,14 +52,66 @@ std::string transformText(const std::string& path) {
   return text;
 }
 
+struct RecordOptions {
+  StreamRecordingOptions stream;
+  std::string instrument, calibration, transform, format = "auto";
+  bool replace = false;
+};
+
+nlohmann::json summaryJson(const std::string& out, const StreamRecordingSummary& summary) {
+  const DecoderStats& s = summary.stats;
+  return {{"out", out}, {"frames", s.frames}, {"crc_errors", s.crc_errors},
+          {"dropped_frames", s.dropped_frames}, {"out_of_order", s.out_of_order},
+          {"resyncs", s.resyncs}, {"bytes_skipped", s.bytes_skipped},
+          {"unsupported", s.unsupported}, {"long_lines", s.long_lines},
+          {"malformed_lines", s.malformed_lines}, {"wrong_sensors", s.wrong_sensors},
+          {"time_backwards", s.time_backwards}, {"time_leaps", s.time_leaps},
+          {"sequence_jumps", s.sequence_jumps}, {"clock_restarts", s.clock_restarts},
+          {"format", wireFormatName(summary.format)},
+          {"reconnects", summary.reconnects}, {"device_ended", summary.device_ended},
+          {"elapsed_s", summary.elapsed_s}, {"base_poses", summary.base.poses},
+          {"base_drops", igtlDropsJson(summary.base.drops)}, {"base", baseFeedJson(summary.base)}};
+}
+
+void runRecord(RecordOptions& o) {
+  StreamRecordingOptions& stream = o.stream;
+  const OutputLock lock(stream.out_path);  // a second run on this --out refuses here
+  if (!o.replace && std::filesystem::exists(stream.out_path))
+    throw std::invalid_argument(stream.out_path + " exists: give --replace to write over it");
+  stream.format = parseWireFormat(o.format);
+  if (stream.reconnect && stream.seconds <= 0.0) throw std::invalid_argument("--reconnect needs --seconds");
+  stream.instrument_json = instrumentText(o.instrument, stream.sensors);
+  stream.calibration_json = calibrationText(o.calibration);
+  stream.instrument_to_model_json = transformText(o.transform);
+  if (!stream.base_address.empty()) parseIgtlAddress(stream.base_address);  // before anything is opened
+  std::cout << summaryJson(stream.out_path, recordStream(stream, stopFlag())).dump() << std::endl;
+}
+
+void addRecordOptions(CLI::App& c, RecordOptions& o) {
+  c.add_option("--device", o.stream.device, "a pty or serial port PATH[?baud=N] (raw 8N1, default 115200), tcp://HOST:PORT, or replay:FILE[?speed=S]: "
+               "a recording played back as a device (S = 1 as recorded, the default; 2 twice as fast; 0 as fast as "
+               "possible), its first segment, then its end")->required();
+  c.add_option("--out", o.stream.out_path, "recording to write")->required();
+  c.add_flag("--replace", o.replace, "write over an existing --out (once the new recording holds a frame)");
+  c.add_option("--format", o.format, "what the device sends (docs/protocol.md): binary frames, text lines, or auto: the "
+               "first intact frame or line settles it, at every opening of the device")
+      ->check(CLI::IsMember({"binary", "text", "auto"}))->capture_default_str();
+  c.add_option("--seconds", o.stream.seconds, "stop after this long (0: at the device's end)")
+      ->check(CLI::Range(0.0, 1e7))->capture_default_str();
+  c.add_flag("--reconnect", o.stream.reconnect, "when the device goes away, reopen it with back-off (0.1 s doubling to 2 s) "
+             "until --seconds ends; needs --seconds");
+  c.add_option("--instrument", o.instrument, "instrument config JSON to store in the recording")->check(CLI::ExistingFile);
+  c.add_option("--calibration", o.calibration, "chain calibration JSON to store in the recording")->check(CLI::ExistingFile);
+  c.add_option("--transform", o.transform, "InstrumentToModel JSON (flexnav register / frames) to store in the recording: "
+               "its readers place the instrument in the model with it")->check(CLI::ExistingFile);
+  c.add_option("--base-igtl", o.stream.base_address, "HOST:PORT:NAME: the instrument's base tracked by an OpenIGTLink "
+               "server (PlusServer's BaseToTracker, say), recorded with the frames; replays place the shape with it");
+}
+
 }  // namespace
 
 void addRecordCommand(CLI::App& app) {
-  auto options = std::make_shared<StreamRecordingOptions>();
-  auto instrument = std::make_shared<std::string>();
-  auto calibration = std::make_shared<std::string>();
-  auto transform = std::make_shared<std::string>();
-  auto format = std::make_shared<std::string>("auto");
+  auto o = std::make_shared<RecordOptions>();
   CLI::App* c = app.add_subcommand(
       "record", "Record a device's frame stream (wire protocol v1, binary frames or text lines) to a\n"
       "crash-safe recording (docs/recording.md; text lines are stored as the binary frames they\n"
@@ -68,50 +120,8 @@ void addRecordCommand(CLI::App& app) {
       "first intact frame; a run with none writes nothing. An existing --out is replaced only with\n"
       "--replace, and only once the new recording holds its first frame. One run at a time writes an\n"
       "--out: a second refuses at once (an advisory lock, OUT.lock, while the first runs).");
-  c->add_option("--device", options->device, "a pty or serial port PATH[?baud=N] (raw 8N1, default 115200), tcp://HOST:PORT, or replay:FILE[?speed=S]: "
-                "a recording played back as a device (S = 1 as recorded, the default; 2 twice as fast; 0 as fast as "
-                "possible), its first segment, then its end")->required();
-  c->add_option("--out", options->out_path, "recording to write")->required();
-  auto replace = std::make_shared<bool>(false);
-  c->add_flag("--replace", *replace, "write over an existing --out (once the new recording holds a frame)");
-  c->add_option("--format", *format, "what the device sends (docs/protocol.md): binary frames, text lines, or auto: the "
-                "first intact frame or line settles it, at every opening of the device")
-      ->check(CLI::IsMember({"binary", "text", "auto"}))->capture_default_str();
-  c->add_option("--seconds", options->seconds, "stop after this long (0: at the device's end)")
-      ->check(CLI::Range(0.0, 1e7))->capture_default_str();
-  c->add_flag("--reconnect", options->reconnect, "when the device goes away, reopen it with back-off (0.1 s doubling to 2 s) "
-              "until --seconds ends; needs --seconds");
-  c->add_option("--instrument", *instrument, "instrument config JSON to store in the recording")->check(CLI::ExistingFile);
-  c->add_option("--calibration", *calibration, "chain calibration JSON to store in the recording")->check(CLI::ExistingFile);
-  c->add_option("--transform", *transform, "InstrumentToModel JSON (flexnav register / frames) to store in the recording: "
-                "its readers place the instrument in the model with it")->check(CLI::ExistingFile);
-  c->add_option("--base-igtl", options->base_address, "HOST:PORT:NAME: the instrument's base tracked by an OpenIGTLink "
-                "server (PlusServer's BaseToTracker, say), recorded with the frames; replays place the shape with it");
-  c->callback([options, instrument, calibration, transform, format, replace] {
-    const OutputLock lock(options->out_path);  // a second run on this --out refuses here
-    if (!*replace && std::filesystem::exists(options->out_path))
-      throw std::invalid_argument(options->out_path + " exists: give --replace to write over it");
-    options->format = parseWireFormat(*format);
-    if (options->reconnect && options->seconds <= 0.0) throw std::invalid_argument("--reconnect needs --seconds");
-    options->instrument_json = instrumentText(*instrument, options->sensors);
-    options->calibration_json = calibrationText(*calibration);
-    options->instrument_to_model_json = transformText(*transform);
-    if (!options->base_address.empty()) parseIgtlAddress(options->base_address);  // before anything is opened
-    const StreamRecordingSummary summary = recordStream(*options, stopFlag());
-    const DecoderStats& s = summary.stats;
-    const nlohmann::json report = {{"out", options->out_path}, {"frames", s.frames}, {"crc_errors", s.crc_errors},
-                                   {"dropped_frames", s.dropped_frames}, {"out_of_order", s.out_of_order},
-                                   {"resyncs", s.resyncs}, {"bytes_skipped", s.bytes_skipped},
-                                   {"unsupported", s.unsupported}, {"long_lines", s.long_lines},
-                                   {"malformed_lines", s.malformed_lines}, {"wrong_sensors", s.wrong_sensors},
-                                   {"time_backwards", s.time_backwards}, {"time_leaps", s.time_leaps},
-                                   {"sequence_jumps", s.sequence_jumps}, {"clock_restarts", s.clock_restarts},
-                                   {"format", wireFormatName(summary.format)},
-                                   {"reconnects", summary.reconnects}, {"device_ended", summary.device_ended},
-                                   {"elapsed_s", summary.elapsed_s}, {"base_poses", summary.base.poses},
-                                   {"base_drops", igtlDropsJson(summary.base.drops)}, {"base", baseFeedJson(summary.base)}};
-    std::cout << report.dump() << std::endl;
-  });
+  addRecordOptions(*c, *o);
+  c->callback([o] { runRecord(*o); });
 }
 
 }  // namespace flexnav

@@ -27,12 +27,6 @@ nlohmann::json perLabel(const std::vector<std::string>& labels, const std::vecto
   return j;
 }
 
-Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const auto& p : points) c += p / static_cast<double>(points.size());
-  return c;
-}
-
 nlohmann::json matrixRows(const Eigen::Matrix4d& m) {
   nlohmann::json rows = nlohmann::json::array();
   for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
@@ -48,6 +42,18 @@ FiducialSet movingInFixedConvention(const FiducialSet& moving, const FiducialSet
     return inConvention(moving, fixed.convention);
   }
   return moving;
+}
+
+// The predicted TRE at the targets (or the fiducials' centroid) into `j`.
+void addPredictedTre(const RegisterOptions& o, const MatchedFiducials& matched, RegistrationMode mode, nlohmann::json& j,
+                     std::vector<std::string>& warnings) {
+  const std::vector<Eigen::Vector3d> targets =
+      o.targets.empty() ? std::vector<Eigen::Vector3d>{centroidOf(matched.moving)} : readFiducials(o.targets).points_mm;
+  const PredictedTre tre = predictedTre(matched.moving, targets, o.fle_mm);
+  j["tre_rms_mm"] = tre.rms_mm;
+  j["tre_mm"] = tre.at_targets_mm;
+  j["tre_at"] = o.targets.empty() ? "fiducial centroid" : o.targets;
+  if (mode != RegistrationMode::kRigid) warnings.push_back("the predicted TRE assumes a rigid registration");
 }
 
 void runRegister(const RegisterOptions& o) {
@@ -67,21 +73,7 @@ void runRegister(const RegisterOptions& o) {
                       {"fixed", o.fixed},
                       {"moving", o.moving},
                       {"date", utcNow()}};
-  if (o.fle_mm > 0.0) {
-    const std::vector<Eigen::Vector3d> targets =
-        o.targets.empty() ? std::vector<Eigen::Vector3d>{centroid(matched.moving)} : readFiducials(o.targets).points_mm;
-    double sum_squares = 0.0;
-    nlohmann::json per_target = nlohmann::json::array();
-    for (const auto& t : targets) {
-      const double tre = predictedTre_mm(matched.moving, t, o.fle_mm);
-      per_target.push_back(tre);
-      sum_squares += tre * tre;
-    }
-    j["tre_rms_mm"] = std::sqrt(sum_squares / targets.size());
-    j["tre_mm"] = per_target;
-    j["tre_at"] = o.targets.empty() ? "fiducial centroid" : o.targets;
-    if (mode != RegistrationMode::kRigid) warnings.push_back("the predicted TRE assumes a rigid registration");
-  }
+  if (o.fle_mm > 0.0) addPredictedTre(o, matched, mode, j, warnings);
   j["warnings"] = warnings;
   writeFileAtomically(o.out, j.dump(2) + "\n");
   std::cout << formatted("%s registration of %zu fiducials: FRE %.3f mm rms", toString(mode).c_str(),

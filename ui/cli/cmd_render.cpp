@@ -3,7 +3,6 @@
 // where known and a caption (time, the tip against the plan, loops), from a fixed, following or the
 // tip's own camera.
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -12,23 +11,20 @@
 
 #include <Eigen/Geometry>
 
-#include "core/calibration/sensor_calibration.h"
+#include "core/common/units.h"
 #include "core/geometry/plan_progress.h"
 #include "core/shape/look_ahead_tracker.h"
-#include "core/shape/forming_loop.h"
-#include "core/shape/loop_detection.h"
 #include "core/shape/shape_error.h"
+#include "core/shape/shape_loops.h"
 #include "core/shape/shape_pipeline.h"
+#include "core/shape/shape_series.h"
 #include "core/shape/shape_trust_report.h"
 #include "io/files/atomic_file.h"
-#include "io/files/calibration_json.h"
-#include "io/files/csv_table.h"
-#include "io/files/imu_csv.h"
+#include "io/files/calibrated_imu_chain.h"
 #include "io/files/input_paths.h"
 #include "io/files/instrument_json.h"
 #include "io/files/path_json.h"
 #include "io/files/pose_csv.h"
-#include "io/files/raw_scale_json.h"
 #include "io/files/shape_csv.h"
 #include "io/files/text_format.h"
 #include "io/files/transform_json.h"
@@ -80,7 +76,7 @@ Eigen::Isometry3d instrumentToModel(const std::string& path) {
 
 ShapePipelineSettings shapeSettings(const RenderOptions& o) {
   ShapePipelineSettings settings;
-  settings.every_s = 1.0 / o.fps;
+  settings.every_s = periodOf_s(o.fps);
   settings.cradle_s = o.cradle_s;
   settings.cradle_if_rested = true;  // a viewer, as the ParaView reader
   return settings;
@@ -100,9 +96,7 @@ RenderInput imuInput(const RenderOptions& o) {
   ShapePipelineSettings settings = shapeSettings(o);
   settings.look_ahead_s = o.look_ahead_s;
   const PoseTrack base = o.base.empty() ? PoseTrack() : readPoseTrackCsv(o.base);
-  auto samples = readImuChain(CsvTable::read(o.imu));
-  markClipped(samples, rawScaleOfInstrumentFile(o.instrument));
-  if (!o.calibration.empty()) samples = applyCalibration(readChainCalibration(o.calibration), std::move(samples));
+  const auto samples = readCalibratedImuChain(o.imu, o.instrument, o.calibration);
   RenderInput input{reconstructShapes(instrument, samples, base, settings, terminalProgress("shape")), std::nullopt, {},
                     !o.base.empty(), instrument.sensorArcs_mm()};
   if (input.shapes.empty()) throw std::runtime_error(o.imu + ": no shape could be made (it ends in the cradle time)");
@@ -138,16 +132,15 @@ void runRender(const RenderOptions& o) {
     refuseOutputOverInput(o.video);
     renderer.startVideo(o.video, o.fps);
   }
-  const double end_s = o.seconds > 0.0 ? input.shapes.front().t_s + o.seconds : INFINITY;
+  const std::size_t count = shapesWithin(input.shapes, o.seconds);
+  const std::vector<std::optional<FormingLoop>> loops = formingLoopsOf(input.shapes, input.sensor_arcs_mm);
   const auto progress = terminalProgress("render");
   int frames = 0;
   std::string last_caption;
-  FormingLoopDetector forming;
-  for (const TimedShape& shape : input.shapes) {
-    if (shape.t_s > end_s + 1e-9) break;
+  for (std::size_t i = 0; i < count; ++i) {
+    const TimedShape& shape = input.shapes[i];
     const std::string png = (std::filesystem::path(o.out) / formatted("frame_%05d.png", frames++)).string();
-    const std::optional<FormingLoop> loop = forming.update(shape.t_s, shape.depth_mm, input.sensor_arcs_mm, shape.slips_mm);
-    const SceneFrame frame = sceneFrame(shape, to_model, plan, truthAt(input.truth, shape.t_s), input.tracked_base, loop);
+    const SceneFrame frame = sceneFrame(shape, to_model, plan, truthAt(input.truth, shape.t_s), input.tracked_base, loops[i]);
     renderer.render(frame, png);
     last_caption = frame.caption;
     if (progress) progress(static_cast<double>(frames) / static_cast<double>(input.shapes.size()));

@@ -4,48 +4,19 @@
 #include <memory>
 #include <stdexcept>
 
-#include "core/common/raw_counts.h"
+#include "core/common/units.h"
 #include "core/shape/shape_trust_report.h"
 #include "io/files/atomic_file.h"
-#include "io/files/csv_rows.h"
 #include "io/files/plus_sequence.h"
-#include "io/files/raw_scale_json.h"
 #include "io/files/shape_plus_sequence.h"
-#include "io/files/text_format.h"
+#include "io/offline/recording_imu_csv.h"
 #include "io/offline/recording_shapes.h"
-#include "io/process/stop_request.h"
 #include "io/recording/recording.h"
-#include "io/recording/timed_frames.h"
 #include "ui/cli/commands.h"
 
 namespace flexnav {
 
 namespace {
-
-constexpr std::size_t kFlushBytes = 1 << 20;
-constexpr std::uint64_t kFramesBetweenStopChecks = 4096;  // a few ms of reading
-
-std::string unitsComment(const std::string& rec, const RecordingHeader& header, const InstrumentRawScale* raw) {
-  const std::string about = "# flexnav replay of " + rec + " (device " + header.device + ", started " + header.started_utc + ")\n";
-  if (!raw) return about + "# raw int16 counts, not physical units: the recording has no instrument config (record --instrument)\n";
-  return about + formatted("# physical units (m/s^2, rad/s, uT) = counts x %.9g, %.9g, %.9g per count (%s)\n",
-                   raw->scale.accel_mps2_per_count, raw->scale.gyro_radps_per_count, raw->scale.mag_uT_per_count,
-                   raw->from_config ? "the instrument's raw_scale" : "ICM-20948 LSBs: the instrument config has no raw_scale");
-}
-
-// Read once before anything is written, so that a damaged recording is refused (or its damage
-// said in the CSV's first lines) without a half-written output.
-RecordingDamage damageOf(const std::string& rec) {
-  RecordingReader reader(rec);
-  DecodedFrame frame;
-  for (std::uint64_t n = 0; reader.nextFrame(frame); ++n)
-    if (n % kFramesBetweenStopChecks == 0) throwIfStopRequested();
-  return reader.damage();
-}
-
-std::string damageComment(const RecordingDamage& damage) {
-  return damage.spans ? "# damaged recording: " + damageSummary(damage) + "; the frames there are lost\n" : "";
-}
 
 struct ReplayOptions {
   std::string rec, csv, mha;
@@ -53,8 +24,10 @@ struct ReplayOptions {
   double every_ms = 100.0, cradle_s = 3.0;
 };
 
+// Read once before anything is written, so that a damaged recording is refused (or its damage
+// said in the CSV's first lines) without a half-written output.
 RecordingDamage refuseDamage(const ReplayOptions& o) {
-  const RecordingDamage damage = damageOf(o.rec);
+  const RecordingDamage damage = scanRecordingDamage(o.rec);
   if (damage.spans && !o.accept_damage)
     throw std::runtime_error(o.rec + ": " + damageSummary(damage) + "; --accept-damage exports the sound records");
   return damage;
@@ -64,7 +37,7 @@ RecordingDamage refuseDamage(const ReplayOptions& o) {
 std::size_t exportMha(const ReplayOptions& o) {
   refuseDamage(o);
   RecordingShapeOptions options;
-  options.settings.every_s = o.every_ms / 1000.0;
+  options.settings.every_s = secondsOfMs(o.every_ms);
   options.settings.cradle_s = o.cradle_s;
   options.settings.cradle_if_rested = true;
   const RecordingShapes recorded = shapesOfRecording(o.rec, options);
@@ -76,43 +49,7 @@ std::size_t exportMha(const ReplayOptions& o) {
   return recorded.shapes.size();
 }
 
-std::uint64_t exportCsv(const ReplayOptions& o) {
-  const RecordingDamage damage = refuseDamage(o);
-  const std::string& rec = o.rec;
-  const std::string& csv_path = o.csv;
-  RecordingReader reader(rec);
-  const RecordingHeader& header = reader.header();
-  std::unique_ptr<InstrumentRawScale> raw;
-  if (!header.instrument_json.empty())
-    raw = std::make_unique<InstrumentRawScale>(rawScaleOfInstrument(header.instrument_json, rec));
-  AtomicFile file(csv_path);
-  CsvRows out(unitsComment(rec, header, raw.get()) + damageComment(damage) + "t,sensor,ax,ay,az,gx,gy,gz,mx,my,mz");
-  DecodedFrame frame;
-  std::uint64_t rows = 0;
-  double t_s = 0.0;
-  TimedFrames frames(reader);  // late frames passed over: the CSV's times increase
-  while (frames.next(frame, t_s)) {
-    for (std::size_t i = 0; i < frame.sensors.size(); ++i, ++rows) {
-      const RawCounts& c = frame.sensors[i];
-      out.fixed(t_s, 6).integer(static_cast<long long>(i));
-      if (!raw) {
-        for (const std::int16_t count : c) out.integer(count);
-      } else {
-        const ImuSample s = physicalSample(c, raw->scale, t_s, static_cast<int>(i));
-        for (const Eigen::Vector3d* v : {&s.accel_mps2, &s.gyro_radps, &s.mag_uT})
-          out.general(v->x(), 7).general(v->y(), 7).general(v->z(), 7);
-      }
-      out.endRow();
-    }
-    if (out.str().size() > kFlushBytes) {
-      out.moveTo(file.stream());
-      throwIfStopRequested();
-    }
-  }
-  out.moveTo(file.stream());
-  file.commit();
-  return rows;
-}
+std::uint64_t exportCsv(const ReplayOptions& o) { return exportImuChainCsv(o.rec, o.csv, refuseDamage(o)); }
 
 }  // namespace
 

@@ -1,31 +1,22 @@
 // flexnav serve-igtl: the live shape (a device or a recording played back) to 3D Slicer and other
 // OpenIGTLink clients (io/igtl/igtl_server.h).
-#include <chrono>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
-#include <thread>
-#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "core/common/percentile.h"
 #include "io/files/text_format.h"
 #include "io/files/transform_json.h"
 #include "io/igtl/igtl_drops_json.h"
 #include "io/igtl/igtl_pose_receiver.h"
-#include "io/igtl/igtl_server.h"
-#include "io/igtl/igtl_shape_state.h"
 #include "io/live/base_feed_report.h"
 #include "io/live/chain_shape_setup.h"
+#include "io/live/igtl_shape_broadcast.h"
 #include "io/offline/recording_shapes.h"
-#include "io/live/stream_health.h"
-#include "io/live/stream_processor.h"
 #include "io/process/stop_request.h"
 #include "io/recording/recording.h"
-#include "io/transport/host_clock.h"
 #include "ui/cli/commands.h"
 
 namespace flexnav {
@@ -40,20 +31,6 @@ struct ServeOptions {
   double seconds = 0.0;
   double cradle_s = 3.0;
 };
-
-using HeldTransforms = std::vector<std::pair<std::string, Eigen::Matrix4d>>;
-
-HeldTransforms heldTransforms(const std::vector<std::string>& items) {
-  HeldTransforms held;
-  for (const std::string& item : items) {
-    const std::size_t equals = item.find('=');
-    if (equals == std::string::npos) throw std::invalid_argument("--set needs NAME=FILE, got '" + item + "'");
-    const std::string name = item.substr(0, equals);
-    checkIgtlName(name, "--set");
-    held.emplace_back(name, readTransformJson(item.substr(equals + 1)));
-  }
-  return held;
-}
 
 StreamProcessorSettings processorSettings(const ServeOptions& o) {
   StreamProcessorSettings settings;
@@ -75,75 +52,53 @@ StreamProcessorSettings processorSettings(const ServeOptions& o) {
   return settings;
 }
 
-IgtlBytes heldMessages(const HeldTransforms& held, const StreamHealth& health) {
-  IgtlBytes bytes;
-  const std::uint64_t now = unixNow_us();
-  for (const auto& [name, matrix] : held) appendTransform(bytes, name, matrix, now);
-  appendStatus(bytes, "FlexNav", health.ready() ? IgtlStatusCode::kOk : IgtlStatusCode::kNotReady, health.text, now);
-  return bytes;
+NamedTransforms heldTransforms(const std::vector<std::string>& items) {
+  NamedTransforms held;
+  for (const std::string& item : items) {
+    const auto [name, path] = splitNamedFile(item, "--set");
+    checkIgtlName(name, "--set");
+    held.emplace_back(name, readTransformJson(path));
+  }
+  return held;
+}
+
+IgtlShapeBroadcastSettings broadcastSettings(const ServeOptions& o) {
+  IgtlShapeBroadcastSettings settings;
+  settings.held = heldTransforms(o.held);
+  settings.processor = processorSettings(o);
+  settings.server = o.server;
+  settings.seconds = o.seconds;
+  return settings;
+}
+
+void printProgress(const IgtlShapeBroadcastProgress& p) {
+  std::cerr << formatted("serve-igtl: %.0f s, %llu frames, %llu clients, %llu states sent\n", p.elapsed_s,
+                         static_cast<unsigned long long>(p.frames), static_cast<unsigned long long>(p.clients_now),
+                         static_cast<unsigned long long>(p.states_sent));
+}
+
+nlohmann::json summaryJson(const IgtlShapeBroadcastSummary& s) {
+  const DecoderStats& stats = s.stream.stats;
+  const IgtlServerCounts& c = s.server;
+  return {{"port", s.port}, {"frames", stats.frames}, {"shapes", s.shapes},
+          {"crc_errors", stats.crc_errors}, {"dropped_frames", stats.dropped_frames},
+          {"wrong_sensors", stats.wrong_sensors}, {"time_backwards", stats.time_backwards},
+          {"time_leaps", stats.time_leaps}, {"sequence_jumps", stats.sequence_jumps},
+          {"clients_accepted", c.clients_accepted}, {"clients_refused", c.clients_refused},
+          {"clients_timed_out", c.clients_timed_out}, {"clients_lost", c.clients_lost},
+          {"client_drops", igtlDropsJson(c.drops)}, {"base_drops", igtlDropsJson(s.stream.base.drops)},
+          {"states_sent", c.states_sent}, {"states_superseded", c.states_superseded},
+          {"latency_p50_us", s.latency_p50_us}, {"latency_p99_us", s.latency_p99_us},
+          {"base", baseFeedJson(s.stream.base)}};
 }
 
 void serve(const ServeOptions& o) {
-  const HeldTransforms held = heldTransforms(o.held);
-  StreamProcessorSettings settings = processorSettings(o);
-  const std::vector<double> arcs = settings.setup.instrument.sensorArcs_mm();
-  IgtlServer server(o.server);
-  StreamProcessor processor(std::move(settings));  // a bad device fails here, before the line below
-  std::cerr << "serve-igtl: listening on " << o.server.bind_address << ":" << server.port() << std::endl;
-  const auto start = std::chrono::steady_clock::now();
-  auto next_held = start;
-  std::vector<double> latencies;
-  std::int64_t unix_origin_us = 0;  // the device clock as Unix time: the first frame's arrival less its stream time
-  std::uint64_t shapes = 0;
-  std::optional<StreamCondition> told;  // the condition the held STATUS tells
-  BaseFeedWatch base_watch(o.base_address);
-  for (;;) {
-    const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (stopFlag() || (o.seconds > 0.0 && elapsed_s >= o.seconds)) break;
-    if (auto state = processor.takeNewest(0.05)) {
-      if (shapes++ == 0) unix_origin_us = static_cast<std::int64_t>(state->received_unix_us) - static_cast<std::int64_t>(state->t_s * 1e6);
-      const auto unix_us = static_cast<std::uint64_t>(unix_origin_us + static_cast<std::int64_t>(state->t_s * 1e6));
-      const bool tdata = server.counts().tdata_clients > 0;
-      server.publish(std::make_shared<const IgtlState>(
-          igtlStateOfShape(state->shape, state->quality, arcs, unix_us, state->received, tdata)));
-    }
-    const StreamProcessorCounts counts = processor.counts();
-    if (!counts.error.empty()) throw std::runtime_error(processor.counts().error);
-    if (!o.base_address.empty())
-      if (auto line = base_watch.check(counts.base, elapsed_s)) std::cerr << "serve-igtl: " << *line << std::endl;
-    const StreamHealth health = streamHealth(counts, std::chrono::steady_clock::now());
-    if (health.condition != told) server.setHeld(heldMessages(held, health));  // at once, not at the next second
-    told = health.condition;
-    if (std::chrono::steady_clock::now() >= next_held || !counts.running) {
-      server.setHeld(heldMessages(held, health));
-      next_held += std::chrono::seconds(1);
-      const std::vector<double> taken = server.takeLatencies_us();
-      latencies.insert(latencies.end(), taken.begin(), taken.end());
-      const IgtlServerCounts c = server.counts();
-      std::cerr << formatted("serve-igtl: %.0f s, %llu frames, %llu clients, %llu states sent\n", elapsed_s,
-                             static_cast<unsigned long long>(counts.stats.frames),
-                             static_cast<unsigned long long>(c.clients_now), static_cast<unsigned long long>(c.states_sent));
-    }
-    if (!counts.running && !processor.hasNewState()) break;  // the device ended and its last shape went out
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let clients take the last state and status
-  processor.stop();
-  const std::vector<double> taken = server.takeLatencies_us();
-  latencies.insert(latencies.end(), taken.begin(), taken.end());
-  const StreamProcessorCounts counts = processor.counts();
-  const IgtlServerCounts c = server.counts();
-  const nlohmann::json report = {{"port", server.port()}, {"frames", counts.stats.frames}, {"shapes", shapes},
-                                 {"crc_errors", counts.stats.crc_errors}, {"dropped_frames", counts.stats.dropped_frames},
-                                 {"wrong_sensors", counts.stats.wrong_sensors}, {"time_backwards", counts.stats.time_backwards},
-                                 {"time_leaps", counts.stats.time_leaps}, {"sequence_jumps", counts.stats.sequence_jumps},
-                                 {"clients_accepted", c.clients_accepted}, {"clients_refused", c.clients_refused},
-                                 {"clients_timed_out", c.clients_timed_out}, {"clients_lost", c.clients_lost},
-                                 {"client_drops", igtlDropsJson(c.drops)}, {"base_drops", igtlDropsJson(counts.base.drops)},
-                                 {"states_sent", c.states_sent},
-                                 {"states_superseded", c.states_superseded},
-                                 {"latency_p50_us", percentile(latencies, 0.5)}, {"latency_p99_us", percentile(latencies, 0.99)},
-                                 {"base", baseFeedJson(counts.base)}};
-  std::cout << report.dump() << std::endl;
+  IgtlShapeBroadcast broadcast(broadcastSettings(o));  // a bad device fails here, before the line below
+  std::cerr << "serve-igtl: listening on " << o.server.bind_address << ":" << broadcast.port() << std::endl;
+  IgtlShapeBroadcastEvents events;
+  events.each_second = printProgress;
+  events.base_line = [](const std::string& line) { std::cerr << "serve-igtl: " << line << std::endl; };
+  std::cout << summaryJson(broadcast.run(stopFlag(), events)).dump() << std::endl;
 }
 
 }  // namespace

@@ -5,20 +5,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/units.h"
 #include "core/shape/look_ahead_tracker.h"
-#include "core/shape/forming_loop.h"
-#include "core/shape/loop_detection.h"
 #include "core/shape/shape_error.h"
+#include "core/shape/shape_loops.h"
 #include "core/shape/shape_pipeline.h"
 #include "core/shape/shape_trust_report.h"
 #include "io/files/atomic_file.h"
+#include "io/files/calibrated_imu_chain.h"
 #include "io/files/input_paths.h"
-#include "io/files/calibration_json.h"
-#include "io/files/csv_table.h"
-#include "io/files/imu_csv.h"
 #include "io/files/instrument_json.h"
 #include "io/files/pose_csv.h"
-#include "io/files/raw_scale_json.h"
 #include "io/files/shape_csv.h"
 #include "io/files/text_format.h"
 #include "ui/cli/commands.h"
@@ -37,57 +34,61 @@ struct ShapeOptions {
 
 // Per shape: the shaft's loops in view ("kind": "coil") and a loop forming or held ("forming":
 // the tip lagging the handle, core/shape/forming_loop.h).
-nlohmann::json loopsJson(const std::vector<TimedShape>& shapes, const InstrumentConfig& instrument) {
+nlohmann::json loopsJson(const std::vector<TimedShape>& shapes, const std::vector<ShapeLoops>& loops) {
   nlohmann::json events = nlohmann::json::array();
-  FormingLoopDetector forming;
-  for (const TimedShape& shape : shapes) {
-    for (const LoopEvent& e : detectLoops(shape.shape.centreline))
-      events.push_back({{"t", shape.t_s}, {"kind", "coil"}, {"arc_from_mm", e.arc_from_mm}, {"arc_to_mm", e.arc_to_mm},
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    const double t = shapes[i].t_s;
+    for (const LoopEvent& e : loops[i].coils)
+      events.push_back({{"t", t}, {"kind", "coil"}, {"arc_from_mm", e.arc_from_mm}, {"arc_to_mm", e.arc_to_mm},
                         {"turning_deg", e.turning_deg}, {"crossing", e.crossing}, {"view", e.view}});
-    if (const auto loop = forming.update(shape.t_s, shape.depth_mm, instrument.sensorArcs_mm(), shape.slips_mm))
-      events.push_back({{"t", shape.t_s}, {"kind", "forming"}, {"began_s", loop->began_s}, {"arc_from_mm", loop->arc_from_mm},
+    if (const auto& loop = loops[i].forming)
+      events.push_back({{"t", t}, {"kind", "forming"}, {"began_s", loop->began_s}, {"arc_from_mm", loop->arc_from_mm},
                         {"arc_to_mm", loop->arc_to_mm}, {"tip_lag_mm", loop->tip_lag_mm}, {"inserted_mm", loop->inserted_mm}});
   }
   return events;
 }
 
 // One line per forming loop: when it began and was first seen, the largest lag, where.
-std::string formingLoopsSummary(const nlohmann::json& events) {
+std::string formingLoopsText(const std::vector<TimedShape>& shapes, const std::vector<ShapeLoops>& loops) {
   std::string text;
-  double began = -1.0, seen = 0.0, lag = 0.0, from = 0.0, to = 0.0;
-  auto flush = [&] {
-    if (began >= 0.0)
-      text += formatted("loop forming from %.1f s (seen at %.1f s): the tip lagged the handle by up to %.1f mm, "
-                        "the shaft from %.0f to %.0f mm\n", began, seen, lag, from, to);
-  };
-  for (const auto& e : events) {
-    if (e["kind"] != "forming") continue;
-    if (e["began_s"].get<double>() != began) {
-      flush();
-      began = e["began_s"], seen = e["t"], lag = 0.0;
-    }
-    if (e["tip_lag_mm"].get<double>() > lag) lag = e["tip_lag_mm"], from = e["arc_from_mm"], to = e["arc_to_mm"];
-  }
-  flush();
+  for (const FormingLoopSummary& s : formingLoopSummaries(shapes, loops))
+    text += formatted("loop forming from %.1f s (seen at %.1f s): the tip lagged the handle by up to %.1f mm, "
+                      "the shaft from %.0f to %.0f mm\n", s.began_s, s.seen_s, s.tip_lag_mm, s.arc_from_mm, s.arc_to_mm);
   return text;
+}
+
+ShapePipelineSettings shapeSettings(const ShapeOptions& o) {
+  ShapePipelineSettings settings;
+  settings.method = parseShapeMethod(o.method);
+  settings.every_s = secondsOfMs(o.every_ms);
+  settings.shape.step_mm = o.step_mm;
+  settings.cradle_s = o.cradle_s;
+  settings.path_memory = !o.no_memory;
+  if (o.look_ahead_given && o.look_ahead_s > 0.0 && !remembersPath(settings))
+    throw std::invalid_argument("--look-ahead-s needs the smooth method with the path memory");
+  settings.look_ahead_s = remembersPath(settings) ? o.look_ahead_s : 0.0;
+  return settings;
+}
+
+void printShapes(const ShapeOptions& o, const ShapePipelineSettings& settings, const std::vector<TimedShape>& shapes,
+                 const std::vector<ShapeLoops>& loops, std::size_t loop_events, const ShapeError& error) {
+  std::cout << formatted("%zu shapes (%s%s, every %g ms, %g mm steps) from t = %.2f to %.2f s; %zu loop events\n",
+                         shapes.size(), o.method.c_str(),
+                         settings.look_ahead_s > 0.0 ? formatted(", %g s look-ahead", settings.look_ahead_s).c_str() : "",
+                         o.every_ms, o.step_mm, shapes.front().t_s, shapes.back().t_s, loop_events);
+  std::cout << formingLoopsText(shapes, loops);
+  std::cerr << untrustedShapesWarning(shapes);
+  if (error.frames > 0)
+    std::cout << formatted("against the truth at %d times: rms %.2f mm (max %.1f), tip rms %.2f mm (max %.1f)\n",
+                           error.frames, error.rms_mm, error.max_mm, error.tip_rms_mm, error.tip_max_mm);
+  std::cout << "wrote " << o.out << "\n";
 }
 
 void runShape(const ShapeOptions& o) {
   const InstrumentConfig instrument = readInstrumentJson(o.instrument);
-  ShapePipelineSettings settings;
-  settings.method = parseShapeMethod(o.method);
-  settings.every_s = o.every_ms / 1000.0;
-  settings.shape.step_mm = o.step_mm;
-  settings.cradle_s = o.cradle_s;
-  settings.path_memory = !o.no_memory;
-  const bool remembers = settings.method == ShapeMethod::kSmooth && settings.path_memory;
-  if (o.look_ahead_given && o.look_ahead_s > 0.0 && !remembers)
-    throw std::invalid_argument("--look-ahead-s needs the smooth method with the path memory");
-  settings.look_ahead_s = remembers ? o.look_ahead_s : 0.0;
+  const ShapePipelineSettings settings = shapeSettings(o);
   const PoseTrack base = o.base.empty() ? PoseTrack() : readPoseTrackCsv(o.base);
-  auto samples = readImuChain(CsvTable::read(o.imu));
-  markClipped(samples, rawScaleOfInstrumentFile(o.instrument));
-  if (!o.calibration.empty()) samples = applyCalibration(readChainCalibration(o.calibration), std::move(samples));
+  const auto samples = readCalibratedImuChain(o.imu, o.instrument, o.calibration);
   const std::vector<TruthCentreline> truth = o.truth.empty() ? std::vector<TruthCentreline>() : readCentrelinesCsv(o.truth);
   OutputFiles outputs;  // opened before the long part, placed together after it
   AtomicFile& shape_file = outputs.add(o.out);
@@ -96,26 +97,17 @@ void runShape(const ShapeOptions& o) {
   AtomicFile* quality_file = o.quality_out.empty() ? nullptr : &outputs.add(o.quality_out);
 
   const std::vector<TimedShape> shapes = reconstructShapes(instrument, samples, base, settings, terminalProgress("shape"));
-  const nlohmann::json loops = loopsJson(shapes, instrument);
+  const std::vector<ShapeLoops> loops = loopsOfShapes(shapes, instrument.sensorArcs_mm());
+  const nlohmann::json events = loopsJson(shapes, loops);
   const ShapeError error = truth.empty() ? ShapeError() : compareWithTruth(shapes, truth);
   if (!truth.empty() && error.frames == 0)
     throw std::invalid_argument(o.truth + ": no shape time matches a time of the truth");
   shape_file.stream() << shapeCsv(shapes);
   if (sensors_file) sensors_file->stream() << sensorPositionsCsv(shapes, instrument);
-  if (loops_file) loops_file->stream() << loops.dump(2) << "\n";
+  if (loops_file) loops_file->stream() << events.dump(2) << "\n";
   if (quality_file) quality_file->stream() << shapeQualityCsv(shapes);
   outputs.commitAll();
-
-  std::cout << formatted("%zu shapes (%s%s, every %g ms, %g mm steps) from t = %.2f to %.2f s; %zu loop events\n",
-                         shapes.size(), o.method.c_str(),
-                         settings.look_ahead_s > 0.0 ? formatted(", %g s look-ahead", settings.look_ahead_s).c_str() : "",
-                         o.every_ms, o.step_mm, shapes.front().t_s, shapes.back().t_s, loops.size());
-  std::cout << formingLoopsSummary(loops);
-  std::cerr << untrustedShapesWarning(shapes);
-  if (!truth.empty())
-    std::cout << formatted("against the truth at %d times: rms %.2f mm (max %.1f), tip rms %.2f mm (max %.1f)\n",
-                           error.frames, error.rms_mm, error.max_mm, error.tip_rms_mm, error.tip_max_mm);
-  std::cout << "wrote " << o.out << "\n";
+  printShapes(o, settings, shapes, loops, events.size(), error);
 }
 
 }  // namespace

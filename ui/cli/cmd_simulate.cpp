@@ -79,6 +79,23 @@ SimulationResult simulateForStreaming(const SimulationOptions& options, const st
   return result;
 }
 
+VirtualDeviceSettings deviceSettings(const SimulationOptions& sim, const StreamOptions& stream) {
+  VirtualDeviceSettings s;
+  s.sensors = stream.sensors;
+  s.rate_hz = sim.settings.rate_hz;
+  s.seconds = sim.seconds;
+  s.seed = sim.settings.seed;
+  s.earth = sim.settings.earth;
+  if (sim.noise == "none") s.mems = MemsSpec::idealQuantised();  // no errors, the same int16 scaling and range
+  s.text_lines = stream.text_lines;
+  s.corrupt_rate = stream.corrupt_rate;
+  s.drop_rate = stream.drop_rate;
+  s.wait_reader_s = stream.wait_reader_s;
+  s.link_path = stream.link_path;
+  s.speed = stream.speed;
+  return s;
+}
+
 void streamOverPty(const SimulationOptions& sim, const StreamOptions& stream, const std::string& out) {
   if (stream.corrupt_rate + stream.drop_rate > 1.0)
     throw std::invalid_argument("--corrupt-rate plus --drop-rate must not exceed 1");
@@ -95,19 +112,7 @@ void streamOverPty(const SimulationOptions& sim, const StreamOptions& stream, co
     tracker.emplace(settings);
     std::cerr << "tracker: BaseToTracker on 127.0.0.1:" << tracker->port() << std::endl;
   }
-  VirtualDeviceSettings s;
-  s.sensors = stream.sensors;
-  s.rate_hz = sim.settings.rate_hz;
-  s.seconds = sim.seconds;
-  s.seed = sim.settings.seed;
-  s.earth = sim.settings.earth;
-  if (sim.noise == "none") s.mems = MemsSpec::idealQuantised();  // no errors, the same int16 scaling and range
-  s.text_lines = stream.text_lines;
-  s.corrupt_rate = stream.corrupt_rate;
-  s.drop_rate = stream.drop_rate;
-  s.wait_reader_s = stream.wait_reader_s;
-  s.link_path = stream.link_path;
-  s.speed = stream.speed;
+  VirtualDeviceSettings s = deviceSettings(sim, stream);
   if (played) streamSimulation(s, *played, prepared.instrument.sensors.size(), prepared.settings);
   if (tracker) s.on_frame_due = simulatedTracker(*tracker, *played, s.rate_hz, stream.base_rate_hz);
   const VirtualDeviceCounts counts = runVirtualDevice(s, std::cout);

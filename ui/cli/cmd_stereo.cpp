@@ -7,7 +7,6 @@
 #include <memory>
 #include <cstdio>
 #include <map>
-#include <algorithm>
 #include <random>
 
 #include <opencv2/imgcodecs.hpp>
@@ -64,7 +63,7 @@ void runStereoCalibrate(const std::string& left_glob, const std::string& right_g
   const StereoRig rig = calibrateStereo(l, r, spec);
   writeStereoRig(out, rig);
   std::cout << formatted("stereo calibration: %.3f px rms over %d of %zu pairs, baseline %.2f mm\n", rig.rms_px,
-                         rig.pairs_used, left.size(), cv::norm(rig.T));
+                         rig.pairs_used, left.size(), stereoBaseline_mm(rig));
   std::cout << "wrote " << out << "\n";
 }
 
@@ -85,15 +84,6 @@ void runTriangulate(const std::string& stereo, const std::string& left, const st
   std::cout << "wrote " << out << " (" << found.size() << " markers, left camera frame)\n";
 }
 
-Eigen::Isometry3d boardPose(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> tilt(-0.45, 0.45), shift(-120, 120), depth(750, 1150);
-  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-  p.linear() = (Eigen::AngleAxisd(0.2 * tilt(rng), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitX())).toRotationMatrix();
-  p.translation() << shift(rng) - 120, 0.6 * shift(rng) - 75, depth(rng);
-  return p;
-}
-
 void writePair(const std::filesystem::path& dir, const std::string& stem, const RenderedPair& pair) {
   std::vector<unsigned char> bytes;
   for (const auto& [side, image] : {std::make_pair("left", pair.left), std::make_pair("right", pair.right)}) {
@@ -102,51 +92,42 @@ void writePair(const std::filesystem::path& dir, const std::string& stem, const 
   }
 }
 
-void runSimulateStereo(const std::string& scene, int pairs, std::uint64_t seed, const std::string& out) {
-  prepareOutputFolder(out);
+void writeBoardPairs(const std::string& scene, int pairs, std::uint64_t seed, const std::string& out) {
   const std::filesystem::path dir = out;
   const StereoRig rig = syntheticRig();
-  writeStereoRig((dir / "stereo_truth.json").string(), rig);
   std::mt19937_64 rng(seed);
-  FiducialSet truth;
   if (scene == "chessboard") {
-    for (int i = 0; i < pairs; ++i) writePair(dir, formatted("%02d", i), renderChessboard(rig, {9, 6}, 30.0, boardPose(rng), 2.0, seed + i));
+    for (int i = 0; i < pairs; ++i) writePair(dir, formatted("%02d", i), renderChessboard(rig, {9, 6}, 30.0, randomBoardPose(rng), 2.0, seed + i));
     std::cout << "wrote " << pairs << " chessboard pairs (9x6 inner corners, 30 mm squares) to " << out << "\n";
     return;
   }
-  if (scene == "charuco") {
-    for (int i = 0; i < pairs; ++i) writePair(dir, formatted("%02d", i), renderCharuco(rig, {7, 5}, 35.0, boardPose(rng), 2.0, seed + i));
-    std::cout << "wrote " << pairs << " ChArUco pairs (7x5 inner corners, 35 mm squares, DICT_4X4_50) to " << out << "\n";
-    return;
-  }
-  std::vector<SyntheticMarker> markers;
-  std::vector<Eigen::Vector3d> centres;
-  for (int k = 0; k < 6; ++k) {
-    SyntheticMarker m{k, Eigen::Isometry3d::Identity(), 40.0};
-    m.pose.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, -0.7, 0).normalized()).toRotationMatrix();
-    m.pose.translation() << (k % 3 - 1) * 110.0 + 60, (k / 3 - 0.5) * 120.0, 1000.0 + 20.0 * k;
-    markers.push_back(m);
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (const auto& p : markerCorners(m)) c += p / 4.0;
-    centres.push_back(c);
-    truth.points_mm.push_back(c);
-  }
-  // ArUco markers carry their id; blobs are named by their place from the left in the left image.
-  std::vector<int> order(markers.size());
-  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
-  if (scene == "blobs")
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return projectLeft(rig, centres[a]).x < projectLeft(rig, centres[b]).x; });
-  for (size_t k = 0; k < order.size(); ++k) truth.labels.push_back(scene == "aruco" ? "aruco_" + std::to_string(k) : "");
-  for (size_t rank = 0; rank < order.size() && scene == "blobs"; ++rank) truth.labels[order[rank]] = "blob_" + std::to_string(rank);
-  writePair(dir, "00", scene == "aruco" ? renderArucoMarkers(rig, markers, 2.0, seed) : renderBlobs(rig, centres, 5.0, 2.0, seed));
+  for (int i = 0; i < pairs; ++i) writePair(dir, formatted("%02d", i), renderCharuco(rig, {7, 5}, 35.0, randomBoardPose(rng), 2.0, seed + i));
+  std::cout << "wrote " << pairs << " ChArUco pairs (7x5 inner corners, 35 mm squares, DICT_4X4_50) to " << out << "\n";
+}
+
+void writeMarkerPair(const std::string& scene, std::uint64_t seed, const std::string& out) {
+  const std::filesystem::path dir = out;
+  const StereoRig rig = syntheticRig();
+  const std::vector<SyntheticMarker> markers = syntheticMarkerGrid();
+  FiducialSet truth;
+  for (const SyntheticMarker& m : markers) truth.points_mm.push_back(markerCentre(m));
+  truth.labels = syntheticMarkerLabels(rig, markers, scene == "aruco" ? MarkerKind::kAruco : MarkerKind::kBlobs);
+  writePair(dir, "00", scene == "aruco" ? renderArucoMarkers(rig, markers, 2.0, seed) : renderBlobs(rig, truth.points_mm, 5.0, 2.0, seed));
   writeFiducials((dir / "truth.csv").string(), truth);
   std::cout << "wrote a " << scene << " pair (6 markers about 1 m away) and truth.csv to " << out << "\n";
 }
 
-}  // namespace
+void runSimulateStereo(const std::string& scene, int pairs, std::uint64_t seed, const std::string& out) {
+  prepareOutputFolder(out);
+  writeStereoRig((std::filesystem::path(out) / "stereo_truth.json").string(), syntheticRig());
+  if (scene == "chessboard" || scene == "charuco") return writeBoardPairs(scene, pairs, seed, out);
+  writeMarkerPair(scene, seed, out);
+}
 
-void addStereoCommands(CLI::App& app) {
-  auto s = std::make_shared<std::map<std::string, std::string>>();
+using Options = std::map<std::string, std::string>;
+
+void addStereoCalibrateCommand(CLI::App& app) {
+  auto s = std::make_shared<Options>();
   auto square = std::make_shared<double>(0.0);
   auto marker = std::make_shared<double>(0.0);
   auto charuco = std::make_shared<bool>(false);
@@ -161,8 +142,10 @@ void addStereoCommands(CLI::App& app) {
   cal->callback([s, square, charuco, marker] {
     runStereoCalibrate((*s)["left"], (*s)["right"], (*s)["board"], *square, *charuco, *marker, (*s)["out"]);
   });
+}
 
-  auto t = std::make_shared<std::map<std::string, std::string>>();
+void addTriangulateCommand(CLI::App& app) {
+  auto t = std::make_shared<Options>();
   CLI::App* tri = app.add_subcommand("triangulate", "Fiducial markers in a stereo pair as labelled 3D points (mm, left camera frame)");
   tri->add_option("--stereo", (*t)["stereo"], "stereo.json from stereo-calibrate")->required()->check(CLI::ExistingFile);
   tri->add_option("--left", (*t)["left"], "left image")->required()->check(CLI::ExistingFile);
@@ -171,8 +154,10 @@ void addStereoCommands(CLI::App& app) {
       ->required()->check(CLI::IsMember({"aruco", "blobs"}));
   tri->add_option("--out", (*t)["out"], "points file: .csv (label,x,y,z), .fcsv or .mrk.json")->required();
   tri->callback([t] { runTriangulate((*t)["stereo"], (*t)["left"], (*t)["right"], (*t)["markers"], (*t)["out"]); });
+}
 
-  auto v = std::make_shared<std::map<std::string, std::string>>();
+void addSimulateStereoCommand(CLI::App& app) {
+  auto v = std::make_shared<Options>();
   auto pairs = std::make_shared<int>(8);
   auto seed = std::make_shared<std::uint64_t>(1);
   (*v)["scene"] = "aruco";
@@ -184,6 +169,14 @@ void addStereoCommands(CLI::App& app) {
   sim->add_option("--seed", *seed, "random seed")->capture_default_str();
   sim->add_option("--out", (*v)["out"], "output folder")->required();
   sim->callback([v, pairs, seed] { runSimulateStereo((*v)["scene"], *pairs, *seed, (*v)["out"]); });
+}
+
+}  // namespace
+
+void addStereoCommands(CLI::App& app) {
+  addStereoCalibrateCommand(app);
+  addTriangulateCommand(app);
+  addSimulateStereoCommand(app);
 }
 
 }  // namespace flexnav

@@ -266,3 +266,10 @@ TEST(GyroBias, FromStillPeriodsWithItsUncertainty) {
   nan_gyro[3].z() = NAN;
   EXPECT_NE(errorOf([&] { estimateGyroBias(nan_gyro); }).find("sample 4"), std::string::npos);
 }
+
+TEST(GyroBias, ItsMagnitudeInDegreesPerSecond) {
+  GyroBiasEstimate e;
+  e.bias_radps = Eigen::Vector3d(3.0, 0.0, -4.0) * kDegToRad;  // 5 deg/s
+  EXPECT_NEAR(biasMagnitude_degps(e), 5.0, 1e-12);
+  EXPECT_EQ(biasMagnitude_degps(GyroBiasEstimate{}), 0.0);
+}

@@ -19,13 +19,7 @@ Scores score(const std::string& trial) {
   const CsvTable table = CsvTable::read(kBroad + trial + ".csv");
   const std::vector<ImuSample> samples = readNineAxis(table);
   const OrientationReference ref = readOrientationReference(table);
-  Ahrs ahrs;
-  std::vector<Eigen::Quaterniond> estimate;
-  for (size_t i = 0; i < samples.size(); ++i) {
-    ahrs.update(samples[i].gyro_radps, samples[i].accel_mps2, samples[i].mag_uT, samplePeriod_s(samples, i));
-    estimate.push_back(ahrs.orientation());
-  }
-  return {orientationErrorRms(estimate, ref.orientation, ref.counts),
+  return {orientationErrorRms(ahrsOrientations(samples), ref.orientation, ref.counts),
           orientationErrorRms(paperOrientation(samples, samplesWithin(samples, 1.0)), ref.orientation, ref.counts)};
 }
 }  // namespace

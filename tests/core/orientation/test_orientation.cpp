@@ -117,3 +117,32 @@ TEST(Ahrs, HoldsHeadingThroughAMagneticDisturbance) {
   EXPECT_TRUE(flagged);
   EXPECT_LT(orientationErrorRms(estimate, truth, during).heading_deg, 0.5);  // measured 0.18
 }
+
+TEST(OrientationError, TheMeanOverTrialsWeighsEachTrialTheSameAndSumsTheSamples) {
+  OrientationErrorRms a, b;
+  a.total_deg = 2.0, a.heading_deg = 1.5, a.inclination_deg = 0.5, a.samples = 100;
+  b.total_deg = 4.0, b.heading_deg = 3.5, b.inclination_deg = 1.5, b.samples = 300;
+  const OrientationErrorRms mean = meanOrientationError({a, b});
+  EXPECT_NEAR(mean.total_deg, 3.0, 1e-12);
+  EXPECT_NEAR(mean.heading_deg, 2.5, 1e-12);
+  EXPECT_NEAR(mean.inclination_deg, 1.0, 1e-12);
+  EXPECT_EQ(mean.samples, 400);
+  EXPECT_EQ(meanOrientationError({}).samples, 0);
+}
+
+TEST(Ahrs, ASeriesGetsOneOrientationPerSampleAsOneFilterFedInTurn) {
+  const Tumbling t;
+  const SimulationResult r = t.run(Eigen::Vector3d::Zero());
+  const std::vector<Eigen::Quaterniond> series = ahrsOrientations(r.imu);
+  ASSERT_EQ(series.size(), r.imu.size());
+  Ahrs ahrs;
+  std::vector<Eigen::Quaterniond> truth;
+  std::vector<bool> counts;
+  for (size_t i = 0; i < r.imu.size(); ++i) {
+    ahrs.update(r.imu[i].gyro_radps, r.imu[i].accel_mps2, r.imu[i].mag_uT, samplePeriod_s(r.imu, i));
+    EXPECT_EQ(series[i].coeffs(), ahrs.orientation().coeffs()) << i;
+    truth.push_back(r.poses[i].sensor_to_world.orientation);
+    counts.push_back(r.imu[i].t_s > 10.0);
+  }
+  EXPECT_LT(orientationErrorRms(series, truth, counts).total_deg, 1.25);  // as TracksATumblingSensor...
+}

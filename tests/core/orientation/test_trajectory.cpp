@@ -61,3 +61,11 @@ TEST(Trajectory, MemsErrorsDriftAndZeroVelocityUpdatesHelp) {
   EXPECT_LT(zupt, 0.2 * paper);
   EXPECT_THROW(integrateTrajectory({r.imu.front()}, TrajectoryMethod::kPaper, 1), std::invalid_argument);
 }
+
+TEST(Trajectory, TheEndDistanceIsTheLastPositionsDistanceFromTheFirst) {
+  const std::vector<TrajectoryPoint> points = {{0.0, {10.0, 0.0, 0.0}, true},
+                                               {0.5, {40.0, 5.0, 0.0}, false},
+                                               {1.0, {13.0, 4.0, 12.0}, true}};
+  EXPECT_NEAR(endDistance_mm(points), 13.0, 1e-12);  // (3, 4, 12) from the start
+  EXPECT_EQ(endDistance_mm({}), 0.0);
+}

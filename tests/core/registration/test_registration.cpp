@@ -92,6 +92,21 @@ TEST(Registration, PredictedTreAgreesWithMonteCarloWithin15Percent) {
   }
 }
 
+TEST(Registration, PredictedTreIsFleOverRootNAtTheCentroidAndItsRmsOverTargetsIsTheirs) {
+  const auto fiducials = cradleFiducials();
+  const Eigen::Vector3d centroid = centroidOf(fiducials);
+  EXPECT_LT((centroid - Eigen::Vector3d(45.0, 245.0 / 6.0, 88.0 / 6.0)).norm(), 1e-12);
+  const Eigen::Vector3d far(400, 300, -100);
+  const PredictedTre tre = predictedTre(fiducials, {centroid, far}, 0.6);
+  ASSERT_EQ(tre.at_targets_mm.size(), 2u);
+  EXPECT_NEAR(tre.at_targets_mm[0], 0.6 / std::sqrt(6.0), 1e-12);  // no distance from any principal axis
+  EXPECT_DOUBLE_EQ(tre.at_targets_mm[1], predictedTre_mm(fiducials, far, 0.6));
+  EXPECT_GT(tre.at_targets_mm[1], 3.0 * tre.at_targets_mm[0]);
+  EXPECT_NEAR(tre.rms_mm, std::hypot(tre.at_targets_mm[0], tre.at_targets_mm[1]) / std::sqrt(2.0), 1e-12);
+  EXPECT_NE(errorOf<std::invalid_argument>([&] { predictedTre(fiducials, {}, 0.6); }), "");
+  EXPECT_NE(errorOf<std::invalid_argument>([] { centroidOf({}); }), "");
+}
+
 TEST(Registration, AffineOverfitsNoisyFiducials) {
   // Same fiducials, same noise: the affine transform's 12 parameters follow the noise, so its
   // error away from the fiducials (TRE) is larger than rigid's, while its FRE is smaller.

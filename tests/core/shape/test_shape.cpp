@@ -14,7 +14,9 @@
 #include "core/shape/path_memory.h"
 #include "core/shape/path_slip.h"
 #include "core/shape/shape_pipeline.h"
+#include "core/shape/shape_loops.h"
 #include "core/shape/shape_reconstructor.h"
+#include "core/shape/shape_series.h"
 #include "tests/error_text.h"
 
 namespace flexnav {
@@ -394,4 +396,89 @@ TEST(ShapePipeline, RefusesWhatItCannotUse) {
 }
 
 }  // namespace
+
+namespace {
+
+// 60 s of shapes every 0.1 s: the slips of FormingLoop.ReportsTheTipsLag... (a loop 40 mm deep
+// from 20 to 30 s, reduced from 40 to 45 s), pushed in at 10 mm/s; the shaft drawn with an alpha
+// loop from 50 to 52 s, straight otherwise.
+std::vector<TimedShape> loopingSeries(const std::vector<double>& arcs) {
+  const std::vector<CentrelineSample> alpha = polylineSamples(drawnShaft(420.0, 330.0));
+  const std::vector<CentrelineSample> straight = polylineSamples(drawnShaft(0.0, 330.0));
+  std::vector<TimedShape> shapes;
+  for (int k = 0; k <= 600; ++k) {
+    TimedShape shape;
+    shape.t_s = 0.1 * k;
+    shape.depth_mm = 10.0 * shape.t_s;
+    const double grown = 40.0 * std::clamp((shape.t_s - 20.0) / 10.0, 0.0, 1.0) * (1.0 - std::clamp((shape.t_s - 40.0) / 5.0, 0.0, 1.0));
+    for (size_t i = 0; i < arcs.size(); ++i)
+      shape.slips_mm.push_back((i >= 3 ? grown : i == 2 ? 0.5 * grown : 0.0) + std::sin(7.0 * shape.t_s + i));
+    shape.shape.centreline = shape.t_s >= 50.0 && shape.t_s < 52.0 - 1e-9 ? alpha : straight;
+    shapes.push_back(shape);
+  }
+  return shapes;
+}
+
+}  // namespace
+
+TEST(ShapeLoops, EachShapesCoilsAndTheFormingLoopOfOneDetectorFedInTurn) {
+  const std::vector<double> arcs{0, 100, 200, 300, 400, 500};
+  const std::vector<TimedShape> shapes = loopingSeries(arcs);
+  const std::vector<ShapeLoops> loops = loopsOfShapes(shapes, arcs);
+  ASSERT_EQ(loops.size(), shapes.size());
+  const std::vector<std::optional<FormingLoop>> forming_only = formingLoopsOf(shapes, arcs);
+  FormingLoopDetector detector;
+  std::size_t coiled = 0, forming = 0;
+  double largest_lag = 0.0;
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    const std::optional<FormingLoop> expected = detector.update(shapes[i].t_s, shapes[i].depth_mm, arcs, shapes[i].slips_mm);
+    ASSERT_EQ(loops[i].forming.has_value(), expected.has_value()) << shapes[i].t_s;
+    if (expected) EXPECT_EQ(loops[i].forming->tip_lag_mm, expected->tip_lag_mm);
+    if (expected) ++forming, largest_lag = std::max(largest_lag, expected->tip_lag_mm);
+    coiled += !loops[i].coils.empty();
+    EXPECT_EQ(forming_only[i].has_value(), expected.has_value());
+  }
+  EXPECT_EQ(coiled, 20u);  // the 2 s of the alpha loop
+  EXPECT_GT(forming, 150u);  // from about 22 s to about 43 s
+  const std::vector<FormingLoopSummary> summaries = formingLoopSummaries(shapes, loops);
+  ASSERT_EQ(summaries.size(), 1u);
+  EXPECT_NEAR(summaries[0].began_s, 20.0, 1.0);
+  EXPECT_GT(summaries[0].seen_s, 21.0);
+  EXPECT_LT(summaries[0].seen_s, 23.0);
+  EXPECT_EQ(summaries[0].tip_lag_mm, largest_lag);
+  EXPECT_NEAR(summaries[0].tip_lag_mm, 40.0, 2.5);
+  EXPECT_EQ(summaries[0].arc_from_mm, 100.0);
+  EXPECT_EQ(summaries[0].arc_to_mm, 300.0);
+}
+
+TEST(ShapeLoops, OneSummaryPerLoopBeginningWithItsLargestLagAndWhere) {
+  std::vector<TimedShape> shapes(5);
+  for (size_t i = 0; i < shapes.size(); ++i) shapes[i].t_s = static_cast<double>(i);
+  std::vector<ShapeLoops> loops(5);
+  loops[1].forming = FormingLoop{0.5, 100.0, 200.0, 7.0, 50.0};
+  loops[2].forming = FormingLoop{0.5, 120.0, 220.0, 9.0, 60.0};
+  loops[4].forming = FormingLoop{3.5, 300.0, 400.0, 6.5, 20.0};
+  const std::vector<FormingLoopSummary> s = formingLoopSummaries(shapes, loops);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].began_s, 0.5);
+  EXPECT_EQ(s[0].seen_s, 1.0);
+  EXPECT_EQ(s[0].tip_lag_mm, 9.0);
+  EXPECT_EQ(s[0].arc_from_mm, 120.0);
+  EXPECT_EQ(s[0].arc_to_mm, 220.0);
+  EXPECT_EQ(s[1].began_s, 3.5);
+  EXPECT_EQ(s[1].seen_s, 4.0);
+  EXPECT_EQ(s[1].tip_lag_mm, 6.5);
+  EXPECT_EQ(s[1].arc_from_mm, 300.0);
+  EXPECT_NE(testing::errorOf<std::invalid_argument>([&] { formingLoopSummaries(shapes, {}); }), "");
+}
+
+TEST(ShapeSeries, TheShapesOfTheFirstSecondsCountedFromTheFirst) {
+  std::vector<TimedShape> shapes(11);
+  for (size_t i = 0; i < shapes.size(); ++i) shapes[i].t_s = 2.0 + 0.1 * static_cast<double>(i);
+  EXPECT_EQ(shapesWithin(shapes, 0.5), 6u);  // 2.0 .. 2.5, the last within the times' rounding
+  EXPECT_EQ(shapesWithin(shapes, 0.0), 11u);
+  EXPECT_EQ(shapesWithin(shapes, 60.0), 11u);
+  EXPECT_EQ(shapesWithin({}, 1.0), 0u);
+}
+
 }  // namespace flexnav

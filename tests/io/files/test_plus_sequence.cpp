@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "io/files/plus_sequence.h"
+#include "io/files/plus_track.h"
 
 namespace flexnav {
 namespace {
@@ -88,6 +89,36 @@ TEST(PlusSequence, APlusServerFileGivesEachToolsTrackWithoutItsMissingFrames) {
   EXPECT_NEAR((*probe[2])(0, 3), 20.0, 1e-12);
   EXPECT_FALSE(stylus[1].has_value());
   EXPECT_NEAR((*stylus[2])(1, 0), 1.0, 1e-12);
+}
+
+TEST(PlusTrack, AToolsOkFramesAsPosesWithTheirTimesAndTheOthersCounted) {
+  const PlusSequence s = parsePlusSequence(plusServerFile(), "plus.igs.mha");
+  EXPECT_EQ(plusFramesOk(s, "ProbeToTracker"), 3u);
+  EXPECT_EQ(plusFramesOk(s, "StylusToTracker"), 2u);
+  EXPECT_EQ(plusFramesOk(s, "NoneToTracker"), 0u);
+  const PlusTrackPoses stylus = plusTrackPoses(s, "StylusToTracker");
+  ASSERT_EQ(stylus.poses.size(), 2u);
+  EXPECT_EQ(stylus.frames_left_out, 1u);
+  EXPECT_NEAR(stylus.poses[1].first, 1234.6, 1e-9);  // frame 2: frame 1 is MISSING
+  EXPECT_LT((stylus.poses[1].second.position_mm - Eigen::Vector3d(1, 2, 3)).norm(), 1e-12);
+  // 90 deg about z: x goes to y.
+  EXPECT_LT((stylus.poses[1].second.orientation * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-12);
+  EXPECT_EQ(plusTransformName("StylusToTrackerTransform"), "StylusToTracker");
+  EXPECT_EQ(plusTransformName("StylusToTracker"), "StylusToTracker");
+  EXPECT_EQ(plusTransformName("Transform"), "Transform");
+}
+
+TEST(PlusTrack, AnOkFrameThatIsNoRigidPoseIsRefusedNamingIt) {
+  std::string text = plusServerFile();
+  const std::string scaled = "Seq_Frame0002_ProbeToTrackerTransform = 2 0 0 20";
+  text.replace(text.find("Seq_Frame0002_ProbeToTrackerTransform = 1 0 0 20"), scaled.size(), scaled);
+  const PlusSequence s = parsePlusSequence(text, "plus.igs.mha");
+  try {
+    plusTrackPoses(s, "ProbeToTracker");
+    ADD_FAILURE() << "a scaled matrix accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ProbeToTrackerTransform, frame 2: not rigid"), std::string::npos) << e.what();
+  }
 }
 
 void expectRefused(const std::string& text, const std::string& reason) {

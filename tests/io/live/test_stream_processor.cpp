@@ -21,57 +21,20 @@
 #include "io/live/stream_processor.h"
 #include "io/recording/recording.h"
 #include "tests/error_text.h"
+#include "tests/io/live/live_chain.h"
 
 using namespace flexnav;
 using flexnav::testing::errorOf;
+using namespace flexnav::testing;
 
 namespace {
 
-std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("flexnav_live_" + std::to_string(::getpid()) + "_" + name)).string();
-}
-
-std::string demoInstrumentPath() { return std::string(FLEXNAV_SOURCE_DIR) + "/resources/instruments/demo_colonoscope.json"; }
-
-// The demo colonoscope (32 sensors, 1600 mm) without a cradle: the virtual device's sensors sit
-// at the base orientation already and rock from the first sample, which no rest check passes
-// (docs/live.md). Its samples here have no sensor errors (the int16 counts only): uncalibrated
-// datasheet errors (hard iron up to 40 uT) would scramble the headings.
-ChainShapeSetup liveSetup(double every_s = 0.0) {
-  ChainShapeSetup setup = readChainShapeSetup(demoInstrumentPath(), "");
-  setup.settings.cradle_s = 0.0;
-  setup.settings.every_s = every_s;
-  return setup;
-}
-
-// The processor on `device` with the live setup above.
+// The processor on `device` with the live setup (tests/io/live/live_chain.h).
 StreamProcessorSettings liveSettings(const std::string& device) {
   StreamProcessorSettings settings;
   settings.device = device;
   settings.setup = liveSetup();
   return settings;
-}
-
-DecodedFrame generatedFrame(RawChainGenerator& generator, std::uint64_t index, double rate_hz) {
-  DecodedFrame frame;
-  frame.sequence = static_cast<std::uint16_t>(index);
-  frame.timestamp_us = static_cast<std::uint64_t>(std::llround(static_cast<double>(index) * 1e6 / rate_hz));
-  frame.sensors = generator.sample(index);
-  return frame;
-}
-
-// `frames` frames of the virtual device's chain at `rate_hz`, in a recording with the instrument.
-void writeRecording(const std::string& path, int frames, double rate_hz, const std::string& instrument_json) {
-  RecordingHeader header;
-  header.sensors = 32;
-  header.device = "test";
-  header.started_utc = "2026-01-01T00:00:00Z";
-  header.instrument_json = instrument_json;
-  RecordingWriter writer(path, header);
-  RawChainGenerator generator(32, rate_hz, MemsSpec::idealQuantised(), EarthModel(), 3);
-  for (int i = 0; i < frames; ++i)
-    writer.addFrame(generatedFrame(generator, i, rate_hz), 1'700'000'000'000'000ull + static_cast<std::uint64_t>(i) * 5000);
-  writer.flush();
 }
 
 bool waitForPath(const std::string& path, double seconds) {

@@ -15,6 +15,7 @@
 #include "flexnav_text_line.h"
 #include "io/live/stream_recorder.h"
 #include "io/recording/recording.h"
+#include "io/recording/recording_timing.h"
 #include "io/transport/pseudo_terminal.h"
 #include "tests/error_text.h"
 #include "tests/loopback_server.h"
@@ -136,6 +137,34 @@ TEST(Recording, RoundTrip) {
   EXPECT_EQ(reader.liveStats().bytes_skipped, 600u);
   EXPECT_EQ(reader.liveStats().long_lines, 7u);
   EXPECT_EQ(reader.liveStats().malformed_lines, 8u);
+  std::filesystem::remove(path);
+}
+
+TEST(RecordingTiming, RateAndDurationOverSegmentsCountTheLostFramesAndNotTheClocksRestart) {
+  const std::string path = tempPath("timing.rec");
+  {
+    RecordingWriter writer(path, makeHeader(2));
+    for (std::uint16_t i = 0; i < 200; ++i)  // 1 s at 200 Hz, frame 100 lost
+      if (i != 100) writer.addFrame(makeFrame(i, 2), 1'000'000 + 5000u * i);
+    writer.addRestart();  // the device opened again: its clock starts at 0
+    for (std::uint16_t i = 0; i < 100; ++i) writer.addFrame(makeFrame(i, 2), 3'000'000 + 5000u * i);
+  }
+  RecordingReader reader(path);
+  const RecordingTiming timing = readRecordingTiming(reader);
+  EXPECT_EQ(timing.segments, 2);
+  EXPECT_NEAR(timing.span_s, 0.995 + 0.495, 1e-9);
+  EXPECT_EQ(reader.storedStats().frames, 299u);
+  EXPECT_EQ(reader.storedStats().dropped_frames, 1u);
+  EXPECT_NEAR(timing.rate_hz, 200.0, 1e-9);     // 298 intervals in 1.49 s
+  EXPECT_NEAR(timing.duration_s, 1.5, 1e-9);    // and one interval a segment
+  std::filesystem::remove(path);
+
+  { RecordingWriter writer(path, makeHeader(2)); writer.addFrame(makeFrame(0, 2), 1); }
+  RecordingReader one(path);
+  const RecordingTiming single = readRecordingTiming(one);
+  EXPECT_EQ(single.segments, 1);
+  EXPECT_EQ(single.rate_hz, 0.0);  // one frame: no span, no rate
+  EXPECT_EQ(single.duration_s, 0.0);
   std::filesystem::remove(path);
 }
 

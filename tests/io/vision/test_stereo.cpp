@@ -1,6 +1,7 @@
 // Stereo calibration, detection and triangulation against the virtual stereo camera's truth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -30,12 +31,6 @@ std::vector<SyntheticMarker> markersAtOneMetre() {
   for (int k = 0; k < 6; ++k)
     markers.push_back({k, plane * pose(0, 0, 0.3 * k, {(k % 3 - 1) * 110.0, (k / 3 - 0.5) * 120.0, 0}), 40.0});
   return markers;
-}
-
-Eigen::Vector3d centre(const SyntheticMarker& m) {
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const auto& p : markerCorners(m)) c += p / 4.0;
-  return c;
 }
 
 }  // namespace
@@ -77,7 +72,7 @@ TEST(StereoTriangulation, ArucoMarkersAtOneMetre) {
   double sum_squares = 0.0;
   for (size_t k = 0; k < found.size(); ++k) {
     EXPECT_EQ(found[k].label, "aruco_" + std::to_string(k));
-    sum_squares += (found[k].position_mm - centre(markers[k])).squaredNorm();
+    sum_squares += (found[k].position_mm - markerCentre(markers[k])).squaredNorm();
     EXPECT_LT(found[k].reprojection_rms_px, 0.5);
   }
   const double rms_mm = std::sqrt(sum_squares / found.size());
@@ -102,7 +97,7 @@ TEST(StereoTriangulation, CornerNoiseGivesNoMoreThanTheDepthFormulaPredicts) {
         o.left.emplace_back(static_cast<float>(l.x + noise(rng)), static_cast<float>(l.y + noise(rng)));
         o.right.emplace_back(static_cast<float>(r.x + noise(rng)), static_cast<float>(r.y + noise(rng)));
       }
-      const Eigen::Vector3d truth = centre(m);
+      const Eigen::Vector3d truth = markerCentre(m);
       const Eigen::Vector3d error = triangulateMarkers({o}, rig).front().position_mm - truth;
       sum_squares += error.squaredNorm();
       depth_sum_squares += std::pow(error.dot(truth.normalized()), 2);  // along the line of sight
@@ -130,6 +125,41 @@ TEST(StereoTriangulation, BrightMarkersMatchedByTheEpipolarConstraint) {
   ASSERT_EQ(observations.size(), centres.size());
   const auto found = triangulateMarkers(observations, rig);
   for (size_t k = 0; k < found.size(); ++k) EXPECT_LT((found[k].position_mm - centres[k]).norm(), 1.5) << k;
+}
+
+TEST(SyntheticStereo, TheMarkerGridsLabelsAreTheOnesTriangulationGivesAtTheirCentres) {
+  const StereoRig rig = syntheticRig();
+  EXPECT_NEAR(stereoBaseline_mm(rig), 120.0, 1e-9);
+  const std::vector<SyntheticMarker> markers = syntheticMarkerGrid();
+  ASSERT_EQ(markers.size(), 6u);
+  EXPECT_LT((markerCentre(markers[0]) - markers[0].pose.translation()).norm(), 1e-9);  // the square's centre
+  const std::vector<std::string> aruco = syntheticMarkerLabels(rig, markers, MarkerKind::kAruco);
+  EXPECT_EQ(aruco[4], "aruco_4");
+  std::vector<Eigen::Vector3d> centres;
+  for (const SyntheticMarker& m : markers) centres.push_back(markerCentre(m));
+  const std::vector<std::string> blobs = syntheticMarkerLabels(rig, markers, MarkerKind::kBlobs);
+  // Triangulated, each blob_N lies at the centre given that label.
+  const RenderedPair pair = renderBlobs(rig, centres, 5.0, 2.0, 7);
+  const auto found = triangulateMarkers(observeMarkers(pair.left, pair.right, rig, MarkerKind::kBlobs), rig);
+  ASSERT_EQ(found.size(), markers.size());
+  for (const auto& f : found) {
+    const size_t k = std::find(blobs.begin(), blobs.end(), f.label) - blobs.begin();
+    ASSERT_LT(k, blobs.size()) << f.label;
+    EXPECT_LT((f.position_mm - centres[k]).norm(), 1.5) << f.label;
+  }
+}
+
+TEST(SyntheticStereo, RandomBoardPosesStayWithinTheirTiltsAndDepths) {
+  std::mt19937_64 rng(2);
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Isometry3d p = randomBoardPose(rng);
+    EXPECT_GE(p.translation().z(), 750.0);
+    EXPECT_LE(p.translation().z(), 1150.0);
+    EXPECT_GE(p.translation().x(), -240.0);
+    EXPECT_LE(p.translation().x(), 0.0);
+    // At most 0.45, 0.45 and 0.09 rad about the three axes: the board's normal within 0.64 rad of z.
+    EXPECT_LT(std::acos((p.linear() * Eigen::Vector3d::UnitZ()).z()), 0.64);
+  }
 }
 
 TEST(StereoCalibration, SyntheticCharucoBoards) {

@@ -1,0 +1,95 @@
+#pragma once
+// The live shape to OpenIGTLink clients (serve-igtl): each new shape of a StreamProcessor
+// (io/live/stream_processor.h) published to an IgtlServer (io/igtl/igtl_server.h), stamped with
+// its frame's device time as Unix time; the fixed transforms and the stream's health (STATUS
+// `FlexNav`, io/live/stream_health.h) held for every new client, sent again every second and at
+// once when the health changes. Here because it needs both: io/live sits above io/igtl.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/files/transform_json.h"
+#include "io/igtl/igtl_server.h"
+#include "io/live/base_feed_report.h"
+#include "io/live/stream_health.h"
+#include "io/live/stream_processor.h"
+
+namespace flexnav {
+
+struct IgtlShapeBroadcastSettings {
+  StreamProcessorSettings processor;  // every_s 0 (every frame) suits it: the server sends the newest
+  IgtlServerSettings server;
+  NamedTransforms held;  // fixed transforms by OpenIGTLink name (ModelToTracker, say)
+  double seconds = 0.0;  // stop after this long; 0: at the stream's end
+};
+
+/// Once a second and while the stream ends: what a progress line tells.
+struct IgtlShapeBroadcastProgress {
+  double elapsed_s = 0.0;
+  std::uint64_t frames = 0, clients_now = 0, states_sent = 0;
+};
+
+/// The totals once the broadcast ended.
+struct IgtlShapeBroadcastSummary {
+  int port = 0;
+  std::uint64_t shapes = 0;  // states taken from the processor and published
+  StreamProcessorCounts stream;
+  IgtlServerCounts server;
+  double latency_p50_us = 0.0, latency_p99_us = 0.0;  // frame arrival to a state's last byte sent
+};
+
+struct IgtlShapeBroadcastEvents {
+  std::function<void(const IgtlShapeBroadcastProgress&)> each_second;
+  std::function<void(const std::string&)> base_line;  // the tracked base stopped or came again (BaseFeedWatch)
+};
+
+/// The device clock as Unix time: the first frame's arrival less its stream time, plus each
+/// frame's stream time, so that the header times keep the device's spacing.
+class DeviceUnixTime {
+ public:
+  std::uint64_t unix_us(std::uint64_t received_unix_us, double t_s);
+
+ private:
+  std::optional<std::int64_t> origin_us_;
+};
+
+class IgtlShapeBroadcast {
+ public:
+  /// Listens, then opens the device: a port in use, a bad address or a bad device throws here,
+  /// before anything is served. Throws std::invalid_argument for a held name OpenIGTLink refuses.
+  explicit IgtlShapeBroadcast(IgtlShapeBroadcastSettings settings);
+  IgtlShapeBroadcast(const IgtlShapeBroadcast&) = delete;
+  IgtlShapeBroadcast& operator=(const IgtlShapeBroadcast&) = delete;
+
+  int port() const { return server_.port(); }
+  /// Serves until the stream ended and its last shape went out, `seconds` passed or `stop` is
+  /// set; then lets clients take the last state (0.2 s) and stops the processor. Throws
+  /// std::runtime_error with the processor's error if its thread failed.
+  IgtlShapeBroadcastSummary run(const std::atomic<bool>& stop, const IgtlShapeBroadcastEvents& events = {});
+
+ private:
+  void publishNewest();
+  void holdHealth(const StreamProcessorCounts& counts, bool every_second);
+  IgtlBytes heldMessages(const StreamHealth& health) const;
+  void takeLatencies();
+  IgtlShapeBroadcastSummary summary();
+
+  NamedTransforms held_;
+  double seconds_;
+  std::vector<double> sensor_arcs_mm_;
+  BaseFeedWatch base_watch_;
+  bool watch_base_;
+  IgtlServer server_;
+  StreamProcessor processor_;  // after the server: it is opened once the port is ours
+  DeviceUnixTime device_time_;
+  std::uint64_t shapes_ = 0;
+  std::vector<double> latencies_us_;
+  std::optional<StreamCondition> told_;  // the condition the held STATUS tells
+  std::chrono::steady_clock::time_point next_held_;
+};
+
+}  // namespace flexnav
