@@ -3,6 +3,8 @@
 // register` and `frames` write them (row-major, moving to fixed, From to To; register's carry
 // no name).
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -21,5 +23,11 @@ NamedTransform readNamedTransform(const std::string& path, const std::string& un
 /// The file's text, as writeTransformJson writes it: {"name", "matrix"}.
 std::string transformJsonText(const NamedTransform& transform);
 void writeTransformJson(const std::string& path, const NamedTransform& transform);
+
+/// Transforms by name: FromToTo (core/registration/transform_graph.h), OpenIGTLink device names.
+using NamedTransforms = std::vector<std::pair<std::string, Eigen::Matrix4d>>;
+/// A "NAME=FILE" item (a --set option's value) as its name and its file's path; throws
+/// std::invalid_argument "OPTION needs NAME=FILE, got 'ITEM'".
+std::pair<std::string, std::string> splitNamedFile(const std::string& item, const std::string& option);
 
 }  // namespace flexnav
