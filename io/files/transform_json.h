@@ -25,7 +25,7 @@ std::string transformJsonText(const NamedTransform& transform);
 void writeTransformJson(const std::string& path, const NamedTransform& transform);
 
 /// Transforms by name: FromToTo (core/registration/transform_graph.h), OpenIGTLink device names.
-using NamedTransforms = std::vector<std::pair<std::string, Eigen::Matrix4d>>;
+using NamedTransforms = std::vector<NamedTransform>;
 /// A "NAME=FILE" item (a --set option's value) as its name and its file's path; throws
 /// std::invalid_argument "OPTION needs NAME=FILE, got 'ITEM'".
 std::pair<std::string, std::string> splitNamedFile(const std::string& item, const std::string& option);

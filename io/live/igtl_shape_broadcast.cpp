@@ -17,7 +17,7 @@ constexpr double kTakeWait_s = 0.05;  // the longest wait for a state: the loop 
 constexpr auto kLastStateGrace = std::chrono::milliseconds(200);  // clients take the last state and status
 
 NamedTransforms checkedNames(NamedTransforms held) {
-  for (const auto& [name, matrix] : held) checkIgtlName(name, "a held transform");
+  for (const NamedTransform& t : held) checkIgtlName(t.name, "a held transform");
   return held;
 }
 
@@ -91,7 +91,7 @@ void IgtlShapeBroadcast::holdHealth(const StreamProcessorCounts& counts, bool ev
 IgtlBytes IgtlShapeBroadcast::heldMessages(const StreamHealth& health) const {
   IgtlBytes bytes;
   const std::uint64_t now = unixNow_us();
-  for (const auto& [name, matrix] : held_) appendTransform(bytes, name, matrix, now);
+  for (const NamedTransform& t : held_) appendTransform(bytes, t.name, t.matrix, now);
   appendStatus(bytes, "FlexNav", health.ready() ? IgtlStatusCode::kOk : IgtlStatusCode::kNotReady, health.text, now);
   return bytes;
 }

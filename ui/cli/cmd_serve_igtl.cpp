@@ -57,7 +57,7 @@ NamedTransforms heldTransforms(const std::vector<std::string>& items) {
   for (const std::string& item : items) {
     const auto [name, path] = splitNamedFile(item, "--set");
     checkIgtlName(name, "--set");
-    held.emplace_back(name, readTransformJson(path));
+    held.push_back({name, readTransformJson(path)});
   }
   return held;
 }
