@@ -28,14 +28,13 @@ RegistrationAccuracy accuracyAtTargets(const RegistrationResult& registration, c
   RegistrationAccuracy a;
   a.fiducials = static_cast<int>(fiducials.size());
   a.fre_rms_mm = registration.fre_rms_mm;
-  double predicted = 0.0, error = 0.0;
+  a.predicted_tre_rms_mm = predictedTre(fiducials, targets, fleOf(registration)).rms_mm;
+  double error = 0.0;
   for (const Eigen::Vector3d& p : targets) {
-    predicted += std::pow(predictedTre_mm(fiducials, p, fleOf(registration)), 2);
     const double e = (applyTransform(registration.moving_to_fixed, p) - true_moving_to_fixed * p).norm();
     error += e * e;
     a.true_tre_max_mm = std::max(a.true_tre_max_mm, e);
   }
-  a.predicted_tre_rms_mm = std::sqrt(predicted / targets.size());
   a.true_tre_rms_mm = std::sqrt(error / targets.size());
   return a;
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/shape/shape_loops.h"
+
 namespace flexnav {
 
 namespace {
@@ -23,11 +25,12 @@ FormingLoopEvent reportedEvent(double t_s, const FormingLoop& loop, const std::o
 std::vector<FormingLoopEvent> formingLoopEvents(const std::vector<TimedShape>& shapes, const std::vector<double>& arcs_mm,
                                                 const std::optional<LoopTruth>& truth) {
   std::vector<FormingLoopEvent> events;
-  FormingLoopDetector detector;
+  const std::vector<std::optional<FormingLoop>> forming = formingLoopsOf(shapes, arcs_mm);
   double squares = 0.0;  // of the lag's errors while the last event is held
   int held = 0;
-  for (const TimedShape& s : shapes) {
-    const std::optional<FormingLoop> loop = detector.update(s.t_s, s.depth_mm, arcs_mm, s.slips_mm);
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    const TimedShape& s = shapes[i];
+    const std::optional<FormingLoop>& loop = forming[i];
     if (!loop) continue;
     if (events.empty() || events.back().loop.began_s != loop->began_s) {
       events.push_back(reportedEvent(s.t_s, *loop, truth));

@@ -19,6 +19,7 @@
 #include "core/shape/forming_loop.h"
 #include "core/shape/forming_loop_events.h"
 #include "core/shape/look_ahead_tracker.h"
+#include "core/shape/shape_loops.h"
 #include "core/shape/shape_error.h"
 #include "core/shape/tip_on_plan.h"
 #include "core/shape/transformed_shapes.h"
@@ -247,15 +248,13 @@ ReplayPictures renderReplay(const DemoRun& run, const std::vector<TimedShape>& s
   // model it is where it truly is: the white line shows the whole error, registration included.
   const std::vector<TruthCentreline> truth_drawn = transformedCentrelines(run.result.centrelines, transforms.getIsometry("ModelToTracker"));
   const std::vector<size_t> keys = keyFrameIndices(shapes.size(), run.demo.frames);
-  const std::vector<double> arcs_mm = run.sim.instrument.sensorArcs_mm();
-  FormingLoopDetector forming;
+  const std::vector<std::optional<FormingLoop>> loops = formingLoopsOf(shapes, run.sim.instrument.sensorArcs_mm());
   const auto progress = terminalProgress("render");
   for (size_t i = 0; i < shapes.size(); ++i) {
     const TimedShape& s = shapes[i];
-    const std::optional<FormingLoop> loop = forming.update(s.t_s, s.depth_mm, arcs_mm, s.slips_mm);
     const bool key = std::find(keys.begin(), keys.end(), i) != keys.end();
     if (!key && !run.demo.video) continue;
-    const SceneInstant instant = sceneInstant(s, tracker_to_model, run.plan, truthAt(truth_drawn, s.t_s), true, loop);
+    const SceneInstant instant = sceneInstant(s, tracker_to_model, run.plan, truthAt(truth_drawn, s.t_s), true, loops[i]);
     drawInstant(instant, s.t_s, key, colon, scene, tip_view, pictures, run.out);
     if (progress) progress(static_cast<double>(i + 1) / static_cast<double>(shapes.size()));
   }
