@@ -11,8 +11,15 @@ check "simulate --help" "$flexnav" simulate --help > /dev/null
 check "mesh-info --help" "$flexnav" mesh-info --help > /dev/null
 # Every subcommand's help, as --help lists them: no escaped newline printed as the two characters \n.
 help_has_no_escaped_newline() { "$flexnav" "$@" --help > "$work/help.txt" && ! grep -qF '\n' "$work/help.txt"; }
-subcommands=$("$flexnav" --help | sed -n '/^Subcommands:/,$s/^  \([a-z][a-z-]*\) .*/\1/p')
+subcommands=$("$flexnav" --help | sed -n 's/^  \([a-z][a-z-]*\)  .*/\1/p')
 check "--help lists the 19 subcommands, 21 with VTK ($(echo $subcommands | wc -w))" test "$(echo $subcommands | wc -w)" -ge 19
+check "--help names each subcommand once" test "$(echo $subcommands | tr ' ' '\n' | sort -u | wc -w)" -eq "$(echo $subcommands | wc -w)"
+longest_help_line() { "$flexnav" --help | awk '{ if (length($0) > m) m = length($0) } END { print m }'; }
+check "--help: every line under 100 characters ($(longest_help_line))" test "$(longest_help_line)" -lt 100
+check "--help: one line a subcommand, so no more than 60 lines ($("$flexnav" --help | wc -l))" test "$("$flexnav" --help | wc -l)" -le 60
+for group in "The demo and the simulator" "Device and recording" "Calibration and orientation" "Shape" "Registration"; do
+  check "--help groups: $group" grep -qx "$group:" <("$flexnav" --help)
+done
 check "flexnav --help: no literal \\n" help_has_no_escaped_newline
 for sub in $subcommands; do check "$sub --help: no literal \\n" help_has_no_escaped_newline "$sub"; done
 project_version="$(sed -n 's/^project(FlexNav VERSION \([0-9.]*\).*/\1/p' "$source_dir/CMakeLists.txt")"

@@ -3,6 +3,7 @@ add_executable(flexnav
   main.cpp
   calibration_report.cpp
   cmd_calibrate.cpp
+  command_index.cpp
   cmd_digitize.cpp
   cmd_frames.cpp
   cmd_import_mha.cpp

@@ -5,6 +5,7 @@
 
 #include "io/files/input_paths.h"
 #include "io/process/stop_request.h"
+#include "ui/cli/command_index.h"
 #include "ui/cli/commands.h"
 #include "ui/cli/option_rules.h"
 #ifdef FLEXNAV_WITH_VTK
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
   flexnav::addRenderCommand(app);
 #endif
   flexnav::applyOptionRules(app);
+  flexnav::applyCommandIndex(app);
   flexnav::guardInputs(true);  // no output of a run replaces one of its inputs
   const int status = runCommand(app, argc, argv);
 #ifdef FLEXNAV_WITH_VTK
