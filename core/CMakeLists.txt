@@ -19,6 +19,7 @@ add_library(flexnav_core STATIC
   calibration/still_detector.cpp
   calibration/triad_calibration.cpp
   orientation/ahrs.cpp
+  orientation/field_rotation_check.cpp
   orientation/chain_orientation.cpp
   orientation/gyro_bias_filter.cpp
   orientation/orientation_error.cpp

@@ -30,10 +30,17 @@ Eigen::Quaterniond levelling(const Eigen::Vector3d& v) {
   return Eigen::Quaterniond(w, 0.5 * u.y() / w, -0.5 * u.x() / w, 0.0);
 }
 
+// The Earth's field is 22 uT at its weakest (South Atlantic); less is no field, or no magnetometer.
+constexpr double kWeakestEarthField_uT = 10.0;
+// A magnetometer's slowest output rate is 10 Hz (AK09916: 10-100 Hz), so a sample rate above it
+// repeats readings for up to 0.1 s; five outputs alike are a dead one.
+constexpr double kStuckField_s = 0.5;
+
 }  // namespace
 
 Ahrs::Ahrs(const AhrsSettings& settings)
-    : settings_(settings), accel_lp_(settings.tau_acc_s), bias_filter_(settings.bias, settings.tau_acc_s) {}
+    : settings_(settings), accel_lp_(settings.tau_acc_s), bias_filter_(settings.bias, settings.tau_acc_s),
+      field_check_(settings.field_rotation) {}
 
 Eigen::Quaterniond Ahrs::orientation() const {
   // The gyro's output lags the motion by its filter delay: turn on by the rate over that delay.
@@ -53,11 +60,36 @@ void Ahrs::update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, con
     integrateGyro(gyro - bias_filter_.bias(), period_s);
   }
   const Eigen::Vector2d correction = correctInclination(accel, period_s);
-  const bool with_field = mag.allFinite() && mag.squaredNorm() > 0.0;
-  if (with_field) correctHeading(undelayedField(mag, rate_), period_s);
-  detectRest(gyro, accel, with_field ? mag : Eigen::Vector3d::Zero(), period_s);
+  const Eigen::Vector3d live = liveField(mag, period_s);
+  const Eigen::Vector3d field = headingField(live, period_s);
+  if (live.squaredNorm() > 0.0) correctHeading(undelayedField(field_check_.usable(live), rate_), field.squaredNorm() == 0.0, period_s);
+  // A field that does not turn with the world gives no heading, but the turns it still shows
+  // (the Earth's part of it turns) keep a slow rotation from passing for rest.
+  detectRest(gyro, accel, field.squaredNorm() > 0.0 ? field : live, period_s);
   const RestRate rest{atRest(), rest_with_field_, atRest() ? restRate(period_s) : Eigen::Vector3d::Zero()};
   bias_filter_.update(q6_.toRotationMatrix(), correction / period_s, rest, period_s);
+}
+
+// Zero where the reading is no field: missing, weaker than any Earth field, or a magnetometer
+// that repeats one reading while the gyro turns faster than any bias can (noise-free data at
+// rest repeats too, and is live; a turn of a degree moves a live one's reading by five LSBs).
+Eigen::Vector3d Ahrs::liveField(const Eigen::Vector3d& mag, double period_s) {
+  if (!mag.allFinite() || mag.norm() < kWeakestEarthField_uT) return Eigen::Vector3d::Zero();
+  const bool same = mag == last_field_;
+  same_field_s_ = same ? same_field_s_ + period_s : 0.0;
+  same_field_turn_ = same ? same_field_turn_ + rate_.norm() * period_s : 0.0;  // rate_: the last sample's
+  last_field_ = mag;
+  const bool stuck = same_field_s_ >= kStuckField_s && same_field_turn_ > settings_.bias.max_bias_radps * same_field_s_;
+  return stuck ? Eigen::Vector3d::Zero() : mag;
+}
+
+// The live field less any offset found, zero where it does not turn with the world as the gyro
+// says the sensor turns (field_rotation_check.h).
+Eigen::Vector3d Ahrs::headingField(const Eigen::Vector3d& live, double period_s) {
+  if (live.squaredNorm() == 0.0) return live;
+  field_check_.update(rate_, live, period_s);
+  if (field_check_.verdict() == FieldVerdict::kFollowsSensor) return Eigen::Vector3d::Zero();
+  return field_check_.usable(live);
 }
 
 void Ahrs::integrateGyro(const Eigen::Vector3d& rate, double period_s) {
@@ -84,9 +116,9 @@ Eigen::Vector3d Ahrs::undelayedField(const Eigen::Vector3d& mag, const Eigen::Ve
   return turnBy(rate, settings_.mag_delay_s).conjugate() * mag;
 }
 
-void Ahrs::correctHeading(const Eigen::Vector3d& mag, double period_s) {
+void Ahrs::correctHeading(const Eigen::Vector3d& mag, bool follows_sensor, double period_s) {
   const Eigen::Vector3d m = q6_ * mag;  // z is up here, heading free
-  if (fieldDisturbed(m, period_s)) return;
+  if (follows_sensor || fieldDisturbed(m, period_s)) return;  // never a new normal from a field that is not the world's
   // The field's horizontal part must point north (+y): the heading offset that makes it so.
   const double measured = std::atan2(m.x(), m.y());
   if (!heading_started_) {

@@ -27,6 +27,7 @@
 #include "core/common/samples.h"
 
 #include "core/orientation/butterworth_lowpass.h"
+#include "core/orientation/field_rotation_check.h"
 #include "core/orientation/gyro_bias_filter.h"
 
 namespace flexnav {
@@ -57,6 +58,7 @@ struct AhrsSettings {
   // 0.1 deg/s): on BROAD trials 21 and 28 get worse, five others better, mean 2.06 against 1.99 deg.
   double mag_delay_s = 0.0;
   GyroBiasSettings bias;
+  FieldRotationSettings field_rotation;
 };
 
 class Ahrs {
@@ -71,13 +73,18 @@ class Ahrs {
   Eigen::Quaterniond orientation() const;
   const Eigen::Vector3d& gyroBias() const { return bias_filter_.bias(); }
   bool magneticDisturbance() const { return disturbed_; }
+  /// Whether this sample's field turned with the world (field_rotation_check.h), and the offset in use.
+  FieldVerdict fieldVerdict() const { return field_check_.verdict(); }
+  const Eigen::Vector3d& fieldOffset() const { return field_check_.offset(); }
   bool atRest() const { return rest_time_s_ >= settings_.rest_s; }
 
  private:
+  Eigen::Vector3d liveField(const Eigen::Vector3d& mag, double period_s);
+  Eigen::Vector3d headingField(const Eigen::Vector3d& live, double period_s);
   void integrateGyro(const Eigen::Vector3d& rate, double period_s);
   Eigen::Vector2d correctInclination(const Eigen::Vector3d& accel, double period_s);
   Eigen::Vector3d undelayedField(const Eigen::Vector3d& mag, const Eigen::Vector3d& rate) const;
-  void correctHeading(const Eigen::Vector3d& mag, double period_s);
+  void correctHeading(const Eigen::Vector3d& mag, bool follows_sensor, double period_s);
   bool fieldDisturbed(const Eigen::Vector3d& level_field, double period_s);
   void detectRest(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, const Eigen::Vector3d& mag,
                   double period_s);
@@ -97,6 +104,10 @@ class Ahrs {
   bool heading_started_ = false;
   double field_time_s_ = 0.0;                                    // time with an accepted field so far
   GyroBiasFilter bias_filter_;
+  FieldRotationCheck field_check_;
+  Eigen::Vector3d last_field_ = Eigen::Vector3d::Zero();
+  double same_field_s_ = 0.0;     // how long the magnetometer has read exactly last_field_
+  double same_field_turn_ = 0.0;  // rad the sensor turned in that time
   // Rest detection: low-passed rate, acceleration and field in the sensor frame; the directions
   // when the rest began, and the mean rate since.
   Eigen::Vector3d gyro_lp_ = Eigen::Vector3d::Zero(), accel_sensor_lp_ = Eigen::Vector3d::Zero();
