@@ -93,19 +93,27 @@ if (FLEXNAV_WITH_VTK)
   # Rendering and the plugin need an X server: the demo starts its own Xvfb when there is no
   # display (the test checks that), the plugin test runs under one.
   add_test(NAME cli_demo_renders COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_demo_test.sh"
-           "$<TARGET_FILE:flexnav>")
+           "$<TARGET_FILE:flexnav>" "$<TARGET_FILE:video_probe>")
   add_test(NAME plugin_loads_in_pvpython COMMAND xvfb-run -a -s "-screen 0 1920x1080x24 -noreset"
            pvpython --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/plugin/test_plugin.py"
            "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}/resources" "$<TARGET_FILE:flexnav>" "$<TARGET_FILE:igtl_pose_sender>")
+  # Videos decoded as a player does, with FFmpeg's libraries (no ffprobe on every machine): for the
+  # writer's tests and, as video_probe, for the command-line tests.
+  add_library(flexnav_decoded_video STATIC ui/render/decoded_video.cpp)
+  target_include_directories(flexnav_decoded_video PUBLIC "${PROJECT_SOURCE_DIR}")
+  target_link_libraries(flexnav_decoded_video PUBLIC ${FLEXNAV_AVFORMAT} ${FLEXNAV_AVCODEC} ${FLEXNAV_AVUTIL})
+  add_executable(video_probe tools/video_probe.cpp)
+  target_link_libraries(video_probe PRIVATE flexnav_decoded_video nlohmann_json::nlohmann_json)
   add_executable(flexnav_vtk_tests core/registration/test_vtk_landmark.cpp ui/render/test_picture_writer.cpp
-                 plugin/test_print_self.cpp)
-  target_link_libraries(flexnav_vtk_tests PRIVATE flexnav_render FlexNav::VTK flexnav_core VTK::CommonTransforms VTK::CommonCore GTest::gtest_main)
+                 ui/render/test_mp4_writer.cpp plugin/test_print_self.cpp)
+  target_link_libraries(flexnav_vtk_tests PRIVATE flexnav_render flexnav_decoded_video FlexNav::VTK flexnav_core VTK::CommonTransforms
+                        VTK::CommonCore GTest::gtest_main)
   target_compile_definitions(flexnav_vtk_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
   gtest_discover_tests(flexnav_vtk_tests DISCOVERY_TIMEOUT 60)
   add_test(NAME cli_calibrate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_calibrate_test.sh"
            "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
   add_test(NAME cli_render COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_render_test.sh"
-           "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}/resources")
+           "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}/resources" "$<TARGET_FILE:video_probe>")
   # SIGTERM/SIGINT mid-run (render among them, under its own X server), one writer per recording.
   add_test(NAME cli_stop COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_stop_test.sh"
            "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}/resources")

@@ -32,6 +32,12 @@ if (FLEXNAV_WITH_VTK)
   target_link_libraries(flexnav_bench_render PRIVATE flexnav_render benchmark::benchmark VTK::IOGeometry)
   target_compile_definitions(flexnav_bench_render PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
   vtk_module_autoinit(TARGETS flexnav_bench_render MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+  # The replay video's encoders, .mp4 against .avi on the same rendered frames (not run by ctest):
+  # xvfb-run -a build/bin/flexnav_bench_video [FRAMES ROUNDS].
+  add_executable(flexnav_bench_video bench_video.cpp)
+  target_link_libraries(flexnav_bench_video PRIVATE flexnav_render VTK::IOImage)
+  target_compile_definitions(flexnav_bench_video PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+  vtk_module_autoinit(TARGETS flexnav_bench_video MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 endif ()
 
 # OpenIGTLink throughput and latency (not run by ctest): build/bin/flexnav_bench_igtl [--sensors N --rate HZ --seconds S | --sweep].

@@ -20,28 +20,17 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
-#include "core/geometry/polyline.h"
 #include "io/files/path_json.h"
+#include "tests/bench/bench_scene.h"
 #include "ui/render/scene_renderer.h"
 #include "vtkFlexNavMeshReader.h"
 
 namespace {
 
 constexpr int kWidth = 1280, kHeight = 720;
-const std::string kAnatomy = FLEXNAV_SOURCE_DIR "/resources/anatomy/EdinGCA_3D_00090/";
-const std::string kColon = kAnatomy + "large_intestine_100k.stl";
-
-// 800 mm of instrument lying `advanced_mm` along the plan, a bead every 50 mm: a new shape every
-// frame, of one length (as an instrument's is).
-flexnav::SceneInstant lyingAlong(const flexnav::Polyline& plan, double advanced_mm) {
-  const flexnav::Polyline along = flexnav::resampleUniform(plan, 5.0);
-  const size_t points = 161, first = static_cast<size_t>(advanced_mm / 5.0) % (along.size() - points);
-  flexnav::SceneInstant frame;
-  frame.centreline_mm.assign(along.begin() + static_cast<long>(first), along.begin() + static_cast<long>(first + points));
-  for (size_t i = 0; i < points; i += 10) frame.sensors_mm.push_back(frame.centreline_mm[i]);
-  frame.caption = "FlexNav  t = " + std::to_string(advanced_mm / 20.0) + " s";
-  return frame;
-}
+using flexnav::bench::kColon;
+using flexnav::bench::kColonPlan;
+using flexnav::bench::lyingAlong;
 
 // The view FlexNav's fixed camera takes of this colon: along y (its thinnest extent), z up, zoomed.
 void coronalView(vtkRenderer* renderer) {
@@ -75,7 +64,7 @@ void BM_BareVtkMesh(benchmark::State& state) {
 }
 
 void BM_FlexNavScene(benchmark::State& state) {
-  const flexnav::Polyline plan = flexnav::readPlannedPath(kAnatomy + "large_intestine_path.json");
+  const flexnav::Polyline plan = flexnav::readPlannedPath(kColonPlan);
   flexnav::SceneRenderer scene(flexnav::SceneSettings{{kColon}, plan, kWidth, kHeight, 6.5, flexnav::CameraMode::kFixed, {}});
   double advanced_mm = 0.0;
   for (auto _ : state) scene.draw(lyingAlong(plan, advanced_mm += 10.0));
@@ -83,7 +72,7 @@ void BM_FlexNavScene(benchmark::State& state) {
 }
 
 void BM_FlexNavFrameToPng(benchmark::State& state) {
-  const flexnav::Polyline plan = flexnav::readPlannedPath(kAnatomy + "large_intestine_path.json");
+  const flexnav::Polyline plan = flexnav::readPlannedPath(kColonPlan);
   flexnav::SceneRenderer scene(flexnav::SceneSettings{{kColon}, plan, kWidth, kHeight, 6.5, flexnav::CameraMode::kFixed, {}});
   const std::string png = (std::filesystem::temp_directory_path() / ("flexnav_bench_" + std::to_string(::getpid()) + ".png")).string();
   double advanced_mm = 0.0;

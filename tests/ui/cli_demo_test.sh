@@ -2,9 +2,10 @@
 # flexnav demo as the README runs it: with no DISPLAY it must start an X server of its own,
 # simulate, calibrate from a session streamed through the device, register cradle and patient in
 # the tracker's frame, stream the procedure through the device with its tracked base, and write
-# the report, the summary, the figures, the video and non-trivial pictures of the requested size.
+# the report, the summary, the figures, the video (decoded by video_probe, with FFmpeg's libraries)
+# and non-trivial pictures of the requested size.
 set -uo pipefail
-flexnav="$1"
+flexnav="$1" video_probe="$2"
 source "$(dirname "$0")/check_lib.sh"
 png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{print $1*16777216+$2*65536+$3*256+$4 "x" $5*16777216+$6*65536+$7*256+$8}'; }
 
@@ -61,7 +62,12 @@ check "and followed while held: the largest lag within 5 mm of the truth's (~44 
 for f in fig2_calibration fig3_signals; do
   check "$f.png is a non-trivial PNG" test "$(stat -c %s "$work/demo/$f.png")" -gt 30000
 done
-check "the replay video is an Ogg file of some size" test "$(head -c 4 "$work/demo/replay.ogv")" = "OggS" -a "$(stat -c %s "$work/demo/replay.ogv")" -gt 100000
+"$video_probe" "$work/demo/replay.mp4" > "$work/video.json"
+check "the replay video: H.264 4:2:0 at 640x480, its index before its data: $(cat "$work/video.json")" \
+  json_ok "$work/video.json" "(j['codec'], j['pixel_format'], j['width'], j['height'], j['index_first']) == ('h264', 'yuv420p', 640, 480, True)"
+check "and a frame for every replayed shape, at 8 fps (4x real time), named in report.json" \
+  json_ok "$work/demo/report.json" "[v := json.load(open('$work/video.json'))] and v['frames'] == j['trust_replay']['shapes'] > 100 and
+  abs(v['duration_s'] - v['frames'] / 8) < 1e-3 and j['files']['video'] == '$work/demo/replay.mp4'"
 for f in InstrumentToTracker ModelToTracker TrackerToModel InstrumentToModel; do
   check "registration/$f.json is there" test -s "$work/demo/registration/$f.json"
 done

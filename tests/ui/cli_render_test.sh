@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # flexnav render as a user runs it: the sample recording inside the colon mesh, with the plan and a
-# registration transform, from each camera; PNGs of the requested size and count; bad inputs.
+# registration transform, from each camera; PNGs of the requested size and count; the videos (the
+# MP4 decoded by video_probe, with FFmpeg's libraries); bad inputs.
 set -uo pipefail
-flexnav="$1" resources="$2"
+flexnav="$1" resources="$2" video_probe="$3"
 source "$(dirname "$0")/check_lib.sh"
 png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{print $1*16777216+$2*65536+$3*256+$4 "x" $5*16777216+$6*65536+$7*256+$8}'; }
 rec="$resources/recordings/virtual_colonoscope_1.5s.fnrec"
@@ -36,7 +37,21 @@ env -u DISPLAY "$flexnav" render "$rec" --mesh "$colon" --transform "$work/Instr
 check "video .avi: exits 0, says where" grep -q "video: $work/replay.avi" "$work/avi.log"
 check "video .avi: a RIFF AVI of Motion JPEG" $py -c "import sys; d = open('$work/replay.avi', 'rb').read(); sys.exit(0 if d[:4] == b'RIFF' and d[8:12] == b'AVI ' and b'MJPG' in d[:4096] else 1)"
 check "video .avi: no temporary file left" test -z "$(find "$work" -name 'replay.avi.tmp.*')"
-expect_error "a video of another kind" "give a .ogv (Ogg Theora) or .avi (Motion JPEG) name" render "$rec" --video "$work/never.mp4" --out "$work/never"
+# An odd size: H.264 4:2:0 wants even ones, the last row and column go.
+env -u DISPLAY "$flexnav" render "$rec" --mesh "$colon" --transform "$work/InstrumentToModel.json" --size 321x241 --fps 10 \
+  --video "$work/replay.mp4" --out "$work/mp4_frames" > "$work/mp4.log" 2>&1
+check "video .mp4: exits 0, says where" grep -q "video: $work/replay.mp4" "$work/mp4.log"
+rendered=$(sed -n 's/^rendered \([0-9]*\) frames.*/\1/p' "$work/mp4.log")
+"$video_probe" "$work/replay.mp4" > "$work/mp4.json"
+check "video .mp4: H.264 4:2:0, 321x241 cropped to 320x240, the index before the data: $(cat "$work/mp4.json")" \
+  json_ok "$work/mp4.json" "(j['codec'], j['pixel_format'], j['width'], j['height'], j['index_first']) == ('h264', 'yuv420p', 320, 240, True)"
+check "video .mp4: every rendered frame ($rendered) decodes, over $rendered / 10 fps seconds" \
+  json_ok "$work/mp4.json" "j['frames'] == int('$rendered') > 0 and abs(j['duration_s'] - j['frames'] / 10) < 1e-3 and j['fps'] == 10"
+check "video .mp4: no temporary file left" test -z "$(find "$work" -name 'replay.mp4.tmp.*')"
+expect_error "a video of another kind" "give a .mp4 (H.264), .ogv (Ogg Theora) or .avi (Motion JPEG) name" \
+  render "$rec" --video "$work/never.mp5" --out "$work/never"
+expect_error "a video where no folder is" "cannot write $work/no_folder/replay.mp4: No such file or directory" \
+  render "$rec" --mesh "$colon" --video "$work/no_folder/replay.mp4" --out "$work/never"
 check "the tip's view differs from the following one" test "$(md5sum < "$work/tip/frame_00002.png")" != "$(md5sum < "$work/follow/frame_00002.png")"
 
 # From the simulator's files instead of a recording: a 20 s insertion without sensor errors (so no

@@ -35,7 +35,7 @@ void addDemoCommand(CLI::App& app) {
       ->check(CLI::Range(1, 1000))->capture_default_str();
   c->add_option("--width", demo->width, "picture width (px)")->check(CLI::Range(64, 8192))->capture_default_str();
   c->add_option("--height", demo->height, "picture height (px)")->check(CLI::Range(64, 8192))->capture_default_str();
-  c->add_flag("!--no-video", demo->video, "no replay video (replay.ogv, every shape at 8 fps: 4x real time)");
+  c->add_flag("!--no-video", demo->video, "no replay video (replay.mp4, H.264 by libx264, every shape at 8 fps: 4x real time)");
   c->callback([sim_options, demo] { runDemo(*sim_options, *demo); });
 }
 

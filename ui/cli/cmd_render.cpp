@@ -35,6 +35,7 @@
 #include "ui/common/progress.h"
 #include "ui/render/scene_instant.h"
 #include "ui/render/scene_renderer.h"
+#include "ui/render/video_writer.h"
 
 namespace flexnav {
 
@@ -102,9 +103,14 @@ RenderInput imuInput(const RenderOptions& o) {
   return input;
 }
 
+// A name of no video kind, or .mp4 where FFmpeg has no H.264 encoder: refused before the display starts.
 void checkVideoName(const std::string& video) {
-  if (!video.empty() && !endsWith(video, ".ogv") && !endsWith(video, ".avi"))
-    throw std::invalid_argument("--video " + video + ": give a .ogv (Ogg Theora) or .avi (Motion JPEG) name");
+  if (video.empty()) return;
+  try {
+    videoKindOf(video);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--video ") + e.what());
+  }
 }
 
 void checkInputChoice(const RenderOptions& o) {
@@ -125,11 +131,11 @@ void runRender(const RenderOptions& o) {
   SceneRenderer renderer(SceneSettings{o.meshes, plan, width, height, 6.5, cameraMode(o.camera), o.bodies});  // reads the meshes
   const RenderInput input = o.recording.empty() ? imuInput(o) : recordingInput(o);
   if (o.transform.empty() && input.shapes_to_model) to_model = *input.shapes_to_model;
-  prepareOutputFolder(o.out);
-  if (!o.video.empty()) {
+  if (!o.video.empty()) {  // before the output folder: a video that cannot be written leaves nothing
     refuseOutputOverInput(o.video);
     renderer.startVideo(o.video, o.fps);
   }
+  prepareOutputFolder(o.out);
   const std::size_t count = shapesWithin(input.shapes, o.seconds);
   const std::vector<std::optional<FormingLoop>> loops = formingLoopsOf(input.shapes, input.sensor_arcs_mm);
   const auto progress = terminalProgress("render");
@@ -179,7 +185,8 @@ void addRenderCommand(CLI::App& app) {
   c->add_option("--instrument", o->instrument, "instrument config (default: the recording's; needed with --imu)")->check(CLI::ExistingFile);
   c->add_option("--calibration", o->calibration, "chain calibration (default: the recording's, if any)")->check(CLI::ExistingFile);
   c->add_option("--out", o->out, "output folder")->capture_default_str();
-  c->add_option("--video", o->video, "also a video of the frames at --fps: .ogv (Ogg Theora, small) or .avi (Motion JPEG, faster to write, plays everywhere)");
+  c->add_option("--video", o->video, "also a video of the frames at --fps, of the kind its name says: .mp4 (H.264 by libx264, "
+                "for slides, web pages and messages; odd sizes cropped to even), .ogv (Ogg Theora) or .avi (Motion JPEG)");
   c->add_option("--size", o->size, "picture size WIDTHxHEIGHT")->capture_default_str();
   c->add_option("--seconds", o->seconds, "render only the first S seconds of shapes (0: all)")->check(CLI::Range(0.0, 86400.0));
   c->add_option("--fps", o->fps, "frames per second of the recording's time")->check(CLI::Range(0.1, 1000.0))->capture_default_str();

@@ -46,6 +46,7 @@
 #include "ui/demo/demo_report.h"
 #include "ui/demo/demo_run.h"
 #include "ui/render/display_check.h"
+#include "ui/render/mp4_writer.h"
 #include "ui/render/paraview_state.h"
 #include "ui/render/scene_instant.h"
 #include "ui/render/scene_renderer.h"
@@ -62,6 +63,9 @@ const std::string kAnatomy = "anatomy/EdinGCA_3D_00090/";
 std::string colonPath() { return resourcePath(kAnatomy + "large_intestine_100k.stl"); }
 std::string bodyPath() { return resourcePath(kAnatomy + "body.stl"); }
 std::string planPath() { return resourcePath(kAnatomy + "large_intestine_path.json"); }
+
+// H.264 MP4 plays in slides, web pages and messages; where FFmpeg has no libx264, Ogg Theora.
+std::string replayVideoName() { return h264EncoderAvailable() ? "replay.mp4" : "replay.ogv"; }
 
 void step(int number, const std::string& what) { std::cout << formatted("[%d/6] ", number) << what << std::endl; }
 
@@ -240,7 +244,7 @@ ReplayPictures renderReplay(const DemoRun& run, const std::vector<TimedShape>& s
   SceneRenderer tip_view(settings);
   ReplayPictures pictures;
   if (run.demo.video) {
-    pictures.video = (run.out / "replay.ogv").string();
+    pictures.video = (run.out / replayVideoName()).string();
     scene.startVideo(pictures.video, kVideoFps);
   }
   const NamedTransform tracker_to_model = transforms.get("TrackerToModel");

@@ -1,22 +1,16 @@
 #include "ui/render/picture_writer.h"
 
 #include <algorithm>
-#include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 #include <unistd.h>
 
-#include <vtkFFMPEGWriter.h>
-#include <vtkGenericMovieWriter.h>
-#include <vtkOggTheoraWriter.h>
-
-extern "C" {
-#include <libavutil/log.h>
-}
-
 #include "io/files/atomic_file.h"
-#include "io/files/text_format.h"
+#include "ui/render/video_writer.h"
 #include "ui/render/window_capture.h"
 
 namespace flexnav {
@@ -25,22 +19,6 @@ namespace {
 
 constexpr long kFewestLitPixels = 1000;  // fewer: the picture is blank (nothing drawn)
 constexpr size_t kMostWaiting = 2;
-
-vtkSmartPointer<vtkGenericMovieWriter> movieWriter(bool avi, double fps) {
-  const int rate = static_cast<int>(std::lround(std::max(1.0, fps)));
-  if (avi) {  // Motion JPEG through FFmpeg: faster to encode than Theora, larger, plays everywhere
-    av_log_set_level(AV_LOG_ERROR);  // not a "deprecated pixel format" line for every frame
-    auto mjpeg = vtkSmartPointer<vtkFFMPEGWriter>::New();
-    mjpeg->SetRate(rate);
-    mjpeg->SetQuality(2);
-    return mjpeg;
-  }
-  auto theora = vtkSmartPointer<vtkOggTheoraWriter>::New();
-  theora->SetRate(rate);
-  theora->SetQuality(2);
-  theora->SubsamplingOn();  // 4:2:0, as players expect
-  return theora;
-}
 
 }  // namespace
 
@@ -56,18 +34,20 @@ PictureWriter::~PictureWriter() {
   changed_.notify_all();
   thread_.join();
   if (!video_path_.empty()) {  // not finished: an error ended the run
-    if (video_started_) video_->End();
+    video_.reset();
     std::remove(video_temp_.c_str());
   }
 }
 
 void PictureWriter::startVideo(const std::string& path, double fps) {
-  const bool avi = endsWith(path, ".avi");
-  video_ = movieWriter(avi, fps);
+  const VideoKind kind = videoKindOf(path);
+  const std::string temp = path + ".tmp." + std::to_string(::getpid()) + videoExtension(kind);
+  auto cleanup = std::make_unique<StopCleanup>(temp);
+  if (!std::ofstream(temp, std::ios::binary)) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  video_cleanup_ = std::move(cleanup);
+  video_ = std::make_unique<VideoWriter>(kind, temp, fps);
   video_path_ = path;
-  video_temp_ = path + ".tmp." + std::to_string(::getpid()) + (avi ? ".avi" : ".ogv");
-  video_cleanup_ = std::make_unique<StopCleanup>(video_temp_);
-  video_->SetFileName(video_temp_.c_str());
+  video_temp_ = temp;
 }
 
 void PictureWriter::submit(vtkSmartPointer<vtkImageData> image, const std::string& png_path) {
@@ -84,13 +64,21 @@ void PictureWriter::finish() {
     changed_.wait(lock, [this] { return (jobs_.empty() && !busy_) || error_; });
     rethrow();
   }
-  if (video_path_.empty()) return;
-  if (video_started_) video_->End();
-  const bool failed = !video_started_ || video_->GetError() != 0;
-  if (failed || std::rename(video_temp_.c_str(), video_path_.c_str()) != 0) {
+  if (!video_path_.empty()) placeVideo();
+}
+
+void PictureWriter::placeVideo() {
+  try {
+    video_->close();
+  } catch (const std::runtime_error& e) {
     std::remove(video_temp_.c_str());
-    throw std::runtime_error("failed writing " + video_path_);
+    throw std::runtime_error("failed writing " + video_path_ + ": " + e.what());
   }
+  if (std::rename(video_temp_.c_str(), video_path_.c_str()) != 0) {
+    std::remove(video_temp_.c_str());
+    throw std::runtime_error("failed writing " + video_path_ + ": " + std::strerror(errno));
+  }
+  video_.reset();
   video_cleanup_.reset();
   video_path_.clear();
 }
@@ -123,14 +111,7 @@ void PictureWriter::run() {
 }
 
 void PictureWriter::write(const Job& job) {
-  if (video_) {
-    video_->SetInputData(job.image);
-    if (!video_started_) {
-      video_->Start();  // after its input: it takes the frame size from it
-      video_started_ = true;
-    }
-    video_->Write();
-  }
+  if (video_) video_->add(job.image);
   if (job.png_path.empty()) return;  // a video frame only
   const WindowPng png = imagePng(job.image, background_);
   if (png.lit < kFewestLitPixels) throw std::runtime_error(job.png_path + ": the rendered picture is blank");

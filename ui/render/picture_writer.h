@@ -16,9 +16,9 @@
 
 #include "io/process/stop_request.h"
 
-class vtkGenericMovieWriter;
-
 namespace flexnav {
+
+class VideoWriter;
 
 class PictureWriter {
  public:
@@ -26,8 +26,9 @@ class PictureWriter {
   /// Stops the thread; a video not finished is removed.
   ~PictureWriter();
 
-  /// Every frame also goes into this video: .avi (Motion JPEG) or else Ogg Theora, written
-  /// beside `path` and put in its place by finish().
+  /// Every frame also goes into this video, of the kind its name asks for (ui/render/video_writer.h),
+  /// written beside `path` and put in its place by finish(). Throws std::invalid_argument for a name
+  /// of no kind, std::runtime_error where it cannot be written: before any frame is rendered.
   void startVideo(const std::string& path, double fps);
   /// Queues a copy-free frame (the image must not change afterwards); waits while two frames
   /// wait already, so memory stays bounded.
@@ -43,12 +44,12 @@ class PictureWriter {
   void run();
   void write(const Job& job);
   void rethrow();
+  void placeVideo();
 
   double background_[3];
-  vtkSmartPointer<vtkGenericMovieWriter> video_;
+  std::unique_ptr<VideoWriter> video_;
   std::string video_path_, video_temp_;
   std::unique_ptr<StopCleanup> video_cleanup_;  // the video's temporary, for a stop
-  bool video_started_ = false;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Job> jobs_;

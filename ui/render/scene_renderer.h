@@ -53,8 +53,9 @@ class SceneRenderer {
   /// points): a moving lumen. Throws std::invalid_argument for another count of points.
   void moveOrgan(size_t organ, const std::vector<Eigen::Vector3f>& points_mm);
 
-  /// Also encodes every rendered frame into a video: .avi (Motion JPEG) or .ogv (Ogg Theora),
-  /// written beside `path` and put in its place by finish() (a failed run leaves no half video).
+  /// Also encodes every rendered frame into a video: .mp4 (H.264), .ogv (Ogg Theora) or .avi
+  /// (Motion JPEG) by its name (ui/render/video_writer.h), written beside `path` and put in its
+  /// place by finish() (a failed run leaves no half video).
   void startVideo(const std::string& path, double fps);
   /// Waits until every frame is written and places the video; throws the first frame's error.
   void finish();
