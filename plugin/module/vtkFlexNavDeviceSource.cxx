@@ -20,6 +20,7 @@ public:
   std::vector<double> SensorArcs;       // mm, for the sensors' ArcLength
   std::optional<flexnav::LiveState> Last;
   bool ErrorReported = false;
+  int Restarts = 0;  // the device reopened because a connection property changed
 
   // A state newer than Last, if one waits (at most `timeout` s).
   bool TakeNewer(double timeout)
@@ -55,11 +56,12 @@ vtkFlexNavDeviceSource::~vtkFlexNavDeviceSource()
   delete this->Internals;
 }
 
+// Every property the processor is started with: a change to any of them reconnects.
 std::string vtkFlexNavDeviceSource::ConnectionKey() const
 {
   return this->Device + '\n' + this->InstrumentFile + '\n' + this->CalibrationFile + '\n' + this->RecordFile + '\n' +
-    std::to_string(this->EveryMilliseconds) + '\n' + std::to_string(this->CradleSeconds) + '\n' +
-    std::to_string(this->Reconnect);
+    this->BaseAddress + '\n' + std::to_string(this->EveryMilliseconds) + '\n' + std::to_string(this->CradleSeconds) +
+    '\n' + std::to_string(this->Reconnect);
 }
 
 bool vtkFlexNavDeviceSource::Connect()
@@ -67,6 +69,10 @@ bool vtkFlexNavDeviceSource::Connect()
   if (this->Internals->Processor && this->Internals->ConnectedWith == this->ConnectionKey())
   {
     return true;
+  }
+  if (this->Internals->Processor)
+  {
+    ++this->Internals->Restarts;
   }
   this->Disconnect();
   try
@@ -155,7 +161,8 @@ int vtkFlexNavDeviceSource::RequestData(vtkInformation*, vtkInformationVector**,
     this->Internals->ErrorReported = true;
   }
   // Not shown: shapes a newer one pushed out of the queue, and frames that came with a newer one.
-  flexnav::ShapeCounts shown{ counts.stats, counts.states_dropped + counts.frames_superseded, counts.reconnects };
+  flexnav::ShapeCounts shown{ counts.stats, counts.states_dropped + counts.frames_superseded,
+    this->Internals->Restarts + counts.reconnects };
   if (const auto& last = this->Internals->Last)
   {
     flexnav::ShapeToPolyData(last->shape, this->Internals->SensorArcs, output);

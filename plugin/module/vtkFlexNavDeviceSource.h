@@ -8,8 +8,9 @@
  * from its bounded queue. The output is one polyline (the centreline, proximal to distal) and
  * the sensors as vertices, with point arrays "ArcLength" (mm) and "IsSensor", and field data
  * "Frames", "CrcErrors", "DroppedFrames", "OutOfOrder", "Resyncs", "StatesDropped",
- * "Reconnects", "Sequence" and "TimeSeconds". The thread starts at the first RequestData (or
- * Connect()) and stops in Disconnect() or the destructor; changing a property reconnects.
+ * "Reconnects" (the device reopened, after it went away or because a property changed),
+ * "Sequence" and "TimeSeconds". The thread starts at the first RequestData (or Connect()) and
+ * stops in Disconnect() or the destructor; changing any property (BaseAddress too) reconnects.
  * GetNeedsUpdate() lets ParaView's live-source hint refresh it when a new state waits.
  */
 #ifndef vtkFlexNavDeviceSource_h

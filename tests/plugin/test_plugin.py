@@ -206,10 +206,10 @@ scratch = tempfile.mkdtemp()
 link = os.path.join(scratch, "ttyFLEX")
 
 
-def start_virtual_device():
-    """The virtual device (3 s of 32 sensors at 200 Hz) at `link`, once its pty is there."""
+def start_virtual_device(seconds=3):
+    """The virtual device (`seconds` of 32 sensors at 200 Hz) at `link`, once its pty is there."""
     started = subprocess.Popen([flexnav, "simulate", "--stream", "pty", "--noise", "none", "--sensors", "32", "--rate", "200",
-                                "--seconds", "3", "--link", link], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                                "--seconds", str(seconds), "--link", link], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     for _ in range(200):
         if os.path.exists(link):
             break
@@ -258,16 +258,29 @@ Delete(live)
 del live
 
 # The device source with its base tracked over OpenIGTLink (BaseAddress): a tracker's server made
-# with the OpenIGTLink library sends BaseToTracker from the origin along x at 20 mm/s.
-tracker = subprocess.Popen([pose_sender, "--speed", "20", "--seconds", "8"], stdout=subprocess.PIPE)
+# with the OpenIGTLink library sends BaseToTracker from the origin along x at 20 mm/s. The source
+# starts without it (its base fixed at the instrument's pose, the origin), then BaseAddress is set
+# on the running source: it reconnects and its base takes the tracker's pose.
+tracker = subprocess.Popen([pose_sender, "--speed", "20", "--seconds", "10"], stdout=subprocess.PIPE)
 port = int(tracker.stdout.readline().decode().split()[1])
-device = start_virtual_device()
+tracker_started = time.time()  # a little after the tracker's own start: its poses run ahead of this clock
+device = start_virtual_device(seconds=5)
 tracked = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
-                              CradleSeconds=0, Reconnect=0, BaseAddress="127.0.0.1:%d:BaseToTracker" % port)
+                              CradleSeconds=0, Reconnect=0)
+fixed = first_point_within(tracked, 5.0)
+check("device source without BaseAddress: the base at the instrument's pose, the origin (at %s)" % (fixed,),
+      fixed is not None and max(abs(c) for c in fixed) < 1e-6)
+time.sleep(0.5)
+tracked.BaseAddress = "127.0.0.1:%d:BaseToTracker" % port
 # Once the first shape is out, half a second for the tracker's first pose, then two readings 1 s apart.
 shaped = first_point_within(tracked, 5.0) is not None
 time.sleep(0.5)
 bases = [first_point_within(tracked, 1.0) if shaped else None]
+expected_x = 20.0 * (time.time() - tracker_started)
+reconnects = sm.Fetch(tracked).GetFieldData().GetArray("Reconnects").GetValue(0)
+check("device source: BaseAddress set while running reconnects (Reconnects %g)" % reconnects, reconnects == 1)
+check("device source: then its base takes the tracker's pose, x = %.1f mm (at %s)" % (expected_x, bases[0]),
+      bases[0] is not None and abs(bases[0][0] - expected_x) < 5.0 and expected_x > 15.0)
 time.sleep(1.0)
 bases.append(first_point_within(tracked, 1.0) if bases[0] else None)
 moved = bases[1][0] - bases[0][0] if bases[1] else float("nan")
