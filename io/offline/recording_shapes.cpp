@@ -8,6 +8,7 @@
 #include "io/files/input_paths.h"
 #include "io/live/frame_shape_tracker.h"
 #include "io/process/stop_request.h"
+#include "io/recording/replay_source.h"
 
 namespace flexnav {
 
@@ -51,6 +52,14 @@ ChainShapeSetup recordingShapeSetup(const std::string& path, const RecordingHead
     calibration_source = calibration_path;
   }
   return chainShapeSetupOf(instrument, instrument_source, calibration, calibration_source);
+}
+
+ChainShapeSetup deviceShapeSetup(const std::string& device, const std::string& instrument_path,
+                                 const std::string& calibration_path) {
+  const std::string scheme = kReplayScheme;
+  if (device.rfind(scheme, 0) != 0) return readChainShapeSetup(instrument_path, calibration_path);
+  const std::string path = parseReplayAddress(device.substr(scheme.size())).path;
+  return recordingShapeSetup(path, RecordingReader(path).header(), instrument_path, calibration_path);
 }
 
 RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeOptions& options) {

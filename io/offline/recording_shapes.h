@@ -2,7 +2,7 @@
 // A recording's shapes, made the way the live stream makes them (io/live/frame_shape_tracker.h):
 // for a replay that scrubs through time; with `settings.look_ahead_s` > 0 with hindsight, as
 // `flexnav shape` makes them (core/shape/look_ahead_tracker.h). The instrument and calibration come from the files
-// named, else from the recording's header.
+// named, else from the recording's header (also for the recording played back as a device).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -36,6 +36,12 @@ struct RecordingShapes {
 /// in its header. Throws std::runtime_error "FILE: reason" (no instrument anywhere, a bad file).
 ChainShapeSetup recordingShapeSetup(const std::string& path, const RecordingHeader& header,
                                     const std::string& instrument_path, const std::string& calibration_path);
+
+/// What a device's frames become shapes with: the files named, and for a recording played back
+/// (replay:FILE[?speed=S]) its header's instrument and calibration where no file is named, so
+/// that a replay brings its own. Throws std::runtime_error or std::invalid_argument "reason".
+ChainShapeSetup deviceShapeSetup(const std::string& device, const std::string& instrument_path,
+                                 const std::string& calibration_path);
 
 /// Throws std::runtime_error with one clear line: not a recording, no instrument anywhere,
 /// frames that do not fit the instrument, an instrument that moved in its cradle.

@@ -7,6 +7,7 @@
 
 #include "FlexNavShapePolyData.h"
 #include "io/live/stream_processor.h"
+#include "io/offline/recording_shapes.h"
 
 #include <memory>
 #include <optional>
@@ -83,7 +84,7 @@ bool vtkFlexNavDeviceSource::Connect()
     }
     flexnav::StreamProcessorSettings settings;
     settings.device = this->Device;
-    settings.setup = flexnav::readChainShapeSetup(this->InstrumentFile, this->CalibrationFile);
+    settings.setup = flexnav::deviceShapeSetup(this->Device, this->InstrumentFile, this->CalibrationFile);
     settings.setup.settings.every_s = this->EveryMilliseconds / 1000.0;
     settings.setup.settings.cradle_s = this->CradleSeconds;
     settings.setup.settings.cradle_if_rested = true;

@@ -36,13 +36,15 @@ public:
   ///@}
 
   ///@{
-  /// The instrument config (JSON): sensor arcs, mounting, base pose, raw-count scale.
+  /// The instrument config (JSON): sensor arcs, mounting, base pose, raw-count scale; empty on a
+  /// replay:FILE device: the recording's own.
   vtkSetStdStringFromCharMacro(InstrumentFile);
   vtkGetCharFromStdStringMacro(InstrumentFile);
   ///@}
 
   ///@{
-  /// The chain calibration (JSON from `flexnav calibrate --chain`); empty: none.
+  /// The chain calibration (JSON from `flexnav calibrate --chain`); empty: none (on a replay:FILE
+  /// device: the recording's, if it has one).
   vtkSetStdStringFromCharMacro(CalibrationFile);
   vtkGetCharFromStdStringMacro(CalibrationFile);
   ///@}

@@ -291,6 +291,50 @@ tracker.wait()
 Delete(tracked)
 del tracked
 
+# A recording played back as the device (replay:FILE) brings its own instrument and calibration:
+# the sample recorded again with a chain calibration (of the simulated calibration tumble) in it.
+own_dir = tempfile.mkdtemp()
+demo_instrument = os.path.join(resources, "instruments/demo_colonoscope.json")
+chain_file, own_recording = os.path.join(own_dir, "chain.json"), os.path.join(own_dir, "own.fnrec")
+for command in (["simulate", "--scenario", "calibration", "--seconds", "40", "--seed", "5", "--out", os.path.join(own_dir, "cal")],
+                ["calibrate", "--chain", "--input", os.path.join(own_dir, "cal/imu.csv"), "--out", chain_file],
+                ["record", "--device", "replay:%s?speed=0" % recording, "--instrument", demo_instrument,
+                 "--calibration", chain_file, "--out", own_recording]):
+    subprocess.run([flexnav] + command, check=True, capture_output=True)
+
+
+def last_replayed_points(device, **files):
+    """The points of the last shape (frame 149's) of `device` replayed at once, or [] when none comes."""
+    source = FlexNavDeviceSource(Device=device, CradleSeconds=0, Reconnect=0, **files)  # noqa: F821
+    points = []
+    for _ in range(100):
+        source.UpdatePipeline()
+        data = sm.Fetch(source)
+        sequence = data.GetFieldData().GetArray("Sequence")
+        if sequence is not None and sequence.GetValue(0) == 149:
+            points = [data.GetPoint(i) for i in range(data.GetNumberOfPoints())]
+            break
+        time.sleep(0.05)
+    Delete(source)
+    return points
+
+
+def largest_gap(a, b):
+    return max(max(abs(p - q) for p, q in zip(u, v)) for u, v in zip(a, b)) if a and len(a) == len(b) else float("inf")
+
+
+own_replay = "replay:%s?speed=0" % own_recording
+with_files = last_replayed_points(own_replay, InstrumentFile=demo_instrument, CalibrationFile=chain_file)
+without = last_replayed_points(own_replay)
+instrument_only = last_replayed_points(own_replay, InstrumentFile=demo_instrument)
+uncalibrated = last_replayed_points("replay:%s?speed=0" % recording, InstrumentFile=demo_instrument)
+check("device source on replay:FILE with no files: the recording's instrument and calibration, the same %d points as "
+      "with the files (got %d, %.3g mm apart)" % (len(with_files), len(without), largest_gap(with_files, without)),
+      len(with_files) == 161 + 32 and largest_gap(with_files, without) < 1e-9)
+check("device source on replay:FILE with only InstrumentFile: the recording's calibration (%.3g mm from the files'; "
+      "%.0f mm from no calibration)" % (largest_gap(with_files, instrument_only), largest_gap(with_files, uncalibrated)),
+      largest_gap(with_files, instrument_only) < 1e-9 and 1.0 < largest_gap(with_files, uncalibrated) < float("inf"))
+
 nowhere = FlexNavDeviceSource(Device=os.path.join(scratch, "no-such-tty"),  # noqa: F821
                               InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"))
 nowhere.UpdatePipeline()

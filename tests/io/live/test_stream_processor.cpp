@@ -10,6 +10,8 @@
 #include <sstream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "core/sim/raw_chain_generator.h"
 #include "io/sim/virtual_device.h"
 #include "io/files/input_paths.h"
@@ -173,6 +175,37 @@ TEST(RecordingShapes, BadInputsSayWhatIsWrong) {
   std::filesystem::remove(empty);
   std::filesystem::remove(bare);
   std::filesystem::remove(text);
+}
+
+// A chain calibration's text for the virtual device's 32 sensors: each gyroscope `bias_radps` off in x.
+std::string gyroBiasCalibration(double bias_radps) {
+  const nlohmann::json identity = {{"model", "full"}, {"offset", {0, 0, 0}}, {"matrix", {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}},
+                                   {"reference_norm", 1.0}};
+  nlohmann::json sensors = nlohmann::json::array();
+  for (int id = 0; id < 32; ++id)
+    sensors.push_back({{"id", id}, {"accel", identity}, {"mag", identity}, {"gyro", {{"bias", {bias_radps, 0, 0}}}}});
+  return nlohmann::json{{"sensors", sensors}}.dump();
+}
+
+TEST(DeviceShapeSetup, AReplayBringsItsOwnInstrumentAndCalibrationAFileNamedOverrides) {
+  const std::string path = tempPath("own.fnrec"), other = tempPath("other_calibration.json");
+  RecordingHeader header = testHeader(32, fileText(demoInstrumentPath()));
+  header.calibration_json = gyroBiasCalibration(0.01);
+  RawChainGenerator generator(32, 200.0, MemsSpec::idealQuantised(), EarthModel(), 3);
+  RecordingWriter(path, header).addFrame(generatedFrame(generator, 0, 200.0), 1'700'000'000'000'000ull);
+  std::ofstream(other) << gyroBiasCalibration(0.02);
+  const ChainShapeSetup own = deviceShapeSetup("replay:" + path + "?speed=0", "", "");
+  EXPECT_EQ(own.instrument.sensors.size(), 32u);
+  ASSERT_EQ(own.calibration.size(), 32u);
+  EXPECT_DOUBLE_EQ(own.calibration.at(31).gyro_bias_radps.x(), 0.01);
+  const ChainShapeSetup overridden = deviceShapeSetup("replay:" + path, "", other);
+  ASSERT_EQ(overridden.calibration.size(), 32u);
+  EXPECT_DOUBLE_EQ(overridden.calibration.at(31).gyro_bias_radps.x(), 0.02);
+  // A device that is no recording brings nothing: the instrument must be named.
+  EXPECT_EQ(errorOf([&] { deviceShapeSetup("/dev/ttyACM0", "", ""); }), "no instrument config given");
+  EXPECT_NE(errorOf([&] { deviceShapeSetup("replay:" + tempPath("missing.fnrec"), "", ""); }).find("missing.fnrec"), std::string::npos);
+  std::filesystem::remove(path);
+  std::filesystem::remove(other);
 }
 
 // serve-igtl's STATUS from the processor's counts: ready while frames come, and why not otherwise.
