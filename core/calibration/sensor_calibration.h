@@ -24,6 +24,10 @@ struct SensorCalibration {
   }
 };
 
+/// Whether applying it changes a sample: false for none at all, or identities only (a file that
+/// leaves the sensors as they came, biases and scales in).
+bool changesSamples(const std::map<int, SensorCalibration>& calibration);
+
 /// Every sample of every sensor calibrated; throws std::invalid_argument naming a sensor that
 /// has samples but no calibration.
 std::map<int, std::vector<ImuSample>> applyCalibration(const std::map<int, SensorCalibration>& calibration,

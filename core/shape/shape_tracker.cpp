@@ -14,10 +14,19 @@ constexpr double kLoopCheckEvery_s = 0.1;
 constexpr double kLagWindow_s = 2.0;
 constexpr double kLagMoving_mm = 2.0;  // the tip lag's change over kLagWindow_s that says the loop grows or relaxes
 
-std::string formatSeconds(double s) {
+std::string formatSeconds(double s, const char* format = "%.2f") {
   char text[32];
-  std::snprintf(text, sizeof text, "%.2f", s);
+  std::snprintf(text, sizeof text, format, s);
   return text;
+}
+
+// Why the cradle reference cannot be taken after `cradle_s` of samples the sensors did not read as at rest.
+std::string notRestedReason(double cradle_s, bool samples_calibrated) {
+  const std::string first = "the instrument did not rest in its cradle for the first " + formatSeconds(cradle_s, "%g") + " s";
+  if (!samples_calibrated)
+    return first + " as its uncalibrated sensors read it: no chain calibration was given (or one that changes "
+                   "nothing); give the one from `flexnav calibrate --chain` (a cradle time of 0 goes without the cradle)";
+  return first + ": its sensors read motion there (a cradle time of 0 goes without it)";
 }
 
 }  // namespace
@@ -44,8 +53,7 @@ void ShapeTracker::takeReference(const Pose& base, bool left_cradle) {
   health_.startFrom(!cradle_dropped_, settings_.cradle_s > 0.0);
   if (settings_.cradle_s > 0.0) {
     if (!left_cradle && !orientation_.atRest())
-      throw std::invalid_argument("the instrument did not rest in its cradle for the first " +
-                                  std::to_string(settings_.cradle_s) + " s (a cradle time of 0 goes without it)");
+      throw std::invalid_argument(notRestedReason(settings_.cradle_s, settings_.samples_calibrated));
     std::vector<Eigen::Quaterniond> measured, expected;
     for (size_t i = 0; i < corrections_.size(); ++i) {
       measured.push_back(orientation_.orientation(i));

@@ -34,6 +34,10 @@ struct ShapePipelineSettings {
   // refuses (the command line, where the user gave the cradle time), true goes on without one
   // (the ParaView readers: a user opening a recording cannot know how it began).
   bool cradle_if_rested = false;
+  // Whether a chain calibration that changes the samples was applied to them. Uncalibrated
+  // sensors do not read an instrument resting in its cradle as at rest: the refusal then says that
+  // the calibration is missing, not that the instrument moved.
+  bool samples_calibrated = true;
   // `smooth` only: fill the gaps between sensors from where the shaft has been (core/shape/path_memory.h);
   // the insertion depth is the base's travel along its own axis since the cradle.
   bool path_memory = true;

@@ -16,4 +16,8 @@ std::map<int, std::vector<ImuSample>> readCalibratedImuChain(const std::string& 
   return applyCalibration(readChainCalibration(calibration_path), std::move(samples));
 }
 
+bool calibratesSamples(const std::string& calibration_path) {
+  return !calibration_path.empty() && changesSamples(readChainCalibration(calibration_path));
+}
+
 }  // namespace flexnav

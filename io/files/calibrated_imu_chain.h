@@ -15,4 +15,8 @@ namespace flexnav {
 std::map<int, std::vector<ImuSample>> readCalibratedImuChain(const std::string& imu_csv, const std::string& instrument_path,
                                                              const std::string& calibration_path);
 
+/// Whether `calibration_path` names a chain calibration that changes the samples (empty, or
+/// identities only: false). Throws the reader's errors.
+bool calibratesSamples(const std::string& calibration_path);
+
 }  // namespace flexnav

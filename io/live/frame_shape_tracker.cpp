@@ -5,9 +5,19 @@
 
 namespace flexnav {
 
+namespace {
+
+ShapePipelineSettings trackerSettings(const ChainShapeSetup& setup) {
+  ShapePipelineSettings settings = setup.settings;
+  settings.samples_calibrated = changesSamples(setup.calibration);
+  return settings;
+}
+
+}  // namespace
+
 FrameShapeTracker::FrameShapeTracker(const ChainShapeSetup& setup)
-    : setup_(setup), tracker_(setup.instrument, setup.settings), row_(setup.instrument.sensors.size()) {
-  if (setup.settings.look_ahead_s > 0.0) ahead_.emplace(setup.instrument, setup.settings);
+    : setup_(setup), tracker_(setup.instrument, trackerSettings(setup)), row_(setup.instrument.sensors.size()) {
+  if (setup.settings.look_ahead_s > 0.0) ahead_.emplace(setup.instrument, trackerSettings(setup));
 }
 
 const std::vector<ImuSample>& FrameShapeTracker::calibratedRow(const DecodedFrame& frame, double t_s) {

@@ -99,6 +99,21 @@ check "--cradle-s 29 on a 3 s still start: the motion ends the cradle" awk -F, '
 # Moving 0.5 s after the recording begins: too short a still start, and the error says how long it was.
 awk -F, 'NR == 1 || $1 >= 2.5' "$work/ins/imu.csv" > "$work/late_start.csv"
 expect_error "too short a still start" "rested only 0." shape "${args[@]}" --imu "$work/late_start.csv"
+# Uncalibrated sensors (simulate's datasheet errors, no calibration or one that changes nothing) do
+# not read the 3 s still start as rest: the error says the calibration is missing, in plain seconds.
+$py - "$work/chain.json" "$work/identity.json" <<'PY'
+import json, sys
+chain = json.load(open(sys.argv[1]))
+unit = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+for sensor in chain["sensors"]:
+    for triad in ("accel", "mag"):
+        sensor[triad]["offset"], sensor[triad]["matrix"] = [0, 0, 0], unit
+    sensor["gyro"]["bias"], sensor["gyro"]["matrix"] = [0, 0, 0], unit
+json.dump(chain, open(sys.argv[2], "w"))
+PY
+uncalibrated="did not rest in its cradle for the first 3 s as its uncalibrated sensors read it: no chain calibration was given"
+expect_error "no calibration: the error says so" "$uncalibrated" shape "${args[@]}" --imu "$work/ins/imu.csv"
+expect_error "an identity calibration: the same" "$uncalibrated" shape "${args[@]}" --imu "$work/ins/imu.csv" --calibration "$work/identity.json"
 expect_error "base on another clock" "do not overlap" shape "${args[@]}" --imu "$work/ins/imu.csv" --base "$work/other_clock.csv"
 expect_error "sample times going back" "sample times must increase" shape "${args[@]}" --imu "$work/backwards.csv"
 expect_error "truth of another run" "no shape time matches" shape "${args[@]}" --imu "$work/ins/imu.csv" --calibration "$work/chain.json" --truth "$work/other_truth.csv"

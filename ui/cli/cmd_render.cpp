@@ -93,6 +93,7 @@ RenderInput imuInput(const RenderOptions& o) {
   const InstrumentConfig instrument = readInstrumentJson(o.instrument);
   ShapePipelineSettings settings = shapeSettings(o);
   settings.look_ahead_s = o.look_ahead_s;
+  settings.samples_calibrated = calibratesSamples(o.calibration);
   const PoseTrack base = o.base.empty() ? PoseTrack() : readPoseTrackCsv(o.base);
   const auto samples = readCalibratedImuChain(o.imu, o.instrument, o.calibration);
   RenderInput input{reconstructShapes(instrument, samples, base, settings, terminalProgress("shape")), std::nullopt, {},

@@ -63,6 +63,7 @@ ShapePipelineSettings shapeSettings(const ShapeOptions& o) {
   settings.every_s = secondsOfMs(o.every_ms);
   settings.shape.step_mm = o.step_mm;
   settings.cradle_s = o.cradle_s;
+  settings.samples_calibrated = calibratesSamples(o.calibration);
   settings.path_memory = !o.no_memory;
   if (o.look_ahead_given && o.look_ahead_s > 0.0 && !remembersPath(settings))
     throw std::invalid_argument("--look-ahead-s needs the smooth method with the path memory");

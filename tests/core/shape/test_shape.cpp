@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/calibration/sensor_calibration.h"
 #include "core/common/units.h"
 #include "core/shape/cradle_reference.h"
 #include "core/shape/forming_loop.h"
@@ -393,6 +394,41 @@ TEST(ShapePipeline, RefusesWhatItCannotUse) {
   settings.cradle_s = 0.0;
   EXPECT_NE(testing::errorOf([&] { reconstructShapes(c, restingChain(c, 50), PoseTrack(), settings); }).find("still start"),
             std::string::npos);
+}
+
+// A chain that trembles in its cradle at 4 Hz, 2.6 deg/s: too little to be seen leaving it
+// (CradleStart's 3 deg/s), too much for the AHRS to call it rest (2 deg/s off its low-pass).
+// Uncalibrated sensors read a resting chain so: the refusal names the missing calibration then.
+TEST(ShapePipeline, AChainNotAtRestInItsCradleIsRefusedSayingWhetherItsSamplesWereCalibrated) {
+  const InstrumentConfig c = chain(4, 50.0);
+  auto trembling = restingChain(c, 500);
+  for (auto& [id, list] : trembling)
+    for (auto& s : list) s.gyro_radps = {0.045 * std::sin(2.0 * kPi * 4.0 * s.t_s), 0, 0};
+  ShapePipelineSettings settings;
+  EXPECT_EQ(testing::errorOf([&] { reconstructShapes(c, trembling, PoseTrack(), settings); }),
+            "the instrument did not rest in its cradle for the first 3 s: its sensors read motion there "
+            "(a cradle time of 0 goes without it)");
+  settings.samples_calibrated = false;
+  EXPECT_EQ(testing::errorOf([&] { reconstructShapes(c, trembling, PoseTrack(), settings); }),
+            "the instrument did not rest in its cradle for the first 3 s as its uncalibrated sensors read it: no chain "
+            "calibration was given (or one that changes nothing); give the one from `flexnav calibrate --chain` (a cradle "
+            "time of 0 goes without the cradle)");
+  settings.cradle_s = 2.5;
+  EXPECT_NE(testing::errorOf([&] { reconstructShapes(c, trembling, PoseTrack(), settings); }).find("the first 2.5 s "),
+            std::string::npos);
+}
+
+TEST(SensorCalibration, OnlyOneThatChangesASampleCalibrates) {
+  std::map<int, SensorCalibration> calibration;
+  EXPECT_FALSE(changesSamples(calibration));
+  calibration[0] = SensorCalibration();
+  calibration[1] = SensorCalibration();
+  EXPECT_FALSE(changesSamples(calibration));  // identities: the samples as they came
+  calibration[1].gyro_bias_radps.z() = 0.01;
+  EXPECT_TRUE(changesSamples(calibration));
+  calibration[1] = SensorCalibration();
+  calibration[1].mag.offset.x() = 20.0;
+  EXPECT_TRUE(changesSamples(calibration));
 }
 
 }  // namespace
