@@ -98,8 +98,8 @@ if (FLEXNAV_WITH_VTK)
            pvpython --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/plugin/test_plugin.py"
            "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}/resources" "$<TARGET_FILE:flexnav>" "$<TARGET_FILE:igtl_pose_sender>")
   add_executable(flexnav_vtk_tests core/registration/test_vtk_landmark.cpp ui/render/test_picture_writer.cpp
-                 plugin/test_print_self.cpp)
-  target_link_libraries(flexnav_vtk_tests PRIVATE flexnav_render FlexNav::VTK flexnav_core VTK::CommonTransforms VTK::CommonCore GTest::gtest_main)
+                 plugin/test_print_self.cpp plugin/test_recording_reader.cpp)
+  target_link_libraries(flexnav_vtk_tests PRIVATE flexnav_render FlexNav::VTK flexnav_io flexnav_core VTK::CommonTransforms VTK::CommonCore GTest::gtest_main)
   target_compile_definitions(flexnav_vtk_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
   gtest_discover_tests(flexnav_vtk_tests DISCOVERY_TIMEOUT 60)
   add_test(NAME cli_calibrate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_calibrate_test.sh"

@@ -94,6 +94,7 @@ RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeO
     current = std::move(next);
   }
   if (result.frames == 0) throw std::runtime_error(path + ": the recording holds no frame");
+  result.last_frame_s = tracker.lastTime_s();
   result.stats = reader.storedStats();
   result.tail = reader.tail();
   result.damage = reader.damage();

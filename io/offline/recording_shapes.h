@@ -27,6 +27,7 @@ struct RecordingShapes {
   std::vector<double> sensor_arcs_mm;  // of the instrument the shapes were made with
   DecoderStats stats;              // of the stored frames (recounted)
   std::uint64_t frames = 0;
+  double last_frame_s = 0.0;       // stream time of the last frame read, from the first
   RecordingTail tail = RecordingTail::kComplete;
   RecordingDamage damage;          // bad records passed over
   std::optional<NamedTransform> shapes_to_model;  // the registration stored with it, if any (its header's)

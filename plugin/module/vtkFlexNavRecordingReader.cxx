@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 class vtkFlexNavRecordingReader::vtkInternals
@@ -23,6 +24,7 @@ public:
   std::vector<double> SensorArcs;  // mm
   std::string LoadedWith;          // the properties the shapes were made with
   std::string FailedWith;          // the properties that failed last (reported once)
+  std::string WarnedOf;            // the file whose losses were told
 
   // The shape nearest `t` (s).
   std::size_t Nearest(double t) const
@@ -99,16 +101,13 @@ bool vtkFlexNavRecordingReader::Load()
     {
       throw std::runtime_error(this->FileName + ": no shape could be made (the recording ends in the cradle time)");
     }
-    if (shapes.damage.spans)
-    {
-      vtkWarningMacro(<< this->FileName << ": " << flexnav::damageSummary(shapes.damage) << "; the frames there are lost");
-    }
     in.SensorArcs = shapes.sensor_arcs_mm;
     for (const auto& shape : shapes.shapes)
     {
       in.Times.push_back(shape.t_s);
     }
     in.Shapes = std::move(shapes);
+    this->WarnOfLosses();
   }
   catch (const std::exception& e)
   {
@@ -120,6 +119,41 @@ bool vtkFlexNavRecordingReader::Load()
   in.FailedWith.clear();
   in.LoadedWith = this->LoadKey();
   return true;
+}
+
+// Once per file (not again for other properties): a damaged recording's skipped spans and a cut
+// or damaged tail, with how much was read.
+void vtkFlexNavRecordingReader::WarnOfLosses()
+{
+  const flexnav::RecordingShapes& shapes = *this->Internals->Shapes;
+  const bool tail_lost = shapes.tail != flexnav::RecordingTail::kComplete;
+  if ((shapes.damage.spans == 0 && !tail_lost) || this->Internals->WarnedOf == this->FileName)
+  {
+    return;
+  }
+  this->Internals->WarnedOf = this->FileName;
+  std::string losses = shapes.damage.spans ? flexnav::damageSummary(shapes.damage) + ", the frames there lost" : "";
+  if (tail_lost)
+  {
+    losses += std::string(losses.empty() ? "" : "; ") +
+      (shapes.tail == flexnav::RecordingTail::kTruncated
+          ? "its tail is cut (its last record ends short, as a crash while writing leaves it)"
+          : "its tail is damaged (the bytes after its last sound record are no record)");
+  }
+  char read[96];
+  std::snprintf(read, sizeof read, ": %llu frames read, to %.1f s", static_cast<unsigned long long>(shapes.frames),
+    shapes.last_frame_s);
+  vtkWarningMacro(<< this->FileName << ": " << losses << read << (tail_lost ? "; what followed is lost" : ""));
+}
+
+int vtkFlexNavRecordingReader::GetPlacedInModel()
+{
+  return this->Internals->Shapes && this->Internals->Shapes->shapes_to_model ? 1 : 0;
+}
+
+const char* vtkFlexNavRecordingReader::GetPlacedInModelBy()
+{
+  return this->GetPlacedInModel() ? this->Internals->Shapes->shapes_to_model->name.c_str() : "";
 }
 
 int vtkFlexNavRecordingReader::RequestInformation(
@@ -160,6 +194,7 @@ int vtkFlexNavRecordingReader::RequestData(vtkInformation*, vtkInformationVector
     shape->ShallowCopy(output);
     flexnav::MoveByTransform(*in.Shapes->shapes_to_model, shape, output);
   }
+  flexnav::AddPlacement(in.Shapes->shapes_to_model, output);
   flexnav::ShapeCounts counts{ in.Shapes->stats, 0, 0, in.Shapes->sequences[index], shape.t_s };
   flexnav::AddShapeCounts(counts, output);
   flexnav::AddShapeQuality(shape.quality, output);
@@ -175,4 +210,5 @@ void vtkFlexNavRecordingReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CalibrationFile: " << this->CalibrationFile << "\n";
   os << indent << "EveryMilliseconds: " << this->EveryMilliseconds << "\n";
   os << indent << "CradleSeconds: " << this->CradleSeconds << "\n";
+  os << indent << "PlacedInModel: " << this->GetPlacedInModel() << " " << this->GetPlacedInModelBy() << "\n";
 }

@@ -8,7 +8,12 @@
  * the first frame); RequestData outputs the shape nearest the requested UPDATE_TIME_STEP, in the
  * same form as vtkFlexNavDeviceSource (centreline polyline, sensor vertices, "ArcLength",
  * "IsSensor", the counts as field data). The instrument and calibration come from the files
- * named, else from the recording itself.
+ * named, else from the recording itself. A recording that carries its registration
+ * (InstrumentToModel, or TrackerToModel on a tracked base) is drawn in the model's frame, and says
+ * so: GetPlacedInModel() and the field data "PlacedInModel", "PlacedInModelBy" (the registration's
+ * name) and "PlacedInModelMatrix" (vtkFlexNavTransformFilter then does not place it again). A
+ * damaged recording, or one whose tail is cut, is read as far as it goes, with one warning per
+ * file saying what was read and what was lost.
  */
 #ifndef vtkFlexNavRecordingReader_h
 #define vtkFlexNavRecordingReader_h
@@ -59,6 +64,12 @@ public:
   /// The number of shapes (time steps) read; 0 before an update or after an error.
   int GetNumberOfTimeSteps();
 
+  /// 1 when the recording read carries its registration and its shapes are drawn in the model's
+  /// frame already; 0 otherwise (also before an update or after an error).
+  int GetPlacedInModel();
+  /// The name of that registration ("InstrumentToModel", "TrackerToModel"); "" without one.
+  const char* GetPlacedInModelBy();
+
 protected:
   vtkFlexNavRecordingReader();
   ~vtkFlexNavRecordingReader() override;
@@ -78,6 +89,7 @@ private:
 
   bool Load();
   std::string LoadKey() const;
+  void WarnOfLosses();
   class vtkInternals;
   vtkInternals* Internals;
 };

@@ -9,6 +9,7 @@
 #include "io/files/transform_json.h"
 
 #include <exception>
+#include <optional>
 
 vtkStandardNewMacro(vtkFlexNavTransformFilter);
 
@@ -32,13 +33,38 @@ int vtkFlexNavTransformFilter::RequestData(
     // A file without a FromToTo name is named for what it does here: the input into the output.
     const flexnav::NamedTransform file =
       flexnav::readNamedTransform(this->TransformFile, this->Invert ? "OutputToInput" : "InputToOutput");
-    flexnav::MoveByTransform(this->Invert ? file.inverse() : file, input, output);
+    const flexnav::NamedTransform applied = this->Invert ? file.inverse() : file;
+    const std::optional<flexnav::NamedTransform> placed = flexnav::PlacementOf(input);
+    if (placed && flexnav::PlacesAgain(*placed, applied))
+    {
+      this->WarnOfPlacingAgain(placed->name);
+      output->ShallowCopy(input);
+      return 1;
+    }
+    flexnav::MoveByTransform(applied, input, output);
+    if (placed)  // moved on from where its registration put it
+    {
+      flexnav::AddPlacement(std::nullopt, output);
+    }
   }
   catch (const std::exception& e)
   {
     vtkErrorMacro(<< e.what());
   }
   return 1;
+}
+
+// Once per file and placement: every time step would say it again.
+void vtkFlexNavTransformFilter::WarnOfPlacingAgain(const std::string& placed_by)
+{
+  const std::string about = this->TransformFile + '\n' + std::to_string(this->Invert) + '\n' + placed_by;
+  if (about == this->WarnedAbout)
+  {
+    return;
+  }
+  this->WarnedAbout = about;
+  vtkWarningMacro(<< this->TransformFile << ": the input is already placed in the model by its recording's " << placed_by
+                  << ", and this transform would place it there a second time, so the input passes through unchanged.");
 }
 
 void vtkFlexNavTransformFilter::PrintSelf(ostream& os, vtkIndent indent)

@@ -7,7 +7,10 @@
  *
  * Invert applies the inverse (a ModelToTracker file used to bring tracker data into the model).
  * A file that cannot be read is an error and gives an empty output; an empty input gives an
- * empty output.
+ * empty output. An input that its recording's registration already placed in the model (field
+ * data PlacedInModel = 1: vtkFlexNavRecordingReader) is not placed there again: given the same
+ * matrix, or a transform into the model from another frame, the filter warns once and passes the
+ * input through unchanged (a warning, not an error: what it outputs is the input where it belongs).
  */
 #ifndef vtkFlexNavTransformFilter_h
 #define vtkFlexNavTransformFilter_h
@@ -49,6 +52,9 @@ protected:
 private:
   vtkFlexNavTransformFilter(const vtkFlexNavTransformFilter&) = delete;
   void operator=(const vtkFlexNavTransformFilter&) = delete;
+
+  void WarnOfPlacingAgain(const std::string& placed_by);
+  std::string WarnedAbout;  // the file, Invert and placement last warned of
 };
 
 #endif

@@ -158,6 +158,14 @@
       <DoubleVectorProperty name="TimestepValues" information_only="1">
         <TimeStepsInformationHelper/>
       </DoubleVectorProperty>
+      <IntVectorProperty name="PlacedInModel" command="GetPlacedInModel" information_only="1" number_of_elements="1" default_values="0">
+        <SimpleIntInformationHelper/>
+        <Documentation>Read-only: 1 when the recording carries its registration (InstrumentToModel, or TrackerToModel on a tracked base) and its shapes are drawn in the model's frame (mm) already, so FlexNav Transform must not place them again; 0 otherwise. The output's field data PlacedInModel and PlacedInModelBy say the same.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="PlacedInModelBy" command="GetPlacedInModelBy" information_only="1" number_of_elements="1">
+        <SimpleStringInformationHelper/>
+        <Documentation>Read-only: the name of the registration that placed the recording in the model (InstrumentToModel or TrackerToModel); empty without one.</Documentation>
+      </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="rec fnrec" file_description="FlexNav recording"/>
         <!-- File > Open fills this one; without the hint ParaView takes the first file property. -->

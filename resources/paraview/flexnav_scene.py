@@ -9,6 +9,13 @@ as a tube coloured by its distance to the plan, the sensors as beads, a legend i
         --plan resources/anatomy/EdinGCA_3D_00090/large_intestine_path.json \
         --transform InstrumentToModel.json --time 1.0 --screenshot scene.png --state scene.pvsm
 
+`--transform` places a recording that carries no registration, as the sample (`flexnav info`:
+has_instrument_to_model false), with an InstrumentToModel from `flexnav register` (the test writes
+one along the plan: tests/ui/entry_transform.py). A recording made with its registration (`flexnav
+record --transform`, or on a tracked base with its TrackerToModel) is drawn in the model already:
+leave `--transform` out. Given one, the script refuses, as the transform would place it twice;
+`--transform-again` applies it on top all the same.
+
 `--state` saves the scene as a ParaView state: File > Load State opens it in the GUI (the plugin
 loaded first), with the time controls scrubbing the recording. The same runs in pvbatch, also in
 parallel (`mpirun -np 2 pvbatch ...`: the FlexNav readers give their data to rank 0, the other
@@ -24,7 +31,20 @@ from paraview.simple import (AnnotateTime, ColorBy, CreateRenderView, GetAnimati
                              SaveScreenshot, SaveState, Show, Text)
 
 
-def build_scene(args):
+def refuse_placing_twice(recording, args, program):
+    """--transform on a recording that carries its registration would place it in the model twice."""
+    if not args.transform or args.transform_again:
+        return
+    recording.UpdatePipelineInformation()
+    if recording.GetPropertyValue("PlacedInModel"):
+        sys.stderr.write("%s: error: %s carries its %s and is drawn in the model already: --transform %s would place it "
+                         "twice (leave --transform out, or give --transform-again)\n"
+                         % (program, args.recording, recording.GetPropertyValue("PlacedInModelBy"), args.transform))
+        sys.stderr.flush()
+        os._exit(2)  # as at the end: pvpython's own teardown of a view under Xvfb can fail
+
+
+def build_scene(args, program="flexnav_scene.py"):
     LoadPlugin(args.plugin, remote=False, ns=globals())
     view = CreateRenderView()
     view.ViewSize = args.size
@@ -40,6 +60,7 @@ def build_scene(args):
         organ.DiffuseColor = [0.93, 0.62, 0.55]
         organ.Opacity = 0.25
     recording = FlexNavRecordingReader(FileName=args.recording)  # noqa: F821
+    refuse_placing_twice(recording, args, program)
     instrument = FlexNavTransform(Input=recording, TransformFile=args.transform) if args.transform else recording  # noqa: F821
     colour_by = "ArcLength"
     if args.plan:
@@ -84,7 +105,10 @@ def add_scene_arguments(parser):
     parser.add_argument("--mesh", action="append", default=[], help="organ mesh (repeat for several)")
     parser.add_argument("--body", action="append", default=[], help="body surface mesh, a faint outline (repeatable)")
     parser.add_argument("--plan", default="", help="planned path: midline JSON, Slicer curve .mrk.json or x,y,z CSV")
-    parser.add_argument("--transform", default="", help="InstrumentToModel JSON (flexnav register / frames)")
+    parser.add_argument("--transform", default="", help="InstrumentToModel JSON (flexnav register / frames) for a "
+                        "recording that carries no registration; refused for one that does")
+    parser.add_argument("--transform-again", action="store_true",
+                        help="apply --transform even to a recording drawn in the model by its own registration")
     parser.add_argument("--time", type=float, default=1.0, help="the recording's time to show (s)")
     parser.add_argument("--size", type=int, nargs=2, default=[1280, 720], help="picture size")
 

@@ -24,8 +24,8 @@ def main(argv):
     if os.path.exists(args.out) and not os.path.isdir(args.out):
         sys.exit("replay.py: error: %s: is a file, not a folder" % args.out)
     flexnav_scene.check_inputs(args, "replay.py")
+    view = flexnav_scene.build_scene(args, "replay.py")
     os.makedirs(args.out, exist_ok=True)
-    view = flexnav_scene.build_scene(args)
     steps = len(GetAnimationScene().TimeKeeper.TimestepValues)
     SaveAnimation(os.path.join(args.out, "frame.png"), view, ImageResolution=args.size)
     print("wrote %d frames to %s" % (steps, args.out))

@@ -28,6 +28,30 @@ pvpython --force-offscreen-rendering "$source_dir/tests/plugin/load_state.py" "$
   "$work/state.png" 640 360 > "$work/state.log" 2>&1
 check "the saved state reopens to the same picture" compare "$work/scene.png" "$work/state.png"
 
+# The sample recorded with that registration (same name: the caption shows it) is drawn in the
+# model already: without --transform the same picture; with it refused, as it would be placed
+# twice; with --transform-again the transform filter passes it through, warning, to the same picture.
+mkdir -p "$work/placed"
+placed="$work/placed/virtual_colonoscope_1.5s.fnrec"
+"$flexnav" record --device "replay:$resources/recordings/virtual_colonoscope_1.5s.fnrec?speed=0" \
+  --instrument "$resources/instruments/demo_colonoscope.json" --transform "$work/InstrumentToModel.json" --out "$placed" \
+  > /dev/null 2>&1
+placed_args=("${scene_args[@]/*virtual_colonoscope_1.5s.fnrec/$placed}")
+no_transform=()  # placed_args less --transform FILE
+for ((i = 0; i < ${#placed_args[@]}; i++)); do
+  if [ "${placed_args[i]}" = --transform ]; then i=$((i + 1)); else no_transform+=("${placed_args[i]}"); fi
+done
+pvpython --force-offscreen-rendering "${no_transform[@]}" --screenshot "$work/placed.png" > "$work/placed.log" 2>&1
+check "a recording with its registration, no --transform: the scene's picture" compare "$work/scene.png" "$work/placed.png"
+pvpython --force-offscreen-rendering "${placed_args[@]}" --screenshot "$work/twice.png" > "$work/twice.out" 2> "$work/twice.err"
+check "and with --transform: refused, exit 2" test $? -eq 2
+check "in one clear line" test "$(wc -l < "$work/twice.err")" -eq 1
+check "saying why" grep -q "flexnav_scene.py: error: $placed carries its InstrumentToModel and is drawn in the model already: --transform $work/InstrumentToModel.json would place it twice" "$work/twice.err"
+check "and no picture" test ! -e "$work/twice.png"
+pvpython --force-offscreen-rendering "${placed_args[@]}" --transform-again --screenshot "$work/again.png" > "$work/again.log" 2>&1
+check "--transform-again: the filter says it passes the input through" grep -q "would place it there a second time" "$work/again.log"
+check "--transform-again: the scene's picture" compare "$work/scene.png" "$work/again.png"
+
 mpirun --allow-run-as-root --oversubscribe -np 2 pvbatch --force-offscreen-rendering "${scene_args[@]}" \
   --screenshot "$work/parallel.png" > "$work/parallel.log" 2>&1
 check "mpirun -np 2 pvbatch: exits 0" test $? -eq 0

@@ -140,6 +140,9 @@ plain.UpdatePipeline(0.7)
 placed_reader.UpdatePipeline(0.7)
 dx = sm.Fetch(placed_reader).GetBounds()[0] - sm.Fetch(plain).GetBounds()[0]
 check("recording reader: the stored InstrumentToModel moves the shape 100 mm in x (got %g)" % dx, abs(dx - 100) < 1e-6)
+placements = [(r.GetPropertyValue("PlacedInModel"), r.GetPropertyValue("PlacedInModelBy")) for r in (placed_reader, plain)]
+check("recording reader: its read-only PlacedInModel, PlacedInModelBy say it is placed by InstrumentToModel, the plain "
+      "one not (got %s)" % placements, placements == [(1, "InstrumentToModel"), (0, "")])
 
 # The tube of a recording's shape: its 32 sensors as beads (spheres of 162 points) on the tube,
 # each bead carrying its sensor's arc.
