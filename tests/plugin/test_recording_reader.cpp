@@ -29,11 +29,16 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kSample = std::string(FLEXNAV_SOURCE_DIR) + "/resources/recordings/virtual_colonoscope_1.5s.fnrec";
 
+fs::path scratchFolder() { return fs::temp_directory_path() / ("flexnav_reader_" + std::to_string(::getpid())); }
+
 std::string scratch(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / ("flexnav_reader_" + std::to_string(::getpid()));
-  fs::create_directories(folder);
-  return (folder / name).string();
+  fs::create_directories(scratchFolder());
+  return (scratchFolder() / name).string();
 }
+
+struct RemoveScratch {
+  ~RemoveScratch() { fs::remove_all(scratchFolder()); }
+} remove_scratch;
 
 // The warnings an object gives while the collector lives.
 class Warnings {
