@@ -106,9 +106,9 @@ if (FLEXNAV_WITH_VTK)
   add_executable(video_probe tools/video_probe.cpp)
   target_link_libraries(video_probe PRIVATE flexnav_decoded_video nlohmann_json::nlohmann_json)
   add_executable(flexnav_vtk_tests core/registration/test_vtk_landmark.cpp ui/render/test_picture_writer.cpp
-                 ui/render/test_mp4_writer.cpp plugin/test_print_self.cpp)
-  target_link_libraries(flexnav_vtk_tests PRIVATE flexnav_render flexnav_decoded_video FlexNav::VTK flexnav_core VTK::CommonTransforms
-                        VTK::CommonCore GTest::gtest_main)
+                 ui/render/test_mp4_writer.cpp plugin/test_print_self.cpp plugin/test_recording_reader.cpp)
+  target_link_libraries(flexnav_vtk_tests PRIVATE flexnav_render flexnav_decoded_video FlexNav::VTK flexnav_io flexnav_core
+                        VTK::CommonTransforms VTK::CommonCore GTest::gtest_main)
   target_compile_definitions(flexnav_vtk_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
   gtest_discover_tests(flexnav_vtk_tests DISCOVERY_TIMEOUT 60)
   add_test(NAME cli_calibrate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_calibrate_test.sh"

@@ -140,6 +140,9 @@ plain.UpdatePipeline(0.7)
 placed_reader.UpdatePipeline(0.7)
 dx = sm.Fetch(placed_reader).GetBounds()[0] - sm.Fetch(plain).GetBounds()[0]
 check("recording reader: the stored InstrumentToModel moves the shape 100 mm in x (got %g)" % dx, abs(dx - 100) < 1e-6)
+placements = [(r.GetPropertyValue("PlacedInModel"), r.GetPropertyValue("PlacedInModelBy")) for r in (placed_reader, plain)]
+check("recording reader: its read-only PlacedInModel, PlacedInModelBy say it is placed by InstrumentToModel, the plain "
+      "one not (got %s)" % placements, placements == [(1, "InstrumentToModel"), (0, "")])
 
 # The tube of a recording's shape: its 32 sensors as beads (spheres of 162 points) on the tube,
 # each bead carrying its sensor's arc.
@@ -206,10 +209,10 @@ scratch = tempfile.mkdtemp()
 link = os.path.join(scratch, "ttyFLEX")
 
 
-def start_virtual_device():
-    """The virtual device (3 s of 32 sensors at 200 Hz) at `link`, once its pty is there."""
+def start_virtual_device(seconds=3):
+    """The virtual device (`seconds` of 32 sensors at 200 Hz) at `link`, once its pty is there."""
     started = subprocess.Popen([flexnav, "simulate", "--stream", "pty", "--noise", "none", "--sensors", "32", "--rate", "200",
-                                "--seconds", "3", "--link", link], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                                "--seconds", str(seconds), "--link", link], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     for _ in range(200):
         if os.path.exists(link):
             break
@@ -258,16 +261,29 @@ Delete(live)
 del live
 
 # The device source with its base tracked over OpenIGTLink (BaseAddress): a tracker's server made
-# with the OpenIGTLink library sends BaseToTracker from the origin along x at 20 mm/s.
-tracker = subprocess.Popen([pose_sender, "--speed", "20", "--seconds", "8"], stdout=subprocess.PIPE)
+# with the OpenIGTLink library sends BaseToTracker from the origin along x at 20 mm/s. The source
+# starts without it (its base fixed at the instrument's pose, the origin), then BaseAddress is set
+# on the running source: it reconnects and its base takes the tracker's pose.
+tracker = subprocess.Popen([pose_sender, "--speed", "20", "--seconds", "10"], stdout=subprocess.PIPE)
 port = int(tracker.stdout.readline().decode().split()[1])
-device = start_virtual_device()
+tracker_started = time.time()  # a little after the tracker's own start: its poses run ahead of this clock
+device = start_virtual_device(seconds=5)
 tracked = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
-                              CradleSeconds=0, Reconnect=0, BaseAddress="127.0.0.1:%d:BaseToTracker" % port)
+                              CradleSeconds=0, Reconnect=0)
+fixed = first_point_within(tracked, 5.0)
+check("device source without BaseAddress: the base at the instrument's pose, the origin (at %s)" % (fixed,),
+      fixed is not None and max(abs(c) for c in fixed) < 1e-6)
+time.sleep(0.5)
+tracked.BaseAddress = "127.0.0.1:%d:BaseToTracker" % port
 # Once the first shape is out, half a second for the tracker's first pose, then two readings 1 s apart.
 shaped = first_point_within(tracked, 5.0) is not None
 time.sleep(0.5)
 bases = [first_point_within(tracked, 1.0) if shaped else None]
+expected_x = 20.0 * (time.time() - tracker_started)
+reconnects = sm.Fetch(tracked).GetFieldData().GetArray("Reconnects").GetValue(0)
+check("device source: BaseAddress set while running reconnects (Reconnects %g)" % reconnects, reconnects == 1)
+check("device source: then its base takes the tracker's pose, x = %.1f mm (at %s)" % (expected_x, bases[0]),
+      bases[0] is not None and abs(bases[0][0] - expected_x) < 5.0 and expected_x > 15.0)
 time.sleep(1.0)
 bases.append(first_point_within(tracked, 1.0) if bases[0] else None)
 moved = bases[1][0] - bases[0][0] if bases[1] else float("nan")
@@ -277,6 +293,50 @@ device.wait()
 tracker.wait()
 Delete(tracked)
 del tracked
+
+# A recording played back as the device (replay:FILE) brings its own instrument and calibration:
+# the sample recorded again with a chain calibration (of the simulated calibration tumble) in it.
+own_dir = tempfile.mkdtemp()
+demo_instrument = os.path.join(resources, "instruments/demo_colonoscope.json")
+chain_file, own_recording = os.path.join(own_dir, "chain.json"), os.path.join(own_dir, "own.fnrec")
+for command in (["simulate", "--scenario", "calibration", "--seconds", "40", "--seed", "5", "--out", os.path.join(own_dir, "cal")],
+                ["calibrate", "--chain", "--input", os.path.join(own_dir, "cal/imu.csv"), "--out", chain_file],
+                ["record", "--device", "replay:%s?speed=0" % recording, "--instrument", demo_instrument,
+                 "--calibration", chain_file, "--out", own_recording]):
+    subprocess.run([flexnav] + command, check=True, capture_output=True)
+
+
+def last_replayed_points(device, **files):
+    """The points of the last shape (frame 149's) of `device` replayed at once, or [] when none comes."""
+    source = FlexNavDeviceSource(Device=device, CradleSeconds=0, Reconnect=0, **files)  # noqa: F821
+    points = []
+    for _ in range(100):
+        source.UpdatePipeline()
+        data = sm.Fetch(source)
+        sequence = data.GetFieldData().GetArray("Sequence")
+        if sequence is not None and sequence.GetValue(0) == 149:
+            points = [data.GetPoint(i) for i in range(data.GetNumberOfPoints())]
+            break
+        time.sleep(0.05)
+    Delete(source)
+    return points
+
+
+def largest_gap(a, b):
+    return max(max(abs(p - q) for p, q in zip(u, v)) for u, v in zip(a, b)) if a and len(a) == len(b) else float("inf")
+
+
+own_replay = "replay:%s?speed=0" % own_recording
+with_files = last_replayed_points(own_replay, InstrumentFile=demo_instrument, CalibrationFile=chain_file)
+without = last_replayed_points(own_replay)
+instrument_only = last_replayed_points(own_replay, InstrumentFile=demo_instrument)
+uncalibrated = last_replayed_points("replay:%s?speed=0" % recording, InstrumentFile=demo_instrument)
+check("device source on replay:FILE with no files: the recording's instrument and calibration, the same %d points as "
+      "with the files (got %d, %.3g mm apart)" % (len(with_files), len(without), largest_gap(with_files, without)),
+      len(with_files) == 161 + 32 and largest_gap(with_files, without) < 1e-9)
+check("device source on replay:FILE with only InstrumentFile: the recording's calibration (%.3g mm from the files'; "
+      "%.0f mm from no calibration)" % (largest_gap(with_files, instrument_only), largest_gap(with_files, uncalibrated)),
+      largest_gap(with_files, instrument_only) < 1e-9 and 1.0 < largest_gap(with_files, uncalibrated) < float("inf"))
 
 nowhere = FlexNavDeviceSource(Device=os.path.join(scratch, "no-such-tty"),  # noqa: F821
                               InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"))
