@@ -115,11 +115,15 @@ if (FLEXNAV_WITH_VTK)
   add_test(NAME paraview_client_server COMMAND xvfb-run -a -s "-screen 0 1920x1080x24 -noreset"
            bash "${CMAKE_CURRENT_SOURCE_DIR}/plugin/client_server_test.sh" "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}")
   set_tests_properties(paraview_client_server PROPERTIES SKIP_RETURN_CODE 77)
+  # The real GUI, under an X server of its own whose screen the test reads (skipped without it).
+  add_test(NAME paraview_gui_state COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/plugin/gui_state_test.sh"
+           "$<TARGET_FILE:flexnav>" "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(paraview_gui_state PROPERTIES SKIP_RETURN_CODE 77)
   # `xvfb-run -a` picks a free display racily: never two X servers starting at once. And every
   # server runs with -noreset: by default Xvfb resets when its last client leaves, dropping a
   # client that connects meanwhile ("bad X server connection"; a pvpython run after another).
   set_tests_properties(cli_demo_renders plugin_loads_in_pvpython cli_calibrate cli_render cli_stop paraview_scene_script
-                       paraview_client_server PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
+                       paraview_client_server paraview_gui_state PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 endif ()
 
 

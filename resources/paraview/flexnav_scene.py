@@ -9,8 +9,9 @@ as a tube coloured by its distance to the plan, the sensors as beads, a legend i
         --plan resources/anatomy/EdinGCA_3D_00090/large_intestine_path.json \
         --transform InstrumentToModel.json --time 1.0 --screenshot scene.png --state scene.pvsm
 
-`--state` saves the scene as a ParaView state: File > Load State opens it in the GUI (the plugin
-loaded first), with the time controls scrubbing the recording. The same runs in pvbatch, also in
+`--state` saves the scene as a ParaView state, its view in a layout: File > Load State (or
+`paraview --state=scene.pvsm`) opens it in the GUI (the plugin loaded first), with the time controls
+scrubbing the recording; the state holds the files' absolute paths. The same runs in pvbatch, also in
 parallel (`mpirun -np 2 pvbatch ...`: the FlexNav readers give their data to rank 0, the other
 ranks hold empty pieces). resources/paraview/replay.py renders every time step to PNGs.
 """
@@ -19,14 +20,16 @@ import os
 import sys
 
 from paraview import servermanager
-from paraview.simple import (AnnotateTime, ColorBy, CreateRenderView, GetAnimationScene,
-                             GetColorTransferFunction, GetScalarBar, LoadPlugin, Render, ResetCamera,
-                             SaveScreenshot, SaveState, Show, Text)
+from paraview.simple import (AnnotateTime, AssignViewToLayout, ColorBy, CreateLayout, CreateRenderView,
+                             GetAnimationScene, GetColorTransferFunction, GetScalarBar, LoadPlugin, Render,
+                             ResetCamera, SaveScreenshot, SaveState, Show, Text)
 
 
 def build_scene(args):
     LoadPlugin(args.plugin, remote=False, ns=globals())
     view = CreateRenderView()
+    # A view in no layout loads into the GUI as an empty frame: the state must say where it goes.
+    AssignViewToLayout(view, CreateLayout("FlexNav"))
     view.ViewSize = args.size
     view.UseColorPaletteForBackground = 0
     view.Background = [0.09, 0.10, 0.13]
@@ -90,9 +93,13 @@ def add_scene_arguments(parser):
 
 
 def check_inputs(args, program):
+    """Every input there; each then made absolute (a state opened from another folder finds them)."""
     for path in [args.plugin, args.recording] + args.mesh + args.body + [p for p in (args.plan, args.transform) if p]:
         if not os.path.exists(path):
             sys.exit("%s: error: %s: no such file" % (program, path))
+    for name in ("plugin", "recording", "plan", "transform"):
+        setattr(args, name, os.path.abspath(getattr(args, name)) if getattr(args, name) else "")
+    args.mesh, args.body = [os.path.abspath(p) for p in args.mesh], [os.path.abspath(p) for p in args.body]
 
 
 def main(argv):

@@ -14,6 +14,7 @@ LoadState(state)
 views = GetRenderViews()
 if len(views) != 1:
     sys.exit("load_state.py: %s has %d render views, not 1" % (state, len(views)))
+views[0].ViewSize = [width, height]  # as the GUI's view frame sizes it: the text keeps its size
 Render(views[0])
 SaveScreenshot(picture, views[0], ImageResolution=[width, height])
 print("wrote %s" % picture)

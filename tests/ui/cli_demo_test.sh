@@ -68,6 +68,8 @@ done
 check "the tip's view of each key frame" test "$(stat -c %s "$work/demo/tip_view_001.png")" -gt 20000
 check "the ParaView state opens the recording with the plugin's reader" grep -q "FlexNavRecordingReader" "$work/demo/scene.pvsm"
 check "and its picture is there" test "$(stat -c %s "$work/demo/paraview.png")" -gt 20000
+check "its view is in a layout (the GUI shows it, tests/plugin/gui_state_test.sh)" \
+  grep -q '<ProxyCollection name="layouts">' "$work/demo/scene.pvsm"
 check "the state draws the colon as the loop left it (colon_at_end.stl)" \
   grep -q "colon_at_end.stl" "$work/demo/scene.pvsm"
 check "the summary has every step's figures" grep -q "registration patient (stylus): 6 fiducials" "$work/demo/summary.txt"

@@ -1,0 +1,188 @@
+"""What the ParaView GUI shows, read off the X server's screen: Xvfb started with -fbdir DIR keeps
+its screen in DIR/Xvfb_screen0 (an XWD image), which this reads while ParaView runs. Runs in
+pvpython (numpy, VTK's PNG reader and writer).
+
+    pvpython gui_screen.py grab SCREEN_XWD WINDOW.png VIEW.png --like PICTURE.png [--seconds 60]
+        [--still 1] [--then 0]
+  waits until the screen shows a render view (a box of PICTURE's background colour, its most
+  common one), then --then seconds, then until the screen stays unchanged for --still seconds (0:
+  not), and writes the window (the screen's non-black part) and the view; prints the view's size
+  and place. No view within --seconds: the screen goes to WINDOW.png alone, exit 1.
+    pvpython gui_screen.py scene_share VIEW.png PICTURE.png [--least 0.8]
+  the share of pixels that show the scene (not PICTURE's background) in both: the view's must be
+  at least --least of the picture's (an empty view has none).
+    pvpython gui_screen.py changed A.png B.png [--least 0.002]
+  the share of pixels that differ visibly (by more than 40 of 255) between two views of one size
+  must be at least --least (a live view that stopped updating has none).
+    pvpython gui_screen.py shrink WINDOW.png OUT.png [--width 960]
+  the window scaled to --width (a picture for the docs).
+"""
+import argparse
+import struct
+import sys
+import time
+
+import numpy
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkImagingCore import vtkImageResize
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+
+VISIBLE = 40  # of 255: a channel differing by more than this is a visible difference
+
+
+def read_xwd(path):
+    """The screen as rows of RGB, top row first (Xvfb's 24-bit XWD: 32-bit pixels, R in bits 16-23)."""
+    with open(path, "rb") as f:
+        raw = f.read()
+    fields = struct.unpack(">25I", raw[:100])
+    header, width, height, bits, per_line, byte_order, colours = (fields[0], fields[4], fields[5], fields[11],
+                                                                  fields[12], fields[7], fields[19])
+    if bits != 32:
+        sys.exit("gui_screen.py: error: %s: %d bits per pixel, not 32" % (path, bits))
+    words = numpy.frombuffer(raw, ">u4" if byte_order else "<u4", count=per_line // 4 * height,
+                             offset=header + 12 * colours).reshape(height, per_line // 4)[:, :width]
+    return numpy.stack([(words >> 16) & 255, (words >> 8) & 255, words & 255], axis=2).astype(numpy.int16)
+
+
+def png_reader(path):
+    reader = vtkPNGReader()
+    if not reader.CanReadFile(path):
+        sys.exit("gui_screen.py: error: %s: not a PNG picture" % path)
+    reader.SetFileName(path)
+    reader.Update()
+    return reader
+
+
+def read_png(path):
+    image = png_reader(path).GetOutput()
+    width, height, _ = image.GetDimensions()
+    values = vtk_to_numpy(image.GetPointData().GetScalars()).astype(numpy.int16)
+    return values[:, :3].reshape(height, width, 3)[::-1]  # top row first, as on the screen
+
+
+def write_png(path, rgb):
+    image = vtkImageData()
+    image.SetDimensions(rgb.shape[1], rgb.shape[0], 1)
+    image.GetPointData().SetScalars(numpy_to_vtk(numpy.ascontiguousarray(rgb[::-1].reshape(-1, 3).astype(numpy.uint8))))
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(image)
+    writer.Write()
+
+
+def background_of(picture):
+    colours, counts = numpy.unique(picture.reshape(-1, 3), axis=0, return_counts=True)
+    return colours[counts.argmax()]
+
+
+def is_background(rgb, background):
+    return (numpy.abs(rgb - background) <= 2).all(axis=2)
+
+
+def box_of(mask):
+    """(top, bottom, left, right) of the True pixels, or None when there are too few for a view."""
+    if mask.sum() < 200 * 150:
+        return None
+    rows, columns = numpy.flatnonzero(mask.any(axis=1)), numpy.flatnonzero(mask.any(axis=0))
+    return rows[0], rows[-1] + 1, columns[0], columns[-1] + 1
+
+
+def screen_when_shown(path, background, args):
+    """The screen once it shows the view (and has stayed still), with the view's box; box None: never shown."""
+    deadline = time.time() + args.seconds
+    screen = read_xwd(path)
+    while box_of(is_background(screen, background)) is None and time.time() < deadline:
+        time.sleep(0.25)
+        screen = read_xwd(path)
+    if box_of(is_background(screen, background)) is None:
+        return screen, None
+    time.sleep(args.then)
+    screen, still_since = read_xwd(path), time.time()
+    while args.still > 0 and time.time() - still_since < args.still and time.time() < deadline:
+        time.sleep(0.25)
+        now = read_xwd(path)
+        if not numpy.array_equal(now, screen):
+            screen, still_since = now, time.time()
+    return screen, box_of(is_background(screen, background))
+
+
+def grab(args):
+    screen, box = screen_when_shown(args.screen, background_of(read_png(args.like)), args)
+    lit = (screen > 0).any(axis=2)
+    window = screen[:lit.any(axis=1).nonzero()[0][-1] + 1, :lit.any(axis=0).nonzero()[0][-1] + 1] if lit.any() else screen
+    write_png(args.window, window)
+    if box is None:
+        print("no render view on the screen within %g s (the window is in %s)" % (args.seconds, args.window))
+        return 1
+    top, bottom, left, right = box
+    bottom, right = bottom - (bottom - top) % 2, right - (right - left) % 2  # pvpython renders even sizes only
+    write_png(args.view, screen[top:bottom, left:right])
+    print("view %dx%d at %d,%d" % (right - left, bottom - top, left, top))
+    return 0
+
+
+def scene_share(args):
+    view, picture = read_png(args.view), read_png(args.picture)
+    background = background_of(picture)
+    ours, theirs = 1 - is_background(view, background).mean(), 1 - is_background(picture, background).mean()
+    print("the scene covers %.4f of the GUI's view, %.4f of the picture (at least %.2f of it wanted)"
+          % (ours, theirs, args.least))
+    return 0 if theirs > 0 and ours >= args.least * theirs else 1
+
+
+def changed(args):
+    a, b = read_png(args.a), read_png(args.b)
+    if a.shape != b.shape:
+        print("the views differ in size: %dx%d and %dx%d" % (a.shape[1], a.shape[0], b.shape[1], b.shape[0]))
+        return 1
+    share = float((numpy.abs(a - b).max(axis=2) > VISIBLE).mean())
+    print("%.4f of the view's pixels changed visibly (at least %.4f wanted)" % (share, args.least))
+    return 0 if share >= args.least else 1
+
+
+def shrink(args):
+    reader = png_reader(args.window)
+    width, height, _ = reader.GetOutput().GetDimensions()
+    resize = vtkImageResize()
+    resize.SetInputConnection(reader.GetOutputPort())
+    resize.SetOutputDimensions(args.width, round(height * args.width / width), 1)
+    writer = vtkPNGWriter()
+    writer.SetCompressionLevel(9)
+    writer.SetFileName(args.out)
+    writer.SetInputConnection(resize.GetOutputPort())
+    writer.Write()
+    return 0
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description="what the ParaView GUI shows, from Xvfb's screen file")
+    modes = parser.add_subparsers(dest="mode", required=True)
+    g = modes.add_parser("grab")
+    g.add_argument("screen")
+    g.add_argument("window")
+    g.add_argument("view")
+    g.add_argument("--like", required=True, help="a picture of the scene: its background is the view's")
+    g.add_argument("--seconds", type=float, default=60.0)
+    g.add_argument("--still", type=float, default=1.0)
+    g.add_argument("--then", type=float, default=0.0)
+    s = modes.add_parser("scene_share")
+    s.add_argument("view")
+    s.add_argument("picture")
+    s.add_argument("--least", type=float, default=0.8)
+    c = modes.add_parser("changed")
+    c.add_argument("a")
+    c.add_argument("b")
+    c.add_argument("--least", type=float, default=0.002)
+    r = modes.add_parser("shrink")
+    r.add_argument("window")
+    r.add_argument("out")
+    r.add_argument("--width", type=int, default=960)
+    args = parser.parse_args(argv)
+    return {"grab": grab, "scene_share": scene_share, "changed": changed, "shrink": shrink}[args.mode](args)
+
+
+if __name__ == "__main__":
+    code = main(sys.argv[1:])
+    sys.stdout.flush()
+    sys.exit(code)

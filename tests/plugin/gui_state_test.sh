@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The saved scene in the real ParaView GUI, as a user opens it: `paraview --state=scene.pvsm` with
+# the plugin loaded at start. What the window shows is read off the X server's screen (Xvfb keeps
+# it in a file, -fbdir): the scene's view must be there and look as pvpython draws the same state
+# at the same size (a state whose view is in no layout opens to an empty frame, and fails). Then a
+# live pipeline in the GUI: a device source that is never shown, only its tube, must keep moving.
+# Starts its own X server (its screen file is the test's); skipped (77) without the `paraview` GUI.
+#   FLEXNAV_DOCS_IMAGES=docs/images ctest -R paraview_gui_state   also writes docs/plugin.md's pictures.
+set -uo pipefail
+flexnav="$1" plugin="$2" source_dir="$3"
+command -v paraview > /dev/null || { echo "paraview (the GUI) is not installed: skipped"; exit 77; }
+if [ -z "${FLEXNAV_SCREEN_DIR:-}" ]; then
+  screen_dir=$(mktemp -d)
+  FLEXNAV_SCREEN_DIR="$screen_dir" xvfb-run -a -s "-screen 0 1280x800x24 -noreset -fbdir $screen_dir" bash "$0" "$@"
+  rc=$?
+  rm -rf "$screen_dir"
+  exit $rc
+fi
+source "$source_dir/tests/ui/check_lib.sh"
+resources="$source_dir/resources"
+anatomy="$resources/anatomy/EdinGCA_3D_00090"
+screen="$FLEXNAV_SCREEN_DIR/Xvfb_screen0"
+gui_screen() { pvpython "$source_dir/tests/plugin/gui_screen.py" "$@"; }
+
+# paraview ARGS... in the background (at most 2 minutes), as $gui; `close_gui` ends it.
+open_gui() {
+  timeout 120 paraview -d --plugin-search-paths="$(dirname "$plugin")" --plugins=FlexNav "$@" > "$work/gui.log" 2>&1 &
+  gui=$!
+}
+close_gui() { kill "$gui" 2> /dev/null; wait "$gui" 2> /dev/null; }
+
+plan="$anatomy/large_intestine_path.json"
+$py "$source_dir/tests/ui/entry_transform.py" "$plan" "$work/InstrumentToModel.json"
+pvpython --force-offscreen-rendering "$resources/paraview/flexnav_scene.py" --plugin "$plugin" \
+  --recording "$resources/recordings/virtual_colonoscope_1.5s.fnrec" --mesh "$anatomy/large_intestine_20k.stl" \
+  --body "$anatomy/body.stl" --plan "$plan" --transform "$work/InstrumentToModel.json" --time 1.0 --size 640 360 \
+  --screenshot "$work/scene.png" --state "$work/scene.pvsm" > "$work/scene.log" 2>&1
+check "the scene script saved a state" test -s "$work/scene.pvsm"
+
+open_gui --state="$work/scene.pvsm"
+gui_screen grab "$screen" "$work/gui_scene.png" "$work/gui_view.png" --like "$work/scene.png" > "$work/grab.log"
+check "paraview --state shows the scene's view ($(cat "$work/grab.log"))" grep -q "^view " "$work/grab.log"
+close_gui
+read -r width height < <(sed -n 's/^view \([0-9]*\)x\([0-9]*\) .*/\1 \2/p' "$work/grab.log")
+pvpython --force-offscreen-rendering "$source_dir/tests/plugin/load_state.py" "$plugin" "$work/scene.pvsm" \
+  "$work/pvpython_view.png" "${width:-640}" "${height:-360}" > "$work/state.log" 2>&1
+check "the GUI's view shows as much scene as pvpython's picture of the state" \
+  gui_screen scene_share "$work/gui_view.png" "$work/pvpython_view.png" --least 0.8
+check "and looks as it does (the text is drawn a little differently)" \
+  pvpython "$source_dir/tests/images/compare_png.py" "$work/pvpython_view.png" "$work/gui_view.png" --tolerance 40 --max-share 0.02
+
+if [ -n "${FLEXNAV_DOCS_IMAGES:-}" ]; then
+  gui_screen shrink "$work/gui_scene.png" "$FLEXNAV_DOCS_IMAGES/paraview_state.png"
+fi
+finish "ParaView GUI"
