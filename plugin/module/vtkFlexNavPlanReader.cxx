@@ -22,6 +22,19 @@ vtkFlexNavPlanReader::vtkFlexNavPlanReader()
   this->SetNumberOfInputPorts(0);
 }
 
+int vtkFlexNavPlanReader::CanReadFile(const char* name)
+{
+  try
+  {
+    flexnav::readPlannedPath(name ? name : "");
+    return 1;
+  }
+  catch (const std::exception&)
+  {
+    return 0;  // not a plan: ParaView offers the other readers
+  }
+}
+
 int vtkFlexNavPlanReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);

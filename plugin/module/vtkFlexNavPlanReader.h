@@ -2,6 +2,9 @@
  * @class   vtkFlexNavPlanReader
  * @brief   Reads a planned path (the colon midline JSON, 3D Slicer curve markups .mrk.json, or an
  *          x,y,z CSV) as one polyline with the point array PlanArc (mm from the plan's start).
+ *
+ * CanReadFile() looks at the content, so that ParaView's File > Open offers this reader for a
+ * .json or .csv only when it holds a plan (its reader hints claim every .json and .csv).
  */
 #ifndef vtkFlexNavPlanReader_h
 #define vtkFlexNavPlanReader_h
@@ -23,6 +26,9 @@ public:
   vtkSetStdStringFromCharMacro(FileName);
   vtkGetCharFromStdStringMacro(FileName);
   ///@}
+
+  /// 1 when `name` is a plan this reader reads (a midline JSON, a curve markup, x,y,z columns), else 0.
+  int CanReadFile(const char* name);
 
 protected:
   vtkFlexNavPlanReader();

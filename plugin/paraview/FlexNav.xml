@@ -72,7 +72,8 @@
         <Documentation>The plan file (.json, .mrk.json or .csv).</Documentation>
       </StringVectorProperty>
       <Hints>
-        <ReaderFactory filename_patterns="*_path.json *.plan.json *.mrk.json" file_description="FlexNav planned path"/>
+        <!-- Every .json and .csv; CanReadFile keeps those that hold no plan for the other readers. -->
+        <ReaderFactory extensions="json csv" file_description="FlexNav planned path"/>
       </Hints>
     </SourceProxy>
     <SourceProxy name="FlexNavMeshReader" class="vtkFlexNavMeshReader" label="FlexNav Mesh Reader">

@@ -6,6 +6,7 @@ defaults), the transform filter places data by a registration file, and the devi
 the live shape of a virtual device on a pseudo-terminal."""
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -125,6 +126,43 @@ for name, reader, count in (("large_intestine_20k.stl", "FlexNavMeshReader", 200
     cells = sm.Fetch(made).GetNumberOfCells()
     check("File > Open on %s makes a %s with %d cells (got %s, %d)" % (name, reader, count, made.GetXMLName(), cells),
           made.GetXMLName() == reader and cells == count)
+
+# A plan by any name: the plan reader claims every .json and .csv and then looks inside, so File >
+# Open (the reader factory, which OpenDataFile asks too) offers it for plans only.
+plans = tempfile.mkdtemp()
+plan_files = {"midline.json": None, "curve.mrk.json": None, "plan.csv": "x,y,z\n0,0,0\n100,0,0\n100,50,0\n",
+              "table.csv": "time,value\n0,1\n1,2\n", "settings.json": '{"points": "none"}'}
+shutil.copy(os.path.join(resources, "anatomy/EdinGCA_3D_00090/large_intestine_path.json"), os.path.join(plans, "midline.json"))
+plan_files["curve.mrk.json"] = json.dumps({"markups": [{"type": "Curve", "controlPoints": [
+    {"position": [0, 0, 0]}, {"position": [10, 0, 0]}, {"position": [10, 5, 0]}]}]})
+for name, text in plan_files.items():
+    if text is not None:
+        with open(os.path.join(plans, name), "w") as f:
+            f.write(text)
+
+
+def readers_for(name):
+    """The readers File > Open offers for a file (more than one: it asks which)."""
+    factory = sm.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
+    found = factory.GetReaders(os.path.join(plans, name), sm.ActiveConnection.Session)
+    return [found.GetString(i) for i in range(1, found.GetLength(), 3)]
+
+
+for name, points in (("midline.json", 1375), ("curve.mrk.json", 3)):
+    made = OpenDataFile(os.path.join(plans, name))
+    made.UpdatePipeline()
+    count = sm.Fetch(made).GetNumberOfPoints()
+    check("File > Open on %s: the plan reader alone is offered (%s), %d points (got %s, %d)"
+          % (name, readers_for(name), points, made.GetXMLName(), count),
+          readers_for(name) == ["FlexNavPlanReader"] and made.GetXMLName() == "FlexNavPlanReader" and count == points)
+check("File > Open on a JSON that is no plan: no reader offered (got %s)" % readers_for("settings.json"),
+      readers_for("settings.json") == [])
+check("File > Open on an x,y,z CSV: the plan reader among those offered (got %s)" % readers_for("plan.csv"),
+      "FlexNavPlanReader" in readers_for("plan.csv"))
+table = OpenDataFile(os.path.join(plans, "table.csv"))
+check("File > Open on another CSV: not the plan reader (offered %s), ParaView's CSV reader opens it (got %s)"
+      % (readers_for("table.csv"), table.GetXMLName()),
+      "FlexNavPlanReader" not in readers_for("table.csv") and table.GetXMLName() == "CSVReader")
 
 # A recording made with its registration (record --transform) opens in the model's frame.
 placed_file = os.path.join(tempfile.mkdtemp(), "placed.fnrec")
