@@ -20,6 +20,9 @@ PACKAGES=(
   libpng-dev libjpeg-dev libxml2-dev libexpat1-dev zlib1g-dev libboost-dev
   libglew-dev libgl2ps-dev libgl-dev libx11-dev libfreetype-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
+  # The plugin's help in ParaView's Properties panel (xmlpatterns, Qt5 Help's qhelpgenerator), and
+  # the Qt SVG plugin that draws the ParaView GUI's icons (Debian's paraview does not pull it in).
+  qtxmlpatterns5-dev-tools qttools5-dev qttools5-dev-tools libqt5svg5
   # The firmware's Cortex-M4 build check (tests/firmware/cross_compile_cortex_m4.sh).
   gcc-arm-none-eabi binutils-arm-none-eabi
 )

@@ -115,6 +115,13 @@ if (FLEXNAV_WITH_VTK)
   add_test(NAME paraview_client_server COMMAND xvfb-run -a -s "-screen 0 1920x1080x24 -noreset"
            bash "${CMAKE_CURRENT_SOURCE_DIR}/plugin/client_server_test.sh" "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}")
   set_tests_properties(paraview_client_server PROPERTIES SKIP_RETURN_CODE 77)
+  # Every property documented, no unclear label; with the help built, its pages (plugin/CMakeLists.txt).
+  set(plugin_help "")
+  if (FLEXNAV_PLUGIN_HELP)
+    set(plugin_help "${PROJECT_BINARY_DIR}/plugin/paraview/paraview_help")
+  endif ()
+  add_test(NAME plugin_xml_documented COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/plugin/check_plugin_xml.py"
+           "${PROJECT_SOURCE_DIR}/plugin/paraview/FlexNav.xml" ${plugin_help})
   # The real GUI, under an X server of its own whose screen the test reads (skipped without it).
   add_test(NAME paraview_gui_state COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/plugin/gui_state_test.sh"
            "$<TARGET_FILE:flexnav>" "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}")

@@ -9,17 +9,19 @@
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The instrument's centreline, a polyline from the proximal end to the tip, with its sensors as vertices (the device source, the recording reader, a transform or a plan distance of them).</Documentation>
       </InputProperty>
       <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="6.5">
         <DoubleRangeDomain name="range" min="0.001" max="1000"/>
-        <Documentation>Tube radius in mm.</Documentation>
+        <Documentation>Tube radius in mm (6.5: a 13 mm colonoscope).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfSides" command="SetNumberOfSides" number_of_elements="1" default_values="16">
         <IntRangeDomain name="range" min="3" max="256"/>
+        <Documentation>How many flat faces go round the tube (3 to 256): more look rounder and take longer to draw.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="BeadScale" command="SetBeadScale" number_of_elements="1" default_values="1.35">
         <DoubleRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Sensor bead radius as a multiple of the tube's; 0: no beads.</Documentation>
+        <Documentation>Radius of the sensor beads as a multiple of the tube's radius (1.35: a bead a third wider than the tube); 0: no beads.</Documentation>
       </DoubleVectorProperty>
       <Hints><ShowInMenu category="FlexNav"/></Hints>
     </SourceProxy>
@@ -32,6 +34,7 @@
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>What to move, in mm: the instrument's shape (the recording reader, the device source) or any surface.</Documentation>
       </InputProperty>
       <StringVectorProperty name="TransformFile" command="SetTransformFile" number_of_elements="1" default_values="">
         <FileListDomain name="files"/>
@@ -77,10 +80,13 @@
       </Hints>
     </SourceProxy>
     <SourceProxy name="FlexNavMeshReader" class="vtkFlexNavMeshReader" label="FlexNav Mesh Reader">
-      <Documentation short_help="Organ meshes read with assimp (STL, OBJ, PLY, glTF, ...)."/>
+      <Documentation short_help="Organ meshes read with assimp (STL, OBJ, PLY, glTF, ...).">
+        Reads an organ or body surface (STL, OBJ, PLY, glTF, ...) as triangles, in the units of the
+        file (mm for meshes segmented from CT); binary STL is read directly, its shared corners merged.
+      </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
         <FileListDomain name="files"/>
-        <Documentation>The mesh file.</Documentation>
+        <Documentation>The mesh file (STL, OBJ, PLY, glTF, GLB, OFF, DAE, FBX or 3DS).</Documentation>
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="obj ply stl gltf glb off dae fbx 3ds" file_description="FlexNav mesh (assimp)"/>
@@ -111,20 +117,21 @@
       <StringVectorProperty name="BaseAddress" command="SetBaseAddress" number_of_elements="1" default_values="">
         <Documentation>The instrument's base tracked by an OpenIGTLink server, HOST:PORT:NAME (PlusServer's BaseToTracker); empty: the base stays at the instrument's pose.</Documentation>
       </StringVectorProperty>
-      <DoubleVectorProperty name="EveryMilliseconds" command="SetEveryMilliseconds" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="EveryMilliseconds" label="Milliseconds Between Shapes" command="SetEveryMilliseconds" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" max="10000"/>
-        <Documentation>One shape every this many ms of the device clock; 0: every frame.</Documentation>
+        <Documentation>One shape every this many milliseconds of the device's clock; 0: a shape for every frame the device sends.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="CradleSeconds" command="SetCradleSeconds" number_of_elements="1" default_values="3">
+      <DoubleVectorProperty name="CradleSeconds" label="Seconds Straight In Cradle" command="SetCradleSeconds" number_of_elements="1" default_values="3">
         <DoubleRangeDomain name="range" min="0" max="600"/>
-        <Documentation>The instrument rests straight in its cradle this long at the start; 0: no cradle reference (the virtual device).</Documentation>
+        <Documentation>How many seconds the instrument lies straight in its cradle once the device starts: its straight shape is the reference the bending is measured from; 0: no cradle reference (the virtual device, whose sensors start at the base's orientation).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Reconnect" command="SetReconnect" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Reopen a device that went away, with back-off.</Documentation>
       </IntVectorProperty>
-      <Property name="Refresh" command="Refresh" panel_widget="command_button">
-        <Documentation>Show the newest state and counts now.</Documentation>
+      <!-- Not shown: the source shows each new state by itself (GetNeedsUpdate, GetMTime); scripts may call it. -->
+      <Property name="Refresh" command="Refresh" panel_widget="command_button" panel_visibility="never">
+        <Documentation>Show the newest state and counts now (not needed: the source updates itself).</Documentation>
       </Property>
       <Hints>
         <LiveSource interval="20"/>
@@ -138,7 +145,7 @@
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
         <FileListDomain name="files"/>
-        <Documentation>The recording.</Documentation>
+        <Documentation>The recording (.fnrec, as flexnav record and the device source's RecordFile write it).</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="InstrumentFile" command="SetInstrumentFile" number_of_elements="1" default_values="">
         <FileListDomain name="files"/>
@@ -148,16 +155,17 @@
         <FileListDomain name="files"/>
         <Documentation>The chain calibration; empty: the recording's, if any.</Documentation>
       </StringVectorProperty>
-      <DoubleVectorProperty name="EveryMilliseconds" command="SetEveryMilliseconds" number_of_elements="1" default_values="100">
+      <DoubleVectorProperty name="EveryMilliseconds" label="Milliseconds Between Shapes" command="SetEveryMilliseconds" number_of_elements="1" default_values="100">
         <DoubleRangeDomain name="range" min="0" max="10000"/>
-        <Documentation>One time step every this many ms; 0: every frame.</Documentation>
+        <Documentation>One shape, one time step, every this many milliseconds of the recording (100: ten a second); 0: one for every frame.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="CradleSeconds" command="SetCradleSeconds" number_of_elements="1" default_values="3">
+      <DoubleVectorProperty name="CradleSeconds" label="Seconds Straight In Cradle" command="SetCradleSeconds" number_of_elements="1" default_values="3">
         <DoubleRangeDomain name="range" min="0" max="600"/>
-        <Documentation>The instrument rests straight in its cradle this long at the start (or until it moves, if sooner); a recording that moves from its first second goes without a cradle reference; 0: none.</Documentation>
+        <Documentation>How many seconds the instrument lies straight in its cradle at the start of the recording (or until it moves, if sooner): the reference its bending is measured from; a recording that moves within its first second goes without one; 0: none.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TimestepValues" information_only="1">
         <TimeStepsInformationHelper/>
+        <Documentation>The recording's times that have a shape, in seconds from its start.</Documentation>
       </DoubleVectorProperty>
       <Hints>
         <ReaderFactory extensions="rec fnrec" file_description="FlexNav recording"/>

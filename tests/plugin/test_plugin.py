@@ -60,7 +60,7 @@ for name, triangles in (("large_intestine_20k.stl", 20000), ("large_intestine_10
 # device's sensors rock from the start).
 recording = os.path.join(resources, "recordings/virtual_colonoscope_1.5s.fnrec")
 # FileName last: setting it reads the recording, with the properties set so far.
-replay = FlexNavRecordingReader(CradleSeconds=0, EveryMilliseconds=100, FileName=recording)  # noqa: F821
+replay = FlexNavRecordingReader(SecondsStraightInCradle=0, MillisecondsBetweenShapes=100, FileName=recording)  # noqa: F821
 replay.UpdatePipelineInformation()
 steps = list(replay.TimestepValues)
 check("recording reader: 15 time steps 0.0 .. 1.4 s (got %d, %s .. %s)" % (len(steps), steps[:1], steps[-1:]),
@@ -172,8 +172,8 @@ with open(shift_file, "w") as f:
 subprocess.run([flexnav, "record", "--device", "replay:%s?speed=0" % recording, "--transform", shift_file,
                 "--instrument", os.path.join(resources, "instruments/demo_colonoscope.json"), "--out", placed_file],
                check=True, capture_output=True)
-plain = FlexNavRecordingReader(CradleSeconds=0, FileName=recording)  # noqa: F821
-placed_reader = FlexNavRecordingReader(CradleSeconds=0, FileName=placed_file)  # noqa: F821
+plain = FlexNavRecordingReader(SecondsStraightInCradle=0, FileName=recording)  # noqa: F821
+placed_reader = FlexNavRecordingReader(SecondsStraightInCradle=0, FileName=placed_file)  # noqa: F821
 plain.UpdatePipeline(0.7)
 placed_reader.UpdatePipeline(0.7)
 dx = sm.Fetch(placed_reader).GetBounds()[0] - sm.Fetch(plain).GetBounds()[0]
@@ -270,7 +270,7 @@ def first_point_within(source, seconds):
 
 device = start_virtual_device()
 live = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
-                           CradleSeconds=0, Reconnect=0)
+                           SecondsStraightInCradle=0, Reconnect=0)
 sequences = []
 for _ in range(10):
     time.sleep(0.1)
@@ -301,7 +301,7 @@ tracker = subprocess.Popen([pose_sender, "--speed", "20", "--seconds", "8"], std
 port = int(tracker.stdout.readline().decode().split()[1])
 device = start_virtual_device()
 tracked = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
-                              CradleSeconds=0, Reconnect=0, BaseAddress="127.0.0.1:%d:BaseToTracker" % port)
+                              SecondsStraightInCradle=0, Reconnect=0, BaseAddress="127.0.0.1:%d:BaseToTracker" % port)
 # Once the first shape is out, half a second for the tracker's first pose, then two readings 1 s apart.
 shaped = first_point_within(tracked, 5.0) is not None
 time.sleep(0.5)
