@@ -8,7 +8,7 @@ set(classes
   vtkFlexNavTransformFilter)
 vtk_module_add_module(FlexNav::VTK
   CLASSES ${classes}
-  SOURCES FlexNavTransform.cxx FlexNavMeshPolyData.cxx FlexNavShapePolyData.cxx
+  SOURCES FlexNavTransform.cxx FlexNavMeshPolyData.cxx FlexNavShapePolyData.cxx FlexNavLiveInput.cxx
   HEADERS FlexNavMeshPolyData.h
-  PRIVATE_HEADERS FlexNavTransform.h FlexNavShapePolyData.h)
+  PRIVATE_HEADERS FlexNavTransform.h FlexNavShapePolyData.h FlexNavLiveInput.h)
 vtk_module_link(FlexNav::VTK PRIVATE flexnav_io flexnav_core)

@@ -15,6 +15,8 @@
 #include "vtkSphereSource.h"
 #include "vtkTubeFilter.h"
 
+#include "FlexNavLiveInput.h"
+
 #include "core/geometry/polyline.h"
 
 vtkStandardNewMacro(vtkFlexNavCenterlineTube);
@@ -59,6 +61,11 @@ vtkNew<vtkDoubleArray> ArcLengthOfLines(vtkPolyData* input)
   }
   return arc;
 }
+}
+
+bool vtkFlexNavCenterlineTube::GetNeedsUpdate()
+{
+  return flexnav::InputIsNewer(this);
 }
 
 int vtkFlexNavCenterlineTube::RequestData(

@@ -42,6 +42,10 @@ public:
   vtkGetMacro(BeadScale, double);
   ///@}
 
+  /// True when its input is newer than its output (a device source's new state): ParaView's live
+  /// source refresh then updates the views that show this filter (FlexNavLiveInput.h).
+  bool GetNeedsUpdate();
+
 protected:
   vtkFlexNavCenterlineTube();
   ~vtkFlexNavCenterlineTube() override = default;

@@ -11,6 +11,8 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 
+#include "FlexNavLiveInput.h"
+
 #include "core/geometry/plan_progress.h"
 
 #include <exception>
@@ -57,6 +59,11 @@ void vtkFlexNavPlanDistance::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   vtkAlgorithm* plan = this->GetNumberOfInputConnections(1) > 0 ? this->GetInputAlgorithm(1, 0) : nullptr;
   os << indent << "Plan: " << (plan ? plan->GetClassName() : "(none)") << "\n";
+}
+
+bool vtkFlexNavPlanDistance::GetNeedsUpdate()
+{
+  return flexnav::InputIsNewer(this);
 }
 
 int vtkFlexNavPlanDistance::RequestData(

@@ -26,6 +26,10 @@ public:
   /// The plan's output port (input 1).
   void SetPlanConnection(vtkAlgorithmOutput* plan) { this->SetInputConnection(1, plan); }
 
+  /// True when its input is newer than its output (a device source's new state): ParaView's live
+  /// source refresh then updates the views that show this filter (FlexNavLiveInput.h).
+  bool GetNeedsUpdate();
+
 protected:
   vtkFlexNavPlanDistance();
   ~vtkFlexNavPlanDistance() override = default;

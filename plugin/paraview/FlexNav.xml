@@ -23,7 +23,11 @@
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Radius of the sensor beads as a multiple of the tube's radius (1.35: a bead a third wider than the tube); 0: no beads.</Documentation>
       </DoubleVectorProperty>
-      <Hints><ShowInMenu category="FlexNav"/></Hints>
+      <Hints>
+        <ShowInMenu category="FlexNav"/>
+        <!-- Refreshed by itself when its input is (a device source the view does not show). -->
+        <LiveSource interval="20"/>
+      </Hints>
     </SourceProxy>
     <SourceProxy name="FlexNavTransform" class="vtkFlexNavTransformFilter" label="FlexNav Transform">
       <Documentation short_help="Moves data by a transform file from flexnav register or frames.">
@@ -62,7 +66,10 @@
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
         <Documentation>The planned path.</Documentation>
       </InputProperty>
-      <Hints><ShowInMenu category="FlexNav"/></Hints>
+      <Hints>
+        <ShowInMenu category="FlexNav"/>
+        <LiveSource interval="20"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="sources">

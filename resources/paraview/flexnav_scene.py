@@ -21,8 +21,11 @@ import sys
 
 from paraview import servermanager
 from paraview.simple import (AnnotateTime, AssignViewToLayout, ColorBy, CreateLayout, CreateRenderView,
-                             GetAnimationScene, GetColorTransferFunction, GetScalarBar, LoadPlugin, Render,
-                             ResetCamera, SaveScreenshot, SaveState, Show, Text)
+                             GetAnimationScene, GetColorTransferFunction, GetScalarBar, GetSources, LoadPlugin,
+                             Render, RenameSource, ResetCamera, SaveScreenshot, SaveState, Show, Text)
+from vtkmodules.vtkCommonDataModel import vtkBoundingBox
+
+NEAR_ORGANS_MM = 30.0  # the scope's points this close to the organs' bounds count as inserted
 
 
 def build_scene(args):
@@ -74,11 +77,68 @@ def build_scene(args):
     scene.UpdateAnimationUsingDataTimeSteps()
     scene.AnimationTime = args.time
     view.ViewTime = args.time
-    ResetCamera(view)
-    view.CameraPosition = [view.CameraFocalPoint[0], view.CameraFocalPoint[1] - 1500.0, view.CameraFocalPoint[2]]
-    view.CameraViewUp = [0, 0, 1]
-    ResetCamera(view)
+    frame_organs_and_scope(view, args, instrument)
+    name_pipeline(args)
     return view
+
+
+def frame_organs_and_scope(view, args, instrument):
+    """The camera in front (looking along +y, z up) fitting the organs and the scope's part inside or
+    near them: the whole 1.6 m scope, most of it outside the body, leaves the colon small. Without
+    an organ mesh it fits everything."""
+    Render(view)  # pvpython's first render resets the camera: done before the camera is set
+    view.CameraFocalPoint = [0, 0, 0]
+    view.CameraPosition = [0, -1, 0]
+    view.CameraViewUp = [0, 0, 1]
+    box = organs_and_inserted_scope(args, instrument)
+    if box is None:
+        ResetCamera(view)
+        return
+    bounds = [0.0] * 6
+    box.GetBounds(bounds)
+    view.SMProxy.ResetCamera(bounds)
+
+
+def organs_and_inserted_scope(args, instrument):
+    """The organ meshes' bounds (a vtkBoundingBox) with the instrument's points within NEAR_ORGANS_MM
+    of them at the shown time; None without organ meshes."""
+    box = vtkBoundingBox()
+    for reader in GetSources().values():
+        if reader.GetXMLName() == "FlexNavMeshReader" and reader.FileName in args.mesh:
+            reader.UpdatePipeline()
+            box.AddBounds(reader.GetDataInformation().GetBounds())
+    if not box.IsValid():
+        return None
+    near = vtkBoundingBox(box)
+    near.Inflate(NEAR_ORGANS_MM)
+    instrument.UpdatePipeline(args.time)
+    shape = servermanager.Fetch(instrument)
+    for i in range(shape.GetNumberOfPoints()):
+        if near.ContainsPoint(shape.GetPoint(i)):
+            box.AddPoint(shape.GetPoint(i))
+    return box
+
+
+def name_pipeline(args):
+    """Pipeline Browser names that say what each is (ParaView numbers them by type, and shows a
+    filter of two inputs under both: FlexNavPlanDistance1 twice, beside FlexNavTransform1)."""
+    for proxy in list(GetSources().values()):
+        name = pipeline_name(proxy, args)
+        if name:
+            RenameSource(name, proxy)
+
+
+def pipeline_name(proxy, args):
+    kind = proxy.GetXMLName()
+    if kind == "FlexNavMeshReader":
+        return ("body outline " if proxy.FileName in args.body else "organ ") + os.path.basename(proxy.FileName)
+    return {"FlexNavRecordingReader": "recording " + os.path.basename(args.recording),
+            "FlexNavTransform": "scope placed by " + os.path.basename(args.transform),
+            "FlexNavPlanReader": "plan " + os.path.basename(args.plan),
+            "FlexNavPlanDistance": "scope distance to plan",
+            "FlexNavCenterlineTube": "scope tube",
+            "TextSource": "caption",
+            "TimeToTextConvertorSource": "time"}.get(kind, "")
 
 
 def add_scene_arguments(parser):

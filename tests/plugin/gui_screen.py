@@ -2,20 +2,21 @@
 its screen in DIR/Xvfb_screen0 (an XWD image), which this reads while ParaView runs. Runs in
 pvpython (numpy, VTK's PNG reader and writer).
 
-    pvpython gui_screen.py grab SCREEN_XWD WINDOW.png VIEW.png --like PICTURE.png [--seconds 60]
+    pvpython gui_screen.py grab SCREEN_XWD WINDOW.png [VIEW.png --like PICTURE.png] [--seconds 60]
         [--still 1] [--then 0]
   waits until the screen shows a render view (a box of PICTURE's background colour, its most
-  common one), then --then seconds, then until the screen stays unchanged for --still seconds (0:
-  not), and writes the window (the screen's non-black part) and the view; prints the view's size
-  and place. No view within --seconds: the screen goes to WINDOW.png alone, exit 1.
+  common one; without --like, for nothing), then --then seconds, then until the screen stays
+  unchanged for --still seconds (0: not), and writes the window (the screen's non-black part) and
+  the view; prints the view's size and place. No view within --seconds: the screen goes to
+  WINDOW.png alone, exit 1.
     pvpython gui_screen.py scene_share VIEW.png PICTURE.png [--least 0.8]
   the share of pixels that show the scene (not PICTURE's background) in both: the view's must be
   at least --least of the picture's (an empty view has none).
     pvpython gui_screen.py changed A.png B.png [--least 0.002]
   the share of pixels that differ visibly (by more than 40 of 255) between two views of one size
   must be at least --least (a live view that stopped updating has none).
-    pvpython gui_screen.py shrink WINDOW.png OUT.png [--width 960]
-  the window scaled to --width (a picture for the docs).
+    pvpython gui_screen.py for_docs WINDOW.png OUT.png
+  the window as a smaller PNG, for the docs.
 """
 import argparse
 import struct
@@ -25,7 +26,6 @@ import time
 import numpy
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkImagingCore import vtkImageResize
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 
 VISIBLE = 40  # of 255: a channel differing by more than this is a visible difference
@@ -45,27 +45,24 @@ def read_xwd(path):
     return numpy.stack([(words >> 16) & 255, (words >> 8) & 255, words & 255], axis=2).astype(numpy.int16)
 
 
-def png_reader(path):
+def read_png(path):
     reader = vtkPNGReader()
     if not reader.CanReadFile(path):
         sys.exit("gui_screen.py: error: %s: not a PNG picture" % path)
     reader.SetFileName(path)
     reader.Update()
-    return reader
-
-
-def read_png(path):
-    image = png_reader(path).GetOutput()
+    image = reader.GetOutput()
     width, height, _ = image.GetDimensions()
     values = vtk_to_numpy(image.GetPointData().GetScalars()).astype(numpy.int16)
     return values[:, :3].reshape(height, width, 3)[::-1]  # top row first, as on the screen
 
 
-def write_png(path, rgb):
+def write_png(path, rgb, compression=5):
     image = vtkImageData()
     image.SetDimensions(rgb.shape[1], rgb.shape[0], 1)
     image.GetPointData().SetScalars(numpy_to_vtk(numpy.ascontiguousarray(rgb[::-1].reshape(-1, 3).astype(numpy.uint8))))
     writer = vtkPNGWriter()
+    writer.SetCompressionLevel(compression)
     writer.SetFileName(path)
     writer.SetInputData(image)
     writer.Write()
@@ -88,14 +85,19 @@ def box_of(mask):
     return rows[0], rows[-1] + 1, columns[0], columns[-1] + 1
 
 
+def view_box(screen, background):
+    return (0, screen.shape[0], 0, screen.shape[1]) if background is None else box_of(is_background(screen, background))
+
+
 def screen_when_shown(path, background, args):
-    """The screen once it shows the view (and has stayed still), with the view's box; box None: never shown."""
+    """The screen once it shows the view (and has stayed still), with the view's box (the whole
+    screen without a background to look for); box None: never shown."""
     deadline = time.time() + args.seconds
     screen = read_xwd(path)
-    while box_of(is_background(screen, background)) is None and time.time() < deadline:
+    while view_box(screen, background) is None and time.time() < deadline:
         time.sleep(0.25)
         screen = read_xwd(path)
-    if box_of(is_background(screen, background)) is None:
+    if view_box(screen, background) is None:
         return screen, None
     time.sleep(args.then)
     screen, still_since = read_xwd(path), time.time()
@@ -104,17 +106,19 @@ def screen_when_shown(path, background, args):
         now = read_xwd(path)
         if not numpy.array_equal(now, screen):
             screen, still_since = now, time.time()
-    return screen, box_of(is_background(screen, background))
+    return screen, view_box(screen, background)
 
 
 def grab(args):
-    screen, box = screen_when_shown(args.screen, background_of(read_png(args.like)), args)
+    screen, box = screen_when_shown(args.screen, background_of(read_png(args.like)) if args.like else None, args)
     lit = (screen > 0).any(axis=2)
     window = screen[:lit.any(axis=1).nonzero()[0][-1] + 1, :lit.any(axis=0).nonzero()[0][-1] + 1] if lit.any() else screen
     write_png(args.window, window)
     if box is None:
         print("no render view on the screen within %g s (the window is in %s)" % (args.seconds, args.window))
         return 1
+    if not args.like:
+        return 0
     top, bottom, left, right = box
     bottom, right = bottom - (bottom - top) % 2, right - (right - left) % 2  # pvpython renders even sizes only
     write_png(args.view, screen[top:bottom, left:right])
@@ -141,17 +145,9 @@ def changed(args):
     return 0 if share >= args.least else 1
 
 
-def shrink(args):
-    reader = png_reader(args.window)
-    width, height, _ = reader.GetOutput().GetDimensions()
-    resize = vtkImageResize()
-    resize.SetInputConnection(reader.GetOutputPort())
-    resize.SetOutputDimensions(args.width, round(height * args.width / width), 1)
-    writer = vtkPNGWriter()
-    writer.SetCompressionLevel(9)
-    writer.SetFileName(args.out)
-    writer.SetInputConnection(resize.GetOutputPort())
-    writer.Write()
+def for_docs(args):
+    """Five bits a channel: the picture stays as it looks and its PNG shrinks to about half."""
+    write_png(args.out, read_png(args.window) & 0xF8, compression=9)
     return 0
 
 
@@ -161,8 +157,8 @@ def main(argv):
     g = modes.add_parser("grab")
     g.add_argument("screen")
     g.add_argument("window")
-    g.add_argument("view")
-    g.add_argument("--like", required=True, help="a picture of the scene: its background is the view's")
+    g.add_argument("view", nargs="?", default="")
+    g.add_argument("--like", default="", help="a picture of the scene: its background is the view's")
     g.add_argument("--seconds", type=float, default=60.0)
     g.add_argument("--still", type=float, default=1.0)
     g.add_argument("--then", type=float, default=0.0)
@@ -174,12 +170,13 @@ def main(argv):
     c.add_argument("a")
     c.add_argument("b")
     c.add_argument("--least", type=float, default=0.002)
-    r = modes.add_parser("shrink")
+    r = modes.add_parser("for_docs")
     r.add_argument("window")
     r.add_argument("out")
-    r.add_argument("--width", type=int, default=960)
     args = parser.parse_args(argv)
-    return {"grab": grab, "scene_share": scene_share, "changed": changed, "shrink": shrink}[args.mode](args)
+    if args.mode == "grab" and bool(args.view) != bool(args.like):
+        parser.error("grab: VIEW.png and --like go together")
+    return {"grab": grab, "scene_share": scene_share, "changed": changed, "for_docs": for_docs}[args.mode](args)
 
 
 if __name__ == "__main__":

@@ -49,7 +49,28 @@ check "the GUI's view shows as much scene as pvpython's picture of the state" \
 check "and looks as it does (the text is drawn a little differently)" \
   pvpython "$source_dir/tests/images/compare_png.py" "$work/pvpython_view.png" "$work/gui_view.png" --tolerance 40 --max-share 0.02
 
-if [ -n "${FLEXNAV_DOCS_IMAGES:-}" ]; then
-  gui_screen shrink "$work/gui_scene.png" "$FLEXNAV_DOCS_IMAGES/paraview_state.png"
+# The live pipeline: the sample recording replayed at a fifth of its speed (7.5 s) by a device
+# source the view does not show, its tube the only thing in it; two looks 2 s apart.
+pvpython --force-offscreen-rendering "$source_dir/tests/plugin/live_state.py" "$plugin" \
+  "$resources/recordings/virtual_colonoscope_1.5s.fnrec" "$resources/instruments/demo_colonoscope.json" 0.2 \
+  "$work/live.png" "$work/live.pvsm" > "$work/live.log" 2>&1
+open_gui --state="$work/live.pvsm"
+gui_screen grab "$screen" "$work/gui_live_1.png" "$work/gui_live_view_1.png" --like "$work/live.png" --still 0 --then 1 \
+  > "$work/grab_live.log"
+sleep 2
+gui_screen grab "$screen" "$work/gui_live_2.png" "$work/gui_live_view_2.png" --like "$work/live.png" --still 0 \
+  >> "$work/grab_live.log"
+close_gui
+check "the live state shows its view ($(head -1 "$work/grab_live.log"))" grep -q "^view " "$work/grab_live.log"
+check "the tube of a device source that is not shown moves in the GUI" \
+  gui_screen changed "$work/gui_live_view_1.png" "$work/gui_live_view_2.png" --least 0.002
+
+if [ -n "${FLEXNAV_DOCS_IMAGES:-}" ]; then  # and File > Open on a recording, its properties not yet applied
+  open_gui --data="$resources/recordings/virtual_colonoscope_1.5s.fnrec"
+  gui_screen grab "$screen" "$work/gui_open.png" --then 3 > /dev/null
+  close_gui
+  for picture in scene:paraview_state live_2:paraview_live_tube open:paraview_open_recording; do
+    gui_screen for_docs "$work/gui_${picture%%:*}.png" "$FLEXNAV_DOCS_IMAGES/${picture#*:}.png"
+  done
 fi
 finish "ParaView GUI"

@@ -6,7 +6,7 @@ view as a picture: the state the scene script saved must show the same scene.
 import os
 import sys
 
-from paraview.simple import GetRenderViews, LoadPlugin, LoadState, Render, SaveScreenshot
+from paraview.simple import GetRenderViews, LoadPlugin, LoadState, SaveScreenshot
 
 plugin, state, picture, width, height = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), int(sys.argv[5])
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -15,7 +15,7 @@ views = GetRenderViews()
 if len(views) != 1:
     sys.exit("load_state.py: %s has %d render views, not 1" % (state, len(views)))
 views[0].ViewSize = [width, height]  # as the GUI's view frame sizes it: the text keeps its size
-Render(views[0])
+views[0].StillRender()  # not simple's Render: its first call resets the camera the state holds
 SaveScreenshot(picture, views[0], ImageResolution=[width, height])
 print("wrote %s" % picture)
 sys.stdout.flush()

@@ -13,8 +13,9 @@ import tempfile
 import time
 
 from paraview import servermanager as sm
-from paraview.simple import (CreateRenderView, Delete, LoadPlugin, OpenDataFile, PolyLineSource, ResetCamera,
-                             SaveScreenshot, Show, STLReader)
+from paraview.modules.vtkRemotingClientServerStream import vtkClientServerStream
+from paraview.simple import (CreateRenderView, Delete, GetSources, LoadPlugin, OpenDataFile, PolyLineSource, Render,
+                             ResetCamera, SaveScreenshot, Show, STLReader)
 
 plugin_path, resources, flexnav, pose_sender = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
 LoadPlugin(plugin_path, remote=False, ns=globals())
@@ -244,10 +245,10 @@ scratch = tempfile.mkdtemp()
 link = os.path.join(scratch, "ttyFLEX")
 
 
-def start_virtual_device():
-    """The virtual device (3 s of 32 sensors at 200 Hz) at `link`, once its pty is there."""
+def start_virtual_device(seconds=3):
+    """The virtual device (`seconds` of 32 sensors at 200 Hz) at `link`, once its pty is there."""
     started = subprocess.Popen([flexnav, "simulate", "--stream", "pty", "--noise", "none", "--sensors", "32", "--rate", "200",
-                                "--seconds", "3", "--link", link], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                                "--seconds", str(seconds), "--link", link], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     for _ in range(200):
         if os.path.exists(link):
             break
@@ -315,6 +316,54 @@ device.wait()
 tracker.wait()
 Delete(tracked)
 del tracked
+
+
+def needs_update(source):
+    """GetNeedsUpdate() of the source's VTK object, asked as the GUI asks it (a stream to the server)."""
+    ask = vtkClientServerStream()
+    ask.StreamFromString("Invoke stream(Invoke id(1) GetVTKObject uint32(%d)) GetNeedsUpdate" % source.SMProxy.GetGlobalID())
+    session = source.SMProxy.GetSession()
+    session.ExecuteStream(sm.vtkPVSession.DATA_SERVER_ROOT, ask, True)
+    answer = [False]
+    session.GetLastResult(sm.vtkPVSession.DATA_SERVER_ROOT).GetArgument(0, 0, answer)
+    return answer[0]
+
+
+def live_refresh(view):
+    """What ParaView's GUI does every 100 ms (pqLiveSourceBehavior): every source with a LiveSource
+    hint is asked GetNeedsUpdate(); one that answers yes is marked modified and the views that show
+    it, and only those, are rendered."""
+    for source in GetSources().values():
+        hints = source.SMProxy.GetHints()
+        if hints is None or hints.FindNestedElementByName("LiveSource") is None:
+            continue
+        if needs_update(source):
+            source.SMProxy.MarkModified(source.SMProxy)
+            if sm.GetRepresentation(source, view) is not None:
+                Render(view)
+
+
+# A view that shows the tube of a device source, not the source itself: the tube must follow the
+# device as the GUI refreshes it (it once kept its first shape: only views showing the source were
+# rendered).
+live_view = CreateRenderView()
+device = start_virtual_device(seconds=6)
+unseen = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
+                             SecondsStraightInCradle=0, Reconnect=0)
+live_tube = FlexNavCenterlineTube(Input=unseen)  # noqa: F821
+Show(live_tube, live_view)
+tube_bounds = []
+for _ in range(25):  # 2.5 s of the device's 6
+    time.sleep(0.1)
+    live_refresh(live_view)
+    tube_bounds.append(tuple(round(b, 3) for b in live_tube.GetClientSideObject().GetOutputDataObject(0).GetBounds()))
+shapes = len(set(b for b in tube_bounds if b[0] <= b[1]))
+check("live tube, its device source not shown (%s): a new shape on most of 25 refreshes over 2.5 s (%d)"
+      % ("shown" if sm.GetRepresentation(unseen, live_view) else "not shown", shapes),
+      sm.GetRepresentation(unseen, live_view) is None and shapes >= 15)
+device.wait()
+Delete(live_view)
+del live_view
 
 nowhere = FlexNavDeviceSource(Device=os.path.join(scratch, "no-such-tty"),  # noqa: F821
                               InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"))
