@@ -5,7 +5,7 @@ pvpython (numpy, VTK's PNG reader and writer).
     pvpython gui_screen.py grab SCREEN_XWD WINDOW.png [VIEW.png --like PICTURE.png] [--seconds 60]
         [--still 1] [--then 0]
   waits until the screen shows a render view (a box of PICTURE's background colour, its most
-  common one; without --like, for nothing), then --then seconds, then until the screen stays
+  common one; without --like, for a window over most of the screen), then --then seconds, then until the screen stays
   unchanged for --still seconds (0: not), and writes the window (the screen's non-black part) and
   the view; prints the view's size and place. No view within --seconds: the screen goes to
   WINDOW.png alone, exit 1.
@@ -15,18 +15,25 @@ pvpython (numpy, VTK's PNG reader and writer).
     pvpython gui_screen.py changed A.png B.png [--least 0.002]
   the share of pixels that differ visibly (by more than 40 of 255) between two views of one size
   must be at least --least (a live view that stopped updating has none).
+    pvpython gui_screen.py colour WINDOW.png R,G,B [--least 1000]
+  at least --least pixels of that colour (ParaView's help draws a proxy's property table with a
+  yellow-green header, 154,205,50; its generic page has none).
     pvpython gui_screen.py for_docs WINDOW.png OUT.png
   the window as a smaller PNG, for the docs.
 """
 import argparse
+import os
 import struct
 import sys
 import time
 
 import numpy
-from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+from vtkmodules.vtkIOImage import vtkPNGWriter
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "images"))
+import compare_png  # noqa: E402 (tests/images: its PNG reading)
 
 VISIBLE = 40  # of 255: a channel differing by more than this is a visible difference
 
@@ -46,15 +53,7 @@ def read_xwd(path):
 
 
 def read_png(path):
-    reader = vtkPNGReader()
-    if not reader.CanReadFile(path):
-        sys.exit("gui_screen.py: error: %s: not a PNG picture" % path)
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    width, height, _ = image.GetDimensions()
-    values = vtk_to_numpy(image.GetPointData().GetScalars()).astype(numpy.int16)
-    return values[:, :3].reshape(height, width, 3)[::-1]  # top row first, as on the screen
+    return compare_png.pixels(path)[::-1]  # top row first, as on the screen
 
 
 def write_png(path, rgb, compression=5):
@@ -86,7 +85,10 @@ def box_of(mask):
 
 
 def view_box(screen, background):
-    return (0, screen.shape[0], 0, screen.shape[1]) if background is None else box_of(is_background(screen, background))
+    """Where the view is; with no background to look for, the whole screen once a window covers most of it."""
+    if background is not None:
+        return box_of(is_background(screen, background))
+    return (0, screen.shape[0], 0, screen.shape[1]) if (screen > 0).any(axis=2).mean() > 0.5 else None
 
 
 def screen_when_shown(path, background, args):
@@ -145,6 +147,13 @@ def changed(args):
     return 0 if share >= args.least else 1
 
 
+def colour(args):
+    wanted = numpy.array([int(c) for c in args.rgb.split(",")])
+    count = int((numpy.abs(read_png(args.window) - wanted).max(axis=2) <= 2).sum())
+    print("%d pixels of %s (at least %d wanted)" % (count, args.rgb, args.least))
+    return 0 if count >= args.least else 1
+
+
 def for_docs(args):
     """Five bits a channel: the picture stays as it looks and its PNG shrinks to about half."""
     write_png(args.out, read_png(args.window) & 0xF8, compression=9)
@@ -162,21 +171,19 @@ def main(argv):
     g.add_argument("--seconds", type=float, default=60.0)
     g.add_argument("--still", type=float, default=1.0)
     g.add_argument("--then", type=float, default=0.0)
-    s = modes.add_parser("scene_share")
-    s.add_argument("view")
-    s.add_argument("picture")
-    s.add_argument("--least", type=float, default=0.8)
-    c = modes.add_parser("changed")
-    c.add_argument("a")
-    c.add_argument("b")
-    c.add_argument("--least", type=float, default=0.002)
-    r = modes.add_parser("for_docs")
-    r.add_argument("window")
-    r.add_argument("out")
+    # The comparing modes: two files and a least figure each.
+    for mode, first, second, least in (("scene_share", "view", "picture", 0.8), ("changed", "a", "b", 0.002),
+                                       ("colour", "window", "rgb", 1000), ("for_docs", "window", "out", None)):
+        m = modes.add_parser(mode)
+        m.add_argument(first)
+        m.add_argument(second)
+        if least is not None:
+            m.add_argument("--least", type=type(least), default=least)
     args = parser.parse_args(argv)
     if args.mode == "grab" and bool(args.view) != bool(args.like):
         parser.error("grab: VIEW.png and --like go together")
-    return {"grab": grab, "scene_share": scene_share, "changed": changed, "for_docs": for_docs}[args.mode](args)
+    return {"grab": grab, "scene_share": scene_share, "changed": changed, "colour": colour,
+            "for_docs": for_docs}[args.mode](args)
 
 
 if __name__ == "__main__":

@@ -22,9 +22,11 @@ anatomy="$resources/anatomy/EdinGCA_3D_00090"
 screen="$FLEXNAV_SCREEN_DIR/Xvfb_screen0"
 gui_screen() { pvpython "$source_dir/tests/plugin/gui_screen.py" "$@"; }
 
-# paraview ARGS... in the background (at most 2 minutes), as $gui; `close_gui` ends it.
+# paraview ARGS... in the background (at most 2 minutes), as $gui; `close_gui` ends it (its
+# temporary files, in $work, go with it).
 open_gui() {
-  timeout 120 paraview -d --plugin-search-paths="$(dirname "$plugin")" --plugins=FlexNav "$@" > "$work/gui.log" 2>&1 &
+  TMPDIR="$work" timeout 120 paraview -d --plugin-search-paths="$(dirname "$plugin")" --plugins=FlexNav "$@" \
+    > "$work/gui.log" 2>&1 &
   gui=$!
 }
 close_gui() { kill "$gui" 2> /dev/null; wait "$gui" 2> /dev/null; }
@@ -65,11 +67,18 @@ check "the live state shows its view ($(head -1 "$work/grab_live.log"))" grep -q
 check "the tube of a device source that is not shown moves in the GUI" \
   gui_screen changed "$work/gui_live_view_1.png" "$work/gui_live_view_2.png" --least 0.002
 
+# Help: File > Open on the sample recording, then the Properties panel's "?" (a QtTesting script).
+open_gui --data="$resources/recordings/virtual_colonoscope_1.5s.fnrec" --test-script="$source_dir/tests/plugin/gui_help.xml"
+gui_screen grab "$screen" "$work/gui_help.png" --then 4 > /dev/null
+close_gui
+check "the Properties panel's ? shows the recording reader's own help, its property table" \
+  gui_screen colour "$work/gui_help.png" 154,205,50 --least 5000
+
 if [ -n "${FLEXNAV_DOCS_IMAGES:-}" ]; then  # and File > Open on a recording, its properties not yet applied
   open_gui --data="$resources/recordings/virtual_colonoscope_1.5s.fnrec"
   gui_screen grab "$screen" "$work/gui_open.png" --then 3 > /dev/null
   close_gui
-  for picture in scene:paraview_state live_2:paraview_live_tube open:paraview_open_recording; do
+  for picture in scene:paraview_state live_2:paraview_live_tube open:paraview_open_recording help:paraview_help; do
     gui_screen for_docs "$work/gui_${picture%%:*}.png" "$FLEXNAV_DOCS_IMAGES/${picture#*:}.png"
   done
 fi
