@@ -16,8 +16,9 @@ record --transform`, or on a tracked base with its TrackerToModel) is drawn in t
 leave `--transform` out. Given one, the script refuses, as the transform would place it twice;
 `--transform-again` applies it on top all the same.
 
-`--state` saves the scene as a ParaView state: File > Load State opens it in the GUI (the plugin
-loaded first), with the time controls scrubbing the recording. The same runs in pvbatch, also in
+`--state` saves the scene as a ParaView state, its view in a layout: File > Load State (or
+`paraview --state=scene.pvsm`) opens it in the GUI (the plugin loaded first), with the time controls
+scrubbing the recording; the state holds the files' absolute paths. The same runs in pvbatch, also in
 parallel (`mpirun -np 2 pvbatch ...`: the FlexNav readers give their data to rank 0, the other
 ranks hold empty pieces). resources/paraview/replay.py renders every time step to PNGs.
 """
@@ -26,9 +27,12 @@ import os
 import sys
 
 from paraview import servermanager
-from paraview.simple import (AnnotateTime, ColorBy, CreateRenderView, GetAnimationScene,
-                             GetColorTransferFunction, GetScalarBar, LoadPlugin, Render, ResetCamera,
-                             SaveScreenshot, SaveState, Show, Text)
+from paraview.simple import (AnnotateTime, AssignViewToLayout, ColorBy, CreateLayout, CreateRenderView,
+                             GetAnimationScene, GetColorTransferFunction, GetScalarBar, GetSources, LoadPlugin,
+                             Render, RenameSource, ResetCamera, SaveScreenshot, SaveState, Show, Text)
+from vtkmodules.vtkCommonDataModel import vtkBoundingBox
+
+NEAR_ORGANS_MM = 30.0  # the scope's points this close to the organs' bounds count as inserted
 
 
 def refuse_placing_twice(recording, args, program):
@@ -47,6 +51,8 @@ def refuse_placing_twice(recording, args, program):
 def build_scene(args, program="flexnav_scene.py"):
     LoadPlugin(args.plugin, remote=False, ns=globals())
     view = CreateRenderView()
+    # A view in no layout loads into the GUI as an empty frame: the state must say where it goes.
+    AssignViewToLayout(view, CreateLayout("FlexNav"))
     view.ViewSize = args.size
     view.UseColorPaletteForBackground = 0
     view.Background = [0.09, 0.10, 0.13]
@@ -92,11 +98,68 @@ def build_scene(args, program="flexnav_scene.py"):
     scene.UpdateAnimationUsingDataTimeSteps()
     scene.AnimationTime = args.time
     view.ViewTime = args.time
-    ResetCamera(view)
-    view.CameraPosition = [view.CameraFocalPoint[0], view.CameraFocalPoint[1] - 1500.0, view.CameraFocalPoint[2]]
-    view.CameraViewUp = [0, 0, 1]
-    ResetCamera(view)
+    frame_organs_and_scope(view, args, instrument)
+    name_pipeline(args)
     return view
+
+
+def frame_organs_and_scope(view, args, instrument):
+    """The camera in front (looking along +y, z up) fitting the organs and the scope's part inside or
+    near them: the whole 1.6 m scope, most of it outside the body, leaves the colon small. Without
+    an organ mesh it fits everything."""
+    Render(view)  # pvpython's first render resets the camera: done before the camera is set
+    view.CameraFocalPoint = [0, 0, 0]
+    view.CameraPosition = [0, -1, 0]
+    view.CameraViewUp = [0, 0, 1]
+    box = organs_and_inserted_scope(args, instrument)
+    if box is None:
+        ResetCamera(view)
+        return
+    bounds = [0.0] * 6
+    box.GetBounds(bounds)
+    view.SMProxy.ResetCamera(bounds)
+
+
+def organs_and_inserted_scope(args, instrument):
+    """The organ meshes' bounds (a vtkBoundingBox) with the instrument's points within NEAR_ORGANS_MM
+    of them at the shown time; None without organ meshes."""
+    box = vtkBoundingBox()
+    for reader in GetSources().values():
+        if reader.GetXMLName() == "FlexNavMeshReader" and reader.FileName in args.mesh:
+            reader.UpdatePipeline()
+            box.AddBounds(reader.GetDataInformation().GetBounds())
+    if not box.IsValid():
+        return None
+    near = vtkBoundingBox(box)
+    near.Inflate(NEAR_ORGANS_MM)
+    instrument.UpdatePipeline(args.time)
+    shape = servermanager.Fetch(instrument)
+    for i in range(shape.GetNumberOfPoints()):
+        if near.ContainsPoint(shape.GetPoint(i)):
+            box.AddPoint(shape.GetPoint(i))
+    return box
+
+
+def name_pipeline(args):
+    """Pipeline Browser names that say what each is (ParaView numbers them by type, and shows a
+    filter of two inputs under both: FlexNavPlanDistance1 twice, beside FlexNavTransform1)."""
+    for proxy in list(GetSources().values()):
+        name = pipeline_name(proxy, args)
+        if name:
+            RenameSource(name, proxy)
+
+
+def pipeline_name(proxy, args):
+    kind = proxy.GetXMLName()
+    if kind == "FlexNavMeshReader":
+        return ("body outline " if proxy.FileName in args.body else "organ ") + os.path.basename(proxy.FileName)
+    return {"FlexNavRecordingReader": "recording " + os.path.basename(args.recording),
+            "FlexNavTransform": "scope placed by " + os.path.basename(args.transform),
+            "FlexNavPlanReader": "plan " + os.path.basename(args.plan),
+            "FlexNavPlanDistance": "scope distance to plan",
+            "FlexNavCenterlineTube": "scope tube",
+            "TextSource": "caption",
+            "TimeToTextConvertorSource": "time"}.get(kind, "")
 
 
 def add_scene_arguments(parser):
@@ -114,9 +177,13 @@ def add_scene_arguments(parser):
 
 
 def check_inputs(args, program):
+    """Every input there; each then made absolute (a state opened from another folder finds them)."""
     for path in [args.plugin, args.recording] + args.mesh + args.body + [p for p in (args.plan, args.transform) if p]:
         if not os.path.exists(path):
             sys.exit("%s: error: %s: no such file" % (program, path))
+    for name in ("plugin", "recording", "plan", "transform"):
+        setattr(args, name, os.path.abspath(getattr(args, name)) if getattr(args, name) else "")
+    args.mesh, args.body = [os.path.abspath(p) for p in args.mesh], [os.path.abspath(p) for p in args.body]
 
 
 def main(argv):

@@ -6,14 +6,16 @@ defaults), the transform filter places data by a registration file, and the devi
 the live shape of a virtual device on a pseudo-terminal."""
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
 import time
 
 from paraview import servermanager as sm
-from paraview.simple import (CreateRenderView, Delete, LoadPlugin, OpenDataFile, PolyLineSource, ResetCamera,
-                             SaveScreenshot, Show, STLReader)
+from paraview.modules.vtkRemotingClientServerStream import vtkClientServerStream
+from paraview.simple import (CreateRenderView, Delete, GetSources, LoadPlugin, OpenDataFile, PolyLineSource, Render,
+                             ResetCamera, SaveScreenshot, Show, STLReader)
 
 plugin_path, resources, flexnav, pose_sender = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
 LoadPlugin(plugin_path, remote=False, ns=globals())
@@ -59,7 +61,7 @@ for name, triangles in (("large_intestine_20k.stl", 20000), ("large_intestine_10
 # device's sensors rock from the start).
 recording = os.path.join(resources, "recordings/virtual_colonoscope_1.5s.fnrec")
 # FileName last: setting it reads the recording, with the properties set so far.
-replay = FlexNavRecordingReader(CradleSeconds=0, EveryMilliseconds=100, FileName=recording)  # noqa: F821
+replay = FlexNavRecordingReader(SecondsStraightInCradle=0, MillisecondsBetweenShapes=100, FileName=recording)  # noqa: F821
 replay.UpdatePipelineInformation()
 steps = list(replay.TimestepValues)
 check("recording reader: 15 time steps 0.0 .. 1.4 s (got %d, %s .. %s)" % (len(steps), steps[:1], steps[-1:]),
@@ -126,6 +128,43 @@ for name, reader, count in (("large_intestine_20k.stl", "FlexNavMeshReader", 200
     check("File > Open on %s makes a %s with %d cells (got %s, %d)" % (name, reader, count, made.GetXMLName(), cells),
           made.GetXMLName() == reader and cells == count)
 
+# A plan by any name: the plan reader claims every .json and .csv and then looks inside, so File >
+# Open (the reader factory, which OpenDataFile asks too) offers it for plans only.
+plans = tempfile.mkdtemp()
+plan_files = {"midline.json": None, "curve.mrk.json": None, "plan.csv": "x,y,z\n0,0,0\n100,0,0\n100,50,0\n",
+              "table.csv": "time,value\n0,1\n1,2\n", "settings.json": '{"points": "none"}'}
+shutil.copy(os.path.join(resources, "anatomy/EdinGCA_3D_00090/large_intestine_path.json"), os.path.join(plans, "midline.json"))
+plan_files["curve.mrk.json"] = json.dumps({"markups": [{"type": "Curve", "controlPoints": [
+    {"position": [0, 0, 0]}, {"position": [10, 0, 0]}, {"position": [10, 5, 0]}]}]})
+for name, text in plan_files.items():
+    if text is not None:
+        with open(os.path.join(plans, name), "w") as f:
+            f.write(text)
+
+
+def readers_for(name):
+    """The readers File > Open offers for a file (more than one: it asks which)."""
+    factory = sm.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
+    found = factory.GetReaders(os.path.join(plans, name), sm.ActiveConnection.Session)
+    return [found.GetString(i) for i in range(1, found.GetLength(), 3)]
+
+
+for name, points in (("midline.json", 1375), ("curve.mrk.json", 3)):
+    made = OpenDataFile(os.path.join(plans, name))
+    made.UpdatePipeline()
+    count = sm.Fetch(made).GetNumberOfPoints()
+    check("File > Open on %s: the plan reader alone is offered (%s), %d points (got %s, %d)"
+          % (name, readers_for(name), points, made.GetXMLName(), count),
+          readers_for(name) == ["FlexNavPlanReader"] and made.GetXMLName() == "FlexNavPlanReader" and count == points)
+check("File > Open on a JSON that is no plan: no reader offered (got %s)" % readers_for("settings.json"),
+      readers_for("settings.json") == [])
+check("File > Open on an x,y,z CSV: the plan reader among those offered (got %s)" % readers_for("plan.csv"),
+      "FlexNavPlanReader" in readers_for("plan.csv"))
+table = OpenDataFile(os.path.join(plans, "table.csv"))
+check("File > Open on another CSV: not the plan reader (offered %s), ParaView's CSV reader opens it (got %s)"
+      % (readers_for("table.csv"), table.GetXMLName()),
+      "FlexNavPlanReader" not in readers_for("table.csv") and table.GetXMLName() == "CSVReader")
+
 # A recording made with its registration (record --transform) opens in the model's frame.
 placed_file = os.path.join(tempfile.mkdtemp(), "placed.fnrec")
 shift_file = os.path.join(os.path.dirname(placed_file), "I2M.json")
@@ -134,8 +173,8 @@ with open(shift_file, "w") as f:
 subprocess.run([flexnav, "record", "--device", "replay:%s?speed=0" % recording, "--transform", shift_file,
                 "--instrument", os.path.join(resources, "instruments/demo_colonoscope.json"), "--out", placed_file],
                check=True, capture_output=True)
-plain = FlexNavRecordingReader(CradleSeconds=0, FileName=recording)  # noqa: F821
-placed_reader = FlexNavRecordingReader(CradleSeconds=0, FileName=placed_file)  # noqa: F821
+plain = FlexNavRecordingReader(SecondsStraightInCradle=0, FileName=recording)  # noqa: F821
+placed_reader = FlexNavRecordingReader(SecondsStraightInCradle=0, FileName=placed_file)  # noqa: F821
 plain.UpdatePipeline(0.7)
 placed_reader.UpdatePipeline(0.7)
 dx = sm.Fetch(placed_reader).GetBounds()[0] - sm.Fetch(plain).GetBounds()[0]
@@ -235,7 +274,7 @@ def first_point_within(source, seconds):
 
 device = start_virtual_device()
 live = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
-                           CradleSeconds=0, Reconnect=0)
+                           SecondsStraightInCradle=0, Reconnect=0)
 sequences = []
 for _ in range(10):
     time.sleep(0.1)
@@ -269,7 +308,7 @@ port = int(tracker.stdout.readline().decode().split()[1])
 tracker_started = time.time()  # a little after the tracker's own start: its poses run ahead of this clock
 device = start_virtual_device(seconds=5)
 tracked = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
-                              CradleSeconds=0, Reconnect=0)
+                              SecondsStraightInCradle=0, Reconnect=0)
 fixed = first_point_within(tracked, 5.0)
 check("device source without BaseAddress: the base at the instrument's pose, the origin (at %s)" % (fixed,),
       fixed is not None and max(abs(c) for c in fixed) < 1e-6)
@@ -308,7 +347,7 @@ for command in (["simulate", "--scenario", "calibration", "--seconds", "40", "--
 
 def last_replayed_points(device, **files):
     """The points of the last shape (frame 149's) of `device` replayed at once, or [] when none comes."""
-    source = FlexNavDeviceSource(Device=device, CradleSeconds=0, Reconnect=0, **files)  # noqa: F821
+    source = FlexNavDeviceSource(Device=device, SecondsStraightInCradle=0, Reconnect=0, **files)  # noqa: F821
     points = []
     for _ in range(100):
         source.UpdatePipeline()
@@ -337,6 +376,53 @@ check("device source on replay:FILE with no files: the recording's instrument an
 check("device source on replay:FILE with only InstrumentFile: the recording's calibration (%.3g mm from the files'; "
       "%.0f mm from no calibration)" % (largest_gap(with_files, instrument_only), largest_gap(with_files, uncalibrated)),
       largest_gap(with_files, instrument_only) < 1e-9 and 1.0 < largest_gap(with_files, uncalibrated) < float("inf"))
+
+def needs_update(source):
+    """GetNeedsUpdate() of the source's VTK object, asked as the GUI asks it (a stream to the server)."""
+    ask = vtkClientServerStream()
+    ask.StreamFromString("Invoke stream(Invoke id(1) GetVTKObject uint32(%d)) GetNeedsUpdate" % source.SMProxy.GetGlobalID())
+    session = source.SMProxy.GetSession()
+    session.ExecuteStream(sm.vtkPVSession.DATA_SERVER_ROOT, ask, True)
+    answer = [False]
+    session.GetLastResult(sm.vtkPVSession.DATA_SERVER_ROOT).GetArgument(0, 0, answer)
+    return answer[0]
+
+
+def live_refresh(view):
+    """What ParaView's GUI does every 100 ms (pqLiveSourceBehavior): every source with a LiveSource
+    hint is asked GetNeedsUpdate(); one that answers yes is marked modified and the views that show
+    it, and only those, are rendered."""
+    for source in GetSources().values():
+        hints = source.SMProxy.GetHints()
+        if hints is None or hints.FindNestedElementByName("LiveSource") is None:
+            continue
+        if needs_update(source):
+            source.SMProxy.MarkModified(source.SMProxy)
+            if sm.GetRepresentation(source, view) is not None:
+                Render(view)
+
+
+# A view that shows the tube of a device source, not the source itself: the tube must follow the
+# device as the GUI refreshes it (it once kept its first shape: only views showing the source were
+# rendered).
+live_view = CreateRenderView()
+device = start_virtual_device(seconds=6)
+unseen = FlexNavDeviceSource(Device=link, InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"),  # noqa: F821
+                             SecondsStraightInCradle=0, Reconnect=0)
+live_tube = FlexNavCenterlineTube(Input=unseen)  # noqa: F821
+Show(live_tube, live_view)
+tube_bounds = []
+for _ in range(25):  # 2.5 s of the device's 6
+    time.sleep(0.1)
+    live_refresh(live_view)
+    tube_bounds.append(tuple(round(b, 3) for b in live_tube.GetClientSideObject().GetOutputDataObject(0).GetBounds()))
+shapes = len(set(b for b in tube_bounds if b[0] <= b[1]))
+check("live tube, its device source not shown (%s): a new shape on most of 25 refreshes over 2.5 s (%d)"
+      % ("shown" if sm.GetRepresentation(unseen, live_view) else "not shown", shapes),
+      sm.GetRepresentation(unseen, live_view) is None and shapes >= 15)
+device.wait()
+Delete(live_view)
+del live_view
 
 nowhere = FlexNavDeviceSource(Device=os.path.join(scratch, "no-such-tty"),  # noqa: F821
                               InstrumentFile=os.path.join(resources, "instruments/demo_colonoscope.json"))
