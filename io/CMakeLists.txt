@@ -60,6 +60,7 @@ add_library(flexnav_io STATIC
   offline/recording_imu_csv.cpp
   offline/recording_shapes.cpp
   devices/digitizer.cpp
+  igtl/igtl_client_latency.cpp
   igtl/igtl_drops_json.cpp
   igtl/igtl_header.cpp
   igtl/igtl_message_reader.cpp

@@ -53,6 +53,7 @@ add_executable(flexnav_io_tests
   io/files/test_path_and_mesh.cpp
   io/files/test_simulation_files.cpp
   io/files/test_stl_writer.cpp
+  io/igtl/test_igtl_client_latency.cpp
   io/igtl/test_igtl_message_reader.cpp
   io/igtl/test_igtl_pose_receiver.cpp
   io/igtl/test_igtl_server.cpp

@@ -26,6 +26,8 @@ constexpr std::uint64_t kMaxOtherRequestBytes = 1 << 16;  // clients send reques
 constexpr std::size_t kMaxReadPerTurn = 1 << 16;           // a client that floods requests leaves time to the others
 constexpr auto kHeldEvery = std::chrono::seconds(1);
 
+double microseconds(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
+
 int listeningSocket(const std::string& address, int port, int& bound_port) {
   const std::string where = address + ":" + std::to_string(port);
   sockaddr_in in{};
@@ -61,6 +63,7 @@ IgtlReadRules igtlRequestRules() {
 struct IgtlServer::Client {
   int fd = -1;
   std::string peer;  // "OpenIGTLink client IP:PORT", for the log
+  IgtlClientTimings timings;
   IgtlMessageReader requests{igtlRequestRules()};
   Clock::time_point last_progress;  // when a byte last came from it or went to it
   bool served = true;               // false: ended, closed by the server thread
@@ -68,7 +71,8 @@ struct IgtlServer::Client {
   IgtlBytes out;  // the messages being sent now
   std::size_t sent = 0;
   bool out_is_state = false;
-  Clock::time_point out_received;
+  Clock::time_point out_received, out_published, out_started;  // of the state being sent
+  std::uint64_t out_unix_us = 0;
   std::uint64_t state_serial = 0;  // the newest state this client has begun to receive
   Clock::time_point last_state_start{};
   Clock::time_point held_due{};
@@ -108,6 +112,7 @@ void IgtlServer::publish(std::shared_ptr<const IgtlState> state) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     newest_ = std::move(state);
+    newest_published_ = Clock::now();
     ++newest_serial_;
     ++counts_.states_published;
     // Sent from here to clients that are free: no hand-over to the server thread, whose turn on
@@ -140,10 +145,14 @@ IgtlServerCounts IgtlServer::counts() const {
   return counts_;
 }
 
-std::vector<double> IgtlServer::takeLatencies_us() {
+std::vector<IgtlClientTimings> IgtlServer::takeTimings() {
   std::lock_guard<std::mutex> lock(mutex_);
-  std::vector<double> taken;
-  taken.swap(latencies_us_);
+  std::vector<IgtlClientTimings> taken;
+  taken.swap(gone_timings_);
+  for (const auto& client : clients_) {
+    taken.push_back({client->timings.client, client->timings.peer, {}});
+    taken.back().states.swap(client->timings.states);
+  }
   return taken;
 }
 
@@ -188,7 +197,8 @@ void IgtlServer::acceptClients() {
   for (;;) {
     const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd < 0) return;
-    const std::string peer = "OpenIGTLink client " + peerOf(fd);
+    const std::string address = peerOf(fd);
+    const std::string peer = "OpenIGTLink client " + address;
     if (clients_.size() >= kMaxClients) {
       ++counts_.clients_refused;
       logIgtl(settings_.log, formatted("%s: refused (%zu clients already)", peer.c_str(), kMaxClients));
@@ -201,6 +211,8 @@ void IgtlServer::acceptClients() {
     auto client = std::make_unique<Client>();
     client->fd = fd;
     client->peer = peer;
+    client->timings.client = counts_.clients_accepted + 1;
+    client->timings.peer = address;
     client->last_progress = Clock::now();
     client->state_serial = newest_serial_ > 0 ? newest_serial_ - 1 : 0;  // the newest state at once
     ++counts_.clients_accepted;
@@ -223,6 +235,7 @@ bool IgtlServer::serviceClient(Client& client, bool readable, Clock::time_point 
 void IgtlServer::endClient(Client& client) {
   if (!client.end_reason.empty()) logIgtl(settings_.log, client.peer + ": " + client.end_reason);
   gone_drops_ = gone_drops_ + client.requests.drops();
+  if (!client.timings.states.empty()) gone_timings_.push_back(std::move(client.timings));
 }
 
 // What the client sent, at most kMaxReadPerTurn bytes of it; false when it is to be ended.
@@ -276,7 +289,9 @@ bool IgtlServer::writePending(Client& client) {
     if (sent > 0) client.last_progress = Clock::now();
     if (!client.sending() && client.out_is_state) {
       ++counts_.states_sent;
-      latencies_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - client.out_received).count());
+      client.timings.states.push_back({client.out_received, client.out_unix_us, microseconds(client.out_published - client.out_received),
+                                       microseconds(client.out_started - client.out_published),
+                                       microseconds(Clock::now() - client.out_started)});
     }
   }
 }
@@ -301,6 +316,9 @@ void IgtlServer::startNext(Client& client, Clock::time_point now) {
     if (client.tdata) client.out.insert(client.out.end(), newest_->tdata.begin(), newest_->tdata.end());
     client.out_is_state = true;
     client.out_received = newest_->received;
+    client.out_published = newest_published_;
+    client.out_unix_us = newest_->unix_us;
+    client.out_started = now;
   }
   counts_.pending_bytes_max = std::max(counts_.pending_bytes_max, client.out.size());
 }

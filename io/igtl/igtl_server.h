@@ -43,6 +43,7 @@ struct IgtlState {
   IgtlBytes stream;
   IgtlBytes tdata;
   std::chrono::steady_clock::time_point received;  // when its frame arrived, for latencies
+  std::uint64_t unix_us = 0;                       // its messages' header time
 };
 
 struct IgtlServerCounts {
@@ -59,6 +60,23 @@ struct IgtlServerCounts {
   std::size_t pending_bytes_max = 0;    // the most bytes held for one client at any time
 };
 
+/// Where one state's time went on its way to one client, microseconds: its frame's arrival to
+/// its publishing (the pipeline), publishing to its first byte handed to the socket (the wait:
+/// for the rate limit's slot, or for the send before it), first to last byte (the send).
+struct IgtlStateTiming {
+  std::chrono::steady_clock::time_point received;  // when its frame arrived (IgtlState::received)
+  std::uint64_t unix_us = 0;  // the state's header time (IgtlState::unix_us): which state it was, as a client sees it
+  double pipeline_us = 0.0, wait_us = 0.0, send_us = 0.0;
+  double total_us() const { return pipeline_us + wait_us + send_us; }
+};
+
+/// The timings of the states one client got since the last IgtlServer::takeTimings.
+struct IgtlClientTimings {
+  std::uint64_t client = 0;  // 1 for the first client accepted, 2 for the next, ...
+  std::string peer;          // "IP:PORT"
+  std::vector<IgtlStateTiming> states;
+};
+
 class IgtlServer {
  public:
   /// Listens at once; throws std::runtime_error "cannot listen on ADDRESS:PORT: reason".
@@ -73,8 +91,9 @@ class IgtlServer {
   /// Messages every client gets on connecting and every second (fixed transforms, the status).
   void setHeld(IgtlBytes held);
   IgtlServerCounts counts() const;
-  /// Microseconds from each sent state's frame arrival to its last byte handed to a socket, since the last call.
-  std::vector<double> takeLatencies_us();
+  /// Per client (those gone since the last call too): the timing of each state whose last byte
+  /// was handed to its socket since the last call.
+  std::vector<IgtlClientTimings> takeTimings();
 
  private:
   struct Client;
@@ -96,12 +115,13 @@ class IgtlServer {
   mutable std::mutex mutex_;                      // guards what follows
   std::vector<std::unique_ptr<Client>> clients_;  // added and removed by the server thread only
   std::shared_ptr<const IgtlState> newest_;
+  std::chrono::steady_clock::time_point newest_published_;
   std::uint64_t newest_serial_ = 0;
   std::shared_ptr<const IgtlBytes> held_;
   std::uint64_t held_serial_ = 0;
   IgtlServerCounts counts_;
   IgtlDropCounts gone_drops_;  // of the clients already ended
-  std::vector<double> latencies_us_;
+  std::vector<IgtlClientTimings> gone_timings_;  // of the clients already ended, not yet taken
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };

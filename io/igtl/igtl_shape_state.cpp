@@ -23,6 +23,7 @@ IgtlState igtlStateOfShape(const InstrumentShape& shape, const ShapeQuality& qua
                            bool with_tdata) {
   IgtlState state;
   state.received = received;
+  state.unix_us = unix_us;
   const std::vector<Eigen::Matrix4d> poses = sensorPoses(shape, sensor_arcs_mm);
   std::vector<std::pair<std::string, Eigen::Matrix4d>> elements;
   for (std::size_t i = 0; i < poses.size(); ++i) {

@@ -4,7 +4,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "core/common/percentile.h"
 #include "io/igtl/igtl_messages.h"
 #include "io/igtl/igtl_shape_state.h"
 #include "io/transport/host_clock.h"
@@ -58,7 +57,8 @@ IgtlShapeBroadcastSummary IgtlShapeBroadcast::run(const std::atomic<bool>& stop,
     if (second_due) {
       takeLatencies();
       const IgtlServerCounts served = server_.counts();
-      if (events.each_second) events.each_second({elapsed_s, counts.stats.frames, served.clients_now, served.states_sent});
+      if (events.each_second)
+        events.each_second({elapsed_s, counts.stats.frames, served.clients_now, served.states_sent, latencies_.sinceLastCall()});
     }
     if (!counts.running && !processor_.hasNewState()) break;  // the device ended and its last shape went out
   }
@@ -96,10 +96,7 @@ IgtlBytes IgtlShapeBroadcast::heldMessages(const StreamHealth& health) const {
   return bytes;
 }
 
-void IgtlShapeBroadcast::takeLatencies() {
-  const std::vector<double> taken = server_.takeLatencies_us();
-  latencies_us_.insert(latencies_us_.end(), taken.begin(), taken.end());
-}
+void IgtlShapeBroadcast::takeLatencies() { latencies_.add(server_.takeTimings()); }
 
 IgtlShapeBroadcastSummary IgtlShapeBroadcast::summary() {
   IgtlShapeBroadcastSummary s;
@@ -107,8 +104,13 @@ IgtlShapeBroadcastSummary IgtlShapeBroadcast::summary() {
   s.shapes = shapes_;
   s.stream = processor_.counts();
   s.server = server_.counts();
-  s.latency_p50_us = percentile(latencies_us_, 0.5);
-  s.latency_p99_us = percentile(latencies_us_, 0.99);
+  const LatencySpread total = latencies_.total(), pipeline = latencies_.pipeline();
+  s.latency_p50_us = total.p50_us;
+  s.latency_p99_us = total.p99_us;
+  s.pipeline_p50_us = pipeline.p50_us;
+  s.pipeline_p99_us = pipeline.p99_us;
+  s.clients = latencies_.overall();
+  s.timings = latencies_.timings();
   return s;
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "io/files/transform_json.h"
+#include "io/igtl/igtl_client_latency.h"
 #include "io/igtl/igtl_server.h"
 #include "io/live/base_feed_report.h"
 #include "io/live/stream_health.h"
@@ -31,6 +32,7 @@ struct IgtlShapeBroadcastSettings {
 struct IgtlShapeBroadcastProgress {
   double elapsed_s = 0.0;
   std::uint64_t frames = 0, clients_now = 0, states_sent = 0;
+  std::vector<IgtlClientLatency> clients;  // each client that got states since the last line, over those
 };
 
 /// The totals once the broadcast ended.
@@ -39,7 +41,10 @@ struct IgtlShapeBroadcastSummary {
   std::uint64_t shapes = 0;  // states taken from the processor and published
   StreamProcessorCounts stream;
   IgtlServerCounts server;
-  double latency_p50_us = 0.0, latency_p99_us = 0.0;  // frame arrival to a state's last byte sent
+  double latency_p50_us = 0.0, latency_p99_us = 0.0;    // frame arrival to a state's last byte sent, every client's
+  double pipeline_p50_us = 0.0, pipeline_p99_us = 0.0;  // frame arrival to its state published, of the states sent
+  std::vector<IgtlClientLatency> clients;                // each client's, over every state it got
+  std::vector<IgtlClientTimings> timings;                // each state's, client by client
 };
 
 struct IgtlShapeBroadcastEvents {
@@ -87,7 +92,7 @@ class IgtlShapeBroadcast {
   StreamProcessor processor_;  // after the server: it is opened once the port is ours
   DeviceUnixTime device_time_;
   std::uint64_t shapes_ = 0;
-  std::vector<double> latencies_us_;
+  IgtlClientLatencies latencies_;
   std::optional<StreamCondition> told_;  // the condition the held STATUS tells
   std::chrono::steady_clock::time_point next_held_;
 };

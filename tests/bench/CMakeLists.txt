@@ -34,8 +34,9 @@ if (FLEXNAV_WITH_VTK)
   vtk_module_autoinit(TARGETS flexnav_bench_render MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 endif ()
 
-# OpenIGTLink throughput and latency (not run by ctest): build/bin/flexnav_bench_igtl [--sensors N --rate HZ --seconds S | --sweep].
-add_executable(flexnav_bench_igtl bench_igtl.cpp)
+# The live path's latency to an OpenIGTLink client in its own process (not run by ctest): build/bin/flexnav_bench_igtl
+# (5 runs at 32 x 100 Hz and 64 x 200 Hz against their p99 targets) [--sensors N --rate HZ --runs R --target-ms T | --sweep].
+add_executable(flexnav_bench_igtl bench_igtl.cpp igtl_latency_client.cpp)
 target_link_libraries(flexnav_bench_igtl PRIVATE flexnav_io_sim flexnav_io flexnav_core FlexNav::OpenIGTLink pthread)
 target_include_directories(flexnav_bench_igtl PRIVATE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(flexnav_bench_igtl PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

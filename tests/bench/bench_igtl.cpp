@@ -1,18 +1,25 @@
-// Throughput and latency of the OpenIGTLink server on the live path: the virtual microcontroller
-// (a thread writing the wire protocol to a real pseudo-terminal) -> the stream processor (a shape
-// per frame) -> OpenIGTLink messages -> the server -> one client made with the OpenIGTLink library
-// reading on loopback. Prints, per run, the frames, shapes and states sent, the client's backlog,
-// and p50 / p99 latency from a frame's arrival to its state's last byte sent, split into the
-// shape (arrival -> state taken), the packing and the server (published -> sent).
-//   flexnav_bench_igtl [--sensors 32] [--rate 100] [--seconds 10]   one run
-//   flexnav_bench_igtl --sweep [--sensors 64]                       rates 100 .. 1600 Hz, 5 s each
+// Latency of the live path to an OpenIGTLink client, as serve-igtl runs it: the virtual
+// microcontroller (a thread writing the wire protocol to a real pseudo-terminal) -> the stream
+// processor (a shape per frame) -> the broadcast (io/live/igtl_shape_broadcast.h) -> the server ->
+// a client made with the OpenIGTLink library in a process of its own (tests/bench/igtl_latency_client.h)
+// on loopback. Per run one row: the frames, shapes, states sent and got, and p50 / p99 / max of
+// each stage, microseconds: total (a frame's arrival to the client having its state's last
+// message) = pipeline (arrival to the state published) + wait (for the send before it, or the
+// rate limit's slot) + send (first to last byte handed to the socket) + deliver (to the client
+// having it). Then a verdict line against the p99 target. The load average is told per run: the
+// tail is the machine's as much as the code's.
+//   flexnav_bench_igtl                       5 runs of 10 s at 32 sensors x 100 Hz (p99 <= 2 ms) and 64 x 200 Hz (<= 3 ms)
+//   flexnav_bench_igtl --sensors 64 --rate 200 [--seconds 10] [--runs 5] [--target-ms 3] [--max-rate-hz 0]
+//                      [--csv FILE]       every state's stages too, to look at the tail's states
+//   flexnav_bench_igtl --sweep [--sensors 64]  one 5 s run at each of 100 .. 1600 Hz
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -20,32 +27,40 @@
 
 #include <unistd.h>
 
-#include "core/common/instrument.h"
-#include "core/common/percentile.h"
-#include "io/sim/virtual_device.h"
-#include "io/igtl/igtl_server.h"
-#include "io/igtl/igtl_shape_state.h"
+#include "io/igtl/igtl_client_latency.h"
 #include "io/live/chain_shape_setup.h"
-#include "io/live/stream_processor.h"
-#include "tests/io/igtl/igtl_test_client.h"
+#include "io/live/igtl_shape_broadcast.h"
+#include "io/sim/virtual_device.h"
+#include "tests/bench/igtl_latency_client.h"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using flexnav::LatencySpread;
+using flexnav::spreadOf;
 
-struct Options {
+struct Config {
   int sensors = 32;
   double rate_hz = 100.0;
   double seconds = 10.0;
-  bool sweep = false;
+  int runs = 5;
+  double target_us = 2000.0;
+  double max_rate_hz = 0.0;  // the server's limit per client; 0: every state, the pipeline alone
+  std::string csv;           // if set, every state's stages of every run to this file
 };
 
 struct Run {
-  std::uint64_t frames = 0, shapes = 0, published = 0, sent = 0, received = 0, superseded = 0;
-  std::vector<double> total_us, shape_us, pack_us, server_us;
+  double load = 0.0;  // the 1-minute load average as the run began
+  std::uint64_t frames = 0, shapes = 0, sent = 0, got = 0;
+  std::vector<double> arrival_s;                             // from the first state's arrival, per state the client got
+  std::vector<double> total, pipeline, wait, send, deliver;  // us
 };
 
-double us(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
+double loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  double load = 0.0;
+  in >> load;
+  return load;
+}
 
 // The demo colonoscope's geometry with `sensors` sensors 50 mm apart.
 flexnav::ChainShapeSetup setupFor(int sensors) {
@@ -64,13 +79,45 @@ flexnav::ChainShapeSetup setupFor(int sensors) {
   return setup;
 }
 
-Run runOnce(const Options& o) {
+flexnav::IgtlShapeBroadcastSettings broadcastSettings(const Config& c, const std::string& link) {
+  flexnav::IgtlShapeBroadcastSettings settings;
+  settings.processor.device = link;
+  settings.processor.setup = setupFor(c.sensors);
+  settings.processor.reconnect = false;
+  settings.server.port = 0;
+  settings.server.max_rate_hz = c.max_rate_hz;
+  settings.server.log = [](const std::string&) {};
+  return settings;
+}
+
+// Each state the client got, paired by its header time with where the server says its time went;
+// but the first, sent on connecting (its wait is the connection's).
+void addStages(Run& run, const flexnav::IgtlClientTimings& timings, const std::vector<flexnav::bench::ClientReceipt>& got) {
+  std::map<std::uint64_t, std::int64_t> received_ns;
+  for (const auto& r : got) received_ns[r.unix_us] = r.received_ns;
+  for (std::size_t i = 1; i < timings.states.size(); ++i) {
+    const flexnav::IgtlStateTiming& s = timings.states[i];
+    const auto at = received_ns.find(s.unix_us);
+    if (at == received_ns.end()) continue;
+    run.arrival_s.push_back(std::chrono::duration<double>(s.received - timings.states.front().received).count());
+    const double total = (at->second - std::chrono::duration_cast<std::chrono::nanoseconds>(s.received.time_since_epoch()).count()) / 1e3;
+    run.total.push_back(total);
+    run.pipeline.push_back(s.pipeline_us);
+    run.wait.push_back(s.wait_us);
+    run.send.push_back(s.send_us);
+    run.deliver.push_back(total - s.total_us());
+  }
+}
+
+Run runOnce(const Config& c, const std::string& self) {
+  Run run;
+  run.load = loadAverage();
   const std::string link = (std::filesystem::temp_directory_path() / ("flexnav_bench_igtl_" + std::to_string(::getpid()))).string();
   std::thread device([&] {
     flexnav::VirtualDeviceSettings s;
-    s.sensors = o.sensors;
-    s.rate_hz = o.rate_hz;
-    s.seconds = o.seconds;
+    s.sensors = c.sensors;
+    s.rate_hz = c.rate_hz;
+    s.seconds = c.seconds;
     s.link_path = link;
     s.mems = flexnav::MemsSpec::idealQuantised();
     std::ostringstream line;
@@ -81,100 +128,119 @@ Run runOnce(const Options& o) {
     std::fprintf(stderr, "flexnav_bench_igtl: the virtual device's link %s did not appear\n", link.c_str());
     std::exit(1);
   }
-  flexnav::IgtlServerSettings server_settings;
-  server_settings.port = 0;
-  server_settings.max_rate_hz = 0.0;
-  flexnav::IgtlServer server(server_settings);
-  Run run;
-  std::atomic<bool> reading{true};
-  std::atomic<std::uint64_t> received{0};
-  std::thread client([&] {
-    flexnav::testing::IgtlTestClient c(server.port(), 2000);
-    try {
-      while (reading)
-        if (c.next().type == "POLYDATA") ++received;  // one per state
-    } catch (const std::exception&) {
-    }
-  });
-  flexnav::StreamProcessorSettings settings;
-  settings.device = link;
-  settings.setup = setupFor(o.sensors);
-  settings.reconnect = false;
-  const std::vector<double> arcs = settings.setup.instrument.sensorArcs_mm();
-  flexnav::StreamProcessor processor(settings);
-  while (processor.counts().running || processor.hasNewState()) {
-    auto state = processor.takeNewest(0.05);
-    if (!state) continue;
-    const Clock::time_point taken = Clock::now();
-    auto packed = std::make_shared<const flexnav::IgtlState>(flexnav::igtlStateOfShape(
-        state->shape, state->quality, arcs, state->received_unix_us, state->received, server.counts().tdata_clients > 0));
-    const Clock::time_point published = Clock::now();
-    server.publish(packed);
-    ++run.published;
-    run.shape_us.push_back(us(taken - state->received));
-    run.pack_us.push_back(us(published - taken));
-    run.server_us.push_back(-us(published - state->received));  // completed below with the total
-  }
+  auto broadcast = std::make_unique<flexnav::IgtlShapeBroadcast>(broadcastSettings(c, link));
+  flexnav::bench::LatencyClientProcess client(self, broadcast->port());
+  const std::atomic<bool> stop{false};
+  const flexnav::IgtlShapeBroadcastSummary summary = broadcast->run(stop);
+  broadcast.reset();  // the server closes: the client tells what it got
+  const std::vector<flexnav::bench::ClientReceipt> got = client.finish();
   device.join();
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  reading = false;
-  client.join();
-  run.total_us = server.takeLatencies_us();
-  const flexnav::IgtlServerCounts counts = server.counts();
-  const flexnav::StreamProcessorCounts processed = processor.counts();
-  run.frames = processed.stats.frames;
-  run.shapes = processed.shapes;
-  run.sent = counts.states_sent;
-  run.superseded = counts.states_superseded;
-  run.received = received;
-  // Per-state server time: total less arrival-to-publish, paired in order (every state is sent when the client keeps up).
-  if (run.total_us.size() == run.server_us.size())
-    for (std::size_t i = 0; i < run.total_us.size(); ++i) run.server_us[i] += run.total_us[i];
-  else
-    run.server_us.clear();
   std::filesystem::remove(link);
+  run.frames = summary.stream.stats.frames;
+  run.shapes = summary.shapes;
+  run.sent = summary.server.states_sent;
+  run.got = got.size();
+  for (const flexnav::IgtlClientTimings& t : summary.timings) addStages(run, t, got);
   return run;
 }
 
-void print(const Options& o, const Run& r) {
-  std::printf("%2d sensors %5.0f Hz %4.0f s: frames %6llu shapes %6llu sent %6llu received %6llu superseded %5llu | "
-              "latency p50 %6.0f p99 %6.0f us (shape p50 %5.0f p99 %5.0f, pack p50 %4.0f p99 %4.0f, server p50 %4.0f p99 %4.0f)\n",
-              o.sensors, o.rate_hz, o.seconds, static_cast<unsigned long long>(r.frames), static_cast<unsigned long long>(r.shapes),
-              static_cast<unsigned long long>(r.sent), static_cast<unsigned long long>(r.received),
-              static_cast<unsigned long long>(r.superseded), flexnav::percentile(r.total_us, 0.5), flexnav::percentile(r.total_us, 0.99),
-              flexnav::percentile(r.shape_us, 0.5), flexnav::percentile(r.shape_us, 0.99), flexnav::percentile(r.pack_us, 0.5), flexnav::percentile(r.pack_us, 0.99),
-              flexnav::percentile(r.server_us, 0.5), flexnav::percentile(r.server_us, 0.99));
+std::string spreadText(const std::vector<double>& us) {
+  const LatencySpread s = spreadOf(us);
+  char text[64];
+  std::snprintf(text, sizeof text, "%5.0f %5.0f %6.0f", s.p50_us, s.p99_us, s.max_us);
+  return text;
+}
+
+void printHeader(const Config& c) {
+  std::printf("\n%d sensors x %.0f Hz, %.0f s a run, --max-rate-hz %g, the client in its own process; us, p50 p99 max\n",
+              c.sensors, c.rate_hz, c.seconds, c.max_rate_hz);
+  std::printf("run load frames shapes  sent   got |       total       |     pipeline      |       wait        |       send        |      deliver\n");
+}
+
+void printRow(int index, const Run& r) {
+  std::printf("%3d %4.1f %6llu %6llu %5llu %5llu | %s | %s | %s | %s | %s\n", index, r.load,
+              static_cast<unsigned long long>(r.frames), static_cast<unsigned long long>(r.shapes),
+              static_cast<unsigned long long>(r.sent), static_cast<unsigned long long>(r.got), spreadText(r.total).c_str(),
+              spreadText(r.pipeline).c_str(), spreadText(r.wait).c_str(), spreadText(r.send).c_str(), spreadText(r.deliver).c_str());
   std::fflush(stdout);
+}
+
+void appendCsv(const Config& c, int index, const Run& r) {
+  std::ofstream out(c.csv, std::ios::app);
+  if (out.tellp() == 0) out << "sensors,rate_hz,run,arrival_s,total_us,pipeline_us,wait_us,send_us,deliver_us\n";
+  for (std::size_t i = 0; i < r.total.size(); ++i)
+    out << c.sensors << ',' << c.rate_hz << ',' << index << ',' << r.arrival_s[i] << ',' << r.total[i] << ',' << r.pipeline[i]
+        << ',' << r.wait[i] << ',' << r.send[i] << ',' << r.deliver[i] << '\n';
+}
+
+// One row per run and the verdict; true when every run's total p99 met the target.
+bool runConfig(const Config& c, const std::string& self) {
+  printHeader(c);
+  int met = 0;
+  double worst = 0.0;
+  for (int i = 1; i <= c.runs; ++i) {
+    const Run r = runOnce(c, self);
+    printRow(i, r);
+    if (!c.csv.empty()) appendCsv(c, i, r);
+    const double p99 = spreadOf(r.total).p99_us;
+    worst = std::max(worst, p99);
+    met += p99 <= c.target_us && !r.total.empty() ? 1 : 0;
+  }
+  std::printf("verdict: %d sensors x %.0f Hz: total p99 <= %.0f us in %d of %d runs (worst %.0f us): %s\n", c.sensors, c.rate_hz,
+              c.target_us, met, c.runs, worst, met == c.runs ? "PASS" : "FAIL");
+  return met == c.runs;
+}
+
+int usage() {
+  std::fprintf(stderr, "usage: flexnav_bench_igtl [--sensors N --rate HZ] [--seconds S] [--runs R] [--target-ms T] "
+                       "[--max-rate-hz M] [--csv FILE] [--sweep]\n");
+  return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options o;
+  if (argc == 3 && std::string(argv[1]) == "--client") return flexnav::bench::runLatencyClient(std::atoi(argv[2]));
+  Config one;
+  bool chosen = false, sweep = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--sweep") o.sweep = true;
-    else if (a == "--sensors" && i + 1 < argc) o.sensors = std::atoi(argv[++i]);
-    else if (a == "--rate" && i + 1 < argc) o.rate_hz = std::atof(argv[++i]);
-    else if (a == "--seconds" && i + 1 < argc) o.seconds = std::atof(argv[++i]);
-    else {
-      std::fprintf(stderr, "usage: flexnav_bench_igtl [--sensors N] [--rate HZ] [--seconds S] [--sweep]\n");
-      return 2;
-    }
+    const bool value = i + 1 < argc;
+    if (a == "--sweep") sweep = true;
+    else if (a == "--sensors" && value) one.sensors = std::atoi(argv[++i]), chosen = true;
+    else if (a == "--rate" && value) one.rate_hz = std::atof(argv[++i]), chosen = true;
+    else if (a == "--seconds" && value) one.seconds = std::atof(argv[++i]);
+    else if (a == "--runs" && value) one.runs = std::atoi(argv[++i]);
+    else if (a == "--target-ms" && value) one.target_us = 1e3 * std::atof(argv[++i]);
+    else if (a == "--max-rate-hz" && value) one.max_rate_hz = std::atof(argv[++i]);
+    else if (a == "--csv" && value) one.csv = argv[++i];
+    else return usage();
   }
-  if (o.sensors < 2 || o.sensors > 64) {
-    std::fprintf(stderr, "flexnav_bench_igtl: --sensors is 2 to 64\n");
+  if (one.sensors < 2 || one.sensors > 64 || one.runs < 1) {
+    std::fprintf(stderr, "flexnav_bench_igtl: --sensors is 2 to 64, --runs at least 1\n");
     return 2;
   }
-  if (!o.sweep) {
-    print(o, runOnce(o));
-    return 0;
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  std::vector<Config> configs;
+  if (sweep) {
+    for (double rate : {100.0, 200.0, 400.0, 800.0, 1600.0}) {
+      Config step = one;
+      step.sensors = chosen ? one.sensors : 64;
+      step.rate_hz = rate;
+      step.seconds = 5.0;
+      step.runs = 1;
+      configs.push_back(step);
+    }
+  } else if (chosen) {
+    configs.push_back(one);
+  } else {
+    Config fast = one;
+    fast.sensors = 64;
+    fast.rate_hz = 200.0;
+    fast.target_us = 3000.0;
+    configs = {one, fast};
   }
-  for (double rate : {100.0, 200.0, 400.0, 800.0, 1600.0}) {
-    Options step = o;
-    step.rate_hz = rate;
-    step.seconds = 5.0;
-    print(step, runOnce(step));
-  }
-  return 0;
+  bool all = true;
+  for (const Config& c : configs) all = runConfig(c, self) && all;
+  return all ? 0 : 1;
 }

@@ -56,6 +56,18 @@ check "probe: at most 50 shapes a second (2.5 s)" json_ok "$work/probe.json" "20
 echo "serve-igtl: $(cat "$work/serve.json")"
 check "serve-igtl: 600 frames, one client, no backlog (p99 under 50 ms; the 2 ms target is flexnav_bench_igtl's)" json_ok "$work/serve.json" \
   "j['frames'] == 600 and j['clients_accepted'] == 1 and j['latency_p99_us'] < 50000"
+# The pipeline's latency apart from the rate limit's wait (--max-rate-hz 50), per client: present,
+# finite, each part within the total; the progress lines and the last line per client tell them too.
+check "serve-igtl: the client's pipeline, wait and send p50/p99, finite, within its total" json_ok "$work/serve.json" "
+  [c := j['clients']] and len(c) == 1 and c[0]['states'] == j['states_sent'] and c[0]['peer'].startswith('127.0.0.1:') and
+  all(type(c[0][k]) in (int, float) and 0 <= c[0][k] < 1e9 for k in c[0] if k.endswith('_us')) and
+  all(c[0][p + '_p99_us'] <= c[0]['latency_p99_us'] and c[0][p + '_p50_us'] <= c[0][p + '_p99_us'] for p in ('pipeline', 'wait', 'send')) and
+  j['pipeline_p50_us'] <= j['latency_p50_us'] and j['pipeline_p99_us'] <= j['latency_p99_us'] and j['pipeline_p50_us'] > 0 and
+  c[0]['latency_p99_us'] == j['latency_p99_us']"
+check "serve-igtl: progress lines tell each client's pipeline, wait and send" \
+  grep -qE "^serve-igtl: [0-9]+ s, [0-9]+ frames, 1 clients, [0-9]+ states sent; 127\.0\.0\.1:[0-9]+ p50/p99 pipeline [0-9]+/[0-9]+ us, wait [0-9]+/[0-9]+ us, send [0-9]+/[0-9]+ us$" "$work/serve.err"
+check "serve-igtl: one last line per client, its latency split" \
+  grep -qE "^serve-igtl: client 127\.0\.0\.1:[0-9]+: [0-9]+ states, latency [0-9]+/[0-9]+ us: pipeline [0-9]+/[0-9]+ us, wait [0-9]+/[0-9]+ us, send [0-9]+/[0-9]+ us \(p50/p99\)$" "$work/serve.err"
 
 # The simulated procedure itself streamed (60 s of insertion at 5x), its base sent by the
 # simulated tracker over OpenIGTLink, recorded together: the recording's shape is as good as the

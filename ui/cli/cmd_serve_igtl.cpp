@@ -71,15 +71,44 @@ IgtlShapeBroadcastSettings broadcastSettings(const ServeOptions& o) {
   return settings;
 }
 
+// "pipeline 410/920 us, wait 8100/16300 us, send 30/50 us" (p50/p99).
+std::string latencyText(const IgtlClientLatency& l) {
+  return formatted("pipeline %.0f/%.0f us, wait %.0f/%.0f us, send %.0f/%.0f us", l.pipeline.p50_us, l.pipeline.p99_us,
+                   l.wait.p50_us, l.wait.p99_us, l.send.p50_us, l.send.p99_us);
+}
+
 void printProgress(const IgtlShapeBroadcastProgress& p) {
-  std::cerr << formatted("serve-igtl: %.0f s, %llu frames, %llu clients, %llu states sent\n", p.elapsed_s,
-                         static_cast<unsigned long long>(p.frames), static_cast<unsigned long long>(p.clients_now),
-                         static_cast<unsigned long long>(p.states_sent));
+  std::string line = formatted("serve-igtl: %.0f s, %llu frames, %llu clients, %llu states sent", p.elapsed_s,
+                               static_cast<unsigned long long>(p.frames), static_cast<unsigned long long>(p.clients_now),
+                               static_cast<unsigned long long>(p.states_sent));
+  for (const IgtlClientLatency& c : p.clients) line += "; " + c.peer + " p50/p99 " + latencyText(c);
+  std::cerr << line << "\n";
+}
+
+// One line per client once the broadcast ended.
+void printClients(const std::vector<IgtlClientLatency>& clients) {
+  for (const IgtlClientLatency& c : clients)
+    std::cerr << formatted("serve-igtl: client %s: %zu states, latency %.0f/%.0f us: ", c.peer.c_str(), c.states,
+                           c.total.p50_us, c.total.p99_us)
+              << latencyText(c) << " (p50/p99)\n";
+}
+
+nlohmann::json spreadJson(const std::string& part, const LatencySpread& spread) {
+  return {{part + "_p50_us", spread.p50_us}, {part + "_p99_us", spread.p99_us}, {part + "_max_us", spread.max_us}};
+}
+
+nlohmann::json clientJson(const IgtlClientLatency& c) {
+  nlohmann::json j = {{"client", c.client}, {"peer", c.peer}, {"states", c.states}};
+  for (const auto& [part, spread] : {std::pair{"pipeline", c.pipeline}, {"wait", c.wait}, {"send", c.send}, {"latency", c.total}})
+    j.update(spreadJson(part, spread));
+  return j;
 }
 
 nlohmann::json summaryJson(const IgtlShapeBroadcastSummary& s) {
   const DecoderStats& stats = s.stream.stats;
   const IgtlServerCounts& c = s.server;
+  nlohmann::json clients = nlohmann::json::array();
+  for (const IgtlClientLatency& client : s.clients) clients.push_back(clientJson(client));
   return {{"port", s.port}, {"frames", stats.frames}, {"shapes", s.shapes},
           {"crc_errors", stats.crc_errors}, {"dropped_frames", stats.dropped_frames},
           {"wrong_sensors", stats.wrong_sensors}, {"time_backwards", stats.time_backwards},
@@ -89,6 +118,7 @@ nlohmann::json summaryJson(const IgtlShapeBroadcastSummary& s) {
           {"client_drops", igtlDropsJson(c.drops)}, {"base_drops", igtlDropsJson(s.stream.base.drops)},
           {"states_sent", c.states_sent}, {"states_superseded", c.states_superseded},
           {"latency_p50_us", s.latency_p50_us}, {"latency_p99_us", s.latency_p99_us},
+          {"pipeline_p50_us", s.pipeline_p50_us}, {"pipeline_p99_us", s.pipeline_p99_us}, {"clients", clients},
           {"base", baseFeedJson(s.stream.base)}};
 }
 
@@ -98,7 +128,9 @@ void serve(const ServeOptions& o) {
   IgtlShapeBroadcastEvents events;
   events.each_second = printProgress;
   events.base_line = [](const std::string& line) { std::cerr << "serve-igtl: " << line << std::endl; };
-  std::cout << summaryJson(broadcast.run(stopFlag(), events)).dump() << std::endl;
+  const IgtlShapeBroadcastSummary summary = broadcast.run(stopFlag(), events);
+  printClients(summary.clients);
+  std::cout << summaryJson(summary).dump() << std::endl;
 }
 
 }  // namespace

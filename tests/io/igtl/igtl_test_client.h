@@ -1,6 +1,7 @@
 #pragma once
 // A client made with the OpenIGTLink library only (none of FlexNav's own socket or message code),
 // as 3D Slicer's is: connects over loopback and unpacks what comes.
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,7 @@ namespace flexnav::testing {
 struct IgtlMessage {
   std::string type, name;
   double time_s = 0.0;
+  std::uint64_t time_us = 0;  // the header time to the microsecond (a double of Unix seconds holds only ~0.2 us)
   igtl::TransformMessage::Pointer transform;
   igtl::TrackingDataMessage::Pointer tdata;
   igtl::PolyDataMessage::Pointer polydata;
@@ -45,6 +47,9 @@ class IgtlTestClient {
     igtl::TimeStamp::Pointer ts = igtl::TimeStamp::New();
     header->GetTimeStamp(ts);
     m.time_s = ts->GetTimeStamp();
+    igtlUint32 seconds = 0, nanoseconds = 0;
+    ts->GetTimeStamp(&seconds, &nanoseconds);
+    m.time_us = std::uint64_t{seconds} * 1000000u + (nanoseconds + 500u) / 1000u;
     igtl::MessageBase::Pointer body = bodyFor(m);
     body->SetMessageHeader(header);
     body->AllocatePack();

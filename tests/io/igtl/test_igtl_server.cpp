@@ -242,6 +242,38 @@ TEST(IgtlServer, SendsAtMostTheRateLimit) {
   EXPECT_GT(counts.states_superseded, 100u);
 }
 
+TEST(IgtlServer, TellsPerClientWhereEachStatesTimeWentThePipelineApartFromTheRateLimitsWait) {
+  IgtlServer server(anyPort(10.0));  // a slot every 100 ms
+  IgtlTestClient client(server.port());
+  ASSERT_TRUE(waitFor([&] { return server.counts().clients_now == 1; }));
+  const auto frame_in = std::chrono::steady_clock::now() - std::chrono::milliseconds(3);  // the pipeline took 3 ms
+  auto state = std::make_shared<IgtlState>(igtlStateOfShape(arcShape(0.1), {}, sensorArcs(), kUnix_us, frame_in));
+  server.publish(state);  // sent at once: the client's first
+  client.nextOf("STATUS");
+  auto next = std::make_shared<IgtlState>(*state);
+  next->unix_us = kUnix_us + 1;
+  next->received = std::chrono::steady_clock::now();
+  server.publish(next);  // waits for the next slot, ~100 ms after the first
+  client.nextOf("STATUS");
+  ASSERT_TRUE(waitFor([&] { return server.counts().states_sent == 2; }));
+  const std::vector<IgtlClientTimings> taken = server.takeTimings();
+  ASSERT_EQ(taken.size(), 1u);
+  EXPECT_EQ(taken[0].client, 1u);
+  EXPECT_EQ(taken[0].peer.rfind("127.0.0.1:", 0), 0u);
+  ASSERT_EQ(taken[0].states.size(), 2u);
+  const IgtlStateTiming& first = taken[0].states[0];
+  const IgtlStateTiming& second = taken[0].states[1];
+  EXPECT_EQ(first.unix_us, kUnix_us);
+  EXPECT_EQ(second.unix_us, kUnix_us + 1);
+  EXPECT_GE(first.pipeline_us, 3000.0);
+  EXPECT_LT(first.wait_us, 50000.0);
+  EXPECT_GT(second.wait_us, 50000.0);  // the limiter's, not the pipeline's
+  EXPECT_LT(second.pipeline_us, 50000.0);
+  EXPECT_GE(second.send_us, 0.0);
+  EXPECT_DOUBLE_EQ(second.total_us(), second.pipeline_us + second.wait_us + second.send_us);
+  EXPECT_TRUE(server.takeTimings()[0].states.empty());  // taken once
+}
+
 TEST(IgtlServer, RefusesBadAddressesAPortInUseAndLongNames) {
   IgtlServerSettings bad = anyPort();
   bad.bind_address = "localhost:x";

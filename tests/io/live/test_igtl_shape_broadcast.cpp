@@ -86,9 +86,23 @@ TEST(IgtlShapeBroadcast, AReplayedRecordingReachesAClientShapeByShapeWithTheHeld
   EXPECT_LE(summary.server.states_sent, summary.shapes);
   EXPECT_GT(summary.latency_p50_us, 0.0);
   EXPECT_GE(summary.latency_p99_us, summary.latency_p50_us);
+  // The one client's figures: every state it got, the pipeline a part of the total.
+  ASSERT_EQ(summary.clients.size(), 1u);
+  const IgtlClientLatency& one = summary.clients[0];
+  EXPECT_EQ(one.states, summary.server.states_sent);
+  EXPECT_GT(one.pipeline.p50_us, 0.0);
+  EXPECT_LE(one.pipeline.p99_us, one.total.p99_us);
+  EXPECT_LE(summary.pipeline_p99_us, summary.latency_p99_us);
+  EXPECT_DOUBLE_EQ(one.total.p99_us, summary.latency_p99_us);
+  ASSERT_EQ(summary.timings.size(), 1u);
+  EXPECT_EQ(summary.timings[0].states.size(), one.states);
   ASSERT_FALSE(progress.empty());
   EXPECT_EQ(progress.back().frames, static_cast<std::uint64_t>(kFrames));  // told again as the stream ends
   EXPECT_EQ(progress.back().clients_now, 1u);
+  std::size_t told = 0;  // each state in one progress line's figures
+  for (const IgtlShapeBroadcastProgress& p : progress)
+    for (const IgtlClientLatency& c : p.clients) told += c.states;
+  EXPECT_EQ(told, summary.server.states_sent);
 
   std::size_t centrelines = 0, tip_poses = 0, held = 0, ok_status = 0;
   std::vector<double> tip_times_s;
