@@ -159,15 +159,17 @@ std::vector<IgtlClientTimings> IgtlServer::takeTimings() {
 void IgtlServer::run() {
   std::vector<pollfd> fds;
   while (!stop_) {
-    int timeout_ms;
+    Clock::duration timeout;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       fds.assign({{listen_fd_, POLLIN, 0}, {wake_read_, POLLIN, 0}});
       for (const auto& client : clients_)
         fds.push_back({client->fd, static_cast<short>(POLLIN | (client->sending() ? POLLOUT : 0)), 0});
-      timeout_ms = pollTimeout_ms(Clock::now());
+      timeout = pollTimeout(Clock::now());
     }
-    if (::poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) break;
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
+    const timespec wait{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
+    if (::ppoll(fds.data(), fds.size(), &wait, nullptr) < 0 && errno != EINTR) break;
     if (fds[1].revents & POLLIN) {
       char drain[256];
       while (::read(wake_read_, drain, sizeof drain) > 0) {
@@ -307,8 +309,7 @@ void IgtlServer::startNext(Client& client, Clock::time_point now) {
     client.held_due = now + kHeldEvery;
     client.held_serial = held_serial_;
   } else if (newest_ && newest_serial_ > client.state_serial &&
-             (settings_.max_rate_hz <= 0.0 ||
-              now - client.last_state_start >= std::chrono::duration<double>(1.0 / settings_.max_rate_hz))) {
+             (settings_.max_rate_hz <= 0.0 || now - client.last_state_start >= ratePeriod())) {
     counts_.states_superseded += newest_serial_ - client.state_serial - 1;
     client.state_serial = newest_serial_;
     client.last_state_start = now;
@@ -323,7 +324,9 @@ void IgtlServer::startNext(Client& client, Clock::time_point now) {
   counts_.pending_bytes_max = std::max(counts_.pending_bytes_max, client.out.size());
 }
 
-int IgtlServer::pollTimeout_ms(Clock::time_point now) const {
+// Until the first thing due (to the nanosecond: a rate slot woken a millisecond late is a
+// millisecond more of wait for the client), at most a second.
+Clock::duration IgtlServer::pollTimeout(Clock::time_point now) const {
   Clock::time_point wake = now + kHeldEvery;
   for (const auto& client : clients_) {
     if (settings_.idle_timeout_s > 0.0)
@@ -332,11 +335,13 @@ int IgtlServer::pollTimeout_ms(Clock::time_point now) const {
     if (client->sending()) continue;  // POLLOUT wakes it
     if (held_) wake = std::min(wake, client->held_due);
     if (newest_ && newest_serial_ > client->state_serial && settings_.max_rate_hz > 0.0)
-      wake = std::min(wake, client->last_state_start + std::chrono::duration_cast<Clock::duration>(
-                                                          std::chrono::duration<double>(1.0 / settings_.max_rate_hz)));
+      wake = std::min(wake, client->last_state_start + ratePeriod());
   }
-  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(wake - now).count();
-  return static_cast<int>(std::clamp<long long>(ms + 1, 0, 1000));
+  return std::clamp<Clock::duration>(wake - now, Clock::duration::zero(), kHeldEvery);
+}
+
+Clock::duration IgtlServer::ratePeriod() const {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / settings_.max_rate_hz));
 }
 
 }  // namespace flexnav

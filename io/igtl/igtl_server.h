@@ -107,7 +107,8 @@ class IgtlServer {
   bool lost(Client& client);
   bool end(Client& client, std::string reason);
   void startNext(Client& client, std::chrono::steady_clock::time_point now);
-  int pollTimeout_ms(std::chrono::steady_clock::time_point now) const;
+  std::chrono::steady_clock::duration pollTimeout(std::chrono::steady_clock::time_point now) const;
+  std::chrono::steady_clock::duration ratePeriod() const;  // max_rate_hz > 0
 
   IgtlServerSettings settings_;
   int listen_fd_ = -1, wake_read_ = -1, wake_write_ = -1;

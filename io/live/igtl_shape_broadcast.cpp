@@ -12,8 +12,15 @@ namespace flexnav {
 
 namespace {
 
-constexpr double kTakeWait_s = 0.05;  // the longest wait for a state: the loop checks the stream as often
+// How often the loop looks at the stream (its health, the end, a stop): the states go out on the
+// processor's thread as they come, without waking this one.
+constexpr auto kCheckEvery = std::chrono::milliseconds(50);
 constexpr auto kLastStateGrace = std::chrono::milliseconds(200);  // clients take the last state and status
+
+StreamProcessorSettings sendingTo(StreamProcessorSettings settings, std::function<void(LiveState&&)> on_state) {
+  settings.on_state = std::move(on_state);
+  return settings;
+}
 
 NamedTransforms checkedNames(NamedTransforms held) {
   for (const NamedTransform& t : held) checkIgtlName(t.name, "a held transform");
@@ -39,7 +46,7 @@ IgtlShapeBroadcast::IgtlShapeBroadcast(IgtlShapeBroadcastSettings settings)
       base_watch_(settings.processor.base_address),
       watch_base_(!settings.processor.base_address.empty()),
       server_(settings.server),
-      processor_(std::move(settings.processor)) {}
+      processor_(sendingTo(std::move(settings.processor), [this](LiveState&& state) { publish(state); })) {}
 
 IgtlShapeBroadcastSummary IgtlShapeBroadcast::run(const std::atomic<bool>& stop, const IgtlShapeBroadcastEvents& events) {
   const auto start = std::chrono::steady_clock::now();
@@ -47,7 +54,7 @@ IgtlShapeBroadcastSummary IgtlShapeBroadcast::run(const std::atomic<bool>& stop,
   for (;;) {
     const double elapsed_s = secondsSince(start);
     if (stop || (seconds_ > 0.0 && elapsed_s >= seconds_)) break;
-    publishNewest();
+    serving_ = true;
     const StreamProcessorCounts counts = processor_.counts();
     if (!counts.error.empty()) throw std::runtime_error(counts.error);
     if (watch_base_)
@@ -60,22 +67,23 @@ IgtlShapeBroadcastSummary IgtlShapeBroadcast::run(const std::atomic<bool>& stop,
       if (events.each_second)
         events.each_second({elapsed_s, counts.stats.frames, served.clients_now, served.states_sent, latencies_.sinceLastCall()});
     }
-    if (!counts.running && !processor_.hasNewState()) break;  // the device ended and its last shape went out
+    if (!counts.running) break;  // the device ended and its last shape went out
+    std::this_thread::sleep_for(kCheckEvery);
   }
+  serving_ = false;
   std::this_thread::sleep_for(kLastStateGrace);
   processor_.stop();
   takeLatencies();
   return summary();
 }
 
-void IgtlShapeBroadcast::publishNewest() {
-  std::optional<LiveState> state = processor_.takeNewest(kTakeWait_s);
-  if (!state) return;
+void IgtlShapeBroadcast::publish(const LiveState& state) {
+  if (!serving_) return;
   ++shapes_;
-  const std::uint64_t unix_us = device_time_.unix_us(state->received_unix_us, state->t_s);
+  const std::uint64_t unix_us = device_time_.unix_us(state.received_unix_us, state.t_s);
   const bool tdata = server_.counts().tdata_clients > 0;
   server_.publish(std::make_shared<const IgtlState>(
-      igtlStateOfShape(state->shape, state->quality, sensor_arcs_mm_, unix_us, state->received, tdata)));
+      igtlStateOfShape(state.shape, state.quality, sensor_arcs_mm_, unix_us, state.received, tdata)));
 }
 
 // The held messages at once when the health changed, not at the next second; and every second.

@@ -1,6 +1,7 @@
 #pragma once
 // The live shape to OpenIGTLink clients (serve-igtl): each new shape of a StreamProcessor
-// (io/live/stream_processor.h) published to an IgtlServer (io/igtl/igtl_server.h), stamped with
+// (io/live/stream_processor.h) published to an IgtlServer (io/igtl/igtl_server.h) on the
+// processor's own thread, with no hand-over to another that a busy CPU may wake late, stamped with
 // its frame's device time as Unix time; the fixed transforms and the stream's health (STATUS
 // `FlexNav`, io/live/stream_health.h) held for every new client, sent again every second and at
 // once when the health changes. Here because it needs both: io/live sits above io/igtl.
@@ -77,7 +78,7 @@ class IgtlShapeBroadcast {
   IgtlShapeBroadcastSummary run(const std::atomic<bool>& stop, const IgtlShapeBroadcastEvents& events = {});
 
  private:
-  void publishNewest();
+  void publish(const LiveState& state);  // on the processor's thread
   void holdHealth(const StreamProcessorCounts& counts, bool every_second);
   IgtlBytes heldMessages(const StreamHealth& health) const;
   void takeLatencies();
@@ -89,9 +90,10 @@ class IgtlShapeBroadcast {
   BaseFeedWatch base_watch_;
   bool watch_base_;
   IgtlServer server_;
-  StreamProcessor processor_;  // after the server: it is opened once the port is ours
-  DeviceUnixTime device_time_;
-  std::uint64_t shapes_ = 0;
+  DeviceUnixTime device_time_;  // the processor's thread's
+  std::atomic<bool> serving_{false};  // while run() serves: the processor's states before and after are not sent
+  std::atomic<std::uint64_t> shapes_{0};
+  StreamProcessor processor_;  // after what its thread uses, and the server: it is opened once the port is ours
   IgtlClientLatencies latencies_;
   std::optional<StreamCondition> told_;  // the condition the held STATUS tells
   std::chrono::steady_clock::time_point next_held_;

@@ -101,7 +101,7 @@ void StreamProcessor::process() {
       const bool newest = k + 1 == got.frames.size();
       new_segment = new_segment || frame.clock_restarted;
       if (auto shape = tracker.push(frame, frame_unix_us, new_segment, false, newest, baseOf(frame, frame_unix_us)))
-        publish(*shape, frame, frame_unix_us, got.received);
+        publish(std::move(*shape), frame, frame_unix_us, got.received);
       new_segment = false;
     }
     std::lock_guard<std::mutex> lock(counts_mutex_);
@@ -122,7 +122,7 @@ std::optional<Pose> StreamProcessor::baseOf(const DecodedFrame& frame, std::uint
   return std::nullopt;
 }
 
-void StreamProcessor::publish(const TimedShape& shape, const DecodedFrame& frame, std::uint64_t frame_unix_us,
+void StreamProcessor::publish(TimedShape shape, const DecodedFrame& frame, std::uint64_t frame_unix_us,
                               std::chrono::steady_clock::time_point received) {
   LiveState state;
   state.sequence = frame.sequence;
@@ -130,13 +130,14 @@ void StreamProcessor::publish(const TimedShape& shape, const DecodedFrame& frame
   state.t_s = shape.t_s;
   state.received_unix_us = frame_unix_us;
   state.received = received;
-  state.shape = shape.shape;
+  state.shape = std::move(shape.shape);
   state.depth_mm = shape.depth_mm;
   state.quality = shape.quality;
   state.stats = stream_->stats();
   state.reconnects = stream_->reconnects();
   state.states_dropped = queue_.dropped();
-  queue_.push(std::move(state));
+  if (settings_.on_state) settings_.on_state(std::move(state));
+  else queue_.push(std::move(state));
   std::lock_guard<std::mutex> lock(counts_mutex_);
   ++counts_.shapes;
   counts_.newest_quality = shape.quality;

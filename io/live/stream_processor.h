@@ -3,10 +3,12 @@
 // device (io/live/device_stream.h, reconnecting with back-off), optionally records what it receives
 // (io/live/live_recording.h), turns each frame into the instrument's shape (io/live/frame_shape_tracker.h)
 // and hands the newest state to consumers through a small bounded queue that drops the oldest
-// (io/live/bounded_queue.h): a view wants the latest shape, never a backlog.
+// (io/live/bounded_queue.h): a view wants the latest shape, never a backlog. A consumer that
+// sends each state on at once takes it on this thread instead (StreamProcessorSettings::on_state).
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -25,6 +27,8 @@
 
 namespace flexnav {
 
+struct LiveState;
+
 struct StreamProcessorSettings {
   std::string device;        // address for streamDevices() (io/live/device_stream.h)
   ChainShapeSetup setup;     // instrument, raw scale, calibration, shape settings (every_s 0: every frame)
@@ -38,6 +42,11 @@ struct StreamProcessorSettings {
   // The tracked base over OpenIGTLink, HOST:PORT:NAME (io/live/base_feed.h); empty: a replay:FILE
   // device's recorded base (io/recording/replayed_base.h), else fixed at the instrument's base pose.
   std::string base_address;
+  // When set, each new state goes to it on the processor's thread instead of to the queue
+  // (takeNewest then gets none): a consumer that only sends it on (the OpenIGTLink broadcast)
+  // saves the hand-over to a thread of its own, a wake-up a busy CPU may delay by milliseconds.
+  // The next read waits for it: it must be quick. What it throws stops the thread (counts().error).
+  std::function<void(LiveState&&)> on_state;
 };
 
 /// One shape and what it came from.
@@ -91,7 +100,7 @@ class StreamProcessor {
  private:
   void run();
   void process();
-  void publish(const TimedShape& shape, const DecodedFrame& frame, std::uint64_t frame_unix_us,
+  void publish(TimedShape shape, const DecodedFrame& frame, std::uint64_t frame_unix_us,
                std::chrono::steady_clock::time_point received);
   std::optional<Pose> baseOf(const DecodedFrame& frame, std::uint64_t frame_unix_us) const;
 

@@ -6,7 +6,8 @@
 // each stage, microseconds: total (a frame's arrival to the client having its state's last
 // message) = pipeline (arrival to the state published) + wait (for the send before it, or the
 // rate limit's slot) + send (first to last byte handed to the socket) + deliver (to the client
-// having it). Then a verdict line against the p99 target. The load average is told per run: the
+// having it: its wake-up, then its reading of the state's messages, told apart in the last
+// column). Then a verdict line against the p99 target. The load average is told per run: the
 // tail is the machine's as much as the code's.
 //   flexnav_bench_igtl                       5 runs of 10 s at 32 sensors x 100 Hz (p99 <= 2 ms) and 64 x 200 Hz (<= 3 ms)
 //   flexnav_bench_igtl --sensors 64 --rate 200 [--seconds 10] [--runs 5] [--target-ms 3] [--max-rate-hz 0]
@@ -53,6 +54,7 @@ struct Run {
   std::uint64_t frames = 0, shapes = 0, sent = 0, got = 0;
   std::vector<double> arrival_s;                             // from the first state's arrival, per state the client got
   std::vector<double> total, pipeline, wait, send, deliver;  // us
+  std::vector<double> read;  // of deliver, the client's reading from the state's first message to its last, us
 };
 
 double loadAverage() {
@@ -93,14 +95,16 @@ flexnav::IgtlShapeBroadcastSettings broadcastSettings(const Config& c, const std
 // Each state the client got, paired by its header time with where the server says its time went;
 // but the first, sent on connecting (its wait is the connection's).
 void addStages(Run& run, const flexnav::IgtlClientTimings& timings, const std::vector<flexnav::bench::ClientReceipt>& got) {
-  std::map<std::uint64_t, std::int64_t> received_ns;
-  for (const auto& r : got) received_ns[r.unix_us] = r.received_ns;
+  std::map<std::uint64_t, flexnav::bench::ClientReceipt> receipts;
+  for (const auto& r : got) receipts[r.unix_us] = r;
   for (std::size_t i = 1; i < timings.states.size(); ++i) {
     const flexnav::IgtlStateTiming& s = timings.states[i];
-    const auto at = received_ns.find(s.unix_us);
-    if (at == received_ns.end()) continue;
+    const auto at = receipts.find(s.unix_us);
+    if (at == receipts.end()) continue;
     run.arrival_s.push_back(std::chrono::duration<double>(s.received - timings.states.front().received).count());
-    const double total = (at->second - std::chrono::duration_cast<std::chrono::nanoseconds>(s.received.time_since_epoch()).count()) / 1e3;
+    const auto arrival_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(s.received.time_since_epoch()).count();
+    const double total = (at->second.received_ns - arrival_ns) / 1e3;
+    run.read.push_back((at->second.received_ns - at->second.first_ns) / 1e3);
     run.total.push_back(total);
     run.pipeline.push_back(s.pipeline_us);
     run.wait.push_back(s.wait_us);
@@ -154,23 +158,25 @@ std::string spreadText(const std::vector<double>& us) {
 void printHeader(const Config& c) {
   std::printf("\n%d sensors x %.0f Hz, %.0f s a run, --max-rate-hz %g, the client in its own process; us, p50 p99 max\n",
               c.sensors, c.rate_hz, c.seconds, c.max_rate_hz);
-  std::printf("run load frames shapes  sent   got |       total       |     pipeline      |       wait        |       send        |      deliver\n");
+  std::printf("run load frames shapes  sent   got |       total       |     pipeline      |       wait        |       send        |"
+              "      deliver      | of it, reading\n");
 }
 
 void printRow(int index, const Run& r) {
-  std::printf("%3d %4.1f %6llu %6llu %5llu %5llu | %s | %s | %s | %s | %s\n", index, r.load,
+  std::printf("%3d %4.1f %6llu %6llu %5llu %5llu | %s | %s | %s | %s | %s | %s\n", index, r.load,
               static_cast<unsigned long long>(r.frames), static_cast<unsigned long long>(r.shapes),
               static_cast<unsigned long long>(r.sent), static_cast<unsigned long long>(r.got), spreadText(r.total).c_str(),
-              spreadText(r.pipeline).c_str(), spreadText(r.wait).c_str(), spreadText(r.send).c_str(), spreadText(r.deliver).c_str());
+              spreadText(r.pipeline).c_str(), spreadText(r.wait).c_str(), spreadText(r.send).c_str(), spreadText(r.deliver).c_str(),
+              spreadText(r.read).c_str());
   std::fflush(stdout);
 }
 
 void appendCsv(const Config& c, int index, const Run& r) {
   std::ofstream out(c.csv, std::ios::app);
-  if (out.tellp() == 0) out << "sensors,rate_hz,run,arrival_s,total_us,pipeline_us,wait_us,send_us,deliver_us\n";
+  if (out.tellp() == 0) out << "sensors,rate_hz,run,arrival_s,total_us,pipeline_us,wait_us,send_us,deliver_us,client_read_us\n";
   for (std::size_t i = 0; i < r.total.size(); ++i)
     out << c.sensors << ',' << c.rate_hz << ',' << index << ',' << r.arrival_s[i] << ',' << r.total[i] << ',' << r.pipeline[i]
-        << ',' << r.wait[i] << ',' << r.send[i] << ',' << r.deliver[i] << '\n';
+        << ',' << r.wait[i] << ',' << r.send[i] << ',' << r.deliver[i] << ',' << r.read[i] << '\n';
 }
 
 // One row per run and the verdict; true when every run's total p99 met the target.

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,16 +17,19 @@ int runLatencyClient(int port) {
   got.reserve(1 << 16);
   try {
     flexnav::testing::IgtlTestClient client(port, 5000);
+    std::int64_t first_ns = 0;
     for (;;) {
       const flexnav::testing::IgtlMessage m = client.next();
-      if (m.type != "STATUS" || m.name != "ShapeQuality") continue;
-      const auto now = std::chrono::steady_clock::now().time_since_epoch();
-      got.push_back({m.time_us, std::chrono::duration_cast<std::chrono::nanoseconds>(now).count()});
+      const std::int64_t now_ns =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+      if (m.name == "Sensor00ToTracker") first_ns = now_ns;  // a state's first message
+      if (m.type == "STATUS" && m.name == "ShapeQuality") got.push_back({m.time_us, first_ns, now_ns});
     }
   } catch (const std::exception&) {  // the server closed (or never answered: nothing got)
   }
   for (const ClientReceipt& r : got)
-    std::printf("%llu %lld\n", static_cast<unsigned long long>(r.unix_us), static_cast<long long>(r.received_ns));
+    std::printf("%llu %lld %lld\n", static_cast<unsigned long long>(r.unix_us), static_cast<long long>(r.first_ns),
+                static_cast<long long>(r.received_ns));
   return 0;
 }
 
@@ -48,7 +52,9 @@ LatencyClientProcess::LatencyClientProcess(const std::string& executable, int po
 
 LatencyClientProcess::~LatencyClientProcess() {
   if (from_client_ >= 0) ::close(from_client_);
-  if (pid_ > 0) ::waitpid(pid_, nullptr, 0);
+  if (pid_ <= 0) return;
+  ::kill(pid_, SIGTERM);  // not finished: the benchmark failed, and the server may still hold it
+  ::waitpid(pid_, nullptr, 0);
 }
 
 std::vector<ClientReceipt> LatencyClientProcess::finish() {
@@ -56,8 +62,8 @@ std::vector<ClientReceipt> LatencyClientProcess::finish() {
   from_client_ = -1;
   std::vector<ClientReceipt> got;
   unsigned long long unix_us = 0;
-  long long received_ns = 0;
-  while (std::fscanf(in, "%llu %lld", &unix_us, &received_ns) == 2) got.push_back({unix_us, received_ns});
+  long long first_ns = 0, received_ns = 0;
+  while (std::fscanf(in, "%llu %lld %lld", &unix_us, &first_ns, &received_ns) == 3) got.push_back({unix_us, first_ns, received_ns});
   std::fclose(in);
   int status = 0;
   ::waitpid(pid_, &status, 0);

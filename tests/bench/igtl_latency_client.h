@@ -12,11 +12,12 @@ namespace flexnav::bench {
 
 /// One state as the client got it.
 struct ClientReceipt {
-  std::uint64_t unix_us = 0;       // the state's header time: which state it was
-  std::int64_t received_ns = 0;    // CLOCK_MONOTONIC (the benchmark's steady_clock) when its last message was in
+  std::uint64_t unix_us = 0;     // the state's header time: which state it was
+  std::int64_t first_ns = 0;     // CLOCK_MONOTONIC (the benchmark's steady_clock) when its first message was read
+  std::int64_t received_ns = 0;  // and its last
 };
 
-/// The client's side: runs until the server closes, then prints a line "UNIX_US RECEIVED_NS" per state; the exit status.
+/// The client's side: runs until the server closes, then prints a line "UNIX_US FIRST_NS RECEIVED_NS" per state; the exit status.
 int runLatencyClient(int port);
 
 /// The benchmark's side: the client process, started at once.

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -247,6 +248,37 @@ TEST(StreamProcessor, EveryFrameOfTheVirtualDeviceBecomesAShape) {
   EXPECT_EQ(last->sequence, 199);
   EXPECT_EQ(last->shape.centreline.size(), 161u);
   EXPECT_GT(last->received_unix_us, 0u);
+}
+
+// A consumer that sends each state on at once takes it on the processor's thread: every shape,
+// in order, none through the queue; what it throws stops the thread with its text.
+TEST(StreamProcessor, AConsumerOnItsThreadGetsEveryShapeAndNothingIsQueued) {
+  const std::string link = tempPath("tty_on_state");
+  std::thread device([&] {
+    std::ostringstream line;
+    runVirtualDevice(virtualDevice(link, 1.0), line);
+  });
+  ASSERT_TRUE(waitForDevice(link, 5.0));
+  StreamProcessorSettings settings = liveSettings(link);
+  settings.reconnect = false;
+  std::vector<std::uint16_t> sequences;
+  std::thread::id on;
+  settings.on_state = [&](LiveState&& state) {
+    sequences.push_back(state.sequence);
+    on = std::this_thread::get_id();
+    if (state.sequence == 150) throw std::runtime_error("the consumer failed at frame 150");
+  };
+  StreamProcessor processor(settings);
+  device.join();
+  for (int i = 0; i < 300 && processor.counts().running; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const StreamProcessorCounts counts = processor.counts();
+  EXPECT_EQ(counts.error, "the consumer failed at frame 150");
+  EXPECT_FALSE(processor.hasNewState());
+  EXPECT_EQ(counts.states_dropped, 0u);
+  ASSERT_GT(sequences.size(), 50u);
+  EXPECT_EQ(sequences.back(), 150);
+  EXPECT_TRUE(std::is_sorted(sequences.begin(), sequences.end()));
+  EXPECT_NE(on, std::this_thread::get_id());
 }
 
 TEST(StreamProcessor, FramesThatDoNotFitTheInstrumentStopTheThreadWithAClearError) {
