@@ -8,20 +8,14 @@ namespace flexnav {
 
 namespace {
 
-template <typename Part>
-std::vector<double> partOf(const std::vector<IgtlStateTiming>& states, std::size_t from, Part part) {
-  std::vector<double> values;
-  values.reserve(states.size() - std::min(from, states.size()));
-  for (std::size_t i = from; i < states.size(); ++i) values.push_back(part(states[i]));
-  return values;
+std::vector<double> from(const std::vector<float>& values, std::size_t first) {
+  return {values.begin() + static_cast<std::ptrdiff_t>(std::min(first, values.size())), values.end()};
 }
 
-template <typename Part>
-LatencySpread spreadOver(const std::vector<IgtlClientTimings>& clients, Part part) {
-  std::vector<double> values;
-  for (const IgtlClientTimings& c : clients)
-    for (const IgtlStateTiming& s : c.states) values.push_back(part(s));
-  return spreadOf(values);
+std::vector<double> sumOf(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& c) {
+  std::vector<double> sum(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) sum[i] = a[i] + b[i] + c[i];
+  return sum;
 }
 
 }  // namespace
@@ -31,51 +25,59 @@ LatencySpread spreadOf(const std::vector<double>& values_us) {
   return {percentile(values_us, 0.5), percentile(values_us, 0.99), *std::max_element(values_us.begin(), values_us.end())};
 }
 
-IgtlClientLatency latencyOf(const IgtlClientTimings& timings, std::size_t from) {
-  IgtlClientLatency l;
-  l.client = timings.client;
-  l.peer = timings.peer;
-  l.states = timings.states.size() - std::min(from, timings.states.size());
-  l.pipeline = spreadOf(partOf(timings.states, from, [](const IgtlStateTiming& s) { return s.pipeline_us; }));
-  l.wait = spreadOf(partOf(timings.states, from, [](const IgtlStateTiming& s) { return s.wait_us; }));
-  l.send = spreadOf(partOf(timings.states, from, [](const IgtlStateTiming& s) { return s.send_us; }));
-  l.total = spreadOf(partOf(timings.states, from, [](const IgtlStateTiming& s) { return s.total_us(); }));
-  return l;
+void IgtlClientLatencies::add(const std::vector<IgtlClientTimings>& taken) {
+  for (const IgtlClientTimings& t : taken) {
+    auto same = std::find_if(clients_.begin(), clients_.end(), [&](const Client& c) { return c.client == t.client; });
+    if (same == clients_.end()) same = clients_.insert(clients_.end(), Client{t.client, t.peer, {}, {}, {}, 0});
+    for (const IgtlStateTiming& s : t.states) {
+      same->pipeline_us.push_back(static_cast<float>(s.pipeline_us));
+      same->wait_us.push_back(static_cast<float>(s.wait_us));
+      same->send_us.push_back(static_cast<float>(s.send_us));
+    }
+  }
 }
 
-void IgtlClientLatencies::add(std::vector<IgtlClientTimings> taken) {
-  for (IgtlClientTimings& t : taken) {
-    auto same = std::find_if(clients_.begin(), clients_.end(), [&](const IgtlClientTimings& c) { return c.client == t.client; });
-    if (same == clients_.end()) {
-      clients_.push_back(std::move(t));
-      told_.push_back(0);
-      continue;
-    }
-    same->states.insert(same->states.end(), t.states.begin(), t.states.end());
-  }
+IgtlClientLatency IgtlClientLatencies::latencyOf(const Client& c, std::size_t first) {
+  IgtlClientLatency l;
+  l.client = c.client;
+  l.peer = c.peer;
+  const std::vector<double> pipeline = from(c.pipeline_us, first), wait = from(c.wait_us, first), send = from(c.send_us, first);
+  l.states = pipeline.size();
+  l.pipeline = spreadOf(pipeline);
+  l.wait = spreadOf(wait);
+  l.send = spreadOf(send);
+  l.total = spreadOf(sumOf(pipeline, wait, send));
+  return l;
 }
 
 std::vector<IgtlClientLatency> IgtlClientLatencies::overall() const {
   std::vector<IgtlClientLatency> all;
-  for (const IgtlClientTimings& c : clients_) all.push_back(latencyOf(c));
+  for (const Client& c : clients_) all.push_back(latencyOf(c, 0));
   return all;
 }
 
 std::vector<IgtlClientLatency> IgtlClientLatencies::sinceLastCall() {
   std::vector<IgtlClientLatency> recent;
-  for (std::size_t i = 0; i < clients_.size(); ++i) {
-    if (told_[i] < clients_[i].states.size()) recent.push_back(latencyOf(clients_[i], told_[i]));
-    told_[i] = clients_[i].states.size();
+  for (Client& c : clients_) {
+    if (c.told < c.pipeline_us.size()) recent.push_back(latencyOf(c, c.told));
+    c.told = c.pipeline_us.size();
   }
   return recent;
 }
 
 LatencySpread IgtlClientLatencies::pipeline() const {
-  return spreadOver(clients_, [](const IgtlStateTiming& s) { return s.pipeline_us; });
+  std::vector<double> all;
+  for (const Client& c : clients_) all.insert(all.end(), c.pipeline_us.begin(), c.pipeline_us.end());
+  return spreadOf(all);
 }
 
 LatencySpread IgtlClientLatencies::total() const {
-  return spreadOver(clients_, [](const IgtlStateTiming& s) { return s.total_us(); });
+  std::vector<double> all;
+  for (const Client& c : clients_) {
+    const std::vector<double> sum = sumOf(from(c.pipeline_us, 0), from(c.wait_us, 0), from(c.send_us, 0));
+    all.insert(all.end(), sum.begin(), sum.end());
+  }
+  return spreadOf(all);
 }
 
 }  // namespace flexnav

@@ -25,13 +25,12 @@ struct IgtlClientLatency {
   std::size_t states = 0;
   LatencySpread pipeline, wait, send, total;
 };
-/// Over `states[from..]`.
-IgtlClientLatency latencyOf(const IgtlClientTimings& timings, std::size_t from = 0);
 
-/// The timings taken from a server (IgtlServer::takeTimings), kept per client in the order clients came.
+/// The timings taken from a server (IgtlServer::takeTimings), kept per client in the order clients
+/// came, 12 bytes a state (a run of hours at 200 Hz stays within tens of MB).
 class IgtlClientLatencies {
  public:
-  void add(std::vector<IgtlClientTimings> taken);
+  void add(const std::vector<IgtlClientTimings>& taken);
   /// Per client, over every state added.
   std::vector<IgtlClientLatency> overall() const;
   /// Per client that got a state since the last call, over those states only (a progress line's).
@@ -39,11 +38,17 @@ class IgtlClientLatencies {
   /// Over every state of every client: the pipeline and the total.
   LatencySpread pipeline() const;
   LatencySpread total() const;
-  const std::vector<IgtlClientTimings>& timings() const { return clients_; }
 
  private:
-  std::vector<IgtlClientTimings> clients_;
-  std::vector<std::size_t> told_;  // per client, the states already in a sinceLastCall
+  struct Client {
+    std::uint64_t client = 0;
+    std::string peer;
+    std::vector<float> pipeline_us, wait_us, send_us;  // per state
+    std::size_t told = 0;                              // the states already in a sinceLastCall
+  };
+  static IgtlClientLatency latencyOf(const Client& c, std::size_t from);
+
+  std::vector<Client> clients_;
 };
 
 }  // namespace flexnav

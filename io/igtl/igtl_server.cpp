@@ -25,6 +25,9 @@ constexpr std::size_t kMaxClients = 16;
 constexpr std::uint64_t kMaxOtherRequestBytes = 1 << 16;  // clients send requests only: more is not a client of ours
 constexpr std::size_t kMaxReadPerTurn = 1 << 16;           // a client that floods requests leaves time to the others
 constexpr auto kHeldEvery = std::chrono::seconds(1);
+// States' timings held per client until taken (takeTimings): a server whose timings nobody takes
+// (a simulated tracker's) holds at most this many, 2.6 MB a client; serve-igtl takes them every second.
+constexpr std::size_t kTimingsHeld = 1 << 16;
 
 double microseconds(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
 
@@ -291,9 +294,11 @@ bool IgtlServer::writePending(Client& client) {
     if (sent > 0) client.last_progress = Clock::now();
     if (!client.sending() && client.out_is_state) {
       ++counts_.states_sent;
-      client.timings.states.push_back({client.out_received, client.out_unix_us, microseconds(client.out_published - client.out_received),
-                                       microseconds(client.out_started - client.out_published),
-                                       microseconds(Clock::now() - client.out_started)});
+      if (client.timings.states.size() < kTimingsHeld)
+        client.timings.states.push_back({client.out_received, client.out_unix_us,
+                                         microseconds(client.out_published - client.out_received),
+                                         microseconds(client.out_started - client.out_published),
+                                         microseconds(Clock::now() - client.out_started)});
     }
   }
 }

@@ -62,7 +62,7 @@ IgtlShapeBroadcastSummary IgtlShapeBroadcast::run(const std::atomic<bool>& stop,
     const bool second_due = std::chrono::steady_clock::now() >= next_held_ || !counts.running;
     holdHealth(counts, second_due);
     if (second_due) {
-      takeLatencies();
+      takeLatencies(events);
       const IgtlServerCounts served = server_.counts();
       if (events.each_second)
         events.each_second({elapsed_s, counts.stats.frames, served.clients_now, served.states_sent, latencies_.sinceLastCall()});
@@ -73,7 +73,7 @@ IgtlShapeBroadcastSummary IgtlShapeBroadcast::run(const std::atomic<bool>& stop,
   serving_ = false;
   std::this_thread::sleep_for(kLastStateGrace);
   processor_.stop();
-  takeLatencies();
+  takeLatencies(events);
   return summary();
 }
 
@@ -104,7 +104,11 @@ IgtlBytes IgtlShapeBroadcast::heldMessages(const StreamHealth& health) const {
   return bytes;
 }
 
-void IgtlShapeBroadcast::takeLatencies() { latencies_.add(server_.takeTimings()); }
+void IgtlShapeBroadcast::takeLatencies(const IgtlShapeBroadcastEvents& events) {
+  const std::vector<IgtlClientTimings> taken = server_.takeTimings();
+  if (events.timings) events.timings(taken);
+  latencies_.add(taken);
+}
 
 IgtlShapeBroadcastSummary IgtlShapeBroadcast::summary() {
   IgtlShapeBroadcastSummary s;
@@ -118,7 +122,6 @@ IgtlShapeBroadcastSummary IgtlShapeBroadcast::summary() {
   s.pipeline_p50_us = pipeline.p50_us;
   s.pipeline_p99_us = pipeline.p99_us;
   s.clients = latencies_.overall();
-  s.timings = latencies_.timings();
   return s;
 }
 

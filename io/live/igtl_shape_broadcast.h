@@ -45,12 +45,14 @@ struct IgtlShapeBroadcastSummary {
   double latency_p50_us = 0.0, latency_p99_us = 0.0;    // frame arrival to a state's last byte sent, every client's
   double pipeline_p50_us = 0.0, pipeline_p99_us = 0.0;  // frame arrival to its state published, of the states sent
   std::vector<IgtlClientLatency> clients;                // each client's, over every state it got
-  std::vector<IgtlClientTimings> timings;                // each state's, client by client
 };
 
 struct IgtlShapeBroadcastEvents {
   std::function<void(const IgtlShapeBroadcastProgress&)> each_second;
   std::function<void(const std::string&)> base_line;  // the tracked base stopped or came again (BaseFeedWatch)
+  // Each state's timing as taken from the server (every second and at the end), for whoever
+  // pairs them with what a client saw (flexnav_bench_igtl).
+  std::function<void(const std::vector<IgtlClientTimings>&)> timings;
 };
 
 /// The device clock as Unix time: the first frame's arrival less its stream time, plus each
@@ -81,7 +83,7 @@ class IgtlShapeBroadcast {
   void publish(const LiveState& state);  // on the processor's thread
   void holdHealth(const StreamProcessorCounts& counts, bool every_second);
   IgtlBytes heldMessages(const StreamHealth& health) const;
-  void takeLatencies();
+  void takeLatencies(const IgtlShapeBroadcastEvents& events);
   IgtlShapeBroadcastSummary summary();
 
   NamedTransforms held_;

@@ -135,7 +135,15 @@ Run runOnce(const Config& c, const std::string& self) {
   auto broadcast = std::make_unique<flexnav::IgtlShapeBroadcast>(broadcastSettings(c, link));
   flexnav::bench::LatencyClientProcess client(self, broadcast->port());
   const std::atomic<bool> stop{false};
-  const flexnav::IgtlShapeBroadcastSummary summary = broadcast->run(stop);
+  std::vector<flexnav::IgtlClientTimings> timings;
+  flexnav::IgtlShapeBroadcastEvents events;
+  events.timings = [&](const std::vector<flexnav::IgtlClientTimings>& taken) {
+    for (const auto& t : taken) {
+      if (timings.empty()) timings.push_back({t.client, t.peer, {}});
+      if (t.client == timings.front().client) timings.front().states.insert(timings.front().states.end(), t.states.begin(), t.states.end());
+    }
+  };
+  const flexnav::IgtlShapeBroadcastSummary summary = broadcast->run(stop, events);
   broadcast.reset();  // the server closes: the client tells what it got
   const std::vector<flexnav::bench::ClientReceipt> got = client.finish();
   device.join();
@@ -144,7 +152,7 @@ Run runOnce(const Config& c, const std::string& self) {
   run.shapes = summary.shapes;
   run.sent = summary.server.states_sent;
   run.got = got.size();
-  for (const flexnav::IgtlClientTimings& t : summary.timings) addStages(run, t, got);
+  if (!timings.empty()) addStages(run, timings.front(), got);  // the one client's
   return run;
 }
 

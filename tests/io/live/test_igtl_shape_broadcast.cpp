@@ -69,6 +69,10 @@ TEST(IgtlShapeBroadcast, AReplayedRecordingReachesAClientShapeByShapeWithTheHeld
   std::vector<IgtlShapeBroadcastProgress> progress;
   IgtlShapeBroadcastEvents events;
   events.each_second = [&](const IgtlShapeBroadcastProgress& p) { progress.push_back(p); };
+  std::size_t timed = 0;  // states whose timing was handed on
+  events.timings = [&](const std::vector<IgtlClientTimings>& taken) {
+    for (const IgtlClientTimings& t : taken) timed += t.states.size();
+  };
   const std::atomic<bool> stop{false};
   const IgtlShapeBroadcastSummary summary = broadcast->run(stop, events);
   broadcast.reset();  // the server closes: the client has had everything
@@ -94,8 +98,7 @@ TEST(IgtlShapeBroadcast, AReplayedRecordingReachesAClientShapeByShapeWithTheHeld
   EXPECT_LE(one.pipeline.p99_us, one.total.p99_us);
   EXPECT_LE(summary.pipeline_p99_us, summary.latency_p99_us);
   EXPECT_DOUBLE_EQ(one.total.p99_us, summary.latency_p99_us);
-  ASSERT_EQ(summary.timings.size(), 1u);
-  EXPECT_EQ(summary.timings[0].states.size(), one.states);
+  EXPECT_EQ(timed, one.states);
   ASSERT_FALSE(progress.empty());
   EXPECT_EQ(progress.back().frames, static_cast<std::uint64_t>(kFrames));  // told again as the stream ends
   EXPECT_EQ(progress.back().clients_now, 1u);
