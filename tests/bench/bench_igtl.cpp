@@ -7,8 +7,9 @@
 // message) = pipeline (arrival to the state published) + wait (for the send before it, or the
 // rate limit's slot) + send (first to last byte handed to the socket) + deliver (to the client
 // having it: its wake-up, then its reading of the state's messages, told apart in the last
-// column). Then a verdict line against the p99 target. The load average is told per run: the
-// tail is the machine's as much as the code's.
+// column). The send's end is when the sender runs again: the client it woke may run first, so
+// send + deliver is the socket's part. Then a verdict line against the p99 target. The load
+// average is told per run: the tail is the machine's as much as the code's.
 //   flexnav_bench_igtl                       5 runs of 10 s at 32 sensors x 100 Hz (p99 <= 2 ms) and 64 x 200 Hz (<= 3 ms)
 //   flexnav_bench_igtl --sensors 64 --rate 200 [--seconds 10] [--runs 5] [--target-ms 3] [--max-rate-hz 0]
 //                      [--csv FILE]       every state's stages too, to look at the tail's states
