@@ -25,6 +25,11 @@ constexpr std::size_t kMaxClients = 16;
 constexpr std::uint64_t kMaxOtherRequestBytes = 1 << 16;  // clients send requests only: more is not a client of ours
 constexpr std::size_t kMaxReadPerTurn = 1 << 16;           // a client that floods requests leaves time to the others
 constexpr auto kHeldEvery = std::chrono::seconds(1);
+// States' timings held per client until taken (takeTimings): a server whose timings nobody takes
+// (a simulated tracker's) holds at most this many, 2.6 MB a client; serve-igtl takes them every second.
+constexpr std::size_t kTimingsHeld = 1 << 16;
+
+double microseconds(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
 
 int listeningSocket(const std::string& address, int port, int& bound_port) {
   const std::string where = address + ":" + std::to_string(port);
@@ -61,6 +66,7 @@ IgtlReadRules igtlRequestRules() {
 struct IgtlServer::Client {
   int fd = -1;
   std::string peer;  // "OpenIGTLink client IP:PORT", for the log
+  IgtlClientTimings timings;
   IgtlMessageReader requests{igtlRequestRules()};
   Clock::time_point last_progress;  // when a byte last came from it or went to it
   bool served = true;               // false: ended, closed by the server thread
@@ -68,7 +74,8 @@ struct IgtlServer::Client {
   IgtlBytes out;  // the messages being sent now
   std::size_t sent = 0;
   bool out_is_state = false;
-  Clock::time_point out_received;
+  Clock::time_point out_received, out_published, out_started;  // of the state being sent
+  std::uint64_t out_unix_us = 0;
   std::uint64_t state_serial = 0;  // the newest state this client has begun to receive
   Clock::time_point last_state_start{};
   Clock::time_point held_due{};
@@ -108,6 +115,7 @@ void IgtlServer::publish(std::shared_ptr<const IgtlState> state) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     newest_ = std::move(state);
+    newest_published_ = Clock::now();
     ++newest_serial_;
     ++counts_.states_published;
     // Sent from here to clients that are free: no hand-over to the server thread, whose turn on
@@ -140,25 +148,31 @@ IgtlServerCounts IgtlServer::counts() const {
   return counts_;
 }
 
-std::vector<double> IgtlServer::takeLatencies_us() {
+std::vector<IgtlClientTimings> IgtlServer::takeTimings() {
   std::lock_guard<std::mutex> lock(mutex_);
-  std::vector<double> taken;
-  taken.swap(latencies_us_);
+  std::vector<IgtlClientTimings> taken;
+  taken.swap(gone_timings_);
+  for (const auto& client : clients_) {
+    taken.push_back({client->timings.client, client->timings.peer, {}});
+    taken.back().states.swap(client->timings.states);
+  }
   return taken;
 }
 
 void IgtlServer::run() {
   std::vector<pollfd> fds;
   while (!stop_) {
-    int timeout_ms;
+    Clock::duration timeout;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       fds.assign({{listen_fd_, POLLIN, 0}, {wake_read_, POLLIN, 0}});
       for (const auto& client : clients_)
         fds.push_back({client->fd, static_cast<short>(POLLIN | (client->sending() ? POLLOUT : 0)), 0});
-      timeout_ms = pollTimeout_ms(Clock::now());
+      timeout = pollTimeout(Clock::now());
     }
-    if (::poll(fds.data(), fds.size(), timeout_ms) < 0 && errno != EINTR) break;
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
+    const timespec wait{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
+    if (::ppoll(fds.data(), fds.size(), &wait, nullptr) < 0 && errno != EINTR) break;
     if (fds[1].revents & POLLIN) {
       char drain[256];
       while (::read(wake_read_, drain, sizeof drain) > 0) {
@@ -188,7 +202,8 @@ void IgtlServer::acceptClients() {
   for (;;) {
     const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd < 0) return;
-    const std::string peer = "OpenIGTLink client " + peerOf(fd);
+    const std::string address = peerOf(fd);
+    const std::string peer = "OpenIGTLink client " + address;
     if (clients_.size() >= kMaxClients) {
       ++counts_.clients_refused;
       logIgtl(settings_.log, formatted("%s: refused (%zu clients already)", peer.c_str(), kMaxClients));
@@ -201,6 +216,8 @@ void IgtlServer::acceptClients() {
     auto client = std::make_unique<Client>();
     client->fd = fd;
     client->peer = peer;
+    client->timings.client = counts_.clients_accepted + 1;
+    client->timings.peer = address;
     client->last_progress = Clock::now();
     client->state_serial = newest_serial_ > 0 ? newest_serial_ - 1 : 0;  // the newest state at once
     ++counts_.clients_accepted;
@@ -223,6 +240,7 @@ bool IgtlServer::serviceClient(Client& client, bool readable, Clock::time_point 
 void IgtlServer::endClient(Client& client) {
   if (!client.end_reason.empty()) logIgtl(settings_.log, client.peer + ": " + client.end_reason);
   gone_drops_ = gone_drops_ + client.requests.drops();
+  if (!client.timings.states.empty()) gone_timings_.push_back(std::move(client.timings));
 }
 
 // What the client sent, at most kMaxReadPerTurn bytes of it; false when it is to be ended.
@@ -276,7 +294,11 @@ bool IgtlServer::writePending(Client& client) {
     if (sent > 0) client.last_progress = Clock::now();
     if (!client.sending() && client.out_is_state) {
       ++counts_.states_sent;
-      latencies_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - client.out_received).count());
+      if (client.timings.states.size() < kTimingsHeld)
+        client.timings.states.push_back({client.out_received, client.out_unix_us,
+                                         microseconds(client.out_published - client.out_received),
+                                         microseconds(client.out_started - client.out_published),
+                                         microseconds(Clock::now() - client.out_started)});
     }
   }
 }
@@ -292,8 +314,7 @@ void IgtlServer::startNext(Client& client, Clock::time_point now) {
     client.held_due = now + kHeldEvery;
     client.held_serial = held_serial_;
   } else if (newest_ && newest_serial_ > client.state_serial &&
-             (settings_.max_rate_hz <= 0.0 ||
-              now - client.last_state_start >= std::chrono::duration<double>(1.0 / settings_.max_rate_hz))) {
+             (settings_.max_rate_hz <= 0.0 || now - client.last_state_start >= ratePeriod())) {
     counts_.states_superseded += newest_serial_ - client.state_serial - 1;
     client.state_serial = newest_serial_;
     client.last_state_start = now;
@@ -301,11 +322,16 @@ void IgtlServer::startNext(Client& client, Clock::time_point now) {
     if (client.tdata) client.out.insert(client.out.end(), newest_->tdata.begin(), newest_->tdata.end());
     client.out_is_state = true;
     client.out_received = newest_->received;
+    client.out_published = newest_published_;
+    client.out_unix_us = newest_->unix_us;
+    client.out_started = now;
   }
   counts_.pending_bytes_max = std::max(counts_.pending_bytes_max, client.out.size());
 }
 
-int IgtlServer::pollTimeout_ms(Clock::time_point now) const {
+// Until the first thing due (to the nanosecond: a rate slot woken a millisecond late is a
+// millisecond more of wait for the client), at most a second.
+Clock::duration IgtlServer::pollTimeout(Clock::time_point now) const {
   Clock::time_point wake = now + kHeldEvery;
   for (const auto& client : clients_) {
     if (settings_.idle_timeout_s > 0.0)
@@ -314,11 +340,13 @@ int IgtlServer::pollTimeout_ms(Clock::time_point now) const {
     if (client->sending()) continue;  // POLLOUT wakes it
     if (held_) wake = std::min(wake, client->held_due);
     if (newest_ && newest_serial_ > client->state_serial && settings_.max_rate_hz > 0.0)
-      wake = std::min(wake, client->last_state_start + std::chrono::duration_cast<Clock::duration>(
-                                                          std::chrono::duration<double>(1.0 / settings_.max_rate_hz)));
+      wake = std::min(wake, client->last_state_start + ratePeriod());
   }
-  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(wake - now).count();
-  return static_cast<int>(std::clamp<long long>(ms + 1, 0, 1000));
+  return std::clamp<Clock::duration>(wake - now, Clock::duration::zero(), kHeldEvery);
+}
+
+Clock::duration IgtlServer::ratePeriod() const {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / settings_.max_rate_hz));
 }
 
 }  // namespace flexnav

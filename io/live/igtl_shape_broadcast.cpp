@@ -4,7 +4,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "core/common/percentile.h"
 #include "io/igtl/igtl_messages.h"
 #include "io/igtl/igtl_shape_state.h"
 #include "io/transport/host_clock.h"
@@ -13,8 +12,15 @@ namespace flexnav {
 
 namespace {
 
-constexpr double kTakeWait_s = 0.05;  // the longest wait for a state: the loop checks the stream as often
+// How often the loop looks at the stream (its health, the end, a stop): the states go out on the
+// processor's thread as they come, without waking this one.
+constexpr auto kCheckEvery = std::chrono::milliseconds(50);
 constexpr auto kLastStateGrace = std::chrono::milliseconds(200);  // clients take the last state and status
+
+StreamProcessorSettings sendingTo(StreamProcessorSettings settings, std::function<void(LiveState&&)> on_state) {
+  settings.on_state = std::move(on_state);
+  return settings;
+}
 
 NamedTransforms checkedNames(NamedTransforms held) {
   for (const NamedTransform& t : held) checkIgtlName(t.name, "a held transform");
@@ -40,7 +46,7 @@ IgtlShapeBroadcast::IgtlShapeBroadcast(IgtlShapeBroadcastSettings settings)
       base_watch_(settings.processor.base_address),
       watch_base_(!settings.processor.base_address.empty()),
       server_(settings.server),
-      processor_(std::move(settings.processor)) {}
+      processor_(sendingTo(std::move(settings.processor), [this](LiveState&& state) { publish(state); })) {}
 
 IgtlShapeBroadcastSummary IgtlShapeBroadcast::run(const std::atomic<bool>& stop, const IgtlShapeBroadcastEvents& events) {
   const auto start = std::chrono::steady_clock::now();
@@ -48,7 +54,7 @@ IgtlShapeBroadcastSummary IgtlShapeBroadcast::run(const std::atomic<bool>& stop,
   for (;;) {
     const double elapsed_s = secondsSince(start);
     if (stop || (seconds_ > 0.0 && elapsed_s >= seconds_)) break;
-    publishNewest();
+    serving_ = true;
     const StreamProcessorCounts counts = processor_.counts();
     if (!counts.error.empty()) throw std::runtime_error(counts.error);
     if (watch_base_)
@@ -56,26 +62,28 @@ IgtlShapeBroadcastSummary IgtlShapeBroadcast::run(const std::atomic<bool>& stop,
     const bool second_due = std::chrono::steady_clock::now() >= next_held_ || !counts.running;
     holdHealth(counts, second_due);
     if (second_due) {
-      takeLatencies();
+      takeLatencies(events);
       const IgtlServerCounts served = server_.counts();
-      if (events.each_second) events.each_second({elapsed_s, counts.stats.frames, served.clients_now, served.states_sent});
+      if (events.each_second)
+        events.each_second({elapsed_s, counts.stats.frames, served.clients_now, served.states_sent, latencies_.sinceLastCall()});
     }
-    if (!counts.running && !processor_.hasNewState()) break;  // the device ended and its last shape went out
+    if (!counts.running) break;  // the device ended and its last shape went out
+    std::this_thread::sleep_for(kCheckEvery);
   }
+  serving_ = false;
   std::this_thread::sleep_for(kLastStateGrace);
   processor_.stop();
-  takeLatencies();
+  takeLatencies(events);
   return summary();
 }
 
-void IgtlShapeBroadcast::publishNewest() {
-  std::optional<LiveState> state = processor_.takeNewest(kTakeWait_s);
-  if (!state) return;
+void IgtlShapeBroadcast::publish(const LiveState& state) {
+  if (!serving_) return;
   ++shapes_;
-  const std::uint64_t unix_us = device_time_.unix_us(state->received_unix_us, state->t_s);
+  const std::uint64_t unix_us = device_time_.unix_us(state.received_unix_us, state.t_s);
   const bool tdata = server_.counts().tdata_clients > 0;
   server_.publish(std::make_shared<const IgtlState>(
-      igtlStateOfShape(state->shape, state->quality, sensor_arcs_mm_, unix_us, state->received, tdata)));
+      igtlStateOfShape(state.shape, state.quality, sensor_arcs_mm_, unix_us, state.received, tdata)));
 }
 
 // The held messages at once when the health changed, not at the next second; and every second.
@@ -96,9 +104,10 @@ IgtlBytes IgtlShapeBroadcast::heldMessages(const StreamHealth& health) const {
   return bytes;
 }
 
-void IgtlShapeBroadcast::takeLatencies() {
-  const std::vector<double> taken = server_.takeLatencies_us();
-  latencies_us_.insert(latencies_us_.end(), taken.begin(), taken.end());
+void IgtlShapeBroadcast::takeLatencies(const IgtlShapeBroadcastEvents& events) {
+  const std::vector<IgtlClientTimings> taken = server_.takeTimings();
+  if (events.timings) events.timings(taken);
+  latencies_.add(taken);
 }
 
 IgtlShapeBroadcastSummary IgtlShapeBroadcast::summary() {
@@ -107,8 +116,12 @@ IgtlShapeBroadcastSummary IgtlShapeBroadcast::summary() {
   s.shapes = shapes_;
   s.stream = processor_.counts();
   s.server = server_.counts();
-  s.latency_p50_us = percentile(latencies_us_, 0.5);
-  s.latency_p99_us = percentile(latencies_us_, 0.99);
+  const LatencySpread total = latencies_.total(), pipeline = latencies_.pipeline();
+  s.latency_p50_us = total.p50_us;
+  s.latency_p99_us = total.p99_us;
+  s.pipeline_p50_us = pipeline.p50_us;
+  s.pipeline_p99_us = pipeline.p99_us;
+  s.clients = latencies_.overall();
   return s;
 }
 

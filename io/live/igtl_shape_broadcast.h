@@ -1,6 +1,7 @@
 #pragma once
 // The live shape to OpenIGTLink clients (serve-igtl): each new shape of a StreamProcessor
-// (io/live/stream_processor.h) published to an IgtlServer (io/igtl/igtl_server.h), stamped with
+// (io/live/stream_processor.h) published to an IgtlServer (io/igtl/igtl_server.h) on the
+// processor's own thread, with no hand-over to another that a busy CPU may wake late, stamped with
 // its frame's device time as Unix time; the fixed transforms and the stream's health (STATUS
 // `FlexNav`, io/live/stream_health.h) held for every new client, sent again every second and at
 // once when the health changes. Here because it needs both: io/live sits above io/igtl.
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "io/files/transform_json.h"
+#include "io/igtl/igtl_client_latency.h"
 #include "io/igtl/igtl_server.h"
 #include "io/live/base_feed_report.h"
 #include "io/live/stream_health.h"
@@ -31,6 +33,7 @@ struct IgtlShapeBroadcastSettings {
 struct IgtlShapeBroadcastProgress {
   double elapsed_s = 0.0;
   std::uint64_t frames = 0, clients_now = 0, states_sent = 0;
+  std::vector<IgtlClientLatency> clients;  // each client that got states since the last line, over those
 };
 
 /// The totals once the broadcast ended.
@@ -39,12 +42,17 @@ struct IgtlShapeBroadcastSummary {
   std::uint64_t shapes = 0;  // states taken from the processor and published
   StreamProcessorCounts stream;
   IgtlServerCounts server;
-  double latency_p50_us = 0.0, latency_p99_us = 0.0;  // frame arrival to a state's last byte sent
+  double latency_p50_us = 0.0, latency_p99_us = 0.0;    // frame arrival to a state's last byte sent, every client's
+  double pipeline_p50_us = 0.0, pipeline_p99_us = 0.0;  // frame arrival to its state published, of the states sent
+  std::vector<IgtlClientLatency> clients;                // each client's, over every state it got
 };
 
 struct IgtlShapeBroadcastEvents {
   std::function<void(const IgtlShapeBroadcastProgress&)> each_second;
   std::function<void(const std::string&)> base_line;  // the tracked base stopped or came again (BaseFeedWatch)
+  // Each state's timing as taken from the server (every second and at the end), for whoever
+  // pairs them with what a client saw (flexnav_bench_igtl).
+  std::function<void(const std::vector<IgtlClientTimings>&)> timings;
 };
 
 /// The device clock as Unix time: the first frame's arrival less its stream time, plus each
@@ -72,10 +80,10 @@ class IgtlShapeBroadcast {
   IgtlShapeBroadcastSummary run(const std::atomic<bool>& stop, const IgtlShapeBroadcastEvents& events = {});
 
  private:
-  void publishNewest();
+  void publish(const LiveState& state);  // on the processor's thread
   void holdHealth(const StreamProcessorCounts& counts, bool every_second);
   IgtlBytes heldMessages(const StreamHealth& health) const;
-  void takeLatencies();
+  void takeLatencies(const IgtlShapeBroadcastEvents& events);
   IgtlShapeBroadcastSummary summary();
 
   NamedTransforms held_;
@@ -84,10 +92,11 @@ class IgtlShapeBroadcast {
   BaseFeedWatch base_watch_;
   bool watch_base_;
   IgtlServer server_;
-  StreamProcessor processor_;  // after the server: it is opened once the port is ours
-  DeviceUnixTime device_time_;
-  std::uint64_t shapes_ = 0;
-  std::vector<double> latencies_us_;
+  DeviceUnixTime device_time_;  // the processor's thread's
+  std::atomic<bool> serving_{false};  // while run() serves: the processor's states before and after are not sent
+  std::atomic<std::uint64_t> shapes_{0};
+  StreamProcessor processor_;  // after what its thread uses, and the server: it is opened once the port is ours
+  IgtlClientLatencies latencies_;
   std::optional<StreamCondition> told_;  // the condition the held STATUS tells
   std::chrono::steady_clock::time_point next_held_;
 };
