@@ -111,11 +111,11 @@
       </StringVectorProperty>
       <StringVectorProperty name="InstrumentFile" command="SetInstrumentFile" number_of_elements="1">
         <FileListDomain name="files"/>
-        <Documentation>The instrument config (JSON).</Documentation>
+        <Documentation>The instrument config (JSON: sensors, their arc positions in mm, the base pose); empty on replay:FILE: the recording's own.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="CalibrationFile" command="SetCalibrationFile" number_of_elements="1" default_values="">
         <FileListDomain name="files"/>
-        <Documentation>The chain calibration (JSON); empty: none.</Documentation>
+        <Documentation>The chain calibration (JSON, from flexnav calibrate --chain); empty: none, or on replay:FILE the recording's own.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="RecordFile" command="SetRecordFile" number_of_elements="1" default_values="">
         <FileListDomain name="files"/>
