@@ -85,14 +85,17 @@ check "the stereo images give the same cradle points again through flexnav trian
 check "and flexnav register gives the cradle's registration from them" \
   "$flexnav" register --fixed "$work/seen.csv" --moving "$work/demo/registration/cradle_fiducials_instrument.csv" --out "$work/T.json"
 # The issue's case (issue 29): 20 s pushes the distal gyroscopes past their 500 dps from 4 s. The
-# demo says loudly that its shapes are not to be trusted, and counts them (26 s at --speed 5).
+# demo says loudly that its shapes are not to be trusted, and counts them (26 s at --speed 5). The
+# live path keeps the newest shape when it falls behind, so on a loaded machine it makes fewer
+# than the replay's 35.
 env -u DISPLAY "$flexnav" demo --seconds 20 --speed 5 --frames 1 --width 320 --height 240 --no-video --out "$work/fast" \
   > "$work/fast.log" 2> "$work/fast.err"
 check "demo --seconds 20: a loud line for the live and the replayed shapes" test "$(grep -c \
-  "^demo: THE \(LIVE\|REPLAYED\) SHAPES ARE NOT TO BE TRUSTED; warning: [0-9]* of 35 shapes are not to be trusted (from 4.0 s; .*): a gyroscope at its range's end" \
+  "^demo: THE \(LIVE\|REPLAYED\) SHAPES ARE NOT TO BE TRUSTED; warning: [0-9]* of [0-9]* shapes are not to be trusted (from 4.0 s; .*): a gyroscope at its range's end" \
   "$work/fast.err")" -eq 2
-check "demo --seconds 20: report.json counts most of the 35 shapes as not to be trusted, why, from 4 s" \
-  json_ok "$work/fast/report.json" "all(t['shapes'] == 35 and t['untrusted'] >= 30 and t['first_untrusted_s'] == 4.0 and
+check "demo --seconds 20: report.json counts most of the shapes (35 replayed, 25-35 live) as not to be trusted, why, from 4 s" \
+  json_ok "$work/fast/report.json" "j['trust_replay']['shapes'] == 35 and 25 <= j['trust_live']['shapes'] <= 35 and
+  all(t['untrusted'] >= 0.85 * t['shapes'] and t['first_untrusted_s'] == 4.0 and
   t['doubts'].startswith(\"a gyroscope at its range's end\") for t in (j['trust_live'], j['trust_replay']))"
 check "demo --seconds 20: summary.txt too" grep -q "^replay: [0-9]* of 35 shapes NOT TO BE TRUSTED" "$work/fast/summary.txt"
 finish demo
