@@ -97,7 +97,7 @@ if (FLEXNAV_WITH_VTK)
   add_test(NAME plugin_loads_in_pvpython COMMAND xvfb-run -a -s "-screen 0 1920x1080x24 -noreset"
            pvpython --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/plugin/test_plugin.py"
            "$<TARGET_FILE:FlexNav>" "${PROJECT_SOURCE_DIR}/resources" "$<TARGET_FILE:flexnav>" "$<TARGET_FILE:igtl_pose_sender>")
-  add_executable(flexnav_vtk_tests core/registration/test_vtk_landmark.cpp ui/render/test_picture_writer.cpp
+  add_executable(flexnav_vtk_tests core/registration/test_vtk_landmark.cpp ui/render/test_picture_writer.cpp ui/render/test_instrument_tube.cpp
                  plugin/test_print_self.cpp)
   target_link_libraries(flexnav_vtk_tests PRIVATE flexnav_render FlexNav::VTK flexnav_core VTK::CommonTransforms VTK::CommonCore GTest::gtest_main)
   target_compile_definitions(flexnav_vtk_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

@@ -6,8 +6,11 @@ find_library(FLEXNAV_AVUTIL avutil REQUIRED)  # to quiet FFmpeg's per-frame log 
 add_library(flexnav_render STATIC
   calibration_plot.cpp
   display_check.cpp
+  frame_times.cpp
+  instrument_tube.cpp
   picture_writer.cpp
   paraview_state.cpp
+  polydata_in_place.cpp
   scene_instant.cpp
   scene_renderer.cpp
   signals_plot.cpp

@@ -6,9 +6,8 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
-#include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
-#include <vtkGlyph3D.h>
+#include <vtkGlyph3DMapper.h>
 #include <vtkImageData.h>
 #include <vtkLookupTable.h>
 #include <vtkSmartPointer.h>
@@ -17,7 +16,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPolyLine.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -27,14 +25,13 @@
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
 
-#include <cstdio>
-
 #include "FlexNavMeshPolyData.h"
 #include "core/geometry/polyline.h"
 #include "io/files/text_format.h"
 #include "io/files/triangle_mesh.h"
+#include "ui/render/instrument_tube.h"
 #include "ui/render/picture_writer.h"
-#include "vtkFlexNavCenterlineTube.h"
+#include "ui/render/polydata_in_place.h"
 
 namespace flexnav {
 
@@ -43,28 +40,7 @@ namespace {
 constexpr double kBackground[3] = {0.09, 0.10, 0.13};
 constexpr double kCaptionColour[3] = {0.95, 0.95, 0.95};
 constexpr double kWarningColour[3] = {1.0, 0.7, 0.1};  // amber: a shape not to be trusted
-
-vtkNew<vtkPolyData> polylineOf(const std::vector<Eigen::Vector3d>& points) {
-  vtkNew<vtkPoints> vtk_points;
-  vtkNew<vtkCellArray> lines;
-  lines->InsertNextCell(static_cast<vtkIdType>(points.size()));
-  for (size_t i = 0; i < points.size(); ++i) {
-    vtk_points->InsertNextPoint(points[i].data());
-    lines->InsertCellPoint(static_cast<vtkIdType>(i));
-  }
-  vtkNew<vtkPolyData> poly;
-  poly->SetPoints(vtk_points);
-  poly->SetLines(lines);
-  return poly;
-}
-
-vtkNew<vtkPolyData> pointsOf(const std::vector<Eigen::Vector3d>& points) {
-  vtkNew<vtkPoints> vtk_points;
-  for (const auto& p : points) vtk_points->InsertNextPoint(p.data());
-  vtkNew<vtkPolyData> poly;
-  poly->SetPoints(vtk_points);
-  return poly;
-}
+constexpr int kTubeSides = 16;
 
 struct MeshLook {
   double colour[3];
@@ -139,44 +115,64 @@ vtkNew<vtkLookupTable> toGoColours() {
   return lut;
 }
 
+constexpr int kLegendLabels = 5;
+constexpr const char* kLegendLabel = "%.0f";  // 0 .. 1600 mm, not 0.0e+00 .. 1.6e+03
+
 vtkNew<vtkScalarBarActor> legend(vtkLookupTable* lut, const char* title, double x, double y) {
   vtkNew<vtkScalarBarActor> bar;
   bar->SetLookupTable(lut);
   bar->SetTitle(title);
-  bar->SetNumberOfLabels(5);
-  bar->SetLabelFormat("%.0f");  // 0 .. 1600 mm, not 0.0e+00 .. 1.6e+03
+  bar->SetNumberOfLabels(kLegendLabels);
+  bar->SetLabelFormat(kLegendLabel);
   bar->SetWidth(0.08);
   bar->SetHeight(0.4);
   bar->SetPosition(x, y);
   return bar;
 }
 
+// Whether a legend from 0 to `top` reads as one from 0 to `other_top` does: the same labels, evenly
+// spaced as vtkScalarBarActor places them.
+bool legendReadsSame(double top, double other_top) {
+  for (int i = 1; i < kLegendLabels; ++i) {
+    const double share = static_cast<double>(i) / (kLegendLabels - 1);
+    if (formatted(kLegendLabel, top * share) != formatted(kLegendLabel, other_top * share)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 struct SceneRenderer::Pipeline {
+  explicit Pipeline(double tube_radius_mm) : tube(tube_radius_mm, kTubeSides) {}
   vtkNew<vtkRenderWindow> window;
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkFlexNavCenterlineTube> tube;
+  vtkNew<vtkRenderer> renderer;     // the 3D layer
+  vtkNew<vtkRenderer> annotations;  // the 2D layer over it: legends and caption
+  InstrumentTube tube;
   vtkNew<vtkPolyDataMapper> tube_mapper;
-  vtkNew<vtkGlyph3D> beads;
+  vtkNew<vtkLookupTable> arc_colours;
+  double shown_length_mm = NAN;  // the top of the tube's colour scale and legend
+  vtkNew<vtkPolyData> sensors;
   vtkNew<vtkTextActor> caption;
+  vtkNew<vtkPolyData> reference_line;
   vtkNew<vtkPolyDataMapper> reference_mapper;
   vtkNew<vtkActor> reference;
   std::vector<vtkSmartPointer<vtkPolyData>> organs;
   vtkNew<vtkPolyData> plan;
   vtkNew<vtkDoubleArray> plan_to_go;  // per plan point: its arc less the tip's (mm)
   std::vector<double> plan_arcs_mm;
+  double shown_tip_plan_arc_mm = NAN;
   vtkNew<vtkPolyDataMapper> plan_mapper;
   CameraMode camera = CameraMode::kFixed;
   vtkNew<vtkWindowToImageFilter> grab;
   PictureWriter pictures{kBackground};
   bool aimed = false;  // the fixed view is set from the meshes, or else from the first frame
+  RendererTimer scene_timer{renderer}, annotations_timer{annotations};  // after the renderers: removed first
+  FrameTimes times;
 };
 
-SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::make_unique<Pipeline>()) {
+SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::make_unique<Pipeline>(settings.tube_radius_mm)) {
   Pipeline& p = *pipeline_;
   p.camera = settings.camera;
-  const double tube_radius_mm = settings.tube_radius_mm;
   for (const std::string& mesh : settings.body_meshes) p.renderer->AddActor(meshActor(meshOf(mesh), kBody));
   for (const std::string& mesh : settings.meshes) {
     p.organs.push_back(meshOf(mesh));
@@ -187,69 +183,87 @@ SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::mak
     aimCamera(p.renderer, p.renderer->ComputeVisiblePropBounds());
     p.aimed = true;
   }
+  addInstrument(settings.tube_radius_mm);
+  p.caption->GetTextProperty()->SetFontSize(std::max(12, settings.width / 58));
+  p.caption->GetTextProperty()->SetColor(kCaptionColour);
+  p.caption->SetDisplayPosition(16, 16);
+  p.annotations->AddViewProp(legend(p.arc_colours, "arc (mm)", 0.82, 0.1));
+  p.annotations->AddViewProp(p.caption);
+  setUpWindow(settings.width, settings.height);
+}
 
-  p.tube->SetRadius(tube_radius_mm);
-  p.tube_mapper->SetInputConnection(p.tube->GetOutputPort());
-  vtkNew<vtkLookupTable> lut;
-  lut->SetHueRange(0.66, 0.0);
-  lut->Build();
-  p.tube_mapper->SetLookupTable(lut);
+SceneRenderer::~SceneRenderer() = default;
+
+// The tube coloured by arc length, white beads at the sensors, the truth as a thin white line.
+void SceneRenderer::addInstrument(double tube_radius_mm) {
+  Pipeline& p = *pipeline_;
+  p.tube_mapper->SetInputData(p.tube.surface());
+  p.arc_colours->SetHueRange(0.66, 0.0);
+  p.arc_colours->Build();
+  p.tube_mapper->SetLookupTable(p.arc_colours);
   p.tube_mapper->SetScalarModeToUsePointFieldData();
   p.tube_mapper->SelectColorArray("ArcLength");
   vtkNew<vtkActor> tube_actor;
   tube_actor->SetMapper(p.tube_mapper);
+  // The tube and the beads are closed and opaque: their far sides are never seen, and a software
+  // renderer spends less on what it need not draw.
+  tube_actor->GetProperty()->BackfaceCullingOn();
 
   vtkNew<vtkSphereSource> bead;
   bead->SetRadius(tube_radius_mm * 1.35);
   bead->SetThetaResolution(16);
   bead->SetPhiResolution(12);
-  p.beads->SetSourceConnection(bead->GetOutputPort());
-  p.beads->SetScaleModeToDataScalingOff();
-  vtkNew<vtkPolyDataMapper> bead_mapper;
-  bead_mapper->SetInputConnection(p.beads->GetOutputPort());
+  vtkNew<vtkGlyph3DMapper> bead_mapper;  // one sphere drawn at each sensor: no new geometry each frame
+  bead_mapper->SetSourceConnection(bead->GetOutputPort());
+  bead_mapper->SetInputData(p.sensors);
+  bead_mapper->ScalingOff();
+  bead_mapper->OrientOff();
   bead_mapper->ScalarVisibilityOff();
   vtkNew<vtkActor> bead_actor;
   bead_actor->SetMapper(bead_mapper);
   bead_actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
-
-  p.caption->GetTextProperty()->SetFontSize(std::max(12, settings.width / 58));
-  p.caption->GetTextProperty()->SetColor(kCaptionColour);
-  p.caption->SetDisplayPosition(16, 16);
+  bead_actor->GetProperty()->BackfaceCullingOn();
 
   p.renderer->AddActor(tube_actor);
   p.renderer->AddActor(bead_actor);
+  p.reference_mapper->SetInputData(p.reference_line);
   p.reference->SetMapper(p.reference_mapper);
   p.reference->GetProperty()->SetColor(1.0, 1.0, 1.0);
   p.reference->GetProperty()->SetLineWidth(2.0);
+  p.reference->SetVisibility(false);
   p.renderer->AddActor(p.reference);
-  p.renderer->AddViewProp(legend(lut, "arc (mm)", 0.82, 0.1));
-  p.renderer->AddViewProp(p.caption);
+}
+
+void SceneRenderer::setUpWindow(int width, int height) {
+  Pipeline& p = *pipeline_;
   p.renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
   // No depth peeling: each mesh is one colour and opacity, and blending layers of one colour does not
   // depend on their order, so the picture is the same (0.2 of 255 mean difference with 8 peels) at a
   // tenth of the time on a software renderer.
   p.renderer->SetUseDepthPeeling(0);
+  p.annotations->SetLayer(1);  // drawn over the scene, without clearing it
+  p.window->SetNumberOfLayers(2);
   p.window->SetOffScreenRendering(1);
   p.window->SetAlphaBitPlanes(1);
   p.window->SetMultiSamples(0);
-  p.window->SetSize(settings.width, settings.height);
+  p.window->SetSize(width, height);
   p.grab->SetInput(p.window);
   p.grab->ReadFrontBufferOff();
   p.grab->ShouldRerenderOff();  // draw() has just rendered: reading is enough
   p.window->AddRenderer(p.renderer);
+  p.window->AddRenderer(p.annotations);
 }
-
-SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::addPlan(const std::vector<Eigen::Vector3d>& plan_mm) {
   Pipeline& p = *pipeline_;
-  p.plan->DeepCopy(polylineOf(plan_mm));
+  placePolyline(p.plan, plan_mm);
   p.plan_arcs_mm = cumulativeArcLength(plan_mm);
   p.plan_to_go->SetName("ToGo");
   p.plan_to_go->SetNumberOfValues(static_cast<vtkIdType>(plan_mm.size()));
   p.plan_to_go->Fill(-1.0);  // no tip yet: all grey
   p.plan->GetPointData()->SetScalars(p.plan_to_go);
   vtkNew<vtkLookupTable> lut = toGoColours();
+  lut->SetRange(0.0, p.plan_arcs_mm.back());  // here, not by the mapper: the legend is right while the plan is out of view
   p.plan_mapper->SetInputData(p.plan);
   p.plan_mapper->SetLookupTable(lut);
   p.plan_mapper->SetScalarRange(0.0, p.plan_arcs_mm.back());
@@ -257,15 +271,17 @@ void SceneRenderer::addPlan(const std::vector<Eigen::Vector3d>& plan_mm) {
   plan->SetMapper(p.plan_mapper);
   plan->GetProperty()->SetLineWidth(3.0);
   p.renderer->AddActor(plan);
-  p.renderer->AddViewProp(legend(lut, "to go (mm)", 0.02, 0.55));  // above the caption
+  p.annotations->AddViewProp(legend(lut, "to go (mm)", 0.02, 0.55));  // above the caption
 }
 
 void SceneRenderer::showPlanAhead(double tip_plan_arc_mm) {
   Pipeline& p = *pipeline_;
-  if (p.plan_arcs_mm.empty()) return;
+  const bool same = tip_plan_arc_mm == p.shown_tip_plan_arc_mm || (std::isnan(tip_plan_arc_mm) && std::isnan(p.shown_tip_plan_arc_mm));
+  if (p.plan_arcs_mm.empty() || same) return;
   for (size_t i = 0; i < p.plan_arcs_mm.size(); ++i)
     p.plan_to_go->SetValue(static_cast<vtkIdType>(i), std::isnan(tip_plan_arc_mm) ? -1.0 : p.plan_arcs_mm[i] - tip_plan_arc_mm);
   p.plan_to_go->Modified();
+  p.shown_tip_plan_arc_mm = tip_plan_arc_mm;
 }
 
 void SceneRenderer::moveOrgan(size_t organ, const std::vector<Eigen::Vector3f>& points_mm) {
@@ -279,40 +295,64 @@ void SceneRenderer::moveOrgan(size_t organ, const std::vector<Eigen::Vector3f>& 
   points->Modified();
 }
 
+// The instrument, the sensors and the truth moved in place (their cells kept).
+void SceneRenderer::placeInstrument(const SceneInstant& instant) {
+  Pipeline& p = *pipeline_;
+  p.tube.place(instant.centreline_mm);
+  showArcRange(p.tube.lengthMm());
+  placePoints(p.sensors, instant.sensors_mm);
+  p.reference->SetVisibility(instant.reference_mm.size() >= 2);
+  if (instant.reference_mm.size() >= 2) placePolyline(p.reference_line, instant.reference_mm);
+}
+
+// The colour scale follows the instrument's length whenever the legend would read otherwise: the
+// length changes by fractions of a mm from frame to frame (less than a tenth of a colour), and a
+// range set anew each time re-laid the legend out and rebuilt the tube's shaders every frame. Set on
+// the table itself, so that the legend is right while the tube is out of view.
+void SceneRenderer::showArcRange(double length_mm) {
+  Pipeline& p = *pipeline_;
+  if (legendReadsSame(length_mm, p.shown_length_mm)) return;
+  p.arc_colours->SetRange(0.0, length_mm);
+  p.tube_mapper->SetScalarRange(0.0, length_mm);
+  p.shown_length_mm = length_mm;
+}
+
 void SceneRenderer::draw(const SceneInstant& instant) {
   Pipeline& p = *pipeline_;
   if (instant.centreline_mm.size() < 2) throw std::invalid_argument("a centreline needs >= 2 points");
-  p.tube->SetInputData(polylineOf(instant.centreline_mm));
-  p.tube->Update();
-  // The legend's range changes only when the instrument does: rebuilding it every frame cost a
-  // sixth of the frame.
-  const double* arc_range = p.tube->GetOutput()->GetPointData()->GetArray("ArcLength")->GetRange();
-  const double* shown = p.tube_mapper->GetScalarRange();
-  if (arc_range[0] != shown[0] || arc_range[1] != shown[1]) p.tube_mapper->SetScalarRange(arc_range[0], arc_range[1]);
-  p.beads->SetInputData(pointsOf(instant.sensors_mm));
+  const Stopwatch geometry;
+  placeInstrument(instant);
   p.caption->SetInput(instant.caption.c_str());
   p.caption->GetTextProperty()->SetColor(instant.warning ? kWarningColour : kCaptionColour);
   showPlanAhead(instant.tip_plan_arc_mm);
-  p.reference->SetVisibility(instant.reference_mm.size() >= 2);
-  if (instant.reference_mm.size() >= 2) p.reference_mapper->SetInputData(polylineOf(instant.reference_mm));
   if (!p.aimed) {
-    aimCamera(p.renderer, p.tube->GetOutput()->GetBounds());
+    aimCamera(p.renderer, p.tube.surface()->GetBounds());
     p.aimed = true;
   }
   if (p.camera == CameraMode::kFollow) follow(p.renderer->GetActiveCamera(), instant.centreline_mm.back());
   if (p.camera == CameraMode::kTip) aimFromTip(p.renderer->GetActiveCamera(), instant.centreline_mm);
+  p.times = FrameTimes{};
+  p.times.geometry_ms = geometry.ms();
+  const Stopwatch render;
   p.window->Render();
+  p.times.render_ms = render.ms();
+  p.times.scene_ms = p.scene_timer.lastMs();
+  p.times.annotations_ms = p.annotations_timer.lastMs();
 }
 
 void SceneRenderer::render(const SceneInstant& instant, const std::string& png_path) {
   Pipeline& p = *pipeline_;
   draw(instant);
+  const Stopwatch capture;
   p.grab->Modified();  // one read of the window for the picture and the video
   p.grab->Update();
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->DeepCopy(p.grab->GetOutput());  // the writer's own: the next frame reuses the grab's
+  p.times.capture_ms = capture.ms();
   p.pictures.submit(image, png_path);
 }
+
+const FrameTimes& SceneRenderer::lastFrameTimes() const { return pipeline_->times; }
 
 void SceneRenderer::startVideo(const std::string& path, double fps) { pipeline_->pictures.startVideo(path, fps); }
 

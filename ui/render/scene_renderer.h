@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "ui/render/frame_times.h"
+
 namespace flexnav {
 
 struct SceneInstant {
@@ -59,8 +61,15 @@ class SceneRenderer {
   /// Waits until every frame is written and places the video; throws the first frame's error.
   void finish();
 
+  /// Where the last frame's time went (render()'s capture included).
+  const FrameTimes& lastFrameTimes() const;
+
  private:
+  void addInstrument(double tube_radius_mm);
+  void setUpWindow(int width, int height);
   void addPlan(const std::vector<Eigen::Vector3d>& plan_mm);
+  void placeInstrument(const SceneInstant& instant);
+  void showArcRange(double length_mm);
   void showPlanAhead(double tip_plan_arc_mm);
 
   struct Pipeline;
