@@ -107,7 +107,7 @@ if (FLEXNAV_WITH_VTK)
   add_executable(video_probe tools/video_probe.cpp)
   target_link_libraries(video_probe PRIVATE flexnav_decoded_video nlohmann_json::nlohmann_json)
   add_executable(flexnav_vtk_tests core/registration/test_vtk_landmark.cpp ui/render/test_picture_writer.cpp
-                 ui/render/test_mp4_writer.cpp plugin/test_print_self.cpp plugin/test_recording_reader.cpp)
+                 ui/render/test_mp4_writer.cpp ui/render/test_instrument_tube.cpp plugin/test_print_self.cpp plugin/test_recording_reader.cpp)
   target_link_libraries(flexnav_vtk_tests PRIVATE flexnav_render flexnav_decoded_video FlexNav::VTK flexnav_io flexnav_core
                         VTK::CommonTransforms VTK::CommonCore GTest::gtest_main)
   target_compile_definitions(flexnav_vtk_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

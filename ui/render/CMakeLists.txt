@@ -11,9 +11,12 @@ find_library(FLEXNAV_SWSCALE swscale REQUIRED)
 add_library(flexnav_render STATIC
   calibration_plot.cpp
   display_check.cpp
+  frame_times.cpp
+  instrument_tube.cpp
   mp4_writer.cpp
   picture_writer.cpp
   paraview_state.cpp
+  polydata_in_place.cpp
   scene_instant.cpp
   scene_renderer.cpp
   signals_plot.cpp
