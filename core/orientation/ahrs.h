@@ -9,7 +9,8 @@
 //  - heading: the offset between the level frame and north, from the horizontal field, low-pass
 //    filtered (tau_mag), and frozen while the field's magnitude or dip differ from the learnt
 //    reference (a magnet nearby); a field that stays different for `new_field_s` is taken as the
-//    new normal;
+//    new normal, unless it does not turn with the world as the gyro says the sensor turns (a
+//    magnet on the sensor, a dead magnetometer: field_rotation_check.h), which gives no heading;
 //  - gyro bias: a Kalman filter (gyro_bias_filter.h) fed by the mean rate at rest and, in
 //    motion, by the inclination corrections. Rest is rate and acceleration steady for rest_s
 //    *and* no turn of the sensor seen by the accelerometer and the magnetometer since the rest
