@@ -61,11 +61,14 @@ void Ahrs::update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, con
   }
   const Eigen::Vector2d correction = correctInclination(accel, period_s);
   const Eigen::Vector3d live = liveField(mag, period_s);
-  const Eigen::Vector3d field = headingField(live, period_s);
-  if (live.squaredNorm() > 0.0) correctHeading(undelayedField(field_check_.usable(live), rate_), field.squaredNorm() == 0.0, period_s);
+  const bool with_field = live.squaredNorm() > 0.0;
+  if (with_field) field_check_.update(rate_, live, period_s);  // field_rotation_check.h
+  const bool world_field = field_check_.verdict() != FieldVerdict::kFollowsSensor;
+  const Eigen::Vector3d field = with_field ? field_check_.usable(live) : live;  // less any offset found
+  if (with_field) correctHeading(undelayedField(field, rate_), !world_field, period_s);
   // A field that does not turn with the world gives no heading, but the turns it still shows
   // (the Earth's part of it turns) keep a slow rotation from passing for rest.
-  detectRest(gyro, accel, field.squaredNorm() > 0.0 ? field : live, period_s);
+  detectRest(gyro, accel, world_field ? field : live, period_s);
   const RestRate rest{atRest(), rest_with_field_, atRest() ? restRate(period_s) : Eigen::Vector3d::Zero()};
   bias_filter_.update(q6_.toRotationMatrix(), correction / period_s, rest, period_s);
 }
@@ -81,15 +84,6 @@ Eigen::Vector3d Ahrs::liveField(const Eigen::Vector3d& mag, double period_s) {
   last_field_ = mag;
   const bool stuck = same_field_s_ >= kStuckField_s && same_field_turn_ > settings_.bias.max_bias_radps * same_field_s_;
   return stuck ? Eigen::Vector3d::Zero() : mag;
-}
-
-// The live field less any offset found, zero where it does not turn with the world as the gyro
-// says the sensor turns (field_rotation_check.h).
-Eigen::Vector3d Ahrs::headingField(const Eigen::Vector3d& live, double period_s) {
-  if (live.squaredNorm() == 0.0) return live;
-  field_check_.update(rate_, live, period_s);
-  if (field_check_.verdict() == FieldVerdict::kFollowsSensor) return Eigen::Vector3d::Zero();
-  return field_check_.usable(live);
 }
 
 void Ahrs::integrateGyro(const Eigen::Vector3d& rate, double period_s) {

@@ -81,7 +81,6 @@ class Ahrs {
 
  private:
   Eigen::Vector3d liveField(const Eigen::Vector3d& mag, double period_s);
-  Eigen::Vector3d headingField(const Eigen::Vector3d& live, double period_s);
   void integrateGyro(const Eigen::Vector3d& rate, double period_s);
   Eigen::Vector2d correctInclination(const Eigen::Vector3d& accel, double period_s);
   Eigen::Vector3d undelayedField(const Eigen::Vector3d& mag, const Eigen::Vector3d& rate) const;

@@ -37,8 +37,8 @@ void FieldRotationCheck::update(const Eigen::Vector3d& rate_radps, const Eigen::
 // Whether the field less `offset` stayed still in the gyro frame over the window, to within a
 // share of the change a world field makes in the sensor frame over the same turn.
 bool FieldRotationCheck::explains(const Eigen::Vector3d& offset) const {
-  const Eigen::Vector3d unexplained = (field_lp_ - gyro_lp_ * offset) - (window_field_ - window_gyro_ * offset);
   const Eigen::Vector3d world = window_field_ - window_gyro_ * offset;
+  const Eigen::Vector3d unexplained = (field_lp_ - gyro_lp_ * offset) - world;
   const Eigen::Vector3d predicted_change = gyro_q_.conjugate() * world - window_q_.conjugate() * world;
   return unexplained.norm() < settings_.max_unexplained * predicted_change.norm();
 }
