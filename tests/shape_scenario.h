@@ -64,8 +64,10 @@ inline PoseTrack noisyTrack(const std::vector<std::pair<double, Pose>>& truth, d
 
 /// The scenario's simulation of `motion` (kept in the scenario) with the instrument's base where
 /// the motion starts.
+/// `magnets`: beside the path during the procedure, not in the calibration beforehand.
 inline ShapeScenario simulatedScenario(InstrumentConfig instrument, std::shared_ptr<InstrumentMotion> motion,
-                                       std::uint64_t seed, bool sensor_errors) {
+                                       std::uint64_t seed, bool sensor_errors,
+                                       const std::vector<MagneticDipole>& magnets = {}) {
   ShapeScenario s;
   s.instrument = std::move(instrument);
   s.motion = std::move(motion);
@@ -73,7 +75,9 @@ inline ShapeScenario simulatedScenario(InstrumentConfig instrument, std::shared_
   settings.seed = seed;
   settings.mems = sensor_errors ? MemsSpec::icm20948() : MemsSpec::ideal();
   s.instrument.base = s.motion->segmentFrames(0.0, {0.0}).front();
-  s.truth = simulateChain(*s.motion, s.instrument, settings);
+  SimulationSettings procedure = settings;
+  procedure.earth.magnets = magnets;
+  s.truth = simulateChain(*s.motion, s.instrument, procedure);
   std::map<int, std::vector<ImuSample>> raw = bySensor(s.truth.imu);
   s.calibrated = sensor_errors ? applyCalibration(calibrateFromSimulatedTumble(s.instrument, settings), std::move(raw)) : std::move(raw);
   s.tracked_base = noisyTrack(s.truth.base_poses, 0.2, 0.05, seed + 1);
@@ -99,6 +103,37 @@ inline ShapeScenario makeShapeScenario(int sensors, double seconds, std::uint64_
                               : std::move(insertion.motion);
   if (twist) motion = std::make_unique<TwistedMotion>(std::move(motion), handleTwistProfile(seconds, seed));
   return simulatedScenario(instrument, std::move(motion), seed, sensor_errors);
+}
+
+/// A magnet (a steel tray, a table's motor) `beside_mm` from the demo insertion's path at the
+/// point `at_arc_mm` along it from the entry, on the side (of across the path, above, below) where
+/// nothing else of the path, nor the instrument as it starts, comes nearer; its moment
+/// `moment_Am2` (0.15 A m^2 gives 30 uT at 100 mm on its axis, the Earth's field is 50)
+/// horizontal and across the path.
+inline MagneticDipole magnetBesidePath(const InstrumentConfig& instrument, double seconds, double at_arc_mm,
+                                       double beside_mm, double moment_Am2) {
+  InsertionScenario insertion = demoInsertion(instrument, seconds);
+  const Polyline path = insertion.path.knotPositions();
+  const std::vector<Pose> start = insertion.motion->segmentFrames(0.0, instrument.sensorArcs_mm());
+  const std::vector<double> arcs = cumulativeArcLength(path);
+  const size_t k = std::min<size_t>(path.size() - 2, std::lower_bound(arcs.begin(), arcs.end(), at_arc_mm) - arcs.begin());
+  const Eigen::Vector3d across = (path[k + 1] - path[k]).cross(Eigen::Vector3d::UnitZ()).normalized();
+  MagneticDipole best{path[k] + beside_mm * across, moment_Am2 * across};
+  double clearance = 0.0;
+  for (const Eigen::Vector3d& side : {across, Eigen::Vector3d(-across), Eigen::Vector3d::UnitZ().eval(), Eigen::Vector3d(-Eigen::Vector3d::UnitZ())}) {
+    const Eigen::Vector3d at = path[k] + beside_mm * side;
+    double nearest = distanceToPolyline(at, path);
+    for (const Pose& sensor : start) nearest = std::min(nearest, (sensor.position_mm - at).norm());
+    if (nearest > clearance) clearance = nearest, best.position_mm = at;
+  }
+  return best;
+}
+
+/// The demo insertion (no twist, no loop) with `magnets` beside its path.
+inline ShapeScenario makeMagnetScenario(int sensors, double seconds, std::uint64_t seed,
+                                        const std::vector<MagneticDipole>& magnets) {
+  const InstrumentConfig instrument = shapeInstrument(sensors);
+  return simulatedScenario(instrument, std::move(demoInsertion(instrument, seconds).motion), seed, true, magnets);
 }
 
 /// The insertion while a loop forms (`simulate --loop-bulge-mm`), the handle twisted or not.

@@ -5,6 +5,7 @@ add_library(flexnav_sim STATIC
   chain_simulator.cpp
   cradle_bending.cpp
   deforming_insertion.cpp
+  earth_model.cpp
   follow_the_leader.cpp
   handle_twist.cpp
   imu_kinematics.cpp

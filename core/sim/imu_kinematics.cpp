@@ -40,7 +40,7 @@ std::vector<IdealReading> idealReadings(const InstrumentMotion& motion,
     readings[i].sensor_to_world = now[i];
     readings[i].gyro_radps = (forward - backward) / (2.0 * step_s);
     readings[i].accel_mps2 = q.conjugate() * (accel_world_mps2 - earth.gravityWorld_mps2());
-    readings[i].mag_uT = q.conjugate() * earth.fieldWorld_uT();
+    readings[i].mag_uT = q.conjugate() * earth.fieldAt_uT(now[i].position_mm);
   }
   return readings;
 }

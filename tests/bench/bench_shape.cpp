@@ -126,6 +126,37 @@ void seedSpreadRows(double seconds, const std::vector<int>& sensor_counts, bool 
   }
 }
 
+// The strongest field any sensor read, uT: how far the magnet took it from the Earth's 50.
+double strongestField_uT(const testing::ShapeScenario& s) {
+  double strongest = 0.0;
+  for (const auto& [sensor, samples] : s.calibrated)
+    for (const ImuSample& sample : samples) strongest = std::max(strongest, sample.mag_uT.norm());
+  return strongest;
+}
+
+// A magnet (0.15 A m^2) 100 mm beside the path, level with 300 mm into it, so that most sensors
+// pass it; the same seeds and motion without it. Target: tip rms with it <= 1.15x without.
+void magnetRows(double seconds) {
+  const std::vector<std::uint64_t> seeds{3, 7, 11, 19};
+  const MagneticDipole magnet = testing::magnetBesidePath(testing::shapeInstrument(32), seconds, 300.0, 100.0, 0.15);
+  std::printf("a magnet of 0.15 A m^2 100 mm beside the path (32 sensors), against the same run without it\n");
+  std::printf("| seed | strongest field uT | replay rms | replay tip rms | live rms | live tip rms |\n|---|---|---|---|---|---|\n");
+  for (std::uint64_t seed : seeds)
+    for (const bool with : {false, true}) {
+      const testing::ShapeScenario s = testing::makeMagnetScenario(32, seconds, seed, with ? std::vector<MagneticDipole>{magnet} : std::vector<MagneticDipole>{});
+      std::printf("| %llu %s | %.0f |", static_cast<unsigned long long>(seed), with ? "magnet" : "none", strongestField_uT(s));
+      for (const double look_ahead_s : {10.0, 0.0}) {
+        ShapePipelineSettings settings;
+        settings.every_s = 0.5;
+        settings.look_ahead_s = look_ahead_s;
+        const ShapeError e = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings), s.truth.centrelines);
+        std::printf(" %.2f | %.2f |", e.rms_mm, e.tip_rms_mm);
+      }
+      std::printf("\n");
+      std::fflush(stdout);
+    }
+}
+
 // The loop scenario (simulate --loop-bulge-mm 34): the path from 200 to 420 mm bulging 34 mm
 // sideways (44 mm longer at the peak) from 1/3 to 0.48 of the run and relaxing to half by 0.75
 // of it; every seed, replay and live, with and without the handle twisted; then the same seeds
@@ -278,12 +309,17 @@ BENCHMARK(BM_Reconstruct32)->Arg(static_cast<int>(ShapeMethod::kSmooth))->Arg(st
 
 int main(int argc, char** argv) {
   double seconds = 120.0;
-  bool table = true, seeds_only = false, loops_only = false;
+  bool table = true, seeds_only = false, loops_only = false, magnet_only = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-table") == 0) table = false;
     if (std::strcmp(argv[i], "--seeds-only") == 0) seeds_only = true;  // the 32-sensor seed rows, with and without twist
-    if (std::strcmp(argv[i], "--loops-only") == 0) loops_only = true;  // the loop rows and the 32-sensor no-loop rows
+    if (std::strcmp(argv[i], "--loops-only") == 0) loops_only = true;
+    if (std::strcmp(argv[i], "--magnet-only") == 0) magnet_only = true;  // the magnet beside the path, with and without  // the loop rows and the 32-sensor no-loop rows
     if (std::strncmp(argv[i], "--seconds=", 10) == 0) seconds = std::atof(argv[i] + 10);
+  }
+  if (magnet_only) {
+    magnetRows(seconds);
+    return 0;
   }
   if (loops_only) {
     loopRows(seconds);

@@ -199,5 +199,29 @@ TEST(ShapeOnTheSimulator, ThePathMemoryStaysOutOfTheWayWhenTheShaftBendsInPlace)
   EXPECT_LT(instant.rms_mm, 12.0);
 }
 
+TEST(ShapeOnTheSimulator, AMagnetBesideThePathIsOutvotedByTheWholeChain) {
+  // 0.15 A m^2, 100 mm beside the path 300 mm in (core/sim/earth_model.h): the sensors that pass
+  // it, and those that stay near it as the colon folds back, see up to 58 uT against the Earth's
+  // 52. Each sensor's own tests (10 % and 10 deg) let most of it through, and a field changed for
+  // 20 s became its new normal: the live tip was 26.5 mm rms against 4.1 without the magnet.
+  const double seconds = 120.0;
+  const MagneticDipole magnet = testing::magnetBesidePath(testing::shapeInstrument(32), seconds, 300.0, 100.0, 0.15);
+  const testing::ShapeScenario clean = testing::makeMagnetScenario(32, seconds, 3, {});
+  const testing::ShapeScenario near = testing::makeMagnetScenario(32, seconds, 3, {magnet});
+  ShapePipelineSettings live;
+  live.every_s = 0.5;
+  const auto tipOf = [&](const testing::ShapeScenario& s, const ShapePipelineSettings& settings) {
+    return compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings), s.truth.centrelines);
+  };
+  const ShapeError without = tipOf(clean, live), with = tipOf(near, live);
+  EXPECT_LT(with.tip_rms_mm, 1.25 * without.tip_rms_mm);  // 4.81 against 4.08 measured
+  EXPECT_LT(with.rms_mm, without.rms_mm + 0.5);           // 1.65 and 1.32
+  ShapePipelineSettings each_alone = live;                 // only each sensor's own tests
+  each_alone.orientation.field_disagreement_deg = 180.0;
+  each_alone.orientation.field_norm_tolerance_uT = 1e9;
+  each_alone.orientation.field_dip_tolerance_deg = 180.0;
+  EXPECT_GT(tipOf(near, each_alone).tip_rms_mm, 3.0 * without.tip_rms_mm);
+}
+
 }  // namespace
 }  // namespace flexnav
