@@ -19,9 +19,12 @@ add_library(flexnav_core STATIC
   calibration/still_detector.cpp
   calibration/triad_calibration.cpp
   orientation/ahrs.cpp
+  orientation/ahrs_candidates.cpp
+  orientation/ahrs_selection.cpp
   orientation/field_rotation_check.cpp
   orientation/chain_orientation.cpp
   orientation/gyro_bias_filter.cpp
+  orientation/leave_one_trial_out.cpp
   orientation/orientation_error.cpp
   orientation/orientation_paper.cpp
   orientation/trajectory.cpp

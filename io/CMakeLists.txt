@@ -16,6 +16,7 @@ add_library(flexnav_io STATIC
   files/input_paths.cpp
   files/instrument_json.cpp
   files/orientation_csv.cpp
+  files/broad_trials.cpp
   files/path_json.cpp
   files/plus_sequence.cpp
   files/plus_track.cpp

@@ -20,6 +20,8 @@ add_executable(flexnav_core_tests
   core/orientation/test_slow_rotation.cpp
   core/orientation/test_field_rotation.cpp
   core/orientation/test_trajectory.cpp
+  core/orientation/test_leave_one_trial_out.cpp
+  core/orientation/test_ahrs_selection.cpp
   core/registration/test_registration.cpp
   core/registration/test_registration_accuracy.cpp
   core/shape/test_forming_loop_events.cpp
@@ -44,6 +46,7 @@ gtest_discover_tests(flexnav_core_tests DISCOVERY_TIMEOUT 60)
 add_executable(flexnav_io_tests
   io/devices/test_digitizer.cpp
   io/files/test_atomic_file.cpp
+  io/files/test_broad_trials.cpp
   io/files/test_bounded_json.cpp
   io/files/test_calibrated_imu_chain.cpp
   io/files/test_csv_table.cpp

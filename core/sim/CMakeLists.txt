@@ -15,5 +15,7 @@ add_library(flexnav_sim STATIC
   raw_chain_generator.cpp
   scenarios.cpp
   sensor_rotation.cpp
+  sensor_disturbances.cpp
+  ahrs_test_cases.cpp
   simulated_calibration.cpp)
 target_link_libraries(flexnav_sim PUBLIC flexnav_core)

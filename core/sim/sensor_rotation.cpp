@@ -32,20 +32,20 @@ SensorRotationCase rotationCase(const std::string& name, const Eigen::Vector3d& 
 
 }  // namespace
 
-SensorRecording simulateSensorRotation(const SensorRotationCase& c, const Eigen::Quaterniond& start, double rate_hz,
-                                       const SensorNoise& noise, std::uint64_t seed, const EarthModel& earth) {
+SensorRecording simulateSensorMotion(const std::function<Eigen::Quaterniond(double t_s)>& orientation, double duration_s,
+                                     double rate_hz, const SensorNoise& noise, std::uint64_t seed, const EarthModel& earth) {
   std::mt19937_64 rng(seed);
   const MemsSpec spec = noise.datasheet_noise ? noiseOnly() : MemsSpec::ideal();
   TriadErrors accel(spec.accel, rng), gyro(spec.gyro, rng), mag(spec.mag, rng);
   SensorRecording r;
   const double period_s = 1.0 / rate_hz;
-  const int n = static_cast<int>(std::floor(c.duration_s * rate_hz)) + 1;
+  const int n = static_cast<int>(std::floor(duration_s * rate_hz)) + 1;
   bool saturated = false;
   for (int k = 0; k < n; ++k) {
     const double t = k * period_s;
-    const Eigen::Quaterniond q = orientationAt(c, start, t);
+    const Eigen::Quaterniond q = orientation(t);
     // The mean rate over the period before the sample (a MEMS gyro's output is low-passed so).
-    const Eigen::Quaterniond before = orientationAt(c, start, t - period_s);
+    const Eigen::Quaterniond before = orientation(t - period_s);
     const Eigen::AngleAxisd turn(before.conjugate() * q);  // in the sensor frame
     ImuSample s;
     s.t_s = t;
@@ -56,6 +56,11 @@ SensorRecording simulateSensorRotation(const SensorRotationCase& c, const Eigen:
     r.truth.push_back(q);
   }
   return r;
+}
+
+SensorRecording simulateSensorRotation(const SensorRotationCase& c, const Eigen::Quaterniond& start, double rate_hz,
+                                       const SensorNoise& noise, std::uint64_t seed, const EarthModel& earth) {
+  return simulateSensorMotion([&](double t) { return orientationAt(c, start, t); }, c.duration_s, rate_hz, noise, seed, earth);
 }
 
 std::vector<SensorRotationCase> slowRotationSuite(double still_s) {

@@ -2,7 +2,8 @@
 // One sensor turning about a fixed axis without moving its position: the slow rotations a scope's
 // sensors make (a handle twisted slowly, a bend forming, a pause that drifts), which a rest
 // detector can take for rest. Readings are exact (gyro: the mean rate over each sample period) or
-// carry the datasheet's noise and a constant gyro bias, what a calibrated sensor still has.
+// carry the datasheet's noise and a constant gyro bias, what a calibrated sensor still has. Any
+// other motion of a sensor that stays in place can be given as its orientation over time.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -31,6 +32,11 @@ struct SensorRecording {
   std::vector<ImuSample> samples;
   std::vector<Eigen::Quaterniond> truth;  // sensor to ENU, one per sample
 };
+
+/// The sensor's orientation (sensor to ENU) at each time from 0 to `duration_s`, sampled at `rate_hz`.
+SensorRecording simulateSensorMotion(const std::function<Eigen::Quaterniond(double t_s)>& orientation, double duration_s,
+                                     double rate_hz, const SensorNoise& noise, std::uint64_t seed,
+                                     const EarthModel& earth = {});
 
 SensorRecording simulateSensorRotation(const SensorRotationCase& c, const Eigen::Quaterniond& start, double rate_hz,
                                        const SensorNoise& noise, std::uint64_t seed, const EarthModel& earth = {});

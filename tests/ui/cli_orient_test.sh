@@ -15,6 +15,13 @@ check "header t,qw,qx,qy,qz" test "$(head -1 "$work/q.csv")" = "t,qw,qx,qy,qz"
 check "eval-orientation prints the three errors" grep -q "01_undisturbed_slow_rotation_A" "$work/eval.txt"
 "$flexnav" eval-orientation --batch "$source_dir/tests/data/broad" --method paper > "$work/batch.txt"
 check "batch mode prints a mean" grep -q "mean over 2 trials" "$work/batch.txt"
+"$flexnav" eval-orientation --batch "$source_dir/tests/data/broad" --loto > "$work/loto.txt" 2> "$work/loto_progress.txt"
+check "--loto exits 0" test $? -eq 0
+check "--loto: each held-out excerpt with its chosen constants" grep -q "^28_disturbed_stationary_magnet_A .*tau_mag_s" "$work/loto.txt"
+check "--loto prints the leave-one-out mean" grep -q "^LOTO mean over 2 trials" "$work/loto.txt"
+check "--loto prints the defaults' in-sample mean" grep -q "^in-sample, the defaults .*1.75" "$work/loto.txt"
+check "--loto counts the folds keeping each default" grep -q "folds keeping the default: tau_mag_s .* of 2" "$work/loto.txt"
+check "--loto's progress goes to stderr" grep -q "scored 12 of 12 sets" "$work/loto_progress.txt"
 
 "$flexnav" trajectory --input "$trial" --method zupt --out "$work/r.csv" > /dev/null
 check "trajectory: one position per sample" test "$(tail -n +2 "$work/r.csv" | wc -l)" -eq "$(grep -v '^#' "$trial" | tail -n +2 | wc -l)"
@@ -26,6 +33,10 @@ printf 't,gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z\n0,0,0,0,0,0,9.8
 expect_error "missing columns" "missing column(s) gyr_z" orient --input "$work/columns.csv" --out "$work/never.csv"
 expect_error "time not increasing" "time does not increase" orient --input "$work/time.csv" --out "$work/never.csv"
 expect_error "unknown method" "method" orient --input "$trial" --method magic --out "$work/never.csv"
+expect_error "--loto needs a batch" "--loto needs --batch" eval-orientation --loto
+expect_error "--loto is for the AHRS" "not with --method paper" eval-orientation --batch "$source_dir/tests/data/broad" --loto --method paper
+expect_error "--with-sim needs --loto" "go with --loto" eval-orientation --batch "$source_dir/tests/data/broad" --with-sim
+expect_error "unknown grid" "grid" eval-orientation --batch "$source_dir/tests/data/broad" --loto --grid huge
 expect_error "eval needs inputs" "give --estimate and --reference" eval-orientation --estimate "$work/q.csv"
 expect_error "reference without ground truth" "missing column(s) opt_qw" eval-orientation --estimate "$work/q.csv" --reference "$work/q.csv"
 expect_error "trajectory: unknown method" "method" trajectory --input "$trial" --method magic --out "$work/never.csv"

@@ -10,6 +10,7 @@ add_executable(flexnav
   cmd_info.cpp
   cmd_mesh_info.cpp
   cmd_orient.cpp
+  orientation_choice_report.cpp
   cmd_plan.cpp
   cmd_record.cpp
   cmd_register.cpp

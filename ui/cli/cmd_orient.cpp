@@ -1,18 +1,21 @@
 // flexnav orient and eval-orientation: each sensor's orientation (paper section 3 as the
 // baseline "paper", FlexNav's AHRS as "ahrs") and the BROAD benchmark's error measures.
-#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <iostream>
 #include <memory>
 
 #include "core/orientation/ahrs.h"
+#include "core/orientation/ahrs_selection.h"
 #include "core/orientation/orientation_error.h"
 #include "core/orientation/orientation_paper.h"
 #include "core/orientation/trajectory.h"
+#include "core/sim/ahrs_test_cases.h"
+#include "io/files/broad_trials.h"
 #include "io/files/orientation_csv.h"
 #include "io/files/text_format.h"
 #include "ui/cli/commands.h"
+#include "ui/cli/orientation_choice_report.h"
 
 namespace flexnav {
 
@@ -32,20 +35,33 @@ std::string errorLine(const std::string& name, const OrientationErrorRms& e) {
 const char* kHeader = "trial                                   total  heading  inclin.  samples (RMS, deg)\n";
 
 void runBatch(const std::string& folder, const std::string& method) {
-  std::vector<std::filesystem::path> trials;
-  for (const auto& entry : std::filesystem::directory_iterator(folder))
-    if (entry.path().extension() == ".csv") trials.push_back(entry.path());
-  std::sort(trials.begin(), trials.end());
-  if (trials.empty()) throw std::invalid_argument(folder + ": no .csv trials");
+  const std::vector<OrientationTrial> trials = readBroadTrials(folder);
   std::cout << "method " << method << "\n" << kHeader;
   std::vector<OrientationErrorRms> errors;
-  for (const auto& path : trials) {
-    const CsvTable table = CsvTable::read(path.string());
-    const OrientationReference ref = readOrientationReference(table);
-    errors.push_back(orientationErrorRms(orient(readNineAxis(table), method), ref.orientation, ref.counts));
-    std::cout << errorLine(path.stem().string(), errors.back()) << std::flush;
+  for (const OrientationTrial& t : trials) {
+    errors.push_back(orientationErrorRms(orient(t.samples, method), t.reference, t.counts));
+    std::cout << errorLine(t.name, errors.back()) << std::flush;
   }
   std::cout << errorLine("mean over " + std::to_string(trials.size()) + " trials", meanOrientationError(errors));
+}
+
+struct ChoiceOptions {
+  bool loto = false, with_sim = false;
+  std::string grid = "free";
+};
+
+void runChoice(const std::string& folder, const ChoiceOptions& options) {
+  AhrsChoiceCases cases{readBroadTrials(folder), {}, {}};
+  if (cases.trials.size() < 2) throw std::invalid_argument(folder + ": --loto needs at least 2 trials");
+  if (options.with_sim) {
+    cases.for_choosing = ahrsTestTrials(true);
+    cases.held_out = ahrsTestTrials(false);
+  }
+  const std::vector<CandidateConstant> grid = options.grid == "wide" ? ahrsWideCandidateGrid() : ahrsCandidateGrid();
+  const AhrsChoiceReport report = chooseAhrsSettings(cases, grid, {}, [](size_t done, size_t total) {
+    std::cerr << "\rscored " << done << " of " << total << " sets" << (done == total ? "\n" : "") << std::flush;
+  });
+  printAhrsChoice(std::cout, cases, report, grid);
 }
 
 void runEvaluation(const std::string& estimate_csv, const std::string& reference_csv) {
@@ -98,8 +114,26 @@ void addTrajectoryCommand(CLI::App& app) {
   t->callback([tr, still_s] { runTrajectory((*tr)["input"], (*tr)["method"], *still_s, (*tr)["out"]); });
 }
 
+void addChoiceOptions(CLI::App* ev, ChoiceOptions& c) {
+  ev->add_flag("--loto", c.loto, "with --batch: choose the AHRS's free constants on a declared grid leaving one trial\n"
+               "out: per trial its error with the constants chosen on the others, their mean, and the in-sample\n"
+               "means of the defaults and of the set chosen on all trials");
+  ev->add_option("--grid", c.grid, "with --loto: free (tau_mag_s, mag_delay_s, rest_s: 12 sets, a few seconds) or wide\n"
+                 "(also rest_turn_deg, rest_field_sigmas: 108 sets, about a minute for 9 trials)")
+      ->check(CLI::IsMember({"free", "wide"}))->capture_default_str();
+  ev->add_flag("--with-sim", c.with_sim, "with --loto: simulated cases (magnets on and near the sensor, vibration, slow\n"
+               "and fast turns) join every fold's choice, and as many others, held out of it, are scored");
+}
+
+void checkChoiceOptions(const Options& e, const ChoiceOptions& c) {
+  if (c.loto && e.at("batch").empty()) throw std::invalid_argument("--loto needs --batch FOLDER");
+  if (c.loto && e.at("method") != "ahrs") throw std::invalid_argument("--loto chooses the AHRS's constants: not with --method paper");
+  if (!c.loto && (c.with_sim || c.grid != "free")) throw std::invalid_argument("--with-sim and --grid go with --loto");
+}
+
 void addEvalOrientationCommand(CLI::App& app) {
   auto e = std::make_shared<Options>();
+  auto choice = std::make_shared<ChoiceOptions>();
   (*e)["method"] = "ahrs";
   CLI::App* ev = app.add_subcommand("eval-orientation", "The BROAD benchmark's errors (total, heading, inclination RMS in\n"
                                     "degrees over movement samples) of an estimate against a trial's reference; --batch: run\n"
@@ -108,7 +142,10 @@ void addEvalOrientationCommand(CLI::App& app) {
   ev->add_option("--reference", (*e)["reference"], "the trial CSV (opt_qw..opt_qz, movement)")->check(CLI::ExistingFile);
   ev->add_option("--batch", (*e)["batch"], "folder of BROAD trial CSVs")->check(CLI::ExistingDirectory);
   ev->add_option("--method", (*e)["method"], "with --batch: ahrs or paper")->check(CLI::IsMember({"ahrs", "paper"}))->capture_default_str();
-  ev->callback([e] {
+  addChoiceOptions(ev, *choice);
+  ev->callback([e, choice] {
+    checkChoiceOptions(*e, *choice);
+    if (choice->loto) return runChoice((*e)["batch"], *choice);
     if (!(*e)["batch"].empty()) return runBatch((*e)["batch"], (*e)["method"]);
     if ((*e)["estimate"].empty() || (*e)["reference"].empty())
       throw std::invalid_argument("give --estimate and --reference, or --batch FOLDER");
