@@ -33,30 +33,47 @@
 
 namespace flexnav {
 
+// Each constant has its physical or published reason beside it, or was chosen leave-one-trial-out
+// on the 9 BROAD trials with the simulated cases for choosing (ahrs_candidates.h; `flexnav
+// eval-orientation --batch DIR --loto --with-sim`; docs/orientation.md): "LOTO: k of 9" is how
+// many folds, each choosing on the other 8 trials, kept the value.
 struct AhrsSettings {
   // VQF's 3 s (Laidig & Seel 2022). The second-order filter at 3 s against the first-order one at
   // its best 5 s, on the 9 BROAD trials: inclination 0.57 against 0.99 deg, total 1.99 against
   // 2.23 deg (grid 2..9 s: 3 s and 4 s do equally well, 1.99 and 1.98).
   double tau_acc_s = 3.0;
-  double tau_mag_s = 15.0;  // VQF uses 9 s; on the 9 BROAD trials 15 s did best (grid 3..60 s)
-  double rest_s = 1.0;               // steady this long counts as rest
-  double rest_gyro_radps = 0.035;    // 2 deg/s deviation from the rate's low-pass
+  // LOTO (9, 15, 25 s): 25 s in 9 of 9 folds (LOTO mean 1.86 deg against 1.89 for 15 s in sample),
+  // but the held-out simulated cases get worse with it (0.96 -> 0.98 deg, four of five): kept.
+  // VQF uses 9 s (BROAD 2.17 deg).
+  double tau_mag_s = 15.0;
+  double rest_s = 1.0;  // steady this long counts as rest. LOTO (1, 1.5 s): 9 of 9 (1 of 9 on BROAD alone)
+  // VQF's restThGyr (2 deg/s deviation from the rate's low-pass) and restThAcc.
+  double rest_gyro_radps = 0.035;
   double rest_accel_mps2 = 0.5;
-  // A rest ends when the fields have turned more than this since it began (about gravity: more
-  // than rest_field_sigmas of the field's noise, if that is larger). Grid on the slow-rotation
-  // suite and the undisturbed BROAD trials (docs/orientation.md).
+  // A rest ends when the fields have turned more than this since it began: what the largest
+  // bias a calibration leaves (0.3 deg/s) turns in rest_s, so a rotation as fast as any bias ends
+  // the rest before it counts (a slower one is taken out of the rest's mean rate); over 20 times
+  // the accelerometer's low-passed direction noise (ICM-20948: 0.013 deg).
   double rest_turn_deg = 0.3;
+  // About gravity: this many standard deviations of the field direction's noise, if that is
+  // more: noise alone ends a rest about once in 2 million samples (two-sided). (Both limits were
+  // first chosen on the slow-rotation suite and five BROAD trials; the simulator is flat over
+  // 0.2-0.5 deg and 3-8 sigmas, and choosing them on BROAD does not carry over: LOTO 2.05 deg
+  // with them in the grid.)
   double rest_field_sigmas = 5.0;
-  double field_tolerance = 0.1;      // relative magnitude change that marks a disturbance
+  // VQF's magNormTh, magDipTh and magNewTime: relative magnitude change and dip change that mark a
+  // disturbance, and how long a changed field lasts before it is the new normal.
+  double field_tolerance = 0.1;
   double dip_tolerance_deg = 10.0;
   double new_field_s = 20.0;
   // The myon aktos-t of BROAD: its gyro lags the optical reference by 0.72 samples (2.5 ms) on
   // all 9 trials (rate cross-correlation), its magnetometer lags the gyro by 3.6 samples (12.6 ms).
   // Set these to your IMU's filter delays.
   double gyro_delay_s = 0.0025;
-  // 0: compensating the measured 12.6 ms takes out a field heading error of up to 8 deg in fast
-  // turns, but that error had been cancelling the gyro's heading drift in such turns (about
-  // 0.1 deg/s): on BROAD trials 21 and 28 get worse, five others better, mean 2.06 against 1.99 deg.
+  // LOTO (0, 12.6 ms): 0 in 9 of 9. Compensating the measured 12.6 ms takes out a field heading
+  // error of up to 8 deg in fast turns, but that error had been cancelling the gyro's heading
+  // drift in such turns (about 0.1 deg/s): BROAD trials 21 and 28 get worse, the mean 1.95 against
+  // 1.89 deg.
   double mag_delay_s = 0.0;
   GyroBiasSettings bias;
   FieldRotationSettings field_rotation;
