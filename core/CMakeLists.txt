@@ -19,6 +19,8 @@ add_library(flexnav_core STATIC
   calibration/still_detector.cpp
   calibration/triad_calibration.cpp
   orientation/ahrs.cpp
+  orientation/field_account.cpp
+  orientation/field_report.cpp
   orientation/field_rotation_check.cpp
   orientation/chain_orientation.cpp
   orientation/gyro_bias_filter.cpp

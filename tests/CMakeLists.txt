@@ -18,6 +18,7 @@ add_executable(flexnav_core_tests
   core/orientation/test_broad_orientation.cpp
   core/orientation/test_orientation.cpp
   core/orientation/test_slow_rotation.cpp
+  core/orientation/test_field_account.cpp
   core/orientation/test_field_rotation.cpp
   core/orientation/test_trajectory.cpp
   core/registration/test_registration.cpp

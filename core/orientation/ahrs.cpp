@@ -5,6 +5,7 @@
 
 #include "core/common/lowpass_gain.h"
 #include "core/common/units.h"
+#include "core/orientation/field_account.h"
 
 namespace flexnav {
 
@@ -29,12 +30,6 @@ Eigen::Quaterniond levelling(const Eigen::Vector3d& v) {
   if (w < 1e-6) return Eigen::Quaterniond(0.0, 1.0, 0.0, 0.0);  // upside down: half a turn about x
   return Eigen::Quaterniond(w, 0.5 * u.y() / w, -0.5 * u.x() / w, 0.0);
 }
-
-// The Earth's field is 22 uT at its weakest (South Atlantic); less is no field, or no magnetometer.
-constexpr double kWeakestEarthField_uT = 10.0;
-// A magnetometer's slowest output rate is 10 Hz (AK09916: 10-100 Hz), so a sample rate above it
-// repeats readings for up to 0.1 s; five outputs alike are a dead one.
-constexpr double kStuckField_s = 0.5;
 
 }  // namespace
 
@@ -77,13 +72,18 @@ void Ahrs::update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, con
 // that repeats one reading while the gyro turns faster than any bias can (noise-free data at
 // rest repeats too, and is live; a turn of a degree moves a live one's reading by five LSBs).
 Eigen::Vector3d Ahrs::liveField(const Eigen::Vector3d& mag, double period_s) {
-  if (!mag.allFinite() || mag.norm() < kWeakestEarthField_uT) return Eigen::Vector3d::Zero();
+  if (!mag.allFinite() || mag.norm() < kWeakestEarthField_uT) {
+    field_use_ = FieldUse::kNone;
+    return Eigen::Vector3d::Zero();
+  }
   const bool same = mag == last_field_;
   same_field_s_ = same ? same_field_s_ + period_s : 0.0;
   same_field_turn_ = same ? same_field_turn_ + rate_.norm() * period_s : 0.0;  // rate_: the last sample's
   last_field_ = mag;
   const bool stuck = same_field_s_ >= kStuckField_s && same_field_turn_ > settings_.bias.max_bias_radps * same_field_s_;
-  return stuck ? Eigen::Vector3d::Zero() : mag;
+  if (!stuck) return mag;  // correctHeading() tells what it did
+  field_use_ = FieldUse::kDead;
+  return Eigen::Vector3d::Zero();
 }
 
 void Ahrs::integrateGyro(const Eigen::Vector3d& rate, double period_s) {
@@ -112,7 +112,11 @@ Eigen::Vector3d Ahrs::undelayedField(const Eigen::Vector3d& mag, const Eigen::Ve
 
 void Ahrs::correctHeading(const Eigen::Vector3d& mag, bool follows_sensor, double period_s) {
   const Eigen::Vector3d m = q6_ * mag;  // z is up here, heading free
-  if (follows_sensor || fieldDisturbed(m, period_s)) return;  // never a new normal from a field that is not the world's
+  if (follows_sensor || fieldDisturbed(m, period_s)) {  // never a new normal from a field that is not the world's
+    field_use_ = follows_sensor ? FieldUse::kFollowsSensor : FieldUse::kDisturbed;
+    return;
+  }
+  field_use_ = field_check_.verdict() == FieldVerdict::kWorldOffset ? FieldUse::kWorldOffset : FieldUse::kWorld;
   // The field's horizontal part must point north (+y): the heading offset that makes it so.
   const double measured = std::atan2(m.x(), m.y());
   if (!heading_started_) {
@@ -222,12 +226,16 @@ void Ahrs::beginRest(bool with_field) {
   rest_turn_.setZero();
 }
 
-std::vector<Eigen::Quaterniond> ahrsOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings) {
+std::vector<Eigen::Quaterniond> ahrsOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings,
+                                                 FieldAccount* field) {
   Ahrs ahrs(settings);
   std::vector<Eigen::Quaterniond> out;
   out.reserve(samples.size());
   for (size_t i = 0; i < samples.size(); ++i) {
-    ahrs.update(samples[i].gyro_radps, samples[i].accel_mps2, samples[i].mag_uT, samplePeriod_s(samples, i));
+    const ImuSample& s = samples[i];
+    const double period_s = samplePeriod_s(samples, i);
+    ahrs.update(s.gyro_radps, s.accel_mps2, s.mag_uT, period_s);
+    if (field) field->add(ahrs, s.gyro_radps, s.mag_uT, false, period_s);
     out.push_back(ahrs.orientation());
   }
   return out;

@@ -29,6 +29,7 @@
 
 #include "core/orientation/butterworth_lowpass.h"
 #include "core/orientation/field_rotation_check.h"
+#include "core/orientation/field_use.h"
 #include "core/orientation/gyro_bias_filter.h"
 
 namespace flexnav {
@@ -77,6 +78,8 @@ class Ahrs {
   /// Whether this sample's field turned with the world (field_rotation_check.h), and the offset in use.
   FieldVerdict fieldVerdict() const { return field_check_.verdict(); }
   const Eigen::Vector3d& fieldOffset() const { return field_check_.offset(); }
+  /// What this sample's reading did for the heading (core/orientation/field_account.h adds them up).
+  FieldUse fieldUse() const { return field_use_; }
   bool atRest() const { return rest_time_s_ >= settings_.rest_s; }
 
  private:
@@ -126,10 +129,14 @@ class Ahrs {
   double field_norm_ = 0.0, field_dip_ = 0.0;
   bool disturbed_ = false;
   double disturbed_time_s_ = 0.0;
+  FieldUse field_use_ = FieldUse::kNone;
 };
 
+class FieldAccount;
+
 /// One sensor's series through one AHRS: the orientation after each sample, each period from the
-/// sample times (samplePeriod_s).
-std::vector<Eigen::Quaterniond> ahrsOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings = {});
+/// sample times (samplePeriod_s). `field`: also add up what each sample's field did (field_account.h).
+std::vector<Eigen::Quaterniond> ahrsOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings = {},
+                                                 FieldAccount* field = nullptr);
 
 }  // namespace flexnav

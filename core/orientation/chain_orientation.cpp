@@ -22,7 +22,8 @@ Eigen::Vector3d componentMedian(std::vector<Eigen::Vector3d> v) {
 }  // namespace
 
 ChainOrientation::ChainOrientation(size_t sensors, const ChainOrientationSettings& settings)
-    : settings_(settings), filters_(sensors, Ahrs(settings.ahrs)), rejected_(sensors, false) {}
+    : settings_(settings), filters_(sensors, Ahrs(settings.ahrs)), rejected_(sensors, false),
+      accounts_(sensors, FieldAccount(settings.ahrs)) {}
 
 bool ChainOrientation::atRest() const {
   return std::all_of(filters_.begin(), filters_.end(), [](const Ahrs& f) { return f.atRest(); });
@@ -51,6 +52,7 @@ void ChainOrientation::update(const std::vector<const ImuSample*>& samples, doub
     // A zero field tells the AHRS to go on without its magnetometer this once.
     const Eigen::Vector3d mag = rejected_[i] ? Eigen::Vector3d::Zero() : s.mag_uT;
     filters_[i].update(s.gyro_radps, s.accel_mps2, mag, period_s);
+    accounts_[i].add(filters_[i], s.gyro_radps, s.mag_uT, rejected_[i], period_s);
   }
   started_ = true;
 }

@@ -9,6 +9,7 @@
 
 #include "core/common/samples.h"
 #include "core/orientation/ahrs.h"
+#include "core/orientation/field_account.h"
 
 namespace flexnav {
 
@@ -30,6 +31,8 @@ class ChainOrientation {
   bool fieldRejected(size_t sensor) const { return rejected_[sensor]; }
   /// The sensor's heading goes without its field now: rejected by the chain or disturbed for its own AHRS.
   bool fieldUnused(size_t sensor) const { return rejected_[sensor] || filters_[sensor].magneticDisturbance(); }
+  /// What each sensor's field did for its heading so far (field_account.h), instrument order.
+  const std::vector<FieldAccount>& fieldAccounts() const { return accounts_; }
 
  private:
   std::vector<bool> disagreeingSensors(const std::vector<const ImuSample*>& samples) const;
@@ -37,6 +40,7 @@ class ChainOrientation {
   ChainOrientationSettings settings_;
   std::vector<Ahrs> filters_;
   std::vector<bool> rejected_;
+  std::vector<FieldAccount> accounts_;
   bool started_ = false;
 };
 

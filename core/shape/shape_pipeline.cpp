@@ -51,22 +51,23 @@ Pose baseAt(const PoseTrack& base, const InstrumentConfig& instrument, double t_
 
 // Either tracker, one instant at a time: `Push` adds that instant's shapes (if any) to `shapes`.
 template <typename Tracker, typename Push>
-std::vector<TimedShape> trackShapes(Tracker& tracker, Push push, const InstrumentConfig& instrument, const Chain& chain,
-                                    const PoseTrack& base, const std::function<void(double)>& progress) {
+ShapeRun trackShapes(Tracker& tracker, Push push, const InstrumentConfig& instrument, const Chain& chain,
+                     const PoseTrack& base, const std::function<void(double)>& progress) {
   const std::vector<ImuSample>& times = *chain.front();
   std::vector<ImuSample> row(chain.size());
-  std::vector<TimedShape> shapes;
+  ShapeRun run;
   for (size_t n = 0; n < times.size(); ++n) {
     for (size_t i = 0; i < chain.size(); ++i) row[i] = (*chain[i])[n];
-    push(tracker, row, baseAt(base, instrument, times[n].t_s), samplePeriod_s(times, n), n + 1 == times.size(), shapes);
+    push(tracker, row, baseAt(base, instrument, times[n].t_s), samplePeriod_s(times, n), n + 1 == times.size(), run.shapes);
     // Often: a shape can take milliseconds, and a stop is noticed here (ui/common/progress.h).
     if (progress && n % 10 == 0) progress(static_cast<double>(n) / times.size());
   }
-  return shapes;
+  run.field = tracker.orientation().fieldAccounts();
+  return run;
 }
 
-std::vector<TimedShape> trackShapes(const InstrumentConfig& instrument, const Chain& chain, const PoseTrack& base,
-                                    const ShapePipelineSettings& settings, const std::function<void(double)>& progress) {
+ShapeRun trackShapes(const InstrumentConfig& instrument, const Chain& chain, const PoseTrack& base,
+                     const ShapePipelineSettings& settings, const std::function<void(double)>& progress) {
   if (settings.look_ahead_s > 0.0) {
     LookAheadTracker tracker(instrument, settings);
     auto push = [](LookAheadTracker& t, const std::vector<ImuSample>& row, const Pose& b, double period, bool last,
@@ -131,6 +132,12 @@ std::vector<TimedShape> reconstructShapes(const InstrumentConfig& instrument,
                                           const std::map<int, std::vector<ImuSample>>& samples,
                                           const PoseTrack& base, const ShapePipelineSettings& settings,
                                           const std::function<void(double)>& progress) {
+  return runShapes(instrument, samples, base, settings, progress).shapes;
+}
+
+ShapeRun runShapes(const InstrumentConfig& instrument, const std::map<int, std::vector<ImuSample>>& samples,
+                   const PoseTrack& base, const ShapePipelineSettings& settings,
+                   const std::function<void(double)>& progress) {
   validateInstrument(instrument);
   if (!(settings.every_s > 0.0)) throw std::invalid_argument("the shape interval must be positive");
   const Chain chain = chainInSensorOrder(instrument, samples);
@@ -138,11 +145,10 @@ std::vector<TimedShape> reconstructShapes(const InstrumentConfig& instrument,
     throw std::invalid_argument("the base poses' times do not overlap the samples' (another clock?)");
   checkShapeBound(instrument, settings.shape);
   checkShapesBound(instrument, chain, settings);
-  std::vector<TimedShape> shapes = settings.method == ShapeMethod::kPaper
-                                       ? paperShapes(instrument, chain, base, settings)
-                                       : trackShapes(instrument, chain, base, settings, progress);
+  ShapeRun run = settings.method == ShapeMethod::kPaper ? ShapeRun{paperShapes(instrument, chain, base, settings), {}}
+                                                        : trackShapes(instrument, chain, base, settings, progress);
   if (progress) progress(1.0);
-  return shapes;
+  return run;
 }
 
 }  // namespace flexnav

@@ -22,4 +22,16 @@ std::vector<TimedShape> reconstructShapes(const InstrumentConfig& instrument,
                                           const PoseTrack& base, const ShapePipelineSettings& settings,
                                           const std::function<void(double)>& progress = {});
 
+struct ShapeRun {
+  std::vector<TimedShape> shapes;
+  // What each sensor's field did for its heading over the whole run (core/orientation/field_account.h),
+  // instrument order; empty for the paper's method, which uses no magnetometer.
+  std::vector<FieldAccount> field;
+};
+
+/// reconstructShapes, with the sensors' field accounts.
+ShapeRun runShapes(const InstrumentConfig& instrument, const std::map<int, std::vector<ImuSample>>& samples,
+                   const PoseTrack& base, const ShapePipelineSettings& settings,
+                   const std::function<void(double)>& progress = {});
+
 }  // namespace flexnav

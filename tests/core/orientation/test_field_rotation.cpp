@@ -11,6 +11,7 @@
 #include "core/orientation/ahrs.h"
 #include "core/orientation/field_rotation_check.h"
 #include "core/sim/sensor_rotation.h"
+#include "tests/core/orientation/broken_magnetometer.h"
 #include "tests/core/orientation/slow_rotation_suite.h"
 
 using namespace flexnav;
@@ -69,19 +70,7 @@ namespace {
 double worstWith(const std::string& kind, size_t suite_case, bool* finite) {
   const SensorRotationCase c = slowRotationSuite()[suite_case];
   SensorRecording r = simulateSensorRotation(c, flexnav::testing::suiteStart(), 100.0, flexnav::testing::datasheetNoiseAndBias(), 7);
-  const Eigen::Vector3d along = Eigen::Vector3d(0.6, -0.3, 0.74).normalized();
-  Eigen::Vector3d held = Eigen::Vector3d::Zero();
-  for (ImuSample& s : r.samples) {
-    if (s.t_s < 10.0) {
-      held = s.mag_uT;
-      continue;
-    }
-    if (kind == "magnet 30 uT") s.mag_uT += 30.0 * along;
-    if (kind == "magnet 200 uT") s.mag_uT += 200.0 * along;
-    if (kind == "stuck") s.mag_uT = held;
-    if (kind == "saturated") s.mag_uT = (s.mag_uT + 10000.0 * along).cwiseMin(4912.0).cwiseMax(-4912.0);  // AK09916's range
-    if (kind == "vanished") s.mag_uT.setZero();
-  }
+  flexnav::testing::breakMagnetometer(r.samples, kind);
   Ahrs ahrs;
   double worst = 0.0;
   for (size_t i = 0; i < r.samples.size(); ++i) {
