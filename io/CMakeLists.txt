@@ -11,6 +11,7 @@ add_library(flexnav_io STATIC
   files/csv_rows.cpp
   files/csv_table.cpp
   files/eigen_json.cpp
+  files/field_account_json.cpp
   files/fiducials.cpp
   files/imu_csv.cpp
   files/input_paths.cpp

@@ -22,9 +22,10 @@ const char* fieldUseName(FieldUse use);
 /// time ("follows_sensor", ...).
 std::string fieldVerdict(const FieldAccount& account);
 
-/// "warning: sensor 3: magnetometer reads a field that turns with the sensor (a magnet on it?):
-/// heading from gyro and accelerometer only for 62 % of the run\n", or "" when the field gave
-/// the heading for all but a small share. `who` names the sensor ("" for the only one).
+/// "warning: sensor 3: magnetometer reads a field that turns with the sensor, not with the world
+/// (a magnet on it or close to it?): heading from gyro and accelerometer only for 62 % of the
+/// run\n", or "" when the field gave the heading for all but a small share. `who` names the
+/// sensor ("" for the only one).
 std::string fieldWarning(const std::string& who, const FieldAccount& account);
 
 }  // namespace flexnav

@@ -46,12 +46,11 @@ std::vector<Eigen::Quaterniond> readQuaternions(const CsvTable& table) {
   return q;
 }
 
-void writeQuaternionCsv(const std::string& path, const std::vector<ImuSample>& samples,
-                        const std::vector<Eigen::Quaterniond>& q) {
+std::string quaternionCsv(const std::vector<ImuSample>& samples, const std::vector<Eigen::Quaterniond>& q) {
   CsvRows rows("t,qw,qx,qy,qz", q.size());
   for (size_t i = 0; i < q.size(); ++i)
     rows.fixed(samples[i].t_s, 6).fixed(q[i].w(), 9).fixed(q[i].x(), 9).fixed(q[i].y(), 9).fixed(q[i].z(), 9).endRow();
-  writeFileAtomically(path, rows.str());
+  return rows.str();
 }
 
 void writeTrajectoryCsv(const std::string& path, const std::vector<TrajectoryPoint>& points) {

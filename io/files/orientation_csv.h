@@ -23,8 +23,8 @@ struct OrientationReference {
 OrientationReference readOrientationReference(const CsvTable& table);
 
 std::vector<Eigen::Quaterniond> readQuaternions(const CsvTable& table);  // qw,qx,qy,qz
-void writeQuaternionCsv(const std::string& path, const std::vector<ImuSample>& samples,
-                        const std::vector<Eigen::Quaterniond>& orientation);
+/// t,qw,qx,qy,qz, one row per sample.
+std::string quaternionCsv(const std::vector<ImuSample>& samples, const std::vector<Eigen::Quaterniond>& orientation);
 void writeTrajectoryCsv(const std::string& path, const std::vector<TrajectoryPoint>& points);
 
 }  // namespace flexnav

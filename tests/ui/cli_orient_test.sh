@@ -16,6 +16,21 @@ check "eval-orientation prints the three errors" grep -q "01_undisturbed_slow_ro
 "$flexnav" eval-orientation --batch "$source_dir/tests/data/broad" --method paper > "$work/batch.txt"
 check "batch mode prints a mean" grep -q "mean over 2 trials" "$work/batch.txt"
 
+# The summary's field entry: the trial's magnetometer gives the heading; with a 200 uT magnet fixed
+# to the sensor from 35 s (as it begins to turn, 20 of the 55 s), it is named, and a warning says so.
+"$flexnav" orient --input "$trial" --out "$work/q_ok.csv" --summary-out "$work/ok.json" > /dev/null 2> "$work/ok_err.txt"
+check "summary: the magnetometer is ok (no heading for 1.6 % of the trial)" json_ok "$work/ok.json" \
+  "j['samples'] == 15715 and j['field']['verdict'] == 'ok' and j['field']['without_heading_share'] < 0.03"
+check "no warning for it" test ! -s "$work/ok_err.txt"
+awk -F, -v OFS=, '/^#/ || /^t,/ { print; next } $1 >= 35 { $8 += 120; $9 -= 60; $10 += 148 } { print }' "$trial" > "$work/magnet.csv"
+"$flexnav" orient --input "$work/magnet.csv" --out "$work/q_magnet.csv" --summary-out "$work/magnet.json" > /dev/null 2> "$work/magnet_err.txt"
+check "summary: the magnet's field turns with the sensor; no heading from it for 36 % of the trial" json_ok "$work/magnet.json" \
+  "j['field']['verdict'] == 'follows_sensor' and abs(j['field']['without_heading_share'] - 0.364) < 0.02 and j['field']['seconds']['follows_sensor'] > 17"
+check "one warning line: $(cat "$work/magnet_err.txt")" test "$(cat "$work/magnet_err.txt")" = \
+  "warning: magnetometer reads a field that turns with the sensor, not with the world (a magnet on it or close to it?): heading from gyro and accelerometer only for 36 % of the run"
+"$flexnav" orient --input "$work/magnet.csv" --method paper --out "$work/q_paper.csv" --summary-out "$work/paper.json" > /dev/null
+check "the paper's method uses no magnetometer: no field entry" json_ok "$work/paper.json" "j['field'] is None"
+
 "$flexnav" trajectory --input "$trial" --method zupt --out "$work/r.csv" > /dev/null
 check "trajectory: one position per sample" test "$(tail -n +2 "$work/r.csv" | wc -l)" -eq "$(grep -v '^#' "$trial" | tail -n +2 | wc -l)"
 check "trajectory header" test "$(head -1 "$work/r.csv")" = "t,x_mm,y_mm,z_mm,at_rest"
@@ -30,5 +45,6 @@ expect_error "eval needs inputs" "give --estimate and --reference" eval-orientat
 expect_error "reference without ground truth" "missing column(s) opt_qw" eval-orientation --estimate "$work/q.csv" --reference "$work/q.csv"
 expect_error "trajectory: unknown method" "method" trajectory --input "$trial" --method magic --out "$work/never.csv"
 expect_error "trajectory: time not increasing" "time does not increase" trajectory --input "$work/time.csv" --out "$work/never.csv"
+expect_error "a summary that cannot be written" "cannot write" orient --input "$trial" --out "$work/never.csv" --summary-out "$work/no/such/folder/s.json"
 check "bad inputs wrote nothing" test ! -e "$work/never.csv"
 finish orient

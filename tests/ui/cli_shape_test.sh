@@ -11,7 +11,8 @@ source "$(dirname "$0")/check_lib.sh"
 check "shape --help" "$flexnav" shape --help > /dev/null
 "$flexnav" shape --instrument "$work/ins/instrument.json" --imu "$work/ins/imu.csv" --base "$work/ins/base.csv" \
   --calibration "$work/chain.json" --out "$work/shape.csv" --sensors-out "$work/sensors.csv" \
-  --loops-out "$work/loops.json" --truth "$work/ins/truth_centreline.csv" --every-ms 500 > "$work/report.txt"
+  --loops-out "$work/loops.json" --truth "$work/ins/truth_centreline.csv" --every-ms 500 --summary-out "$work/summary.json" \
+  > "$work/report.txt" 2> "$work/report_err.txt"
 check "shape exits 0" test $? -eq 0
 check "DESIGN columns first" test "$(head -1 "$work/shape.csv" | cut -d, -f1-5)" = "t,arc_mm,x_mm,y_mm,z_mm"
 # 3 s to 30 s every 0.5 s = 55 shapes of 161 points (every 10 mm over 1600 mm). A shorter insertion
@@ -22,6 +23,22 @@ check "loops file is a JSON list" json_ok "$work/loops.json" "isinstance(j, list
 rms=$(sed -n 's/.*: rms \([0-9.]*\) mm.*/\1/p' "$work/report.txt")
 check "error against the truth printed and below 5 mm (was $rms)" $py -c "import sys; sys.exit(0 if float('$rms') < 5 else 1)"
 check "the report names the look-ahead" grep -q "10 s look-ahead" "$work/report.txt"
+check "summary: 55 shapes, every sensor's magnetometer gave its heading" json_ok "$work/summary.json" \
+  "j['shapes'] == 55 and [s['sensor'] for s in j['sensors']] == list(range(32)) and all(s['field']['verdict'] == 'ok' for s in j['sensors'])"
+check "no field warning" test "$(grep -c magnetometer "$work/report_err.txt")" -eq 0
+# Sensor 3's magnetometer dies at 10 s: it repeats its last reading. The summary names it (the
+# chain withholds its field as soon as it points elsewhere than its neighbours', and a repeat
+# through a 10 deg turn is no live field), the other 31 stay ok, and one warning line says so.
+awk -F, -v OFS=, 'NR > 1 && $2 == 3 && $1 >= 10 { if (!held) { x = $9; y = $10; z = $11; held = 1 } $9 = x; $10 = y; $11 = z } { print }' \
+  "$work/ins/imu.csv" > "$work/dead3.csv"
+"$flexnav" shape --instrument "$work/ins/instrument.json" --imu "$work/dead3.csv" --base "$work/ins/base.csv" \
+  --calibration "$work/chain.json" --out "$work/shape_dead3.csv" --every-ms 500 --summary-out "$work/dead3.json" \
+  > /dev/null 2> "$work/dead3_err.txt"
+check "summary: sensor 3 dead, no heading from its field for 58 % of the run; the 31 others ok" json_ok "$work/dead3.json" \
+  "j['sensors'][3]['field']['verdict'] == 'dead' and abs(j['sensors'][3]['field']['without_heading_share'] - 0.576) < 0.03 \
+   and all(s['field']['verdict'] == 'ok' for s in j['sensors'] if s['sensor'] != 3)"
+check "one warning line names sensor 3: $(grep magnetometer "$work/dead3_err.txt")" test "$(grep magnetometer "$work/dead3_err.txt")" = \
+  "warning: sensor 3: magnetometer repeats one reading while the sensor turns (dead?): heading from gyro and accelerometer only for 58 % of the run"
 "$flexnav" shape --instrument "$work/ins/instrument.json" --imu "$work/ins/imu.csv" --base "$work/ins/base.csv" \
   --calibration "$work/chain.json" --out "$work/shape_live.csv" --truth "$work/ins/truth_centreline.csv" \
   --every-ms 500 --look-ahead-s 0 > "$work/report_live.txt"
@@ -32,9 +49,11 @@ check "the look-ahead's tip ($tip mm) beats the past only ($tip_live mm)" \
   $py -c "import sys; sys.exit(0 if float('$tip') < float('$tip_live') else 1)"
 for method in arcs links paper; do
   "$flexnav" shape --instrument "$work/ins/instrument.json" --imu "$work/ins/imu.csv" --method $method \
-    --calibration "$work/chain.json" --out "$work/shape_$method.csv" > /dev/null
+    --calibration "$work/chain.json" --out "$work/shape_$method.csv" --summary-out "$work/summary_$method.json" > /dev/null
   check "method $method writes shapes" test "$(tail -n +2 "$work/shape_$method.csv" | wc -l)" -gt 1000
 done
+check "the paper's method uses no magnetometer: no field entries" json_ok "$work/summary_paper.json" \
+  "len(j['sensors']) == 32 and all(s['field'] is None for s in j['sensors'])"
 
 # A loop forming (simulate --loop-bulge-mm): the live shape's loop events against the loop's truth.
 "$flexnav" simulate --seconds 60 --seed 5 --twist none --loop-bulge-mm 34 --loop-times-s 20 29 45 --out "$work/loop" > /dev/null

@@ -6,10 +6,15 @@
 #include <iostream>
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "core/orientation/ahrs.h"
+#include "core/orientation/field_report.h"
 #include "core/orientation/orientation_error.h"
 #include "core/orientation/orientation_paper.h"
 #include "core/orientation/trajectory.h"
+#include "io/files/atomic_file.h"
+#include "io/files/field_account_json.h"
 #include "io/files/orientation_csv.h"
 #include "io/files/text_format.h"
 #include "ui/cli/commands.h"
@@ -20,9 +25,10 @@ namespace {
 
 constexpr double kStillStart_s = 1.0;  // the paper's initial still period (eq. 2)
 
-std::vector<Eigen::Quaterniond> orient(const std::vector<ImuSample>& samples, const std::string& method) {
+std::vector<Eigen::Quaterniond> orient(const std::vector<ImuSample>& samples, const std::string& method,
+                                       FieldAccount* field = nullptr) {
   if (method == "paper") return paperOrientation(samples, samplesWithin(samples, kStillStart_s));
-  return ahrsOrientations(samples);
+  return ahrsOrientations(samples, {}, field);
 }
 
 std::string errorLine(const std::string& name, const OrientationErrorRms& e) {
@@ -68,6 +74,27 @@ void runTrajectory(const std::string& input, const std::string& method, double s
 
 using Options = std::map<std::string, std::string>;
 
+// The paper's method uses no magnetometer: no field entry.
+nlohmann::json orientSummary(const Options& o, size_t samples, const FieldAccount& field) {
+  const bool ahrs = o.at("method") == "ahrs";
+  return {{"input", o.at("input")}, {"method", o.at("method")}, {"samples", samples},
+          {"field", ahrs ? fieldAccountJson(field) : nlohmann::json(nullptr)}};
+}
+
+void runOrient(const Options& o) {
+  const std::vector<ImuSample> samples = readNineAxis(CsvTable::read(o.at("input")));
+  OutputFiles outputs;
+  AtomicFile& out = outputs.add(o.at("out"));
+  AtomicFile* summary = o.at("summary-out").empty() ? nullptr : &outputs.add(o.at("summary-out"));
+  FieldAccount field;
+  out.stream() << quaternionCsv(samples, orient(samples, o.at("method"), &field));
+  if (summary) summary->stream() << orientSummary(o, samples.size(), field).dump(2) << "\n";
+  outputs.commitAll();
+  std::cout << samples.size() << " orientations (" << o.at("method") << ")\nwrote " << o.at("out") << "\n";
+  if (summary) std::cout << "wrote " << o.at("summary-out") << "\n";
+  std::cerr << fieldWarning("", field);
+}
+
 void addOrientCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
   (*o)["method"] = "ahrs";
@@ -77,11 +104,10 @@ void addOrientCommand(CLI::App& app) {
       ->required()->check(CLI::ExistingFile);
   c->add_option("--method", (*o)["method"], "ahrs or paper")->check(CLI::IsMember({"ahrs", "paper"}))->capture_default_str();
   c->add_option("--out", (*o)["out"], "CSV t,qw,qx,qy,qz, one row per input row")->required();
-  c->callback([o] {
-    const std::vector<ImuSample> samples = readNineAxis(CsvTable::read((*o)["input"]));
-    writeQuaternionCsv((*o)["out"], samples, orient(samples, (*o)["method"]));
-    std::cout << samples.size() << " orientations (" << (*o)["method"] << ")\nwrote " << (*o)["out"] << "\n";
-  });
+  c->add_option("--summary-out", (*o)["summary-out"], "also write a JSON summary: input, method, samples, and "
+                "field: what the magnetometer did for the heading (seconds the field was used, set aside and why, "
+                "a verdict: ok, offset_found, follows_sensor, disturbed, none, dead, saturated; docs/orientation.md)");
+  c->callback([o] { runOrient(*o); });
 }
 
 void addTrajectoryCommand(CLI::App& app) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/units.h"
+#include "core/orientation/field_report.h"
 #include "core/shape/look_ahead_tracker.h"
 #include "core/shape/shape_error.h"
 #include "core/shape/shape_loops.h"
@@ -13,6 +14,7 @@
 #include "core/shape/shape_trust_report.h"
 #include "io/files/atomic_file.h"
 #include "io/files/calibrated_imu_chain.h"
+#include "io/files/field_account_json.h"
 #include "io/files/input_paths.h"
 #include "io/files/instrument_json.h"
 #include "io/files/pose_csv.h"
@@ -26,7 +28,7 @@ namespace flexnav {
 namespace {
 
 struct ShapeOptions {
-  std::string instrument, imu, base, out, calibration, sensors_out, loops_out, quality_out, truth;
+  std::string instrument, imu, base, out, calibration, sensors_out, loops_out, quality_out, summary_out, truth;
   std::string method = "smooth";
   double every_ms = 100.0, step_mm = 10.0, cradle_s = 3.0, look_ahead_s = kReplayLookAhead_s;
   bool no_memory = false, look_ahead_given = false;
@@ -71,6 +73,22 @@ ShapePipelineSettings shapeSettings(const ShapeOptions& o) {
   return settings;
 }
 
+// Per sensor, what its magnetometer did for the heading (null with the paper's method, which uses none).
+nlohmann::json summaryJson(const InstrumentConfig& instrument, const ShapeRun& run) {
+  nlohmann::json sensors = nlohmann::json::array();
+  for (size_t i = 0; i < instrument.sensors.size(); ++i)
+    sensors.push_back({{"sensor", instrument.sensors[i].id},
+                       {"field", run.field.empty() ? nlohmann::json(nullptr) : fieldAccountJson(run.field[i])}});
+  return {{"shapes", run.shapes.size()}, {"sensors", sensors}};
+}
+
+std::string fieldWarnings(const InstrumentConfig& instrument, const ShapeRun& run) {
+  std::string text;
+  for (size_t i = 0; i < run.field.size(); ++i)
+    text += fieldWarning("sensor " + std::to_string(instrument.sensors[i].id), run.field[i]);
+  return text;
+}
+
 void printShapes(const ShapeOptions& o, const ShapePipelineSettings& settings, const std::vector<TimedShape>& shapes,
                  const std::vector<ShapeLoops>& loops, std::size_t loop_events, const ShapeError& error) {
   std::cout << formatted("%zu shapes (%s%s, every %g ms, %g mm steps) from t = %.2f to %.2f s; %zu loop events\n",
@@ -96,8 +114,10 @@ void runShape(const ShapeOptions& o) {
   AtomicFile* sensors_file = o.sensors_out.empty() ? nullptr : &outputs.add(o.sensors_out);
   AtomicFile* loops_file = o.loops_out.empty() ? nullptr : &outputs.add(o.loops_out);
   AtomicFile* quality_file = o.quality_out.empty() ? nullptr : &outputs.add(o.quality_out);
+  AtomicFile* summary_file = o.summary_out.empty() ? nullptr : &outputs.add(o.summary_out);
 
-  const std::vector<TimedShape> shapes = reconstructShapes(instrument, samples, base, settings, terminalProgress("shape"));
+  const ShapeRun run = runShapes(instrument, samples, base, settings, terminalProgress("shape"));
+  const std::vector<TimedShape>& shapes = run.shapes;
   const std::vector<ShapeLoops> loops = loopsOfShapes(shapes, instrument.sensorArcs_mm());
   const nlohmann::json events = loopsJson(shapes, loops);
   const ShapeError error = truth.empty() ? ShapeError() : compareWithTruth(shapes, truth);
@@ -107,8 +127,23 @@ void runShape(const ShapeOptions& o) {
   if (sensors_file) sensors_file->stream() << sensorPositionsCsv(shapes, instrument);
   if (loops_file) loops_file->stream() << events.dump(2) << "\n";
   if (quality_file) quality_file->stream() << shapeQualityCsv(shapes);
+  if (summary_file) summary_file->stream() << summaryJson(instrument, run).dump(2) << "\n";
   outputs.commitAll();
   printShapes(o, settings, shapes, loops, events.size(), error);
+  std::cerr << fieldWarnings(instrument, run);
+}
+
+// The outputs besides the shapes, each optional.
+void addSideOutputs(CLI::App* c, ShapeOptions& o) {
+  c->add_option("--sensors-out", o.sensors_out, "also write the sensors' positions: t,sensor,arc_mm,x_mm,y_mm,z_mm");
+  c->add_option("--loops-out", o.loops_out, "also write the loop events as JSON, per shape: kind coil (the shaft "
+                "looping in view: t, arc range, turning, view) or forming (the tip lagging the handle as a loop forms: t, "
+                "began_s, arc range, tip_lag_mm, inserted_mm)");
+  c->add_option("--quality-out", o.quality_out, "also write each shape's quality: t,trusted (0: the shape is "
+                "doubted), tip_sigma_mm (the estimated error at the tip), doubts (why)");
+  c->add_option("--summary-out", o.summary_out, "also write a JSON summary: shapes, and per sensor (sensor, field) "
+                "what its magnetometer did for the heading: seconds the field was used, set aside and why, a verdict "
+                "(ok, offset_found, follows_sensor, disturbed, disagrees, none, dead, saturated; docs/orientation.md)");
 }
 
 }  // namespace
@@ -143,12 +178,7 @@ void addShapeCommand(CLI::App& app) {
                 "then known, not extrapolated); 0: the past only, as a live view gets it")
       ->check(CLI::Range(0.0, 600.0))->capture_default_str()
       ->each([o](const std::string&) { o->look_ahead_given = true; });
-  c->add_option("--sensors-out", o->sensors_out, "also write the sensors' positions: t,sensor,arc_mm,x_mm,y_mm,z_mm");
-  c->add_option("--loops-out", o->loops_out, "also write the loop events as JSON, per shape: kind coil (the shaft "
-                "looping in view: t, arc range, turning, view) or forming (the tip lagging the handle as a loop forms: t, "
-                "began_s, arc range, tip_lag_mm, inserted_mm)");
-  c->add_option("--quality-out", o->quality_out, "also write each shape's quality: t,trusted (0: the shape is "
-                "doubted), tip_sigma_mm (the estimated error at the tip), doubts (why)");
+  addSideOutputs(c, *o);
   c->add_option("--truth", o->truth, "true centrelines t,arc_mm,x_mm,y_mm,z_mm (the simulator's "
                 "truth_centreline.csv): print the error at equal arc")->check(CLI::ExistingFile);
   c->callback([o] { runShape(*o); });
