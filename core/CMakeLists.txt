@@ -21,6 +21,8 @@ add_library(flexnav_core STATIC
   orientation/ahrs.cpp
   orientation/ahrs_candidates.cpp
   orientation/ahrs_selection.cpp
+  orientation/field_account.cpp
+  orientation/field_report.cpp
   orientation/field_rotation_check.cpp
   orientation/chain_orientation.cpp
   orientation/gyro_bias_filter.cpp

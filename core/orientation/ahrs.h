@@ -29,6 +29,7 @@
 
 #include "core/orientation/butterworth_lowpass.h"
 #include "core/orientation/field_rotation_check.h"
+#include "core/orientation/field_use.h"
 #include "core/orientation/gyro_bias_filter.h"
 
 namespace flexnav {
@@ -84,8 +85,11 @@ class Ahrs {
   explicit Ahrs(const AhrsSettings& settings = {});
 
   /// One 9-axis sample (rad/s, m/s^2, uT) taken `period_s` after the previous one.
+  /// `uniform_field` false: the field here is not the Earth's alone (a magnet near part of a chain
+  /// of sensors, as the chain tells): no heading from it and no rest test with it, but the field
+  /// check still follows it, so that its turns are judged without gaps.
   void update(const Eigen::Vector3d& gyro_radps, const Eigen::Vector3d& accel_mps2, const Eigen::Vector3d& mag_uT,
-              double period_s);
+              double period_s, bool uniform_field = true);
 
   /// Sensor to ENU.
   Eigen::Quaterniond orientation() const;
@@ -94,6 +98,8 @@ class Ahrs {
   /// Whether this sample's field turned with the world (field_rotation_check.h), and the offset in use.
   FieldVerdict fieldVerdict() const { return field_check_.verdict(); }
   const Eigen::Vector3d& fieldOffset() const { return field_check_.offset(); }
+  /// What this sample's reading did for the heading (core/orientation/field_account.h adds them up).
+  FieldUse fieldUse() const { return field_use_; }
   bool atRest() const { return rest_time_s_ >= settings_.rest_s; }
 
  private:
@@ -143,10 +149,14 @@ class Ahrs {
   double field_norm_ = 0.0, field_dip_ = 0.0;
   bool disturbed_ = false;
   double disturbed_time_s_ = 0.0;
+  FieldUse field_use_ = FieldUse::kNone;
 };
 
+class FieldAccount;
+
 /// One sensor's series through one AHRS: the orientation after each sample, each period from the
-/// sample times (samplePeriod_s).
-std::vector<Eigen::Quaterniond> ahrsOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings = {});
+/// sample times (samplePeriod_s). `field`: also add up what each sample's field did (field_account.h).
+std::vector<Eigen::Quaterniond> ahrsOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings = {},
+                                                 FieldAccount* field = nullptr);
 
 }  // namespace flexnav

@@ -32,7 +32,8 @@ ChainOrientation::ChainOrientation(size_t sensors, const ChainOrientationSetting
       rejected_(sensors, false),
       world_field_(sensors, Eigen::Vector3d::Zero()),
       norm_uT_(sensors, 0.0),
-      dip_deg_(sensors, 0.0) {}
+      dip_deg_(sensors, 0.0),
+      accounts_(sensors, FieldAccount(settings.ahrs)) {}
 
 bool ChainOrientation::atRest() const {
   return std::all_of(filters_.begin(), filters_.end(), [](const Ahrs& f) { return f.atRest(); });
@@ -85,9 +86,8 @@ void ChainOrientation::update(const std::vector<const ImuSample*>& samples, doub
   }
   for (size_t i = 0; i < filters_.size(); ++i) {
     const ImuSample& s = *samples[i];
-    // A zero field tells the AHRS to go on without its magnetometer this once.
-    const Eigen::Vector3d mag = rejected_[i] ? Eigen::Vector3d::Zero() : s.mag_uT;
-    filters_[i].update(s.gyro_radps, s.accel_mps2, mag, period_s);
+    filters_[i].update(s.gyro_radps, s.accel_mps2, s.mag_uT, period_s, !rejected_[i]);
+    accounts_[i].add(filters_[i], s.gyro_radps, s.mag_uT, rejected_[i], period_s);
   }
   averageFields(samples, period_s);  // as the orientations now turn them
   started_ = true;

@@ -10,6 +10,7 @@
 
 #include "core/common/samples.h"
 #include "core/orientation/ahrs.h"
+#include "core/orientation/field_account.h"
 
 namespace flexnav {
 
@@ -44,6 +45,8 @@ class ChainOrientation {
   bool fieldRejected(size_t sensor) const { return rejected_[sensor]; }
   /// The sensor's heading goes without its field now: rejected by the chain or disturbed for its own AHRS.
   bool fieldUnused(size_t sensor) const { return rejected_[sensor] || filters_[sensor].magneticDisturbance(); }
+  /// What each sensor's field did for its heading so far (field_account.h), instrument order.
+  const std::vector<FieldAccount>& fieldAccounts() const { return accounts_; }
 
  private:
   std::vector<bool> disagreeingSensors() const;
@@ -56,6 +59,7 @@ class ChainOrientation {
   // Each sensor's field turned to the world, its magnitude and dip, averaged over field_average_s.
   std::vector<Eigen::Vector3d> world_field_;
   std::vector<double> norm_uT_, dip_deg_;
+  std::vector<FieldAccount> accounts_;
   bool started_ = false;
 };
 

@@ -214,8 +214,8 @@ TEST(ShapeOnTheSimulator, AMagnetBesideThePathIsOutvotedByTheWholeChain) {
     return compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings), s.truth.centrelines);
   };
   const ShapeError without = tipOf(clean, live), with = tipOf(near, live);
-  EXPECT_LT(with.tip_rms_mm, 1.25 * without.tip_rms_mm);  // 4.81 against 4.08 measured
-  EXPECT_LT(with.rms_mm, without.rms_mm + 0.5);           // 1.65 and 1.32
+  EXPECT_LT(with.tip_rms_mm, 1.25 * without.tip_rms_mm);  // 4.78 against 4.08 measured
+  EXPECT_LT(with.rms_mm, without.rms_mm + 0.5);           // 1.64 and 1.32
   ShapePipelineSettings each_alone = live;                 // only each sensor's own tests
   each_alone.orientation.field_disagreement_deg = 180.0;
   each_alone.orientation.field_norm_tolerance_uT = 1e9;
