@@ -45,6 +45,7 @@ bool FieldRotationCheck::explains(const Eigen::Vector3d& offset) const {
 
 void FieldRotationCheck::judgeWindow() {
   if (explains(Eigen::Vector3d::Zero())) {
+    failed_in_row_ = 0;
     // A turn about the offset's own direction looks like the world's: after a field that did
     // not, trust takes several such turns in a row.
     world_turns_ = verdict_ == FieldVerdict::kFollowsSensor || world_turns_ > 0 ? world_turns_ + 1 : settings_.turns_to_trust;
@@ -55,6 +56,28 @@ void FieldRotationCheck::judgeWindow() {
     return;
   }
   world_turns_ = 0;
+  if (!skipsChange()) addTurnToOffset();
+}
+
+// The first turn the field fails after one it passed holds the change itself (a magnet came or
+// moved within it): neither the old field nor the new one, so it joins no estimate. A second in a
+// row means the field did change: what was learnt of an old offset is dropped.
+bool FieldRotationCheck::skipsChange() {
+  if (verdict_ == FieldVerdict::kWorldOffset && explains(offset_)) {
+    failed_in_row_ = 0;
+    return false;
+  }
+  ++failed_in_row_;
+  if (failed_in_row_ == 1 && verdict_ != FieldVerdict::kFollowsSensor) {
+    change_from_offset_ = verdict_ == FieldVerdict::kWorldOffset;
+    verdict_ = FieldVerdict::kFollowsSensor;
+    return true;
+  }
+  if (failed_in_row_ == 2 && change_from_offset_) normal_.setZero(), rhs_.setZero();
+  return false;
+}
+
+void FieldRotationCheck::addTurnToOffset() {
   const Eigen::Matrix3d m = gyro_lp_ - window_gyro_;
   normal_ = settings_.kept_per_turn * normal_ + m.transpose() * m;
   rhs_ = settings_.kept_per_turn * rhs_ + m.transpose() * (field_lp_ - window_field_);
@@ -62,6 +85,7 @@ void FieldRotationCheck::judgeWindow() {
     offset_ = normal_.ldlt().solve(rhs_);
     if (explains(offset_)) {
       verdict_ = FieldVerdict::kWorldOffset;
+      failed_in_row_ = 0;
       return;
     }
   }

@@ -64,6 +64,8 @@ class FieldRotationCheck {
 
  private:
   void judgeWindow();
+  bool skipsChange();
+  void addTurnToOffset();
   void startWindow();
   bool explains(const Eigen::Vector3d& offset) const;
   bool offsetKnown() const;
@@ -81,7 +83,9 @@ class FieldRotationCheck {
   Eigen::Matrix3d normal_ = Eigen::Matrix3d::Zero();  // of the offset's least squares
   Eigen::Vector3d rhs_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d offset_ = Eigen::Vector3d::Zero();
-  int world_turns_ = 0;  // turns in a row that the world explained, since one it did not
+  int world_turns_ = 0;    // turns in a row that the world explained, since one it did not
+  int failed_in_row_ = 0;  // turns in a row that neither the world nor the offset in use explained
+  bool change_from_offset_ = false;  // the field changed while an offset was in use
 };
 
 }  // namespace flexnav

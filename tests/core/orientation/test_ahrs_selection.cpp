@@ -54,10 +54,11 @@ TEST(AhrsTestCases, TheDefaultsHoldOnTheHeldOutCases) {
 }
 
 TEST(AhrsTestCases, TheDefaultsOnTheCasesForChoosing) {
-  // Measured: 8.60 (the 150 uT magnet's offset is trusted 45 s in while still 19 uT off, and
-  // the heading follows it), 1.26, 0.48, 0.76, 0.42 deg.
+  // Measured: 1.24 (8.60 while the turn in which the magnet came joined the offset's estimate:
+  // it was trusted 45 s in while still 19 uT off, and the heading followed it), 1.26, 0.48, 0.76,
+  // 0.42 deg.
   const std::vector<Bound> bounds = {
-      {"attached magnet 150 uT", 11.0}, {"magnet 0.5 A m^2", 1.8}, {"vibration 3 m/s^2", 0.8},
+      {"attached magnet 150 uT", 1.6}, {"magnet 0.5 A m^2", 1.8}, {"vibration 3 m/s^2", 0.8},
       {"steady 1 deg/s", 1.1},          {"120 deg turns", 0.7}};
   expectDefaultsWithin(ahrsTestTrials(true), bounds);
 }
@@ -106,9 +107,13 @@ TEST(AhrsSelection, SimulatedCasesJoinTheChoiceOrAreOnlyScored) {
   // The held-out case is scored with every set, and chosen on by none.
   ASSERT_EQ(alone.held_out.size(), 3u);
   EXPECT_DOUBLE_EQ(alone.held_out[0][0].total_deg, scoreTrial(held_out[4], {}).total_deg);
-  // The 150 uT magnet on the sensor, for choosing, weighs as one more trial in every fold: 9 s
-  // follows its wrong offset fastest (13.2 deg, 25 s 5.2), and every fold turns to 25 s.
-  cases.for_choosing = {for_choosing[0]};
+  // A case for choosing weighs as one more trial in every fold: the 0.36 A m^2 magnet passed at
+  // 7 cm is followed least with 25 s (1.81 deg, 9 s 2.55), by more than the two trials differ
+  // (0.41 / 0.39 deg with 9 s, 0.55 / 0.44 with 25 s), so every fold turns to 25 s.
+  cases.trials = {for_choosing[2], for_choosing[4]};
+  const AhrsChoiceReport two = chooseAhrsSettings(cases, grid);
+  for (const LotoFold& f : two.loto.folds) EXPECT_EQ(two.sets[f.chosen_set].tau_mag_s, 9.0);
+  cases.for_choosing = {held_out[1]};
   const AhrsChoiceReport joined = chooseAhrsSettings(cases, grid);
   for (const LotoFold& f : joined.loto.folds) EXPECT_EQ(joined.sets[f.chosen_set].tau_mag_s, 25.0);
   EXPECT_EQ(joined.sets[joined.chosen_on_all].tau_mag_s, 25.0);

@@ -146,11 +146,11 @@ TEST(FieldAccount, TheChainSaysWhyItWithheldAField) {
     for (size_t i = 0; i < chain.size(); ++i) finite = finite && orientation.orientation(i).coeffs().allFinite();
   }
   const std::vector<FieldAccount>& accounts = orientation.fieldAccounts();
-  // Measured: sensor 2 without a heading for 82.0 % of the run (the chain withholds its repeated
+  // Measured: sensor 2 without a heading for 84.7 % of the run (the chain withholds its repeated
   // reading once the sensor has turned it 3 deg off the others' heading; its own test, a 10 deg
   // turn, comes later: dead for most of it), sensor 4 for all of it.
   EXPECT_EQ(fieldVerdict(accounts[2]), "dead");
-  EXPECT_NEAR(accounts[2].withoutHeadingShare(), 0.820, 0.02);
+  EXPECT_NEAR(accounts[2].withoutHeadingShare(), 0.847, 0.02);
   EXPECT_GT(accounts[2].share(FieldUse::kDead), 0.67);
   EXPECT_EQ(fieldVerdict(accounts[4]), "disagrees");
   EXPECT_GT(accounts[4].share(FieldUse::kDisagrees), 0.99);
