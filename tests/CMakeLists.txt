@@ -19,6 +19,7 @@ add_executable(flexnav_core_tests
   core/orientation/test_orientation.cpp
   core/orientation/test_slow_rotation.cpp
   core/orientation/test_field_rotation.cpp
+  core/orientation/test_held_out_rotation.cpp
   core/orientation/test_trajectory.cpp
   core/registration/test_registration.cpp
   core/registration/test_registration_accuracy.cpp

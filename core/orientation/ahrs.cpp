@@ -62,7 +62,7 @@ void Ahrs::update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, con
   const Eigen::Vector2d correction = correctInclination(accel, period_s);
   const Eigen::Vector3d live = liveField(mag, period_s);
   const bool with_field = live.squaredNorm() > 0.0;
-  if (with_field) field_check_.update(rate_, live, period_s);  // field_rotation_check.h
+  if (with_field) field_check_.update(rate_, live, period_s, biasSigma());  // field_rotation_check.h
   const bool world_field = field_check_.verdict() != FieldVerdict::kFollowsSensor;
   const Eigen::Vector3d field = with_field ? field_check_.usable(live) : live;  // less any offset found
   if (with_field) correctHeading(undelayedField(field, rate_), !world_field, period_s);
@@ -70,7 +70,7 @@ void Ahrs::update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, con
   // (the Earth's part of it turns) keep a slow rotation from passing for rest.
   detectRest(gyro, accel, world_field ? field : live, period_s);
   const RestRate rest{atRest(), rest_with_field_, atRest() ? restRate(period_s) : Eigen::Vector3d::Zero()};
-  bias_filter_.update(q6_.toRotationMatrix(), correction / period_s, rest, period_s);
+  bias_filter_.update(q6_.toRotationMatrix(), correction / period_s, rest, motionAccelShare(accel, period_s), period_s);
 }
 
 // Zero where the reading is no field: missing, weaker than any Earth field, or a magnetometer
@@ -90,6 +90,8 @@ void Ahrs::integrateGyro(const Eigen::Vector3d& rate, double period_s) {
   // The sample's rate over the period before it: a MEMS gyro's output is the rate averaged by
   // its low-pass filter (on BROAD this beats the mean of both ends, 2.34 against 2.42 deg).
   rate_ = rate;
+  // The heading error a fast turn leaves fades with the heading filter's time constant: so does its rate here.
+  peak_rate_ = std::max(rate.norm(), peak_rate_ + lowpassGain(settings_.tau_mag_s, period_s) * (rate.norm() - peak_rate_));
   gyro_q_ = (gyro_q_ * turnBy(rate, period_s)).normalized();
   q6_ = level_q_ * gyro_q_;
 }
@@ -112,17 +114,54 @@ Eigen::Vector3d Ahrs::undelayedField(const Eigen::Vector3d& mag, const Eigen::Ve
 
 void Ahrs::correctHeading(const Eigen::Vector3d& mag, bool follows_sensor, double period_s) {
   const Eigen::Vector3d m = q6_ * mag;  // z is up here, heading free
-  if (follows_sensor || fieldDisturbed(m, period_s)) return;  // never a new normal from a field that is not the world's
+  if (follows_sensor || fieldDisturbed(m, period_s)) {  // never a new normal from a field that is not the world's
+    heading_paused_ = heading_started_;
+    return;
+  }
   // The field's horizontal part must point north (+y): the heading offset that makes it so.
   const double measured = std::atan2(m.x(), m.y());
+  const double noise = headingNoise(period_s);
   if (!heading_started_) {
     heading_offset_ = measured;
     heading_started_ = true;
+    bias_filter_.startHeading(noise);
   }
   // Converge fast at the start, then filter slowly.
   field_time_s_ += period_s;
   const double tau = field_time_s_ < 2.0 ? 0.2 : settings_.tau_mag_s;
-  heading_offset_ = wrapAngle(heading_offset_ + lowpassGain(tau, period_s) * wrapAngle(measured - heading_offset_));
+  // After a pause the field may be another (a new normal, a magnet that passed for the world's):
+  // what the heading drifted meanwhile is not the bias's.
+  if (heading_paused_) bias_filter_.restartHeading(noise, lowpassGain(tau, period_s));
+  heading_paused_ = false;
+  const HeadingInnovation innovation{wrapAngle(measured - heading_offset_), noise, lowpassGain(tau, period_s),
+                                     peak_rate_ < settings_.bias.sigma_motion_radps / settings_.bias.scale_error,
+                                     rate_.norm() * period_s};
+  heading_offset_ = wrapAngle(heading_offset_ + bias_filter_.correctHeading(innovation));
+}
+
+// The heading's error per sample as white noise: heading_error_deg correlated over heading_error_s.
+double Ahrs::headingNoise(double period_s) const {
+  const double sigma = settings_.heading_error_deg * kDegToRad;
+  return 2.0 * sigma * sigma * settings_.heading_error_s / period_s;
+}
+
+// How far the bias-corrected rate may be off beyond what the field check's share allows for
+// already (a bias known to VQF's accuracy in motion on each axis): the bias filter's uncertainty.
+double Ahrs::biasSigma() const {
+  const double sigma = std::sqrt(bias_filter_.covariance().trace());
+  return std::max(0.0, sigma - std::sqrt(3.0) * settings_.bias.sigma_motion_radps);
+}
+
+// The share of VQF's noise in motion in this step's inclination correction: the accelerations
+// that make that noise show in the accelerometer's magnitude, low-passed as the correction is.
+// At the rest test's acceleration limit (between rest and motion) and above, the whole share;
+// below, less, down to the accelerometer's own noise.
+double Ahrs::motionAccelShare(const Eigen::Vector3d& accel, double period_s) {
+  const double d2 = std::pow(accel.norm() - kStandardGravity_mps2, 2);
+  motion_accel_var_ += (motion_accel_var_ < 0.0 ? 1.0 : lowpassGain(settings_.tau_acc_s, period_s)) * (d2 - motion_accel_var_);
+  const double limit2 = settings_.rest_accel_mps2 * settings_.rest_accel_mps2;
+  const double noise2 = settings_.accel_noise_density * settings_.accel_noise_density / period_s;
+  return std::clamp(motion_accel_var_ / limit2, noise2 / limit2, 1.0);
 }
 
 bool Ahrs::fieldDisturbed(const Eigen::Vector3d& m, double period_s) {

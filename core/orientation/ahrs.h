@@ -26,6 +26,7 @@
 #include <Eigen/Geometry>
 
 #include "core/common/samples.h"
+#include "core/common/units.h"
 
 #include "core/orientation/butterworth_lowpass.h"
 #include "core/orientation/field_rotation_check.h"
@@ -58,6 +59,13 @@ struct AhrsSettings {
   // turns, but that error had been cancelling the gyro's heading drift in such turns (about
   // 0.1 deg/s): on BROAD trials 21 and 28 get worse, five others better, mean 2.06 against 1.99 deg.
   double mag_delay_s = 0.0;
+  // The field's heading error that the gyro's drift about up must stand out from, for the bias
+  // (gyro_bias_filter.h): about 1 deg (a calibrated magnetometer indoors: the room's steel, what
+  // the calibration left), changing within about a second as the sensor turns or moves.
+  double heading_error_deg = 1.0;
+  double heading_error_s = 1.0;
+  // The accelerometer's noise density, m/s^2/sqrt(Hz) (ICM-20948, DS-000189 table 2: 230 ug/sqrt(Hz)).
+  double accel_noise_density = 230e-6 * kStandardGravity_mps2;
   GyroBiasSettings bias;
   FieldRotationSettings field_rotation;
 };
@@ -85,6 +93,9 @@ class Ahrs {
   Eigen::Vector2d correctInclination(const Eigen::Vector3d& accel, double period_s);
   Eigen::Vector3d undelayedField(const Eigen::Vector3d& mag, const Eigen::Vector3d& rate) const;
   void correctHeading(const Eigen::Vector3d& mag, bool follows_sensor, double period_s);
+  double biasSigma() const;
+  double motionAccelShare(const Eigen::Vector3d& accel, double period_s);
+  double headingNoise(double period_s) const;
   bool fieldDisturbed(const Eigen::Vector3d& level_field, double period_s);
   void detectRest(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, const Eigen::Vector3d& mag,
                   double period_s);
@@ -102,6 +113,9 @@ class Ahrs {
   Eigen::Vector3d rate_ = Eigen::Vector3d::Zero();               // the last bias-corrected rate
   double heading_offset_ = 0.0;                                  // rad, level frame to ENU about z
   bool heading_started_ = false;
+  bool heading_paused_ = false;  // the field gave no heading last time
+  double peak_rate_ = 0.0;          // rad/s, the rate's peak, fading
+  double motion_accel_var_ = -1.0;  // (m/s^2)^2, the accelerometer magnitude's low-passed deviation from g; < 0: none yet
   double field_time_s_ = 0.0;                                    // time with an accepted field so far
   GyroBiasFilter bias_filter_;
   FieldRotationCheck field_check_;

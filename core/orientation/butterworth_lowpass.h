@@ -16,6 +16,9 @@ class ButterworthLowpass {
 
   explicit ButterworthLowpass(double tau_s) : tau_s_(tau_s) {}
 
+  /// Start from rest at zero instead of settled on the first input.
+  void startAtZero() { started_ = true; }
+
   /// The filtered value after input `x`, taken `period_s` after the previous one. The first
   /// input starts the filter settled on it.
   Vector filter(const Vector& x, double period_s) {

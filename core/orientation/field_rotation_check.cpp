@@ -1,5 +1,6 @@
 #include "core/orientation/field_rotation_check.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -11,8 +12,10 @@ namespace flexnav {
 
 FieldRotationCheck::FieldRotationCheck(const FieldRotationSettings& settings) : settings_(settings) {}
 
-void FieldRotationCheck::update(const Eigen::Vector3d& rate_radps, const Eigen::Vector3d& field_uT, double period_s) {
+void FieldRotationCheck::update(const Eigen::Vector3d& rate_radps, const Eigen::Vector3d& field_uT, double period_s,
+                                double bias_sigma_radps) {
   if (!field_uT.allFinite()) return;
+  bias_sigma_radps_ = bias_sigma_radps;
   const double angle = rate_radps.norm() * period_s;
   if (started_ && angle > 0.0)
     gyro_q_ = (gyro_q_ * Eigen::Quaterniond(Eigen::AngleAxisd(angle, rate_radps / rate_radps.norm()))).normalized();
@@ -35,10 +38,17 @@ void FieldRotationCheck::update(const Eigen::Vector3d& rate_radps, const Eigen::
 }
 
 // Whether the field less `offset` stayed still in the gyro frame over the window, to within a
-// share of the change a world field makes in the sensor frame over the same turn.
+// share of the change a world field makes in the sensor frame over the same turn. A bias error
+// turns the gyro frame, and a world field in it, by up to bias_sigma x window: the change across
+// the field that such a turn explains is not held against it (in a slow turn it is a large share:
+// 0.5 deg/s against 2 deg/s).
 bool FieldRotationCheck::explains(const Eigen::Vector3d& offset) const {
   const Eigen::Vector3d world = window_field_ - window_gyro_ * offset;
-  const Eigen::Vector3d unexplained = (field_lp_ - gyro_lp_ * offset) - world;
+  Eigen::Vector3d unexplained = (field_lp_ - gyro_lp_ * offset) - world;
+  const Eigen::Vector3d along = unexplained.dot(world) / world.squaredNorm() * world;
+  const Eigen::Vector3d across = unexplained - along;
+  const double drift = bias_sigma_radps_ * window_s_ * world.norm();
+  if (across.norm() > 0.0) unexplained = along + across * std::max(0.0, 1.0 - drift / across.norm());
   const Eigen::Vector3d predicted_change = gyro_q_.conjugate() * world - window_q_.conjugate() * world;
   return unexplained.norm() < settings_.max_unexplained * predicted_change.norm();
 }

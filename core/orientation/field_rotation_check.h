@@ -52,8 +52,10 @@ class FieldRotationCheck {
  public:
   explicit FieldRotationCheck(const FieldRotationSettings& settings = {});
 
-  /// One sample: the bias-corrected rate (rad/s) and the field (uT), `period_s` after the last.
-  void update(const Eigen::Vector3d& rate_radps, const Eigen::Vector3d& field_uT, double period_s);
+  /// One sample: the bias-corrected rate (rad/s) and the field (uT), `period_s` after the last;
+  /// `bias_sigma_radps`: how far that rate's bias correction may be off.
+  void update(const Eigen::Vector3d& rate_radps, const Eigen::Vector3d& field_uT, double period_s,
+              double bias_sigma_radps = 0.0);
 
   FieldVerdict verdict() const { return verdict_; }
   /// The field to use: the reading less the offset when one is in use.
@@ -78,6 +80,7 @@ class FieldRotationCheck {
   Eigen::Matrix3d window_gyro_ = Eigen::Matrix3d::Identity();
   Eigen::Quaterniond window_q_ = Eigen::Quaterniond::Identity();
   double window_s_ = 0.0;
+  double bias_sigma_radps_ = 0.0;
   Eigen::Matrix3d normal_ = Eigen::Matrix3d::Zero();  // of the offset's least squares
   Eigen::Vector3d rhs_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d offset_ = Eigen::Vector3d::Zero();

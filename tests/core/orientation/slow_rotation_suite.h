@@ -30,29 +30,35 @@ inline SensorNoise datasheetNoiseAndBias() {
   return noise;
 }
 
-/// Errors from `from_s` on (after the filter's start-up), at 100 Hz.
+/// One case's errors from `from_s` on (after the filter's start-up), at 100 Hz.
+inline RotationCaseError runRotationCase(const SensorRotationCase& c, const Eigen::Quaterniond& start,
+                                         const SensorNoise& noise, std::uint64_t seed, const AhrsSettings& settings,
+                                         double from_s) {
+  const SensorRecording r = simulateSensorRotation(c, start, 100.0, noise, seed);
+  Ahrs ahrs(settings);
+  RotationCaseError e{c.name};
+  double sum_sq = 0.0;
+  int n = 0;
+  for (size_t i = 0; i < r.samples.size(); ++i) {
+    const ImuSample& s = r.samples[i];
+    ahrs.update(s.gyro_radps, s.accel_mps2, s.mag_uT, 0.01);
+    if (s.t_s < from_s) continue;
+    const double angle = Eigen::AngleAxisd(ahrs.orientation() * r.truth[i].conjugate()).angle() * kRadToDeg;
+    e.max_deg = std::max(e.max_deg, angle);
+    sum_sq += angle * angle;
+    ++n;
+  }
+  e.rms_deg = std::sqrt(sum_sq / std::max(n, 1));
+  return e;
+}
+
+/// The suite's errors from `from_s` on, each case with its own noise seed.
 inline std::vector<RotationCaseError> runSlowRotationSuite(const SensorNoise& noise, const AhrsSettings& settings = {},
-                                                           double from_s = 3.0) {
+                                                           double from_s = 3.0, double still_s = 5.0) {
   std::vector<RotationCaseError> errors;
   std::uint64_t seed = 1;
-  for (const SensorRotationCase& c : slowRotationSuite()) {
-    const SensorRecording r = simulateSensorRotation(c, suiteStart(), 100.0, noise, seed++);
-    Ahrs ahrs(settings);
-    RotationCaseError e{c.name};
-    double sum_sq = 0.0;
-    int n = 0;
-    for (size_t i = 0; i < r.samples.size(); ++i) {
-      const ImuSample& s = r.samples[i];
-      ahrs.update(s.gyro_radps, s.accel_mps2, s.mag_uT, 0.01);
-      if (s.t_s < from_s) continue;
-      const double angle = Eigen::AngleAxisd(ahrs.orientation() * r.truth[i].conjugate()).angle() * kRadToDeg;
-      e.max_deg = std::max(e.max_deg, angle);
-      sum_sq += angle * angle;
-      ++n;
-    }
-    e.rms_deg = std::sqrt(sum_sq / std::max(n, 1));
-    errors.push_back(e);
-  }
+  for (const SensorRotationCase& c : slowRotationSuite(still_s))
+    errors.push_back(runRotationCase(c, suiteStart(), noise, seed++, settings, from_s));
   return errors;
 }
 

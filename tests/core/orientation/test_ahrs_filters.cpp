@@ -37,13 +37,13 @@ TEST(GyroBiasFilter, LearnsTheBiasAtRestAndInMotionFromTheCorrections) {
   const double period = 0.01;
   GyroBiasFilter at_rest({}, 3.0);
   const Eigen::Vector3d bias(0.01, -0.005, 0.003);
-  for (int i = 0; i < 300; ++i) at_rest.update(Eigen::Matrix3d::Identity(), Eigen::Vector2d::Zero(), {true, true, bias}, period);
+  for (int i = 0; i < 300; ++i) at_rest.update(Eigen::Matrix3d::Identity(), Eigen::Vector2d::Zero(), {true, true, bias}, 1.0, period);
   EXPECT_LT((at_rest.bias() - bias).norm(), 0.03 * bias.norm());  // 3 s: 99 % learnt
   // At rest without a field a rotation about gravity could hide in the rate: only the horizontal
   // components are learnt (level: x and y).
   GyroBiasFilter without_field({}, 3.0);
   for (int i = 0; i < 300; ++i)
-    without_field.update(Eigen::Matrix3d::Identity(), Eigen::Vector2d::Zero(), {true, false, bias}, period);
+    without_field.update(Eigen::Matrix3d::Identity(), Eigen::Vector2d::Zero(), {true, false, bias}, 1.0, period);
   EXPECT_LT((without_field.bias() - bias).head<2>().norm(), 0.03 * bias.norm());
   EXPECT_NEAR(without_field.bias().z(), 0.0, 1e-12);
   // In motion, level, with the corrections exactly undoing the horizontal drift of a 0.5 deg/s
@@ -52,8 +52,40 @@ TEST(GyroBiasFilter, LearnsTheBiasAtRestAndInMotionFromTheCorrections) {
   const Eigen::Vector3d error(0.5 * kDegToRad, -0.5 * kDegToRad, 0.0);
   for (int i = 0; i < 6000; ++i) {
     const Eigen::Vector2d correction = -(error - moving.bias()).head<2>();
-    moving.update(Eigen::Matrix3d::Identity(), correction, RestRate{}, period);
+    moving.update(Eigen::Matrix3d::Identity(), correction, RestRate{}, 1.0, period);
   }
   EXPECT_LT((moving.bias() - error).head<2>().norm(), 0.1 * (error.norm()));
   EXPECT_NEAR(moving.bias().z(), 0.0, 1e-9);  // vertical: not observable from the accelerometer
+}
+
+namespace {
+
+// Level, in slow or fast motion, a 0.3 deg/s bias about up and a noise-free field: the heading
+// offset's error and the bias after `seconds`.
+std::pair<double, double> headingAndBiasAfter(double seconds, bool slow_motion) {
+  const double period = 0.01, b = 0.3 * kDegToRad;
+  GyroBiasFilter filter({}, 3.0);
+  const double noise = 2.0 * std::pow(kDegToRad, 2) / period;  // AhrsSettings' 1 deg over 1 s
+  filter.startHeading(noise);
+  double offset_error = 0.0;
+  for (int i = 0; i < seconds / period; ++i) {
+    filter.update(Eigen::Matrix3d::Identity(), Eigen::Vector2d::Zero(), RestRate{}, 1.0, period);
+    offset_error -= period * (filter.bias().z() - b);  // the level frame drifts, the offset lags
+    offset_error += filter.correctHeading({-offset_error, noise, 1.0 - std::exp(-period / 15.0), slow_motion, 0.0});
+  }
+  return {offset_error, filter.bias().z()};
+}
+
+}  // namespace
+
+TEST(GyroBiasFilter, LearnsTheBiasAboutUpFromTheHeadingInSlowMotionWithoutTrailing) {
+  // A first-order heading filter of 15 s trails 0.3 x 15 = 4.5 deg behind such a bias.
+  const auto [slow_heading, slow_bias] = headingAndBiasAfter(60.0, true);
+  EXPECT_LT(std::abs(slow_heading) * kRadToDeg, 0.3);               // measured: 0.05
+  EXPECT_NEAR(slow_bias * kRadToDeg, 0.3, 0.05);                     // 0.30
+  // In fast motion the gyro's scale error drifts more than any bias: none is learnt, and the
+  // heading trails as a first-order filter does.
+  const auto [fast_heading, fast_bias] = headingAndBiasAfter(60.0, false);
+  EXPECT_EQ(fast_bias, 0.0);
+  EXPECT_NEAR(std::abs(fast_heading) * kRadToDeg, 0.3 * 15.0 * (1.0 - std::exp(-4.0)), 0.1);
 }
