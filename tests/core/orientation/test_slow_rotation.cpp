@@ -20,10 +20,15 @@ TEST(SlowRotation, CleanSignalsStayWithinATenthOfADegree) {
 TEST(SlowRotation, DatasheetNoiseAndA03DegPerSecondBiasStayWithin2Degrees) {
   const auto errors = runSlowRotationSuite(datasheetNoiseAndBias());
   for (const auto& e : errors) {
-    EXPECT_LT(e.max_deg, 2.0) << e.name;  // measured: 1.57 at worst
+    EXPECT_LT(e.max_deg, 2.0) << e.name;  // measured: 1.14 at worst (1.57 with the bias learnt at rest only)
     EXPECT_LT(e.rms_deg, 1.2) << e.name;
   }
   EXPECT_LT(worstOf(errors), 2.0);
+}
+
+TEST(SlowRotation, WithoutAStillStartTheBiasIsLearntInMotion) {
+  const auto errors = runSlowRotationSuite(datasheetNoiseAndBias(), {}, 3.0, 0.0);
+  for (const auto& e : errors) EXPECT_LT(e.max_deg, 2.0) << e.name;  // measured: 1.54 at worst (5.68 before)
 }
 
 namespace {
