@@ -20,6 +20,7 @@ add_executable(flexnav_core_tests
   core/orientation/test_slow_rotation.cpp
   core/orientation/test_field_account.cpp
   core/orientation/test_field_rotation.cpp
+  core/orientation/test_held_out_rotation.cpp
   core/orientation/test_trajectory.cpp
   core/orientation/test_leave_one_trial_out.cpp
   core/orientation/test_ahrs_selection.cpp

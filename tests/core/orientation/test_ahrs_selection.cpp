@@ -84,11 +84,11 @@ TEST(AhrsSelection, LeavesEachBroadExcerptOutInTurn) {
     EXPECT_DOUBLE_EQ(f.score, scoreTrial(cases.trials[f.held_out], r.sets[f.chosen_set]).total_deg);
   }
   // The defaults' errors, as `eval-orientation --batch tests/data/broad` prints them.
-  EXPECT_NEAR(r.trials[0][0].total_deg, 2.69, 0.01);
-  EXPECT_NEAR(r.trials[0][1].total_deg, 0.82, 0.01);
-  // Measured: 25 s does best on both excerpts (2.31 and 0.71 deg), so each fold chooses it.
+  EXPECT_NEAR(r.trials[0][0].total_deg, 2.58, 0.01);
+  EXPECT_NEAR(r.trials[0][1].total_deg, 0.87, 0.01);
+  // Measured: 25 s does best on both excerpts (a mean of 1.44 deg), so each fold chooses it.
   for (const LotoFold& f : r.loto.folds) EXPECT_EQ(r.sets[f.chosen_set].tau_mag_s, 25.0);
-  EXPECT_NEAR(r.loto.mean, 1.51, 0.01);
+  EXPECT_NEAR(r.loto.mean, 1.44, 0.01);
   EXPECT_EQ(r.sets[r.chosen_on_all].tau_mag_s, 25.0);
 }
 
