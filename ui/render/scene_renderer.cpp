@@ -18,6 +18,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
@@ -237,10 +238,16 @@ void SceneRenderer::addInstrument(double tube_radius_mm) {
 void SceneRenderer::setUpWindow(int width, int height) {
   Pipeline& p = *pipeline_;
   p.renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
-  // No depth peeling: each mesh is one colour and opacity, and blending layers of one colour does not
-  // depend on their order, so the picture is the same (0.2 of 255 mean difference with 8 peels) at a
-  // tenth of the time on a software renderer.
+  // No depth peeling, nor VTK's order-independent blending (its default without peeling: two float
+  // buffers cleared, drawn into and composited each frame), but plain alpha blending in drawing
+  // order: each mesh is one colour and opacity, and blending layers of one colour hardly depends on
+  // their order, so the picture is the same to the eye (against 50 peels: 0.5 of 255 mean difference
+  // from outside the colon, 1.6 from the tip; the order-independent blending's 0.3 and 1.8) at a
+  // quarter less of the frame's time on a software renderer. vtkRenderStepsPass is VTK's standard
+  // sequence of render steps, its translucent step the plain one.
   p.renderer->SetUseDepthPeeling(0);
+  vtkNew<vtkRenderStepsPass> steps;
+  p.renderer->SetPass(steps);
   p.annotations->SetLayer(1);  // drawn over the scene, without clearing it
   p.window->SetNumberOfLayers(2);
   p.window->SetOffScreenRendering(1);
