@@ -112,6 +112,11 @@ if (FLEXNAV_WITH_VTK)
                         VTK::CommonTransforms VTK::CommonCore GTest::gtest_main)
   target_compile_definitions(flexnav_vtk_tests PRIVATE "FLEXNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
   gtest_discover_tests(flexnav_vtk_tests DISCOVERY_TIMEOUT 60)
+  # Tests that draw into a window, under an X server of their own.
+  add_executable(flexnav_render_window_tests ui/render/test_legend_pictures.cpp)
+  target_link_libraries(flexnav_render_window_tests PRIVATE flexnav_render GTest::gtest_main)
+  vtk_module_autoinit(TARGETS flexnav_render_window_tests MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+  add_test(NAME render_window_tests COMMAND xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" "$<TARGET_FILE:flexnav_render_window_tests>")
   add_test(NAME cli_calibrate COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_calibrate_test.sh"
            "$<TARGET_FILE:flexnav>" "${PROJECT_SOURCE_DIR}")
   add_test(NAME cli_render COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/ui/cli_render_test.sh"
@@ -140,7 +145,7 @@ if (FLEXNAV_WITH_VTK)
   # server runs with -noreset: by default Xvfb resets when its last client leaves, dropping a
   # client that connects meanwhile ("bad X server connection"; a pvpython run after another).
   set_tests_properties(cli_demo_renders plugin_loads_in_pvpython cli_calibrate cli_render cli_stop paraview_scene_script
-                       paraview_client_server paraview_gui_state PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
+                       paraview_client_server paraview_gui_state render_window_tests PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 endif ()
 
 

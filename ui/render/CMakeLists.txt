@@ -13,6 +13,7 @@ add_library(flexnav_render STATIC
   display_check.cpp
   frame_times.cpp
   instrument_tube.cpp
+  legend_pictures.cpp
   mp4_writer.cpp
   picture_writer.cpp
   paraview_state.cpp

@@ -31,6 +31,7 @@
 #include "io/files/text_format.h"
 #include "io/files/triangle_mesh.h"
 #include "ui/render/instrument_tube.h"
+#include "ui/render/legend_pictures.h"
 #include "ui/render/picture_writer.h"
 #include "ui/render/polydata_in_place.h"
 
@@ -144,10 +145,11 @@ bool legendReadsSame(double top, double other_top) {
 }  // namespace
 
 struct SceneRenderer::Pipeline {
-  explicit Pipeline(double tube_radius_mm) : tube(tube_radius_mm, kTubeSides) {}
+  Pipeline(double tube_radius_mm, int width, int height) : tube(tube_radius_mm, kTubeSides), legends(width, height) {}
   vtkNew<vtkRenderWindow> window;
   vtkNew<vtkRenderer> renderer;     // the 3D layer
   vtkNew<vtkRenderer> annotations;  // the 2D layer over it: legends and caption
+  LegendPictures legends;           // shown in the 2D layer
   InstrumentTube tube;
   vtkNew<vtkPolyDataMapper> tube_mapper;
   vtkNew<vtkLookupTable> arc_colours;
@@ -171,7 +173,7 @@ struct SceneRenderer::Pipeline {
   FrameTimes times;
 };
 
-SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::make_unique<Pipeline>(settings.tube_radius_mm)) {
+SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::make_unique<Pipeline>(settings.tube_radius_mm, settings.width, settings.height)) {
   Pipeline& p = *pipeline_;
   p.camera = settings.camera;
   for (const std::string& mesh : settings.body_meshes) p.renderer->AddActor(meshActor(meshOf(mesh), kBody));
@@ -188,7 +190,7 @@ SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::mak
   p.caption->GetTextProperty()->SetFontSize(std::max(12, settings.width / 58));
   p.caption->GetTextProperty()->SetColor(kCaptionColour);
   p.caption->SetDisplayPosition(16, 16);
-  p.annotations->AddViewProp(legend(p.arc_colours, "arc (mm)", 0.82, 0.1));
+  p.legends.add(legend(p.arc_colours, "arc (mm)", 0.82, 0.1), p.annotations);
   p.annotations->AddViewProp(p.caption);
   setUpWindow(settings.width, settings.height);
 }
@@ -278,7 +280,7 @@ void SceneRenderer::addPlan(const std::vector<Eigen::Vector3d>& plan_mm) {
   plan->SetMapper(p.plan_mapper);
   plan->GetProperty()->SetLineWidth(3.0);
   p.renderer->AddActor(plan);
-  p.annotations->AddViewProp(legend(lut, "to go (mm)", 0.02, 0.55));  // above the caption
+  p.legends.add(legend(lut, "to go (mm)", 0.02, 0.55), p.annotations);  // above the caption
 }
 
 void SceneRenderer::showPlanAhead(double tip_plan_arc_mm) {
@@ -332,6 +334,7 @@ void SceneRenderer::draw(const SceneInstant& instant) {
   p.caption->SetInput(instant.caption.c_str());
   p.caption->GetTextProperty()->SetColor(instant.warning ? kWarningColour : kCaptionColour);
   showPlanAhead(instant.tip_plan_arc_mm);
+  p.legends.update();
   if (!p.aimed) {
     aimCamera(p.renderer, p.tube.surface()->GetBounds());
     p.aimed = true;
