@@ -1,9 +1,9 @@
 #include "ui/render/legend_pictures.h"
 
 #include <algorithm>
-#include <cstring>
 
 #include <vtkCellArray.h>
+#include <vtkCoordinate.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkPointData.h>
@@ -18,45 +18,38 @@
 #include <vtkTextProperty.h>
 #include <vtkTexture.h>
 #include <vtkTexturedActor2D.h>
-#include <vtkWindowToImageFilter.h>
+#include <vtkUnsignedCharArray.h>
 
 namespace flexnav {
 
 namespace {
 
-// Pixels of a picture, its lower left corner and size (0 by 0: none).
+// Pixels of the window, their lower left corner and size.
 struct PixelBox {
   int x = 0, y = 0, width = 0, height = 0;
 };
 
-// The pixels that an RGBA picture covers (alpha above 0).
-PixelBox coveredBox(vtkImageData* rgba) {
-  int size[3];
-  rgba->GetDimensions(size);
-  const auto* pixels = static_cast<const unsigned char*>(rgba->GetScalarPointer());
-  int x0 = size[0], y0 = size[1], x1 = -1, y1 = -1;
-  for (int y = 0; y < size[1]; ++y)
-    for (int x = 0; x < size[0]; ++x)
-      if (pixels[4 * (static_cast<size_t>(y) * size[0] + x) + 3] > 0) {
-        x0 = std::min(x0, x), x1 = std::max(x1, x);
-        y0 = std::min(y0, y), y1 = std::max(y1, y);
-      }
-  if (x1 < 0) return {};
+// The rectangle a legend is laid out in (its title and labels too), in the window's pixels, with a
+// margin for the rounding of its corners.
+PixelBox layoutBox(vtkScalarBarActor* legend, vtkRenderer* renderer) {
+  constexpr int kMargin = 2;
+  const int* size = renderer->GetRenderWindow()->GetSize();
+  const int* from = legend->GetPositionCoordinate()->GetComputedDisplayValue(renderer);
+  const int* to = legend->GetPosition2Coordinate()->GetComputedDisplayValue(renderer);
+  const auto within = [](int value, int size) { return std::clamp(value, 0, size - 1); };
+  const int x0 = within(std::min(from[0], to[0]) - kMargin, size[0]), x1 = within(std::max(from[0], to[0]) + kMargin, size[0]);
+  const int y0 = within(std::min(from[1], to[1]) - kMargin, size[1]), y1 = within(std::max(from[1], to[1]) + kMargin, size[1]);
   return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
 }
 
-vtkSmartPointer<vtkImageData> cropped(vtkImageData* rgba, const PixelBox& box) {
-  int size[3];
-  rgba->GetDimensions(size);
-  auto crop = vtkSmartPointer<vtkImageData>::New();
-  crop->SetDimensions(box.width, box.height, 1);
-  crop->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
-  const auto* from = static_cast<const unsigned char*>(rgba->GetScalarPointer());
-  auto* to = static_cast<unsigned char*>(crop->GetScalarPointer());
-  const size_t row = 4 * static_cast<size_t>(box.width);
-  for (int y = 0; y < box.height; ++y)
-    std::memcpy(to + y * row, from + 4 * ((static_cast<size_t>(box.y) + y) * size[0] + box.x), row);
-  return crop;
+// The pixels of `box`, read back from the window's last frame (RGBA).
+vtkSmartPointer<vtkImageData> readBack(vtkRenderWindow* window, const PixelBox& box) {
+  vtkNew<vtkUnsignedCharArray> pixels;
+  window->GetRGBACharPixelData(box.x, box.y, box.x + box.width - 1, box.y + box.height - 1, 0, pixels);
+  auto picture = vtkSmartPointer<vtkImageData>::New();
+  picture->SetDimensions(box.width, box.height, 1);
+  picture->GetPointData()->SetScalars(pixels);
+  return picture;
 }
 
 // The rectangle a picture covers in the window, in pixels (as a text's), with its texture's corners.
@@ -103,10 +96,6 @@ LegendPictures::LegendPictures(int width, int height) {
   window_->SetMultiSamples(0);
   window_->SetSize(width, height);
   window_->AddRenderer(renderer_);
-  grab_->SetInput(window_);
-  grab_->SetInputBufferTypeToRGBA();
-  grab_->ReadFrontBufferOff();
-  grab_->ShouldRerenderOff();
 }
 
 LegendPictures::~LegendPictures() = default;
@@ -123,27 +112,25 @@ void LegendPictures::add(vtkScalarBarActor* legend, vtkRenderer* overlay) {
   shown->picture->SetTexture(shown->texture);
   shown->picture->SetVisibility(false);  // until drawn
   overlay->AddViewProp(shown->picture);
+  renderer_->AddViewProp(legend);
   legends_.push_back(std::move(shown));
 }
 
+// All the legends drawn (each lays itself out in its own rectangle), the changed ones read back.
 void LegendPictures::update() {
+  const auto changed = [](const std::unique_ptr<Legend>& legend) { return lookTime(legend->bar) != legend->drawn; };
+  if (std::none_of(legends_.begin(), legends_.end(), changed)) return;
+  window_->Render();
   for (const auto& legend : legends_)
-    if (lookTime(legend->bar) != legend->drawn) draw(*legend);
+    if (changed(legend)) show(*legend);
 }
 
-// The legend alone in the transparent window, read back and cut to what it covers.
-void LegendPictures::draw(Legend& legend) {
-  renderer_->AddViewProp(legend.bar);
-  window_->Render();
-  grab_->Modified();
-  grab_->Update();
-  renderer_->RemoveViewProp(legend.bar);
-  legend.drawn = lookTime(legend.bar);
-  const PixelBox box = coveredBox(grab_->GetOutput());
-  legend.picture->SetVisibility(box.width > 0);
-  if (box.width == 0) return;
-  legend.texture->SetInputData(cropped(grab_->GetOutput(), box));
+void LegendPictures::show(Legend& legend) {
+  const PixelBox box = layoutBox(legend.bar, renderer_);
+  legend.texture->SetInputData(readBack(window_, box));
   placeRectangle(legend.rectangle, box);
+  legend.picture->SetVisibility(true);
+  legend.drawn = lookTime(legend.bar);
 }
 
 }  // namespace flexnav

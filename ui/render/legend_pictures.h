@@ -1,6 +1,7 @@
 #pragma once
-// The scene's legends (colour scales with their titles and labels), each drawn into a picture of its
-// own and shown as one textured rectangle, drawn again only when the legend changes (its table's
+// The scene's legends (colour scales with their titles and labels) drawn in an off-screen window of
+// the scene window's size, each read back from the rectangle it lays itself out in as a picture and
+// shown as one textured rectangle; drawn and read again only when a legend changes (its table's
 // range or colours, its title, its text). On a software renderer a scale drawn directly costs every
 // frame the layout checks and drawing of its bar and of six text textures; its picture is one. The
 // pictures keep their colours premultiplied by coverage, as blending over a transparent background
@@ -14,7 +15,6 @@
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkScalarBarActor;
-class vtkWindowToImageFilter;
 
 namespace flexnav {
 
@@ -33,12 +33,11 @@ class LegendPictures {
 
  private:
   struct Legend;
-  void draw(Legend& legend);
+  void show(Legend& legend);
 
   std::vector<std::unique_ptr<Legend>> legends_;
-  vtkNew<vtkRenderWindow> window_;  // off-screen, transparent: one legend at a time
-  vtkNew<vtkRenderer> renderer_;
-  vtkNew<vtkWindowToImageFilter> grab_;
+  vtkNew<vtkRenderWindow> window_;  // off-screen, transparent, of the scene window's size
+  vtkNew<vtkRenderer> renderer_;    // the legends
 };
 
 }  // namespace flexnav

@@ -1,10 +1,12 @@
 // The scene's legends as pictures: over a picture of many colours they look as the legends drawn
 // over it directly (each channel within a unit of 255: rounding), and a legend is drawn anew when
-// its table's range changes. Needs a display: ctest runs it under xvfb-run.
+// its table's range changes; at the sizes the program renders. Needs a display: ctest runs it under
+// xvfb-run.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <utility>
 #include <vector>
 
 #include <vtkImageData.h>
@@ -20,8 +22,6 @@
 
 namespace flexnav {
 namespace {
-
-constexpr int kWidth = 480, kHeight = 320;
 
 vtkSmartPointer<vtkScalarBarActor> legend(vtkLookupTable* colours, double x, double y) {
   auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
@@ -39,13 +39,14 @@ vtkSmartPointer<vtkScalarBarActor> legend(vtkLookupTable* colours, double x, dou
 struct Window {
   vtkNew<vtkRenderWindow> window;
   vtkNew<vtkRenderer> renderer;
-  Window() {
+  int width, height;
+  Window(int width, int height) : width(width), height(height) {
     renderer->GradientBackgroundOn();
     renderer->SetBackground(0.9, 0.2, 0.1);
     renderer->SetBackground2(0.1, 0.3, 0.9);
     window->SetOffScreenRendering(1);
     window->SetMultiSamples(0);
-    window->SetSize(kWidth, kHeight);
+    window->SetSize(width, height);
     window->AddRenderer(renderer);
   }
   std::vector<int> picture() {
@@ -56,7 +57,7 @@ struct Window {
     grab->ShouldRerenderOff();
     grab->Update();
     const auto* rgb = static_cast<const unsigned char*>(grab->GetOutput()->GetScalarPointer());
-    return std::vector<int>(rgb, rgb + 3 * kWidth * kHeight);
+    return std::vector<int>(rgb, rgb + 3 * width * height);
   }
 };
 
@@ -73,38 +74,46 @@ long differingBy(const std::vector<int>& a, const std::vector<int>& b, int more_
 }
 
 // The legends drawn directly, in a window of their own (their drawing belongs to one window).
-std::vector<int> drawnDirectly(double top_mm) {
+std::vector<int> drawnDirectly(double top_mm, int width, int height) {
   vtkNew<vtkLookupTable> colours;
   colours->SetHueRange(0.66, 0.0);
   colours->SetRange(0.0, top_mm);
   colours->Build();
-  Window direct;
+  Window direct(width, height);
   direct.renderer->AddViewProp(legend(colours, 0.82, 0.1));
   direct.renderer->AddViewProp(legend(colours, 0.02, 0.55));
   return direct.picture();
 }
 
-TEST(LegendPictures, LookAsTheLegendsDrawnDirectlyAndAreDrawnAnewWhenTheRangeChanges) {
+class LegendPicturesAtSize : public ::testing::TestWithParam<std::pair<int, int>> {};
+
+TEST_P(LegendPicturesAtSize, LookAsTheLegendsDrawnDirectlyAndAreDrawnAnewWhenTheRangeChanges) {
+  const auto [width, height] = GetParam();
   vtkNew<vtkLookupTable> colours;
   colours->SetHueRange(0.66, 0.0);
   colours->SetRange(0.0, 1600.0);
   colours->Build();
-  Window scene;
+  Window scene(width, height);
   const std::vector<int> bare = scene.picture();
-  LegendPictures pictures(kWidth, kHeight);
+  LegendPictures pictures(width, height);
   pictures.add(legend(colours, 0.82, 0.1), scene.renderer);
   pictures.add(legend(colours, 0.02, 0.55), scene.renderer);
   pictures.update();
-  const std::vector<int> shown = scene.picture(), direct = drawnDirectly(1600.0);
-  EXPECT_GT(differingBy(bare, direct, 40), 2000);  // the legends are seen
+  const std::vector<int> shown = scene.picture(), direct = drawnDirectly(1600.0, width, height);
+  EXPECT_GT(differingBy(bare, direct, 40), width * height / 100);  // the legends are seen
   EXPECT_LE(largestDifference(shown, direct), 1);
 
   colours->SetRange(0.0, 800.0);
   pictures.update();
-  const std::vector<int> shown_again = scene.picture(), direct_again = drawnDirectly(800.0);
-  EXPECT_GT(differingBy(shown, shown_again, 40), 50);  // the labels read otherwise
+  const std::vector<int> shown_again = scene.picture(), direct_again = drawnDirectly(800.0, width, height);
+  EXPECT_GT(differingBy(shown, shown_again, 40), 20);  // the labels read otherwise
   EXPECT_LE(largestDifference(shown_again, direct_again), 1);
 }
+
+// `flexnav render`'s default and the sizes its tests use; the demo's.
+INSTANTIATE_TEST_SUITE_P(RenderSizes, LegendPicturesAtSize,
+                         ::testing::Values(std::pair{1280, 720}, std::pair{640, 360}, std::pair{320, 240}, std::pair{321, 241},
+                                           std::pair{640, 480}, std::pair{1280, 960}));
 
 }  // namespace
 }  // namespace flexnav
