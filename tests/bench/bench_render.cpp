@@ -7,8 +7,12 @@
 // (medians, wall and CPU time of every thread) holds while other work loads the machine. After the
 // table: each FlexNav figure as a share of its bare VTK baseline's speed (1.0x: as fast) and where
 // the scene's frame time goes (SceneRenderer's own FrameTimes; on llvmpipe a layer's time is mostly
-// the setting up of its drawing, and much of the rasterising is waited for in "the rest", as for
-// the bare render). Needs a display: run it under `xvfb-run -a` (llvmpipe), as `flexnav render` does.
+// the setting up of its drawing, and the rasterising threads are waited for where the frame first
+// writes what they still read: the caption's texture in the 2D layer, and the frame's end in "the
+// rest", as for the bare render). The bare render keeps VTK's defaults, its translucent surfaces
+// blended order-independently; the scene blends them in drawing order (scene_renderer.cpp: the
+// same picture to the eye, for less). Needs a display: run it under `xvfb-run -a` (llvmpipe), as
+// `flexnav render` does.
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
@@ -97,12 +101,13 @@ struct BareColon {
 struct FrameTimeSums {
   flexnav::FrameTimes sum;
   void add(const flexnav::FrameTimes& t) {
-    sum.geometry_ms += t.geometry_ms, sum.scene_ms += t.scene_ms, sum.annotations_ms += t.annotations_ms;
+    sum.geometry_ms += t.geometry_ms, sum.legends_ms += t.legends_ms, sum.scene_ms += t.scene_ms, sum.annotations_ms += t.annotations_ms;
     sum.render_ms += t.render_ms, sum.capture_ms += t.capture_ms;
   }
   void report(benchmark::State& state) const {
     const auto mean = [](double total) { return benchmark::Counter(total, benchmark::Counter::kAvgIterations); };
     state.counters["geometry_ms"] = mean(sum.geometry_ms);
+    state.counters["legends_ms"] = mean(sum.legends_ms);
     state.counters["layer3d_ms"] = mean(sum.scene_ms);
     state.counters["layer2d_ms"] = mean(sum.annotations_ms);
     state.counters["render_ms"] = mean(sum.render_ms);
@@ -238,11 +243,11 @@ void printRatio(const SummaryReporter& runs, const char* what, const std::string
 void printBreakdown(const SummaryReporter& runs, const std::string& name) {
   if (!runs.has(name)) return;
   const auto at = [&](const char* counter) { return runs.counter(name, counter); };
-  std::printf("  %s, ms a frame: geometry %.2f | Render() %.2f = 3D layer %.2f + legends and caption %.2f + the rest %.2f"
-              " | read back %.2f | outside draw() and render() %.2f\n",
-              name.c_str(), at("geometry_ms"), at("render_ms"), at("layer3d_ms"), at("layer2d_ms"),
+  std::printf("  %s, ms a frame: geometry %.2f | legends drawn anew %.2f | Render() %.2f = 3D layer %.2f + legends and caption %.2f"
+              " + the rest %.2f | read back %.2f | outside draw() and render() %.2f\n",
+              name.c_str(), at("geometry_ms"), at("legends_ms"), at("render_ms"), at("layer3d_ms"), at("layer2d_ms"),
               at("render_ms") - at("layer3d_ms") - at("layer2d_ms"), at("capture_ms"),
-              runs.ms(name) - at("geometry_ms") - at("render_ms") - at("capture_ms"));
+              runs.ms(name) - at("geometry_ms") - at("legends_ms") - at("render_ms") - at("capture_ms"));
 }
 
 }  // namespace

@@ -9,8 +9,9 @@ namespace flexnav {
 
 struct FrameTimes {
   double geometry_ms = 0.0;     // the instrument, sensors, plan colours, truth line, caption and camera set
+  double legends_ms = 0.0;      // the legends' pictures drawn anew: only in a frame where a legend changes
   double scene_ms = 0.0;        // the 3D layer drawn: meshes, tube, beads, plan
-  double annotations_ms = 0.0;  // the 2D layer drawn: legends and caption
+  double annotations_ms = 0.0;  // the 2D layer drawn: the legends' pictures and the caption
   double render_ms = 0.0;       // the window's whole Render(): both layers and the frame's finish (on a
                                 // software renderer, waiting for its rasterising threads)
   double capture_ms = 0.0;      // the picture read back and copied for the writer (render() only)

@@ -12,6 +12,7 @@
 #include <vtkPolyDataMapper2D.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkScalarBarActor.h>
 #include <vtkScalarsToColors.h>
 #include <vtkSmartPointer.h>
@@ -88,13 +89,10 @@ struct LegendPictures::Legend {
   vtkNew<vtkTexturedActor2D> picture;
 };
 
-LegendPictures::LegendPictures(int width, int height) {
+LegendPictures::LegendPictures(vtkRenderWindow* window) : window_(window) {
   renderer_->SetBackground(0.0, 0.0, 0.0);
   renderer_->SetBackgroundAlpha(0.0);
-  window_->SetOffScreenRendering(1);
-  window_->SetAlphaBitPlanes(1);
-  window_->SetMultiSamples(0);
-  window_->SetSize(width, height);
+  renderer_->DrawOff();
   window_->AddRenderer(renderer_);
 }
 
@@ -120,9 +118,24 @@ void LegendPictures::add(vtkScalarBarActor* legend, vtkRenderer* overlay) {
 void LegendPictures::update() {
   const auto changed = [](const std::unique_ptr<Legend>& legend) { return lookTime(legend->bar) != legend->drawn; };
   if (std::none_of(legends_.begin(), legends_.end(), changed)) return;
-  window_->Render();
+  drawAlone();
   for (const auto& legend : legends_)
     if (changed(legend)) show(*legend);
+}
+
+// A frame of the window with the legends alone: its other renderers held off meanwhile.
+void LegendPictures::drawAlone() {
+  std::vector<vtkRenderer*> held;
+  vtkCollectionSimpleIterator at;
+  vtkRendererCollection* renderers = window_->GetRenderers();
+  renderers->InitTraversal(at);
+  while (vtkRenderer* renderer = renderers->GetNextRenderer(at))
+    if (renderer != renderer_ && renderer->GetDraw()) held.push_back(renderer);
+  for (vtkRenderer* renderer : held) renderer->DrawOff();
+  renderer_->DrawOn();
+  window_->Render();
+  renderer_->DrawOff();
+  for (vtkRenderer* renderer : held) renderer->DrawOn();
 }
 
 void LegendPictures::show(Legend& legend) {

@@ -145,11 +145,11 @@ bool legendReadsSame(double top, double other_top) {
 }  // namespace
 
 struct SceneRenderer::Pipeline {
-  Pipeline(double tube_radius_mm, int width, int height) : tube(tube_radius_mm, kTubeSides), legends(width, height) {}
+  explicit Pipeline(double tube_radius_mm) : legends(window), tube(tube_radius_mm, kTubeSides) {}
   vtkNew<vtkRenderWindow> window;
   vtkNew<vtkRenderer> renderer;     // the 3D layer
   vtkNew<vtkRenderer> annotations;  // the 2D layer over it: legends and caption
-  LegendPictures legends;           // shown in the 2D layer
+  LegendPictures legends;           // drawn in the window, shown in the 2D layer
   InstrumentTube tube;
   vtkNew<vtkPolyDataMapper> tube_mapper;
   vtkNew<vtkLookupTable> arc_colours;
@@ -173,7 +173,7 @@ struct SceneRenderer::Pipeline {
   FrameTimes times;
 };
 
-SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::make_unique<Pipeline>(settings.tube_radius_mm, settings.width, settings.height)) {
+SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::make_unique<Pipeline>(settings.tube_radius_mm)) {
   Pipeline& p = *pipeline_;
   p.camera = settings.camera;
   for (const std::string& mesh : settings.body_meshes) p.renderer->AddActor(meshActor(meshOf(mesh), kBody));
@@ -334,7 +334,6 @@ void SceneRenderer::draw(const SceneInstant& instant) {
   p.caption->SetInput(instant.caption.c_str());
   p.caption->GetTextProperty()->SetColor(instant.warning ? kWarningColour : kCaptionColour);
   showPlanAhead(instant.tip_plan_arc_mm);
-  p.legends.update();
   if (!p.aimed) {
     aimCamera(p.renderer, p.tube.surface()->GetBounds());
     p.aimed = true;
@@ -343,6 +342,9 @@ void SceneRenderer::draw(const SceneInstant& instant) {
   if (p.camera == CameraMode::kTip) aimFromTip(p.renderer->GetActiveCamera(), instant.centreline_mm);
   p.times = FrameTimes{};
   p.times.geometry_ms = geometry.ms();
+  const Stopwatch legends;
+  p.legends.update();
+  p.times.legends_ms = legends.ms();
   const Stopwatch render;
   p.window->Render();
   p.times.render_ms = render.ms();

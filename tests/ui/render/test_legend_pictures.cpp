@@ -95,7 +95,7 @@ TEST_P(LegendPicturesAtSize, LookAsTheLegendsDrawnDirectlyAndAreDrawnAnewWhenThe
   colours->Build();
   Window scene(width, height);
   const std::vector<int> bare = scene.picture();
-  LegendPictures pictures(width, height);
+  LegendPictures pictures(scene.window);
   pictures.add(legend(colours, 0.82, 0.1), scene.renderer);
   pictures.add(legend(colours, 0.02, 0.55), scene.renderer);
   pictures.update();
