@@ -18,6 +18,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
@@ -30,6 +31,7 @@
 #include "io/files/text_format.h"
 #include "io/files/triangle_mesh.h"
 #include "ui/render/instrument_tube.h"
+#include "ui/render/legend_pictures.h"
 #include "ui/render/picture_writer.h"
 #include "ui/render/polydata_in_place.h"
 
@@ -143,10 +145,11 @@ bool legendReadsSame(double top, double other_top) {
 }  // namespace
 
 struct SceneRenderer::Pipeline {
-  explicit Pipeline(double tube_radius_mm) : tube(tube_radius_mm, kTubeSides) {}
+  explicit Pipeline(double tube_radius_mm) : legends(window), tube(tube_radius_mm, kTubeSides) {}
   vtkNew<vtkRenderWindow> window;
   vtkNew<vtkRenderer> renderer;     // the 3D layer
   vtkNew<vtkRenderer> annotations;  // the 2D layer over it: legends and caption
+  LegendPictures legends;           // drawn in the window, shown in the 2D layer
   InstrumentTube tube;
   vtkNew<vtkPolyDataMapper> tube_mapper;
   vtkNew<vtkLookupTable> arc_colours;
@@ -187,7 +190,7 @@ SceneRenderer::SceneRenderer(const SceneSettings& settings) : pipeline_(std::mak
   p.caption->GetTextProperty()->SetFontSize(std::max(12, settings.width / 58));
   p.caption->GetTextProperty()->SetColor(kCaptionColour);
   p.caption->SetDisplayPosition(16, 16);
-  p.annotations->AddViewProp(legend(p.arc_colours, "arc (mm)", 0.82, 0.1));
+  p.legends.add(legend(p.arc_colours, "arc (mm)", 0.82, 0.1), p.annotations);
   p.annotations->AddViewProp(p.caption);
   setUpWindow(settings.width, settings.height);
 }
@@ -237,10 +240,16 @@ void SceneRenderer::addInstrument(double tube_radius_mm) {
 void SceneRenderer::setUpWindow(int width, int height) {
   Pipeline& p = *pipeline_;
   p.renderer->SetBackground(kBackground[0], kBackground[1], kBackground[2]);
-  // No depth peeling: each mesh is one colour and opacity, and blending layers of one colour does not
-  // depend on their order, so the picture is the same (0.2 of 255 mean difference with 8 peels) at a
-  // tenth of the time on a software renderer.
+  // No depth peeling, nor VTK's order-independent blending (its default without peeling: two float
+  // buffers cleared, drawn into and composited each frame), but plain alpha blending in drawing
+  // order: each mesh is one colour and opacity, and blending layers of one colour hardly depends on
+  // their order, so the picture is the same to the eye (against 50 peels: 0.5 of 255 mean difference
+  // from outside the colon, 1.6 from the tip; the order-independent blending's 0.3 and 1.8) at a
+  // quarter less of the frame's time on a software renderer. vtkRenderStepsPass is VTK's standard
+  // sequence of render steps, its translucent step the plain one.
   p.renderer->SetUseDepthPeeling(0);
+  vtkNew<vtkRenderStepsPass> steps;
+  p.renderer->SetPass(steps);
   p.annotations->SetLayer(1);  // drawn over the scene, without clearing it
   p.window->SetNumberOfLayers(2);
   p.window->SetOffScreenRendering(1);
@@ -271,7 +280,7 @@ void SceneRenderer::addPlan(const std::vector<Eigen::Vector3d>& plan_mm) {
   plan->SetMapper(p.plan_mapper);
   plan->GetProperty()->SetLineWidth(3.0);
   p.renderer->AddActor(plan);
-  p.annotations->AddViewProp(legend(lut, "to go (mm)", 0.02, 0.55));  // above the caption
+  p.legends.add(legend(lut, "to go (mm)", 0.02, 0.55), p.annotations);  // above the caption
 }
 
 void SceneRenderer::showPlanAhead(double tip_plan_arc_mm) {
@@ -333,6 +342,9 @@ void SceneRenderer::draw(const SceneInstant& instant) {
   if (p.camera == CameraMode::kTip) aimFromTip(p.renderer->GetActiveCamera(), instant.centreline_mm);
   p.times = FrameTimes{};
   p.times.geometry_ms = geometry.ms();
+  const Stopwatch legends;
+  p.legends.update();
+  p.times.legends_ms = legends.ms();
   const Stopwatch render;
   p.window->Render();
   p.times.render_ms = render.ms();
