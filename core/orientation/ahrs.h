@@ -44,11 +44,14 @@ struct AhrsSettings {
   // its best 5 s, on the 9 BROAD trials: inclination 0.57 against 0.99 deg, total 1.99 against
   // 2.23 deg (grid 2..9 s: 3 s and 4 s do equally well, 1.99 and 1.98).
   double tau_acc_s = 3.0;
-  // LOTO (9, 15, 25 s): 25 s in 9 of 9 folds (LOTO mean 1.86 deg against 1.89 for 15 s in sample),
-  // but the held-out simulated cases get worse with it (0.96 -> 0.98 deg, four of five): kept.
-  // VQF uses 9 s (BROAD 2.17 deg).
-  double tau_mag_s = 15.0;
-  double rest_s = 1.0;  // steady this long counts as rest. LOTO (1, 1.5 s): 9 of 9 (1 of 9 on BROAD alone)
+  // LOTO (9, 15, 25 s, with the bias learnt in motion): 25 s in 9 of 9 folds; LOTO mean 1.74 deg
+  // on the nine, in sample 1.76 (15 s: 1.86), and the held-out simulated cases 0.65 against 0.68.
+  // VQF uses 9 s (BROAD 2.17 deg before the motion bias).
+  double tau_mag_s = 25.0;
+  // Steady this long counts as rest. LOTO (1, 1.5 s) prefers 1.5 s (9 of 9 folds, 1.74 against
+  // 1.76 deg), but the rest test's low-passes settle for 1.5 s first, so the first rest would
+  // count only from 3 s, the end of a default cradle (core/shape): kept at 1 s.
+  double rest_s = 1.0;
   // VQF's restThGyr (2 deg/s deviation from the rate's low-pass) and restThAcc.
   double rest_gyro_radps = 0.035;
   double rest_accel_mps2 = 0.5;

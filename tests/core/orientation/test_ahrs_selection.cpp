@@ -69,7 +69,9 @@ TEST(AhrsSelection, LeavesEachBroadExcerptOutInTurn) {
                   readBroadTrial(kBroad + "28_disturbed_stationary_magnet_A.csv")};
   const std::vector<CandidateConstant> grid = {{"tau_mag_s", &AhrsSettings::tau_mag_s, {9.0, 15.0, 25.0}}};
   size_t progress_calls = 0;
-  const AhrsChoiceReport r = chooseAhrsSettings(cases, grid, {}, [&](size_t done, size_t total) {
+  AhrsSettings base;
+  base.tau_mag_s = 15.0;  // a base outside the grid's values but its first set
+  const AhrsChoiceReport r = chooseAhrsSettings(cases, grid, base, [&](size_t done, size_t total) {
     EXPECT_EQ(done, ++progress_calls);
     EXPECT_EQ(total, 3u);
   });
@@ -93,28 +95,29 @@ TEST(AhrsSelection, LeavesEachBroadExcerptOutInTurn) {
 }
 
 TEST(AhrsSelection, SimulatedCasesJoinTheChoiceOrAreOnlyScored) {
-  // Three simulated cases in the trials' place; on each, tau_mag_s 9 does best (measured 0.97,
-  // 0.41, 0.53 deg against 1.26, 0.48, 0.76 with 15 s and 1.56, 0.55, 1.09 with 25 s).
+  // Three simulated cases in the trials' place; on each, tau_mag_s 9 does best (measured). The
+  // base is 15 s, outside the grid: it joins it, first.
   const std::vector<OrientationTrial> for_choosing = ahrsTestTrials(true), held_out = ahrsTestTrials(false);
   AhrsChoiceCases cases;
   cases.trials = {for_choosing[1], for_choosing[2], for_choosing[3]};
   cases.held_out = {held_out[4]};
   const std::vector<CandidateConstant> grid = {{"tau_mag_s", &AhrsSettings::tau_mag_s, {9.0, 25.0}}};
-  const AhrsChoiceReport alone = chooseAhrsSettings(cases, grid);
-  ASSERT_EQ(alone.sets.size(), 3u);  // the default 15 s joins the grid, first
+  AhrsSettings base;
+  base.tau_mag_s = 15.0;
+  const AhrsChoiceReport alone = chooseAhrsSettings(cases, grid, base);
+  ASSERT_EQ(alone.sets.size(), 3u);
   EXPECT_EQ(alone.sets[0].tau_mag_s, 15.0);
   for (const LotoFold& f : alone.loto.folds) EXPECT_EQ(alone.sets[f.chosen_set].tau_mag_s, 9.0);
   // The held-out case is scored with every set, and chosen on by none.
   ASSERT_EQ(alone.held_out.size(), 3u);
-  EXPECT_DOUBLE_EQ(alone.held_out[0][0].total_deg, scoreTrial(held_out[4], {}).total_deg);
+  EXPECT_DOUBLE_EQ(alone.held_out[0][0].total_deg, scoreTrial(held_out[4], base).total_deg);
   // A case for choosing weighs as one more trial in every fold: the 0.36 A m^2 magnet passed at
-  // 7 cm is followed least with 25 s (1.81 deg, 9 s 2.55), by more than the two trials differ
-  // (0.41 / 0.39 deg with 9 s, 0.55 / 0.44 with 25 s), so every fold turns to 25 s.
+  // 7 cm is followed least with 25 s, by more than the two trials differ, so every fold turns.
   cases.trials = {for_choosing[2], for_choosing[4]};
-  const AhrsChoiceReport two = chooseAhrsSettings(cases, grid);
+  const AhrsChoiceReport two = chooseAhrsSettings(cases, grid, base);
   for (const LotoFold& f : two.loto.folds) EXPECT_EQ(two.sets[f.chosen_set].tau_mag_s, 9.0);
   cases.for_choosing = {held_out[1]};
-  const AhrsChoiceReport joined = chooseAhrsSettings(cases, grid);
+  const AhrsChoiceReport joined = chooseAhrsSettings(cases, grid, base);
   for (const LotoFold& f : joined.loto.folds) EXPECT_EQ(joined.sets[f.chosen_set].tau_mag_s, 25.0);
   EXPECT_EQ(joined.sets[joined.chosen_on_all].tau_mag_s, 25.0);
   EXPECT_DOUBLE_EQ(joined.held_out[0][0].total_deg, alone.held_out[0][0].total_deg);

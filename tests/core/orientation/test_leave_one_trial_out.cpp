@@ -66,7 +66,7 @@ TEST(AhrsCandidates, TheGridsProductStartsWithTheDefaults) {
   EXPECT_EQ(candidateSettings(ahrsWideCandidateGrid()).size(), 108u);
   const AhrsSettings defaults;
   EXPECT_EQ(describeCandidate(grid, sets[0]), describeCandidate(grid, defaults));
-  EXPECT_EQ(describeCandidate(grid, defaults), "tau_mag_s 15, mag_delay_s 0, rest_s 1");
+  EXPECT_EQ(describeCandidate(grid, defaults), "tau_mag_s 25, mag_delay_s 0, rest_s 1");
   for (size_t i = 0; i < sets.size(); ++i)
     for (size_t j = i + 1; j < sets.size(); ++j) EXPECT_NE(describeCandidate(grid, sets[i]), describeCandidate(grid, sets[j]));
   // The constants outside the grid stay as the base has them.
@@ -77,8 +77,8 @@ TEST(AhrsCandidates, TheGridsProductStartsWithTheDefaults) {
 
 TEST(AhrsCandidates, CountsTheChoicesThatKeepEachDefault) {
   const std::vector<CandidateConstant> grid = ahrsCandidateGrid();
-  AhrsSettings slow;
-  slow.tau_mag_s = 25.0;
-  const std::vector<int> kept = timesKeepingBase(grid, {AhrsSettings{}, slow, slow});
+  AhrsSettings fast;
+  fast.tau_mag_s = 15.0;
+  const std::vector<int> kept = timesKeepingBase(grid, {AhrsSettings{}, fast, fast});
   EXPECT_EQ(kept, (std::vector<int>{1, 3, 3}));
 }
