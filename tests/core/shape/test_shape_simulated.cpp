@@ -203,7 +203,8 @@ TEST(ShapeOnTheSimulator, AMagnetBesideThePathIsOutvotedByTheWholeChain) {
   // 0.15 A m^2, 100 mm beside the path 300 mm in (core/sim/earth_model.h): the sensors that pass
   // it, and those that stay near it as the colon folds back, see up to 58 uT against the Earth's
   // 52. Each sensor's own tests (10 % and 10 deg) let most of it through, and a field changed for
-  // 20 s became its new normal: the live tip was 26.5 mm rms against 4.1 without the magnet.
+  // 20 s became its new normal: the live tip was 26.5 mm rms against 4.1 without the magnet (before the bias was learnt in
+  // motion).
   const double seconds = 120.0;
   const MagneticDipole magnet = testing::magnetBesidePath(testing::shapeInstrument(32), seconds, 300.0, 100.0, 0.15);
   const testing::ShapeScenario clean = testing::makeMagnetScenario(32, seconds, 3, {});
@@ -214,8 +215,8 @@ TEST(ShapeOnTheSimulator, AMagnetBesideThePathIsOutvotedByTheWholeChain) {
     return compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings), s.truth.centrelines);
   };
   const ShapeError without = tipOf(clean, live), with = tipOf(near, live);
-  EXPECT_LT(with.tip_rms_mm, 1.25 * without.tip_rms_mm);  // 4.78 against 4.08 measured
-  EXPECT_LT(with.rms_mm, without.rms_mm + 0.5);           // 1.64 and 1.32
+  EXPECT_LT(with.tip_rms_mm, 1.25 * without.tip_rms_mm);  // 4.10 against 3.79 measured
+  EXPECT_LT(with.rms_mm, without.rms_mm + 0.5);           // 1.44 and 1.06
   ShapePipelineSettings each_alone = live;                 // only each sensor's own tests
   each_alone.orientation.field_disagreement_deg = 180.0;
   each_alone.orientation.field_norm_tolerance_uT = 1e9;
