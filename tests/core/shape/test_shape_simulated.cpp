@@ -203,8 +203,8 @@ TEST(ShapeOnTheSimulator, AMagnetBesideThePathIsOutvotedByTheWholeChain) {
   // 0.15 A m^2, 100 mm beside the path 300 mm in (core/sim/earth_model.h): the sensors that pass
   // it, and those that stay near it as the colon folds back, see up to 58 uT against the Earth's
   // 52. Each sensor's own tests (10 % and 10 deg) let most of it through, and a field changed for
-  // 20 s became its new normal: the live tip was 26.5 mm rms against 4.1 without the magnet (before the bias was learnt in
-  // motion).
+  // 20 s became its new normal: the live tip was 26.5 mm rms against 4.1 without the magnet
+  // (before the bias was learnt in motion).
   const double seconds = 120.0;
   const MagneticDipole magnet = testing::magnetBesidePath(testing::shapeInstrument(32), seconds, 300.0, 100.0, 0.15);
   const testing::ShapeScenario clean = testing::makeMagnetScenario(32, seconds, 3, {});
