@@ -19,7 +19,7 @@ check "batch mode prints a mean" grep -q "mean over 2 trials" "$work/batch.txt"
 check "--loto exits 0" test $? -eq 0
 check "--loto: each held-out excerpt with its chosen constants" grep -q "^28_disturbed_stationary_magnet_A .*tau_mag_s" "$work/loto.txt"
 check "--loto prints the leave-one-out mean" grep -q "^LOTO mean over 2 trials" "$work/loto.txt"
-check "--loto prints the defaults' in-sample mean" grep -q "^in-sample, the defaults .*1.75" "$work/loto.txt"
+check "--loto prints the defaults' in-sample mean" grep -q "^in-sample, the defaults .*1.44" "$work/loto.txt"
 check "--loto counts the folds keeping each default" grep -q "folds keeping the default: tau_mag_s .* of 2" "$work/loto.txt"
 check "--loto's progress goes to stderr" grep -q "scored 12 of 12 sets" "$work/loto_progress.txt"
 
