@@ -45,7 +45,9 @@ std::optional<std::string> BaseFeedWatch::check(const BaseFeedCounts& c, double 
                      c.connected ? "connected" : "not connected", static_cast<unsigned long long>(c.poses),
                      refusalSummary(c.refused).c_str());
   }
-  if (now_s - poses_s_ >= quiet_s_) {
+  // Refusals must have kept coming for the whole quiet time: a tracker that stops just after a
+  // refused pose has stopped, and says so above once its poses are quiet_s_ old.
+  if (received_s_ - poses_s_ >= quiet_s_) {
     warned_ = true;
     return formatted("base %s: every pose refused for %.0f s (%s)", address_.c_str(), quiet_s_, refusalSummary(c.refused).c_str());
   }

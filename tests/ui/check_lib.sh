@@ -1,8 +1,9 @@
 # Shared by the CLI test scripts: `check NAME COMMAND...` and
 # `expect_error NAME TEXT ARGS...` (flexnav ARGS must fail with one stderr line containing TEXT).
-# Needs $flexnav; makes the scratch folder $work (removed on exit); counts into $failures.
+# Needs $flexnav; makes the scratch folder $work (removed on exit unless FLEXNAV_KEEP_WORK is set,
+# for reading what a failed check saw); counts into $failures.
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+if [ -n "${FLEXNAV_KEEP_WORK:-}" ]; then echo "scratch folder kept: $work"; else trap 'rm -rf "$work"' EXIT; fi
 failures=0
 py=/usr/bin/python3  # the Debian python, whatever else is first on PATH
 check() {

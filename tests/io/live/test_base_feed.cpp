@@ -135,11 +135,17 @@ TEST(BaseFeed, TheLiveShapeFollowsTheTrackedBaseAndTheRecordingAndItsReplayHoldI
   const std::vector<LiveState>& states = run.states;
   const Pose rest = run.setup.instrument.base;
   ASSERT_GT(states.size(), 50u);
-  // A frame newer than the newest pose holds that pose: the depth lags the base by the sender's
-  // delay, which on a loaded machine reaches tens of ms (the first frame's too). Mostly on it.
-  const double start_depth = depthAt(states.front().received_unix_us);
+  // A frame newer than the newest pose holds that pose: the base lags the sent one by the sender's
+  // delay, which on a loaded machine reaches tens of ms. Mostly on it. Each shape's base is judged
+  // where it sits (arc 0 along the axis), not by its depth from the first shape's, which would add
+  // that one frame's delay to all.
+  const Eigen::Vector3d axis = rest.orientation * Eigen::Vector3d::UnitX();
+  const auto baseAlong = [&](const LiveState& s) { return (s.shape.centreline.front().position_mm - rest.position_mm).dot(axis); };
   std::vector<double> errors_mm;
-  for (const LiveState& s : states) errors_mm.push_back(s.depth_mm - (depthAt(s.received_unix_us) - start_depth));
+  for (const LiveState& s : states) {
+    errors_mm.push_back(baseAlong(s) - depthAt(s.received_unix_us));
+    EXPECT_NEAR(s.depth_mm - states.front().depth_mm, baseAlong(s) - baseAlong(states.front()), 0.01);  // the depth is the base's
+  }
   std::sort(errors_mm.begin(), errors_mm.end());
   const double lag_mm = kSpeed_mmps * 0.25;  // 250 ms of motion
   EXPECT_GT(errors_mm.front(), -lag_mm);

@@ -145,3 +145,16 @@ TEST(BaseFeedWatch, WarnsOnceWhenPosesStopOrAreAllRefusedAndWhenTheyComeAgain) {
   EXPECT_EQ(baseFeedJson(c)["refused"]["not_rigid"], 20);
   EXPECT_EQ(baseFeedJson(c)["poses"], 51);
 }
+
+TEST(BaseFeedWatch, ATrackerThatStopsJustAfterARefusedPoseHasStoppedNotBeenRefused) {
+  BaseFeedWatch watch("127.0.0.1:1:Base");
+  BaseFeedCounts c;
+  c.received = c.poses = 50;
+  EXPECT_FALSE(watch.check(c, 10.0));
+  c.received += 3;  // its last three poses lied, then it went away
+  c.refused.not_finite = 3;
+  EXPECT_FALSE(watch.check(c, 10.015));
+  EXPECT_FALSE(watch.check(c, 12.0));  // the last used pose is 2 s old, the last refused one not yet
+  EXPECT_EQ(watch.check(c, 12.015).value_or(""), "base 127.0.0.1:1:Base: no pose for 2 s (not connected; 50 used, 3 not finite refused)");
+  EXPECT_FALSE(watch.check(c, 20.0));
+}
