@@ -19,6 +19,7 @@ add_library(flexnav_core STATIC
   calibration/still_detector.cpp
   calibration/triad_calibration.cpp
   orientation/ahrs.cpp
+  orientation/orientation_smoother.cpp
   orientation/ahrs_candidates.cpp
   orientation/ahrs_selection.cpp
   orientation/field_account.cpp

@@ -24,6 +24,7 @@ add_executable(flexnav_core_tests
   core/orientation/test_trajectory.cpp
   core/orientation/test_leave_one_trial_out.cpp
   core/orientation/test_ahrs_selection.cpp
+  core/orientation/test_orientation_smoother.cpp
   core/registration/test_registration.cpp
   core/registration/test_registration_accuracy.cpp
   core/shape/test_forming_loop_events.cpp

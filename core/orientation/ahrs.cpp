@@ -42,10 +42,18 @@ Eigen::Quaterniond Ahrs::orientation() const {
   return (aboutUp(heading_offset_) * q6_ * turnBy(rate_, settings_.gyro_delay_s)).normalized();
 }
 
+void Ahrs::startFrom(const Eigen::Quaterniond& sensor_to_enu, const Eigen::Vector3d& bias,
+                     const Eigen::Matrix3d& bias_covariance) {
+  gyro_q_ = sensor_to_enu.normalized();  // its heading stays in q6_: the field's offset from it is measured as ever
+  start_given_ = true;
+  bias_filter_.startFrom(bias, bias_covariance);
+}
+
 void Ahrs::update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, const Eigen::Vector3d& mag,
                   double period_s, bool uniform_field) {
   if (!started_) {
-    gyro_q_ = levelling(accel);
+    if (start_given_) accel_lp_.startSettledOn(Eigen::Vector3d(0.0, 0.0, kStandardGravity_mps2), period_s);
+    else gyro_q_ = levelling(accel);
     q6_ = gyro_q_;
     gyro_lp_ = gyro;
     accel_sensor_lp_ = accel;
@@ -269,6 +277,10 @@ void Ahrs::beginRest(bool with_field) {
 std::vector<Eigen::Quaterniond> ahrsOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings,
                                                  FieldAccount* field) {
   Ahrs ahrs(settings);
+  return ahrsOrientations(ahrs, samples, field);
+}
+
+std::vector<Eigen::Quaterniond> ahrsOrientations(Ahrs& ahrs, const std::vector<ImuSample>& samples, FieldAccount* field) {
   std::vector<Eigen::Quaterniond> out;
   out.reserve(samples.size());
   for (size_t i = 0; i < samples.size(); ++i) {

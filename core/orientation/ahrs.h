@@ -105,6 +105,10 @@ class Ahrs {
   /// Sensor to ENU.
   Eigen::Quaterniond orientation() const;
   const Eigen::Vector3d& gyroBias() const { return bias_filter_.bias(); }
+  Eigen::Matrix3d gyroBiasCovariance() const { return bias_filter_.covariance(); }
+  /// Before the first update: start at `sensor_to_enu`, inclination settled there, and from a gyro
+  /// bias known this well (rad/s, (rad/s)^2), as another run ended (the replay smoother's backward run).
+  void startFrom(const Eigen::Quaterniond& sensor_to_enu, const Eigen::Vector3d& bias, const Eigen::Matrix3d& bias_covariance);
   bool magneticDisturbance() const { return disturbed_; }
   /// Whether this sample's field turned with the world (field_rotation_check.h), and the offset in use.
   FieldVerdict fieldVerdict() const { return field_check_.verdict(); }
@@ -132,6 +136,7 @@ class Ahrs {
 
   AhrsSettings settings_;
   bool started_ = false;
+  bool start_given_ = false;  // startFrom() set the orientation
   Eigen::Quaterniond gyro_q_ = Eigen::Quaterniond::Identity();   // sensor to the gyro frame
   Eigen::Quaterniond level_q_ = Eigen::Quaterniond::Identity();  // gyro frame to the level frame
   Eigen::Quaterniond q6_ = Eigen::Quaterniond::Identity();       // sensor to the level frame: z up, heading free
@@ -175,5 +180,7 @@ class FieldAccount;
 /// sample times (samplePeriod_s). `field`: also add up what each sample's field did (field_account.h).
 std::vector<Eigen::Quaterniond> ahrsOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings = {},
                                                  FieldAccount* field = nullptr);
+/// The same through a given AHRS, which keeps its state after the last sample.
+std::vector<Eigen::Quaterniond> ahrsOrientations(Ahrs& ahrs, const std::vector<ImuSample>& samples, FieldAccount* field = nullptr);
 
 }  // namespace flexnav

@@ -1,16 +1,22 @@
 #include "core/orientation/ahrs_selection.h"
 
+#include "core/orientation/orientation_smoother.h"
+
 namespace flexnav {
 
-OrientationErrorRms scoreTrial(const OrientationTrial& trial, const AhrsSettings& settings) {
-  return orientationErrorRms(ahrsOrientations(trial.samples, settings), trial.reference, trial.counts);
+OrientationErrorRms scoreTrial(const OrientationTrial& trial, const AhrsSettings& settings, OrientationFilter filter) {
+  const std::vector<Eigen::Quaterniond> estimate = filter == OrientationFilter::kSmoother
+                                                       ? smoothedOrientations(trial.samples, settings)
+                                                       : ahrsOrientations(trial.samples, settings);
+  return orientationErrorRms(estimate, trial.reference, trial.counts);
 }
 
-ErrorTable scoreSets(const std::vector<AhrsSettings>& sets, const std::vector<OrientationTrial>& trials) {
+ErrorTable scoreSets(const std::vector<AhrsSettings>& sets, const std::vector<OrientationTrial>& trials,
+                     OrientationFilter filter) {
   ErrorTable errors;
   for (const AhrsSettings& s : sets) {
     errors.emplace_back();
-    for (const OrientationTrial& t : trials) errors.back().push_back(scoreTrial(t, s));
+    for (const OrientationTrial& t : trials) errors.back().push_back(scoreTrial(t, s, filter));
   }
   return errors;
 }
@@ -30,9 +36,9 @@ AhrsChoiceReport chooseAhrsSettings(const AhrsChoiceCases& cases, const std::vec
   r.sets = candidateSettings(grid, base);
   for (size_t s = 0; s < r.sets.size(); ++s) {
     const std::vector<AhrsSettings> one{r.sets[s]};
-    r.trials.push_back(scoreSets(one, cases.trials).front());
-    r.for_choosing.push_back(scoreSets(one, cases.for_choosing).front());
-    r.held_out.push_back(scoreSets(one, cases.held_out).front());
+    r.trials.push_back(scoreSets(one, cases.trials, cases.filter).front());
+    r.for_choosing.push_back(scoreSets(one, cases.for_choosing, cases.filter).front());
+    r.held_out.push_back(scoreSets(one, cases.held_out, cases.filter).front());
     if (progress) progress(s + 1, r.sets.size());
   }
   const ScoreTable trials = totalErrors(r.trials);

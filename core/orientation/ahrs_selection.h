@@ -19,8 +19,13 @@ using ErrorTable = std::vector<std::vector<OrientationErrorRms>>;
 /// Called after each set with the sets done and the total.
 using SetProgress = std::function<void(size_t done, size_t total)>;
 
-OrientationErrorRms scoreTrial(const OrientationTrial& trial, const AhrsSettings& settings);
-ErrorTable scoreSets(const std::vector<AhrsSettings>& sets, const std::vector<OrientationTrial>& trials);
+/// Which estimate is scored: the live AHRS or the replay smoother (orientation_smoother.h).
+enum class OrientationFilter { kLive, kSmoother };
+
+OrientationErrorRms scoreTrial(const OrientationTrial& trial, const AhrsSettings& settings,
+                               OrientationFilter filter = OrientationFilter::kLive);
+ErrorTable scoreSets(const std::vector<AhrsSettings>& sets, const std::vector<OrientationTrial>& trials,
+                     OrientationFilter filter = OrientationFilter::kLive);
 /// The total RMS of each entry.
 ScoreTable totalErrors(const ErrorTable& errors);
 
@@ -28,6 +33,7 @@ struct AhrsChoiceCases {
   std::vector<OrientationTrial> trials;        // left out one at a time
   std::vector<OrientationTrial> for_choosing;  // join every fold's choice
   std::vector<OrientationTrial> held_out;      // never chosen on
+  OrientationFilter filter = OrientationFilter::kLive;  // what each set is scored through
 };
 
 struct AhrsChoiceReport {

@@ -16,6 +16,14 @@ class ButterworthLowpass {
 
   explicit ButterworthLowpass(double tau_s) : tau_s_(tau_s) {}
 
+  /// Start settled on `x` (an input stepped `period_s` apart) instead of on the first input.
+  void startSettledOn(const Vector& x, double period_s) {
+    design(period_s);
+    s1_ = (1.0 - b0_) * x;
+    s2_ = (b2_ - a2_) * x;
+    started_ = true;
+  }
+
   /// Start from rest at zero instead of settled on the first input.
   void startAtZero() { started_ = true; }
 

@@ -18,6 +18,11 @@ GyroBiasFilter::GyroBiasFilter(const GyroBiasSettings& settings, double tau_acc_
   r_lp_.startAtZero();
 }
 
+void GyroBiasFilter::startFrom(const Eigen::Vector3d& bias, const Eigen::Matrix3d& covariance) {
+  bias_ = bias;
+  p_.topLeftCorner<3, 3>() = covariance;
+}
+
 void GyroBiasFilter::update(const Eigen::Matrix3d& sensor_to_level, const Eigen::Vector2d& correction_radps,
                             const RestRate& rest, double motion_share, double period_s) {
   const Eigen::Matrix<double, 2, 3> r = sensor_to_level.topRows<2>();

@@ -73,6 +73,8 @@ class GyroBiasFilter {
   /// `steady_gain`: the field comes back after a pause.
   void restartHeading(double noise_rad2, double steady_gain);
 
+  /// Start from a bias known this well (another run's end, as the replay smoother's backward run).
+  void startFrom(const Eigen::Vector3d& bias, const Eigen::Matrix3d& covariance);
   const Eigen::Vector3d& bias() const { return bias_; }
   Eigen::Matrix3d covariance() const { return p_.topLeftCorner<3, 3>(); }
 

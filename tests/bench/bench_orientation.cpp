@@ -1,11 +1,13 @@
 // Orientation speed: one 9-axis AHRS update against the paper's eq. 3-4 step, on a BROAD excerpt
-// replayed in a loop. One core. First, the slow-rotation suite's errors (docs/orientation.md).
+// replayed in a loop; the replay smoother over the whole excerpt, as a multiple of real time for a
+// 32-sensor chain at 100 Hz (3200 samples a second). One core. First, the slow-rotation suite's errors (docs/orientation.md).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 
 #include "core/orientation/ahrs.h"
 #include "core/orientation/orientation_paper.h"
+#include "core/orientation/orientation_smoother.h"
 #include "tests/core/orientation/slow_rotation_suite.h"
 #include "io/files/orientation_csv.h"
 
@@ -39,10 +41,19 @@ void BM_PaperStep(benchmark::State& state) {
   }
 }
 
+void BM_SmootherWholeExcerpt(benchmark::State& state) {
+  const auto& s = samples();
+  for (auto _ : state) benchmark::DoNotOptimize(flexnav::smoothedOrientations(s));
+  const double n = static_cast<double>(s.size());
+  state.counters["ns_per_sample"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["x_real_time_32x100Hz"] = benchmark::Counter(n / 3200.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 }  // namespace
 
 BENCHMARK(BM_AhrsUpdate);
 BENCHMARK(BM_PaperStep);
+BENCHMARK(BM_SmootherWholeExcerpt)->Unit(benchmark::kMillisecond);
 int main(int argc, char** argv) {
   std::printf("slow-rotation suite, AHRS error after 3 s (deg): max / rms\n| case | clean | datasheet noise + 0.3 deg/s bias |\n|---|---|---|\n");
   const auto clean = flexnav::testing::runSlowRotationSuite(flexnav::SensorNoise{});

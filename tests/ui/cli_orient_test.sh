@@ -23,6 +23,24 @@ check "--loto prints the defaults' in-sample mean" grep -q "^in-sample, the defa
 check "--loto counts the folds keeping each default" grep -q "folds keeping the default: tau_mag_s .* of 2" "$work/loto.txt"
 check "--loto's progress goes to stderr" grep -q "scored 12 of 12 sets" "$work/loto_progress.txt"
 
+# The replay smoother: one orientation per row; on the excerpts its inclination beats the live AHRS's
+# (0.29 -> 0.26 deg), the heading the same; chosen leaving one excerpt out too.
+"$flexnav" orient --input "$trial" --smooth --out "$work/q_smooth.csv" --summary-out "$work/smooth.json" > "$work/smooth.txt"
+check "orient --smooth: one row per input row" test "$(tail -n +2 "$work/q_smooth.csv" | wc -l)" -eq "$(grep -v '^#' "$trial" | tail -n +2 | wc -l)"
+check "orient --smooth: says so" grep -q "orientations (ahrs, smoothed)" "$work/smooth.txt"
+check "orient --smooth: the summary says so" json_ok "$work/smooth.json" "j['smoothed'] is True and j['field']['verdict'] == 'ok'"
+"$flexnav" eval-orientation --batch "$source_dir/tests/data/broad" > "$work/live.txt"
+"$flexnav" eval-orientation --batch "$source_dir/tests/data/broad" --smooth > "$work/smoothed.txt"
+check "eval-orientation --smooth: inclination below the live AHRS's, heading the same" $py -c "
+import sys
+def mean(f): return [float(x) for x in [l for l in open(f) if l.startswith('mean over 2')][0].split()[4:7]]
+live, smooth = mean('$work/live.txt'), mean('$work/smoothed.txt')
+print('live', live, 'smoothed', smooth)
+sys.exit(0 if smooth[2] < live[2] and abs(smooth[1] - live[1]) < 0.02 else 1)"
+"$flexnav" eval-orientation --batch "$source_dir/tests/data/broad" --loto --smooth > "$work/loto_smooth.txt" 2> /dev/null
+check "--loto --smooth: scored through the smoother, a leave-one-out mean" \
+  grep -q "^LOTO mean over 2 trials" "$work/loto_smooth.txt" && grep -q "replay smoother" "$work/loto_smooth.txt"
+
 # The summary's field entry: the trial's magnetometer gives the heading; with a 200 uT magnet fixed
 # to the sensor from 35 s (as it begins to turn, 20 of the 55 s), it is named, and a warning says so.
 "$flexnav" orient --input "$trial" --out "$work/q_ok.csv" --summary-out "$work/ok.json" > /dev/null 2> "$work/ok_err.txt"
@@ -50,6 +68,8 @@ expect_error "time not increasing" "time does not increase" orient --input "$wor
 expect_error "unknown method" "method" orient --input "$trial" --method magic --out "$work/never.csv"
 expect_error "--loto needs a batch" "--loto needs --batch" eval-orientation --loto
 expect_error "--loto is for the AHRS" "not with --method paper" eval-orientation --batch "$source_dir/tests/data/broad" --loto --method paper
+expect_error "--smooth is the AHRS's" "--smooth goes with --method ahrs" orient --input "$trial" --method paper --smooth --out "$work/never.csv"
+expect_error "--smooth scores a batch" "--smooth needs --batch" eval-orientation --smooth --estimate "$work/q.csv" --reference "$trial"
 expect_error "--with-sim needs --loto" "go with --loto" eval-orientation --batch "$source_dir/tests/data/broad" --with-sim
 expect_error "unknown grid" "grid" eval-orientation --batch "$source_dir/tests/data/broad" --loto --grid huge
 expect_error "eval needs inputs" "give --estimate and --reference" eval-orientation --estimate "$work/q.csv"

@@ -171,7 +171,9 @@ check "flipped bit: the CSV says the damage" grep -q "^# damaged recording: 1 da
 # Reconnect: the device goes away and comes back under the same name (--link).
 start_device first --sensors 8 --rate 100 --seconds 1.5 --link "$work/ttyFLEX"
 first_pid=$device_pid
-"$flexnav" record --device "$work/ttyFLEX" --out "$work/re.rec" --reconnect --seconds 6 > "$work/re.record.json" 2> "$work/re.record.err" &
+# record's own limit leaves room for a loaded machine: the two runs, the pause, two starts of the
+# device and record's back-off between its tries take about 4.5 s on a quiet one.
+"$flexnav" record --device "$work/ttyFLEX" --out "$work/re.rec" --reconnect --seconds 12 > "$work/re.record.json" 2> "$work/re.record.err" &
 record_pid=$!
 wait "$first_pid"
 sleep 0.5
@@ -181,6 +183,7 @@ wait "$record_pid"
 check "reconnect: record exits 0" test $? -eq 0
 check "reconnect: reopened the device" json_ok "$work/re.record.json" "j['reconnects'] >= 1"
 "$flexnav" info "$work/re.rec" > "$work/re.json"
+echo "reconnect: sent $(sent first frames_sent) + $(sent second frames_sent); recorded $(cat "$work/re.json")"
 check "reconnect: frames of both runs, none lost" json_ok "$work/re.json" \
   "j['frames'] == $(sent first frames_sent) + $(sent second frames_sent) and j['dropped_frames'] == 0 and j['out_of_order'] == 0 and j['segments'] == 2"
 check "reconnect: the link is gone" test ! -e "$work/ttyFLEX"

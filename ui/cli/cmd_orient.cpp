@@ -12,6 +12,7 @@
 #include "core/orientation/field_report.h"
 #include "core/orientation/orientation_error.h"
 #include "core/orientation/orientation_paper.h"
+#include "core/orientation/orientation_smoother.h"
 #include "core/orientation/trajectory.h"
 #include "core/sim/ahrs_test_cases.h"
 #include "io/files/atomic_file.h"
@@ -28,11 +29,13 @@ namespace {
 
 constexpr double kStillStart_s = 1.0;  // the paper's initial still period (eq. 2)
 
-std::vector<Eigen::Quaterniond> orient(const std::vector<ImuSample>& samples, const std::string& method,
+std::vector<Eigen::Quaterniond> orient(const std::vector<ImuSample>& samples, const std::string& method, bool smooth,
                                        FieldAccount* field = nullptr) {
   if (method == "paper") return paperOrientation(samples, samplesWithin(samples, kStillStart_s));
-  return ahrsOrientations(samples, {}, field);
+  return smooth ? smoothedOrientations(samples, {}, field) : ahrsOrientations(samples, {}, field);
 }
+
+std::string methodName(const std::string& method, bool smooth) { return smooth ? method + ", smoothed" : method; }
 
 std::string errorLine(const std::string& name, const OrientationErrorRms& e) {
   return formatted("%-36s %8.2f %8.2f %8.2f %8d\n", name.c_str(), e.total_deg, e.heading_deg, e.inclination_deg, e.samples);
@@ -40,19 +43,19 @@ std::string errorLine(const std::string& name, const OrientationErrorRms& e) {
 
 const char* kHeader = "trial                                   total  heading  inclin.  samples (RMS, deg)\n";
 
-void runBatch(const std::string& folder, const std::string& method) {
+void runBatch(const std::string& folder, const std::string& method, bool smooth) {
   const std::vector<OrientationTrial> trials = readBroadTrials(folder);
-  std::cout << "method " << method << "\n" << kHeader;
+  std::cout << "method " << methodName(method, smooth) << "\n" << kHeader;
   std::vector<OrientationErrorRms> errors;
   for (const OrientationTrial& t : trials) {
-    errors.push_back(orientationErrorRms(orient(t.samples, method), t.reference, t.counts));
+    errors.push_back(orientationErrorRms(orient(t.samples, method, smooth), t.reference, t.counts));
     std::cout << errorLine(t.name, errors.back()) << std::flush;
   }
   std::cout << errorLine("mean over " + std::to_string(trials.size()) + " trials", meanOrientationError(errors));
 }
 
 struct ChoiceOptions {
-  bool loto = false, with_sim = false;
+  bool loto = false, with_sim = false, smooth = false;
   std::string grid = "free";
 };
 
@@ -63,6 +66,8 @@ void runChoice(const std::string& folder, const ChoiceOptions& options) {
     cases.for_choosing = ahrsTestTrials(true);
     cases.held_out = ahrsTestTrials(false);
   }
+  if (options.smooth) cases.filter = OrientationFilter::kSmoother;
+  if (options.smooth) std::cout << "scored through the replay smoother (--smooth)\n";
   const std::vector<CandidateConstant> grid = options.grid == "wide" ? ahrsWideCandidateGrid() : ahrsCandidateGrid();
   const AhrsChoiceReport report = chooseAhrsSettings(cases, grid, {}, [](size_t done, size_t total) {
     std::cerr << "\rscored " << done << " of " << total << " sets" << (done == total ? "\n" : "") << std::flush;
@@ -91,28 +96,30 @@ void runTrajectory(const std::string& input, const std::string& method, double s
 using Options = std::map<std::string, std::string>;
 
 // The paper's method uses no magnetometer: no field entry.
-nlohmann::json orientSummary(const Options& o, size_t samples, const FieldAccount& field) {
+nlohmann::json orientSummary(const Options& o, bool smooth, size_t samples, const FieldAccount& field) {
   const bool ahrs = o.at("method") == "ahrs";
-  return {{"input", o.at("input")}, {"method", o.at("method")}, {"samples", samples},
+  return {{"input", o.at("input")}, {"method", o.at("method")}, {"smoothed", smooth}, {"samples", samples},
           {"field", ahrs ? fieldAccountJson(field) : nlohmann::json(nullptr)}};
 }
 
-void runOrient(const Options& o) {
+void runOrient(const Options& o, bool smooth) {
+  if (smooth && o.at("method") != "ahrs") throw std::invalid_argument("--smooth goes with --method ahrs");
   const std::vector<ImuSample> samples = readNineAxis(CsvTable::read(o.at("input")));
   OutputFiles outputs;
   AtomicFile& out = outputs.add(o.at("out"));
   AtomicFile* summary = o.at("summary-out").empty() ? nullptr : &outputs.add(o.at("summary-out"));
   FieldAccount field;
-  out.stream() << quaternionCsv(samples, orient(samples, o.at("method"), &field));
-  if (summary) summary->stream() << orientSummary(o, samples.size(), field).dump(2) << "\n";
+  out.stream() << quaternionCsv(samples, orient(samples, o.at("method"), smooth, &field));
+  if (summary) summary->stream() << orientSummary(o, smooth, samples.size(), field).dump(2) << "\n";
   outputs.commitAll();
-  std::cout << samples.size() << " orientations (" << o.at("method") << ")\nwrote " << o.at("out") << "\n";
+  std::cout << samples.size() << " orientations (" << methodName(o.at("method"), smooth) << ")\nwrote " << o.at("out") << "\n";
   if (summary) std::cout << "wrote " << o.at("summary-out") << "\n";
   std::cerr << fieldWarning("", field);
 }
 
 void addOrientCommand(CLI::App& app) {
   auto o = std::make_shared<Options>();
+  auto smooth = std::make_shared<bool>(false);
   (*o)["method"] = "ahrs";
   CLI::App* c = app.add_subcommand("orient", "Orientation of one sensor (sensor to ENU) from 9-axis samples:\n"
                                    "ahrs (FlexNav's fusion) or paper (eqs. 3-4: gyro only, no drift correction)");
@@ -123,7 +130,9 @@ void addOrientCommand(CLI::App& app) {
   c->add_option("--summary-out", (*o)["summary-out"], "also write a JSON summary: input, method, samples, and "
                 "field: what the magnetometer did for the heading (seconds the field was used, set aside and why, "
                 "a verdict: ok, offset_found, follows_sensor, disturbed, none, dead, saturated; docs/orientation.md)");
-  c->callback([o] { runOrient(*o); });
+  c->add_flag("--smooth", *smooth, "the replay smoother: the AHRS run forward and backward over the whole series,\n"
+              "its inclination from both (no low-pass lag), its heading the forward run's (docs/orientation.md)");
+  c->callback([o, smooth] { runOrient(*o, *smooth); });
 }
 
 void addTrajectoryCommand(CLI::App& app) {
@@ -147,6 +156,8 @@ void addChoiceOptions(CLI::App* ev, ChoiceOptions& c) {
   ev->add_option("--grid", c.grid, "with --loto: free (tau_mag_s, mag_delay_s, rest_s: 12 sets, a few seconds) or wide\n"
                  "(also rest_turn_deg, rest_field_sigmas: 108 sets, about a minute for 9 trials)")
       ->check(CLI::IsMember({"free", "wide"}))->capture_default_str();
+  ev->add_flag("--smooth", c.smooth, "with --batch: score the replay smoother (orient --smooth) instead of the live AHRS;\n"
+               "with --loto too: its constants chosen leaving one trial out");
   ev->add_flag("--with-sim", c.with_sim, "with --loto: simulated cases (magnets on and near the sensor, vibration, slow\n"
                "and fast turns) join every fold's choice, and as many others, held out of it, are scored");
 }
@@ -155,6 +166,8 @@ void checkChoiceOptions(const Options& e, const ChoiceOptions& c) {
   if (c.loto && e.at("batch").empty()) throw std::invalid_argument("--loto needs --batch FOLDER");
   if (c.loto && e.at("method") != "ahrs") throw std::invalid_argument("--loto chooses the AHRS's constants: not with --method paper");
   if (!c.loto && (c.with_sim || c.grid != "free")) throw std::invalid_argument("--with-sim and --grid go with --loto");
+  if (c.smooth && e.at("batch").empty()) throw std::invalid_argument("--smooth needs --batch FOLDER (or orient --smooth for one series)");
+  if (c.smooth && e.at("method") != "ahrs") throw std::invalid_argument("--smooth goes with --method ahrs");
 }
 
 void addEvalOrientationCommand(CLI::App& app) {
@@ -172,7 +185,7 @@ void addEvalOrientationCommand(CLI::App& app) {
   ev->callback([e, choice] {
     checkChoiceOptions(*e, *choice);
     if (choice->loto) return runChoice((*e)["batch"], *choice);
-    if (!(*e)["batch"].empty()) return runBatch((*e)["batch"], (*e)["method"]);
+    if (!(*e)["batch"].empty()) return runBatch((*e)["batch"], (*e)["method"], choice->smooth);
     if ((*e)["estimate"].empty() || (*e)["reference"].empty())
       throw std::invalid_argument("give --estimate and --reference, or --batch FOLDER");
     runEvaluation((*e)["estimate"], (*e)["reference"]);

@@ -1,0 +1,32 @@
+#pragma once
+// The replay smoother: a recording is known in full, so each sample's inclination can use the
+// future too. The AHRS runs forward in time and backward (the samples reversed, the rates negated);
+// each run's inclination trails the truth through its accelerometer low-pass, the two in opposite
+// directions, so their blend cancels that lag to first order (a zero-phase filter), and each run's
+// start, where its low-pass has not yet settled, is carried by the other run.
+// The heading stays the forward run's: the backward run's heading is anchored to the field where
+// the recording ends, the forward one's to the field at its start, where the instrument was
+// registered (the cradle) and where BROAD's reference is aligned; off that spot the field's heading
+// differs by a few degrees (on BROAD's nine trials the mean residual in motion is -4 to +2 deg)
+// and taking it in makes the heading worse (docs/orientation.md).
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/common/samples.h"
+#include "core/orientation/ahrs.h"
+
+namespace flexnav {
+
+class FieldAccount;
+
+/// Sensor to ENU for every sample of one sensor's series (time order). `field`: the forward run's
+/// field account (field_account.h), as ahrsOrientations gives it.
+std::vector<Eigen::Quaterniond> smoothedOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings = {},
+                                                     FieldAccount* field = nullptr);
+
+/// The backward run's share of the blend at `t_s` in [begin_s, end_s]: each run's weight grows as
+/// its low-pass settles (time constant `settle_s`) from where that run began; 0.5 when both have.
+double backwardShare(double t_s, double begin_s, double end_s, double settle_s);
+
+}  // namespace flexnav
