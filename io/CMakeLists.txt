@@ -60,6 +60,7 @@ add_library(flexnav_io STATIC
   live/stream_recorder.cpp
   live/tracker_pose_gate.cpp
   offline/recording_imu_csv.cpp
+  offline/recording_inclinations.cpp
   offline/recording_shapes.cpp
   devices/digitizer.cpp
   igtl/igtl_client_latency.cpp

@@ -70,6 +70,7 @@ add_executable(flexnav_io_tests
   io/live/test_stream_processor.cpp
   io/live/test_tracker_pose_gate.cpp
   io/offline/test_recording_imu_csv.cpp
+  io/offline/test_recording_inclinations.cpp
   io/protocol/test_frame_decoder.cpp
   io/protocol/test_text_line_decoder.cpp
   io/recording/test_recording.cpp

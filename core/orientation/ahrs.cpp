@@ -274,6 +274,8 @@ void Ahrs::beginRest(bool with_field) {
   rest_turn_.setZero();
 }
 
+constexpr double kLonePeriod_s = 0.01;
+
 std::vector<Eigen::Quaterniond> ahrsOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings,
                                                  FieldAccount* field) {
   Ahrs ahrs(settings);
@@ -285,7 +287,8 @@ std::vector<Eigen::Quaterniond> ahrsOrientations(Ahrs& ahrs, const std::vector<I
   out.reserve(samples.size());
   for (size_t i = 0; i < samples.size(); ++i) {
     const ImuSample& s = samples[i];
-    const double period_s = samplePeriod_s(samples, i);
+    // A lone sample has no period: the first update only levels, its gains barely depend on it.
+    const double period_s = samples.size() < 2 ? kLonePeriod_s : samplePeriod_s(samples, i);
     ahrs.update(s.gyro_radps, s.accel_mps2, s.mag_uT, period_s);
     if (field) field->add(ahrs, s.gyro_radps, s.mag_uT, false, period_s);
     out.push_back(ahrs.orientation());

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/common/units.h"
+#include "core/orientation/orientation_smoother.h"
 
 namespace flexnav {
 
@@ -78,6 +80,17 @@ std::vector<bool> ChainOrientation::offChainField() const {
   return off;
 }
 
+void ChainOrientation::takeUpsFrom(std::vector<std::vector<Eigen::Vector3d>> ups) {
+  if (ups.size() != filters_.size()) throw std::invalid_argument("one series of ups per sensor is needed");
+  ups_ = std::move(ups);
+}
+
+Eigen::Quaterniond ChainOrientation::orientation(size_t sensor) const {
+  const Eigen::Quaterniond q = filters_[sensor].orientation();
+  if (ups_.empty() || updates_ == 0 || updates_ > ups_[sensor].size()) return q;
+  return withInclination(q, ups_[sensor][updates_ - 1]);
+}
+
 void ChainOrientation::update(const std::vector<const ImuSample*>& samples, double period_s) {
   if (started_) {
     rejected_ = disagreeingSensors();
@@ -91,6 +104,7 @@ void ChainOrientation::update(const std::vector<const ImuSample*>& samples, doub
   }
   averageFields(samples, period_s);  // as the orientations now turn them
   started_ = true;
+  ++updates_;
 }
 
 }  // namespace flexnav

@@ -40,7 +40,12 @@ class ChainOrientation {
   /// One sample per sensor, all taken at the same instant, `period_s` after the previous ones.
   void update(const std::vector<const ImuSample*>& samples, double period_s);
 
-  Eigen::Quaterniond orientation(size_t sensor) const { return filters_[sensor].orientation(); }
+  /// A replay's inclination without the low-pass's lag (orientation_smoother.h): ups[sensor][k],
+  /// each sensor's up in its own frame at its k-th sample, tilts what orientation() gives at the
+  /// k-th update (the heading stays the chain's). Give it before the first update.
+  void takeUpsFrom(std::vector<std::vector<Eigen::Vector3d>> ups);
+
+  Eigen::Quaterniond orientation(size_t sensor) const;
   bool atRest() const;  // every sensor
   bool fieldRejected(size_t sensor) const { return rejected_[sensor]; }
   /// The sensor's heading goes without its field now: rejected by the chain or disturbed for its own AHRS.
@@ -60,6 +65,8 @@ class ChainOrientation {
   std::vector<Eigen::Vector3d> world_field_;
   std::vector<double> norm_uT_, dip_deg_;
   std::vector<FieldAccount> accounts_;
+  std::vector<std::vector<Eigen::Vector3d>> ups_;  // takeUpsFrom's; empty: none
+  size_t updates_ = 0;
   bool started_ = false;
 };
 

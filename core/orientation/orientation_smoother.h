@@ -25,6 +25,13 @@ class FieldAccount;
 std::vector<Eigen::Quaterniond> smoothedOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings = {},
                                                      FieldAccount* field = nullptr);
 
+/// Each sample's up (ENU z) in the sensor frame, from both runs: the smoother's inclination alone,
+/// for a caller that keeps a heading of its own (the chain's, core/orientation/chain_orientation.h).
+std::vector<Eigen::Vector3d> smoothedUps(const std::vector<ImuSample>& samples, const AhrsSettings& settings = {});
+
+/// `q` tilted the least (in the sensor frame) so that its up is `up`: its heading kept.
+Eigen::Quaterniond withInclination(const Eigen::Quaterniond& q, const Eigen::Vector3d& up);
+
 /// The backward run's share of the blend at `t_s` in [begin_s, end_s]: each run's weight grows as
 /// its low-pass settles (time constant `settle_s`) from where that run began; 0.5 when both have.
 double backwardShare(double t_s, double begin_s, double end_s, double settle_s);

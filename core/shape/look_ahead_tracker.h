@@ -25,6 +25,7 @@ class LookAheadTracker {
   /// As ShapeTracker::push; returns the shapes whose look-ahead is complete now (all at `last`), oldest first.
   std::vector<TimedShape> push(const std::vector<ImuSample>& samples, const Pose& base, double period_s, bool last = false);
   const ChainOrientation& orientation() const { return tracker_.orientation(); }
+  void takeUpsFrom(std::vector<std::vector<Eigen::Vector3d>> ups) { tracker_.takeUpsFrom(std::move(ups)); }
 
  private:
   struct Observation {

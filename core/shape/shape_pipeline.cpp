@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/common/memory_bound.h"
+#include "core/orientation/orientation_smoother.h"
 #include "core/orientation/trajectory.h"
 #include "core/shape/look_ahead_tracker.h"
 #include "core/shape/shape_paper.h"
@@ -45,6 +46,13 @@ Chain chainInSensorOrder(const InstrumentConfig& instrument, const std::map<int,
   return chain;
 }
 
+// Each sensor's whole series through the replay smoother: its inclination at every sample.
+std::vector<std::vector<Eigen::Vector3d>> smoothedChainUps(const Chain& chain, const AhrsSettings& settings) {
+  std::vector<std::vector<Eigen::Vector3d>> ups;
+  for (const std::vector<ImuSample>* series : chain) ups.push_back(smoothedUps(*series, settings));
+  return ups;
+}
+
 Pose baseAt(const PoseTrack& base, const InstrumentConfig& instrument, double t_s) {
   return base.empty() ? instrument.base : base.at(t_s);
 }
@@ -70,6 +78,7 @@ ShapeRun trackShapes(const InstrumentConfig& instrument, const Chain& chain, con
                      const ShapePipelineSettings& settings, const std::function<void(double)>& progress) {
   if (settings.look_ahead_s > 0.0) {
     LookAheadTracker tracker(instrument, settings);
+    if (settings.smooth_inclination) tracker.takeUpsFrom(smoothedChainUps(chain, settings.orientation.ahrs));
     auto push = [](LookAheadTracker& t, const std::vector<ImuSample>& row, const Pose& b, double period, bool last,
                    std::vector<TimedShape>& shapes) {
       for (TimedShape& shape : t.push(row, b, period, last)) shapes.push_back(std::move(shape));

@@ -48,6 +48,9 @@ struct ShapePipelineSettings {
   // `smooth` with the path memory, recordings: also remember where the shaft goes in the next
   // look_ahead_s (core/shape/look_ahead_tracker.h). Each shape then waits that long for its data.
   double look_ahead_s = 0.0;
+  // With look_ahead_s, a recording known in full: each sensor's inclination from the replay
+  // smoother (core/orientation/orientation_smoother.h), without the accelerometer low-pass's lag.
+  bool smooth_inclination = true;
   ChainHealthSettings health;  // how each shape's quality is judged
 };
 
@@ -125,6 +128,8 @@ class ShapeTracker {
   bool referenced() const { return referenced_; }
   bool remembers() const { return remember_; }
   const ChainOrientation& orientation() const { return orientation_; }
+  /// A replay's lag-free inclinations (ChainOrientation::takeUpsFrom), before the first instant.
+  void takeUpsFrom(std::vector<std::vector<Eigen::Vector3d>> ups) { orientation_.takeUpsFrom(std::move(ups)); }
 
  private:
   /// `left_cradle`: the instrument started to move before the cradle time (CradleStart).

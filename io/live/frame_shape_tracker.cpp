@@ -60,6 +60,17 @@ std::vector<TimedShape> FrameShapeTracker::pushRecorded(const DecodedFrame& fram
   }
 }
 
+std::optional<std::vector<ImuSample>> FrameShapeTracker::takeRow(const DecodedFrame& frame, std::uint64_t received_unix_us,
+                                                                 bool new_segment) {
+  const std::optional<double> t_s = advanceClock(frame, received_unix_us, new_segment);
+  if (!t_s) return std::nullopt;
+  return calibratedRow(frame, *t_s);
+}
+
+void FrameShapeTracker::takeUpsFrom(std::vector<std::vector<Eigen::Vector3d>> ups) {
+  if (ahead_) ahead_->takeUpsFrom(std::move(ups));
+}
+
 std::optional<TimedShape> FrameShapeTracker::push(const DecodedFrame& frame, std::uint64_t received_unix_us,
                                                   bool new_segment, bool last, bool wanted,
                                                   const std::optional<Pose>& base) {

@@ -33,6 +33,14 @@ class FrameShapeTracker {
   std::vector<TimedShape> pushRecorded(const DecodedFrame& frame, std::uint64_t received_unix_us, bool new_segment,
                                        bool last, const std::optional<Pose>& base);
 
+  /// The calibrated row pushRecorded() would take from this frame, the clock advanced as it would
+  /// be; none for a late frame. For a pass over a recording ahead of its shapes, on a tracker of
+  /// its own (io/offline/recording_inclinations.h).
+  std::optional<std::vector<ImuSample>> takeRow(const DecodedFrame& frame, std::uint64_t received_unix_us, bool new_segment);
+  /// Each sensor's lag-free inclination at every frame pushRecorded() will take (ChainOrientation::takeUpsFrom);
+  /// used with a look-ahead only. Before the first frame.
+  void takeUpsFrom(std::vector<std::vector<Eigen::Vector3d>> ups);
+
   /// The frame's stream time of the last frame pushed, in s.
   double lastTime_s() const { return last_t_s_; }
 

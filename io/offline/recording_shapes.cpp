@@ -7,6 +7,7 @@
 
 #include "io/files/input_paths.h"
 #include "io/live/frame_shape_tracker.h"
+#include "io/offline/recording_inclinations.h"
 #include "io/process/stop_request.h"
 #include "io/recording/replay_source.h"
 
@@ -67,6 +68,8 @@ RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeO
   ChainShapeSetup setup = recordingShapeSetup(path, reader.header(), options.instrument_path, options.calibration_path);
   setup.settings = options.settings;
   FrameShapeTracker tracker(setup);
+  if (setup.settings.look_ahead_s > 0.0 && setup.settings.smooth_inclination)
+    if (auto ups = recordingUps(path, setup)) tracker.takeUpsFrom(std::move(*ups));
   const PoseTrack base = reader.header().base_source.empty() ? PoseTrack() : recordedBase(path);
   RecordingShapes result;
   result.sensor_arcs_mm = setup.instrument.sensorArcs_mm();

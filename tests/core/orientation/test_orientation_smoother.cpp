@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/orientation/ahrs.h"
+#include "core/orientation/chain_orientation.h"
 #include "core/orientation/orientation_error.h"
 #include "core/orientation/orientation_smoother.h"
 #include "core/sim/ahrs_test_cases.h"
@@ -72,5 +73,25 @@ TEST(OrientationSmoother, ShortAndFieldlessSeriesGiveOneFiniteOrientationPerSamp
     const std::vector<Eigen::Quaterniond> q = smoothedOrientations(samples);
     ASSERT_EQ(q.size(), samples.size());
     for (const Eigen::Quaterniond& o : q) ASSERT_TRUE(o.coeffs().allFinite());
+  }
+}
+
+TEST(OrientationSmoother, TheChainTakesAReplaysUpsAndKeepsItsHeading) {
+  ChainOrientation chain(2);
+  EXPECT_THROW(chain.takeUpsFrom({{}}), std::invalid_argument);  // one series per sensor
+  const Eigen::Vector3d tilted = Eigen::Vector3d(0.1, 0.0, 1.0).normalized();
+  chain.takeUpsFrom({{tilted, tilted}, {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()}});
+  ImuSample s;
+  s.accel_mps2 = {0.0, 0.0, 9.81};
+  s.mag_uT = {0.0, 20.0, -40.0};  // level, heading north
+  const std::vector<const ImuSample*> row{&s, &s};
+  for (int k = 0; k < 3; ++k) {
+    chain.update(row, 0.01);
+    const Eigen::Quaterniond q = chain.orientation(0);
+    const Eigen::Vector3d north = q * Eigen::Vector3d::UnitY();
+    EXPECT_NEAR(std::atan2(north.x(), north.y()), 0.0, 1e-3) << k;  // the heading is the chain's
+    if (k < 2) EXPECT_NEAR((q.conjugate() * Eigen::Vector3d::UnitZ() - tilted).norm(), 0.0, 1e-9) << k;
+    else EXPECT_NEAR((q.conjugate() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-6);  // past the ups: the chain's own
+    EXPECT_NEAR((chain.orientation(1).conjugate() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-6);
   }
 }

@@ -65,6 +65,31 @@ TEST(ShapeOnTheSimulator, TheLookAheadKnowsTheTipsLumenFromTheSensorsThatPassItL
   EXPECT_LT(replay.rms_mm, live.rms_mm + 0.05);         // 0.98 and 1.01: no worse along the rest
 }
 
+// The replay smoother's inclination (orientation_smoother.h) against the forward run's, on the
+// benchmark's four seeds of the 120 s insertion (flexnav_bench_shape's no-magnet rows).
+TEST(ShapeOnTheSimulator, AReplaysInclinationWithoutTheLowPassLagBringsTheShapeCloser) {
+  double forward_tip = 0.0, smoothed_tip = 0.0, forward_rms = 0.0, smoothed_rms = 0.0;
+  for (const unsigned seed : {3u, 7u, 11u, 19u}) {
+    const testing::ShapeScenario s = testing::makeShapeScenario(32, 120.0, seed);
+    ShapePipelineSettings replay;
+    replay.every_s = 0.5;
+    replay.look_ahead_s = 10.0;
+    const ShapeError smoothed = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, replay), s.truth.centrelines);
+    replay.smooth_inclination = false;
+    const ShapeError forward = compareWithTruth(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, replay), s.truth.centrelines);
+    std::printf("seed %u: forward rms %.3f tip %.3f; smoothed rms %.3f tip %.3f\n", seed, forward.rms_mm, forward.tip_rms_mm,
+                smoothed.rms_mm, smoothed.tip_rms_mm);
+    EXPECT_LT(smoothed.tip_rms_mm, forward.tip_rms_mm + 0.15) << seed;  // seed 3: 2.23 -> 2.32, the others better
+    forward_tip += forward.tip_rms_mm / 4.0;
+    smoothed_tip += smoothed.tip_rms_mm / 4.0;
+    forward_rms += forward.rms_mm / 4.0;
+    smoothed_rms += smoothed.rms_mm / 4.0;
+  }
+  std::printf("mean: forward rms %.3f tip %.3f; smoothed rms %.3f tip %.3f\n", forward_rms, forward_tip, smoothed_rms, smoothed_tip);
+  EXPECT_LT(smoothed_tip, forward_tip - 0.1);  // 2.47 -> 2.29 mm measured
+  EXPECT_LT(smoothed_rms, forward_rms);        // 1.30 -> 1.19
+}
+
 TEST(ShapeOnTheSimulator, AMagnetNearSomeSensorsIsOutvotedByTheirNeighbours) {
   // Sensors 10-12 see the field turned 40 deg about up from 10 s to 20 s.
   auto disturbed = scenario().calibrated;
