@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <optional>
 #include <random>
 #include <string>
@@ -37,8 +38,11 @@ struct ShapeScenario {
 inline std::string resourcePath(const std::string& relative) { return std::string(FLEXNAV_SOURCE_DIR) + "/resources/" + relative; }
 
 /// The demo colonoscope (32 sensors 50 mm apart), or `sensors` spaced evenly with the demo's
-/// mounting rotations, the last one 25 mm before the tip.
-inline InstrumentConfig shapeInstrument(int sensors) {
+/// mounting rotations, the last one 25 mm before the tip. `tip_sensor`: the 32-sensor layout whose
+/// last sensor is at the tip (resources/instruments/tip_sensor_colonoscope.json).
+inline InstrumentConfig shapeInstrument(int sensors, bool tip_sensor = false) {
+  if (tip_sensor && sensors != 32) throw std::invalid_argument("the layout with a sensor at the tip has 32 sensors");
+  if (tip_sensor) return readInstrumentJson(resourcePath("instruments/tip_sensor_colonoscope.json"));
   const InstrumentConfig demo = readInstrumentJson(resourcePath("instruments/demo_colonoscope.json"));
   if (sensors == static_cast<int>(demo.sensors.size())) return demo;
   InstrumentConfig chain = makeUniformChain(demo.name, demo.length_mm, demo.diameter_mm, sensors,
@@ -95,8 +99,8 @@ inline InsertionScenario demoInsertion(const InstrumentConfig& instrument, doubl
 /// the path turned to enter that steeply (`simulate --entry-pitch-deg`).
 inline ShapeScenario makeShapeScenario(int sensors, double seconds, std::uint64_t seed, bool sensor_errors = true,
                                        const PathDeformation& deformation = {}, bool twist = false,
-                                       double entry_pitch_deg = std::nan("")) {
-  const InstrumentConfig instrument = shapeInstrument(sensors);
+                                       double entry_pitch_deg = std::nan(""), bool tip_sensor = false) {
+  const InstrumentConfig instrument = shapeInstrument(sensors, tip_sensor);
   InsertionScenario insertion = demoInsertion(instrument, seconds, entry_pitch_deg);
   std::unique_ptr<InstrumentMotion> motion =
       deformation.gain != 0.0 ? std::unique_ptr<InstrumentMotion>(makeDeformingInsertionScenario(insertion, instrument, seconds, deformation))
@@ -138,8 +142,8 @@ inline ShapeScenario makeMagnetScenario(int sensors, double seconds, std::uint64
 
 /// The insertion while a loop forms (`simulate --loop-bulge-mm`), the handle twisted or not.
 inline ShapeScenario makeLoopScenario(int sensors, double seconds, std::uint64_t seed, const LoopFormation& loop,
-                                      bool twist = false) {
-  const InstrumentConfig instrument = shapeInstrument(sensors);
+                                      bool twist = false, bool tip_sensor = false) {
+  const InstrumentConfig instrument = shapeInstrument(sensors, tip_sensor);
   const InsertionScenario insertion = demoInsertion(instrument, seconds);
   std::unique_ptr<InstrumentMotion> motion = makeLoopFormingInsertionScenario(insertion, instrument, seconds, loop);
   if (twist) motion = std::make_unique<TwistedMotion>(std::move(motion), handleTwistProfile(seconds, seed));

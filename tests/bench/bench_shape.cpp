@@ -98,15 +98,16 @@ void deformingPathRows(double seconds) {
 // The same insertion with other sensors, noise and base noise (seeds): `smooth` over several runs;
 // `twist`: the handle twisted (each seed its own twist).
 void seedSpreadRows(double seconds, const std::vector<int>& sensor_counts, bool twist,
-                    double entry_pitch_deg = std::nan("")) {
+                    double entry_pitch_deg = std::nan(""), bool tip_sensor = false) {
   const std::vector<std::uint64_t> seeds{3, 7, 11, 19};
-  std::printf("smooth over seeds 3, 7, 11, 19 (each its own sensors, calibration and noise)%s%s: mean (worst)\n",
-              twist ? ", the handle twisted" : "", std::isnan(entry_pitch_deg) ? "" : ", entering steeply");
+  std::printf("smooth over seeds 3, 7, 11, 19 (each its own sensors, calibration and noise)%s%s%s: mean (worst)\n",
+              twist ? ", the handle twisted" : "", std::isnan(entry_pitch_deg) ? "" : ", entering steeply",
+              tip_sensor ? ", the last sensor at the tip" : "");
   std::printf("| sensors | replay rms | replay tip rms | live rms | live tip rms |\n|---|---|---|---|---|\n");
   for (int sensors : sensor_counts) {
     double sum[4] = {0, 0, 0, 0}, worst[4] = {0, 0, 0, 0};
     for (std::uint64_t seed : seeds) {
-      const testing::ShapeScenario s = testing::makeShapeScenario(sensors, seconds, seed, true, {}, twist, entry_pitch_deg);
+      const testing::ShapeScenario s = testing::makeShapeScenario(sensors, seconds, seed, true, {}, twist, entry_pitch_deg, tip_sensor);
       for (int replay = 0; replay < 2; ++replay) {
         ShapePipelineSettings settings;
         settings.every_s = 0.5;
@@ -161,18 +162,19 @@ void magnetRows(double seconds) {
 // sideways (44 mm longer at the peak) from 1/3 to 0.48 of the run and relaxing to half by 0.75
 // of it; every seed, replay and live, with and without the handle twisted; then the same seeds
 // without the loop, for events that should not be there.
-void loopRows(double seconds) {
+void loopRows(double seconds, bool tip_sensor) {
   const LoopFormation loop{200.0, 420.0, 34.0, seconds / 3.0, 0.48 * seconds, 0.75 * seconds, 0.5};
-  const InstrumentConfig instrument = testing::shapeInstrument(32);
+  const InstrumentConfig instrument = testing::shapeInstrument(32, tip_sensor);
   const auto truth = makeLoopFormingInsertionScenario(testing::demoInsertion(instrument, seconds), instrument, seconds, loop);
   std::printf("a loop forming (the path from 200 to 420 mm bulging %.0f mm, %.1f mm longer at the peak, between %.0f and "
-              "%.0f s, relaxing to half by %.0f s), 32 sensors, smooth; the loop event from the live shapes every 0.5 s\n",
-              loop.bulge_mm, truth->extraLength_mm(loop.peak_s), loop.start_s, loop.peak_s, loop.relaxed_s);
+              "%.0f s, relaxing to half by %.0f s), 32 sensors%s, smooth; the loop event from the live shapes every 0.5 s\n",
+              loop.bulge_mm, truth->extraLength_mm(loop.peak_s), loop.start_s, loop.peak_s, loop.relaxed_s,
+              tip_sensor ? " (the last at the tip)" : " (the last 25 mm before the tip)");
   std::printf("| seed | twist | replay rms | replay tip rms | replay max | live rms | live tip rms | live max | live tip max "
               "| reported (true lag) | began | lag error rms / max |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (bool twist : {false, true})
     for (std::uint64_t seed : {3, 7, 11, 19}) {
-      const testing::ShapeScenario s = testing::makeLoopScenario(32, seconds, seed, loop, twist);
+      const testing::ShapeScenario s = testing::makeLoopScenario(32, seconds, seed, loop, twist, tip_sensor);
       ShapeError e[2];
       testing::LoopEventCheck events;
       for (int replay = 0; replay < 2; ++replay) {
@@ -192,7 +194,7 @@ void loopRows(double seconds) {
   std::printf("loop events without the loop (live, every 0.5 s), seeds 3, 7, 11, 19 plain and twisted:");
   for (bool twist : {false, true})
     for (std::uint64_t seed : {3, 7, 11, 19}) {
-      const testing::ShapeScenario s = testing::makeShapeScenario(32, seconds, seed, true, {}, twist);
+      const testing::ShapeScenario s = testing::makeShapeScenario(32, seconds, seed, true, {}, twist, std::nan(""), tip_sensor);
       ShapePipelineSettings settings;
       settings.every_s = 0.5;
       std::printf(" %d", testing::checkLoopEvents(reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings), s.instrument, nullptr).events);
@@ -237,7 +239,7 @@ void accuracyTable(double seconds) {
   }
   if (loops) loops();
   deformingPathRows(seconds);
-  loopRows(seconds);
+  loopRows(seconds, false);
   seedSpreadRows(seconds, {32, 16, 8}, false);
   seedSpreadRows(seconds, {32, 16, 8}, true);
   seedSpreadRows(seconds, {32}, true, -65.0);
@@ -309,11 +311,12 @@ BENCHMARK(BM_Reconstruct32)->Arg(static_cast<int>(ShapeMethod::kSmooth))->Arg(st
 
 int main(int argc, char** argv) {
   double seconds = 120.0;
-  bool table = true, seeds_only = false, loops_only = false, magnet_only = false;
+  bool table = true, seeds_only = false, loops_only = false, magnet_only = false, tip_sensor = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--no-table") == 0) table = false;
     if (std::strcmp(argv[i], "--seeds-only") == 0) seeds_only = true;  // the 32-sensor seed rows, with and without twist
     if (std::strcmp(argv[i], "--loops-only") == 0) loops_only = true;
+    if (std::strcmp(argv[i], "--tip-sensor") == 0) tip_sensor = true;  // --loops-only with the last sensor at the tip
     if (std::strcmp(argv[i], "--magnet-only") == 0) magnet_only = true;  // the magnet beside the path, with and without  // the loop rows and the 32-sensor no-loop rows
     if (std::strncmp(argv[i], "--seconds=", 10) == 0) seconds = std::atof(argv[i] + 10);
   }
@@ -322,8 +325,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (loops_only) {
-    loopRows(seconds);
-    seedSpreadRows(seconds, {32}, false);
+    loopRows(seconds, tip_sensor);
+    seedSpreadRows(seconds, {32}, false, std::nan(""), tip_sensor);
     return 0;
   }
   if (seeds_only) {

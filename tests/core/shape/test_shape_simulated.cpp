@@ -197,6 +197,28 @@ TEST(ShapeOnTheSimulator, ALoopFormingIsReportedWithTheTipsLag) {
               now.max_mm, later.rms_mm, later.tip_rms_mm, later.max_mm);
 }
 
+// The same loop with a sensor at the tip (resources/instruments/tip_sensor_colonoscope.json): the
+// tip's orientation is measured, so the live tip follows the loop better than the demo layout's,
+// whose last 25 mm are extrapolated; the event is the same. What it does now (the issue on the
+// shape while a loop forms has the targets): bounds that show a change either way.
+TEST(ShapeOnTheSimulator, ASensorAtTheTipFollowsAFormingLoopCloserLive) {
+  const LoopFormation loop{200.0, 420.0, 34.0, 20.0, 29.0, 45.0, 0.5};
+  ShapeError live[2];
+  for (const bool tip_sensor : {false, true}) {
+    const testing::ShapeScenario s = testing::makeLoopScenario(32, 60.0, 11, loop, false, tip_sensor);
+    EXPECT_DOUBLE_EQ(s.instrument.sensorArcs_mm().back(), tip_sensor ? 1600.0 : 1575.0);
+    ShapePipelineSettings settings;
+    settings.every_s = 0.5;
+    const std::vector<TimedShape> shapes = reconstructShapes(s.instrument, s.calibrated, s.tracked_base, settings);
+    EXPECT_EQ(testing::checkLoopEvents(shapes, s.instrument, s.loop.get()).events, 1);
+    live[tip_sensor] = compareWithTruth(shapes, s.truth.centrelines);
+    std::printf("%s: live rms %.2f tip %.2f max %.1f\n", tip_sensor ? "tip sensor" : "demo layout", live[tip_sensor].rms_mm,
+                live[tip_sensor].tip_rms_mm, live[tip_sensor].max_mm);
+  }
+  EXPECT_LT(live[1].tip_rms_mm, live[0].tip_rms_mm - 0.5);
+  EXPECT_LT(live[1].rms_mm, 3.5);
+}
+
 TEST(ShapeOnTheSimulator, NoLoopIsReportedWhereNoneForms) {
   const testing::ShapeScenario& s = scenario();
   ShapePipelineSettings live;
