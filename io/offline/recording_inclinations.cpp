@@ -12,9 +12,9 @@ namespace {
 
 constexpr std::size_t kBoundCheckFrames = 65536;  // about 11 min at 100 Hz between memory checks
 
-void checkSeriesBound(std::size_t frames, std::size_t sensors) {
-  checkMemoryBound("the replay smoother's " + std::to_string(frames) + " frames of " + std::to_string(sensors) + " sensors",
-                   static_cast<double>(frames) * sensors * (sizeof(ImuSample) + sizeof(Eigen::Vector3d)));
+// The series held for the smoother, and the ups made from them, up to `frames`.
+bool withinMemoryBound(std::size_t frames, std::size_t sensors) {
+  return static_cast<double>(frames) * sensors * (sizeof(ImuSample) + sizeof(Eigen::Vector3d)) <= kMemoryLimit_bytes;
 }
 
 }  // namespace
@@ -31,7 +31,7 @@ std::optional<std::vector<std::vector<Eigen::Vector3d>>> recordingUps(const std:
   while (reader.nextFrame(frame, &received_unix_us)) {
     if (segment && reader.segment() != *segment) return std::nullopt;
     segment = reader.segment();
-    if (++frames % kBoundCheckFrames == 0) checkSeriesBound(frames + kBoundCheckFrames, sensors);
+    if (++frames % kBoundCheckFrames == 0 && !withinMemoryBound(frames + kBoundCheckFrames, sensors)) return std::nullopt;
     if (frames % 1024 == 0) throwIfStopRequested();
     const std::optional<std::vector<ImuSample>> row = rows.takeRow(frame, received_unix_us, false);
     if (!row) continue;

@@ -14,8 +14,9 @@ namespace flexnav {
 
 /// Each sensor's up in its own frame at every frame the shape tracker will take (instrument
 /// order); none for a recording of more than one segment (the device was reopened: the runs would
-/// integrate across the gap) or of fewer than two frames. Throws what reading the recording throws,
-/// and std::invalid_argument where the samples would pass the memory limit (core/common/memory_bound.h).
+/// integrate across the gap), of fewer than two frames, or too long to hold within the memory
+/// limit (core/common/memory_bound.h: about 3 hours of 32 sensors at 100 Hz): its replay then
+/// takes the forward run's inclination, as before. Throws what reading the recording throws.
 std::optional<std::vector<std::vector<Eigen::Vector3d>>> recordingUps(const std::string& path, const ChainShapeSetup& setup);
 
 }  // namespace flexnav
