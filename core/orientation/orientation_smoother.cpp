@@ -50,11 +50,14 @@ BothRuns runBothWays(const std::vector<ImuSample>& samples, const AhrsSettings& 
   backward_ahrs.startFrom(runs.forward.back(), -forward.gyroBias(), forward.gyroBiasCovariance());
   const std::vector<Eigen::Quaterniond> backward = ahrsOrientations(backward_ahrs, reversedInTime(samples));
   const size_t n = samples.size();
-  const double begin_s = samples.front().t_s, end_s = samples.back().t_s;
+  // After a clip a run's error is unbounded; its second-order low-pass forgets 95 % of it in 3 tau.
+  const double recovery_s = 3.0 * settings.tau_acc_s;
+  const std::vector<double> forward_s = forwardRunSettling_s(samples, recovery_s);
+  const std::vector<double> backward_s = backwardRunSettling_s(samples, recovery_s);
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Quaterniond b = turnedOn(backward[n - 1 - i], samples[i].gyro_radps, settings.gyro_delay_s);
     // The settling of the accelerometer's low-pass, whose lag the blend cancels.
-    const double share = backwardShare(samples[i].t_s, begin_s, end_s, settings.tau_acc_s);
+    const double share = backwardShare(forward_s[i], backward_s[i], settings.tau_acc_s);
     runs.ups[i] = upInSensor(runs.forward[i].slerp(share, b));
   }
   return runs;
@@ -70,11 +73,31 @@ std::vector<Eigen::Vector3d> smoothedUps(const std::vector<ImuSample>& samples, 
   return runBothWays(samples, settings, nullptr).ups;
 }
 
-double backwardShare(double t_s, double begin_s, double end_s, double settle_s) {
-  const double forward = 1.0 - std::exp(-std::max(0.0, t_s - begin_s) / settle_s);
-  const double backward = 1.0 - std::exp(-std::max(0.0, end_s - t_s) / settle_s);
-  if (!(forward + backward > 0.0)) return 0.5;
+double backwardShare(double forward_s, double backward_s, double settle_s) {
+  const double forward = 1.0 - std::exp(-std::max(0.0, forward_s) / settle_s);
+  const double backward = 1.0 - std::exp(-std::max(0.0, backward_s) / settle_s);
+  if (!(forward + backward > 0.0)) return 0.0;  // neither has run clean: the forward run, as live
   return backward / (forward + backward);
+}
+
+std::vector<double> forwardRunSettling_s(const std::vector<ImuSample>& samples, double clip_recovery_s) {
+  std::vector<double> since(samples.size());
+  double from_s = samples.empty() ? 0.0 : samples.front().t_s;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    if (samples[i].clipped) from_s = samples[i].t_s + clip_recovery_s;
+    since[i] = std::max(0.0, samples[i].t_s - from_s);
+  }
+  return since;
+}
+
+std::vector<double> backwardRunSettling_s(const std::vector<ImuSample>& samples, double clip_recovery_s) {
+  std::vector<double> until(samples.size());
+  double to_s = samples.empty() ? 0.0 : samples.back().t_s;
+  for (size_t i = samples.size(); i-- > 0;) {
+    if (samples[i].clipped) to_s = samples[i].t_s - clip_recovery_s;
+    until[i] = std::max(0.0, to_s - samples[i].t_s);
+  }
+  return until;
 }
 
 std::vector<Eigen::Quaterniond> smoothedOrientations(const std::vector<ImuSample>& samples, const AhrsSettings& settings,

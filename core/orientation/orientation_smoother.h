@@ -32,8 +32,17 @@ std::vector<Eigen::Vector3d> smoothedUps(const std::vector<ImuSample>& samples, 
 /// `q` tilted the least (in the sensor frame) so that its up is `up`: its heading kept.
 Eigen::Quaterniond withInclination(const Eigen::Quaterniond& q, const Eigen::Vector3d& up);
 
-/// The backward run's share of the blend at `t_s` in [begin_s, end_s]: each run's weight grows as
-/// its low-pass settles (time constant `settle_s`) from where that run began; 0.5 when both have.
-double backwardShare(double t_s, double begin_s, double end_s, double settle_s);
+/// The backward run's share of the blend: each run's weight grows as its low-pass settles (time
+/// constant `settle_s`) over the seconds it has run clean (forward_s, backward_s); 0.5 when both
+/// have, 0 (the forward run alone, as live) when neither has.
+double backwardShare(double forward_s, double backward_s, double settle_s);
+
+/// Per sample, the seconds each run has settled: the forward run since the start, or since
+/// `clip_recovery_s` after the last clipped sample (ImuSample::clipped: a gyroscope at its range's
+/// end integrates a wrong turn, and the run's error is then unbounded until its low-pass forgets
+/// it); the backward run likewise until the end or the next clipped sample. Where one run has come
+/// through a clip, the other carries the blend.
+std::vector<double> forwardRunSettling_s(const std::vector<ImuSample>& samples, double clip_recovery_s);
+std::vector<double> backwardRunSettling_s(const std::vector<ImuSample>& samples, double clip_recovery_s);
 
 }  // namespace flexnav

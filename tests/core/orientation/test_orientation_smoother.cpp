@@ -27,12 +27,17 @@ Pair scoreBoth(const OrientationTrial& t) {
 
 }  // namespace
 
-TEST(OrientationSmoother, EachRunWeighsAsItSettles) {
-  EXPECT_DOUBLE_EQ(backwardShare(0.0, 0.0, 100.0, 3.0), 1.0);  // the forward run has just begun
-  EXPECT_DOUBLE_EQ(backwardShare(100.0, 0.0, 100.0, 3.0), 0.0);
-  EXPECT_NEAR(backwardShare(50.0, 0.0, 100.0, 3.0), 0.5, 1e-6);
-  EXPECT_NEAR(backwardShare(3.0, 0.0, 100.0, 3.0), 1.0 / (2.0 - std::exp(-1.0)), 1e-6);
-  EXPECT_DOUBLE_EQ(backwardShare(0.0, 0.0, 0.0, 3.0), 0.5);  // one sample: neither has run
+TEST(OrientationSmoother, EachRunWeighsAsItSettlesAndAClipRestartsIt) {
+  EXPECT_DOUBLE_EQ(backwardShare(0.0, 100.0, 3.0), 1.0);  // the forward run has just begun
+  EXPECT_DOUBLE_EQ(backwardShare(100.0, 0.0, 3.0), 0.0);
+  EXPECT_NEAR(backwardShare(50.0, 50.0, 3.0), 0.5, 1e-6);
+  EXPECT_NEAR(backwardShare(3.0, 97.0, 3.0), 1.0 / (2.0 - std::exp(-1.0)), 1e-6);
+  EXPECT_DOUBLE_EQ(backwardShare(0.0, 0.0, 3.0), 0.0);  // neither has run: the forward run, as live
+  std::vector<ImuSample> samples(8);
+  for (size_t i = 0; i < samples.size(); ++i) samples[i].t_s = 10.0 + i;
+  samples[3].clipped = true;  // each run then waits 2 s (the recovery) before it counts again
+  EXPECT_EQ(forwardRunSettling_s(samples, 2.0), (std::vector<double>{0, 1, 2, 0, 0, 0, 1, 2}));
+  EXPECT_EQ(backwardRunSettling_s(samples, 2.0), (std::vector<double>{1, 0, 0, 0, 3, 2, 1, 0}));
 }
 
 TEST(OrientationSmoother, TakesTheInclinationsLagOutOnEverySimulatedCaseAndKeepsTheHeading) {
