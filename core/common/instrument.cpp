@@ -6,6 +6,12 @@
 
 namespace flexnav {
 
+std::vector<int> InstrumentConfig::sensorIds() const {
+  std::vector<int> ids;
+  for (const SensorMount& s : sensors) ids.push_back(s.id);
+  return ids;
+}
+
 std::vector<double> InstrumentConfig::sensorArcs_mm() const {
   std::vector<double> arcs;
   arcs.reserve(sensors.size());

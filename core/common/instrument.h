@@ -22,6 +22,7 @@ struct InstrumentConfig {
   Pose base;  // pose of arc 0 in the world frame at start (the cradle)
 
   std::vector<double> sensorArcs_mm() const;
+  std::vector<int> sensorIds() const;
   /// The sensors in the instrument's frame with the shaft straight along its x axis (in the cradle).
   std::vector<Eigen::Vector3d> straightSensorPositions_mm() const;
   double radius_mm() const { return 0.5 * diameter_mm; }

@@ -47,4 +47,10 @@ std::string fieldWarning(const std::string& who, const FieldAccount& account) {
          ": heading from gyro and accelerometer only for " + std::to_string(static_cast<int>(percent)) + " % of the run\n";
 }
 
+std::string chainFieldWarnings(const std::vector<int>& ids, const std::vector<FieldAccount>& accounts) {
+  std::string text;
+  for (size_t i = 0; i < accounts.size() && i < ids.size(); ++i) text += fieldWarning("sensor " + std::to_string(ids[i]), accounts[i]);
+  return text;
+}
+
 }  // namespace flexnav

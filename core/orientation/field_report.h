@@ -3,6 +3,7 @@
 // word for a summary, and a warning line when the heading came from the gyro and accelerometer
 // alone for a notable share of the run.
 #include <string>
+#include <vector>
 
 #include "core/orientation/field_account.h"
 
@@ -27,5 +28,8 @@ std::string fieldVerdict(const FieldAccount& account);
 /// run\n", or "" when the field gave the heading for all but a small share. `who` names the
 /// sensor ("" for the only one).
 std::string fieldWarning(const std::string& who, const FieldAccount& account);
+
+/// fieldWarning for each sensor of a chain ("sensor ID"), `ids` and `accounts` in the instrument's order.
+std::string chainFieldWarnings(const std::vector<int>& ids, const std::vector<FieldAccount>& accounts);
 
 }  // namespace flexnav

@@ -80,6 +80,14 @@ check "imu: the frame 3 s earlier does not (the comparison can fail)" differs "$
 check "imu: the last frame's shape (20 s) is trusted: its caption has no warning" \
   sh -c "grep '^last frame:' '$work/imu.log' | grep -qv 'NOT TRUSTED'"
 
+# Sensor 3's magnetometer dies at 10 s (it repeats its last reading): render says so as `shape` does.
+awk -F, -v OFS=, 'NR > 1 && $2 == 3 && $1 >= 10 { if (!held) { x = $9; y = $10; z = $11; held = 1 } $9 = x; $10 = y; $11 = z } { print }' \
+  "$work/ins/imu.csv" > "$work/dead3.csv"
+env -u DISPLAY "$flexnav" render --imu "$work/dead3.csv" --instrument "$work/ins/instrument.json" --base "$work/ins/base.csv" \
+  --mesh "$colon" --fps 1 --seconds 1 --size 320x240 --out "$work/dead3_frames" > /dev/null 2> "$work/dead3.err"
+check "imu: a dead magnetometer gets its warning line: $(grep magnetometer "$work/dead3.err")" \
+  grep -q "^warning: sensor 3: magnetometer repeats one reading while the sensor turns (dead?): heading from gyro and accelerometer only for [0-9]* % of the run$" "$work/dead3.err"
+
 # A shape not to be trusted (issue 29): the 20 s insertion of seed 1 pushes the distal gyroscopes
 # past their 500 dps from 4 s. The caption says so and why (in amber), render warns once on stderr.
 "$flexnav" simulate --seconds 20 --noise none --seed 1 --out "$work/fast" > /dev/null

@@ -13,6 +13,7 @@
 
 #include "core/common/units.h"
 #include "core/geometry/plan_progress.h"
+#include "core/orientation/field_report.h"
 #include "core/shape/look_ahead_tracker.h"
 #include "core/shape/shape_error.h"
 #include "core/shape/shape_loops.h"
@@ -97,8 +98,9 @@ RenderInput imuInput(const RenderOptions& o) {
   settings.samples_calibrated = calibratesSamples(o.calibration);
   const PoseTrack base = o.base.empty() ? PoseTrack() : readPoseTrackCsv(o.base);
   const auto samples = readCalibratedImuChain(o.imu, o.instrument, o.calibration);
-  RenderInput input{reconstructShapes(instrument, samples, base, settings, terminalProgress("shape")), std::nullopt, {},
-                    !o.base.empty(), instrument.sensorArcs_mm()};
+  ShapeRun run = runShapes(instrument, samples, base, settings, terminalProgress("shape"));
+  std::cerr << chainFieldWarnings(instrument.sensorIds(), run.field);  // as `shape` says them
+  RenderInput input{std::move(run.shapes), std::nullopt, {}, !o.base.empty(), instrument.sensorArcs_mm()};
   if (input.shapes.empty()) throw std::runtime_error(o.imu + ": no shape could be made (it ends in the cradle time)");
   if (!o.truth.empty()) input.truth = readCentrelinesCsv(o.truth);
   return input;

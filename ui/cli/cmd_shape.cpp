@@ -82,13 +82,6 @@ nlohmann::json summaryJson(const InstrumentConfig& instrument, const ShapeRun& r
   return {{"shapes", run.shapes.size()}, {"sensors", sensors}};
 }
 
-std::string fieldWarnings(const InstrumentConfig& instrument, const ShapeRun& run) {
-  std::string text;
-  for (size_t i = 0; i < run.field.size(); ++i)
-    text += fieldWarning("sensor " + std::to_string(instrument.sensors[i].id), run.field[i]);
-  return text;
-}
-
 void printShapes(const ShapeOptions& o, const ShapePipelineSettings& settings, const std::vector<TimedShape>& shapes,
                  const std::vector<ShapeLoops>& loops, std::size_t loop_events, const ShapeError& error) {
   std::cout << formatted("%zu shapes (%s%s, every %g ms, %g mm steps) from t = %.2f to %.2f s; %zu loop events\n",
@@ -130,7 +123,7 @@ void runShape(const ShapeOptions& o) {
   if (summary_file) summary_file->stream() << summaryJson(instrument, run).dump(2) << "\n";
   outputs.commitAll();
   printShapes(o, settings, shapes, loops, events.size(), error);
-  std::cerr << fieldWarnings(instrument, run);
+  std::cerr << chainFieldWarnings(instrument.sensorIds(), run.field);
 }
 
 // The outputs besides the shapes, each optional.
