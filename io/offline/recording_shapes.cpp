@@ -85,7 +85,8 @@ RecordingShapes shapesOfRecording(const std::string& path, const RecordingShapeO
         base.empty() ? std::nullopt : std::optional<Pose>(base.at(current->received_unix_us * 1e-6));
     const double before_s = tracker.lastTime_s();
     std::vector<TimedShape> shapes = tracker.pushRecorded(current->frame, current->received_unix_us, new_segment, !next, base_then);
-    if (tracker.lastTime_s() != before_s) sequences.emplace(tracker.lastTime_s(), current->frame.sequence);
+    // A frame taken moves the tracker's time on; the first one taken may be at 0 s, as it starts.
+    if (result.frames == 0 || tracker.lastTime_s() != before_s) sequences.emplace(tracker.lastTime_s(), current->frame.sequence);
     for (TimedShape& shape : shapes) {
       // A shape with a look-ahead comes later than its frame: the sequence of the frame at its time.
       const auto at = sequences.find(shape.t_s);

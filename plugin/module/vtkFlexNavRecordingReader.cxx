@@ -9,6 +9,7 @@
 
 #include "FlexNavShapePolyData.h"
 #include "FlexNavTransform.h"
+#include "core/shape/look_ahead_tracker.h"
 #include "io/offline/recording_shapes.h"
 
 #include <algorithm>
@@ -48,6 +49,7 @@ vtkStandardNewMacro(vtkFlexNavRecordingReader);
 vtkFlexNavRecordingReader::vtkFlexNavRecordingReader()
   : EveryMilliseconds(100.0)
   , CradleSeconds(3.0)
+  , LookAheadSeconds(flexnav::kReplayLookAhead_s)
   , Internals(new vtkInternals)
 {
   this->SetNumberOfInputPorts(0);
@@ -61,7 +63,8 @@ vtkFlexNavRecordingReader::~vtkFlexNavRecordingReader()
 std::string vtkFlexNavRecordingReader::LoadKey() const
 {
   return this->FileName + '\n' + this->InstrumentFile + '\n' + this->CalibrationFile + '\n' +
-    std::to_string(this->EveryMilliseconds) + '\n' + std::to_string(this->CradleSeconds);
+    std::to_string(this->EveryMilliseconds) + '\n' + std::to_string(this->CradleSeconds) + '\n' +
+    std::to_string(this->LookAheadSeconds);
 }
 
 int vtkFlexNavRecordingReader::GetNumberOfTimeSteps()
@@ -91,6 +94,7 @@ bool vtkFlexNavRecordingReader::Load()
     options.calibration_path = this->CalibrationFile;
     options.settings.every_s = this->EveryMilliseconds / 1000.0;
     options.settings.cradle_s = this->CradleSeconds;
+    options.settings.look_ahead_s = this->LookAheadSeconds;
     options.settings.cradle_if_rested = true;
     if (this->FileName.empty())
     {
@@ -210,5 +214,6 @@ void vtkFlexNavRecordingReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CalibrationFile: " << this->CalibrationFile << "\n";
   os << indent << "EveryMilliseconds: " << this->EveryMilliseconds << "\n";
   os << indent << "CradleSeconds: " << this->CradleSeconds << "\n";
+  os << indent << "LookAheadSeconds: " << this->LookAheadSeconds << "\n";
   os << indent << "PlacedInModel: " << this->GetPlacedInModel() << " " << this->GetPlacedInModelBy() << "\n";
 }

@@ -61,6 +61,14 @@ public:
   vtkGetMacro(CradleSeconds, double);
   ///@}
 
+  ///@{
+  /// Each shape also knows the next this many seconds of the recording (default 10, as `flexnav
+  /// shape` and the demo's replay): where the sensors went next fills the lumen ahead of the tip,
+  /// and the inclination is taken from the replay smoother; 0: as the live view made them.
+  vtkSetClampMacro(LookAheadSeconds, double, 0.0, 600.0);
+  vtkGetMacro(LookAheadSeconds, double);
+  ///@}
+
   /// The number of shapes (time steps) read; 0 before an update or after an error.
   int GetNumberOfTimeSteps();
 
@@ -82,6 +90,7 @@ protected:
   std::string CalibrationFile;
   double EveryMilliseconds;
   double CradleSeconds;
+  double LookAheadSeconds;
 
 private:
   vtkFlexNavRecordingReader(const vtkFlexNavRecordingReader&) = delete;

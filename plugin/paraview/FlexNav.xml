@@ -170,6 +170,10 @@
         <DoubleRangeDomain name="range" min="0" max="600"/>
         <Documentation>How many seconds the instrument lies straight in its cradle at the start of the recording (or until it moves, if sooner): the reference its bending is measured from; a recording that moves within its first second goes without one; 0: none.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="LookAheadSeconds" label="Seconds Of Look-Ahead" command="SetLookAheadSeconds" number_of_elements="1" default_values="10">
+        <DoubleRangeDomain name="range" min="0" max="600"/>
+        <Documentation>Each shape also knows this many seconds of the recording after it, as flexnav shape and the demo's replay do: where the sensors went next fills the lumen ahead of the tip, and each sensor's inclination comes from the replay smoother (the recording run forwards and backwards); 0: the shapes as the live view made them.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="TimestepValues" information_only="1">
         <TimeStepsInformationHelper/>
         <Documentation>The recording's times that have a shape, in seconds from its start.</Documentation>

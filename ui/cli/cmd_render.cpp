@@ -82,9 +82,10 @@ ShapePipelineSettings shapeSettings(const RenderOptions& o) {
   return settings;
 }
 
-// A recording's shapes as the live stream made them.
+// A recording's shapes as a replay makes them (with its look-ahead; 0: as the live stream made them).
 RenderInput recordingInput(const RenderOptions& o) {
   RecordingShapeOptions shape_options{o.instrument, o.calibration, shapeSettings(o)};
+  shape_options.settings.look_ahead_s = o.look_ahead_s;
   RecordingShapes recorded = shapesOfRecording(o.recording, shape_options);
   if (recorded.shapes.empty()) throw std::runtime_error(o.recording + ": no shape could be made (it ends in the cradle time)");
   return {std::move(recorded.shapes), recorded.shapes_to_model, {}, false, recorded.sensor_arcs_mm};
@@ -178,8 +179,8 @@ void addRenderCommand(CLI::App& app) {
   c->add_option("--base", o->base, "with --imu: tracked base pose CSV t,x,y,z,qw,qx,qy,qz (mm)")->check(CLI::ExistingFile);
   c->add_option("--truth", o->truth, "with --imu: true centrelines (truth_centreline.csv), drawn at the times they have")
       ->check(CLI::ExistingFile);
-  c->add_option("--look-ahead-s", o->look_ahead_s, "with --imu: also use what the sensors see in the next this many s "
-                "(0: the past only, as live)")->check(CLI::Range(0.0, 600.0))->capture_default_str();
+  c->add_option("--look-ahead-s", o->look_ahead_s, "each shape also uses what the sensors see in the next this many s, "
+                "and the replay smoother's inclination (0: the past only, as live)")->check(CLI::Range(0.0, 600.0))->capture_default_str();
   c->add_option("--mesh", o->meshes, "organ mesh (STL, OBJ, PLY, ...; repeat for several)")->check(CLI::ExistingFile);
   c->add_option("--body", o->bodies, "body surface mesh, drawn as a faint outline for context (repeatable)")
       ->check(CLI::ExistingFile);

@@ -42,6 +42,8 @@ TEST(RecordingInclinations, OneUnitUpPerSensorPerFrameAndTheReplayUsesThem) {
   const RecordingShapes forward = shapesOfRecording(path, options);
   ASSERT_EQ(smoothed.shapes.size(), forward.shapes.size());
   ASSERT_EQ(smoothed.shapes.size(), 30u);  // 3 s, one every 0.1 s
+  for (std::size_t k = 0; k < smoothed.shapes.size(); ++k)  // each shape its frame's sequence, the first at 0 s too
+    EXPECT_EQ(smoothed.sequences[k], 20 * k) << k;
   double moved_mm = 0.0;
   for (std::size_t k = 0; k < smoothed.shapes.size(); ++k)
     moved_mm = std::max(moved_mm, (smoothed.shapes[k].shape.centreline.back().position_mm -
