@@ -10,7 +10,7 @@ const char* whatItReads(FieldUse use) {
   switch (use) {
     case FieldUse::kFollowsSensor: return "reads a field that turns with the sensor, not with the world (a magnet on it or close to it?)";
     case FieldUse::kDisturbed: return "reads a field of another strength or dip than before (a magnet or steel nearby?)";
-    case FieldUse::kDisagrees: return "reads a field unlike the rest of the chain's (a magnet or steel near it?)";
+    case FieldUse::kDisagrees: return "reads a field unlike the rest of the chain's (a magnet or steel near it, or the sensor's own heading off?)";
     case FieldUse::kNone: return "reads no field (under 10 uT: switched off or not connected?)";
     case FieldUse::kDead: return "repeats one reading while the sensor turns (dead?)";
     case FieldUse::kSaturated: return "holds an axis at one reading stronger than any Earth field (at its range's end: a strong magnet?)";

@@ -155,7 +155,7 @@ TEST(FieldAccount, TheChainSaysWhyItWithheldAField) {
   EXPECT_EQ(fieldVerdict(accounts[4]), "disagrees");
   EXPECT_GT(accounts[4].share(FieldUse::kDisagrees), 0.99);
   EXPECT_EQ(fieldWarning("sensor 4", accounts[4]),
-            "warning: sensor 4: magnetometer reads a field unlike the rest of the chain's (a magnet or steel near it?): heading from gyro and accelerometer only for 100 % of the run\n");
+            "warning: sensor 4: magnetometer reads a field unlike the rest of the chain's (a magnet or steel near it, or the sensor's own heading off?): heading from gyro and accelerometer only for 100 % of the run\n");
   for (size_t i : {0u, 1u, 3u}) {
     EXPECT_EQ(fieldVerdict(accounts[i]), "ok") << i;
     EXPECT_EQ(accounts[i].withoutHeadingShare(), 0.0) << i;
