@@ -61,7 +61,7 @@ std::vector<Printout> everyClass() {
           {"vtkFlexNavMeshReader", printed<vtkFlexNavMeshReader>(), 1},
           {"vtkFlexNavPlanDistance", printed<vtkFlexNavPlanDistance>(), 0},
           {"vtkFlexNavPlanReader", printed<vtkFlexNavPlanReader>(), 1},
-          {"vtkFlexNavRecordingReader", printed<vtkFlexNavRecordingReader>(), 5},
+          {"vtkFlexNavRecordingReader", printed<vtkFlexNavRecordingReader>(), 6},
           {"vtkFlexNavTransformFilter", printed<vtkFlexNavTransformFilter>(), 2}};
 }
 
