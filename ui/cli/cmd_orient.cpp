@@ -66,8 +66,10 @@ void runChoice(const std::string& folder, const ChoiceOptions& options) {
     cases.for_choosing = ahrsTestTrials(true);
     cases.held_out = ahrsTestTrials(false);
   }
-  if (options.smooth) cases.filter = OrientationFilter::kSmoother;
-  if (options.smooth) std::cout << "scored through the replay smoother (--smooth)\n";
+  if (options.smooth) {
+    cases.filter = OrientationFilter::kSmoother;
+    std::cout << "scored through the replay smoother (--smooth)\n";
+  }
   const std::vector<CandidateConstant> grid = options.grid == "wide" ? ahrsWideCandidateGrid() : ahrsCandidateGrid();
   const AhrsChoiceReport report = chooseAhrsSettings(cases, grid, {}, [](size_t done, size_t total) {
     std::cerr << "\rscored " << done << " of " << total << " sets" << (done == total ? "\n" : "") << std::flush;
